@@ -1,0 +1,205 @@
+//! Forward dynamics `q̈ = FD(q, q̇, τ)`, the solution of `M(q) q̈ + h(q, q̇) = τ`.
+//!
+//! [`aba`] is Featherstone's articulated-body algorithm in body frames, O(n):
+//! pass 1 `vᵢ`, `cᵢ = vᵢ ×ₘ Sᵢq̇ᵢ`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`;
+//! pass 2 (leaves to root) `Uᵢ = IᴬᵢSᵢ`, `Dᵢ = SᵢᵀUᵢ`, `uᵢ = τᵢ − Sᵢᵀpᴬᵢ`,
+//! `Iᵃ = Iᴬᵢ − UᵢDᵢ⁻¹Uᵢᵀ`, `pᵃ = pᴬᵢ + Iᵃcᵢ + UᵢDᵢ⁻¹uᵢ`, `Iᴬ_λ += ᵖX*ᵢ Iᵃ ⁱX_p`, `pᴬ_λ += ᵖX*ᵢ pᵃ`;
+//! pass 3 (root to leaves, `a₀ = [−g; 0]`) `a′ = ⁱX_λ a_λ + cᵢ`, `q̈ᵢ = Dᵢ⁻¹(uᵢ − Uᵢᵀa′)`,
+//! `aᵢ = a′ + Sᵢq̈ᵢ`.
+//!
+//! [`forward_dynamics`] uses ABA, except for models with mimic joints in reduced coordinates
+//! (a mimic coupling is a constraint ABA's recursion cannot absorb): there it solves
+//! `M q̈ = τ − h` by a Cholesky factorization (faer) of the CRBA mass matrix.
+
+use crate::crba::crba_core;
+use crate::kinematics::place_body;
+use crate::rnea::rnea_core;
+use faer::dyn_stack::MemStack;
+use nalgebra::{DVector, Matrix3, Matrix6, Vector6};
+use urdyn_model::{Data, DynamicsError, Model};
+use urdyn_spatial::{Force, Motion, Transform};
+
+/// Relative pivot below which a joint is considered to see no inertia.
+const PIVOT_TOLERANCE: f64 = 1e-12;
+
+/// Forward dynamics `q̈` (length nv) for `τ` (length nv), written to and returned as
+/// `data.qdd`. Uses [`aba`], or CRBA + Cholesky when the model has mimic joints.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// // Released from horizontal, the point mass falls: q̈ = −g/L·(−1) about +y … = +9.81 rad/s².
+/// let qdd = urdyn_algorithms::forward_dynamics(&model, &mut data, &[0.0], &[0.0], &[0.0]).unwrap();
+/// assert!((qdd[0] - 9.81).abs() < 1e-12);
+/// ```
+pub fn forward_dynamics<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+) -> Result<&'d DVector<f64>, DynamicsError> {
+    if !model.has_mimic() {
+        return aba(model, data, q, qd, tau);
+    }
+    check(model, q, qd, tau)?;
+    crba_core(model, data, q);
+    rnea_core(model, data, q, qd, None, true);
+    let nv = model.nv;
+    for c in 0..nv {
+        for r in 0..nv {
+            data.factor[(r, c)] = data.mass_matrix[(r, c)];
+        }
+        data.scratch_v[(c, 0)] = tau[c] - data.tau[c];
+    }
+    let stack = MemStack::new(&mut data.stack);
+    let res = faer::linalg::cholesky::llt::factor::cholesky_in_place(
+        data.factor.as_mut(),
+        Default::default(),
+        faer::Par::Seq,
+        stack,
+        Default::default(),
+    );
+    if let Err(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index }) = res {
+        let name = model
+            .coordinate_bodies
+            .iter()
+            .map(|&b| &model.joints[b])
+            .find(|j| index >= j.idx_v && index < j.idx_v + j.kind.nv())
+            .map_or_else(|| format!("#{index}"), |j| j.name.clone());
+        return Err(DynamicsError::Singular {
+            joint: name,
+            pivot: 0.0,
+        });
+    }
+    let stack = MemStack::new(&mut data.stack);
+    faer::linalg::cholesky::llt::solve::solve_in_place(
+        data.factor.as_ref(),
+        data.scratch_v.as_mut(),
+        faer::Par::Seq,
+        stack,
+    );
+    for r in 0..nv {
+        data.qdd[r] = data.scratch_v[(r, 0)];
+    }
+    Ok(&data.qdd)
+}
+
+fn check(model: &Model, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<(), DynamicsError> {
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    model.check_velocity("tau", tau)?;
+    Ok(())
+}
+
+/// The articulated-body algorithm (see the module documentation). Returns `data.qdd`.
+/// Fails with [`DynamicsError::Singular`] when a joint sees no inertia (e.g. a massless leaf
+/// link), and with a [`DynamicsError::Input`] for models with mimic joints in reduced
+/// coordinates (use [`forward_dynamics`]).
+pub fn aba<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+) -> Result<&'d DVector<f64>, DynamicsError> {
+    check(model, q, qd, tau)?;
+    if model.has_mimic() {
+        return forward_dynamics(model, data, q, qd, tau);
+    }
+    let nb = model.nbodies();
+    data.world_x_body[0] = Transform::identity();
+    data.v[0] = Motion::zero();
+    let mut vb = [0.0; 6];
+    for i in 1..nb {
+        place_body(model, data, i, q);
+        let joint = &model.joints[i];
+        let vj = joint.kind.motion(joint.joint_v(qd, &mut vb));
+        let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]]) + vj;
+        data.v[i] = v;
+        data.bias_acceleration[i] = v.cross(&vj);
+        let inertia = &model.inertias[i];
+        data.articulated_inertia[i] = inertia.matrix();
+        data.bias_force[i] = v.cross_force(&inertia.apply(&v));
+    }
+    for i in (1..nb).rev() {
+        let joint = &model.joints[i];
+        let nv = joint.kind.nv();
+        let ia = data.articulated_inertia[i];
+        let pa = data.bias_force[i];
+        let mut u = Matrix6::zeros();
+        let mut d = Matrix6::zeros();
+        let mut uvec = Vector6::zeros();
+        for k in 0..nv {
+            let col = ia * joint.kind.column(k).to_vector();
+            u.set_column(k, &col);
+            let fcol = Force::from_vector(&col);
+            for kk in 0..nv {
+                d[(kk, k)] = joint.kind.project(&fcol, kk);
+            }
+            uvec[k] = tau[joint.idx_v + k] - joint.kind.project(&pa, k);
+        }
+        let scale = ia.abs().max().max(f64::MIN_POSITIVE);
+        let singular = |pivot: f64| DynamicsError::Singular {
+            joint: joint.name.clone(),
+            pivot,
+        };
+        let dinv = match nv {
+            1 => {
+                if !(d[(0, 0)] > PIVOT_TOLERANCE * scale) {
+                    return Err(singular(d[(0, 0)]));
+                }
+                let mut m = Matrix6::zeros();
+                m[(0, 0)] = 1.0 / d[(0, 0)];
+                m
+            }
+            3 => {
+                let d3: Matrix3<f64> = d.fixed_view::<3, 3>(0, 0).into_owned();
+                let inv = d3
+                    .cholesky()
+                    .ok_or_else(|| singular(d3.determinant()))?
+                    .inverse();
+                let mut m = Matrix6::zeros();
+                m.fixed_view_mut::<3, 3>(0, 0).copy_from(&inv);
+                m
+            }
+            _ => d
+                .cholesky()
+                .ok_or_else(|| singular(d.determinant()))?
+                .inverse(),
+        };
+        data.u_matrix[i] = u;
+        data.d_inverse[i] = dinv;
+        data.u_vector[i] = uvec;
+        let p = model.parents[i];
+        if p != 0 {
+            let udinv = u * dinv;
+            let iam = ia - udinv * u.transpose();
+            let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + udinv * uvec;
+            let x = data.parent_x_body[i];
+            data.articulated_inertia[p] += x.act_inertia_matrix(&iam);
+            let fp = x.act_force(&Force::from_vector(&pam));
+            data.bias_force[p] += fp;
+        }
+    }
+    data.a[0] = Motion::new(-model.gravity, nalgebra::Vector3::zeros());
+    for i in 1..nb {
+        let joint = &model.joints[i];
+        let nv = joint.kind.nv();
+        let a = data.parent_x_body[i].inv_act_motion(&data.a[model.parents[i]])
+            + data.bias_acceleration[i];
+        let av = a.to_vector();
+        let rhs = data.u_vector[i] - data.u_matrix[i].transpose() * av;
+        let qdd = data.d_inverse[i] * rhs;
+        let mut acc = a;
+        for k in 0..nv {
+            data.qdd[joint.idx_v + k] = qdd[k];
+            acc += joint.kind.column(k) * qdd[k];
+        }
+        data.a[i] = acc;
+    }
+    Ok(&data.qdd)
+}

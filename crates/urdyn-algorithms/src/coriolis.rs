@@ -1,0 +1,111 @@
+//! The Coriolis matrix `C(q, q̇)` built from the Christoffel symbols of the first kind,
+//! `C_ij = Σ_k Γ_ijk q̇_k`, `Γ_ijk = ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i)`, computed by a
+//! recursive O(n·depth) algorithm (Echeandia & Wensing 2021; Pinocchio's
+//! `computeCoriolisMatrix`), never by finite differences.
+//!
+//! All quantities are in the **world frame**: `Sⱼ` the world motion subspace of joint j,
+//! `Ṡⱼ = vⱼ ×ₘ Sⱼ` with `vⱼ` the world spatial velocity of body j, `Iᵢ` the world spatial
+//! inertia and `Bᵢ = ½[(vᵢ×*) Iᵢ − Iᵢ (vᵢ×ₘ) + (Iᵢ vᵢ)×̄*]` the body Coriolis matrix
+//! (`(f×̄*) v := v ×* f`), which satisfies `Bᵢ vᵢ = vᵢ ×* Iᵢ vᵢ` and `Bᵢ + Bᵢᵀ = İᵢ`.
+//! With composites `Iᶜ`, `Bᶜ` (sums over subtrees), for `j ⪯ i` (j on the path from i to the
+//! root): `C_ji = Sⱼᵀ (Iᶜᵢ Ṡᵢ + Bᶜᵢ Sᵢ)` and `C_ij = Sᵢᵀ (Iᶜᵢ Ṡⱼ + Bᶜᵢ Sⱼ)` (j ≠ i).
+//!
+//! Properties: `Ṁ = C + Cᵀ` (so `Ṁ − 2C` is skew-symmetric), `C q̇ + g = h`, and for
+//! joints whose velocity is `q̇` (all but planar/floating), `C = ½ ∂h/∂q̇`.
+//! Mimic joints: `C = Gᵀ C_tree G`.
+
+use crate::kinematics::place_body;
+use nalgebra::{DMatrix, Matrix6, Vector6};
+use urdyn_model::{Data, InputError, Model};
+use urdyn_spatial::{Force, Motion, Transform, skew};
+
+/// `(f ×̄*)`: the 6×6 matrix with `(f×̄*) v = v ×* f` for motion `v = [v; ω]`.
+fn force_bar_matrix(f: &Force) -> Matrix6<f64> {
+    let mut m = Matrix6::zeros();
+    let fl = -skew(&f.linear);
+    m.fixed_view_mut::<3, 3>(0, 3).copy_from(&fl);
+    m.fixed_view_mut::<3, 3>(3, 0).copy_from(&fl);
+    m.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(-skew(&f.angular)));
+    m
+}
+
+/// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
+/// returned as `data.coriolis`. Also fills placements, `data.joint_axes_world` (world
+/// Jacobian columns) and `data.joint_axes_world_dot`; uses `data.composite` (world frame),
+/// `data.articulated_inertia` and `data.u_matrix` as scratch.
+pub fn coriolis_matrix<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    qd: &[f64],
+) -> Result<&'d DMatrix<f64>, InputError> {
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    data.world_x_body[0] = Transform::identity();
+    data.v[0] = Motion::zero();
+    let mut vb = [0.0; 6];
+    for i in 1..model.nbodies() {
+        place_body(model, data, i, q);
+        let joint = &model.joints[i];
+        let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]])
+            + joint.kind.motion(joint.joint_v(qd, &mut vb));
+        data.v[i] = v;
+        let oxi = data.world_x_body[i];
+        let vw = oxi.act_motion(&v);
+        for k in 0..joint.kind.nv() {
+            let s = oxi.act_motion(&joint.kind.column(k));
+            data.joint_axes_world
+                .set_column(joint.idx_tree_v + k, &s.to_vector());
+            data.joint_axes_world_dot
+                .set_column(joint.idx_tree_v + k, &vw.cross(&s).to_vector());
+        }
+        let ow = model.inertias[i].transformed(&oxi);
+        let im = ow.matrix();
+        data.composite[i] = ow;
+        data.u_matrix[i] = 0.5
+            * (vw.cross_force_matrix() * im - im * vw.cross_matrix()
+                + force_bar_matrix(&ow.apply(&vw)));
+    }
+    let c = &mut data.coriolis;
+    c.fill(0.0);
+    for i in (1..model.nbodies()).rev() {
+        let ji = &model.joints[i];
+        let ki = ji.coupling().multiplier;
+        let ic = data.composite[i].matrix();
+        let bc = data.u_matrix[i];
+        for k in 0..ji.kind.nv() {
+            let t = ji.idx_tree_v + k;
+            let s: Vector6<f64> = data.joint_axes_world.column(t).into_owned();
+            let sd: Vector6<f64> = data.joint_axes_world_dot.column(t).into_owned();
+            let f1 = ic * sd + bc * s;
+            let f2 = ic * s;
+            let f3 = bc.transpose() * s;
+            let col = ji.idx_v + k;
+            let mut b = i;
+            while b != 0 {
+                let jb = &model.joints[b];
+                let kb = jb.coupling().multiplier;
+                for kk in 0..jb.kind.nv() {
+                    let tb = jb.idx_tree_v + kk;
+                    let sb = data.joint_axes_world.column(tb);
+                    let row = jb.idx_v + kk;
+                    c[(row, col)] += ki * kb * sb.dot(&f1);
+                    if b != i {
+                        let sdb = data.joint_axes_world_dot.column(tb);
+                        c[(col, row)] += ki * kb * (f2.dot(&sdb) + f3.dot(&sb));
+                    }
+                }
+                b = model.parents[b];
+            }
+        }
+        let p = model.parents[i];
+        if p != 0 {
+            let ci = data.composite[i];
+            data.composite[p] += ci;
+            let bi = data.u_matrix[i];
+            data.u_matrix[p] += bi;
+        }
+    }
+    Ok(&data.coriolis)
+}

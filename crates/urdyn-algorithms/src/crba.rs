@@ -1,0 +1,72 @@
+//! Composite-rigid-body algorithm: the joint-space mass matrix `M(q)`.
+//!
+//! `Iᶜᵢ = Iᵢ + Σ_{children c} ⁱX*_c Iᶜ_c ᶜXᵢ` (body frames); for every joint `i` and every
+//! joint `j` on the path from `i` to the root (`j = i` included), `M_ji = Sⱼᵀ ʲX*ᵢ Iᶜᵢ Sᵢ`.
+//! Only those blocks are visited (the others are structurally zero); the lower triangle is
+//! mirrored so the result is the full symmetric matrix. Mimic joints are scattered with their
+//! multipliers (`M = Gᵀ M_tree G`). Units: kg·m² (revolute–revolute), kg·m, kg.
+
+use crate::kinematics::place_body;
+use nalgebra::DMatrix;
+use urdyn_model::{Data, InputError, Model};
+use urdyn_spatial::Transform;
+
+/// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
+/// `data.mass_matrix`. Also fills body placements and `data.composite` (body frames).
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// let m = urdyn_algorithms::mass_matrix(&model, &mut data, &[0.3]).unwrap();
+/// assert!((m[(0, 0)] - 2.0).abs() < 1e-12); // m L²
+/// ```
+pub fn mass_matrix<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+) -> Result<&'d DMatrix<f64>, InputError> {
+    model.check_configuration(q)?;
+    crba_core(model, data, q);
+    Ok(&data.mass_matrix)
+}
+
+pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
+    data.world_x_body[0] = Transform::identity();
+    for i in 1..model.nbodies() {
+        place_body(model, data, i, q);
+        data.composite[i] = model.inertias[i];
+    }
+    let m = &mut data.mass_matrix;
+    m.fill(0.0);
+    for i in (1..model.nbodies()).rev() {
+        let ji = &model.joints[i];
+        let ki = ji.coupling().multiplier;
+        for k in 0..ji.kind.nv() {
+            let col = ji.idx_v + k;
+            let mut f = data.composite[i].apply(&ji.kind.column(k));
+            for kk in 0..ji.kind.nv() {
+                m[(ji.idx_v + kk, col)] += ki * ki * ji.kind.project(&f, kk);
+            }
+            let mut b = i;
+            while model.parents[b] != 0 {
+                f = data.parent_x_body[b].act_force(&f);
+                b = model.parents[b];
+                let jb = &model.joints[b];
+                let kb = jb.coupling().multiplier;
+                for kk in 0..jb.kind.nv() {
+                    let val = ki * kb * jb.kind.project(&f, kk);
+                    m[(jb.idx_v + kk, col)] += val;
+                    m[(col, jb.idx_v + kk)] += val;
+                }
+            }
+        }
+        let p = model.parents[i];
+        if p != 0 {
+            let ci = data.composite[i].transformed(&data.parent_x_body[i]);
+            data.composite[p] += ci;
+        }
+    }
+}

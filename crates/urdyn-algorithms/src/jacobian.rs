@@ -1,0 +1,180 @@
+//! Geometric Jacobians: `ν_f = J(q) q̇` maps joint velocities to the spatial velocity of a frame.
+//!
+//! Rows are `[v; ω]` (linear first, m/s per unit q̇, then angular rad/s per unit q̇); columns
+//! follow the model's velocity coordinates. The three conventions differ only in where the
+//! linear part is measured and in which axes both parts are written:
+//!
+//! | [`JacobianConvention`] | point whose velocity `v` is | axes |
+//! |---|---|---|
+//! | `World` | the point of the body at the world origin | world |
+//! | `Local` | the frame origin | the frame's own |
+//! | `WorldAligned` | the frame origin | world |
+
+use crate::kinematics::{place_body, update_frame_placements};
+use nalgebra::{Matrix3xX, Matrix6xX, Vector6};
+use urdyn_model::{Data, InputError, JointKind, Model};
+use urdyn_spatial::{Motion, Transform};
+
+/// The frame in which a Jacobian is expressed (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JacobianConvention {
+    /// Spatial velocity at the world origin, world axes (Pinocchio `WORLD`).
+    World,
+    /// Velocity of the frame origin and angular velocity, in the frame's axes (`LOCAL`).
+    Local,
+    /// Velocity of the frame origin and angular velocity, in world axes
+    /// (`LOCAL_WORLD_ALIGNED`).
+    WorldAligned,
+}
+
+/// Fills `data.joint_axes_world` (the world-frame motion subspace of every tree joint, i.e.
+/// the world-convention Jacobian columns before mimic reduction), together with all body and
+/// frame placements, for configuration `q`.
+pub fn compute_joint_jacobians(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+) -> Result<(), InputError> {
+    model.check_configuration(q)?;
+    data.world_x_body[0] = Transform::identity();
+    for i in 1..model.nbodies() {
+        place_body(model, data, i, q);
+        let joint = &model.joints[i];
+        let oxi = data.world_x_body[i];
+        for k in 0..joint.kind.nv() {
+            let s = oxi.act_motion(&joint.kind.column(k));
+            data.joint_axes_world
+                .set_column(joint.idx_tree_v + k, &s.to_vector());
+        }
+    }
+    update_frame_placements(model, data);
+    Ok(())
+}
+
+/// The Jacobian of frame `frame` in `convention`, from the joint Jacobians and frame
+/// placements already in `data` (call [`compute_joint_jacobians`] first). Writes and returns
+/// `data.jacobian` (6 × nv). A mimic joint adds `multiplier ×` its column to its master's.
+pub fn frame_jacobian_from_joint_jacobians<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    frame: usize,
+    convention: JacobianConvention,
+) -> Result<&'d Matrix6xX<f64>, InputError> {
+    let fr = model
+        .frames
+        .get(frame)
+        .ok_or(InputError::FrameIndex(frame))?;
+    data.jacobian.fill(0.0);
+    let oxf = data.world_x_frame[frame];
+    let mut b = fr.body;
+    while b != 0 {
+        let joint = &model.joints[b];
+        let k_mult = joint.coupling().multiplier;
+        for k in 0..joint.kind.nv() {
+            let col = Motion::from_vector(
+                &data
+                    .joint_axes_world
+                    .column(joint.idx_tree_v + k)
+                    .into_owned(),
+            );
+            let c = match convention {
+                JacobianConvention::World => col,
+                JacobianConvention::Local => oxf.inv_act_motion(&col),
+                JacobianConvention::WorldAligned => Motion::new(
+                    col.linear + col.angular.cross(&oxf.translation),
+                    col.angular,
+                ),
+            };
+            let mut target = data.jacobian.column_mut(joint.idx_v + k);
+            target += c.to_vector() * k_mult;
+        }
+        b = model.parents[b];
+    }
+    Ok(&data.jacobian)
+}
+
+/// The Jacobian of frame `frame` in `convention` at configuration `q` (length nq).
+/// Runs [`compute_joint_jacobians`] (so all placements in `data` are updated too).
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/>
+/// # <origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint></robot>"#;
+/// use urdyn_algorithms::{frame_jacobian, JacobianConvention};
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// let f = model.frame_id("b").unwrap();
+/// let j = frame_jacobian(&model, &mut data, &[0.0], f, JacobianConvention::World).unwrap();
+/// // Rotation about z through (1, 0, 0): the world-origin point moves at v = -(p × ω) = (0, 1, 0).
+/// assert_eq!(j[(1, 0)], 1.0);
+/// assert_eq!(j[(5, 0)], 1.0);
+/// ```
+pub fn frame_jacobian<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    frame: usize,
+    convention: JacobianConvention,
+) -> Result<&'d Matrix6xX<f64>, InputError> {
+    if frame >= model.frames.len() {
+        return Err(InputError::FrameIndex(frame));
+    }
+    compute_joint_jacobians(model, data, q)?;
+    frame_jacobian_from_joint_jacobians(model, data, frame, convention)
+}
+
+/// The planar task Jacobian `[ẋ, ẏ, φ̇] = J q̇` of frame `frame` for a model that moves in the
+/// world xy-plane: rows are the world x and y velocity of the frame origin (m/s) and the
+/// angular velocity about world z (rad/s), i.e. rows 0, 1 and 5 of the world-aligned
+/// Jacobian. For the paper's 3R arm this is its eq. (10).
+///
+/// Fails with [`InputError::NotPlanar`] unless every revolute axis is parallel to world z,
+/// every prismatic axis lies in the xy-plane and planar joints move in that plane, at `q`.
+pub fn planar_jacobian(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    frame: usize,
+) -> Result<Matrix3xX<f64>, InputError> {
+    frame_jacobian(model, data, q, frame, JacobianConvention::World)?;
+    let tol = 1e-9;
+    for i in 1..model.nbodies() {
+        let joint = &model.joints[i];
+        let col = |k: usize| -> Vector6<f64> {
+            data.joint_axes_world
+                .column(joint.idx_tree_v + k)
+                .into_owned()
+        };
+        let bad = match joint.kind {
+            JointKind::Revolute(_) => {
+                let c = col(0);
+                c[3].abs() > tol || c[4].abs() > tol || c[2].abs() > tol
+            }
+            JointKind::Prismatic(_) => {
+                let c = col(0);
+                c[2].abs() > tol
+            }
+            JointKind::Planar => {
+                let n = data.world_x_body[i].rotation.column(2).into_owned();
+                n.x.abs() > tol || n.y.abs() > tol
+            }
+            JointKind::Floating => true,
+        };
+        if bad {
+            return Err(InputError::NotPlanar(format!(
+                "joint '{}' ({}) does not move in the world xy-plane",
+                joint.name,
+                joint.kind.type_name()
+            )));
+        }
+    }
+    frame_jacobian_from_joint_jacobians(model, data, frame, JacobianConvention::WorldAligned)?;
+    let j = &data.jacobian;
+    let mut out = Matrix3xX::zeros(model.nv);
+    for c in 0..model.nv {
+        out[(0, c)] = j[(0, c)];
+        out[(1, c)] = j[(1, c)];
+        out[(2, c)] = j[(5, c)];
+    }
+    Ok(out)
+}

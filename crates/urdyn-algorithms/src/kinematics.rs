@@ -1,0 +1,54 @@
+//! Forward kinematics: `ᵖX_i = ᵖX_J · X_J(qᵢ)`, `⁰X_i = ⁰X_λ(i) · ᵖX_i`, `⁰X_f = ⁰X_b · ᵇX_f`.
+
+use urdyn_model::{Data, InputError, Model};
+use urdyn_spatial::Transform;
+
+/// Places body `i` (`parent_x_body[i]`, `world_x_body[i]`); its parent must be placed.
+#[inline]
+pub(crate) fn place_body(model: &Model, data: &mut Data, i: usize, q: &[f64]) {
+    let joint = &model.joints[i];
+    let mut buf = [0.0; 7];
+    let qi = joint.joint_q(q, &mut buf);
+    let x = joint.placement * joint.kind.transform(qi);
+    data.parent_x_body[i] = x;
+    data.world_x_body[i] = data.world_x_body[model.parents[i]] * x;
+}
+
+/// Places every body (`data.parent_x_body`, `data.world_x_body`) and every frame
+/// (`data.world_x_frame`) for configuration `q` (length nq). Positions in m, world frame.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/>
+/// # <origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// urdyn_algorithms::forward_kinematics(&model, &mut data, &[0.5]).unwrap();
+/// let f = model.frame_id("b").unwrap();
+/// assert_eq!(data.world_x_frame[f].translation.x, 1.0);
+/// ```
+pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
+    model.check_configuration(q)?;
+    data.world_x_body[0] = Transform::identity();
+    for i in 1..model.nbodies() {
+        place_body(model, data, i, q);
+    }
+    update_frame_placements(model, data);
+    Ok(())
+}
+
+/// `⁰X_f = ⁰X_b · ᵇX_f` for every frame, from the body placements already in `data`.
+pub fn update_frame_placements(model: &Model, data: &mut Data) {
+    for (f, frame) in model.frames.iter().enumerate() {
+        data.world_x_frame[f] = data.world_x_body[frame.body] * frame.placement;
+    }
+}
+
+/// Placement of frame `frame` in the world from the body placements already in `data`.
+pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<Transform, InputError> {
+    let fr = model
+        .frames
+        .get(frame)
+        .ok_or(InputError::FrameIndex(frame))?;
+    Ok(data.world_x_body[fr.body] * fr.placement)
+}

@@ -1,0 +1,40 @@
+//! Recursive rigid-body algorithms over a [`Model`]'s topologically ordered parent array.
+//!
+//! Every algorithm has the form `algo(&model, &mut data, q, …) -> Result<&Output, _>`: it
+//! checks its inputs (lengths, finiteness; a typed [`InputError`] otherwise), writes its
+//! results into the preallocated [`Data`] and allocates nothing.
+//!
+//! | file | quantity |
+//! |---|---|
+//! | [`kinematics`] | placements of every body and frame |
+//! | [`jacobian`] | geometric Jacobians (world / local / world-aligned) and the planar task Jacobian |
+//! | [`rnea`] | inverse dynamics `τ = M q̈ + C q̇ + g` and nonlinear effects `h` |
+//! | [`gravity`] | generalized gravity `g(q) = ∂V/∂q` |
+//! | [`crba`] | joint-space mass matrix `M(q)` |
+//! | [`coriolis`] | Christoffel-consistent Coriolis matrix `C(q, q̇)` |
+//! | [`aba`] | forward dynamics `q̈ = M⁻¹(τ − h)` |
+//! | [`energy`] | kinetic and potential energy |
+//!
+//! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
+
+pub mod aba;
+pub mod coriolis;
+pub mod crba;
+pub mod energy;
+pub mod gravity;
+pub mod jacobian;
+pub mod kinematics;
+pub mod rnea;
+
+pub use aba::{aba, forward_dynamics};
+pub use coriolis::coriolis_matrix;
+pub use crba::mass_matrix;
+pub use energy::{kinetic_energy, potential_energy};
+pub use gravity::gravity_torques;
+pub use jacobian::{
+    JacobianConvention, compute_joint_jacobians, frame_jacobian,
+    frame_jacobian_from_joint_jacobians, planar_jacobian,
+};
+pub use kinematics::{forward_kinematics, frame_placement};
+pub use rnea::{nonlinear_effects, rnea};
+pub use urdyn_model::{Data, DynamicsError, InputError, Model};

@@ -1,0 +1,329 @@
+//! `urdyn dynamics`, `urdyn fk`, `urdyn jacobian`: one state, printed as labelled tables or JSON.
+
+use crate::error::CliError;
+use crate::format::{matrix, num};
+use crate::load::ModelArgs;
+use crate::state::{Space, parse_vector};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use urdyn::{Data, JacobianConvention, JointKind, Model};
+
+/// Output format.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Format {
+    /// Aligned, labelled tables.
+    Table,
+    /// One JSON object.
+    Json,
+    /// CSV blocks (`quantity,row,col…`).
+    Csv,
+}
+
+/// The state options.
+#[derive(Args, Debug)]
+pub struct StateArgs {
+    /// Configuration: `0.3,-1.2` in model order, or `shoulder=0.3,elbow=-1.2` [default: neutral].
+    #[arg(long, allow_hyphen_values = true)]
+    pub q: Option<String>,
+    /// Joint velocities (rad/s, m/s), same forms [default: 0].
+    #[arg(long, allow_hyphen_values = true)]
+    pub qd: Option<String>,
+    /// Joint accelerations (rad/s², m/s²), same forms [default: 0].
+    #[arg(long, allow_hyphen_values = true)]
+    pub qdd: Option<String>,
+}
+
+/// Print M, C, g, h and τ at one state.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Examples:\n  urdyn dynamics robots/planar_3r.urdf --q 0.3,-0.5,0.8 --qd 0.1,0.2,-0.3\n  urdyn dynamics robots/planar_2r.urdf --q joint1=0.3,joint2=-1.2 --format json"
+)]
+pub struct DynamicsArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+/// Print the world placement of link frames.
+#[derive(Args, Debug)]
+#[command(after_help = "Example:\n  urdyn fk robots/planar_3r.urdf --q 0.3,-0.5,0.8 --frame tool")]
+pub struct FkArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Configuration (see `urdyn dynamics --help`).
+    #[arg(long, allow_hyphen_values = true)]
+    pub q: Option<String>,
+    /// Only these frames (repeatable) [default: every link].
+    #[arg(long)]
+    pub frame: Vec<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+/// Jacobian convention on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum ConventionArg {
+    /// Spatial velocity at the world origin, world axes.
+    World,
+    /// Frame-origin velocity, frame axes.
+    Local,
+    /// Frame-origin velocity, world axes.
+    WorldAligned,
+    /// Planar task Jacobian [ẋ, ẏ, φ̇] (world xy-plane models).
+    Planar,
+}
+
+/// Print a frame Jacobian.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Examples:\n  urdyn jacobian robots/planar_3r.urdf --frame tool --q 0.3,-0.5,0.8 --convention planar\n  urdyn jacobian robot.urdf --frame tool0 --convention local --format json"
+)]
+pub struct JacobianArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Configuration (see `urdyn dynamics --help`).
+    #[arg(long, allow_hyphen_values = true)]
+    pub q: Option<String>,
+    /// The frame (link or joint name).
+    #[arg(long)]
+    pub frame: String,
+    /// Convention (rows [vx, vy, vz, wx, wy, wz], or [ẋ, ẏ, φ̇] for planar).
+    #[arg(long, value_enum, default_value_t = ConventionArg::WorldAligned)]
+    pub convention: ConventionArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+/// Labels of the velocity coordinates (`joint`, or `joint.vx` … for multi-DoF joints).
+pub fn velocity_labels(model: &Model) -> Vec<String> {
+    let mut out = Vec::with_capacity(model.nv);
+    for &b in &model.coordinate_bodies {
+        let j = &model.joints[b];
+        match j.kind {
+            JointKind::Floating => out.extend(
+                ["vx", "vy", "vz", "wx", "wy", "wz"]
+                    .iter()
+                    .map(|s| format!("{}.{s}", j.name)),
+            ),
+            JointKind::Planar => {
+                out.extend(["vx", "vy", "w"].iter().map(|s| format!("{}.{s}", j.name)))
+            }
+            _ => out.push(j.name.clone()),
+        }
+    }
+    out
+}
+
+fn csv_matrix(
+    name: &str,
+    rows: &[String],
+    cols: &[String],
+    v: impl Fn(usize, usize) -> f64,
+) -> String {
+    let mut s = format!("{name},{}\n", cols.join(","));
+    for (r, label) in rows.iter().enumerate() {
+        let cells: Vec<String> = (0..cols.len()).map(|c| format!("{}", v(r, c))).collect();
+        s += &format!("{label},{}\n", cells.join(","));
+    }
+    s
+}
+
+pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
+    let model = args.model.load()?.model;
+    let q = parse_vector(&model, "--q", args.state.q.as_deref(), Space::Configuration)?;
+    let qd = parse_vector(&model, "--qd", args.state.qd.as_deref(), Space::Velocity)?;
+    let qdd = parse_vector(&model, "--qdd", args.state.qdd.as_deref(), Space::Velocity)?;
+    let mut data = Data::new(&model);
+    let m = urdyn::mass_matrix(&model, &mut data, &q)?.clone();
+    let c = urdyn::coriolis_matrix(&model, &mut data, &q, &qd)?.clone();
+    let g = urdyn::gravity_torques(&model, &mut data, &q)?.clone();
+    let h = urdyn::nonlinear_effects(&model, &mut data, &q, &qd)?.clone();
+    let tau = urdyn::rnea(&model, &mut data, &q, &qd, &qdd)?.clone();
+    let labels = velocity_labels(&model);
+    match args.format {
+        Format::Json => {
+            let rows = |m: &nalgebra::DMatrix<f64>| {
+                (0..m.nrows())
+                    .map(|r| (0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>())
+                    .collect::<Vec<_>>()
+            };
+            let out = json!({"robot": model.name, "joint_names": model.coordinate_names(), "q": q, "qd": qd, "qdd": qdd,
+                "M": rows(&m), "C": rows(&c), "g": g.as_slice(), "h": h.as_slice(), "tau": tau.as_slice()});
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Format::Csv => {
+            print!("{}", csv_matrix("M", &labels, &labels, |r, cc| m[(r, cc)]));
+            print!("{}", csv_matrix("C", &labels, &labels, |r, cc| c[(r, cc)]));
+            let vecs = ["g".to_string(), "h".into(), "tau".into()];
+            print!(
+                "{}",
+                csv_matrix("vector", &labels, &vecs, |r, k| [g[r], h[r], tau[r]][k])
+            );
+        }
+        Format::Table => {
+            println!(
+                "robot '{}' at q = [{}], q̇ = [{}], q̈ = [{}]",
+                model.name,
+                join(&q),
+                join(&qd),
+                join(&qdd)
+            );
+            println!(
+                "M(q) q̈ + C(q, q̇) q̇ + g(q) = τ   (SI units; gravity [{} {} {}] m/s²)\n",
+                num(model.gravity.x),
+                num(model.gravity.y),
+                num(model.gravity.z)
+            );
+            println!(
+                "{}",
+                matrix("M(q)  mass matrix", &labels, &labels, |r, cc| m[(r, cc)])
+            );
+            println!(
+                "{}",
+                matrix(
+                    "C(q, q̇)  Coriolis matrix (Christoffel)",
+                    &labels,
+                    &labels,
+                    |r, cc| c[(r, cc)]
+                )
+            );
+            let cols = ["g(q)".to_string(), "h = Cq̇ + g".into(), "τ = RNEA".into()];
+            print!(
+                "{}",
+                matrix("generalized forces", &labels, &cols, |r, k| [
+                    g[r], h[r], tau[r]
+                ][k])
+            );
+        }
+    }
+    Ok(())
+}
+
+fn join(v: &[f64]) -> String {
+    v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
+}
+
+pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
+    let model = args.model.load()?.model;
+    let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
+    let mut data = Data::new(&model);
+    urdyn::forward_kinematics(&model, &mut data, &q)?;
+    let frames: Vec<usize> = if args.frame.is_empty() {
+        model.link_frames().map(|(i, _)| i).collect()
+    } else {
+        args.frame
+            .iter()
+            .map(|n| {
+                model.frame_id(n).map_err(|e| {
+                    CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames")
+                })
+            })
+            .collect::<Result<_, _>>()?
+    };
+    let mut out = serde_json::Map::new();
+    for &f in &frames {
+        let x = &data.world_x_frame[f];
+        let name = &model.frames[f].name;
+        match args.format {
+            Format::Json => {
+                let r: Vec<Vec<f64>> = (0..3)
+                    .map(|i| (0..3).map(|j| x.rotation[(i, j)]).collect())
+                    .collect();
+                out.insert(
+                    name.clone(),
+                    json!({"p": [x.translation.x, x.translation.y, x.translation.z], "R": r}),
+                );
+            }
+            Format::Csv => println!(
+                "{name},{},{},{},{}",
+                x.translation.x,
+                x.translation.y,
+                x.translation.z,
+                x.rotation
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect::<Vec<_>>()
+                    .join(",")
+            ),
+            Format::Table => {
+                let t = x.translation;
+                println!("{name}: p = [{} {} {}] m", num(t.x), num(t.y), num(t.z));
+                for i in 0..3 {
+                    println!(
+                        "    R[{i}] = [{} {} {}]",
+                        num(x.rotation[(i, 0)]),
+                        num(x.rotation[(i, 1)]),
+                        num(x.rotation[(i, 2)])
+                    );
+                }
+            }
+        }
+    }
+    if args.format == Format::Json {
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    }
+    Ok(())
+}
+
+pub fn run_jacobian(args: &JacobianArgs) -> Result<(), CliError> {
+    let model = args.model.load()?.model;
+    let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
+    let mut data = Data::new(&model);
+    let f = model
+        .frame_id(&args.frame)
+        .map_err(|e| CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames"))?;
+    let (rows, values): (Vec<String>, Vec<Vec<f64>>) = match args.convention {
+        ConventionArg::Planar => {
+            let j = urdyn::planar_jacobian(&model, &mut data, &q, f)?;
+            (
+                vec!["ẋ".into(), "ẏ".into(), "φ̇".into()],
+                (0..3)
+                    .map(|r| (0..model.nv).map(|c| j[(r, c)]).collect())
+                    .collect(),
+            )
+        }
+        other => {
+            let conv = match other {
+                ConventionArg::World => JacobianConvention::World,
+                ConventionArg::Local => JacobianConvention::Local,
+                _ => JacobianConvention::WorldAligned,
+            };
+            let j = urdyn::frame_jacobian(&model, &mut data, &q, f, conv)?;
+            (
+                ["vx", "vy", "vz", "wx", "wy", "wz"]
+                    .iter()
+                    .map(|s| s.to_string())
+                    .collect(),
+                (0..6)
+                    .map(|r| (0..model.nv).map(|c| j[(r, c)]).collect())
+                    .collect(),
+            )
+        }
+    };
+    let labels = velocity_labels(&model);
+    match args.format {
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &json!({"frame": args.frame, "convention": format!("{:?}", args.convention).to_lowercase(), "rows": rows, "joint_names": model.coordinate_names(), "J": values})
+            )?
+        ),
+        Format::Csv => print!("{}", csv_matrix("J", &rows, &labels, |r, c| values[r][c])),
+        Format::Table => print!(
+            "{}",
+            matrix(
+                &format!("J of '{}' ({:?})", args.frame, args.convention),
+                &rows,
+                &labels,
+                |r, c| values[r][c]
+            )
+        ),
+    }
+    Ok(())
+}

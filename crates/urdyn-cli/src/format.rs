@@ -1,0 +1,56 @@
+//! Plain-text rendering of labelled vectors and matrices.
+
+use std::fmt::Write;
+
+/// Formats a number compactly with 6 significant digits.
+pub fn num(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let a = x.abs();
+    if (1e-4..1e6).contains(&a) {
+        let s = format!("{:.6}", x);
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        if s == "-0" { "0".into() } else { s.into() }
+    } else {
+        format!("{:.5e}", x)
+    }
+}
+
+/// A matrix with row and column labels, columns aligned.
+pub fn matrix(
+    title: &str,
+    rows: &[String],
+    cols: &[String],
+    value: impl Fn(usize, usize) -> f64,
+) -> String {
+    let cells: Vec<Vec<String>> = (0..rows.len())
+        .map(|r| (0..cols.len()).map(|c| num(value(r, c))).collect())
+        .collect();
+    let lw = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0);
+    let widths: Vec<usize> = (0..cols.len())
+        .map(|c| {
+            cells
+                .iter()
+                .map(|row| row[c].len())
+                .chain([cols[c].chars().count()])
+                .max()
+                .unwrap_or(1)
+        })
+        .collect();
+    let mut s = String::new();
+    writeln!(s, "{title}").unwrap();
+    write!(s, "  {:lw$}", "").unwrap();
+    for (c, w) in cols.iter().zip(&widths) {
+        write!(s, "  {c:>w$}").unwrap();
+    }
+    s.push('\n');
+    for (r, label) in rows.iter().enumerate() {
+        write!(s, "  {label:<lw$}").unwrap();
+        for (c, w) in widths.iter().enumerate() {
+            write!(s, "  {:>w$}", cells[r][c]).unwrap();
+        }
+        s.push('\n');
+    }
+    s
+}

@@ -1,0 +1,139 @@
+//! `urdyn inspect`: tree, joints, frames, masses and the import report.
+
+use crate::error::CliError;
+use crate::format::num;
+use crate::load::ModelArgs;
+use clap::Args;
+use std::fmt::Write;
+use urdyn::{Axis, FrameKind, JointKind, Model};
+
+/// Print the kinematic tree and the import report.
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Examples:\n  urdyn inspect robots/planar_3r.urdf\n  urdyn inspect robot.urdf --floating-base --mimic independent"
+)]
+pub struct InspectArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+fn axis_text(kind: &JointKind) -> String {
+    let a = match kind {
+        JointKind::Revolute(a) | JointKind::Prismatic(a) => a,
+        JointKind::Planar => return "plane z=0".into(),
+        JointKind::Floating => return "6-DoF".into(),
+    };
+    let v = a.vector();
+    let tag = if matches!(a, Axis::Principal { .. }) {
+        ""
+    } else {
+        " (general)"
+    };
+    format!("axis [{} {} {}]{tag}", num(v.x), num(v.y), num(v.z))
+}
+
+/// Renders the inspection text.
+pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
+    let mut s = String::new();
+    writeln!(
+        s,
+        "robot '{}': nq = {}, nv = {}, {} moving bodies, {} frames",
+        model.name,
+        model.nq,
+        model.nv,
+        model.nbodies() - 1,
+        model.frames.len()
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "gravity [{} {} {}] m/s², {} base, root link '{}'",
+        num(model.gravity.x),
+        num(model.gravity.y),
+        num(model.gravity.z),
+        if model.floating_base {
+            "floating"
+        } else {
+            "fixed"
+        },
+        model.root_link
+    )
+    .unwrap();
+    writeln!(s, "\ntree (body ← joint, in coordinate order):").unwrap();
+    // Depth from parents.
+    let mut depth = vec![0usize; model.nbodies()];
+    for b in 1..model.nbodies() {
+        depth[b] = depth[model.parents[b]] + 1;
+    }
+    writeln!(
+        s,
+        "  {} (world{})",
+        model.body_names[0],
+        if model.floating_base {
+            ""
+        } else {
+            ", fixed root"
+        }
+    )
+    .unwrap();
+    for b in 1..model.nbodies() {
+        let j = &model.joints[b];
+        let coords = match &j.mimic {
+            Some(m) => format!(
+                "mimics {} (×{} + {})",
+                m.master,
+                num(m.coupling.multiplier),
+                num(m.coupling.offset)
+            ),
+            None => format!(
+                "q[{}..{}] v[{}..{}]",
+                j.idx_q,
+                j.idx_q + j.kind.nq(),
+                j.idx_v,
+                j.idx_v + j.kind.nv()
+            ),
+        };
+        let i = &model.inertias[b];
+        writeln!(
+            s,
+            "  {}{} ← {} [{}, {}] {} — mass {} kg",
+            "  ".repeat(depth[b]),
+            model.body_names[b],
+            j.name,
+            j.source_type,
+            axis_text(&j.kind),
+            coords,
+            num(i.mass)
+        )
+        .unwrap();
+    }
+    writeln!(s, "\nframes (link frames with their own inertia):").unwrap();
+    for f in &model.frames {
+        if f.kind != FrameKind::Link {
+            continue;
+        }
+        let p = f.placement.translation;
+        let mass = f.inertia.map_or("no <inertial>".to_string(), |i| {
+            format!("mass {} kg", num(i.mass))
+        });
+        writeln!(
+            s,
+            "  {} on body '{}' at [{} {} {}]: {}",
+            f.name,
+            model.body_names[f.body],
+            num(p.x),
+            num(p.y),
+            num(p.z),
+            mass
+        )
+        .unwrap();
+    }
+    writeln!(s, "\n{report}").unwrap();
+    s
+}
+
+pub fn run(args: &InspectArgs) -> Result<(), CliError> {
+    let import = args.model.load()?;
+    print!("{}", render(&import.model, &import.report));
+    Ok(())
+}

@@ -1,0 +1,70 @@
+//! Loading a model from the command line's shared options.
+
+use crate::error::CliError;
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use urdyn::{BuildOptions, Import, MimicMode};
+
+/// Mimic-joint handling on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum MimicArg {
+    /// A mimic joint follows its master (reduced coordinates).
+    Follow,
+    /// Every joint is an independent DoF (Pinocchio's default).
+    Independent,
+}
+
+/// Options shared by every command that loads a URDF.
+#[derive(Args, Debug, Clone)]
+pub struct ModelArgs {
+    /// The URDF file.
+    pub urdf: PathBuf,
+    /// Gravity in the world frame, m/s² [default: 0,0,-9.81].
+    #[arg(long, value_name = "GX,GY,GZ", allow_hyphen_values = true)]
+    pub gravity: Option<String>,
+    /// Attach the root link to the world with a 6-DoF floating joint `root_joint`
+    /// (q = [x, y, z, qx, qy, qz, qw], v = body-frame [v; ω]).
+    #[arg(long)]
+    pub floating_base: bool,
+    /// How to treat <mimic> joints.
+    #[arg(long, value_enum, default_value_t = MimicArg::Follow)]
+    pub mimic: MimicArg,
+}
+
+/// Parses `gx,gy,gz`.
+pub fn parse_gravity(s: &str) -> Result<[f64; 3], CliError> {
+    let v: Vec<f64> = crate::state::parse_numbers(s).map_err(|e| {
+        CliError::new(format!("--gravity: {e}"))
+            .hint("write three comma-separated numbers, e.g. --gravity 0,-9.81,0")
+    })?;
+    match v.as_slice() {
+        [x, y, z] => Ok([*x, *y, *z]),
+        _ => Err(
+            CliError::new(format!("--gravity needs 3 numbers, got {}", v.len()))
+                .hint("e.g. --gravity 0,-9.81,0"),
+        ),
+    }
+}
+
+impl ModelArgs {
+    /// Loads the URDF with these options.
+    pub fn load(&self) -> Result<Import, CliError> {
+        let mut options = BuildOptions {
+            floating_base: self.floating_base,
+            mimic: match self.mimic {
+                MimicArg::Follow => MimicMode::Follow,
+                MimicArg::Independent => MimicMode::Independent,
+            },
+            ..BuildOptions::default()
+        };
+        if let Some(g) = &self.gravity {
+            options.gravity = parse_gravity(g)?.into();
+        }
+        urdyn::model_from_file(&self.urdf, &options).map_err(|e| {
+            CliError::new(format!("{}: {e}", self.urdf.display())).hint(match e {
+                urdyn::UrdfError::Io { .. } => "check the path",
+                _ => "fix the URDF at the position given; `urdyn inspect` lists what loads",
+            })
+        })
+    }
+}

@@ -1,0 +1,62 @@
+//! `urdyn`: rigid-body dynamics of any URDF from the terminal.
+
+mod dynamics;
+mod error;
+mod eval;
+mod format;
+mod inspect;
+mod load;
+mod state;
+
+use clap::{Parser, Subcommand};
+use error::CliError;
+
+/// URDF-driven rigid-body dynamics: kinematics, Jacobians, M, C, g, h, inverse and forward
+/// dynamics of any URDF.
+#[derive(Parser)]
+#[command(
+    name = "urdyn",
+    version,
+    about,
+    after_help = "Run `urdyn <command> --help` for the options and examples of each command."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the kinematic tree (bodies, joints, frames, masses) and the import report.
+    Inspect(inspect::InspectArgs),
+    /// Print M, C, g, h and τ = RNEA(q, q̇, q̈) at one state, labelled by joint.
+    Dynamics(dynamics::DynamicsArgs),
+    /// Print the world placement of every link frame (or of the frames named).
+    Fk(dynamics::FkArgs),
+    /// Print the Jacobian of a frame in a chosen convention.
+    Jacobian(dynamics::JacobianArgs),
+    /// Evaluate many states from a JSON file: M, C, g, h, τ, q̈, energies, FK, Jacobians.
+    Eval(eval::EvalArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Inspect(a) => inspect::run(&a),
+        Command::Dynamics(a) => dynamics::run_dynamics(&a),
+        Command::Fk(a) => dynamics::run_fk(&a),
+        Command::Jacobian(a) => dynamics::run_jacobian(&a),
+        Command::Eval(a) => eval::run(&a),
+    };
+    if let Err(e) = result {
+        report(&e);
+        std::process::exit(e.exit_code());
+    }
+}
+
+fn report(e: &CliError) {
+    eprintln!("error: {}", e.message);
+    if let Some(h) = &e.hint {
+        eprintln!("  hint: {h}");
+    }
+}

@@ -1,0 +1,151 @@
+//! Errors raised while building a model and while checking algorithm inputs.
+
+use thiserror::Error;
+
+/// A kinematic tree that cannot be built. Every variant names the offending link or joint.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModelError {
+    /// The model has no link at all.
+    #[error("the robot has no links")]
+    Empty,
+    /// Two links share a name.
+    #[error("duplicate link name '{0}'")]
+    DuplicateLink(String),
+    /// Two joints share a name.
+    #[error("duplicate joint name '{0}'")]
+    DuplicateJoint(String),
+    /// A joint names a parent or child link that does not exist.
+    #[error("joint '{joint}' names {role} link '{link}', which does not exist")]
+    MissingLink {
+        /// The joint.
+        joint: String,
+        /// `parent` or `child`.
+        role: &'static str,
+        /// The missing link name.
+        link: String,
+    },
+    /// A link is the child of more than one joint.
+    #[error("link '{link}' has two parent joints: '{first}' and '{second}'")]
+    TwoParents {
+        /// The link.
+        link: String,
+        /// First parent joint.
+        first: String,
+        /// Second parent joint.
+        second: String,
+    },
+    /// More than one link has no parent.
+    #[error("the robot has several root links ({}); a URDF must form a single tree", .0.join(", "))]
+    MultipleRoots(Vec<String>),
+    /// The joints form a cycle (every link has a parent, or some links are unreachable).
+    #[error("the joints form a cycle through link '{0}'; a URDF must form a tree")]
+    Cycle(String),
+    /// A joint axis is zero or not finite.
+    #[error("joint '{0}' has a zero or non-finite axis")]
+    BadAxis(String),
+    /// A number (origin, inertia, mass, limit, mimic coefficient) is NaN or infinite.
+    #[error("{what} of {owner} is not finite")]
+    NonFinite {
+        /// `link 'x'` or `joint 'y'`.
+        owner: String,
+        /// Which quantity.
+        what: &'static str,
+    },
+    /// A negative mass.
+    #[error("link '{link}' has negative mass {mass} kg")]
+    NegativeMass {
+        /// The link.
+        link: String,
+        /// The mass, kg.
+        mass: f64,
+    },
+    /// A mimic joint names a joint that does not exist.
+    #[error("mimic joint '{joint}' follows '{master}', which does not exist")]
+    MimicMissingMaster {
+        /// The mimic joint.
+        joint: String,
+        /// The missing master.
+        master: String,
+    },
+    /// A mimic joint or its master is not a 1-DoF moving joint.
+    #[error("mimic joint '{joint}': {reason}")]
+    MimicInvalid {
+        /// The mimic joint.
+        joint: String,
+        /// Why.
+        reason: String,
+    },
+    /// Mimic joints follow each other in a cycle.
+    #[error("mimic joints form a cycle through '{0}'")]
+    MimicCycle(String),
+    /// A joint type or option urdyn does not support.
+    #[error("joint '{joint}': {reason}")]
+    Unsupported {
+        /// The joint.
+        joint: String,
+        /// What is unsupported.
+        reason: String,
+    },
+}
+
+/// An invalid argument to an algorithm: wrong length, non-finite value or unknown name.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InputError {
+    /// A vector has the wrong length.
+    #[error("{name} has length {got}, expected {expected}")]
+    Length {
+        /// Which argument (`q`, `qd`, `qdd`, `tau`).
+        name: &'static str,
+        /// Expected length.
+        expected: usize,
+        /// Given length.
+        got: usize,
+    },
+    /// A vector holds NaN or ±∞.
+    #[error("{name}[{index}] is not finite ({value})")]
+    NonFinite {
+        /// Which argument.
+        name: &'static str,
+        /// Position of the first bad entry.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// A frame name that the model does not have.
+    #[error("unknown frame '{0}'")]
+    UnknownFrame(String),
+    /// A frame index out of range.
+    #[error("frame index {0} is out of range")]
+    FrameIndex(usize),
+    /// The model does not move in the world xy-plane (planar Jacobian).
+    #[error("the model is not planar: {0}")]
+    NotPlanar(String),
+    /// A floating-base quaternion far from unit norm (or zero).
+    #[error(
+        "the quaternion of joint '{joint}' has norm {norm}; expected 1 (q = [x, y, z, qx, qy, qz, qw])"
+    )]
+    Quaternion {
+        /// The floating joint.
+        joint: String,
+        /// Its norm.
+        norm: f64,
+    },
+}
+
+/// Forward dynamics failed because the mass matrix is singular at this configuration.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DynamicsError {
+    /// Bad input.
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// The articulated inertia seen by a joint (or the mass matrix) is singular.
+    #[error(
+        "the mass matrix is singular at this configuration (joint '{joint}' sees no inertia: pivot {pivot:e}); forward dynamics is undefined"
+    )]
+    Singular {
+        /// The joint whose pivot vanished.
+        joint: String,
+        /// The pivot value.
+        pivot: f64,
+    },
+}

@@ -1,0 +1,347 @@
+//! Joint models: how a joint's coordinates move its child body relative to its parent.
+//!
+//! Every joint `i` connects parent body `λ(i)` to body `i`. With `ᵖX_J` the constant joint
+//! placement (URDF `<origin>`) and `X_J(q)` the joint motion, the body frame is
+//! `ᵖX_i = ᵖX_J · X_J(q)`. The motion subspace `S` (6 × nv, `[v; ω]` order) is expressed in the
+//! **child body frame** and is constant there for every joint type below, so the joint bias
+//! acceleration `c_J = Ṡ q̇` is zero and body velocities obey `v_i = ⁱX_λ v_λ + S q̇ᵢ`.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use urdyn_spatial::{Force, Motion, Transform, rotation_about_axis};
+
+/// A joint axis, kept specialised when it is a (signed) principal axis of the joint frame,
+/// which is the case for most joints of real robots and costs less to evaluate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Axis {
+    /// `sign · e_index` with `index` 0, 1, 2 for x, y, z and `sign` ±1.
+    Principal {
+        /// 0 = x, 1 = y, 2 = z.
+        index: usize,
+        /// +1 or −1.
+        sign: f64,
+    },
+    /// Any other unit vector (in joint-frame coordinates).
+    General(Vector3<f64>),
+}
+
+impl Axis {
+    /// Classifies a **unit** vector: exact principal axes become [`Axis::Principal`].
+    pub fn from_unit(a: Vector3<f64>) -> Axis {
+        for index in 0..3 {
+            let others_zero = (0..3).all(|k| k == index || a[k] == 0.0);
+            if others_zero && a[index].abs() == 1.0 {
+                return Axis::Principal {
+                    index,
+                    sign: a[index],
+                };
+            }
+        }
+        Axis::General(a)
+    }
+
+    /// The unit vector in joint-frame coordinates.
+    pub fn vector(&self) -> Vector3<f64> {
+        match *self {
+            Axis::Principal { index, sign } => {
+                let mut v = Vector3::zeros();
+                v[index] = sign;
+                v
+            }
+            Axis::General(v) => v,
+        }
+    }
+
+    /// Rotation by `angle` (rad) about this axis.
+    #[inline]
+    pub fn rotation(&self, angle: f64) -> Matrix3<f64> {
+        match *self {
+            Axis::Principal { index, sign } => {
+                let (s, c) = (sign * angle).sin_cos();
+                match index {
+                    0 => Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+                    1 => Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
+                    _ => Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+                }
+            }
+            Axis::General(a) => rotation_about_axis(&a, angle),
+        }
+    }
+
+    /// `a · x` for a vector `x` in joint-frame coordinates.
+    #[inline]
+    pub fn dot(&self, x: &Vector3<f64>) -> f64 {
+        match *self {
+            Axis::Principal { index, sign } => sign * x[index],
+            Axis::General(a) => a.dot(x),
+        }
+    }
+}
+
+/// The type of a moving joint, with its number of configuration (`nq`) and velocity (`nv`)
+/// coordinates. Fixed joints never appear here: they are merged when the model is built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointKind {
+    /// Rotation about `axis` by `q` rad (URDF `revolute` and `continuous`). nq = nv = 1.
+    Revolute(Axis),
+    /// Translation along `axis` by `q` m. nq = nv = 1.
+    Prismatic(Axis),
+    /// Motion in the joint frame's xy-plane: `q = [x, y, θ]` (m, m, rad) with
+    /// `X_J = Trans(x, y, 0) · Rot_z(θ)`; velocity `v = [vx, vy, ω]` in the **child** frame,
+    /// so `[ẋ, ẏ] = Rot(θ) [vx, vy]` and `θ̇ = ω`. nq = nv = 3.
+    Planar,
+    /// Free motion: `q = [x, y, z, qx, qy, qz, qw]` (position in the parent frame, m; unit
+    /// quaternion, **scalar last**), velocity `v = [v; ω]` of the child body expressed in the
+    /// **child** frame (Pinocchio's free-flyer convention). nq = 7, nv = 6.
+    Floating,
+}
+
+impl JointKind {
+    /// Number of configuration coordinates.
+    #[inline]
+    pub fn nq(&self) -> usize {
+        match self {
+            JointKind::Revolute(_) | JointKind::Prismatic(_) => 1,
+            JointKind::Planar => 3,
+            JointKind::Floating => 7,
+        }
+    }
+
+    /// Number of velocity coordinates.
+    #[inline]
+    pub fn nv(&self) -> usize {
+        match self {
+            JointKind::Revolute(_) | JointKind::Prismatic(_) => 1,
+            JointKind::Planar => 3,
+            JointKind::Floating => 6,
+        }
+    }
+
+    /// Short type name (`revolute`, `prismatic`, `planar`, `floating`).
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            JointKind::Revolute(_) => "revolute",
+            JointKind::Prismatic(_) => "prismatic",
+            JointKind::Planar => "planar",
+            JointKind::Floating => "floating",
+        }
+    }
+
+    /// Joint motion `X_J(q)` for the joint's own coordinates `q` (length `nq`).
+    #[inline]
+    pub fn transform(&self, q: &[f64]) -> Transform {
+        match self {
+            JointKind::Revolute(axis) => Transform::new(axis.rotation(q[0]), Vector3::zeros()),
+            JointKind::Prismatic(axis) => Transform::new(Matrix3::identity(), axis.vector() * q[0]),
+            JointKind::Planar => {
+                let (s, c) = q[2].sin_cos();
+                Transform::new(
+                    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+                    Vector3::new(q[0], q[1], 0.0),
+                )
+            }
+            JointKind::Floating => {
+                let quat = nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]);
+                let rot = UnitQuaternion::from_quaternion(quat);
+                Transform::new(
+                    rot.to_rotation_matrix().into_inner(),
+                    Vector3::new(q[0], q[1], q[2]),
+                )
+            }
+        }
+    }
+
+    /// `S · v` for the joint's own velocity coordinates `v` (length `nv`), in the child frame.
+    #[inline]
+    pub fn motion(&self, v: &[f64]) -> Motion {
+        match self {
+            JointKind::Revolute(axis) => Motion::new(Vector3::zeros(), axis.vector() * v[0]),
+            JointKind::Prismatic(axis) => Motion::new(axis.vector() * v[0], Vector3::zeros()),
+            JointKind::Planar => {
+                Motion::new(Vector3::new(v[0], v[1], 0.0), Vector3::new(0.0, 0.0, v[2]))
+            }
+            JointKind::Floating => Motion::new(
+                Vector3::new(v[0], v[1], v[2]),
+                Vector3::new(v[3], v[4], v[5]),
+            ),
+        }
+    }
+
+    /// Column `k` of `S` (child frame).
+    #[inline]
+    pub fn column(&self, k: usize) -> Motion {
+        match self {
+            JointKind::Revolute(axis) => Motion::new(Vector3::zeros(), axis.vector()),
+            JointKind::Prismatic(axis) => Motion::new(axis.vector(), Vector3::zeros()),
+            JointKind::Planar => {
+                let mut m = Motion::zero();
+                match k {
+                    0 => m.linear.x = 1.0,
+                    1 => m.linear.y = 1.0,
+                    _ => m.angular.z = 1.0,
+                }
+                m
+            }
+            JointKind::Floating => {
+                let mut m = Motion::zero();
+                if k < 3 {
+                    m.linear[k] = 1.0;
+                } else {
+                    m.angular[k - 3] = 1.0;
+                }
+                m
+            }
+        }
+    }
+
+    /// `(Sᵀ f)_k`: the generalized force along column `k` of a spatial force in the child frame.
+    #[inline]
+    pub fn project(&self, f: &Force, k: usize) -> f64 {
+        match self {
+            JointKind::Revolute(axis) => axis.dot(&f.angular),
+            JointKind::Prismatic(axis) => axis.dot(&f.linear),
+            JointKind::Planar => match k {
+                0 => f.linear.x,
+                1 => f.linear.y,
+                _ => f.angular.z,
+            },
+            JointKind::Floating => {
+                if k < 3 {
+                    f.linear[k]
+                } else {
+                    f.angular[k - 3]
+                }
+            }
+        }
+    }
+}
+
+/// Linear coupling of a mimic joint to its master: `q = multiplier · q_master + offset`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coupling {
+    /// Multiplier (dimensionless, or m/rad for mixed types).
+    pub multiplier: f64,
+    /// Offset (rad or m).
+    pub offset: f64,
+}
+
+impl Coupling {
+    /// The identity coupling of an independent joint.
+    pub const IDENTITY: Coupling = Coupling {
+        multiplier: 1.0,
+        offset: 0.0,
+    };
+}
+
+/// Position, velocity and effort limits of a 1-DoF joint (SI units; ±∞ when unbounded).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    /// Lower position limit (rad or m).
+    pub lower: f64,
+    /// Upper position limit (rad or m).
+    pub upper: f64,
+    /// Maximum effort (N·m or N).
+    pub effort: f64,
+    /// Maximum speed (rad/s or m/s).
+    pub velocity: f64,
+}
+
+impl JointLimits {
+    /// No limits at all.
+    pub const UNBOUNDED: JointLimits = JointLimits {
+        lower: f64::NEG_INFINITY,
+        upper: f64::INFINITY,
+        effort: f64::INFINITY,
+        velocity: f64::INFINITY,
+    };
+}
+
+/// A moving joint of the model (one per body except the world).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// Joint name (URDF `<joint name>`; `root_joint` for an added floating base).
+    pub name: String,
+    /// Type and axis.
+    pub kind: JointKind,
+    /// `ᵖX_J`: joint frame in the parent **body** frame (fixed joints above already folded in).
+    pub placement: Transform,
+    /// Index of the first configuration coordinate in `q` (of the master, for a mimic joint).
+    pub idx_q: usize,
+    /// Index of the first velocity coordinate in `v` (of the master, for a mimic joint).
+    pub idx_v: usize,
+    /// Index of this joint's first column in the tree (unreduced) velocity space; equals
+    /// `idx_v` unless the model has mimic joints.
+    pub idx_tree_v: usize,
+    /// `Some` when this joint mimics another and has no coordinate of its own.
+    pub mimic: Option<MimicOf>,
+    /// Limits of a 1-DoF joint (unbounded for continuous, planar and floating joints).
+    pub limits: JointLimits,
+    /// The URDF type this joint came from (`revolute`, `continuous`, `prismatic`, …).
+    pub source_type: &'static str,
+}
+
+/// What a mimic joint follows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MimicOf {
+    /// Name of the (independent) master joint, after resolving mimic chains.
+    pub master: String,
+    /// The coupling to the master.
+    pub coupling: Coupling,
+}
+
+impl Joint {
+    /// Coupling of this joint to the coordinate at `idx_q`/`idx_v` (identity unless mimic).
+    #[inline]
+    pub fn coupling(&self) -> Coupling {
+        self.mimic
+            .as_ref()
+            .map_or(Coupling::IDENTITY, |m| m.coupling)
+    }
+
+    /// Copies this joint's own configuration out of the generalized `q` into `out`
+    /// (length ≥ nq), applying the mimic coupling.
+    #[inline]
+    pub fn joint_q<'a>(&self, q: &[f64], out: &'a mut [f64; 7]) -> &'a [f64] {
+        let nq = self.kind.nq();
+        match &self.mimic {
+            Some(m) => out[0] = m.coupling.multiplier * q[self.idx_q] + m.coupling.offset,
+            None => out[..nq].copy_from_slice(&q[self.idx_q..self.idx_q + nq]),
+        }
+        &out[..nq]
+    }
+
+    /// Copies this joint's own velocity-like coordinates out of a generalized velocity-space
+    /// vector (q̇, q̈) into `out`, applying the mimic multiplier (offsets do not apply).
+    #[inline]
+    pub fn joint_v<'a>(&self, v: &[f64], out: &'a mut [f64; 6]) -> &'a [f64] {
+        let nv = self.kind.nv();
+        match &self.mimic {
+            Some(m) => out[0] = m.coupling.multiplier * v[self.idx_v],
+            None => out[..nv].copy_from_slice(&v[self.idx_v..self.idx_v + nv]),
+        }
+        &out[..nv]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn principal_axes_match_general_rotations() {
+        for index in 0..3 {
+            for sign in [1.0, -1.0] {
+                let p = Axis::Principal { index, sign };
+                let g = Axis::General(p.vector());
+                assert!((p.rotation(0.83) - g.rotation(0.83)).norm() < 1e-15);
+            }
+        }
+        assert!(matches!(
+            Axis::from_unit(Vector3::new(0.0, -1.0, 0.0)),
+            Axis::Principal { index: 1, .. }
+        ));
+        assert!(matches!(
+            Axis::from_unit(Vector3::new(0.6, 0.8, 0.0)),
+            Axis::General(_)
+        ));
+    }
+}

@@ -1,0 +1,156 @@
+//! Spatial inertia of a rigid body.
+
+use crate::{Force, Motion, Transform, skew};
+use nalgebra::{Matrix3, Matrix6, Vector3};
+use std::ops::{Add, AddAssign};
+
+/// Spatial inertia of a rigid body expressed in some frame `A`.
+///
+/// Stored as mass `m` (kg), first moment `h = m·c` (kg·m, `c` the centre of mass in `A`) and
+/// rotational inertia `Ī` (kg·m²) **about the origin of `A`**, in `A`'s axes. In this form the
+/// inertia of several bodies expressed in one frame is the plain sum of their inertias.
+/// As a 6×6 matrix acting on `[v; ω]`: `[[m 1, −[h]], [[h], Ī]]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpatialInertia {
+    /// Mass `m`, kg.
+    pub mass: f64,
+    /// First moment of mass `h = m c`, kg·m.
+    pub first_moment: Vector3<f64>,
+    /// Rotational inertia about the frame origin, `Ī = I_c − m [c]²`, kg·m².
+    pub rotational: Matrix3<f64>,
+}
+
+impl Default for SpatialInertia {
+    fn default() -> Self {
+        Self::zero()
+    }
+}
+
+impl SpatialInertia {
+    /// The inertia of nothing (zero mass).
+    #[inline]
+    pub fn zero() -> Self {
+        Self {
+            mass: 0.0,
+            first_moment: Vector3::zeros(),
+            rotational: Matrix3::zeros(),
+        }
+    }
+
+    /// From mass (kg), centre of mass `c` (m, in `A`) and rotational inertia `I_c` about the
+    /// centre of mass (kg·m², in `A`'s axes).
+    pub fn from_mass_com_inertia(mass: f64, com: Vector3<f64>, inertia_com: Matrix3<f64>) -> Self {
+        let sc = skew(&com);
+        Self {
+            mass,
+            first_moment: com * mass,
+            rotational: inertia_com - sc * sc * mass,
+        }
+    }
+
+    /// Centre of mass in `A` (m); `None` for a massless body.
+    pub fn com(&self) -> Option<Vector3<f64>> {
+        (self.mass > 0.0).then(|| self.first_moment / self.mass)
+    }
+
+    /// Rotational inertia about the centre of mass, `I_c = Ī + m [c]²` (kg·m²); the zero matrix
+    /// for a massless body.
+    pub fn inertia_about_com(&self) -> Matrix3<f64> {
+        match self.com() {
+            Some(c) => {
+                let sc = skew(&c);
+                self.rotational + sc * sc * self.mass
+            }
+            None => self.rotational,
+        }
+    }
+
+    /// Momentum `I·m = [m v − h × ω; Ī ω + h × v]` of a body moving with `m` (both in `A`).
+    #[inline]
+    pub fn apply(&self, m: &Motion) -> Force {
+        Force {
+            linear: m.linear * self.mass - self.first_moment.cross(&m.angular),
+            angular: self.rotational * m.angular + self.first_moment.cross(&m.linear),
+        }
+    }
+
+    /// Kinetic energy `½ mᵀ I m`, J.
+    #[inline]
+    pub fn kinetic_energy(&self, m: &Motion) -> f64 {
+        0.5 * m.dot(&self.apply(m))
+    }
+
+    /// This inertia (given in `B`) expressed in `A`, where `a_x_b` is `B`'s placement in `A`.
+    pub fn transformed(&self, a_x_b: &Transform) -> SpatialInertia {
+        let r = &a_x_b.rotation;
+        let p = &a_x_b.translation;
+        let hu = r * self.first_moment;
+        let sp = skew(p);
+        let shu = skew(&hu);
+        SpatialInertia {
+            mass: self.mass,
+            first_moment: hu + p * self.mass,
+            rotational: r * self.rotational * r.transpose()
+                - (shu * sp + sp * shu + sp * sp * self.mass),
+        }
+    }
+
+    /// The 6×6 matrix `[[m 1, −[h]], [[h], Ī]]` acting on `[v; ω]`.
+    pub fn matrix(&self) -> Matrix6<f64> {
+        let sh = skew(&self.first_moment);
+        let mut m = Matrix6::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * self.mass));
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-sh));
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&sh);
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.rotational);
+        m
+    }
+}
+
+impl Add for SpatialInertia {
+    type Output = SpatialInertia;
+    #[inline]
+    fn add(self, o: SpatialInertia) -> SpatialInertia {
+        SpatialInertia {
+            mass: self.mass + o.mass,
+            first_moment: self.first_moment + o.first_moment,
+            rotational: self.rotational + o.rotational,
+        }
+    }
+}
+
+impl AddAssign for SpatialInertia {
+    #[inline]
+    fn add_assign(&mut self, o: SpatialInertia) {
+        self.mass += o.mass;
+        self.first_moment += o.first_moment;
+        self.rotational += o.rotational;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rpy_to_matrix;
+
+    #[test]
+    fn transform_matches_matrix_congruence() {
+        let i = SpatialInertia::from_mass_com_inertia(
+            2.5,
+            Vector3::new(0.1, -0.2, 0.3),
+            Matrix3::new(0.3, 0.01, 0.02, 0.01, 0.4, -0.03, 0.02, -0.03, 0.5),
+        );
+        let x = Transform::new(rpy_to_matrix(0.4, 0.2, -1.3), Vector3::new(1.0, 0.5, -0.25));
+        let direct = i.transformed(&x).matrix();
+        let congruence = x.act_inertia_matrix(&i.matrix());
+        assert!((direct - congruence).norm() < 1e-13);
+        let m = Motion::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(1.0, -2.0, 0.5));
+        assert!((i.apply(&m).to_vector() - i.matrix() * m.to_vector()).norm() < 1e-14);
+        assert!(
+            (i.inertia_about_com() - i.transformed(&Transform::identity()).inertia_about_com())
+                .norm()
+                < 1e-14
+        );
+    }
+}

@@ -1,0 +1,22 @@
+//! Spatial (6-D) algebra in the Featherstone/Pinocchio style, as small `Copy` value types.
+//!
+//! # Conventions (hold for every type in this crate)
+//! * A spatial vector is stored **linear part first, angular part second**:
+//!   a motion is `[v; ω]` (m/s, rad/s), a force is `[f; n]` (N, N·m). This is Pinocchio's order.
+//! * A motion (or force) is always *expressed in* some frame `A`: `v` is the velocity of the
+//!   point of the body that coincides with the origin of `A`, and both parts use `A`'s axes.
+//! * [`Transform`] `a_x_b` holds the placement of frame `B` in frame `A`: rotation `R = ᴬR_B` and
+//!   translation `p = ᴬp_B` (origin of `B` in `A` coordinates), so a point maps as `x_A = R x_B + p`.
+//! * [`SpatialInertia`] is stored as mass `m`, first moment `h = m c` and rotational inertia `Ī`
+//!   about the **frame origin** (not the centre of mass); composite inertias are plain sums.
+
+mod force;
+mod inertia;
+mod motion;
+mod transform;
+
+pub use force::Force;
+pub use inertia::SpatialInertia;
+pub use motion::Motion;
+pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+pub use transform::{Transform, rotation_about_axis, rpy_to_matrix, skew};

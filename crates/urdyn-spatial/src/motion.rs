@@ -1,0 +1,152 @@
+//! Spatial motion vectors (twists, spatial accelerations).
+
+use crate::Force;
+use nalgebra::{Matrix6, Vector3, Vector6};
+use std::ops::{Add, AddAssign, Mul, Neg, Sub};
+
+/// A spatial motion vector `[v; ω]` (linear m/s first, angular rad/s second), expressed in a
+/// frame chosen by the caller (see the crate conventions).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Motion {
+    /// Linear part `v` (velocity of the point at the frame origin), m/s or m/s².
+    pub linear: Vector3<f64>,
+    /// Angular part `ω`, rad/s or rad/s².
+    pub angular: Vector3<f64>,
+}
+
+impl Motion {
+    /// The zero motion.
+    #[inline]
+    pub fn zero() -> Self {
+        Self {
+            linear: Vector3::zeros(),
+            angular: Vector3::zeros(),
+        }
+    }
+
+    /// Builds a motion from its linear and angular parts.
+    #[inline]
+    pub fn new(linear: Vector3<f64>, angular: Vector3<f64>) -> Self {
+        Self { linear, angular }
+    }
+
+    /// Builds a motion from a 6-vector `[v; ω]`.
+    #[inline]
+    pub fn from_vector(v: &Vector6<f64>) -> Self {
+        Self {
+            linear: Vector3::new(v[0], v[1], v[2]),
+            angular: Vector3::new(v[3], v[4], v[5]),
+        }
+    }
+
+    /// The 6-vector `[v; ω]`.
+    #[inline]
+    pub fn to_vector(&self) -> Vector6<f64> {
+        Vector6::new(
+            self.linear.x,
+            self.linear.y,
+            self.linear.z,
+            self.angular.x,
+            self.angular.y,
+            self.angular.z,
+        )
+    }
+
+    /// Motion cross product `self ×ₘ m = [ω×v₂ + v×ω₂; ω×ω₂]` (the spatial Lie bracket).
+    #[inline]
+    pub fn cross(&self, m: &Motion) -> Motion {
+        Motion {
+            linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
+            angular: self.angular.cross(&m.angular),
+        }
+    }
+
+    /// Force cross product `self ×* f = [ω×f; ω×n + v×f]`, the dual of [`Motion::cross`].
+    #[inline]
+    pub fn cross_force(&self, f: &Force) -> Force {
+        Force {
+            linear: self.angular.cross(&f.linear),
+            angular: self.angular.cross(&f.angular) + self.linear.cross(&f.linear),
+        }
+    }
+
+    /// Power pairing `⟨m, f⟩ = v·f + ω·n` (W when `m` is a velocity and `f` a force).
+    #[inline]
+    pub fn dot(&self, f: &Force) -> f64 {
+        self.linear.dot(&f.linear) + self.angular.dot(&f.angular)
+    }
+
+    /// The 6×6 matrix of `self ×ₘ ·` acting on `[v; ω]` motion vectors.
+    pub fn cross_matrix(&self) -> Matrix6<f64> {
+        let w = crate::skew(&self.angular);
+        let v = crate::skew(&self.linear);
+        let mut m = Matrix6::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&w);
+        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&v);
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&w);
+        m
+    }
+
+    /// The 6×6 matrix of `self ×* ·` acting on `[f; n]` force vectors; equals `-cross_matrix()ᵀ`.
+    pub fn cross_force_matrix(&self) -> Matrix6<f64> {
+        let w = crate::skew(&self.angular);
+        let v = crate::skew(&self.linear);
+        let mut m = Matrix6::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&w);
+        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&v);
+        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&w);
+        m
+    }
+}
+
+impl Add for Motion {
+    type Output = Motion;
+    #[inline]
+    fn add(self, o: Motion) -> Motion {
+        Motion {
+            linear: self.linear + o.linear,
+            angular: self.angular + o.angular,
+        }
+    }
+}
+
+impl AddAssign for Motion {
+    #[inline]
+    fn add_assign(&mut self, o: Motion) {
+        self.linear += o.linear;
+        self.angular += o.angular;
+    }
+}
+
+impl Sub for Motion {
+    type Output = Motion;
+    #[inline]
+    fn sub(self, o: Motion) -> Motion {
+        Motion {
+            linear: self.linear - o.linear,
+            angular: self.angular - o.angular,
+        }
+    }
+}
+
+impl Neg for Motion {
+    type Output = Motion;
+    #[inline]
+    fn neg(self) -> Motion {
+        Motion {
+            linear: -self.linear,
+            angular: -self.angular,
+        }
+    }
+}
+
+impl Mul<f64> for Motion {
+    type Output = Motion;
+    #[inline]
+    fn mul(self, s: f64) -> Motion {
+        Motion {
+            linear: self.linear * s,
+            angular: self.angular * s,
+        }
+    }
+}

@@ -1,0 +1,231 @@
+//! Rigid transforms (elements of SE(3)) and how they act on points, motions, forces and inertias.
+
+use crate::{Force, Motion};
+use nalgebra::{Matrix3, Matrix6, Vector3};
+use std::ops::Mul;
+
+/// Skew-symmetric matrix `[a]` with `[a] b = a × b`.
+#[inline]
+pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+}
+
+/// Rotation matrix for a rotation of `angle` rad about the **unit** vector `axis` (Rodrigues).
+#[inline]
+pub fn rotation_about_axis(axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    let k = skew(axis);
+    Matrix3::identity() + k * s + k * k * (1.0 - c)
+}
+
+/// URDF roll-pitch-yaw to a rotation matrix: `R = Rz(yaw) · Ry(pitch) · Rx(roll)` (fixed axes
+/// x, y, z applied in that order), angles in rad.
+pub fn rpy_to_matrix(roll: f64, pitch: f64, yaw: f64) -> Matrix3<f64> {
+    let (sr, cr) = roll.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let (sy, cy) = yaw.sin_cos();
+    Matrix3::new(
+        cy * cp,
+        cy * sp * sr - sy * cr,
+        cy * sp * cr + sy * sr,
+        sy * cp,
+        sy * sp * sr + cy * cr,
+        sy * sp * cr - cy * sr,
+        -sp,
+        cp * sr,
+        cp * cr,
+    )
+}
+
+/// Placement `ᴬX_B` of a frame `B` relative to a frame `A`: `x_A = rotation · x_B + translation`.
+///
+/// Composition reads left to right like the math: `a_x_b * b_x_c = a_x_c`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transform {
+    /// `ᴬR_B`: columns are `B`'s axes in `A` coordinates.
+    pub rotation: Matrix3<f64>,
+    /// `ᴬp_B`: origin of `B` in `A` coordinates, m.
+    pub translation: Vector3<f64>,
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl Transform {
+    /// The identity placement.
+    #[inline]
+    pub fn identity() -> Self {
+        Self {
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+        }
+    }
+
+    /// Builds a placement from `ᴬR_B` and `ᴬp_B`.
+    #[inline]
+    pub fn new(rotation: Matrix3<f64>, translation: Vector3<f64>) -> Self {
+        Self {
+            rotation,
+            translation,
+        }
+    }
+
+    /// The inverse placement `ᴮX_A`.
+    #[inline]
+    pub fn inverse(&self) -> Self {
+        let rt = self.rotation.transpose();
+        Self {
+            rotation: rt,
+            translation: -(rt * self.translation),
+        }
+    }
+
+    /// `self⁻¹ · other` without forming the inverse: from `ᴬX_B` and `ᴬX_C`, returns `ᴮX_C`.
+    #[inline]
+    pub fn inverse_times(&self, other: &Transform) -> Transform {
+        let rt = self.rotation.transpose();
+        Transform {
+            rotation: rt * other.rotation,
+            translation: rt * (other.translation - self.translation),
+        }
+    }
+
+    /// Maps a point from `B` to `A` coordinates.
+    #[inline]
+    pub fn act_point(&self, x: &Vector3<f64>) -> Vector3<f64> {
+        self.rotation * x + self.translation
+    }
+
+    /// Maps a point from `A` to `B` coordinates.
+    #[inline]
+    pub fn inv_act_point(&self, x: &Vector3<f64>) -> Vector3<f64> {
+        self.rotation.transpose() * (x - self.translation)
+    }
+
+    /// Motion expressed in `B` → the same motion expressed in `A`:
+    /// `ω_A = R ω_B`, `v_A = R v_B + p × ω_A`.
+    #[inline]
+    pub fn act_motion(&self, m: &Motion) -> Motion {
+        let w = self.rotation * m.angular;
+        Motion {
+            linear: self.rotation * m.linear + self.translation.cross(&w),
+            angular: w,
+        }
+    }
+
+    /// Motion expressed in `A` → the same motion expressed in `B`:
+    /// `ω_B = Rᵀ ω_A`, `v_B = Rᵀ (v_A − p × ω_A)`.
+    #[inline]
+    pub fn inv_act_motion(&self, m: &Motion) -> Motion {
+        let rt = self.rotation.transpose();
+        Motion {
+            linear: rt * (m.linear - self.translation.cross(&m.angular)),
+            angular: rt * m.angular,
+        }
+    }
+
+    /// Force expressed in `B` → the same force expressed in `A`:
+    /// `f_A = R f_B`, `n_A = R n_B + p × f_A`.
+    #[inline]
+    pub fn act_force(&self, f: &Force) -> Force {
+        let lin = self.rotation * f.linear;
+        Force {
+            linear: lin,
+            angular: self.rotation * f.angular + self.translation.cross(&lin),
+        }
+    }
+
+    /// Force expressed in `A` → the same force expressed in `B`:
+    /// `f_B = Rᵀ f_A`, `n_B = Rᵀ (n_A − p × f_A)`.
+    #[inline]
+    pub fn inv_act_force(&self, f: &Force) -> Force {
+        let rt = self.rotation.transpose();
+        Force {
+            linear: rt * f.linear,
+            angular: rt * (f.angular - self.translation.cross(&f.linear)),
+        }
+    }
+
+    /// The 6×6 motion transform `ᴬX_B` acting on `[v; ω]`: `[[R, [p]R], [0, R]]`.
+    pub fn motion_matrix(&self) -> Matrix6<f64> {
+        let r = self.rotation;
+        let pr = crate::skew(&self.translation) * r;
+        let mut x = Matrix6::zeros();
+        x.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+        x.fixed_view_mut::<3, 3>(0, 3).copy_from(&pr);
+        x.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+        x
+    }
+
+    /// Expresses in `A` a 6×6 force-from-motion operator (e.g. an articulated-body inertia)
+    /// given in `B`: `I_A = ᴬX*_B · I_B · ᴮX_A`, with `ᴬX*_B = (ᴮX_A)ᵀ`.
+    pub fn act_inertia_matrix(&self, i_b: &Matrix6<f64>) -> Matrix6<f64> {
+        // ᴮX_A = inverse().motion_matrix(); ᴬX*_B = its transpose.
+        let x_ba = self.inverse().motion_matrix();
+        x_ba.transpose() * i_b * x_ba
+    }
+}
+
+impl Mul for Transform {
+    type Output = Transform;
+    /// `a_x_b * b_x_c = a_x_c`.
+    #[inline]
+    fn mul(self, o: Transform) -> Transform {
+        Transform {
+            rotation: self.rotation * o.rotation,
+            translation: self.rotation * o.translation + self.translation,
+        }
+    }
+}
+
+impl Mul<&Transform> for &Transform {
+    type Output = Transform;
+    #[inline]
+    fn mul(self, o: &Transform) -> Transform {
+        *self * *o
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Transform {
+        Transform::new(rpy_to_matrix(0.3, -0.7, 1.1), Vector3::new(0.2, -0.5, 0.9))
+    }
+
+    #[test]
+    fn actions_match_matrices() {
+        let x = sample();
+        let m = Motion::new(Vector3::new(1.0, 2.0, 3.0), Vector3::new(-0.4, 0.5, 0.6));
+        let f = Force::new(Vector3::new(0.1, -2.0, 0.3), Vector3::new(0.7, 0.5, -0.6));
+        let xm = x.motion_matrix();
+        assert!((x.act_motion(&m).to_vector() - xm * m.to_vector()).norm() < 1e-14);
+        let xf = x.inverse().motion_matrix().transpose();
+        assert!((x.act_force(&f).to_vector() - xf * f.to_vector()).norm() < 1e-14);
+        let back = x.inv_act_motion(&x.act_motion(&m));
+        assert!((back.to_vector() - m.to_vector()).norm() < 1e-14);
+        let back = x.inv_act_force(&x.act_force(&f));
+        assert!((back.to_vector() - f.to_vector()).norm() < 1e-14);
+        // Power is frame independent.
+        assert!((x.act_motion(&m).dot(&x.act_force(&f)) - m.dot(&f)).abs() < 1e-13);
+    }
+
+    #[test]
+    fn rpy_matches_axis_rotations() {
+        let r = rpy_to_matrix(0.3, -0.7, 1.1);
+        let rz = rotation_about_axis(&Vector3::z(), 1.1);
+        let ry = rotation_about_axis(&Vector3::y(), -0.7);
+        let rx = rotation_about_axis(&Vector3::x(), 0.3);
+        assert!((r - rz * ry * rx).norm() < 1e-14);
+    }
+
+    #[test]
+    fn cross_matrices_are_dual() {
+        let m = Motion::new(Vector3::new(1.0, 2.0, 3.0), Vector3::new(-0.4, 0.5, 0.6));
+        assert!((m.cross_force_matrix() + m.cross_matrix().transpose()).norm() < 1e-15);
+    }
+}

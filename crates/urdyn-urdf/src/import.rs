@@ -1,0 +1,187 @@
+//! From URDF text to a [`Model`] and an [`ImportReport`].
+
+use crate::error::{Position, UrdfError};
+use crate::report::ImportReport;
+use crate::scan::{Scan, scan};
+use nalgebra::{Matrix3, Vector3};
+use urdyn_model::{
+    BuildOptions, Coupling, JointLimits, JointSpec, JointType, MimicMode, MimicSpec, Model,
+    ModelBuilder, ModelError,
+};
+use urdyn_spatial::{SpatialInertia, Transform, rpy_to_matrix};
+
+/// A model together with what the importer did to build it.
+#[derive(Clone, Debug)]
+pub struct Import {
+    /// The model.
+    pub model: Model,
+    /// Merged, assumed, ignored and suspicious items.
+    pub report: ImportReport,
+}
+
+/// Reads a URDF file (see [`model_from_str`]).
+pub fn model_from_file(
+    path: impl AsRef<std::path::Path>,
+    options: &BuildOptions,
+) -> Result<Import, UrdfError> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path).map_err(|source| UrdfError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    model_from_str(&text, options)
+}
+
+fn pose(p: &urdf_rs::Pose) -> Transform {
+    Transform::new(
+        rpy_to_matrix(p.rpy[0], p.rpy[1], p.rpy[2]),
+        Vector3::new(p.xyz[0], p.xyz[1], p.xyz[2]),
+    )
+}
+
+fn link_inertia(i: &urdf_rs::Inertial) -> SpatialInertia {
+    let x = pose(&i.origin);
+    let t = &i.inertia;
+    let ic = Matrix3::new(
+        t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz,
+    );
+    SpatialInertia::from_mass_com_inertia(
+        i.mass.value,
+        x.translation,
+        x.rotation * ic * x.rotation.transpose(),
+    )
+}
+
+fn axis(j: &urdf_rs::Joint) -> Vector3<f64> {
+    Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2])
+}
+
+/// Finds where the element a model error names was defined.
+fn locate(scan: &Scan, e: &ModelError) -> Option<Position> {
+    let joint = |n: &str| scan.joints.get(n).map(|j| j.position);
+    let link = |n: &str| scan.links.get(n).map(|l| l.position);
+    match e {
+        ModelError::DuplicateLink(l) | ModelError::Cycle(l) => link(l),
+        ModelError::DuplicateJoint(j) | ModelError::BadAxis(j) | ModelError::MimicCycle(j) => {
+            joint(j)
+        }
+        ModelError::MissingLink { joint: j, .. }
+        | ModelError::MimicMissingMaster { joint: j, .. } => joint(j),
+        ModelError::MimicInvalid { joint: j, .. } | ModelError::Unsupported { joint: j, .. } => {
+            joint(j)
+        }
+        ModelError::TwoParents { second, .. } => joint(second),
+        ModelError::NegativeMass { link: l, .. } => link(l),
+        ModelError::NonFinite { owner, .. } => {
+            let name = owner.split('\'').nth(1).unwrap_or("");
+            joint(name).or_else(|| link(name))
+        }
+        ModelError::MultipleRoots(roots) => roots.get(1).and_then(|r| link(r)),
+        ModelError::Empty => None,
+    }
+}
+
+/// Imports a URDF document.
+///
+/// Geometry (`<visual>`, `<collision>`, meshes, `package://` paths), `<material>`,
+/// `<gazebo>` and `<transmission>` are never resolved and never cause a failure; they are
+/// listed in the report as ignored. Errors carry the line and column of the element.
+///
+/// ```
+/// let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
+///   <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#;
+/// let import = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap();
+/// assert_eq!(import.model.nv, 1);
+/// assert!(import.report.to_string().contains("no <axis>"));
+/// ```
+pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, UrdfError> {
+    let scan = scan(text)?;
+    let robot = urdf_rs::read_from_string(&scan.reduced_xml)
+        .map_err(|e| UrdfError::Backend(e.to_string()))?;
+    let mut builder = ModelBuilder::new(robot.name.clone());
+    let mut report = ImportReport {
+        robot: robot.name.clone(),
+        ..Default::default()
+    };
+    for l in &robot.links {
+        let has_inertial = scan.links.get(&l.name).is_some_and(|i| i.has_inertial);
+        let inertia = has_inertial.then(|| link_inertia(&l.inertial));
+        if !has_inertial {
+            report
+                .assumed
+                .push(format!("link '{}' has no <inertial>: massless", l.name));
+        }
+        builder.link(l.name.clone(), inertia);
+    }
+    for j in &robot.joints {
+        let limits = JointLimits {
+            lower: j.limit.lower,
+            upper: j.limit.upper,
+            effort: j.limit.effort,
+            velocity: j.limit.velocity,
+        };
+        use urdf_rs::JointType as U;
+        let joint_type = match j.joint_type {
+            U::Fixed => JointType::Fixed,
+            U::Revolute => JointType::Revolute {
+                axis: axis(j),
+                limits,
+            },
+            U::Continuous => JointType::Continuous { axis: axis(j) },
+            U::Prismatic => JointType::Prismatic {
+                axis: axis(j),
+                limits,
+            },
+            U::Planar => JointType::Planar { axis: axis(j) },
+            U::Floating => JointType::Floating,
+            U::Spherical => {
+                return Err(UrdfError::Model {
+                    position: scan.joints.get(&j.name).map(|i| i.position),
+                    source: ModelError::Unsupported {
+                        joint: j.name.clone(),
+                        reason: "spherical joints are not part of URDF and not supported".into(),
+                    },
+                });
+            }
+        };
+        let moving_1dof = matches!(j.joint_type, U::Revolute | U::Continuous | U::Prismatic);
+        if moving_1dof && !scan.joints.get(&j.name).is_some_and(|i| i.has_axis) {
+            report.assumed.push(format!(
+                "joint '{}' has no <axis>: assumed (1, 0, 0)",
+                j.name
+            ));
+        }
+        let mimic = j.mimic.as_ref().map(|m| MimicSpec {
+            joint: m.joint.clone(),
+            coupling: Coupling {
+                multiplier: m.multiplier.unwrap_or(1.0),
+                offset: m.offset.unwrap_or(0.0),
+            },
+        });
+        if let Some(m) = &mimic {
+            let how = match options.mimic {
+                MimicMode::Follow => "follows it (no coordinate of its own)",
+                MimicMode::Independent => "treated as an independent DoF (--mimic independent)",
+            };
+            report.assumed.push(format!(
+                "joint '{}' mimics '{}' (q = {}·q_{} + {}): {how}",
+                j.name, m.joint, m.coupling.multiplier, m.joint, m.coupling.offset
+            ));
+        }
+        builder.joint(JointSpec {
+            name: j.name.clone(),
+            parent: j.parent.link.clone(),
+            child: j.child.link.clone(),
+            origin: pose(&j.origin),
+            joint_type,
+            mimic,
+        });
+    }
+    let model = builder.build(options).map_err(|source| UrdfError::Model {
+        position: locate(&scan, &source),
+        source,
+    })?;
+    report.ignored = scan.ignored.clone();
+    report.fill_from_model(&model, &robot);
+    Ok(Import { model, report })
+}

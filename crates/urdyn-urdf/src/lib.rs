@@ -1,0 +1,15 @@
+//! URDF import for urdyn.
+//!
+//! [`model_from_file`] / [`model_from_str`] turn a URDF into a [`urdyn_model::Model`] plus an
+//! [`ImportReport`]. Values are read by urdf-rs after a strict validation pass (roxmltree)
+//! that reports malformed numbers and structural errors with line and column, keeps
+//! geometry out of the way, and tells a missing `<inertial>` from an explicit zero.
+
+mod error;
+mod import;
+mod report;
+mod scan;
+
+pub use error::{Position, UrdfError};
+pub use import::{Import, model_from_file, model_from_str};
+pub use report::ImportReport;

@@ -1,0 +1,27 @@
+//! # urdyn — URDF-driven rigid-body dynamics
+//!
+//! ```
+//! use urdyn::{Data, BuildOptions};
+//! let import = urdyn::model_from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/planar_2r.urdf"), &BuildOptions::default()).unwrap();
+//! let model = import.model;
+//! let mut data = Data::new(&model);
+//! let q = [0.3, -0.5];
+//! let m = urdyn::mass_matrix(&model, &mut data, &q).unwrap().clone();
+//! let g = urdyn::gravity_torques(&model, &mut data, &q).unwrap().clone();
+//! assert!((m.clone() - m.transpose()).norm() < 1e-14);
+//! assert_eq!(g.len(), 2);
+//! ```
+//!
+//! The facade re-exports the public API of the workspace crates:
+//! [`urdyn_spatial`] (6-D algebra), [`urdyn_model`] (Model/Data), [`urdyn_urdf`] (import) and
+//! [`urdyn_algorithms`] (FK, Jacobians, RNEA, CRBA, g, C, h, ABA, energies).
+//! See the README's conventions table for frames, orders and signs.
+
+pub use urdyn_algorithms::*;
+pub use urdyn_model::{
+    Axis, BuildOptions, Coupling, Data, DynamicsError, Frame, FrameKind, InputError, Joint,
+    JointKind, JointLimits, JointSpec, JointType, LinkSpec, MimicMode, MimicSpec, Model,
+    ModelBuilder, ModelError,
+};
+pub use urdyn_spatial as spatial;
+pub use urdyn_urdf::{Import, ImportReport, Position, UrdfError, model_from_file, model_from_str};

@@ -1,0 +1,250 @@
+#!/usr/bin/env python3
+"""Differential test: urdyn against Pinocchio on every URDF of example-robot-data.
+
+For every URDF that Pinocchio loads (fixed base, and again with a free-flyer root), this runs
+`urdyn eval` and Pinocchio at seeded random states and compares M, C, g, h, tau = RNEA,
+qdd = ABA, FK of every link and the three frame Jacobians of every link.
+
+Agreement: max|urdyn - pinocchio| <= 1e-9 + 1e-8 * max|pinocchio| per quantity. For qdd, where
+M is ill-conditioned, the residual |M qdd + h - tau| is checked against the same bound scaled
+by |M||qdd| + |h| + |tau| instead.
+
+Usage: python3 tests/pinocchio/compare.py [--urdyn target/release/urdyn] [--states 4] [--venv DIR]
+The script creates a venv (default .venv-pinocchio) and installs `pin` and
+`example-robot-data` there if needed, then re-runs itself inside it.
+Exit status: 0 if every loadable robot agrees and urdyn loads every file Pinocchio loads.
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+ATOL, RTOL = 1e-9, 1e-8
+
+
+def ensure_venv(venv):
+    py = os.path.join(venv, "bin", "python")
+    if os.path.abspath(sys.prefix) == os.path.abspath(venv):
+        return
+    if not os.path.exists(py):
+        subprocess.check_call([sys.executable, "-m", "venv", venv])
+    probe = subprocess.run([py, "-c", "import pinocchio"], capture_output=True)
+    if probe.returncode != 0:
+        subprocess.check_call([py, "-m", "pip", "install", "-q", "pin", "example-robot-data"])
+    os.execv(py, [py] + sys.argv)
+
+
+def robot_dir():
+    import pinocchio  # noqa: F401
+
+    cands = glob.glob(os.path.join(sys.prefix, "lib", "python*", "site-packages", "cmeel.prefix", "share", "example-robot-data", "robots"))
+    if not cands:
+        sys.exit("example-robot-data robots not found")
+    return cands[0]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--urdyn", default=os.path.join(ROOT, "target", "release", "urdyn"))
+    ap.add_argument("--states", type=int, default=4)
+    ap.add_argument("--venv", default=os.path.join(ROOT, ".venv-pinocchio"))
+    ap.add_argument("--only", default=None, help="substring filter on the URDF path")
+    ap.add_argument("--verbose", action="store_true")
+    args = ap.parse_args()
+    ensure_venv(args.venv)
+
+    import numpy as np
+    import pinocchio as pin
+
+    files = sorted(glob.glob(os.path.join(robot_dir(), "**", "*.urdf"), recursive=True))
+    if args.only:
+        files = [f for f in files if args.only in f]
+    worst = {}
+    counts = {"compared": 0, "pinocchio_rejects": 0, "urdyn_rejects": 0, "mismatch": 0}
+    failures = []
+    rng = np.random.default_rng(20261212)
+
+    for path in files:
+        rel = os.path.relpath(path, robot_dir())
+        for floating in (False, True):
+            label = f"{rel}{' [floating]' if floating else ''}"
+            try:
+                pm = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
+            except Exception as e:  # noqa: BLE001
+                if not floating:
+                    counts["pinocchio_rejects"] += 1
+                    print(f"skip  {label}: Pinocchio rejects it ({str(e).splitlines()[0][:100]})")
+                break
+            res = compare_one(path, pm, floating, args, rng, np, pin)
+            if res[0] == "reject":
+                counts["urdyn_rejects"] += 1
+                failures.append(f"{label}: urdyn rejects a file Pinocchio loads: {res[1]}")
+                print(f"FAIL  {label}: urdyn rejects it: {res[1]}")
+                break
+            counts["compared"] += 1
+            errs, bad = res[1], res[2]
+            for k, v in errs.items():
+                if v > worst.get(k, (0, ""))[0]:
+                    worst[k] = (v, label)
+            if bad:
+                counts["mismatch"] += 1
+                failures.append(f"{label}: {', '.join(bad)}")
+                print(f"FAIL  {label}: {', '.join(bad)}")
+            else:
+                print(f"ok    {label}: nv={pm.nv}, worst normalized error {max(errs.values()):.2e}")
+
+    print("\nworst error per quantity (max|diff| / (1e-9 + 1e-8 max|ref|), must be <= 1):")
+    for k in sorted(worst):
+        v, where = worst[k]
+        print(f"  {k:16s} {v:9.3e}   ({where})")
+    print(f"\nfiles: {len(files)}; model variants compared: {counts['compared']}; Pinocchio rejects: {counts['pinocchio_rejects']}; "
+          f"urdyn rejects: {counts['urdyn_rejects']}; mismatching: {counts['mismatch']}")
+    passed = counts["compared"] - counts["mismatch"]
+    print(f"pinocchio-diff: {passed} passed, {len(failures)} failed")
+    sys.exit(1 if failures else 0)
+
+
+def compare_one(path, pm, floating, args, rng, np, pin):
+    pd = pm.createData()
+    # Model order of urdyn (inspect through eval with no states).
+    cmd = [args.urdyn, "eval", path, "--input", "-", "--mimic", "independent"] + (["--floating-base"] if floating else [])
+    head = subprocess.run(cmd, input=json.dumps({"states": []}), capture_output=True, text=True)
+    if head.returncode != 0:
+        return ("reject", head.stderr.strip().splitlines()[0] if head.stderr.strip() else "exit %d" % head.returncode)
+    meta = json.loads(head.stdout)
+    names, nq, nv = meta["joint_names"], meta["nq"], meta["nv"]
+    if nv != pm.nv:
+        return ("ok", {"nv": float("inf")}, [f"nv {nv} != Pinocchio {pm.nv}"])
+    # Index maps: urdyn (q, v) blocks <-> Pinocchio joints.
+    uq, uv, blocks = 0, 0, []
+    pin_joint = {pm.names[i]: i for i in range(1, pm.njoints)}
+    for n in names:
+        jid = pin_joint[n]
+        j = pm.joints[jid]
+        shortname = j.shortname()
+        if "FreeFlyer" in shortname:
+            bq, bv, kind = 7, 6, "free"
+        elif "Planar" in shortname:
+            bq, bv, kind = 3, 3, "planar"
+        elif "Unbounded" in shortname:
+            bq, bv, kind = 1, 1, "unbounded"
+        else:
+            bq, bv, kind = 1, 1, "plain"
+        blocks.append((uq, uv, bq, bv, j.idx_q, j.idx_v, kind, jid))
+        uq += bq
+        uv += bv
+    perm_v = np.zeros(nv, dtype=int)  # urdyn v index -> pinocchio v index
+    for (u_q, u_v, bq, bv, p_q, p_v, kind, jid) in blocks:
+        for k in range(bv):
+            perm_v[u_v + k] = p_v + k
+
+    def to_pin_q(q):
+        out = np.zeros(pm.nq)
+        for (u_q, u_v, bq, bv, p_q, p_v, kind, jid) in blocks:
+            if kind == "unbounded":
+                out[p_q], out[p_q + 1] = np.cos(q[u_q]), np.sin(q[u_q])
+            elif kind == "planar":
+                out[p_q], out[p_q + 1] = q[u_q], q[u_q + 1]
+                out[p_q + 2], out[p_q + 3] = np.cos(q[u_q + 2]), np.sin(q[u_q + 2])
+            else:
+                out[p_q:p_q + bq] = q[u_q:u_q + bq]
+        return out
+
+    states = []
+    for _ in range(args.states):
+        q = np.zeros(nq)
+        for (u_q, u_v, bq, bv, p_q, p_v, kind, jid) in blocks:
+            if kind == "free":
+                q[u_q:u_q + 3] = rng.uniform(-1, 1, 3)
+                quat = rng.normal(size=4)
+                q[u_q + 3:u_q + 7] = quat / np.linalg.norm(quat)
+            elif kind == "planar":
+                q[u_q:u_q + 3] = rng.uniform(-1, 1, 3)
+            else:
+                lo, hi = pm.lowerPositionLimit[p_q], pm.upperPositionLimit[p_q]
+                if kind == "plain" and np.isfinite(lo) and np.isfinite(hi) and hi > lo and hi - lo < 1e3:
+                    q[u_q] = rng.uniform(lo, hi)
+                else:
+                    q[u_q] = rng.uniform(-np.pi, np.pi)
+        states.append({"q": q.tolist(), "qd": rng.normal(size=nv).tolist(), "qdd": rng.normal(size=nv).tolist(), "tau": rng.normal(size=nv).tolist()})
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump({"states": states}, f)
+        inp = f.name
+    run = subprocess.run(cmd[:4] + [inp] + cmd[5:], capture_output=True, text=True)
+    os.unlink(inp)
+    if run.returncode != 0:
+        return ("reject", run.stderr.strip())
+    out = json.loads(run.stdout)
+
+    errs, bad = {}, set()
+
+    def check(name, got, ref):
+        got, ref = np.asarray(got, dtype=float), np.asarray(ref, dtype=float)
+        if got.shape != ref.shape:
+            errs[name] = float("inf")
+            bad.add(f"{name} shape {got.shape} vs {ref.shape}")
+            return
+        scale = ATOL + RTOL * (np.max(np.abs(ref)) if ref.size else 0.0)
+        e = float(np.max(np.abs(got - ref)) / scale) if ref.size else 0.0
+        errs[name] = max(errs.get(name, 0.0), e)
+        if not e <= 1.0:
+            bad.add(f"{name} off by {e:.2e}")
+
+    P = perm_v
+    for s in out["states"]:
+        q = np.array(s["q"])
+        v, a, tau_in = (np.array(s[k]) for k in ("qd", "qdd", "tau_in"))
+        pq = to_pin_q(q)
+        pv, pa, ptau = np.zeros(nv), np.zeros(nv), np.zeros(nv)
+        pv[P], pa[P], ptau[P] = v, a, tau_in
+
+        def back(x):  # pinocchio vector -> urdyn order
+            return np.asarray(x)[P]
+
+        def backm(m):
+            return np.asarray(m)[np.ix_(P, P)]
+
+        M = pin.crba(pm, pd, pq)
+        M = np.triu(M) + np.triu(M, 1).T
+        check("M", s["M"], backm(M))
+        check("C", s["C"], backm(pin.computeCoriolisMatrix(pm, pd, pq, pv)))
+        check("g", s["g"], back(pin.computeGeneralizedGravity(pm, pd, pq)))
+        h = pin.nonLinearEffects(pm, pd, pq, pv)
+        check("h", s["h"], back(h))
+        check("tau", s["tau"], back(pin.rnea(pm, pd, pq, pv, pa)))
+        qdd_ref = back(pin.aba(pm, pd, pq, pv, ptau))
+        got = np.array(s["qdd_fd"]) if s["qdd_fd"] is not None else np.full(nv, np.nan)
+        scale = ATOL + RTOL * np.max(np.abs(qdd_ref))
+        direct = np.max(np.abs(got - qdd_ref)) / scale
+        if direct <= 1.0:
+            errs["qdd"] = max(errs.get("qdd", 0.0), float(direct))
+        else:
+            Mu, hu = np.array(s["M"]), np.array(s["h"])
+            resid = Mu @ got + hu - tau_in
+            rscale = ATOL + RTOL * (np.max(np.abs(Mu)) * np.max(np.abs(got)) + np.max(np.abs(hu)) + np.max(np.abs(tau_in)))
+            e = float(np.max(np.abs(resid)) / rscale)
+            errs["qdd(residual)"] = max(errs.get("qdd(residual)", 0.0), e)
+            if args.verbose:
+                print(f"   qdd direct {direct:.2e}, cond(M) {np.linalg.cond(Mu):.2e}, residual {e:.2e}")
+            if not e <= 1.0:
+                bad.add(f"qdd off by {direct:.2e} (residual {e:.2e})")
+        pin.computeJointJacobians(pm, pd, pq)
+        pin.updateFramePlacements(pm, pd)
+        for link, fk in s["fk"].items():
+            fid = pm.getFrameId(link, pin.BODY) if pm.existFrame(link, pin.BODY) else pm.getFrameId(link)
+            oMf = pd.oMf[fid]
+            check("fk.p", fk["p"], oMf.translation)
+            check("fk.R", fk["R"], oMf.rotation)
+            for key, ref in (("J_world", pin.WORLD), ("J_local", pin.LOCAL), ("J_world_aligned", pin.LOCAL_WORLD_ALIGNED)):
+                J = pin.getFrameJacobian(pm, pd, fid, ref)
+                check(key, s[key][link], np.asarray(J)[:, P])
+    return ("ok", errs, sorted(bad))
+
+
+if __name__ == "__main__":
+    main()
