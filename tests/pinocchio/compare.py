@@ -96,7 +96,7 @@ def main():
                 failures.append(f"{label}: {', '.join(bad)}")
                 print(f"FAIL  {label}: {', '.join(bad)}")
             else:
-                print(f"ok    {label}: nv={pm.nv}, worst normalized error {max(errs.values()):.2e}")
+                print(f"ok    {label}: nv={pm.nv}, worst normalized error {max(errs.values(), default=0.0):.2e}")
 
     print("\nworst error per quantity (max|diff| / (1e-9 + 1e-8 max|ref|), must be <= 1):")
     for k in sorted(worst):
@@ -107,6 +107,13 @@ def main():
     passed = counts["compared"] - counts["mismatch"]
     print(f"pinocchio-diff: {passed} passed, {len(failures)} failed")
     sys.exit(1 if failures else 0)
+
+
+def amax(x):
+    import numpy as np
+
+    x = np.asarray(x, dtype=float)
+    return float(np.max(np.abs(x))) if x.size else 0.0
 
 
 def compare_one(path, pm, floating, args, rng, np, pin):
@@ -126,15 +133,16 @@ def compare_one(path, pm, floating, args, rng, np, pin):
     for n in names:
         jid = pin_joint[n]
         j = pm.joints[jid]
-        shortname = j.shortname()
-        if "FreeFlyer" in shortname:
+        if (j.nq, j.nv) == (7, 6):
             bq, bv, kind = 7, 6, "free"
-        elif "Planar" in shortname:
+        elif (j.nq, j.nv) == (4, 3):
             bq, bv, kind = 3, 3, "planar"
-        elif "Unbounded" in shortname:
+        elif (j.nq, j.nv) == (2, 1):
             bq, bv, kind = 1, 1, "unbounded"
-        else:
+        elif (j.nq, j.nv) == (1, 1):
             bq, bv, kind = 1, 1, "plain"
+        else:
+            return ("ok", {"joints": float("inf")}, [f"joint {n}: Pinocchio joint type {j.shortname()} has no urdyn counterpart"])
         blocks.append((uq, uv, bq, bv, j.idx_q, j.idx_v, kind, jid))
         uq += bq
         uv += bv
@@ -189,7 +197,7 @@ def compare_one(path, pm, floating, args, rng, np, pin):
             errs[name] = float("inf")
             bad.add(f"{name} shape {got.shape} vs {ref.shape}")
             return
-        scale = ATOL + RTOL * (np.max(np.abs(ref)) if ref.size else 0.0)
+        scale = ATOL + RTOL * amax(ref)
         e = float(np.max(np.abs(got - ref)) / scale) if ref.size else 0.0
         errs[name] = max(errs.get(name, 0.0), e)
         if not e <= 1.0:
@@ -219,15 +227,15 @@ def compare_one(path, pm, floating, args, rng, np, pin):
         check("tau", s["tau"], back(pin.rnea(pm, pd, pq, pv, pa)))
         qdd_ref = back(pin.aba(pm, pd, pq, pv, ptau))
         got = np.array(s["qdd_fd"]) if s["qdd_fd"] is not None else np.full(nv, np.nan)
-        scale = ATOL + RTOL * np.max(np.abs(qdd_ref))
-        direct = np.max(np.abs(got - qdd_ref)) / scale
+        scale = ATOL + RTOL * amax(qdd_ref)
+        direct = amax(got - qdd_ref) / scale
         if direct <= 1.0:
             errs["qdd"] = max(errs.get("qdd", 0.0), float(direct))
         else:
             Mu, hu = np.array(s["M"]), np.array(s["h"])
             resid = Mu @ got + hu - tau_in
-            rscale = ATOL + RTOL * (np.max(np.abs(Mu)) * np.max(np.abs(got)) + np.max(np.abs(hu)) + np.max(np.abs(tau_in)))
-            e = float(np.max(np.abs(resid)) / rscale)
+            rscale = ATOL + RTOL * (amax(Mu) * amax(got) + amax(hu) + amax(tau_in))
+            e = amax(resid) / rscale
             errs["qdd(residual)"] = max(errs.get("qdd(residual)", 0.0), e)
             if args.verbose:
                 print(f"   qdd direct {direct:.2e}, cond(M) {np.linalg.cond(Mu):.2e}, residual {e:.2e}")
