@@ -1,0 +1,81 @@
+//! The algorithms allocate nothing: a counting global allocator sees zero allocations across
+//! every algorithm call once `Model` and `Data` exist.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use urdyn::{BuildOptions, Data, JacobianConvention};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn algorithms_do_not_allocate() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    // branched.urdf has a mimic joint, so forward dynamics takes the CRBA + Cholesky path too.
+    for (file, floating) in [
+        ("branched.urdf", false),
+        ("branched.urdf", true),
+        ("planar_3r.urdf", false),
+    ] {
+        let model = urdyn::model_from_file(
+            dir.join(file),
+            &BuildOptions {
+                floating_base: floating,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .model;
+        let mut data = Data::new(&model);
+        let q = model.random_configuration(|| 0.37);
+        let qd: Vec<f64> = (0..model.nv).map(|k| 0.1 * k as f64 - 0.2).collect();
+        let qdd: Vec<f64> = (0..model.nv).map(|k| 0.3 - 0.05 * k as f64).collect();
+        let mut q_next = vec![0.0; model.nq];
+        let frame = model.frame_id("base").unwrap_or(0);
+        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        for _ in 0..3 {
+            urdyn::forward_kinematics(&model, &mut data, &q).unwrap();
+            urdyn::compute_joint_jacobians(&model, &mut data, &q).unwrap();
+            for conv in [
+                JacobianConvention::World,
+                JacobianConvention::Local,
+                JacobianConvention::WorldAligned,
+            ] {
+                urdyn::frame_jacobian(&model, &mut data, &q, frame, conv).unwrap();
+            }
+            urdyn::rnea(&model, &mut data, &q, &qd, &qdd).unwrap();
+            urdyn::nonlinear_effects(&model, &mut data, &q, &qd).unwrap();
+            urdyn::gravity_torques(&model, &mut data, &q).unwrap();
+            urdyn::mass_matrix(&model, &mut data, &q).unwrap();
+            urdyn::coriolis_matrix(&model, &mut data, &q, &qd).unwrap();
+            urdyn::forward_dynamics(&model, &mut data, &q, &qd, &qdd).unwrap();
+            urdyn::kinetic_energy(&model, &mut data, &q, &qd).unwrap();
+            urdyn::potential_energy(&model, &mut data, &q).unwrap();
+            model.integrate(&q, &qd, 1e-3, &mut q_next).unwrap();
+        }
+        let after = ALLOCATIONS.load(Ordering::SeqCst);
+        assert_eq!(
+            after - before,
+            0,
+            "{file} (floating = {floating}): the algorithms allocated {} times",
+            after - before
+        );
+    }
+}

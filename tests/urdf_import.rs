@@ -1,0 +1,75 @@
+//! URDF import: the workarounds for urdf-rs's gaps, the error for every class of bad input
+//! (with line and column), and the import report (insta snapshots).
+
+use urdyn::BuildOptions;
+
+fn fixtures() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("fixtures")
+}
+
+#[test]
+fn messy_but_valid_file_loads_with_a_full_report() {
+    let import = urdyn::model_from_file(
+        fixtures().join("messy_but_valid.urdf"),
+        &BuildOptions::default(),
+    )
+    .unwrap();
+    let m = &import.model;
+    assert_eq!(m.nv, 1);
+    // A missing <inertial> and an explicit zero are told apart.
+    let no = m.frames[m.link_frame_id("no_inertial").unwrap()].inertia;
+    let zero = m.frames[m.link_frame_id("explicit_zero").unwrap()].inertia;
+    assert!(no.is_none());
+    assert_eq!(zero.map(|i| i.mass), Some(0.0));
+    // The inertial origin's rotation is applied: R I Rᵀ.
+    let arm = m.frames[m.link_frame_id("arm").unwrap()]
+        .inertia
+        .unwrap()
+        .inertia_about_com();
+    let (s, c) = 0.5f64.sin_cos();
+    assert!(
+        (arm[(0, 1)] - (0.001 - 0.001) * s * c).abs() < 1e-15 && (arm[(2, 2)] - 0.01).abs() < 1e-15
+    );
+    insta::assert_snapshot!("messy_report", import.report.to_string());
+}
+
+#[test]
+fn shipped_robot_reports() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let mut all = String::new();
+    for f in ["planar_2r.urdf", "planar_3r.urdf", "branched.urdf"] {
+        all += &urdyn::model_from_file(dir.join(f), &BuildOptions::default())
+            .unwrap()
+            .report
+            .to_string();
+    }
+    insta::assert_snapshot!("shipped_reports", all);
+}
+
+#[test]
+fn every_error_class_has_a_clear_message() {
+    let mut files: Vec<_> = std::fs::read_dir(fixtures().join("bad"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    let mut out = String::new();
+    for f in files {
+        let err = urdyn::model_from_file(&f, &BuildOptions::default())
+            .expect_err(&format!("{} should fail", f.display()));
+        out += &format!("{}: {err}\n", f.file_name().unwrap().to_string_lossy());
+    }
+    insta::assert_snapshot!("import_errors", out);
+}
+
+#[test]
+fn urdf_1_2_allows_revolute_without_limit() {
+    let text = r#"<robot name="r" version="1.2"><link name="a"/><link name="b"/>
+      <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>"#;
+    let m = urdyn::model_from_str(text, &BuildOptions::default())
+        .unwrap()
+        .model;
+    assert_eq!(m.nv, 1);
+}
