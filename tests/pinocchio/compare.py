@@ -193,6 +193,8 @@ def compare_one(path, pm, floating, args, rng, np, pin):
 
     def check(name, got, ref):
         got, ref = np.asarray(got, dtype=float), np.asarray(ref, dtype=float)
+        if got.size == 0 and ref.size == 0:  # a 0x0 matrix is [] in JSON
+            return
         if got.shape != ref.shape:
             errs[name] = float("inf")
             bad.add(f"{name} shape {got.shape} vs {ref.shape}")
@@ -226,21 +228,28 @@ def compare_one(path, pm, floating, args, rng, np, pin):
         check("h", s["h"], back(h))
         check("tau", s["tau"], back(pin.rnea(pm, pd, pq, pv, pa)))
         qdd_ref = back(pin.aba(pm, pd, pq, pv, ptau))
-        got = np.array(s["qdd_fd"]) if s["qdd_fd"] is not None else np.full(nv, np.nan)
-        scale = ATOL + RTOL * amax(qdd_ref)
-        direct = amax(got - qdd_ref) / scale
-        if direct <= 1.0:
-            errs["qdd"] = max(errs.get("qdd", 0.0), float(direct))
+        if s["qdd_fd"] is None:
+            # urdyn reports a singular M (e.g. a massless leaf); Pinocchio must agree (NaN/inf).
+            if np.all(np.isfinite(qdd_ref)):
+                bad.add(f"qdd: urdyn says singular ({s.get('qdd_fd_error')}) but Pinocchio solves it")
+            else:
+                errs["qdd(singular, both)"] = 0.0
         else:
-            Mu, hu = np.array(s["M"]), np.array(s["h"])
-            resid = Mu @ got + hu - tau_in
-            rscale = ATOL + RTOL * (amax(Mu) * amax(got) + amax(hu) + amax(tau_in))
-            e = amax(resid) / rscale
-            errs["qdd(residual)"] = max(errs.get("qdd(residual)", 0.0), e)
-            if args.verbose:
-                print(f"   qdd direct {direct:.2e}, cond(M) {np.linalg.cond(Mu):.2e}, residual {e:.2e}")
-            if not e <= 1.0:
-                bad.add(f"qdd off by {direct:.2e} (residual {e:.2e})")
+            got = np.array(s["qdd_fd"])
+            scale = ATOL + RTOL * amax(qdd_ref)
+            direct = amax(got - qdd_ref) / scale
+            if direct <= 1.0:
+                errs["qdd"] = max(errs.get("qdd", 0.0), float(direct))
+            else:
+                Mu, hu = np.array(s["M"]), np.array(s["h"])
+                resid = Mu @ got + hu - tau_in
+                rscale = ATOL + RTOL * (amax(Mu) * amax(got) + amax(hu) + amax(tau_in))
+                e = amax(resid) / rscale
+                errs["qdd(residual)"] = max(errs.get("qdd(residual)", 0.0), e)
+                if args.verbose:
+                    print(f"   qdd direct {direct:.2e}, cond(M) {np.linalg.cond(Mu):.2e}, residual {e:.2e}")
+                if not e <= 1.0:
+                    bad.add(f"qdd off by {direct:.2e} (residual {e:.2e})")
         pin.computeJointJacobians(pm, pd, pq)
         pin.updateFramePlacements(pm, pd)
         for link, fk in s["fk"].items():
@@ -248,6 +257,8 @@ def compare_one(path, pm, floating, args, rng, np, pin):
             oMf = pd.oMf[fid]
             check("fk.p", fk["p"], oMf.translation)
             check("fk.R", fk["R"], oMf.rotation)
+            if pm.nv == 0:  # Pinocchio's getFrameJacobian crashes on a 6x0 Jacobian
+                continue
             for key, ref in (("J_world", pin.WORLD), ("J_local", pin.LOCAL), ("J_world_aligned", pin.LOCAL_WORLD_ALIGNED)):
                 J = pin.getFrameJacobian(pm, pd, fid, ref)
                 check(key, s[key][link], np.asarray(J)[:, P])

@@ -149,7 +149,7 @@ pub fn aba<'d>(
         };
         let dinv = match nv {
             1 => {
-                if !(d[(0, 0)] > PIVOT_TOLERANCE * scale) {
+                if d[(0, 0)].is_nan() || d[(0, 0)] <= PIVOT_TOLERANCE * scale {
                     return Err(singular(d[(0, 0)]));
                 }
                 let mut m = Matrix6::zeros();

@@ -274,17 +274,16 @@ impl ModelBuilder {
                     Some((JointKind::Floating, JointLimits::UNBOUNDED, "floating"))
                 }
             };
-            if let Some((_, lim, _)) = &k {
-                if lim.lower.is_nan()
+            if let Some((_, lim, _)) = &k
+                && (lim.lower.is_nan()
                     || lim.upper.is_nan()
                     || lim.effort.is_nan()
-                    || lim.velocity.is_nan()
-                {
-                    return Err(ModelError::NonFinite {
-                        owner: format!("joint '{}'", j.name),
-                        what: "limit",
-                    });
-                }
+                    || lim.velocity.is_nan())
+            {
+                return Err(ModelError::NonFinite {
+                    owner: format!("joint '{}'", j.name),
+                    what: "limit",
+                });
             }
             kinds.push(k);
         }
@@ -464,8 +463,7 @@ impl ModelBuilder {
             .filter(|(_, b)| **b != usize::MAX)
             .map(|(j, b)| (*b, j))
             .collect();
-        for b in 1..joints.len() {
-            let jt = &mut joints[b];
+        for (b, jt) in joints.iter_mut().enumerate().skip(1) {
             jt.idx_tree_v = nv_tree;
             nv_tree += jt.kind.nv();
             let is_mimic = body_joint.get(&b).is_some_and(|&ji| mimic_of[ji].is_some());

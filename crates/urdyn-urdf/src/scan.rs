@@ -321,10 +321,12 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                 let axis = single(&doc, node, "axis", &owner)?;
                 if let Some(a) = axis {
                     let v = numbers(&doc, a, "xyz", 3, &owner)?;
-                    if let Some(v) = v {
-                        if v.iter().all(|x| *x == 0.0) && ty != "fixed" && ty != "floating" {
-                            return Err(invalid(&doc, a, format!("{owner} has a zero axis")));
-                        }
+                    if let Some(v) = v
+                        && v.iter().all(|x| *x == 0.0)
+                        && ty != "fixed"
+                        && ty != "floating"
+                    {
+                        return Err(invalid(&doc, a, format!("{owner} has a zero axis")));
                     }
                 }
                 let limit = single(&doc, node, "limit", &owner)?;

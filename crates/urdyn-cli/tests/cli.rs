@@ -1,0 +1,227 @@
+//! The `urdyn` binary on the shipped robots: output snapshots and the eval JSON contract.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn robot(name: &str) -> String {
+    format!("{}/../../robots/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn urdyn(args: &[&str], stdin: Option<&str>) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    if let Some(s) = stdin {
+        child.stdin.take().unwrap().write_all(s.as_bytes()).unwrap();
+    }
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// Replaces the absolute robots path so snapshots are machine independent.
+fn clean(s: &str) -> String {
+    s.replace(&robot(""), "robots/")
+}
+
+#[test]
+fn inspect_snapshot() {
+    let (code, out, _) = urdyn(&["inspect", &robot("branched.urdf")], None);
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("inspect_branched", clean(&out));
+}
+
+#[test]
+fn dynamics_snapshot() {
+    let (code, out, err) = urdyn(
+        &[
+            "dynamics",
+            &robot("planar_3r.urdf"),
+            "--gravity",
+            "0,-9.81,0",
+            "--q",
+            "0.3,-0.5,0.8",
+            "--qd",
+            "joint1=0.1,joint3=-0.3",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    insta::assert_snapshot!("dynamics_planar_3r", out);
+}
+
+#[test]
+fn fk_and_jacobian_snapshots() {
+    let (code, out, _) = urdyn(
+        &[
+            "fk",
+            &robot("planar_3r.urdf"),
+            "--q",
+            "0.3,-0.5,0.8",
+            "--frame",
+            "tool",
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("fk_planar_3r", out);
+    let (code, out, _) = urdyn(
+        &[
+            "jacobian",
+            &robot("planar_3r.urdf"),
+            "--q",
+            "0.3,-0.5,0.8",
+            "--frame",
+            "tool",
+            "--convention",
+            "planar",
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("jacobian_planar_3r", out);
+}
+
+#[test]
+fn eval_contract() {
+    let input = r#"{"joint_names": ["joint2", "joint1"], "gravity": [0, -9.81, 0], "frames": ["tool"],
+        "states": [{"q": [0.5, 0.25], "qd": [0.1, -0.2], "tau": [1, 2]}, {"q": [0, 0]}]}"#;
+    let (code, out, err) = urdyn(
+        &["eval", &robot("planar_2r.urdf"), "--input", "-"],
+        Some(input),
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["joint_names"], serde_json::json!(["joint1", "joint2"]));
+    assert_eq!((v["nq"].as_u64(), v["nv"].as_u64()), (Some(2), Some(2)));
+    let s = &v["states"][0];
+    // Reordered to model order.
+    assert_eq!(s["q"], serde_json::json!([0.25, 0.5]));
+    assert_eq!(s["qd"], serde_json::json!([-0.2, 0.1]));
+    assert_eq!(s["tau_in"], serde_json::json!([2.0, 1.0]));
+    for key in [
+        "M",
+        "C",
+        "g",
+        "h",
+        "tau",
+        "qdd_fd",
+        "kinetic_energy",
+        "potential_energy",
+        "fk",
+        "J_world",
+        "J_local",
+        "J_world_aligned",
+    ] {
+        assert!(!s[key].is_null(), "missing {key}");
+    }
+    assert_eq!(s["J_world"]["tool"].as_array().unwrap().len(), 6);
+    assert_eq!(s["fk"]["tool"]["R"].as_array().unwrap().len(), 3);
+    // The paper's 2R mass matrix, eq. (13), at q2 = 0.5: M22 = m2 L2².
+    assert!((s["M"][1][1].as_f64().unwrap() - 0.64).abs() < 1e-12);
+    // Numbers round-trip: the output q is bit-identical to the input.
+    assert_eq!(v["states"][1]["qd"], serde_json::json!([0.0, 0.0]));
+}
+
+#[test]
+fn eval_quantities_subset_and_errors() {
+    let (code, out, _) = urdyn(
+        &["eval", &robot("planar_2r.urdf"), "--input", "-"],
+        Some(r#"{"quantities": ["g"], "states": [{"q": [0, 0]}]}"#),
+    );
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["states"][0]["M"].is_null() && !v["states"][0]["g"].is_null());
+
+    let mut errors = String::new();
+    for (what, input) in [
+        ("wrong length", r#"{"states": [{"q": [0, 0]}, {"q": [0]}]}"#),
+        (
+            "unknown joint",
+            r#"{"joint_names": ["joint1", "elbow"], "states": []}"#,
+        ),
+        (
+            "missing joint",
+            r#"{"joint_names": ["joint1"], "states": []}"#,
+        ),
+        (
+            "bad qd length",
+            r#"{"states": [{"q": [0, 0], "qd": [1, 2, 3]}]}"#,
+        ),
+        ("unknown quantity", r#"{"quantities": ["Q"], "states": []}"#),
+        ("unknown frame", r#"{"frames": ["hand"], "states": []}"#),
+        ("not json", r#"{"states": [{"q": [0, NaN]}]}"#),
+        ("unknown field", r#"{"state": []}"#),
+    ] {
+        let (code, out, err) = urdyn(
+            &["eval", &robot("planar_2r.urdf"), "--input", "-"],
+            Some(input),
+        );
+        assert_ne!(code, 0, "{what} should fail");
+        assert!(out.is_empty(), "{what}: nothing may be written on failure");
+        errors += &format!("{what}: {err}");
+    }
+    insta::assert_snapshot!("eval_errors", errors);
+}
+
+#[test]
+fn eval_writes_nothing_on_failure() {
+    let dir = std::env::temp_dir().join(format!("urdyn-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("out.json");
+    let input = dir.join("in.json");
+    std::fs::write(&input, r#"{"states": [{"q": [0, 0]}, {"q": [1]}]}"#).unwrap();
+    let (code, _, _) = urdyn(
+        &[
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            input.to_str().unwrap(),
+            "--output",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_ne!(code, 0);
+    assert!(!out.exists());
+    std::fs::write(&input, r#"{"states": [{"q": [0, 0]}]}"#).unwrap();
+    let (code, _, _) = urdyn(
+        &[
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            input.to_str().unwrap(),
+            "--output",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    assert!(out.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_urdf_is_one_line_and_nonzero() {
+    let bad = format!(
+        "{}/../../tests/fixtures/bad/word_in_vector.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let (code, out, err) = urdyn(&["inspect", &bad], None);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(
+        err.contains("line 2, column 67") && err.contains("'abc' is not a number"),
+        "{err}"
+    );
+    let (code, _, err) = urdyn(&["dynamics", &robot("planar_2r.urdf"), "--q", "0.1"], None);
+    assert_eq!(code, 2);
+    assert!(err.contains("--q has 1 values, the model needs 2"), "{err}");
+}
