@@ -105,8 +105,9 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
 /// let mut data = urdyn_model::Data::new(&model);
 /// let f = model.frame_id("b").unwrap();
 /// let j = frame_jacobian(&model, &mut data, &[0.0], f, JacobianConvention::World).unwrap();
-/// // Rotation about z through (1, 0, 0): the world-origin point moves at v = -(p × ω) = (0, 1, 0).
-/// assert_eq!(j[(1, 0)], 1.0);
+/// // Rotation about z through p = (1, 0, 0): the body point at the world origin moves at
+/// // v = ω × (0 − p) = p × ω = (0, −1, 0).
+/// assert_eq!(j[(1, 0)], -1.0);
 /// assert_eq!(j[(5, 0)], 1.0);
 /// ```
 pub fn frame_jacobian<'d>(

@@ -1,5 +1,6 @@
 //! `urdyn`: rigid-body dynamics of any URDF from the terminal.
 
+mod closed_form;
 mod dynamics;
 mod error;
 mod eval;
@@ -37,6 +38,10 @@ enum Command {
     Jacobian(dynamics::JacobianArgs),
     /// Evaluate many states from a JSON file: M, C, g, h, τ, q̈, energies, FK, Jacobians.
     Eval(eval::EvalArgs),
+    /// Print the closed-form equations (FK, J, M, C, g) of a planar model.
+    Derive(closed_form::DeriveArgs),
+    /// Compare the closed form with the recursive algorithms at random states.
+    Compare(closed_form::CompareArgs),
 }
 
 fn main() {
@@ -47,6 +52,8 @@ fn main() {
         Command::Fk(a) => dynamics::run_fk(&a),
         Command::Jacobian(a) => dynamics::run_jacobian(&a),
         Command::Eval(a) => eval::run(&a),
+        Command::Derive(a) => closed_form::run_derive(&a),
+        Command::Compare(a) => closed_form::run_compare(&a),
     };
     if let Err(e) = result {
         report(&e);

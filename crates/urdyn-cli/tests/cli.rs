@@ -225,3 +225,24 @@ fn bad_urdf_is_one_line_and_nonzero() {
     assert_eq!(code, 2);
     assert!(err.contains("--q has 1 values, the model needs 2"), "{err}");
 }
+
+#[test]
+fn derive_and_compare() {
+    let (code, out, err) = urdyn(&["derive", &robot("planar_2r.urdf"), "--symbolic"], None);
+    assert_eq!(code, 0, "{err}");
+    insta::assert_snapshot!("derive_planar_2r_symbolic", out);
+    let (code, out, _) = urdyn(
+        &["derive", &robot("planar_3r.urdf"), "--symbolic", "--latex"],
+        None,
+    );
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("derive_planar_3r_latex", out);
+    for r in ["planar_2r.urdf", "planar_3r.urdf"] {
+        let (code, out, err) = urdyn(&["compare", &robot(r), "--states", "50"], None);
+        assert_eq!(code, 0, "{out}{err}");
+        assert!(out.trim_end().ends_with("agree"));
+    }
+    let (code, _, err) = urdyn(&["derive", &robot("branched.urdf")], None);
+    assert_eq!(code, 2);
+    assert!(err.contains("no planar closed form"), "{err}");
+}

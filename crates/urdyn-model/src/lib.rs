@@ -12,6 +12,7 @@
 
 mod builder;
 mod configuration;
+pub use configuration::SplitMix64;
 mod data;
 mod error;
 pub mod joint;

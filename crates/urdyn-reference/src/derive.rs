@@ -1,0 +1,282 @@
+//! The closed form of a [`PlanarSystem`], derived from its Lagrangian `L = T − V`:
+//!
+//! * body kinematics: `θ_b = θ_λ + ψ_b + sᵢqᵢ` (revolute), origin `o_b = o_λ + R(θ_λ) t_b`
+//!   (`+ R(θ_λ + ψ_b) d qᵢ` for a prismatic joint), centre of mass `c_b = o_b + R(θ_b) r_b`;
+//! * `T = Σ_b ½ m_b |ċ_b|² + ½ I_b θ̇_b²`, `M_jk = ∂²T/∂q̇_j∂q̇_k`;
+//! * `V = −Σ_b m_b gᵀ c_b`, `g(q) = ∂V/∂q`;
+//! * Christoffel `C_ij = Σ_k ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, `h = C q̇ + g`;
+//! * frame poses `(a, b, φ)` and the task Jacobian `J = ∂(a, b, φ)/∂q` (eq. (10) of the paper).
+
+use crate::expr::Expr;
+use crate::planar::{PlanarJoint, PlanarSystem};
+
+/// Pose `(a, b, φ)` of a frame and its Jacobian rows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FramePose {
+    /// Link name.
+    pub name: String,
+    /// `[a, b, φ]`: world x, y (m) and orientation about z (rad).
+    pub pose: [Expr; 3],
+    /// `J[r][k] = ∂pose_r/∂q_k`.
+    pub jacobian: [Vec<Expr>; 3],
+}
+
+/// Closed-form dynamics of a planar system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClosedForm {
+    /// The system it was derived from (parameters, names).
+    pub system: PlanarSystem,
+    /// Kinetic energy `T(q, q̇)`.
+    pub kinetic_energy: Expr,
+    /// Potential energy `V(q)`.
+    pub potential_energy: Expr,
+    /// `M(q)`, n × n.
+    pub mass_matrix: Vec<Vec<Expr>>,
+    /// Christoffel `C(q, q̇)`, n × n.
+    pub coriolis: Vec<Vec<Expr>>,
+    /// `g(q) = ∂V/∂q`.
+    pub gravity: Vec<Expr>,
+    /// `h = C q̇ + g`.
+    pub nle: Vec<Expr>,
+    /// Every frame's pose and Jacobian.
+    pub frames: Vec<FramePose>,
+}
+
+type Planar = ([Expr; 2], Vec<i32>, f64); // origin, angle coefficients, angle offset
+
+fn rotate(v: &[Expr; 2], angle: &[i32], offset: f64) -> [Expr; 2] {
+    let (c, s) = (Expr::cos(angle, offset), Expr::sin(angle, offset));
+    [&(&v[0] * &c) - &(&v[1] * &s), &(&v[0] * &s) + &(&v[1] * &c)]
+}
+
+fn add2(a: &[Expr; 2], b: &[Expr; 2]) -> [Expr; 2] {
+    [&a[0] + &b[0], &a[1] + &b[1]]
+}
+
+fn angle_expr(n: usize, angle: &[i32], offset: f64) -> Expr {
+    let mut e = Expr::constant(n, offset);
+    for (i, k) in angle.iter().enumerate() {
+        if *k != 0 {
+            e = e + Expr::q(n, i).scale(*k as f64);
+        }
+    }
+    e
+}
+
+fn time_derivative(e: &Expr) -> Expr {
+    e.time_derivative()
+}
+
+/// Derives the closed form. `prune` drops round-off terms (use for numeric parameters).
+pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
+    let n = system.n;
+    let tidy = |e: Expr| if prune { e.prune(1e-13) } else { e };
+    let mut state: Vec<Planar> = Vec::with_capacity(system.bodies.len());
+    let base: Planar = ([Expr::zero(n), Expr::zero(n)], vec![0; n], 0.0);
+    let mut t = Expr::zero(n);
+    let mut v = Expr::zero(n);
+    for b in &system.bodies {
+        let parent = b.parent.map_or(&base, |p| &state[p]);
+        let joint_origin = add2(&parent.0, &rotate(&b.translation, &parent.1, parent.2));
+        let joint_offset = parent.2 + b.offset_angle;
+        let (origin, angle) = match &b.joint {
+            PlanarJoint::Revolute { coord, sign } => {
+                let mut a = parent.1.clone();
+                a[*coord] += sign;
+                (joint_origin, a)
+            }
+            PlanarJoint::Prismatic { coord, dir } => {
+                let d = [
+                    Expr::q(n, *coord).scale(dir[0]),
+                    Expr::q(n, *coord).scale(dir[1]),
+                ];
+                (
+                    add2(&joint_origin, &rotate(&d, &parent.1, joint_offset)),
+                    parent.1.clone(),
+                )
+            }
+        };
+        let com = add2(&origin, &rotate(&b.com, &angle, joint_offset));
+        let vel = [time_derivative(&com[0]), time_derivative(&com[1])];
+        let omega = time_derivative(&angle_expr(n, &angle, joint_offset));
+        let speed2 = &(&vel[0] * &vel[0]) + &(&vel[1] * &vel[1]);
+        t = t + (&b.mass * &speed2).scale(0.5) + (&b.inertia * &(&omega * &omega)).scale(0.5);
+        let gc = &(&system.gravity[0] * &com[0]) + &(&system.gravity[1] * &com[1]);
+        v = v - &b.mass * &gc;
+        state.push((origin, angle, joint_offset));
+    }
+    let t = tidy(t);
+    let v = tidy(v);
+    let mass_matrix: Vec<Vec<Expr>> = (0..n)
+        .map(|j| (0..n).map(|k| tidy(t.diff_qd(j).diff_qd(k))).collect())
+        .collect();
+    let gravity: Vec<Expr> = (0..n).map(|i| tidy(v.diff_q(i))).collect();
+    let dm: Vec<Vec<Vec<Expr>>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| (0..n).map(|k| mass_matrix[i][j].diff_q(k)).collect())
+                .collect()
+        })
+        .collect();
+    let coriolis: Vec<Vec<Expr>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    let mut c = Expr::zero(n);
+                    for k in 0..n {
+                        let gamma = &(&dm[i][j][k] + &dm[i][k][j]) - &dm[j][k][i];
+                        c = c + (&gamma * &Expr::qd(n, k)).scale(0.5);
+                    }
+                    tidy(c)
+                })
+                .collect()
+        })
+        .collect();
+    let nle: Vec<Expr> = (0..n)
+        .map(|i| {
+            let mut h = gravity[i].clone();
+            for j in 0..n {
+                h = h + &coriolis[i][j] * &Expr::qd(n, j);
+            }
+            tidy(h)
+        })
+        .collect();
+    let frames = system
+        .frames
+        .iter()
+        .map(|f| {
+            let body = f.body.map_or(&base, |b| &state[b]);
+            let p = add2(&body.0, &rotate(&f.position, &body.1, body.2));
+            let phi = angle_expr(n, &body.1, body.2 + f.offset_angle);
+            let pose = [tidy(p[0].clone()), tidy(p[1].clone()), phi];
+            let jacobian = [0, 1, 2].map(|r| (0..n).map(|k| tidy(pose[r].diff_q(k))).collect());
+            FramePose {
+                name: f.name.clone(),
+                pose,
+                jacobian,
+            }
+        })
+        .collect();
+    ClosedForm {
+        system: system.clone(),
+        kinetic_energy: t,
+        potential_energy: v,
+        mass_matrix,
+        coriolis,
+        gravity,
+        nle,
+        frames,
+    }
+}
+
+impl ClosedForm {
+    /// The frame shown by default: the last link frame (the `tool` of the paper's arms).
+    pub fn tip(&self) -> Option<&FramePose> {
+        self.frames
+            .iter()
+            .find(|f| f.name == "tool")
+            .or(self.frames.last())
+    }
+
+    /// Renders the equations: pose and Jacobian of the tip frame, then M, C, g and the
+    /// parameter values, in `style`.
+    pub fn render(&self, style: crate::Style) -> String {
+        use crate::render::render;
+        use std::fmt::Write;
+        let sy = &self.system.symbols;
+        let n = self.system.n;
+        let sub = |i: usize, j: Option<usize>| -> String {
+            match (style, j) {
+                (crate::Style::Text, None) => format!("{}", i + 1),
+                (crate::Style::Text, Some(j)) => format!("{}{}", i + 1, j + 1),
+                (crate::Style::Latex, None) => format!("_{{{}}}", i + 1),
+                (crate::Style::Latex, Some(j)) => format!("_{{{}{}}}", i + 1, j + 1),
+            }
+        };
+        let mut s = String::new();
+        let eq = if style == crate::Style::Latex {
+            " &= "
+        } else {
+            " = "
+        };
+        let end = if style == crate::Style::Latex {
+            " \\\\\n"
+        } else {
+            "\n"
+        };
+        if let Some(tip) = self.tip() {
+            writeln!(s, "forward kinematics of '{}' (eqs. 2-4):", tip.name).unwrap();
+            let names = match style {
+                crate::Style::Text => ["a", "b", "φ"],
+                crate::Style::Latex => ["a", "b", "\\phi"],
+            };
+            for r in 0..3 {
+                write!(
+                    s,
+                    "  {}{eq}{}{end}",
+                    names[r],
+                    render(&tip.pose[r], sy, style)
+                )
+                .unwrap();
+            }
+            writeln!(s, "task Jacobian J = ∂(a, b, φ)/∂q (eq. 10):").unwrap();
+            for r in 0..3 {
+                for k in 0..n {
+                    write!(
+                        s,
+                        "  J{}{eq}{}{end}",
+                        sub(r, Some(k)),
+                        render(&tip.jacobian[r][k], sy, style)
+                    )
+                    .unwrap();
+                }
+            }
+        }
+        writeln!(s, "mass matrix M(q) (symmetric; upper triangle):").unwrap();
+        for i in 0..n {
+            for j in i..n {
+                write!(
+                    s,
+                    "  M{}{eq}{}{end}",
+                    sub(i, Some(j)),
+                    render(&self.mass_matrix[i][j], sy, style)
+                )
+                .unwrap();
+            }
+        }
+        writeln!(s, "Coriolis matrix C(q, q̇) (Christoffel, Ṁ = C + Cᵀ):").unwrap();
+        for i in 0..n {
+            for j in 0..n {
+                write!(
+                    s,
+                    "  C{}{eq}{}{end}",
+                    sub(i, Some(j)),
+                    render(&self.coriolis[i][j], sy, style)
+                )
+                .unwrap();
+            }
+        }
+        writeln!(s, "gravity g(q) = ∂V/∂q (M q̈ + C q̇ + g = τ):").unwrap();
+        for i in 0..n {
+            write!(
+                s,
+                "  g{}{eq}{}{end}",
+                sub(i, None),
+                render(&self.gravity[i], sy, style)
+            )
+            .unwrap();
+        }
+        if !sy.text.is_empty() {
+            writeln!(s, "parameters:").unwrap();
+            for (i, t) in sy.text.iter().enumerate() {
+                let name = if style == crate::Style::Latex {
+                    &sy.latex[i]
+                } else {
+                    t
+                };
+                writeln!(s, "  {name} = {}", sy.values[i]).unwrap();
+            }
+        }
+        s
+    }
+}
