@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Differential test: urdyn against Pinocchio on every URDF of example-robot-data.
 
-For every URDF that Pinocchio loads (fixed base, and again with a free-flyer root), this runs
+For every URDF that Pinocchio loads (fixed base, again with a free-flyer root, and for files with
+<mimic> joints once more in reduced coordinates: urdyn --mimic follow vs Pinocchio mimic=True;
+the shipped robots/*.urdf are included), this runs
 `urdyn eval` and Pinocchio at seeded random states and compares M, C, g, h, tau = RNEA,
 qdd = ABA, FK of every link and the three frame Jacobians of every link.
 
@@ -62,6 +64,8 @@ def main():
     import pinocchio as pin
 
     files = sorted(glob.glob(os.path.join(robot_dir(), "**", "*.urdf"), recursive=True))
+    # The project's own robots too (branched.urdf has a mimic joint).
+    files += sorted(glob.glob(os.path.join(ROOT, "robots", "*.urdf")))
     if args.only:
         files = [f for f in files if args.only in f]
     worst = {}
@@ -70,17 +74,24 @@ def main():
     rng = np.random.default_rng(20261212)
 
     for path in files:
-        rel = os.path.relpath(path, robot_dir())
-        for floating in (False, True):
-            label = f"{rel}{' [floating]' if floating else ''}"
+        rel = os.path.relpath(path, robot_dir()) if path.startswith(robot_dir()) else os.path.relpath(path, ROOT)
+        has_mimic = "<mimic" in open(path, errors="replace").read()
+        variants = [(False, False), (True, False)] + ([(False, True)] if has_mimic else [])
+        for floating, mimic in variants:
+            label = f"{rel}{' [floating]' if floating else ''}{' [mimic]' if mimic else ''}"
             try:
-                pm = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
+                if floating:
+                    pm = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer(), mimic=mimic)
+                else:
+                    pm = pin.buildModelFromUrdf(path, mimic=mimic)
             except Exception as e:  # noqa: BLE001
-                if not floating:
+                if not floating and not mimic:
                     counts["pinocchio_rejects"] += 1
                     print(f"skip  {label}: Pinocchio rejects it ({str(e).splitlines()[0][:100]})")
-                break
-            res = compare_one(path, pm, floating, args, rng, np, pin)
+                    break
+                print(f"skip  {label}: Pinocchio cannot build this variant ({str(e).splitlines()[0][:100]})")
+                continue
+            res = compare_one(path, pm, floating, mimic, args, rng, np, pin)
             if res[0] == "reject":
                 counts["urdyn_rejects"] += 1
                 failures.append(f"{label}: urdyn rejects a file Pinocchio loads: {res[1]}")
@@ -116,10 +127,10 @@ def amax(x):
     return float(np.max(np.abs(x))) if x.size else 0.0
 
 
-def compare_one(path, pm, floating, args, rng, np, pin):
+def compare_one(path, pm, floating, mimic, args, rng, np, pin):
     pd = pm.createData()
     # Model order of urdyn (inspect through eval with no states).
-    cmd = [args.urdyn, "eval", path, "--input", "-", "--mimic", "independent"] + (["--floating-base"] if floating else [])
+    cmd = [args.urdyn, "eval", path, "--input", "-", "--mimic", "follow" if mimic else "independent"] + (["--floating-base"] if floating else [])
     head = subprocess.run(cmd, input=json.dumps({"states": []}), capture_output=True, text=True)
     if head.returncode != 0:
         return ("reject", head.stderr.strip().splitlines()[0] if head.stderr.strip() else "exit %d" % head.returncode)
@@ -222,18 +233,42 @@ def compare_one(path, pm, floating, args, rng, np, pin):
         M = pin.crba(pm, pd, pq)
         M = np.triu(M) + np.triu(M, 1).T
         check("M", s["M"], backm(M))
-        check("C", s["C"], backm(pin.computeCoriolisMatrix(pm, pd, pq, pv)))
+        if mimic:
+            # Pinocchio 4.1's computeCoriolisMatrix is inconsistent on mimic models (its C v
+            # differs from its own h - g, and Mdot - 2C is not skew), so check urdyn's C against
+            # Pinocchio's h - g and finite-difference Mdot instead.
+            Cu = np.array(s["C"])
+            g_ref = back(pin.computeGeneralizedGravity(pm, pd, pq))
+            h_ref = back(pin.nonLinearEffects(pm, pd, pq, pv))
+            check("C(mimic) Cv=h-g", Cu @ v, h_ref - g_ref)
+            eps = 1e-6
+            Mp = pin.crba(pm, pd, pin.integrate(pm, pq, pv * eps)).copy()
+            Mm = pin.crba(pm, pd, pin.integrate(pm, pq, -pv * eps)).copy()
+            sym = lambda A: np.triu(A) + np.triu(A, 1).T  # noqa: E731
+            Mdot = backm((sym(Mp) - sym(Mm)) / (2 * eps))
+            skew = Mdot - 2 * Cu
+            e = amax(skew + skew.T) / (1e-6 + 1e-6 * amax(Mdot))
+            errs["C(mimic) Mdot-2C skew"] = max(errs.get("C(mimic) Mdot-2C skew", 0.0), e)
+            if not e <= 1.0:
+                bad.add(f"C(mimic): Mdot - 2C not skew ({e:.2e})")
+        else:
+            check("C", s["C"], backm(pin.computeCoriolisMatrix(pm, pd, pq, pv)))
         check("g", s["g"], back(pin.computeGeneralizedGravity(pm, pd, pq)))
         h = pin.nonLinearEffects(pm, pd, pq, pv)
         check("h", s["h"], back(h))
         check("tau", s["tau"], back(pin.rnea(pm, pd, pq, pv, pa)))
-        qdd_ref = back(pin.aba(pm, pd, pq, pv, ptau))
+        if mimic:  # Pinocchio's ABA does not support mimic joints: solve with its own M and h
+            qdd_ref = np.linalg.solve(backm(M), tau_in - back(h))
+        else:
+            qdd_ref = back(pin.aba(pm, pd, pq, pv, ptau))
         if s["qdd_fd"] is None:
             # urdyn reports a singular M (e.g. a massless leaf); Pinocchio must agree (NaN/inf).
-            if np.all(np.isfinite(qdd_ref)):
-                bad.add(f"qdd: urdyn says singular ({s.get('qdd_fd_error')}) but Pinocchio solves it")
-            else:
+            ev = np.linalg.eigvalsh(backm(M))
+            singular = (not np.all(np.isfinite(qdd_ref))) or ev[0] <= 1e-12 * max(ev[-1], 1e-300)
+            if singular:
                 errs["qdd(singular, both)"] = 0.0
+            else:
+                bad.add(f"qdd: urdyn says singular ({s.get('qdd_fd_error')}) but M is regular (eig {ev[0]:.2e}..{ev[-1]:.2e})")
         else:
             got = np.array(s["qdd_fd"])
             scale = ATOL + RTOL * amax(qdd_ref)

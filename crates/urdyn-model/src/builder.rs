@@ -293,6 +293,11 @@ impl ModelBuilder {
         if options.mimic == MimicMode::Follow {
             for (ji, j) in self.joints.iter().enumerate() {
                 let Some(spec) = &j.mimic else { continue };
+                if kinds[ji].is_none() {
+                    // A <mimic> on a fixed joint has nothing to couple (urdfdom and Pinocchio
+                    // ignore it too); the importer reports it.
+                    continue;
+                }
                 if !spec.coupling.multiplier.is_finite() || !spec.coupling.offset.is_finite() {
                     return Err(ModelError::NonFinite {
                         owner: format!("joint '{}'", j.name),

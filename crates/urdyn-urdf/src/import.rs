@@ -158,7 +158,12 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
                 offset: m.offset.unwrap_or(0.0),
             },
         });
-        if let Some(m) = &mimic {
+        if let (Some(m), U::Fixed) = (&mimic, &j.joint_type) {
+            report.ignored.push(format!(
+                "<mimic joint=\"{}\"> on fixed joint '{}' (a fixed joint has nothing to couple)",
+                m.joint, j.name
+            ));
+        } else if let Some(m) = &mimic {
             let how = match options.mimic {
                 MimicMode::Follow => "follows it (no coordinate of its own)",
                 MimicMode::Independent => "treated as an independent DoF (--mimic independent)",
@@ -181,7 +186,7 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
         position: locate(&scan, &source),
         source,
     })?;
-    report.ignored = scan.ignored.clone();
+    report.ignored.splice(0..0, scan.ignored.iter().cloned());
     report.fill_from_model(&model, &robot);
     Ok(Import { model, report })
 }

@@ -211,6 +211,9 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
             ),
         ));
     }
+    if robot.attribute("name").is_none() {
+        return Err(invalid(&doc, robot, "<robot> has no 'name' attribute (urdfdom, and so ROS and Pinocchio, reject such a file)".into()));
+    }
     let version = robot.attribute("version").unwrap_or("1.0");
     let limits_optional = version
         .trim()
