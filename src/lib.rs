@@ -19,6 +19,7 @@
 
 pub use urdyn_algorithms::*;
 pub use urdyn_model::{
+    SplitMix64,
     Axis, BuildOptions, Coupling, Data, DynamicsError, Frame, FrameKind, InputError, Joint,
     JointKind, JointLimits, JointSpec, JointType, LinkSpec, MimicMode, MimicSpec, Model,
     ModelBuilder, ModelError,

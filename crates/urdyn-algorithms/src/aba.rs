@@ -130,6 +130,31 @@ pub fn aba<'d>(
         let nv = joint.kind.nv();
         let ia = data.articulated_inertia[i];
         let pa = data.bias_force[i];
+        let scale = ia.abs().max().max(f64::MIN_POSITIVE);
+        let singular = |pivot: f64| DynamicsError::Singular { joint: joint.name.clone(), pivot };
+        let p = model.parents[i];
+        if nv == 1 {
+            // 1-DoF joints (most of them): U is a vector and D a scalar.
+            let s = joint.kind.column(0).to_vector();
+            let u = ia * s;
+            let d = s.dot(&u);
+            if d.is_nan() || d <= PIVOT_TOLERANCE * scale {
+                return Err(singular(d));
+            }
+            let uu = tau[joint.idx_v] - joint.kind.project(&pa, 0);
+            data.u_matrix[i].set_column(0, &u);
+            data.d_inverse[i][(0, 0)] = 1.0 / d;
+            data.u_vector[i][0] = uu;
+            if p != 0 {
+                let iam = ia - u * (u.transpose() / d);
+                let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + u * (uu / d);
+                let x = data.parent_x_body[i];
+                data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
+                let fp = x.act_force(&Force::from_vector(&pam));
+                data.bias_force[p] += fp;
+            }
+            continue;
+        }
         let mut u = Matrix6::zeros();
         let mut d = Matrix6::zeros();
         let mut uvec = Vector6::zeros();
@@ -142,45 +167,24 @@ pub fn aba<'d>(
             }
             uvec[k] = tau[joint.idx_v + k] - joint.kind.project(&pa, k);
         }
-        let scale = ia.abs().max().max(f64::MIN_POSITIVE);
-        let singular = |pivot: f64| DynamicsError::Singular {
-            joint: joint.name.clone(),
-            pivot,
-        };
-        let dinv = match nv {
-            1 => {
-                if d[(0, 0)].is_nan() || d[(0, 0)] <= PIVOT_TOLERANCE * scale {
-                    return Err(singular(d[(0, 0)]));
-                }
-                let mut m = Matrix6::zeros();
-                m[(0, 0)] = 1.0 / d[(0, 0)];
-                m
-            }
-            3 => {
-                let d3: Matrix3<f64> = d.fixed_view::<3, 3>(0, 0).into_owned();
-                let inv = d3
-                    .cholesky()
-                    .ok_or_else(|| singular(d3.determinant()))?
-                    .inverse();
-                let mut m = Matrix6::zeros();
-                m.fixed_view_mut::<3, 3>(0, 0).copy_from(&inv);
-                m
-            }
-            _ => d
-                .cholesky()
-                .ok_or_else(|| singular(d.determinant()))?
-                .inverse(),
+        let dinv = if nv == 3 {
+            let d3: Matrix3<f64> = d.fixed_view::<3, 3>(0, 0).into_owned();
+            let inv = d3.cholesky().ok_or_else(|| singular(d3.determinant()))?.inverse();
+            let mut m = Matrix6::zeros();
+            m.fixed_view_mut::<3, 3>(0, 0).copy_from(&inv);
+            m
+        } else {
+            d.cholesky().ok_or_else(|| singular(d.determinant()))?.inverse()
         };
         data.u_matrix[i] = u;
         data.d_inverse[i] = dinv;
         data.u_vector[i] = uvec;
-        let p = model.parents[i];
         if p != 0 {
             let udinv = u * dinv;
             let iam = ia - udinv * u.transpose();
             let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + udinv * uvec;
             let x = data.parent_x_body[i];
-            data.articulated_inertia[p] += x.act_inertia_matrix(&iam);
+            data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
             let fp = x.act_force(&Force::from_vector(&pam));
             data.bias_force[p] += fp;
         }
@@ -192,6 +196,12 @@ pub fn aba<'d>(
         let a = data.parent_x_body[i].inv_act_motion(&data.a[model.parents[i]])
             + data.bias_acceleration[i];
         let av = a.to_vector();
+        if nv == 1 {
+            let qdd = data.d_inverse[i][(0, 0)] * (data.u_vector[i][0] - data.u_matrix[i].column(0).dot(&av));
+            data.qdd[joint.idx_v] = qdd;
+            data.a[i] = a + joint.kind.column(0) * qdd;
+            continue;
+        }
         let rhs = data.u_vector[i] - data.u_matrix[i].transpose() * av;
         let qdd = data.d_inverse[i] * rhs;
         let mut acc = a;

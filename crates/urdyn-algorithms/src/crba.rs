@@ -1,7 +1,8 @@
 //! Composite-rigid-body algorithm: the joint-space mass matrix `M(q)`.
 //!
-//! `Iᶜᵢ = Iᵢ + Σ_{children c} ⁱX*_c Iᶜ_c ᶜXᵢ` (body frames); for every joint `i` and every
-//! joint `j` on the path from `i` to the root (`j = i` included), `M_ji = Sⱼᵀ ʲX*ᵢ Iᶜᵢ Sᵢ`.
+//! In the world frame, where composite inertias are plain sums (Pinocchio's scheme):
+//! `Iᶜᵢ = Iᵢ + Σ_{children c} Iᶜ_c`, and for every joint `i` and every joint `j` on the path
+//! from `i` to the root (`j = i` included), `M_ji = Sⱼᵀ Iᶜᵢ Sᵢ`, `S` the world motion subspaces.
 //! Only those blocks are visited (the others are structurally zero); the lower triangle is
 //! mirrored so the result is the full symmetric matrix. Mimic joints are scattered with their
 //! multipliers (`M = Gᵀ M_tree G`). Units: kg·m² (revolute–revolute), kg·m, kg.
@@ -9,10 +10,11 @@
 use crate::kinematics::place_body;
 use nalgebra::DMatrix;
 use urdyn_model::{Data, InputError, Model};
-use urdyn_spatial::Transform;
+use urdyn_spatial::{Motion, Transform};
 
 /// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
-/// `data.mass_matrix`. Also fills body placements and `data.composite` (body frames).
+/// `data.mass_matrix`. Also fills body placements, `data.joint_axes_world` and
+/// `data.composite` (world frame).
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -37,7 +39,13 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
         place_body(model, data, i, q);
-        data.composite[i] = model.inertias[i];
+        let joint = &model.joints[i];
+        let oxi = data.world_x_body[i];
+        for k in 0..joint.kind.nv() {
+            let s = oxi.act_motion(&joint.kind.column(k));
+            data.joint_axes_world.set_column(joint.idx_tree_v + k, &s.to_vector());
+        }
+        data.composite[i] = model.inertias[i].transformed(&oxi);
     }
     let m = &mut data.mass_matrix;
     m.fill(0.0);
@@ -46,26 +54,29 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
         let ki = ji.coupling().multiplier;
         for k in 0..ji.kind.nv() {
             let col = ji.idx_v + k;
-            let mut f = data.composite[i].apply(&ji.kind.column(k));
-            for kk in 0..ji.kind.nv() {
-                m[(ji.idx_v + kk, col)] += ki * ki * ji.kind.project(&f, kk);
-            }
+            let s = Motion::from_vector(&data.joint_axes_world.fixed_view::<6, 1>(0, ji.idx_tree_v + k).into_owned());
+            let f = data.composite[i].apply(&s).to_vector();
             let mut b = i;
-            while model.parents[b] != 0 {
-                f = data.parent_x_body[b].act_force(&f);
-                b = model.parents[b];
+            while b != 0 {
                 let jb = &model.joints[b];
                 let kb = jb.coupling().multiplier;
                 for kk in 0..jb.kind.nv() {
-                    let val = ki * kb * jb.kind.project(&f, kk);
-                    m[(jb.idx_v + kk, col)] += val;
-                    m[(col, jb.idx_v + kk)] += val;
+                    if b == i && kk > k {
+                        continue; // the diagonal block is filled from its lower triangle
+                    }
+                    let row = jb.idx_v + kk;
+                    let val = ki * kb * data.joint_axes_world.fixed_view::<6, 1>(0, jb.idx_tree_v + kk).dot(&f);
+                    m[(row, col)] += val;
+                    if b != i || kk != k {
+                        m[(col, row)] += val;
+                    }
                 }
+                b = model.parents[b];
             }
         }
         let p = model.parents[i];
         if p != 0 {
-            let ci = data.composite[i].transformed(&data.parent_x_body[i]);
+            let ci = data.composite[i];
             data.composite[p] += ci;
         }
     }

@@ -28,12 +28,19 @@ pub(crate) fn place_body(model: &Model, data: &mut Data, i: usize, q: &[f64]) {
 /// assert_eq!(data.world_x_frame[f].translation.x, 1.0);
 /// ```
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
+    body_placements(model, data, q)?;
+    update_frame_placements(model, data);
+    Ok(())
+}
+
+/// Places every body only (`data.parent_x_body`, `data.world_x_body`), not the frames: the
+/// cheaper part of [`forward_kinematics`] for inner loops.
+pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
     model.check_configuration(q)?;
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
         place_body(model, data, i, q);
     }
-    update_frame_placements(model, data);
     Ok(())
 }
 

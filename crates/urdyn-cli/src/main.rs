@@ -1,5 +1,6 @@
 //! `urdyn`: rigid-body dynamics of any URDF from the terminal.
 
+mod bench;
 mod closed_form;
 mod dynamics;
 mod error;
@@ -42,6 +43,8 @@ enum Command {
     Derive(closed_form::DeriveArgs),
     /// Compare the closed form with the recursive algorithms at random states.
     Compare(closed_form::CompareArgs),
+    /// Time every algorithm (median and min ns per call) on random states.
+    Bench(bench::BenchArgs),
 }
 
 fn main() {
@@ -54,6 +57,7 @@ fn main() {
         Command::Eval(a) => eval::run(&a),
         Command::Derive(a) => closed_form::run_derive(&a),
         Command::Compare(a) => closed_form::run_compare(&a),
+        Command::Bench(a) => bench::run(&a),
     };
     if let Err(e) = result {
         report(&e);

@@ -145,6 +145,14 @@ mod tests {
         let direct = i.transformed(&x).matrix();
         let congruence = x.act_inertia_matrix(&i.matrix());
         assert!((direct - congruence).norm() < 1e-13);
+        // The block formula for symmetric operators, on a general (articulated-like) one.
+        let mut g = i.matrix();
+        g[(0, 4)] += 0.3;
+        g[(4, 0)] += 0.3;
+        g[(2, 2)] += 0.7;
+        g[(1, 5)] -= 0.2;
+        g[(5, 1)] -= 0.2;
+        assert!((x.act_symmetric_inertia_matrix(&g) - x.act_inertia_matrix(&g)).norm() < 1e-12);
         let m = Motion::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(1.0, -2.0, 0.5));
         assert!((i.apply(&m).to_vector() - i.matrix() * m.to_vector()).norm() < 1e-14);
         assert!(

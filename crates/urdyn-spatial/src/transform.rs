@@ -160,6 +160,32 @@ impl Transform {
         x
     }
 
+    /// Expresses in `A` a **symmetric** 6×6 force-from-motion operator (an articulated-body
+    /// inertia) given in `B`, by 3×3 blocks: with `I_B = [[A, B], [Bᵀ, C]]`, `A' = R A Rᵀ`,
+    /// `B' = R B Rᵀ`, `C' = R C Rᵀ`, the result is `[[A', B' − A'[p]], [·, C' + [p]B' − B'ᵀ[p] − [p]A'[p]]]`.
+    /// Same value as [`Transform::act_inertia_matrix`] at a fraction of the cost.
+    pub fn act_symmetric_inertia_matrix(&self, i_b: &Matrix6<f64>) -> Matrix6<f64> {
+        let r = &self.rotation;
+        let rt = r.transpose();
+        let a: Matrix3<f64> = i_b.fixed_view::<3, 3>(0, 0).into_owned();
+        let b: Matrix3<f64> = i_b.fixed_view::<3, 3>(0, 3).into_owned();
+        let c: Matrix3<f64> = i_b.fixed_view::<3, 3>(3, 3).into_owned();
+        let a1 = r * a * rt;
+        let b1 = r * b * rt;
+        let c1 = r * c * rt;
+        let sp = crate::skew(&self.translation);
+        let a1p = a1 * sp;
+        let bl = b1 - a1p;
+        let pb = sp * b1;
+        let cl = c1 + pb + pb.transpose() - sp * a1p;
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a1);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&bl);
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&bl.transpose());
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&cl);
+        out
+    }
+
     /// Expresses in `A` a 6×6 force-from-motion operator (e.g. an articulated-body inertia)
     /// given in `B`: `I_A = ᴬX*_B · I_B · ᴮX_A`, with `ᴬX*_B = (ᴮX_A)ᵀ`.
     pub fn act_inertia_matrix(&self, i_b: &Matrix6<f64>) -> Matrix6<f64> {

@@ -1,0 +1,113 @@
+//! `urdyn bench`: a speed test in the spirit of MuJoCo's `testspeed`.
+//!
+//! Each algorithm runs on 64 seeded random states after a warm-up; the time of a batch of calls
+//! (cycling through the states) divided by its size gives ns per call; the median and minimum
+//! over the batches are reported. Every call includes urdyn's input checks.
+
+use crate::error::CliError;
+use crate::load::ModelArgs;
+use clap::Args;
+use serde_json::json;
+use std::hint::black_box;
+use std::time::Instant;
+use urdyn::{Data, JacobianConvention, Model, SplitMix64};
+
+/// Time every algorithm on random states.
+#[derive(Args, Debug)]
+#[command(after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base")]
+pub struct BenchArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Machine-readable output: {"robot", "nv", "results": {key: {"median_ns", "min_ns"}}}.
+    #[arg(long)]
+    pub json: bool,
+    /// Number of timed batches.
+    #[arg(long, default_value_t = 30)]
+    pub batches: usize,
+    /// Approximate wall time per batch, ms.
+    #[arg(long, default_value_t = 10.0)]
+    pub batch_ms: f64,
+    /// Seed of the random states.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+struct States {
+    q: Vec<Vec<f64>>,
+    v: Vec<Vec<f64>>,
+    a: Vec<Vec<f64>>,
+}
+
+fn states(model: &Model, seed: u64) -> States {
+    let mut r = SplitMix64(seed);
+    let mut s = States { q: vec![], v: vec![], a: vec![] };
+    for _ in 0..64 {
+        s.q.push(model.random_configuration(|| r.next_f64()));
+        s.v.push((0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect());
+        s.a.push((0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect());
+    }
+    s
+}
+
+/// Median and minimum ns per call of `f(state index)`.
+fn time(batches: usize, batch_ms: f64, mut f: impl FnMut(usize)) -> (f64, f64) {
+    // Warm-up and calibration.
+    let start = Instant::now();
+    let mut calls = 0usize;
+    while start.elapsed().as_secs_f64() < 0.02 || calls < 64 {
+        f(calls % 64);
+        calls += 1;
+    }
+    let per_call = start.elapsed().as_secs_f64() / calls as f64;
+    let n = ((batch_ms * 1e-3 / per_call) as usize).max(64);
+    let mut t: Vec<f64> = (0..batches)
+        .map(|_| {
+            let s = Instant::now();
+            for k in 0..n {
+                f(k % 64);
+            }
+            s.elapsed().as_secs_f64() * 1e9 / n as f64
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    (t[t.len() / 2], t[0])
+}
+
+pub fn run(args: &BenchArgs) -> Result<(), CliError> {
+    let model = args.model.load()?.model;
+    let st = states(&model, args.seed);
+    let mut data = Data::new(&model);
+    let frame = model.link_frame_id(&model.body_names[model.nbodies() - 1]).unwrap_or(0);
+    let tau: Vec<Vec<f64>> = (0..64).map(|k| urdyn::rnea(&model, &mut data, &st.q[k], &st.v[k], &st.a[k]).map(|t| t.as_slice().to_vec())).collect::<Result<_, _>>()?;
+    if model.nv > 0 {
+        urdyn::forward_dynamics(&model, &mut data, &st.q[0], &st.v[0], &tau[0]).map_err(|e| CliError::new(format!("cannot time forward dynamics: {e}")))?;
+    }
+    let d = &mut data;
+    let m = &model;
+    let (b, ms) = (args.batches.max(1), args.batch_ms);
+    let mut results: Vec<(&str, (f64, f64))> = Vec::new();
+    results.push(("fk", time(b, ms, |k| black_box(urdyn::body_placements(m, d, &st.q[k])).unwrap())));
+    results.push(("jacobian", time(b, ms, |k| black_box(urdyn::frame_jacobian(m, d, &st.q[k], frame, JacobianConvention::WorldAligned).map(|_| ())).unwrap())));
+    results.push(("rnea", time(b, ms, |k| black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap())));
+    results.push(("crba", time(b, ms, |k| black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap())));
+    results.push(("gravity", time(b, ms, |k| black_box(urdyn::gravity_torques(m, d, &st.q[k]).map(|_| ())).unwrap())));
+    results.push(("nle", time(b, ms, |k| black_box(urdyn::nonlinear_effects(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap())));
+    results.push(("coriolis", time(b, ms, |k| black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap())));
+    if model.nv > 0 {
+        results.push(("aba", time(b, ms, |k| black_box(urdyn::forward_dynamics(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ())).unwrap())));
+    }
+    if args.json {
+        let mut r = serde_json::Map::new();
+        for (k, (med, min)) in &results {
+            r.insert(k.to_string(), json!({"median_ns": med, "min_ns": min}));
+        }
+        println!("{}", serde_json::to_string_pretty(&json!({"robot": model.name, "nq": model.nq, "nv": model.nv, "results": r}))?);
+    } else {
+        println!("urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states", model.name, model.nq, model.nv, b, ms);
+        println!("  {:<10} {:>12} {:>12}", "algorithm", "median ns", "min ns");
+        for (k, (med, min)) in &results {
+            println!("  {:<10} {:>12.1} {:>12.1}", k, med, min);
+        }
+    }
+    Ok(())
+}
