@@ -19,10 +19,9 @@
 
 pub use urdyn_algorithms::*;
 pub use urdyn_model::{
-    SplitMix64,
     Axis, BuildOptions, Coupling, Data, DynamicsError, Frame, FrameKind, InputError, Joint,
     JointKind, JointLimits, JointSpec, JointType, LinkSpec, MimicMode, MimicSpec, Model,
-    ModelBuilder, ModelError,
+    ModelBuilder, ModelError, SplitMix64,
 };
 pub use urdyn_spatial as spatial;
 pub use urdyn_urdf::{Import, ImportReport, Position, UrdfError, model_from_file, model_from_str};

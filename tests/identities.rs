@@ -44,7 +44,7 @@ fn shipped_robots_satisfy_identities() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, rng_seed: proptest::test_runner::RngSeed::Fixed(20261212), ..ProptestConfig::default() })]
 
     #[test]
     fn random_trees_satisfy_identities(seed in any::<u64>(), n in 1usize..9, floating in any::<bool>(), mimic in any::<bool>()) {

@@ -182,12 +182,14 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
     assert_close("M qdd + h = RNEA", &(&m * &qdd_m + &h), &tau, exact, 1e-11);
     assert_close("C qd + g = h", &(&c * &qd_m + &g), &h, exact, 1e-11);
     let fd = col(urdyn::forward_dynamics(model, &mut data, q, qd, tau.as_slice()).unwrap());
-    let cond = {
+    let cond = if nv == 0 {
+        1.0
+    } else {
         let e = m.clone().symmetric_eigen().eigenvalues;
         let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), x| {
             (lo.min(*x), hi.max(*x))
         });
-        if nv == 0 { 1.0 } else { hi / lo }
+        hi / lo
     };
     assert_close(
         "ABA(q, qd, RNEA(q, qd, qdd)) = qdd",

@@ -24,37 +24,17 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pinenv import DEFAULT_VENV, ROOT, ensure_venv, robot_dir  # noqa: E402
+
 ATOL, RTOL = 1e-9, 1e-8
-
-
-def ensure_venv(venv):
-    py = os.path.join(venv, "bin", "python")
-    if os.path.abspath(sys.prefix) == os.path.abspath(venv):
-        return
-    if not os.path.exists(py):
-        subprocess.check_call([sys.executable, "-m", "venv", venv])
-    probe = subprocess.run([py, "-c", "import pinocchio"], capture_output=True)
-    if probe.returncode != 0:
-        subprocess.check_call([py, "-m", "pip", "install", "-q", "pin", "example-robot-data"])
-    os.execv(py, [py] + sys.argv)
-
-
-def robot_dir():
-    import pinocchio  # noqa: F401
-
-    cands = glob.glob(os.path.join(sys.prefix, "lib", "python*", "site-packages", "cmeel.prefix", "share", "example-robot-data", "robots"))
-    if not cands:
-        sys.exit("example-robot-data robots not found")
-    return cands[0]
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--urdyn", default=os.path.join(ROOT, "target", "release", "urdyn"))
     ap.add_argument("--states", type=int, default=4)
-    ap.add_argument("--venv", default=os.path.join(ROOT, ".venv-pinocchio"))
+    ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--only", default=None, help="substring filter on the URDF path")
     ap.add_argument("--verbose", action="store_true")
     args = ap.parse_args()

@@ -16,7 +16,7 @@ use crate::kinematics::place_body;
 use crate::rnea::rnea_core;
 use faer::dyn_stack::MemStack;
 use nalgebra::{DVector, Matrix3, Matrix6, Vector6};
-use urdyn_model::{Data, DynamicsError, Model};
+use urdyn_model::{Axis, Data, DynamicsError, JointKind, Model};
 use urdyn_spatial::{Force, Motion, Transform};
 
 /// Relative pivot below which a joint is considered to see no inertia.
@@ -130,13 +130,22 @@ pub fn aba<'d>(
         let nv = joint.kind.nv();
         let ia = data.articulated_inertia[i];
         let pa = data.bias_force[i];
-        let scale = ia.abs().max().max(f64::MIN_POSITIVE);
-        let singular = |pivot: f64| DynamicsError::Singular { joint: joint.name.clone(), pivot };
+        // Scale for the pivot test: the largest diagonal entry (an SPD matrix's largest entry).
+        let scale = (0..6).fold(f64::MIN_POSITIVE, |m, k| m.max(ia[(k, k)]));
+        let singular = |pivot: f64| DynamicsError::Singular {
+            joint: joint.name.clone(),
+            pivot,
+        };
         let p = model.parents[i];
         if nv == 1 {
             // 1-DoF joints (most of them): U is a vector and D a scalar.
             let s = joint.kind.column(0).to_vector();
-            let u = ia * s;
+            // U = Iᴬ S: a signed column of Iᴬ for a principal axis.
+            let u = match joint.kind {
+                JointKind::Revolute(Axis::Principal { index, sign }) => ia.column(index + 3) * sign,
+                JointKind::Prismatic(Axis::Principal { index, sign }) => ia.column(index) * sign,
+                _ => ia * s,
+            };
             let d = s.dot(&u);
             if d.is_nan() || d <= PIVOT_TOLERANCE * scale {
                 return Err(singular(d));
@@ -147,7 +156,8 @@ pub fn aba<'d>(
             data.u_vector[i][0] = uu;
             if p != 0 {
                 let iam = ia - u * (u.transpose() / d);
-                let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + u * (uu / d);
+                let pam =
+                    pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + u * (uu / d);
                 let x = data.parent_x_body[i];
                 data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
                 let fp = x.act_force(&Force::from_vector(&pam));
@@ -169,12 +179,17 @@ pub fn aba<'d>(
         }
         let dinv = if nv == 3 {
             let d3: Matrix3<f64> = d.fixed_view::<3, 3>(0, 0).into_owned();
-            let inv = d3.cholesky().ok_or_else(|| singular(d3.determinant()))?.inverse();
+            let inv = d3
+                .cholesky()
+                .ok_or_else(|| singular(d3.determinant()))?
+                .inverse();
             let mut m = Matrix6::zeros();
             m.fixed_view_mut::<3, 3>(0, 0).copy_from(&inv);
             m
         } else {
-            d.cholesky().ok_or_else(|| singular(d.determinant()))?.inverse()
+            d.cholesky()
+                .ok_or_else(|| singular(d.determinant()))?
+                .inverse()
         };
         data.u_matrix[i] = u;
         data.d_inverse[i] = dinv;
@@ -197,7 +212,8 @@ pub fn aba<'d>(
             + data.bias_acceleration[i];
         let av = a.to_vector();
         if nv == 1 {
-            let qdd = data.d_inverse[i][(0, 0)] * (data.u_vector[i][0] - data.u_matrix[i].column(0).dot(&av));
+            let qdd = data.d_inverse[i][(0, 0)]
+                * (data.u_vector[i][0] - data.u_matrix[i].column(0).dot(&av));
             data.qdd[joint.idx_v] = qdd;
             data.a[i] = a + joint.kind.column(0) * qdd;
             continue;

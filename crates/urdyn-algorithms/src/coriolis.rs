@@ -17,17 +17,30 @@
 use crate::kinematics::place_body;
 use nalgebra::{DMatrix, Matrix6, Vector6};
 use urdyn_model::{Data, InputError, Model};
-use urdyn_spatial::{Force, Motion, Transform, skew};
+use urdyn_spatial::{Motion, SpatialInertia, Transform, skew};
 
-/// `(f ×̄*)`: the 6×6 matrix with `(f×̄*) v = v ×* f` for motion `v = [v; ω]`.
-fn force_bar_matrix(f: &Force) -> Matrix6<f64> {
-    let mut m = Matrix6::zeros();
-    let fl = -skew(&f.linear);
-    m.fixed_view_mut::<3, 3>(0, 3).copy_from(&fl);
-    m.fixed_view_mut::<3, 3>(3, 0).copy_from(&fl);
-    m.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&(-skew(&f.angular)));
-    m
+/// The body Coriolis matrix `B = ½[(v×*) I − I (v×ₘ) + (I v)×̄*]` of inertia `I` (world
+/// frame) moving with `v`, assembled by 3×3 blocks. With `I = [[m 1, −[h]], [[h], Ī]]`,
+/// `W = [ω]`, `V = [v]`, `H = [h]` and `I v = [f; n]`:
+/// `B₁₁ = 0`, `B₁₂ = ½(HW − WH − mV − [f])`, `B₂₁ = ½(mV + WH − HW − [f])`,
+/// `B₂₂ = ½(WĪ − ĪW − VH − HV − [n])`.
+fn body_coriolis_matrix(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
+    let w = skew(&v.angular);
+    let vl = skew(&v.linear);
+    let h = skew(&inertia.first_moment);
+    let f = inertia.apply(v);
+    let (wh, hw) = (w * h, h * w);
+    let mv = vl * inertia.mass;
+    let fl = skew(&f.linear);
+    let b12 = (hw - wh - mv - fl) * 0.5;
+    let b21 = (mv + wh - hw - fl) * 0.5;
+    let ib = &inertia.rotational;
+    let b22 = (w * ib - ib * w - vl * h - h * vl - skew(&f.angular)) * 0.5;
+    let mut b = Matrix6::zeros();
+    b.fixed_view_mut::<3, 3>(0, 3).copy_from(&b12);
+    b.fixed_view_mut::<3, 3>(3, 0).copy_from(&b21);
+    b.fixed_view_mut::<3, 3>(3, 3).copy_from(&b22);
+    b
 }
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
@@ -61,25 +74,22 @@ pub fn coriolis_matrix<'d>(
                 .set_column(joint.idx_tree_v + k, &vw.cross(&s).to_vector());
         }
         let ow = model.inertias[i].transformed(&oxi);
-        let im = ow.matrix();
         data.composite[i] = ow;
-        data.u_matrix[i] = 0.5
-            * (vw.cross_force_matrix() * im - im * vw.cross_matrix()
-                + force_bar_matrix(&ow.apply(&vw)));
+        data.u_matrix[i] = body_coriolis_matrix(&ow, &vw);
     }
     let c = &mut data.coriolis;
     c.fill(0.0);
     for i in (1..model.nbodies()).rev() {
         let ji = &model.joints[i];
         let ki = ji.coupling().multiplier;
-        let ic = data.composite[i].matrix();
+        let ic = data.composite[i];
         let bc = data.u_matrix[i];
         for k in 0..ji.kind.nv() {
             let t = ji.idx_tree_v + k;
             let s: Vector6<f64> = data.joint_axes_world.column(t).into_owned();
             let sd: Vector6<f64> = data.joint_axes_world_dot.column(t).into_owned();
-            let f1 = ic * sd + bc * s;
-            let f2 = ic * s;
+            let f1 = ic.apply(&Motion::from_vector(&sd)).to_vector() + bc * s;
+            let f2 = ic.apply(&Motion::from_vector(&s)).to_vector();
             let f3 = bc.transpose() * s;
             let col = ji.idx_v + k;
             let mut b = i;

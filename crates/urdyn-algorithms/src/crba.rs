@@ -43,9 +43,14 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
         let oxi = data.world_x_body[i];
         for k in 0..joint.kind.nv() {
             let s = oxi.act_motion(&joint.kind.column(k));
-            data.joint_axes_world.set_column(joint.idx_tree_v + k, &s.to_vector());
+            data.joint_axes_world
+                .set_column(joint.idx_tree_v + k, &s.to_vector());
         }
         data.composite[i] = model.inertias[i].transformed(&oxi);
+    }
+    if !model.has_mimic() {
+        crba_backward_independent(model, data);
+        return;
     }
     let m = &mut data.mass_matrix;
     m.fill(0.0);
@@ -54,7 +59,12 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
         let ki = ji.coupling().multiplier;
         for k in 0..ji.kind.nv() {
             let col = ji.idx_v + k;
-            let s = Motion::from_vector(&data.joint_axes_world.fixed_view::<6, 1>(0, ji.idx_tree_v + k).into_owned());
+            let s = Motion::from_vector(
+                &data
+                    .joint_axes_world
+                    .fixed_view::<6, 1>(0, ji.idx_tree_v + k)
+                    .into_owned(),
+            );
             let f = data.composite[i].apply(&s).to_vector();
             let mut b = i;
             while b != 0 {
@@ -65,11 +75,58 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
                         continue; // the diagonal block is filled from its lower triangle
                     }
                     let row = jb.idx_v + kk;
-                    let val = ki * kb * data.joint_axes_world.fixed_view::<6, 1>(0, jb.idx_tree_v + kk).dot(&f);
+                    let val = ki
+                        * kb
+                        * data
+                            .joint_axes_world
+                            .fixed_view::<6, 1>(0, jb.idx_tree_v + kk)
+                            .dot(&f);
                     m[(row, col)] += val;
                     if b != i || kk != k {
                         m[(col, row)] += val;
                     }
+                }
+                b = model.parents[b];
+            }
+        }
+        let p = model.parents[i];
+        if p != 0 {
+            let ci = data.composite[i];
+            data.composite[p] += ci;
+        }
+    }
+}
+
+/// The backward pass without mimic joints: every entry on a support path is assigned exactly
+/// once (no multipliers, no accumulation); structurally zero entries are cleared.
+fn crba_backward_independent(model: &Model, data: &mut Data) {
+    let nv = model.nv;
+    let m = &mut data.mass_matrix;
+    m.fill(0.0);
+    let ms = m.as_mut_slice(); // column-major nv × nv
+    for i in (1..model.nbodies()).rev() {
+        let ji = &model.joints[i];
+        for k in 0..ji.kind.nv() {
+            let col = ji.idx_v + k;
+            let s = Motion::from_vector(
+                &data
+                    .joint_axes_world
+                    .fixed_view::<6, 1>(0, ji.idx_tree_v + k)
+                    .into_owned(),
+            );
+            let f = data.composite[i].apply(&s).to_vector();
+            let mut b = i;
+            while b != 0 {
+                let jb = &model.joints[b];
+                let kk_end = if b == i { k + 1 } else { jb.kind.nv() };
+                for kk in 0..kk_end {
+                    let row = jb.idx_v + kk;
+                    let val = data
+                        .joint_axes_world
+                        .fixed_view::<6, 1>(0, jb.idx_tree_v + kk)
+                        .dot(&f);
+                    ms[col * nv + row] = val;
+                    ms[row * nv + col] = val;
                 }
                 b = model.parents[b];
             }

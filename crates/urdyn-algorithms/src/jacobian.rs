@@ -93,8 +93,11 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
     Ok(&data.jacobian)
 }
 
-/// The Jacobian of frame `frame` in `convention` at configuration `q` (length nq).
-/// Runs [`compute_joint_jacobians`] (so all placements in `data` are updated too).
+/// The Jacobian of frame `frame` in `convention` at configuration `q` (length nq), written
+/// to and returned as `data.jacobian`. Places only the bodies that support the frame (the
+/// other placements in `data` are left as they were) and this frame. To get the Jacobians of many
+/// frames at one `q`, call [`compute_joint_jacobians`] once and then
+/// [`frame_jacobian_from_joint_jacobians`] per frame.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
@@ -117,11 +120,48 @@ pub fn frame_jacobian<'d>(
     frame: usize,
     convention: JacobianConvention,
 ) -> Result<&'d Matrix6xX<f64>, InputError> {
-    if frame >= model.frames.len() {
-        return Err(InputError::FrameIndex(frame));
+    let fr = model
+        .frames
+        .get(frame)
+        .ok_or(InputError::FrameIndex(frame))?;
+    model.check_configuration(q)?;
+    // Place only the bodies that support the frame, root first.
+    data.body_scratch.clear();
+    let mut b = fr.body;
+    while b != 0 {
+        data.body_scratch.push(b);
+        b = model.parents[b];
     }
-    compute_joint_jacobians(model, data, q)?;
-    frame_jacobian_from_joint_jacobians(model, data, frame, convention)
+    data.world_x_body[0] = Transform::identity();
+    for k in (0..data.body_scratch.len()).rev() {
+        let body = data.body_scratch[k];
+        place_body(model, data, body, q);
+    }
+    let oxf = data.world_x_body[fr.body] * fr.placement;
+    data.world_x_frame[frame] = oxf;
+    data.jacobian.fill(0.0);
+    // Only the joints that support the frame contribute.
+    let mut b = fr.body;
+    while b != 0 {
+        let joint = &model.joints[b];
+        let k_mult = joint.coupling().multiplier;
+        let oxb = data.world_x_body[b];
+        for k in 0..joint.kind.nv() {
+            let col = oxb.act_motion(&joint.kind.column(k));
+            let c = match convention {
+                JacobianConvention::World => col,
+                JacobianConvention::Local => oxf.inv_act_motion(&col),
+                JacobianConvention::WorldAligned => Motion::new(
+                    col.linear + col.angular.cross(&oxf.translation),
+                    col.angular,
+                ),
+            };
+            let mut target = data.jacobian.column_mut(joint.idx_v + k);
+            target += c.to_vector() * k_mult;
+        }
+        b = model.parents[b];
+    }
+    Ok(&data.jacobian)
 }
 
 /// The planar task Jacobian `[ẋ, ẏ, φ̇] = J q̇` of frame `frame` for a model that moves in the
@@ -137,7 +177,10 @@ pub fn planar_jacobian(
     q: &[f64],
     frame: usize,
 ) -> Result<Matrix3xX<f64>, InputError> {
-    frame_jacobian(model, data, q, frame, JacobianConvention::World)?;
+    if frame >= model.frames.len() {
+        return Err(InputError::FrameIndex(frame));
+    }
+    compute_joint_jacobians(model, data, q)?;
     let tol = 1e-9;
     for i in 1..model.nbodies() {
         let joint = &model.joints[i];

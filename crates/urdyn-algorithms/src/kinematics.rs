@@ -9,7 +9,7 @@ pub(crate) fn place_body(model: &Model, data: &mut Data, i: usize, q: &[f64]) {
     let joint = &model.joints[i];
     let mut buf = [0.0; 7];
     let qi = joint.joint_q(q, &mut buf);
-    let x = joint.placement * joint.kind.transform(qi);
+    let x = joint.kind.placed_transform(&joint.placement, qi);
     data.parent_x_body[i] = x;
     data.world_x_body[i] = data.world_x_body[model.parents[i]] * x;
 }

@@ -35,6 +35,8 @@ pub use jacobian::{
     JacobianConvention, compute_joint_jacobians, frame_jacobian,
     frame_jacobian_from_joint_jacobians, planar_jacobian,
 };
-pub use kinematics::{body_placements, forward_kinematics, frame_placement, update_frame_placements};
+pub use kinematics::{
+    body_placements, forward_kinematics, frame_placement, update_frame_placements,
+};
 pub use rnea::{nonlinear_effects, rnea};
 pub use urdyn_model::{Data, DynamicsError, InputError, Model};

@@ -14,7 +14,9 @@ use urdyn::{Data, JacobianConvention, Model, SplitMix64};
 
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
-#[command(after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base")]
+#[command(
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base"
+)]
 pub struct BenchArgs {
     #[command(flatten)]
     pub model: ModelArgs,
@@ -40,7 +42,11 @@ struct States {
 
 fn states(model: &Model, seed: u64) -> States {
     let mut r = SplitMix64(seed);
-    let mut s = States { q: vec![], v: vec![], a: vec![] };
+    let mut s = States {
+        q: vec![],
+        v: vec![],
+        a: vec![],
+    };
     for _ in 0..64 {
         s.q.push(model.random_configuration(|| r.next_f64()));
         s.v.push((0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect());
@@ -77,33 +83,94 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let model = args.model.load()?.model;
     let st = states(&model, args.seed);
     let mut data = Data::new(&model);
-    let frame = model.link_frame_id(&model.body_names[model.nbodies() - 1]).unwrap_or(0);
-    let tau: Vec<Vec<f64>> = (0..64).map(|k| urdyn::rnea(&model, &mut data, &st.q[k], &st.v[k], &st.a[k]).map(|t| t.as_slice().to_vec())).collect::<Result<_, _>>()?;
+    let frame = model
+        .link_frame_id(&model.body_names[model.nbodies() - 1])
+        .unwrap_or(0);
+    let tau: Vec<Vec<f64>> = (0..64)
+        .map(|k| {
+            urdyn::rnea(&model, &mut data, &st.q[k], &st.v[k], &st.a[k])
+                .map(|t| t.as_slice().to_vec())
+        })
+        .collect::<Result<_, _>>()?;
     if model.nv > 0 {
-        urdyn::forward_dynamics(&model, &mut data, &st.q[0], &st.v[0], &tau[0]).map_err(|e| CliError::new(format!("cannot time forward dynamics: {e}")))?;
+        urdyn::forward_dynamics(&model, &mut data, &st.q[0], &st.v[0], &tau[0])
+            .map_err(|e| CliError::new(format!("cannot time forward dynamics: {e}")))?;
     }
     let d = &mut data;
     let m = &model;
     let (b, ms) = (args.batches.max(1), args.batch_ms);
     let mut results: Vec<(&str, (f64, f64))> = Vec::new();
-    results.push(("fk", time(b, ms, |k| black_box(urdyn::body_placements(m, d, &st.q[k])).unwrap())));
-    results.push(("jacobian", time(b, ms, |k| black_box(urdyn::frame_jacobian(m, d, &st.q[k], frame, JacobianConvention::WorldAligned).map(|_| ())).unwrap())));
-    results.push(("rnea", time(b, ms, |k| black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap())));
-    results.push(("crba", time(b, ms, |k| black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap())));
-    results.push(("gravity", time(b, ms, |k| black_box(urdyn::gravity_torques(m, d, &st.q[k]).map(|_| ())).unwrap())));
-    results.push(("nle", time(b, ms, |k| black_box(urdyn::nonlinear_effects(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap())));
-    results.push(("coriolis", time(b, ms, |k| black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap())));
+    results.push((
+        "fk",
+        time(b, ms, |k| {
+            black_box(urdyn::body_placements(m, d, &st.q[k])).unwrap()
+        }),
+    ));
+    results.push((
+        "jacobian",
+        time(b, ms, |k| {
+            black_box(
+                urdyn::frame_jacobian(m, d, &st.q[k], frame, JacobianConvention::WorldAligned)
+                    .map(|_| ()),
+            )
+            .unwrap()
+        }),
+    ));
+    results.push((
+        "rnea",
+        time(b, ms, |k| {
+            black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
+        }),
+    ));
+    results.push((
+        "crba",
+        time(b, ms, |k| {
+            black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap()
+        }),
+    ));
+    results.push((
+        "gravity",
+        time(b, ms, |k| {
+            black_box(urdyn::gravity_torques(m, d, &st.q[k]).map(|_| ())).unwrap()
+        }),
+    ));
+    results.push((
+        "nle",
+        time(b, ms, |k| {
+            black_box(urdyn::nonlinear_effects(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
+        }),
+    ));
+    results.push((
+        "coriolis",
+        time(b, ms, |k| {
+            black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
+        }),
+    ));
     if model.nv > 0 {
-        results.push(("aba", time(b, ms, |k| black_box(urdyn::forward_dynamics(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ())).unwrap())));
+        results.push((
+            "aba",
+            time(b, ms, |k| {
+                black_box(urdyn::forward_dynamics(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
+                    .unwrap()
+            }),
+        ));
     }
     if args.json {
         let mut r = serde_json::Map::new();
         for (k, (med, min)) in &results {
             r.insert(k.to_string(), json!({"median_ns": med, "min_ns": min}));
         }
-        println!("{}", serde_json::to_string_pretty(&json!({"robot": model.name, "nq": model.nq, "nv": model.nv, "results": r}))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &json!({"robot": model.name, "nq": model.nq, "nv": model.nv, "results": r})
+            )?
+        );
     } else {
-        println!("urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states", model.name, model.nq, model.nv, b, ms);
+        println!(
+            "urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states",
+            model.name, model.nq, model.nv, b, ms
+        );
         println!("  {:<10} {:>12} {:>12}", "algorithm", "median ns", "min ns");
         for (k, (med, min)) in &results {
             println!("  {:<10} {:>12.1} {:>12.1}", k, med, min);

@@ -68,6 +68,8 @@ pub struct Data {
     pub scratch_v: faer::Mat<f64>,
     /// Workspace for dense factorizations.
     pub stack: MemBuffer,
+    /// Scratch list of bodies (a support path), capacity nbodies.
+    pub body_scratch: Vec<usize>,
 }
 
 impl Data {
@@ -117,6 +119,7 @@ impl Data {
             factor: faer::Mat::zeros(nv, nv),
             scratch_v: faer::Mat::zeros(nv, 1),
             stack: MemBuffer::new(req),
+            body_scratch: Vec::with_capacity(nb),
         }
     }
 }

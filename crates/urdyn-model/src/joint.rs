@@ -150,6 +150,34 @@ impl JointKind {
         }
     }
 
+    /// `placement · X_J(q)`: the body frame in the parent body frame, with the product
+    /// specialised for principal axes (a rotation about a frame axis mixes two columns only).
+    #[inline]
+    pub fn placed_transform(&self, placement: &Transform, q: &[f64]) -> Transform {
+        match self {
+            JointKind::Revolute(Axis::Principal { index, sign }) => {
+                let (s, c) = (sign * q[0]).sin_cos();
+                let r = &placement.rotation;
+                let (c0, c1, c2) = (
+                    r.column(0).into_owned(),
+                    r.column(1).into_owned(),
+                    r.column(2).into_owned(),
+                );
+                let (n0, n1, n2) = match index {
+                    0 => (c0, c1 * c + c2 * s, c2 * c - c1 * s),
+                    1 => (c0 * c - c2 * s, c1, c0 * s + c2 * c),
+                    _ => (c0 * c + c1 * s, c1 * c - c0 * s, c2),
+                };
+                Transform::new(Matrix3::from_columns(&[n0, n1, n2]), placement.translation)
+            }
+            JointKind::Prismatic(Axis::Principal { index, sign }) => Transform::new(
+                placement.rotation,
+                placement.translation + placement.rotation.column(*index) * (sign * q[0]),
+            ),
+            _ => *placement * self.transform(q),
+        }
+    }
+
     /// `S · v` for the joint's own velocity coordinates `v` (length `nv`), in the child frame.
     #[inline]
     pub fn motion(&self, v: &[f64]) -> Motion {
@@ -325,6 +353,29 @@ impl Joint {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn placed_transform_matches_the_product() {
+        let placement = Transform::new(
+            urdyn_spatial::rpy_to_matrix(0.3, -0.2, 1.1),
+            Vector3::new(0.1, 0.2, -0.3),
+        );
+        for index in 0..3 {
+            for sign in [1.0, -1.0] {
+                for kind in [
+                    JointKind::Revolute(Axis::Principal { index, sign }),
+                    JointKind::Prismatic(Axis::Principal { index, sign }),
+                ] {
+                    let fast = kind.placed_transform(&placement, &[0.7]);
+                    let slow = placement * kind.transform(&[0.7]);
+                    assert!(
+                        (fast.rotation - slow.rotation).norm() < 1e-15
+                            && (fast.translation - slow.translation).norm() < 1e-15
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn principal_axes_match_general_rotations() {

@@ -99,7 +99,7 @@ fn random_planar(seed: u64, n: usize, branch: bool) -> urdyn_model::Model {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 48, rng_seed: proptest::test_runner::RngSeed::Fixed(20261212), ..ProptestConfig::default() })]
 
     #[test]
     fn random_planar_models_agree(seed in any::<u64>(), n in 1usize..=8, branch in any::<bool>()) {

@@ -85,13 +85,13 @@ impl SpatialInertia {
         let r = &a_x_b.rotation;
         let p = &a_x_b.translation;
         let hu = r * self.first_moment;
-        let sp = skew(p);
-        let shu = skew(&hu);
+        // [u][p] + [p][u] + m[p]² = p uᵀ + u pᵀ − 2(u·p) 1 + m (p pᵀ − (p·p) 1), u = R h.
+        let shift = p * hu.transpose() + hu * p.transpose() + p * p.transpose() * self.mass
+            - Matrix3::identity() * (2.0 * hu.dot(p) + self.mass * p.dot(p));
         SpatialInertia {
             mass: self.mass,
             first_moment: hu + p * self.mass,
-            rotational: r * self.rotational * r.transpose()
-                - (shu * sp + sp * shu + sp * sp * self.mass),
+            rotational: r * self.rotational * r.transpose() - shift,
         }
     }
 

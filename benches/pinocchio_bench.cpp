@@ -1,0 +1,77 @@
+// Times Pinocchio's algorithms the way `urdyn bench` times urdyn's, so the two can be compared
+// in one run: 64 random states, a warm-up, batches of ~10 ms, median and min ns per call.
+// Built by benches/compare_pinocchio.py against the pip-installed Pinocchio (and Debian's
+// Eigen), -O3 -DNDEBUG. Prints one JSON object in `urdyn bench --json`'s shape.
+#include <chrono>
+#include <cstdio>
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/algorithm/model.hpp>
+#include <pinocchio/multibody.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+using namespace pinocchio;
+
+template <typename F> static std::pair<double, double> time_it(F&& f, int batches, double batch_ms) {
+  using clk = std::chrono::steady_clock;
+  auto start = clk::now();
+  long calls = 0;
+  while (std::chrono::duration<double>(clk::now() - start).count() < 0.02 || calls < 64) { f(calls % 64); ++calls; }
+  double per_call = std::chrono::duration<double>(clk::now() - start).count() / calls;
+  long n = std::max<long>(64, (long)(batch_ms * 1e-3 / per_call));
+  std::vector<double> t;
+  for (int b = 0; b < batches; ++b) {
+    auto s = clk::now();
+    for (long k = 0; k < n; ++k) f(k % 64);
+    t.push_back(std::chrono::duration<double>(clk::now() - s).count() * 1e9 / n);
+  }
+  std::sort(t.begin(), t.end());
+  return {t[t.size() / 2], t[0]};
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) { std::fprintf(stderr, "usage: %s ROBOT.urdf [batches] [batch_ms]\n", argv[0]); return 2; }
+  int batches = argc > 2 ? std::atoi(argv[2]) : 30;
+  double batch_ms = argc > 3 ? std::atof(argv[3]) : 10.0;
+  Model model;
+  pinocchio::urdf::buildModel(argv[1], model);
+  Data data(model);
+  std::srand(1);
+  std::vector<Eigen::VectorXd> qs, vs, as, taus;
+  for (int k = 0; k < 64; ++k) {
+    qs.push_back(randomConfiguration(model, -M_PI * Eigen::VectorXd::Ones(model.nq), M_PI * Eigen::VectorXd::Ones(model.nq)));
+    vs.push_back(Eigen::VectorXd::Random(model.nv));
+    as.push_back(Eigen::VectorXd::Random(model.nv));
+    taus.push_back(rnea(model, data, qs.back(), vs.back(), as.back()));
+  }
+  // The child link of the last moving joint.
+  FrameIndex frame = 0;
+  for (FrameIndex f = 0; f < (FrameIndex)model.nframes; ++f)
+    if (model.frames[f].type == BODY && model.frames[f].parentJoint == (JointIndex)(model.njoints - 1)) { frame = f; break; }
+  Data::Matrix6x J(6, model.nv);
+  std::vector<std::pair<std::string, std::pair<double, double>>> r;
+  r.push_back({"fk", time_it([&](int k) { forwardKinematics(model, data, qs[k]); }, batches, batch_ms)});
+  r.push_back({"jacobian", time_it([&](int k) { J.setZero(); computeFrameJacobian(model, data, qs[k], frame, LOCAL_WORLD_ALIGNED, J); }, batches, batch_ms)});
+  r.push_back({"rnea", time_it([&](int k) { rnea(model, data, qs[k], vs[k], as[k]); }, batches, batch_ms)});
+  r.push_back({"crba", time_it([&](int k) { crba(model, data, qs[k], Convention::WORLD); data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>(); }, batches, batch_ms)});
+  r.push_back({"gravity", time_it([&](int k) { computeGeneralizedGravity(model, data, qs[k]); }, batches, batch_ms)});
+  r.push_back({"nle", time_it([&](int k) { nonLinearEffects(model, data, qs[k], vs[k]); }, batches, batch_ms)});
+  r.push_back({"coriolis", time_it([&](int k) { computeCoriolisMatrix(model, data, qs[k], vs[k]); }, batches, batch_ms)});
+  auto aba_local = time_it([&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::LOCAL); }, batches, batch_ms);
+  auto aba_world = time_it([&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::WORLD); }, batches, batch_ms);
+  r.push_back({"aba", aba_local.first < aba_world.first ? aba_local : aba_world});
+  std::printf("{\"robot\": \"%s\", \"nv\": %d, \"results\": {", model.name.c_str(), model.nv);
+  for (size_t i = 0; i < r.size(); ++i)
+    std::printf("%s\"%s\": {\"median_ns\": %.1f, \"min_ns\": %.1f}", i ? ", " : "", r[i].first.c_str(), r[i].second.first, r[i].second.second);
+  std::printf("}}\n");
+  return 0;
+}

@@ -1,0 +1,33 @@
+"""Shared by the Pinocchio scripts: a venv with `pin` and `example-robot-data`, and where the
+example-robot-data URDFs are."""
+import glob
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEFAULT_VENV = os.path.join(ROOT, ".venv-pinocchio")
+
+
+def ensure_venv(venv):
+    """Re-runs the calling script inside `venv`, creating it and installing pin if needed."""
+    py = os.path.join(venv, "bin", "python")
+    if os.path.abspath(sys.prefix) == os.path.abspath(venv):
+        return
+    if not os.path.exists(py):
+        subprocess.check_call([sys.executable, "-m", "venv", venv])
+    probe = subprocess.run([py, "-c", "import pinocchio"], capture_output=True)
+    if probe.returncode != 0:
+        subprocess.check_call([py, "-m", "pip", "install", "-q", "pin", "example-robot-data"])
+    os.execv(py, [py] + sys.argv)
+
+
+def cmeel_prefix():
+    cands = glob.glob(os.path.join(sys.prefix, "lib", "python*", "site-packages", "cmeel.prefix"))
+    if not cands:
+        sys.exit("the cmeel prefix of pin is not installed in this venv")
+    return cands[0]
+
+
+def robot_dir():
+    return os.path.join(cmeel_prefix(), "share", "example-robot-data", "robots")
