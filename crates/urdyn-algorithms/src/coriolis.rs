@@ -78,7 +78,7 @@ pub fn coriolis_matrix<'d>(
         data.u_matrix[i] = body_coriolis_matrix(&ow, &vw);
     }
     let c = &mut data.coriolis;
-    c.fill(0.0);
+    c.as_mut_slice().fill(0.0);
     for i in (1..model.nbodies()).rev() {
         let ji = &model.joints[i];
         let ki = ji.coupling().multiplier;

@@ -53,7 +53,7 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
         return;
     }
     let m = &mut data.mass_matrix;
-    m.fill(0.0);
+    m.as_mut_slice().fill(0.0);
     for i in (1..model.nbodies()).rev() {
         let ji = &model.joints[i];
         let ki = ji.coupling().multiplier;
@@ -98,12 +98,12 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
 }
 
 /// The backward pass without mimic joints: every entry on a support path is assigned exactly
-/// once (no multipliers, no accumulation); structurally zero entries are cleared.
+/// once (no multipliers, no accumulation).
 fn crba_backward_independent(model: &Model, data: &mut Data) {
     let nv = model.nv;
-    let m = &mut data.mass_matrix;
-    m.fill(0.0);
-    let ms = m.as_mut_slice(); // column-major nv × nv
+    // Entries off every support path are structurally zero: they are never written here and
+    // stay 0 from `Data::new` (as in Pinocchio), so M is not cleared on every call.
+    let ms = data.mass_matrix.as_mut_slice(); // column-major nv × nv
     for i in (1..model.nbodies()).rev() {
         let ji = &model.joints[i];
         for k in 0..ji.kind.nv() {

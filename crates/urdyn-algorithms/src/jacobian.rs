@@ -64,7 +64,7 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
         .frames
         .get(frame)
         .ok_or(InputError::FrameIndex(frame))?;
-    data.jacobian.fill(0.0);
+    data.jacobian.as_mut_slice().fill(0.0);
     let oxf = data.world_x_frame[frame];
     let mut b = fr.body;
     while b != 0 {
@@ -139,7 +139,7 @@ pub fn frame_jacobian<'d>(
     }
     let oxf = data.world_x_body[fr.body] * fr.placement;
     data.world_x_frame[frame] = oxf;
-    data.jacobian.fill(0.0);
+    data.jacobian.as_mut_slice().fill(0.0);
     // Only the joints that support the frame contribute.
     let mut b = fr.body;
     while b != 0 {

@@ -50,7 +50,7 @@ pub(crate) fn rnea_core(
 
 /// Backward pass: `τ = Sᵀ f` into `data.tau`, accumulating forces towards the root.
 pub(crate) fn project_forces(model: &Model, data: &mut Data) {
-    data.tau.fill(0.0);
+    data.tau.as_mut_slice().fill(0.0);
     for i in (1..model.nbodies()).rev() {
         let joint = &model.joints[i];
         let m = joint.coupling().multiplier;

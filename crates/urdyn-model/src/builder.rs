@@ -495,7 +495,13 @@ impl ModelBuilder {
             }
         }
 
+        let quaternion_indices = coordinate_bodies
+            .iter()
+            .filter(|&&b| joints[b].kind == JointKind::Floating)
+            .map(|&b| joints[b].idx_q + 3)
+            .collect();
         Ok(Model {
+            quaternion_indices,
             name: self.name.clone(),
             nq,
             nv,

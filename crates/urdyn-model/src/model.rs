@@ -103,6 +103,8 @@ pub struct Model {
     pub floating_base: bool,
     /// Name of the URDF root link.
     pub root_link: String,
+    /// Index in `q` of the quaternion `[qx, qy, qz, qw]` of every floating joint.
+    pub quaternion_indices: Vec<usize>,
 }
 
 impl Model {
@@ -183,16 +185,14 @@ impl Model {
     /// a norm within 1e-3 of 1 (they are normalised where used).
     pub fn check_configuration(&self, q: &[f64]) -> Result<(), InputError> {
         check_vector("q", q, self.nq)?;
-        for j in &self.joints[1..] {
-            if j.kind == JointKind::Floating && j.mimic.is_none() {
-                let quat = &q[j.idx_q + 3..j.idx_q + 7];
-                let norm = quat.iter().map(|x| x * x).sum::<f64>().sqrt();
-                if (norm - 1.0).abs() > 1e-3 {
-                    return Err(InputError::Quaternion {
-                        joint: j.name.clone(),
-                        norm,
-                    });
-                }
+        for &iq in &self.quaternion_indices {
+            let norm = q[iq..iq + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+            if (norm - 1.0).abs() > 1e-3 {
+                let joint = self.joints[1..]
+                    .iter()
+                    .find(|j| j.idx_q + 3 == iq && j.kind == JointKind::Floating)
+                    .map_or_else(String::new, |j| j.name.clone());
+                return Err(InputError::Quaternion { joint, norm });
             }
         }
         Ok(())

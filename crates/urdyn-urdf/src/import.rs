@@ -57,9 +57,9 @@ fn axis(j: &urdf_rs::Joint) -> Vector3<f64> {
 }
 
 /// Finds where the element a model error names was defined.
-fn locate(scan: &Scan, e: &ModelError) -> Option<Position> {
-    let joint = |n: &str| scan.joints.get(n).map(|j| j.position);
-    let link = |n: &str| scan.links.get(n).map(|l| l.position);
+fn locate(scan: &Scan, text: &str, e: &ModelError) -> Option<Position> {
+    let joint = |n: &str| scan.joints.get(n).map(|j| scan.position(text, j.offset));
+    let link = |n: &str| scan.links.get(n).map(|l| scan.position(text, l.offset));
     match e {
         ModelError::DuplicateLink(l) | ModelError::Cycle(l) => link(l),
         ModelError::DuplicateJoint(j) | ModelError::BadAxis(j) | ModelError::MimicCycle(j) => {
@@ -136,7 +136,10 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
             U::Floating => JointType::Floating,
             U::Spherical => {
                 return Err(UrdfError::Model {
-                    position: scan.joints.get(&j.name).map(|i| i.position),
+                    position: scan
+                        .joints
+                        .get(&j.name)
+                        .map(|i| scan.position(text, i.offset)),
                     source: ModelError::Unsupported {
                         joint: j.name.clone(),
                         reason: "spherical joints are not part of URDF and not supported".into(),
@@ -183,7 +186,7 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
         });
     }
     let model = builder.build(options).map_err(|source| UrdfError::Model {
-        position: locate(&scan, &source),
+        position: locate(&scan, text, &source),
         source,
     })?;
     report.ignored.splice(0..0, scan.ignored.iter().cloned());

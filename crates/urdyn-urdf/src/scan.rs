@@ -15,14 +15,16 @@ use std::fmt::Write;
 /// What the scan learned about one link.
 #[derive(Clone, Debug)]
 pub(crate) struct LinkInfo {
-    pub position: Position,
+    /// Byte offset of the element (see [`Scan::position`]).
+    pub offset: usize,
     pub has_inertial: bool,
 }
 
 /// What the scan learned about one joint.
 #[derive(Clone, Debug)]
 pub(crate) struct JointInfo {
-    pub position: Position,
+    /// Byte offset of the element (see [`Scan::position`]).
+    pub offset: usize,
     pub has_axis: bool,
 }
 
@@ -32,10 +34,29 @@ pub(crate) struct Scan {
     pub links: HashMap<String, LinkInfo>,
     pub joints: HashMap<String, JointInfo>,
     pub ignored: Vec<String>,
+    /// Byte offset of the start of every line.
+    line_starts: Vec<usize>,
 }
 
+impl Scan {
+    /// Line and column (in characters, 1-based) of byte `offset` of `text`.
+    pub fn position(&self, text: &str, offset: usize) -> Position {
+        let line = self.line_starts.partition_point(|&s| s <= offset).max(1);
+        let start = self.line_starts[line - 1];
+        Position {
+            line: line as u32,
+            column: text[start..offset].chars().count() as u32 + 1,
+        }
+    }
+}
+
+/// Position of a node; scans the text from its start, so only for error messages.
 fn pos(doc: &Document, node: Node) -> Position {
-    let p = doc.text_pos_at(node.range().start);
+    pos_at(doc, node.range().start)
+}
+
+fn pos_at(doc: &Document, offset: usize) -> Position {
+    let p = doc.text_pos_at(offset);
     Position {
         line: p.row,
         column: p.col,
@@ -250,7 +271,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                     invalid(&doc, node, "<link> without a 'name' attribute".into())
                 })?;
                 let owner = format!("link '{name}'");
-                if let Some(prev) = links.get(name).map(|l: &LinkInfo| l.position) {
+                if let Some(prev) = links.get(name).map(|l: &LinkInfo| pos_at(&doc, l.offset)) {
                     return Err(invalid(
                         &doc,
                         node,
@@ -277,7 +298,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                 links.insert(
                     name.to_string(),
                     LinkInfo {
-                        position: pos(&doc, node),
+                        offset: node.range().start,
                         has_inertial: inertial.is_some(),
                     },
                 );
@@ -287,7 +308,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                     invalid(&doc, node, "<joint> without a 'name' attribute".into())
                 })?;
                 let owner = format!("joint '{name}'");
-                if let Some(prev) = joints.get(name).map(|j: &JointInfo| j.position) {
+                if let Some(prev) = joints.get(name).map(|j: &JointInfo| pos_at(&doc, j.offset)) {
                     return Err(invalid(
                         &doc,
                         node,
@@ -396,7 +417,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                 joints.insert(
                     name.to_string(),
                     JointInfo {
-                        position: pos(&doc, node),
+                        offset: node.range().start,
                         has_axis: axis.is_some(),
                     },
                 );
@@ -409,10 +430,14 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
         .into_iter()
         .map(|(w, n)| if n == 1 { w } else { format!("{n} × {w}") })
         .collect();
+    let line_starts = std::iter::once(0)
+        .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+        .collect();
     Ok(Scan {
         reduced_xml: out,
         links,
         joints,
         ignored,
+        line_starts,
     })
 }
