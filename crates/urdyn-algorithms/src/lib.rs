@@ -18,6 +18,7 @@
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
 
 pub mod aba;
+pub mod batch;
 pub mod coriolis;
 pub mod crba;
 pub mod energy;

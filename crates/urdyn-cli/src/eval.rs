@@ -28,6 +28,9 @@ pub struct EvalArgs {
     /// Where to write the result (`-` = standard output, the default).
     #[arg(long, short, default_value = "-")]
     pub output: String,
+    /// Worker threads for the states [default: all cores].
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 #[derive(Deserialize)]
@@ -321,22 +324,33 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
         None => model.link_frames().map(|(i, _)| i).collect(),
     };
     let reorder = Reorder::new(&model, input.joint_names.as_deref())?;
-    let mut data = Data::new(&model);
-    let mut states = Vec::with_capacity(input.states.len());
+    // Validate and reorder every state first, so bad input fails before any work.
+    let mut prepared = Vec::with_capacity(input.states.len());
     for (i, s) in input.states.iter().enumerate() {
         let q = reorder.apply(i, "q", &s.q, true, model.nq)?;
-        let zero = vec![0.0; model.nv];
         let v = |name: &str, x: &Option<Vec<f64>>| -> Result<Vec<f64>, CliError> {
             match x {
                 Some(x) => reorder.apply(i, name, x, false, model.nv),
-                None => Ok(zero.clone()),
+                None => Ok(vec![0.0; model.nv]),
             }
         };
-        let (qd, qdd, tau) = (v("qd", &s.qd)?, v("qdd", &s.qdd)?, v("tau", &s.tau)?);
-        states.push(eval_state(
-            &model, &mut data, &q, &qd, &qdd, &tau, &want, &frames, i,
-        )?);
+        prepared.push((q, v("qd", &s.qd)?, v("qdd", &s.qdd)?, v("tau", &s.tau)?));
     }
+    let run = || {
+        urdyn::batch::map_states(&model, prepared.len(), |data, i| {
+            let (q, qd, qdd, tau) = &prepared[i];
+            eval_state(&model, data, q, qd, qdd, tau, &want, &frames, i)
+        })
+    };
+    let results = match args.threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+            .map_err(|e| CliError::new(format!("--threads: {e}")))?
+            .install(run),
+        None => run(),
+    };
+    let states: Vec<Value> = results.into_iter().collect::<Result<_, _>>()?;
     let out = json!({
         "robot": model.name,
         "nq": model.nq,

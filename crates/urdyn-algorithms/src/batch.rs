@@ -1,0 +1,31 @@
+//! Many states at once, in parallel (rayon): each worker thread gets its own [`Data`], so the
+//! per-state work allocates nothing beyond what `f` returns.
+
+use rayon::prelude::*;
+use urdyn_model::{Data, Model};
+
+/// Evaluates `f(&mut data, i)` for every state index `i` in `0..count` on rayon's current
+/// thread pool and returns the results in index order. `Data` is created once per worker
+/// (not per state). Run inside `rayon::ThreadPool::install` to choose the number of threads.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let qs: Vec<[f64; 1]> = (0..1000).map(|k| [k as f64 * 1e-3]).collect();
+/// let g: Vec<f64> = urdyn_algorithms::batch::map_states(&model, qs.len(), |data, i| {
+///     urdyn_algorithms::gravity_torques(&model, data, &qs[i]).unwrap()[0]
+/// });
+/// assert_eq!(g.len(), 1000);
+/// ```
+pub fn map_states<T, F>(model: &Model, count: usize, f: F) -> Vec<T>
+where
+    T: Send,
+    F: Fn(&mut Data, usize) -> T + Sync,
+{
+    (0..count)
+        .into_par_iter()
+        .map_init(|| Data::new(model), |data, i| f(data, i))
+        .collect()
+}
