@@ -8,11 +8,11 @@
 //! |---|---|
 //! | [`kinematics`] | placements of every body and frame |
 //! | [`jacobian`] | geometric Jacobians (world / local / world-aligned) and the planar task Jacobian |
-//! | [`rnea`] | inverse dynamics `τ = M q̈ + C q̇ + g` and nonlinear effects `h` |
+//! | [`rnea`](mod@rnea) | inverse dynamics `τ = M q̈ + C q̇ + g` and nonlinear effects `h` |
 //! | [`gravity`] | generalized gravity `g(q) = ∂V/∂q` |
 //! | [`crba`] | joint-space mass matrix `M(q)` |
 //! | [`coriolis`] | Christoffel-consistent Coriolis matrix `C(q, q̇)` |
-//! | [`aba`] | forward dynamics `q̈ = M⁻¹(τ − h)` |
+//! | [`aba`](mod@aba) | forward dynamics `q̈ = M⁻¹(τ − h)` |
 //! | [`energy`] | kinetic and potential energy |
 //!
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.

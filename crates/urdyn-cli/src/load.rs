@@ -26,7 +26,7 @@ pub struct ModelArgs {
     /// (q = [x, y, z, qx, qy, qz, qw], v = body-frame [v; ω]).
     #[arg(long)]
     pub floating_base: bool,
-    /// How to treat <mimic> joints.
+    /// How to treat `<mimic>` joints.
     #[arg(long, value_enum, default_value_t = MimicArg::Follow)]
     pub mimic: MimicArg,
 }

@@ -2,12 +2,14 @@
 
 mod bench;
 mod closed_form;
+mod draw;
 mod dynamics;
 mod error;
 mod eval;
 mod format;
 mod inspect;
 mod load;
+mod simulate;
 mod state;
 
 use clap::{Parser, Subcommand};
@@ -45,6 +47,10 @@ enum Command {
     Compare(closed_form::CompareArgs),
     /// Time every algorithm (median and min ns per call) on random states.
     Bench(bench::BenchArgs),
+    /// Integrate the forward dynamics (ABA) and write a CSV trajectory (and an SVG plot).
+    Simulate(simulate::SimulateArgs),
+    /// Draw the robot at a configuration as an SVG picture.
+    Draw(draw::DrawArgs),
 }
 
 fn main() {
@@ -58,6 +64,8 @@ fn main() {
         Command::Derive(a) => closed_form::run_derive(&a),
         Command::Compare(a) => closed_form::run_compare(&a),
         Command::Bench(a) => bench::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
+        Command::Draw(a) => draw::run(&a),
     };
     if let Err(e) = result {
         report(&e);

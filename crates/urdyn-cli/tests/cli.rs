@@ -246,3 +246,103 @@ fn derive_and_compare() {
     assert_eq!(code, 2);
     assert!(err.contains("no planar closed form"), "{err}");
 }
+
+#[test]
+fn simulate_draw_bench() {
+    let dir = std::env::temp_dir().join(format!("urdyn-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("traj.csv");
+    let svg = dir.join("traj.svg");
+    let (code, out, err) = urdyn(
+        &[
+            "simulate",
+            &robot("planar_2r.urdf"),
+            "--gravity",
+            "0,-9.81,0",
+            "--q0",
+            "0.3,0",
+            "--duration",
+            "1",
+            "--dt",
+            "1e-3",
+            "--output",
+            csv.to_str().unwrap(),
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    // The drift of RK4 at this step is tiny: the report must say so.
+    insta::assert_snapshot!("simulate_planar_2r", out);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), 1002);
+    assert!(
+        text.starts_with("t,q0,q1,qd_joint1,qd_joint2,kinetic,potential,total\n0,0.3,0,0,0,0,")
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<polyline"));
+
+    let arm = dir.join("arm.svg");
+    let (code, out, _) = urdyn(
+        &[
+            "draw",
+            &robot("planar_3r.urdf"),
+            "--q",
+            "0.6,-0.9,0.5",
+            "-o",
+            arm.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    assert!(out.contains("planar top view"));
+    let picture = std::fs::read_to_string(&arm).unwrap();
+    assert_eq!(
+        picture.matches("<circle").count() >= 3 + 3,
+        true,
+        "joints and COM markers"
+    );
+    assert!(picture.contains(">\ntool\n</text>") || picture.contains("tool"));
+    let (code, out, _) = urdyn(
+        &["draw", &robot("branched.urdf"), "-o", arm.to_str().unwrap()],
+        None,
+    );
+    assert_eq!(code, 0);
+    assert!(out.contains("isometric"));
+
+    let (code, out, err) = urdyn(
+        &[
+            "bench",
+            &robot("planar_3r.urdf"),
+            "--json",
+            "--batches",
+            "2",
+            "--batch-ms",
+            "1",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let keys: Vec<&String> = v["results"].as_object().unwrap().keys().collect();
+    assert_eq!(
+        keys,
+        [
+            "fk", "jacobian", "rnea", "crba", "gravity", "nle", "coriolis", "aba"
+        ]
+    );
+    assert!(v["results"]["rnea"]["median_ns"].as_f64().unwrap() > 0.0);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn every_subcommand_has_help_with_examples() {
+    for cmd in [
+        "inspect", "dynamics", "fk", "jacobian", "eval", "derive", "compare", "bench", "simulate",
+        "draw",
+    ] {
+        let (code, out, _) = urdyn(&[cmd, "--help"], None);
+        assert_eq!(code, 0, "{cmd}");
+        assert!(out.contains("Example"), "{cmd} --help has no example");
+    }
+}

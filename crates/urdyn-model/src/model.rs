@@ -42,7 +42,7 @@ pub enum MimicMode {
     Independent,
 }
 
-/// Options for [`ModelBuilder::build`].
+/// Options for [`ModelBuilder::build`](crate::ModelBuilder::build).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BuildOptions {
     /// Attach the root link to the world with a floating joint named `root_joint`.

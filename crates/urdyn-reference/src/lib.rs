@@ -1,14 +1,14 @@
 //! Closed-form reference models for planar chains, the paper's 2R and 3R arms among them.
 //!
-//! * [`expr`]: a small symbolic layer (sums of products of parameters, joint-velocity
+//! * [`expr`](mod@expr): a small symbolic layer (sums of products of parameters, joint-velocity
 //!   monomials and sin/cos of integer sums of joint angles) that evaluates, differentiates and
 //!   simplifies angle sums by construction;
-//! * [`render`]: the paper's notation (c₁, s₁₂, L₁, m₂, q̇₂) as text and LaTeX;
-//! * [`planar`]: a [`PlanarSystem`] read from any planar [`urdyn_model::Model`], numeric or in symbols;
-//! * [`derive`]: M, Christoffel C, g, h, FK and the task Jacobian from the Lagrangian;
-//! * [`paper`]: the paper's arms (parameters that also write the shipped URDFs) and its own,
+//! * [`render`](mod@render): the paper's notation (c₁, s₁₂, L₁, m₂, q̇₂) as text and LaTeX;
+//! * [`planar`](mod@planar): a [`PlanarSystem`] read from any planar [`urdyn_model::Model`], numeric or in symbols;
+//! * [`derive`](mod@derive): M, Christoffel C, g, h, FK and the task Jacobian from the Lagrangian;
+//! * [`paper`](mod@paper): the paper's arms (parameters that also write the shipped URDFs) and its own,
 //!   non-Christoffel, Coriolis factorisation;
-//! * [`compare`]: closed form against the recursive algorithms at seeded random states.
+//! * [`compare`](mod@compare): closed form against the recursive algorithms at seeded random states.
 
 pub mod compare;
 pub mod derive;

@@ -100,11 +100,15 @@ fn planar_angle(r: &nalgebra::Matrix3<f64>, what: &str) -> Result<f64, NotPlanar
     Ok(r[(1, 0)].atan2(r[(0, 0)]))
 }
 
+/// Per moving body: index, parent (among the moving bodies), joint, angle offset ψ and the
+/// joint-origin translation (x, y).
+type BodyStructure = (usize, Option<usize>, PlanarJoint, f64, [f64; 2]);
+
 /// Reads the planar structure of `model`: per moving body its index, parent (as an index
 /// into the moving bodies), joint, angle offset ψ and joint-origin translation (x, y).
 fn structure(
     model: &Model,
-) -> Result<Vec<(usize, Option<usize>, PlanarJoint, f64, [f64; 2])>, NotPlanar> {
+) -> Result<Vec<BodyStructure>, NotPlanar> {
     if model.floating_base {
         return Err(not_planar("the model has a floating base".into()));
     }
