@@ -1,6 +1,7 @@
 //! `urdyn`: rigid-body dynamics of any URDF from the terminal.
 
 mod bench;
+mod check;
 mod closed_form;
 mod draw;
 mod dynamics;
@@ -51,6 +52,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Draw the robot at a configuration as an SVG picture.
     Draw(draw::DrawArgs),
+    /// Lint a URDF: load errors, suspicious inertias, limits and units.
+    Check(check::CheckArgs),
 }
 
 fn main() {
@@ -66,6 +69,7 @@ fn main() {
         Command::Bench(a) => bench::run(&a),
         Command::Simulate(a) => simulate::run(&a),
         Command::Draw(a) => draw::run(&a),
+        Command::Check(a) => check::run(&a),
     };
     if let Err(e) = result {
         report(&e);

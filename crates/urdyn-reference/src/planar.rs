@@ -106,9 +106,7 @@ type BodyStructure = (usize, Option<usize>, PlanarJoint, f64, [f64; 2]);
 
 /// Reads the planar structure of `model`: per moving body its index, parent (as an index
 /// into the moving bodies), joint, angle offset ψ and joint-origin translation (x, y).
-fn structure(
-    model: &Model,
-) -> Result<Vec<BodyStructure>, NotPlanar> {
+fn structure(model: &Model) -> Result<Vec<BodyStructure>, NotPlanar> {
     if model.floating_base {
         return Err(not_planar("the model has a floating base".into()));
     }

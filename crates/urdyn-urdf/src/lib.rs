@@ -7,9 +7,11 @@
 
 mod error;
 mod import;
+pub mod lint;
 mod report;
 mod scan;
 
 pub use error::{Position, UrdfError};
 pub use import::{Import, model_from_file, model_from_str};
+pub use lint::{Finding, Level, lint};
 pub use report::ImportReport;

@@ -1,6 +1,5 @@
 //! The import report: what the importer merged, assumed, ignored, or found suspicious.
 
-use nalgebra::SymmetricEigen;
 use std::fmt;
 use urdyn_model::{FrameKind, Model};
 
@@ -60,43 +59,10 @@ impl ImportReport {
                 ));
             }
         }
-        for (_, f) in model.link_frames() {
-            let Some(i) = &f.inertia else { continue };
-            let ic = i.inertia_about_com();
-            let eig = SymmetricEigen::new(ic).eigenvalues;
-            let mut e = [eig[0], eig[1], eig[2]];
-            e.sort_by(f64::total_cmp);
-            let scale = e[2].abs().max(f64::MIN_POSITIVE);
-            if e[0] < -1e-9 * scale {
-                self.suspicious.push(format!("link '{}': inertia is not positive semi-definite (principal moments {:.3e}, {:.3e}, {:.3e} kg·m²)", f.name, e[0], e[1], e[2]));
-            } else if e[0] + e[1] < e[2] * (1.0 - 1e-6) {
-                self.suspicious.push(format!("link '{}': principal moments {:.3e}, {:.3e}, {:.3e} kg·m² violate the triangle inequality", f.name, e[0], e[1], e[2]));
-            }
-            if i.mass == 0.0 && ic.norm() > 0.0 {
-                self.suspicious.push(format!(
-                    "link '{}': zero mass but non-zero rotational inertia",
-                    f.name
-                ));
-            }
-        }
-        // Bodies whose whole subtree is massless make M singular.
-        let mut subtree = vec![0.0f64; model.nbodies()];
-        let mut subtree_inertia = vec![0.0f64; model.nbodies()];
-        for b in (1..model.nbodies()).rev() {
-            subtree[b] += model.inertias[b].mass;
-            subtree_inertia[b] += model.inertias[b].rotational.norm();
-            let p = model.parents[b];
-            subtree[p] += subtree[b];
-            subtree_inertia[p] += subtree_inertia[b];
-        }
-        for b in 1..model.nbodies() {
-            if subtree[b] == 0.0 && subtree_inertia[b] == 0.0 && model.joints[b].mimic.is_none() {
-                self.suspicious.push(format!(
-                    "joint '{}' moves only massless links (body '{}' and its subtree): the mass matrix is singular and forward dynamics will fail",
-                    model.joints[b].name, model.body_names[b]
-                ));
-            }
-        }
+        self.suspicious = crate::lint::lint(model)
+            .into_iter()
+            .map(|f| f.to_string())
+            .collect();
     }
 }
 
