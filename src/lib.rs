@@ -24,4 +24,7 @@ pub use urdyn_model::{
     ModelBuilder, ModelError, SplitMix64,
 };
 pub use urdyn_spatial as spatial;
-pub use urdyn_urdf::{Import, ImportReport, Position, UrdfError, model_from_file, model_from_str};
+pub use urdyn_urdf::{
+    Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,
+    model_from_str,
+};

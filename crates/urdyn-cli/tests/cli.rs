@@ -346,3 +346,46 @@ fn every_subcommand_has_help_with_examples() {
         assert!(out.contains("Example"), "{cmd} --help has no example");
     }
 }
+
+#[test]
+fn mutated_eval_inputs_never_crash() {
+    // A bounded fuzz of the eval input: truncations and byte substitutions of a valid file must
+    // give exit status 0 (still valid) or 2 (a clear error), never a panic (101).
+    let valid = r#"{"joint_names": ["joint2", "joint1"], "gravity": [0, -9.81, 0], "frames": ["tool"], "quantities": ["M", "g", "qdd_fd"], "states": [{"q": [0.5, 0.25], "qd": [0.1, -0.2], "tau": [1, 2]}, {"q": [0, 0]}]}"#;
+    let subs = [
+        "",
+        "1e999",
+        "-",
+        "null",
+        "[",
+        "]",
+        "\"",
+        "{}",
+        "NaN",
+        "0.",
+        "1e-400",
+        "\"joint3\"",
+    ];
+    let mut state = 12345u64;
+    for k in 0..40 {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let at = (state >> 33) as usize % valid.len();
+        let sub = subs[k % subs.len()];
+        let end = (at + ((state >> 20) as usize % 6)).min(valid.len());
+        let input = if k % 3 == 0 {
+            valid[..at].to_string()
+        } else {
+            format!("{}{}{}", &valid[..at], sub, &valid[end..])
+        };
+        let (code, _, err) = urdyn(
+            &["eval", &robot("planar_2r.urdf"), "--input", "-"],
+            Some(&input),
+        );
+        assert!(
+            code == 0 || code == 2,
+            "input {input:?} gave exit status {code}: {err}"
+        );
+    }
+}
