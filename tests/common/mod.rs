@@ -5,19 +5,18 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use urdyn::spatial::{SpatialInertia, Transform, rpy_to_matrix};
 use urdyn::{
     BuildOptions, Coupling, Data, JacobianConvention, JointLimits, JointSpec, JointType, MimicSpec,
-    Model, ModelBuilder,
+    Model, ModelBuilder, SplitMix64,
 };
 
-/// A small deterministic generator (SplitMix64) so failures are reproducible from a seed.
+/// Test randomness: the library's seeded SplitMix64 with a few helpers.
 pub struct Rng(pub u64);
 
 impl Rng {
     pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        let mut g = SplitMix64(self.0);
+        let x = g.next_f64();
+        self.0 = g.0;
+        x
     }
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.next_f64()

@@ -12,7 +12,7 @@
 //! `M q̈ = τ − h` by a Cholesky factorization (faer) of the CRBA mass matrix.
 
 use crate::crba::crba_core;
-use crate::kinematics::place_body;
+use crate::kinematics::place_and_move_body;
 use crate::rnea::rnea_core;
 use faer::dyn_stack::MemStack;
 use nalgebra::{DVector, Matrix3, Matrix6, Vector6};
@@ -113,13 +113,8 @@ pub fn aba<'d>(
     let nb = model.nbodies();
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
-    let mut vb = [0.0; 6];
     for i in 1..nb {
-        place_body(model, data, i, q);
-        let joint = &model.joints[i];
-        let vj = joint.kind.motion(joint.joint_v(qd, &mut vb));
-        let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]]) + vj;
-        data.v[i] = v;
+        let (v, vj) = place_and_move_body(model, data, i, q, qd);
         data.bias_acceleration[i] = v.cross(&vj);
         let inertia = &model.inertias[i];
         data.articulated_inertia[i] = inertia.matrix();

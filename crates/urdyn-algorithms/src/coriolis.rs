@@ -14,7 +14,7 @@
 //! joints whose velocity is `q̇` (all but planar/floating), `C = ½ ∂h/∂q̇`.
 //! Mimic joints: `C = Gᵀ C_tree G`.
 
-use crate::kinematics::place_body;
+use crate::kinematics::place_and_move_body;
 use nalgebra::{DMatrix, Matrix6, Vector6};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, SpatialInertia, Transform, skew};
@@ -47,6 +47,16 @@ fn body_coriolis_matrix(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
 /// returned as `data.coriolis`. Also fills placements, `data.joint_axes_world` (world
 /// Jacobian columns) and `data.joint_axes_world_dot`; uses `data.composite` (world frame),
 /// `data.articulated_inertia` and `data.u_matrix` as scratch.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// let c = urdyn_algorithms::coriolis_matrix(&model, &mut data, &[0.3], &[2.0]).unwrap();
+/// assert!(c[(0, 0)].abs() < 1e-12); // a single joint has no velocity-product torque
+/// ```
 pub fn coriolis_matrix<'d>(
     model: &Model,
     data: &'d mut Data,
@@ -57,13 +67,9 @@ pub fn coriolis_matrix<'d>(
     model.check_velocity("qd", qd)?;
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
-    let mut vb = [0.0; 6];
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
+        let (v, _) = place_and_move_body(model, data, i, q, qd);
         let joint = &model.joints[i];
-        let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]])
-            + joint.kind.motion(joint.joint_v(qd, &mut vb));
-        data.v[i] = v;
         let oxi = data.world_x_body[i];
         let vw = oxi.act_motion(&v);
         for k in 0..joint.kind.nv() {

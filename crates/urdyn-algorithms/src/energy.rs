@@ -1,11 +1,22 @@
 //! Kinetic energy `T = ½ Σ vᵢᵀ Iᵢ vᵢ = ½ q̇ᵀ M q̇` and potential energy `V = −Σ mᵢ gᵀ cᵢ`
 //! (cᵢ the world centre of mass of body i; V = 0 at the world origin's height).
 
-use crate::kinematics::place_body;
+use crate::kinematics::{place_and_move_body, place_body};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// Kinetic energy (J) at `(q, q̇)`; also fills placements and body velocities `data.v`.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// // T = ½ m L² q̇² = ½ · 2 · 1 · 3² = 9 J.
+/// let t = urdyn_algorithms::kinetic_energy(&model, &mut data, &[0.0], &[3.0]).unwrap();
+/// assert!((t - 9.0).abs() < 1e-12);
+/// ```
 pub fn kinetic_energy(
     model: &Model,
     data: &mut Data,
@@ -16,14 +27,9 @@ pub fn kinetic_energy(
     model.check_velocity("qd", qd)?;
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
-    let mut vb = [0.0; 6];
     let mut t = 0.0;
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
-        let joint = &model.joints[i];
-        let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]])
-            + joint.kind.motion(joint.joint_v(qd, &mut vb));
-        data.v[i] = v;
+        let (v, _) = place_and_move_body(model, data, i, q, qd);
         t += model.inertias[i].kinetic_energy(&v);
     }
     data.kinetic_energy = t;
@@ -32,6 +38,17 @@ pub fn kinetic_energy(
 
 /// Potential energy (J) at `q` in the model's uniform gravity field; also fills placements.
 /// Only moving bodies count (the fixed root contributes a constant, taken as 0).
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// // Rotating by −π/2 about +y lifts the mass to z = 1 m: V = m g z.
+/// let v = urdyn_algorithms::potential_energy(&model, &mut data, &[-std::f64::consts::FRAC_PI_2]).unwrap();
+/// assert!((v - 2.0 * 9.81).abs() < 1e-12);
+/// ```
 pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> Result<f64, InputError> {
     model.check_configuration(q)?;
     data.world_x_body[0] = Transform::identity();

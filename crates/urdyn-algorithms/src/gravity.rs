@@ -11,6 +11,17 @@ use urdyn_spatial::{Motion, Transform};
 
 /// The generalized gravity vector `g(q)` (N·m or N, length nv), written to and returned as
 /// `data.gravity`. With it, the torque that holds the robot still at `q` is `τ = g(q)`.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// // A 2 kg point mass 1 m along x, gravity −z, joint about +y: g = −m g L.
+/// let g = urdyn_algorithms::gravity_torques(&model, &mut data, &[0.0]).unwrap();
+/// assert!((g[0] + 2.0 * 9.81).abs() < 1e-12);
+/// ```
 pub fn gravity_torques<'d>(
     model: &Model,
     data: &'d mut Data,

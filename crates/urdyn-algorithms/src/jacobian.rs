@@ -27,9 +27,51 @@ pub enum JacobianConvention {
     WorldAligned,
 }
 
+impl JacobianConvention {
+    /// Re-expresses a world-convention column (spatial velocity at the world origin, world
+    /// axes) for the frame placed at `world_x_frame`, in this convention.
+    #[inline]
+    pub fn express(&self, world_column: &Motion, world_x_frame: &Transform) -> Motion {
+        match self {
+            JacobianConvention::World => *world_column,
+            JacobianConvention::Local => world_x_frame.inv_act_motion(world_column),
+            JacobianConvention::WorldAligned => Motion::new(
+                world_column.linear + world_column.angular.cross(&world_x_frame.translation),
+                world_column.angular,
+            ),
+        }
+    }
+}
+
+/// Writes the world-frame motion subspace of body `i`'s joint into `data.joint_axes_world`
+/// (the body must be placed).
+#[inline]
+pub(crate) fn set_joint_axes_world(model: &Model, data: &mut Data, i: usize) {
+    let joint = &model.joints[i];
+    let oxi = data.world_x_body[i];
+    for k in 0..joint.kind.nv() {
+        let s = oxi.act_motion(&joint.kind.column(k));
+        data.joint_axes_world
+            .set_column(joint.idx_tree_v + k, &s.to_vector());
+    }
+}
+
 /// Fills `data.joint_axes_world` (the world-frame motion subspace of every tree joint, i.e.
 /// the world-convention Jacobian columns before mimic reduction), together with all body and
 /// frame placements, for configuration `q`.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// use urdyn_algorithms::{compute_joint_jacobians, frame_jacobian_from_joint_jacobians, JacobianConvention};
+/// compute_joint_jacobians(&model, &mut data, &[0.0]).unwrap();
+/// let f = model.frame_id("b").unwrap();
+/// let j = frame_jacobian_from_joint_jacobians(&model, &mut data, f, JacobianConvention::Local).unwrap();
+/// assert_eq!(j[(4, 0)], 1.0); // ω_y
+/// ```
 pub fn compute_joint_jacobians(
     model: &Model,
     data: &mut Data,
@@ -39,13 +81,7 @@ pub fn compute_joint_jacobians(
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
         place_body(model, data, i, q);
-        let joint = &model.joints[i];
-        let oxi = data.world_x_body[i];
-        for k in 0..joint.kind.nv() {
-            let s = oxi.act_motion(&joint.kind.column(k));
-            data.joint_axes_world
-                .set_column(joint.idx_tree_v + k, &s.to_vector());
-        }
+        set_joint_axes_world(model, data, i);
     }
     update_frame_placements(model, data);
     Ok(())
@@ -77,14 +113,7 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
                     .column(joint.idx_tree_v + k)
                     .into_owned(),
             );
-            let c = match convention {
-                JacobianConvention::World => col,
-                JacobianConvention::Local => oxf.inv_act_motion(&col),
-                JacobianConvention::WorldAligned => Motion::new(
-                    col.linear + col.angular.cross(&oxf.translation),
-                    col.angular,
-                ),
-            };
+            let c = convention.express(&col, &oxf);
             let mut target = data.jacobian.column_mut(joint.idx_v + k);
             target += c.to_vector() * k_mult;
         }
@@ -148,14 +177,7 @@ pub fn frame_jacobian<'d>(
         let oxb = data.world_x_body[b];
         for k in 0..joint.kind.nv() {
             let col = oxb.act_motion(&joint.kind.column(k));
-            let c = match convention {
-                JacobianConvention::World => col,
-                JacobianConvention::Local => oxf.inv_act_motion(&col),
-                JacobianConvention::WorldAligned => Motion::new(
-                    col.linear + col.angular.cross(&oxf.translation),
-                    col.angular,
-                ),
-            };
+            let c = convention.express(&col, &oxf);
             let mut target = data.jacobian.column_mut(joint.idx_v + k);
             target += c.to_vector() * k_mult;
         }
@@ -171,6 +193,17 @@ pub fn frame_jacobian<'d>(
 ///
 /// Fails with [`InputError::NotPlanar`] unless every revolute axis is parallel to world z,
 /// every prismatic axis lies in the xy-plane and planar joints move in that plane, at `q`.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/><link name="tip"/>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+/// # <joint name="t" type="fixed"><parent link="b"/><child link="tip"/><origin xyz="1 0 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// let tip = model.frame_id("tip").unwrap();
+/// let j = urdyn_algorithms::planar_jacobian(&model, &mut data, &[0.0], tip).unwrap();
+/// assert_eq!((j[(0, 0)], j[(1, 0)], j[(2, 0)]), (0.0, 1.0, 1.0)); // [ẋ, ẏ, φ̇] per q̇
+/// ```
 pub fn planar_jacobian(
     model: &Model,
     data: &mut Data,

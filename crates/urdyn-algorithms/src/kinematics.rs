@@ -1,7 +1,7 @@
 //! Forward kinematics: `ᵖX_i = ᵖX_J · X_J(qᵢ)`, `⁰X_i = ⁰X_λ(i) · ᵖX_i`, `⁰X_f = ⁰X_b · ᵇX_f`.
 
 use urdyn_model::{Data, InputError, Model};
-use urdyn_spatial::Transform;
+use urdyn_spatial::{Motion, Transform};
 
 /// Places body `i` (`parent_x_body[i]`, `world_x_body[i]`); its parent must be placed.
 #[inline]
@@ -12,6 +12,25 @@ pub(crate) fn place_body(model: &Model, data: &mut Data, i: usize, q: &[f64]) {
     let x = joint.kind.placed_transform(&joint.placement, qi);
     data.parent_x_body[i] = x;
     data.world_x_body[i] = data.world_x_body[model.parents[i]] * x;
+}
+
+/// Places body `i` and sets its velocity `vᵢ = ⁱX_λ v_λ + Sᵢ q̇ᵢ` (body frame) in `data.v`;
+/// returns `(vᵢ, Sᵢ q̇ᵢ)`. The parent must be done.
+#[inline]
+pub(crate) fn place_and_move_body(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    q: &[f64],
+    qd: &[f64],
+) -> (Motion, Motion) {
+    place_body(model, data, i, q);
+    let joint = &model.joints[i];
+    let mut vb = [0.0; 6];
+    let vj = joint.kind.motion(joint.joint_v(qd, &mut vb));
+    let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]]) + vj;
+    data.v[i] = v;
+    (v, vj)
 }
 
 /// Places every body (`data.parent_x_body`, `data.world_x_body`) and every frame

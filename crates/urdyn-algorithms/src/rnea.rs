@@ -96,6 +96,17 @@ pub fn rnea<'d>(
 
 /// Nonlinear effects `h(q, q̇) = C(q, q̇) q̇ + g(q) = ID(q, q̇, 0)`, written to and returned as
 /// `data.nle` (length nv; N·m or N).
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_model::Data::new(&model);
+/// // One revolute joint: no Coriolis term, so h = g whatever the velocity.
+/// let h = urdyn_algorithms::nonlinear_effects(&model, &mut data, &[0.3], &[2.0]).unwrap();
+/// assert!((h[0] + 2.0 * 9.81 * 0.3f64.cos()).abs() < 1e-12);
+/// ```
 pub fn nonlinear_effects<'d>(
     model: &Model,
     data: &'d mut Data,

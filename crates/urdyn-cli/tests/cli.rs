@@ -389,3 +389,32 @@ fn mutated_eval_inputs_never_crash() {
         );
     }
 }
+
+#[test]
+fn check_reports_what_is_wrong() {
+    let fixtures = format!("{}/../../tests/fixtures", env!("CARGO_MANIFEST_DIR"));
+    let mut all = String::new();
+    for r in ["planar_2r.urdf", "planar_3r.urdf", "branched.urdf"] {
+        let (code, out, _) = urdyn(&["check", &robot(r)], None);
+        assert_eq!(code, 0);
+        assert!(out.contains("0 error(s), 0 warning(s)"), "{out}");
+    }
+    let (code, out, _) = urdyn(&["check", &format!("{fixtures}/suspicious.urdf")], None);
+    assert_eq!(code, 1);
+    all += &out.replace(&fixtures, "tests/fixtures");
+    let (code, out, _) = urdyn(
+        &["check", &format!("{fixtures}/suspicious.urdf"), "--json"],
+        None,
+    );
+    assert_eq!(code, 1);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["loaded"].as_bool().unwrap() && v["findings"].as_array().unwrap().len() >= 6);
+    let (code, out, _) = urdyn(
+        &["check", &format!("{fixtures}/bad/zero_axis.urdf"), "--json"],
+        None,
+    );
+    assert_eq!(code, 2);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(!v["loaded"].as_bool().unwrap() && v["error"].as_str().unwrap().contains("zero axis"));
+    insta::assert_snapshot!("check_suspicious", all);
+}
