@@ -110,51 +110,31 @@ impl Expr {
 
     /// `cos(Σ kᵢqᵢ + offset)`, expanded as `cos(offset) cos(α) − sin(offset) sin(α)`.
     pub fn cos(angle: &[i32], offset: f64) -> Self {
-        let n = angle.len();
         let (s, c) = offset.sin_cos();
-        let (s, c) = if offset == 0.0 { (0.0, 1.0) } else { (s, c) };
-        let mut e = Self::zero(n);
-        e.add_trig(
-            Monomial::one(n),
-            Trig {
-                sin: false,
-                angle: angle.to_vec(),
-            },
-            c,
-        );
-        e.add_trig(
-            Monomial::one(n),
-            Trig {
-                sin: true,
-                angle: angle.to_vec(),
-            },
-            -s,
-        );
-        e
+        Self::trig_pair(angle, (false, c), (true, -s))
     }
 
     /// `sin(Σ kᵢqᵢ + offset)`, expanded as `cos(offset) sin(α) + sin(offset) cos(α)`.
     pub fn sin(angle: &[i32], offset: f64) -> Self {
-        let n = angle.len();
         let (s, c) = offset.sin_cos();
-        let (s, c) = if offset == 0.0 { (0.0, 1.0) } else { (s, c) };
+        Self::trig_pair(angle, (true, c), (false, s))
+    }
+
+    /// `a · T₁(α) + b · T₂(α)` for two trigonometric factors of the same angle
+    /// (`(is_sine, coefficient)` each); zero coefficients add nothing.
+    fn trig_pair(angle: &[i32], first: (bool, f64), second: (bool, f64)) -> Self {
+        let n = angle.len();
         let mut e = Self::zero(n);
-        e.add_trig(
-            Monomial::one(n),
-            Trig {
-                sin: true,
-                angle: angle.to_vec(),
-            },
-            c,
-        );
-        e.add_trig(
-            Monomial::one(n),
-            Trig {
-                sin: false,
-                angle: angle.to_vec(),
-            },
-            s,
-        );
+        for (sin, coefficient) in [first, second] {
+            e.add_trig(
+                Monomial::one(n),
+                Trig {
+                    sin,
+                    angle: angle.to_vec(),
+                },
+                coefficient,
+            );
+        }
         e
     }
 

@@ -90,6 +90,14 @@ pub struct PlanarSystem {
 
 const TOL: f64 = 1e-12;
 
+fn coordinate_names(model: &Model) -> Vec<String> {
+    model
+        .coordinate_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
 /// Rotation about z of a rotation matrix that must keep z fixed.
 fn planar_angle(r: &nalgebra::Matrix3<f64>, what: &str) -> Result<f64, NotPlanar> {
     if (r[(2, 2)] - 1.0).abs() > 1e-9 {
@@ -198,11 +206,7 @@ impl PlanarSystem {
         }
         Ok(PlanarSystem {
             n,
-            joint_names: model
-                .coordinate_names()
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
+            joint_names: coordinate_names(model),
             bodies,
             frames,
             gravity: [c(model.gravity.x), c(model.gravity.y)],
@@ -370,11 +374,7 @@ impl PlanarSystem {
         }
         Ok(PlanarSystem {
             n,
-            joint_names: model
-                .coordinate_names()
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
+            joint_names: coordinate_names(model),
             bodies,
             frames,
             gravity,
