@@ -418,3 +418,57 @@ fn check_reports_what_is_wrong() {
     assert!(!v["loaded"].as_bool().unwrap() && v["error"].as_str().unwrap().contains("zero axis"));
     insta::assert_snapshot!("check_suspicious", all);
 }
+
+#[test]
+fn compare_eval_draw_snapshots() {
+    // compare: deterministic for a seed.
+    let (code, out, _) = urdyn(
+        &[
+            "compare",
+            &robot("planar_3r.urdf"),
+            "--states",
+            "20",
+            "--seed",
+            "3",
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("compare_planar_3r", out);
+    // eval: the whole JSON for one state of the 2R arm.
+    let (code, out, _) = urdyn(
+        &[
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            "-",
+            "--gravity",
+            "0,-9.81,0",
+        ],
+        Some(
+            r#"{"frames": ["tool"], "states": [{"q": [0.3, -0.5], "qd": [0.1, 0.2], "qdd": [0.5, -0.5], "tau": [1, 0]}]}"#,
+        ),
+    );
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    insta::assert_snapshot!("eval_planar_2r", serde_json::to_string_pretty(&v).unwrap());
+    // draw: the report line.
+    let svg = std::env::temp_dir().join(format!("urdyn-draw-{}.svg", std::process::id()));
+    let (code, out, _) = urdyn(
+        &[
+            "draw",
+            &robot("planar_2r.urdf"),
+            "--q",
+            "0.3,-0.5",
+            "-o",
+            svg.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    insta::assert_snapshot!(
+        "draw_planar_2r",
+        out.replace(svg.to_str().unwrap(), "arm.svg")
+    );
+    std::fs::remove_file(svg).unwrap();
+}
