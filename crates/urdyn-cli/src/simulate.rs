@@ -123,49 +123,58 @@ fn step(
     h: f64,
     s: &mut Scratch,
 ) -> Result<(), CliError> {
-    let fd = |data: &mut Data, q: &[f64], v: &[f64]| -> Result<Vec<f64>, CliError> {
-        urdyn::forward_dynamics(model, data, q, v, tau)
-            .map(|a| a.as_slice().to_vec())
-            .map_err(|e| CliError::new(format!("forward dynamics failed: {e}")))
+    // q̈ = FD(q, v, τ) into `out`.
+    let fd = |data: &mut Data, q: &[f64], v: &[f64], out: &mut [f64]| -> Result<(), CliError> {
+        let a = urdyn::forward_dynamics(model, data, q, v, tau)
+            .map_err(|e| CliError::new(format!("forward dynamics failed: {e}")))?;
+        out.copy_from_slice(a.as_slice());
+        Ok(())
     };
+    let n = model.nv;
     match integ {
         Integrator::SemiImplicit => {
-            let a = fd(data, q, v)?;
-            for k in 0..model.nv {
-                s.v[k] = v[k] + h * a[k];
+            fd(data, q, v, &mut s.a[0])?;
+            for k in 0..n {
+                s.v[k] = v[k] + h * s.a[0][k];
             }
             model.integrate(q, &s.v, h, &mut s.q)?;
         }
         Integrator::Rk4 => {
-            let n = model.nv;
-            let add = |x: &[f64], y: &[f64], c: f64| -> Vec<f64> {
-                x.iter().zip(y).map(|(a, b)| a + c * b).collect()
+            // Stage k uses velocity s.vs[k-1] (v for the first) and writes s.a[k].
+            let add = |out: &mut [f64], x: &[f64], y: &[f64], c: f64| {
+                for k in 0..out.len() {
+                    out[k] = x[k] + c * y[k];
+                }
             };
-            let a1 = fd(data, q, v)?;
-            let v2 = add(v, &a1, h / 2.0);
+            fd(data, q, v, &mut s.a[0])?;
+            add(&mut s.vs[0], v, &s.a[0], h / 2.0);
             model.integrate(q, v, h / 2.0, &mut s.tmp)?;
-            let a2 = fd(data, &s.tmp, &v2)?;
-            let v3 = add(v, &a2, h / 2.0);
-            model.integrate(q, &v2, h / 2.0, &mut s.tmp)?;
-            let a3 = fd(data, &s.tmp, &v3)?;
-            let v4 = add(v, &a3, h);
-            model.integrate(q, &v3, h, &mut s.tmp)?;
-            let a4 = fd(data, &s.tmp, &v4)?;
-            let mut vavg = vec![0.0; n];
+            fd(data, &s.tmp, &s.vs[0], &mut s.a[1])?;
+            add(&mut s.vs[1], v, &s.a[1], h / 2.0);
+            model.integrate(q, &s.vs[0], h / 2.0, &mut s.tmp)?;
+            fd(data, &s.tmp, &s.vs[1], &mut s.a[2])?;
+            add(&mut s.vs[2], v, &s.a[2], h);
+            model.integrate(q, &s.vs[1], h, &mut s.tmp)?;
+            fd(data, &s.tmp, &s.vs[2], &mut s.a[3])?;
+            let (a, vs) = (&s.a, &s.vs);
             for k in 0..n {
-                s.v[k] = v[k] + h / 6.0 * (a1[k] + 2.0 * a2[k] + 2.0 * a3[k] + a4[k]);
-                vavg[k] = (v[k] + 2.0 * v2[k] + 2.0 * v3[k] + v4[k]) / 6.0;
+                s.v[k] = v[k] + h / 6.0 * (a[0][k] + 2.0 * a[1][k] + 2.0 * a[2][k] + a[3][k]);
+                s.vavg[k] = (v[k] + 2.0 * vs[0][k] + 2.0 * vs[1][k] + vs[2][k]) / 6.0;
             }
-            model.integrate(q, &vavg, h, &mut s.q)?;
+            model.integrate(q, &s.vavg, h, &mut s.q)?;
         }
     }
     Ok(())
 }
 
+/// Integrator buffers, allocated once per run.
 struct Scratch {
     q: Vec<f64>,
     v: Vec<f64>,
     tmp: Vec<f64>,
+    a: [Vec<f64>; 4],
+    vs: [Vec<f64>; 3],
+    vavg: Vec<f64>,
 }
 
 fn energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<(f64, f64), CliError> {
@@ -202,6 +211,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         q: vec![0.0; model.nq],
         v: vec![0.0; model.nv],
         tmp: vec![0.0; model.nq],
+        a: std::array::from_fn(|_| vec![0.0; model.nv]),
+        vs: std::array::from_fn(|_| vec![0.0; model.nv]),
+        vavg: vec![0.0; model.nv],
     };
     let mut csv: Option<Box<dyn Write>> = match args.output.as_deref() {
         None => None,
@@ -247,7 +259,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         if n == steps {
             break;
         }
-        let tau = torque.at(t).to_vec();
+        let tau = torque.at(t);
         step(
             &model,
             &mut data,

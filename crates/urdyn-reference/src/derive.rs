@@ -63,10 +63,6 @@ fn angle_expr(n: usize, angle: &[i32], offset: f64) -> Expr {
     e
 }
 
-fn time_derivative(e: &Expr) -> Expr {
-    e.time_derivative()
-}
-
 /// Derives the closed form. `prune` drops round-off terms (use for numeric parameters).
 pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
     let n = system.n;
@@ -97,8 +93,8 @@ pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
             }
         };
         let com = add2(&origin, &rotate(&b.com, &angle, joint_offset));
-        let vel = [time_derivative(&com[0]), time_derivative(&com[1])];
-        let omega = time_derivative(&angle_expr(n, &angle, joint_offset));
+        let vel = [com[0].time_derivative(), com[1].time_derivative()];
+        let omega = angle_expr(n, &angle, joint_offset).time_derivative();
         let speed2 = &(&vel[0] * &vel[0]) + &(&vel[1] * &vel[1]);
         t = t + (&b.mass * &speed2).scale(0.5) + (&b.inertia * &(&omega * &omega)).scale(0.5);
         let gc = &(&system.gravity[0] * &com[0]) + &(&system.gravity[1] * &com[1]);
