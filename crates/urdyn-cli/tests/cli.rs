@@ -297,9 +297,8 @@ fn simulate_draw_bench() {
     assert_eq!(code, 0);
     assert!(out.contains("planar top view"));
     let picture = std::fs::read_to_string(&arm).unwrap();
-    assert_eq!(
+    assert!(
         picture.matches("<circle").count() >= 3 + 3,
-        true,
         "joints and COM markers"
     );
     assert!(picture.contains(">\ntool\n</text>") || picture.contains("tool"));
