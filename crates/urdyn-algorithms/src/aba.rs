@@ -12,7 +12,7 @@
 //! `M q̈ = τ − h` by a Cholesky factorization (faer) of the CRBA mass matrix.
 
 use crate::crba::crba_core;
-use crate::kinematics::place_and_move_body;
+use crate::kinematics::{move_body, place_body_in_parent};
 use crate::rnea::rnea_core;
 use faer::dyn_stack::MemStack;
 use nalgebra::{DVector, Matrix3, Matrix6, Vector6};
@@ -114,7 +114,8 @@ pub fn aba<'d>(
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
     for i in 1..nb {
-        let (v, vj) = place_and_move_body(model, data, i, q, qd);
+        let x = place_body_in_parent(model, data, i, q);
+        let (v, vj) = move_body(model, data, i, &x, qd);
         data.bias_acceleration[i] = v.cross(&vj);
         let inertia = &model.inertias[i];
         data.articulated_inertia[i] = inertia.matrix();

@@ -14,7 +14,7 @@
 //! joints whose velocity is `q̇` (all but planar/floating), `C = ½ ∂h/∂q̇`.
 //! Mimic joints: `C = Gᵀ C_tree G`.
 
-use crate::kinematics::place_and_move_body;
+use crate::kinematics::{move_body, place_body};
 use nalgebra::{DMatrix, Matrix6, Vector6};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, SpatialInertia, Transform, skew};
@@ -68,12 +68,12 @@ pub fn coriolis_matrix<'d>(
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
     for i in 1..model.nbodies() {
-        let (v, _) = place_and_move_body(model, data, i, q, qd);
+        let (x, oxi) = place_body(model, data, i, q);
+        let (v, _) = move_body(model, data, i, &x, qd);
         let joint = &model.joints[i];
-        let oxi = data.world_x_body[i];
         let vw = oxi.act_motion(&v);
         for k in 0..joint.kind.nv() {
-            let s = oxi.act_motion(&joint.kind.column(k));
+            let s = joint.kind.column_in(k, &oxi);
             data.joint_axes_world
                 .set_column(joint.idx_tree_v + k, &s.to_vector());
             data.joint_axes_world_dot

@@ -38,13 +38,12 @@ pub fn mass_matrix<'d>(
 pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
+        let (_, oxi) = place_body(model, data, i, q);
         // Same as `jacobian::set_joint_axes_world`, kept inline here: sharing `oxi` with the
         // composite transform below measurably speeds CRBA up (~12% on talos).
         let joint = &model.joints[i];
-        let oxi = data.world_x_body[i];
         for k in 0..joint.kind.nv() {
-            let s = oxi.act_motion(&joint.kind.column(k));
+            let s = joint.kind.column_in(k, &oxi);
             data.joint_axes_world
                 .set_column(joint.idx_tree_v + k, &s.to_vector());
         }

@@ -1,11 +1,11 @@
 //! Kinetic energy `T = ½ Σ vᵢᵀ Iᵢ vᵢ = ½ q̇ᵀ M q̇` and potential energy `V = −Σ mᵢ gᵀ cᵢ`
 //! (cᵢ the world centre of mass of body i; V = 0 at the world origin's height).
 
-use crate::kinematics::{place_and_move_body, place_body};
+use crate::kinematics::{move_body, place_body, place_body_in_parent};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
-/// Kinetic energy (J) at `(q, q̇)`; also fills placements and body velocities `data.v`.
+/// Kinetic energy (J) at `(q, q̇)`; also fills `data.parent_x_body` and body velocities `data.v`.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -29,14 +29,16 @@ pub fn kinetic_energy(
     data.v[0] = Motion::zero();
     let mut t = 0.0;
     for i in 1..model.nbodies() {
-        let (v, _) = place_and_move_body(model, data, i, q, qd);
+        let x = place_body_in_parent(model, data, i, q);
+        let (v, _) = move_body(model, data, i, &x, qd);
         t += model.inertias[i].kinetic_energy(&v);
     }
     data.kinetic_energy = t;
     Ok(t)
 }
 
-/// Potential energy (J) at `q` in the model's uniform gravity field; also fills placements.
+/// Potential energy (J) at `q` in the model's uniform gravity field; also fills the body
+/// placements (`data.parent_x_body`, `data.world_x_body`).
 /// Only moving bodies count (the fixed root contributes a constant, taken as 0).
 ///
 /// ```
@@ -54,8 +56,7 @@ pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> Result<f64
     data.world_x_body[0] = Transform::identity();
     let mut v = 0.0;
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
-        let x = &data.world_x_body[i];
+        let (_, x) = place_body(model, data, i, q);
         let inertia = &model.inertias[i];
         let first_moment_world = x.rotation * inertia.first_moment + x.translation * inertia.mass;
         v -= model.gravity.dot(&first_moment_world);

@@ -3,7 +3,7 @@
 //! One RNEA pass without velocities: `aᵢ = ⁱX_λ a_λ` from `a₀ = [−g; 0]`, `fᵢ = Iᵢ aᵢ`,
 //! `gᵢ = Sᵢᵀ fᵢ` with forces accumulated towards the root.
 
-use crate::kinematics::place_body;
+use crate::kinematics::place_body_in_parent;
 use crate::rnea::project_forces;
 use nalgebra::DVector;
 use urdyn_model::{Data, InputError, Model};
@@ -31,8 +31,8 @@ pub fn gravity_torques<'d>(
     data.world_x_body[0] = Transform::identity();
     data.a[0] = Motion::new(-model.gravity, nalgebra::Vector3::zeros());
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
-        let a = data.parent_x_body[i].inv_act_motion(&data.a[model.parents[i]]);
+        let x = place_body_in_parent(model, data, i, q);
+        let a = x.inv_act_motion(&data.a[model.parents[i]]);
         data.a[i] = a;
         data.f[i] = model.inertias[i].apply(&a);
     }

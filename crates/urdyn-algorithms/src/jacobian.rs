@@ -43,14 +43,25 @@ impl JacobianConvention {
     }
 }
 
+/// Adds `scale · m` (as `[v; ω]`) to column `col` of the 6 × nv Jacobian `j`.
+#[inline(always)]
+fn add_column(j: &mut Matrix6xX<f64>, col: usize, m: &Motion, scale: f64) {
+    let c = &mut j.as_mut_slice()[6 * col..6 * col + 6];
+    c[0] += scale * m.linear.x;
+    c[1] += scale * m.linear.y;
+    c[2] += scale * m.linear.z;
+    c[3] += scale * m.angular.x;
+    c[4] += scale * m.angular.y;
+    c[5] += scale * m.angular.z;
+}
+
 /// Writes the world-frame motion subspace of body `i`'s joint into `data.joint_axes_world`
 /// (the body must be placed).
 #[inline]
-pub(crate) fn set_joint_axes_world(model: &Model, data: &mut Data, i: usize) {
+pub(crate) fn set_joint_axes_world(model: &Model, data: &mut Data, i: usize, oxi: &Transform) {
     let joint = &model.joints[i];
-    let oxi = data.world_x_body[i];
     for k in 0..joint.kind.nv() {
-        let s = oxi.act_motion(&joint.kind.column(k));
+        let s = joint.kind.column_in(k, oxi);
         data.joint_axes_world
             .set_column(joint.idx_tree_v + k, &s.to_vector());
     }
@@ -80,8 +91,8 @@ pub fn compute_joint_jacobians(
     model.check_configuration(q)?;
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
-        set_joint_axes_world(model, data, i);
+        let (_, oxi) = place_body(model, data, i, q);
+        set_joint_axes_world(model, data, i, &oxi);
     }
     update_frame_placements(model, data);
     Ok(())
@@ -114,8 +125,7 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
                     .into_owned(),
             );
             let c = convention.express(&col, &oxf);
-            let mut target = data.jacobian.column_mut(joint.idx_v + k);
-            target += c.to_vector() * k_mult;
+            add_column(&mut data.jacobian, joint.idx_v + k, &c, k_mult);
         }
         b = model.parents[b];
     }
@@ -161,27 +171,41 @@ pub fn frame_jacobian<'d>(
         data.body_scratch.push(b);
         b = model.parents[b];
     }
-    data.world_x_body[0] = Transform::identity();
-    for k in (0..data.body_scratch.len()).rev() {
-        let body = data.body_scratch[k];
-        place_body(model, data, body, q);
+    // A support path is a chain: each body's parent is the one placed just before it, so the
+    // running placement stays in registers instead of a store and reload per body.
+    let mut world = Transform::identity();
+    let mut buf = [0.0; 7];
+    for &body in data.body_scratch.iter().rev() {
+        let joint = &model.joints[body];
+        let (local, w) = joint.place(joint.joint_q(q, &mut buf), &world);
+        data.parent_x_body[body] = local;
+        data.world_x_body[body] = w;
+        world = w;
     }
-    let oxf = data.world_x_body[fr.body] * fr.placement;
+    data.world_x_body[0] = Transform::identity();
+    let oxf = world * fr.placement;
     data.world_x_frame[frame] = oxf;
-    data.jacobian.as_mut_slice().fill(0.0);
+    // Read the placements in place (a copy of each 96-byte transform costs more than the
+    // column arithmetic) while writing the Jacobian.
+    let Data {
+        world_x_body,
+        jacobian,
+        ..
+    } = data;
+    jacobian.as_mut_slice().fill(0.0);
     // Only the joints that support the frame contribute.
-    let mut b = fr.body;
-    while b != 0 {
+    for &b in &data.body_scratch {
         let joint = &model.joints[b];
         let k_mult = joint.coupling().multiplier;
-        let oxb = data.world_x_body[b];
         for k in 0..joint.kind.nv() {
-            let col = oxb.act_motion(&joint.kind.column(k));
-            let c = convention.express(&col, &oxf);
-            let mut target = data.jacobian.column_mut(joint.idx_v + k);
-            target += c.to_vector() * k_mult;
+            let col = joint.kind.column_in(k, &world_x_body[b]);
+            add_column(
+                jacobian,
+                joint.idx_v + k,
+                &convention.express(&col, &oxf),
+                k_mult,
+            );
         }
-        b = model.parents[b];
     }
     Ok(&data.jacobian)
 }

@@ -3,32 +3,58 @@
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
-/// Places body `i` (`parent_x_body[i]`, `world_x_body[i]`); its parent must be placed.
-#[inline]
-pub(crate) fn place_body(model: &Model, data: &mut Data, i: usize, q: &[f64]) {
-    let joint = &model.joints[i];
-    let mut buf = [0.0; 7];
-    let qi = joint.joint_q(q, &mut buf);
-    let x = joint.kind.placed_transform(&joint.placement, qi);
-    data.parent_x_body[i] = x;
-    data.world_x_body[i] = data.world_x_body[model.parents[i]] * x;
-}
-
-/// Places body `i` and sets its velocity `vᵢ = ⁱX_λ v_λ + Sᵢ q̇ᵢ` (body frame) in `data.v`;
-/// returns `(vᵢ, Sᵢ q̇ᵢ)`. The parent must be done.
-#[inline]
-pub(crate) fn place_and_move_body(
+/// Places body `i` in its parent and in the world (`parent_x_body[i]`, `world_x_body[i]`)
+/// and returns `(ᵖX_i, ⁰X_i)`; the parent must be placed. Callers use the returned values
+/// rather than reading them back from `data`: a reload of a transform just stored, at other
+/// offsets than it was written, stalls on store-to-load forwarding.
+#[inline(always)]
+pub(crate) fn place_body(
     model: &Model,
     data: &mut Data,
     i: usize,
     q: &[f64],
+) -> (Transform, Transform) {
+    let joint = &model.joints[i];
+    let mut buf = [0.0; 7];
+    let (local, world) = joint.place(
+        joint.joint_q(q, &mut buf),
+        &data.world_x_body[model.parents[i]],
+    );
+    data.parent_x_body[i] = local;
+    data.world_x_body[i] = world;
+    (local, world)
+}
+
+/// Places body `i` in its parent only (`parent_x_body[i]`) and returns `ᵖX_i`: what the
+/// body-frame recursions (RNEA, g, ABA) need.
+#[inline(always)]
+pub(crate) fn place_body_in_parent(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    q: &[f64],
+) -> Transform {
+    let joint = &model.joints[i];
+    let mut buf = [0.0; 7];
+    let local = joint.place_in_parent(joint.joint_q(q, &mut buf));
+    data.parent_x_body[i] = local;
+    local
+}
+
+/// Sets body `i`'s velocity `vᵢ = ⁱX_λ v_λ + Sᵢ q̇ᵢ` (body frame) in `data.v` from its placement
+/// `parent_x_body` (`ᵖX_i`) and returns `(vᵢ, Sᵢ q̇ᵢ)`. The parent's velocity must be set.
+#[inline(always)]
+pub(crate) fn move_body(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    parent_x_body: &Transform,
     qd: &[f64],
 ) -> (Motion, Motion) {
-    place_body(model, data, i, q);
     let joint = &model.joints[i];
     let mut vb = [0.0; 6];
     let vj = joint.kind.motion(joint.joint_v(qd, &mut vb));
-    let v = data.parent_x_body[i].inv_act_motion(&data.v[model.parents[i]]) + vj;
+    let v = parent_x_body.inv_act_motion(&data.v[model.parents[i]]) + vj;
     data.v[i] = v;
     (v, vj)
 }
@@ -57,8 +83,22 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(
 pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
     model.check_configuration(q)?;
     data.world_x_body[0] = Transform::identity();
+    // Along a chain (parent = previous body) the parent's placement is taken from registers
+    // rather than reloaded from the store just made.
+    let mut prev = Transform::identity();
+    let mut buf = [0.0; 7];
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
+        let p = model.parents[i];
+        let joint = &model.joints[i];
+        let world_x_parent = if p + 1 == i {
+            prev
+        } else {
+            data.world_x_body[p]
+        };
+        let (local, world) = joint.place(joint.joint_q(q, &mut buf), &world_x_parent);
+        data.parent_x_body[i] = local;
+        data.world_x_body[i] = world;
+        prev = world;
     }
     Ok(())
 }

@@ -7,7 +7,7 @@
 //! its master's torque (the reduced-coordinate projection `τ = Gᵀ τ_tree`).
 //! Units: τ in N·m (revolute) or N (prismatic); q̇ in rad/s or m/s; q̈ in rad/s² or m/s².
 
-use crate::kinematics::place_body;
+use crate::kinematics::place_body_in_parent;
 use nalgebra::DVector;
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
@@ -30,10 +30,9 @@ pub(crate) fn rnea_core(
     };
     let (mut vb, mut ab) = ([0.0; 6], [0.0; 6]);
     for i in 1..model.nbodies() {
-        place_body(model, data, i, q);
+        let x = place_body_in_parent(model, data, i, q);
         let joint = &model.joints[i];
         let p = model.parents[i];
-        let x = data.parent_x_body[i];
         let vj = joint.kind.motion(joint.joint_v(qd, &mut vb));
         let v = x.inv_act_motion(&data.v[p]) + vj;
         let mut a = x.inv_act_motion(&data.a[p]) + v.cross(&vj);
@@ -67,8 +66,10 @@ pub(crate) fn project_forces(model: &Model, data: &mut Data) {
 }
 
 /// Inverse dynamics `τ = ID(q, q̇, q̈)`, written to and returned as `data.tau` (length nv).
-/// Also fills body placements (`data.world_x_body`), velocities `data.v`, accelerations
-/// `data.a` (with the gravity offset) and joint forces `data.f`, all in body frames.
+/// Also fills the body placements in their parents (`data.parent_x_body`; the world
+/// placements are not computed: see [`crate::forward_kinematics`]), velocities `data.v`,
+/// accelerations `data.a` (with the gravity offset) and joint forces `data.f`, all in body
+/// frames.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>

@@ -3,7 +3,7 @@
 use crate::ModelError;
 use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf};
 use crate::model::{BuildOptions, Frame, FrameKind, MimicMode, Model};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use std::collections::HashMap;
 use urdyn_spatial::{SpatialInertia, Transform};
 
@@ -365,6 +365,7 @@ impl ModelBuilder {
             name: "universe".into(),
             kind: JointKind::Floating,
             placement: Transform::identity(),
+            placement_is_translation: true,
             idx_q: 0,
             idx_v: 0,
             idx_tree_v: 0,
@@ -390,6 +391,7 @@ impl ModelBuilder {
                 name: "root_joint".into(),
                 kind: JointKind::Floating,
                 placement: Transform::identity(),
+                placement_is_translation: true,
                 idx_q: 0,
                 idx_v: 0,
                 idx_tree_v: 0,
@@ -435,6 +437,7 @@ impl ModelBuilder {
                         name: j.name.clone(),
                         kind,
                         placement,
+                        placement_is_translation: placement.rotation == Matrix3::identity(),
                         idx_q: 0,
                         idx_v: 0,
                         idx_tree_v: 0,

@@ -14,7 +14,9 @@ use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
 pub struct Data {
     /// `ᵖX_i`: body frame in its parent body frame.
     pub parent_x_body: Vec<Transform>,
-    /// `⁰X_i`: body frame in the world frame.
+    /// `⁰X_i`: body frame in the world frame (written by the kinematics, Jacobian, CRBA,
+    /// Coriolis and potential-energy functions; the body-frame recursions RNEA, g, h and ABA
+    /// only need `parent_x_body` and leave it as it was).
     pub world_x_body: Vec<Transform>,
     /// `⁰X_f`: every frame in the world frame.
     pub world_x_frame: Vec<Transform>,

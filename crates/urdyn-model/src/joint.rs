@@ -7,7 +7,10 @@
 //! acceleration `c_J = Ṡ q̇` is zero and body velocities obey `v_i = ⁱX_λ v_λ + S q̇ᵢ`.
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-use urdyn_spatial::{Force, Motion, Transform, rotation_about_axis};
+use urdyn_spatial::{
+    Force, Motion, Transform, mul_principal_rotation, principal_rotation, rotation_about_axis,
+    sin_cos,
+};
 
 /// A joint axis, kept specialised when it is a (signed) principal axis of the joint frame,
 /// which is the case for most joints of real robots and costs less to evaluate.
@@ -40,13 +43,14 @@ impl Axis {
     }
 
     /// The unit vector in joint-frame coordinates.
+    #[inline]
     pub fn vector(&self) -> Vector3<f64> {
         match *self {
-            Axis::Principal { index, sign } => {
-                let mut v = Vector3::zeros();
-                v[index] = sign;
-                v
-            }
+            // Built whole (not by an indexed store into a zero vector, which defeats
+            // store-to-load forwarding when the vector is read back as a pair of lanes).
+            Axis::Principal { index: 0, sign } => Vector3::new(sign, 0.0, 0.0),
+            Axis::Principal { index: 1, sign } => Vector3::new(0.0, sign, 0.0),
+            Axis::Principal { sign, .. } => Vector3::new(0.0, 0.0, sign),
             Axis::General(v) => v,
         }
     }
@@ -56,12 +60,8 @@ impl Axis {
     pub fn rotation(&self, angle: f64) -> Matrix3<f64> {
         match *self {
             Axis::Principal { index, sign } => {
-                let (s, c) = (sign * angle).sin_cos();
-                match index {
-                    0 => Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
-                    1 => Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
-                    _ => Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
-                }
+                let (s, c) = sin_cos(sign * angle);
+                principal_rotation(index, s, c)
             }
             Axis::General(a) => rotation_about_axis(&a, angle),
         }
@@ -133,7 +133,7 @@ impl JointKind {
             JointKind::Revolute(axis) => Transform::new(axis.rotation(q[0]), Vector3::zeros()),
             JointKind::Prismatic(axis) => Transform::new(Matrix3::identity(), axis.vector() * q[0]),
             JointKind::Planar => {
-                let (s, c) = q[2].sin_cos();
+                let (s, c) = sin_cos(q[2]);
                 Transform::new(
                     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
                     Vector3::new(q[0], q[1], 0.0),
@@ -156,19 +156,11 @@ impl JointKind {
     pub fn placed_transform(&self, placement: &Transform, q: &[f64]) -> Transform {
         match self {
             JointKind::Revolute(Axis::Principal { index, sign }) => {
-                let (s, c) = (sign * q[0]).sin_cos();
-                let r = &placement.rotation;
-                let (c0, c1, c2) = (
-                    r.column(0).into_owned(),
-                    r.column(1).into_owned(),
-                    r.column(2).into_owned(),
-                );
-                let (n0, n1, n2) = match index {
-                    0 => (c0, c1 * c + c2 * s, c2 * c - c1 * s),
-                    1 => (c0 * c - c2 * s, c1, c0 * s + c2 * c),
-                    _ => (c0 * c + c1 * s, c1 * c - c0 * s, c2),
-                };
-                Transform::new(Matrix3::from_columns(&[n0, n1, n2]), placement.translation)
+                let (s, c) = sin_cos(sign * q[0]);
+                Transform::new(
+                    mul_principal_rotation(&placement.rotation, *index, s, c),
+                    placement.translation,
+                )
             }
             JointKind::Prismatic(Axis::Principal { index, sign }) => Transform::new(
                 placement.rotation,
@@ -179,7 +171,7 @@ impl JointKind {
     }
 
     /// `S · v` for the joint's own velocity coordinates `v` (length `nv`), in the child frame.
-    #[inline]
+    #[inline(always)]
     pub fn motion(&self, v: &[f64]) -> Motion {
         match self {
             JointKind::Revolute(axis) => Motion::new(Vector3::zeros(), axis.vector() * v[0]),
@@ -191,6 +183,23 @@ impl JointKind {
                 Vector3::new(v[0], v[1], v[2]),
                 Vector3::new(v[3], v[4], v[5]),
             ),
+        }
+    }
+
+    /// Column `k` of `S` expressed in frame `A` through `a_x_child` (`ᴬX_i`), i.e.
+    /// `ᴬX_i Sₖ`; for a principal axis `k` this is a signed column of `ᴬR_i` (and its moment
+    /// `p × ω`), without a matrix product.
+    #[inline(always)]
+    pub fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
+        match self {
+            JointKind::Revolute(Axis::Principal { index, sign }) => {
+                let w = a_x_child.rotation.column(*index) * *sign;
+                Motion::new(a_x_child.translation.cross(&w), w)
+            }
+            JointKind::Prismatic(Axis::Principal { index, sign }) => {
+                Motion::new(a_x_child.rotation.column(*index) * *sign, Vector3::zeros())
+            }
+            _ => a_x_child.act_motion(&self.column(k)),
         }
     }
 
@@ -291,7 +300,12 @@ pub struct Joint {
     /// Type and axis.
     pub kind: JointKind,
     /// `ᵖX_J`: joint frame in the parent **body** frame (fixed joints above already folded in).
+    /// Change it through [`Joint::set_placement`], which keeps
+    /// [`Joint::placement_is_translation`] in step.
     pub placement: Transform,
+    /// Derived from `placement`: whether its rotation is exactly the identity (true for most
+    /// joints of real robots), which lets [`Joint::place`] skip a 3×3 product.
+    pub placement_is_translation: bool,
     /// Index of the first configuration coordinate in `q` (of the master, for a mimic joint).
     pub idx_q: usize,
     /// Index of the first velocity coordinate in `v` (of the master, for a mimic joint).
@@ -325,28 +339,85 @@ impl Joint {
             .map_or(Coupling::IDENTITY, |m| m.coupling)
     }
 
-    /// Copies this joint's own configuration out of the generalized `q` into `out`
-    /// (length ≥ nq), applying the mimic coupling.
-    #[inline]
-    pub fn joint_q<'a>(&self, q: &[f64], out: &'a mut [f64; 7]) -> &'a [f64] {
-        let nq = self.kind.nq();
-        match &self.mimic {
-            Some(m) => out[0] = m.coupling.multiplier * q[self.idx_q] + m.coupling.offset,
-            None => out[..nq].copy_from_slice(&q[self.idx_q..self.idx_q + nq]),
-        }
-        &out[..nq]
+    /// Sets `placement` and the flags derived from it.
+    pub fn set_placement(&mut self, placement: Transform) {
+        self.placement = placement;
+        self.placement_is_translation = placement.rotation == Matrix3::identity();
     }
 
-    /// Copies this joint's own velocity-like coordinates out of a generalized velocity-space
-    /// vector (q̇, q̈) into `out`, applying the mimic multiplier (offsets do not apply).
+    /// This joint's own configuration (length nq) within the generalized `q`: a sub-slice of
+    /// `q`, or for a mimic joint `multiplier · q_master + offset` written to `out`.
     #[inline]
-    pub fn joint_v<'a>(&self, v: &[f64], out: &'a mut [f64; 6]) -> &'a [f64] {
-        let nv = self.kind.nv();
+    pub fn joint_q<'a>(&self, q: &'a [f64], out: &'a mut [f64; 7]) -> &'a [f64] {
         match &self.mimic {
-            Some(m) => out[0] = m.coupling.multiplier * v[self.idx_v],
-            None => out[..nv].copy_from_slice(&v[self.idx_v..self.idx_v + nv]),
+            Some(m) => {
+                out[0] = m.coupling.multiplier * q[self.idx_q] + m.coupling.offset;
+                &out[..1]
+            }
+            None => &q[self.idx_q..self.idx_q + self.kind.nq()],
         }
-        &out[..nv]
+    }
+
+    /// `ᵖX_i = ᵖX_J · X_J(q)`: the child body's placement in its parent body frame from the
+    /// joint's own configuration `q` (length nq, see [`Joint::joint_q`]).
+    ///
+    /// Specialised for the common case of a revolute joint about a principal axis whose
+    /// placement is a pure translation: then `ᵖR_i = Rot_k(q)` is written down directly.
+    #[inline(always)]
+    pub fn place_in_parent(&self, q: &[f64]) -> Transform {
+        match self.kind {
+            JointKind::Revolute(Axis::Principal { index, sign })
+                if self.placement_is_translation =>
+            {
+                let (s, c) = sin_cos(sign * q[0]);
+                Transform::new(principal_rotation(index, s, c), self.placement.translation)
+            }
+            kind => kind.placed_transform(&self.placement, q),
+        }
+    }
+
+    /// `(ᵖX_i, ⁰X_i)`: the child body's placement in its parent body frame,
+    /// `ᵖX_J · X_J(q)`, and in the world, `⁰X_λ · ᵖX_i`, from the joint's own configuration `q`
+    /// (length nq, see [`Joint::joint_q`]) and the parent's world placement `world_x_parent`.
+    ///
+    /// Specialised like [`Joint::place_in_parent`]; then `⁰R_i = ⁰R_λ Rot_k(q)` mixes two
+    /// columns of `⁰R_λ` (12 multiplications instead of 39 for the two rotation products).
+    #[inline(always)]
+    pub fn place(&self, q: &[f64], world_x_parent: &Transform) -> (Transform, Transform) {
+        match self.kind {
+            JointKind::Revolute(Axis::Principal { index, sign })
+                if self.placement_is_translation =>
+            {
+                let (s, c) = sin_cos(sign * q[0]);
+                let t = self.placement.translation;
+                let wr = &world_x_parent.rotation;
+                (
+                    Transform::new(principal_rotation(index, s, c), t),
+                    Transform::new(
+                        mul_principal_rotation(wr, index, s, c),
+                        wr * t + world_x_parent.translation,
+                    ),
+                )
+            }
+            kind => {
+                let x = kind.placed_transform(&self.placement, q);
+                (x, world_x_parent * &x)
+            }
+        }
+    }
+
+    /// This joint's own velocity-like coordinates (q̇, q̈; length nv) within a generalized
+    /// velocity-space vector: a sub-slice of `v`, or for a mimic joint `multiplier · v_master`
+    /// written to `out` (offsets do not apply).
+    #[inline]
+    pub fn joint_v<'a>(&self, v: &'a [f64], out: &'a mut [f64; 6]) -> &'a [f64] {
+        match &self.mimic {
+            Some(m) => {
+                out[0] = m.coupling.multiplier * v[self.idx_v];
+                &out[..1]
+            }
+            None => &v[self.idx_v..self.idx_v + self.kind.nv()],
+        }
     }
 }
 
