@@ -77,6 +77,17 @@ impl Axis {
     }
 }
 
+/// Column `k` of `r`, read element by element for a constant `k` in each arm: an indexed
+/// 16-byte load of a matrix just written to the stack misses store-to-load forwarding.
+#[inline(always)]
+fn principal_column(r: &Matrix3<f64>, k: usize) -> Vector3<f64> {
+    match k {
+        0 => Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]),
+        1 => Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]),
+        _ => Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]),
+    }
+}
+
 /// The type of a moving joint, with its number of configuration (`nq`) and velocity (`nv`)
 /// coordinates. Fixed joints never appear here: they are merged when the model is built.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -152,7 +163,7 @@ impl JointKind {
 
     /// `placement · X_J(q)`: the body frame in the parent body frame, with the product
     /// specialised for principal axes (a rotation about a frame axis mixes two columns only).
-    #[inline]
+    #[inline(always)]
     pub fn placed_transform(&self, placement: &Transform, q: &[f64]) -> Transform {
         match self {
             JointKind::Revolute(Axis::Principal { index, sign }) => {
@@ -193,12 +204,13 @@ impl JointKind {
     pub fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
         match self {
             JointKind::Revolute(Axis::Principal { index, sign }) => {
-                let w = a_x_child.rotation.column(*index) * *sign;
+                let w = principal_column(&a_x_child.rotation, *index) * *sign;
                 Motion::new(a_x_child.translation.cross(&w), w)
             }
-            JointKind::Prismatic(Axis::Principal { index, sign }) => {
-                Motion::new(a_x_child.rotation.column(*index) * *sign, Vector3::zeros())
-            }
+            JointKind::Prismatic(Axis::Principal { index, sign }) => Motion::new(
+                principal_column(&a_x_child.rotation, *index) * *sign,
+                Vector3::zeros(),
+            ),
             _ => a_x_child.act_motion(&self.column(k)),
         }
     }

@@ -213,8 +213,14 @@ pub fn check_vector(name: &'static str, v: &[f64], expected: usize) -> Result<()
             got: v.len(),
         });
     }
-    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(InputError::NonFinite { name, index, value });
+    // Branch-free pass first (`|x| ≤ MAX` is false exactly for ±∞ and NaN; LLVM vectorizes
+    // the fold), the index is only searched for when something is wrong.
+    let all_finite = v.iter().fold(true, |ok, x| ok & (x.abs() <= f64::MAX));
+    if all_finite {
+        return Ok(());
     }
-    Ok(())
+    match v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        Some((index, &value)) => Err(InputError::NonFinite { name, index, value }),
+        None => Ok(()),
+    }
 }

@@ -80,18 +80,31 @@ impl SpatialInertia {
         0.5 * m.dot(&self.apply(m))
     }
 
-    /// This inertia (given in `B`) expressed in `A`, where `a_x_b` is `B`'s placement in `A`.
+    /// This inertia (given in `B`) expressed in `A`, where `a_x_b` is `B`'s placement in `A`:
+    /// `m' = m`, `h' = u + m p` with `u = R h`, and
+    /// `Ī' = R Ī Rᵀ − (p wᵀ + w pᵀ) + (2 u·p + m p·p) 1` with `w = u + ½ m p`
+    /// (i.e. `R Ī Rᵀ − [u][p] − [p][u] − m[p]²`). Only the six distinct entries of the
+    /// symmetric results are computed.
+    #[inline(always)]
     pub fn transformed(&self, a_x_b: &Transform) -> SpatialInertia {
         let r = &a_x_b.rotation;
         let p = &a_x_b.translation;
-        let hu = r * self.first_moment;
-        // [u][p] + [p][u] + m[p]² = p uᵀ + u pᵀ − 2(u·p) 1 + m (p pᵀ − (p·p) 1), u = R h.
-        let shift = p * hu.transpose() + hu * p.transpose() + p * p.transpose() * self.mass
-            - Matrix3::identity() * (2.0 * hu.dot(p) + self.mass * p.dot(p));
+        let m = self.mass;
+        let u = r * self.first_moment;
+        let w = u + p * (0.5 * m);
+        let d = 2.0 * u.dot(p) + m * p.dot(p);
+        // A = R Ī, then the upper triangle of A Rᵀ.
+        let a = r * self.rotational;
+        let e = |i: usize, j: usize| {
+            a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)]
+                - (p[i] * w[j] + w[i] * p[j])
+        };
+        let (xx, yy, zz) = (e(0, 0) + d, e(1, 1) + d, e(2, 2) + d);
+        let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
         SpatialInertia {
-            mass: self.mass,
-            first_moment: hu + p * self.mass,
-            rotational: r * self.rotational * r.transpose() - shift,
+            mass: m,
+            first_moment: u + p * m,
+            rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         }
     }
 
