@@ -8,7 +8,7 @@
 //! multipliers (`M = Gᵀ M_tree G`). Units: kg·m² (revolute–revolute), kg·m, kg.
 
 use crate::kinematics::place_body;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
@@ -99,43 +99,58 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
 }
 
 /// The backward pass without mimic joints: every entry on a support path is assigned exactly
-/// once (no multipliers, no accumulation).
+/// once (no multipliers, no accumulation). Row block `i` is `Sᵢᵀ [Iᶜ_j S_j]` over the joints
+/// `j` of `i`'s subtree, whose columns are contiguous (depth-first order): `F_j = Iᶜ_j S_j` is
+/// kept per column, so each row is a run of 6-vector dot products over consecutive memory
+/// (Pinocchio's row-wise scheme) rather than a walk up the support path.
 fn crba_backward_independent(model: &Model, data: &mut Data) {
     let nv = model.nv;
+    let Data {
+        mass_matrix,
+        joint_axes_world,
+        composite_axis_forces,
+        composite,
+        ..
+    } = data;
     // Entries off every support path are structurally zero: they are never written here and
     // stay 0 from `Data::new` (as in Pinocchio), so M is not cleared on every call.
-    let ms = data.mass_matrix.as_mut_slice(); // column-major nv × nv
+    let ms = mass_matrix.as_mut_slice(); // column-major nv × nv
+    let s_all = joint_axes_world.as_slice(); // column c of S at 6c .. 6c + 6
+    let f_all = composite_axis_forces.as_mut_slice();
     for i in (1..model.nbodies()).rev() {
         let ji = &model.joints[i];
-        for k in 0..ji.kind.nv() {
-            let col = ji.idx_v + k;
-            let s = Motion::from_vector(
-                &data
-                    .joint_axes_world
-                    .fixed_view::<6, 1>(0, ji.idx_tree_v + k)
-                    .into_owned(),
-            );
-            let f = data.composite[i].apply(&s).to_vector();
-            let mut b = i;
-            while b != 0 {
-                let jb = &model.joints[b];
-                let kk_end = if b == i { k + 1 } else { jb.kind.nv() };
-                for kk in 0..kk_end {
-                    let row = jb.idx_v + kk;
-                    let val = data
-                        .joint_axes_world
-                        .fixed_view::<6, 1>(0, jb.idx_tree_v + kk)
-                        .dot(&f);
-                    ms[col * nv + row] = val;
-                    ms[row * nv + col] = val;
-                }
-                b = model.parents[b];
+        let c0 = ji.idx_v;
+        let end = c0 + model.nv_subtree[i];
+        for col in c0..c0 + ji.kind.nv() {
+            let s = &s_all[6 * col..6 * col + 6];
+            let f = composite[i].apply(&Motion::new(
+                Vector3::new(s[0], s[1], s[2]),
+                Vector3::new(s[3], s[4], s[5]),
+            ));
+            f_all[6 * col..6 * col + 6].copy_from_slice(&[
+                f.linear.x,
+                f.linear.y,
+                f.linear.z,
+                f.angular.x,
+                f.angular.y,
+                f.angular.z,
+            ]);
+        }
+        for row in c0..c0 + ji.kind.nv() {
+            let s = &s_all[6 * row..6 * row + 6];
+            for j in row..end {
+                let f = &f_all[6 * j..6 * j + 6];
+                let val = (s[0] * f[0] + s[1] * f[1])
+                    + (s[2] * f[2] + s[3] * f[3])
+                    + (s[4] * f[4] + s[5] * f[5]);
+                ms[j * nv + row] = val;
+                ms[row * nv + j] = val;
             }
         }
         let p = model.parents[i];
         if p != 0 {
-            let ci = data.composite[i];
-            data.composite[p] += ci;
+            let ci = composite[i];
+            composite[p] += ci;
         }
     }
 }

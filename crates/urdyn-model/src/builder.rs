@@ -503,7 +503,13 @@ impl ModelBuilder {
             .filter(|&&b| joints[b].kind == JointKind::Floating)
             .map(|&b| joints[b].idx_q + 3)
             .collect();
+        let mut nv_subtree: Vec<usize> = joints.iter().map(|j| j.kind.nv()).collect();
+        nv_subtree[0] = 0;
+        for b in (1..parents.len()).rev() {
+            nv_subtree[parents[b]] += nv_subtree[b];
+        }
         Ok(Model {
+            nv_subtree,
             quaternion_indices,
             name: self.name.clone(),
             nq,

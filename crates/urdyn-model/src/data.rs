@@ -47,6 +47,9 @@ pub struct Data {
     /// `Joint::idx_tree_v`).
     pub joint_axes_world: Matrix6xX<f64>,
     /// Their time derivatives `Ṡ = v_i ×ₘ S` (world frame), 6 × nv_tree (Coriolis).
+    /// CRBA: `Iᶜᵢ Sᵢ`, the world-frame momentum of each joint's composite body moving along
+    /// its joint axis, 6 × nv_tree (column `idx_tree_v + k` for axis `k` of joint `i`).
+    pub composite_axis_forces: Matrix6xX<f64>,
     pub joint_axes_world_dot: Matrix6xX<f64>,
     /// Kinetic energy, J.
     pub kinetic_energy: f64,
@@ -110,6 +113,7 @@ impl Data {
             jacobian: Matrix6xX::zeros(nv),
             joint_axes_world: Matrix6xX::zeros(model.nv_tree),
             joint_axes_world_dot: Matrix6xX::zeros(model.nv_tree),
+            composite_axis_forces: Matrix6xX::zeros(model.nv_tree),
             kinetic_energy: 0.0,
             potential_energy: 0.0,
             articulated_inertia: vec![Matrix6::zeros(); nb],

@@ -105,6 +105,10 @@ pub struct Model {
     pub root_link: String,
     /// Index in `q` of the quaternion `[qx, qy, qz, qw]` of every floating joint.
     pub quaternion_indices: Vec<usize>,
+    /// Number of tree velocity coordinates of the subtree rooted at each body (the body's own
+    /// included; `nv_subtree[0] = nv_tree`). Bodies are in depth-first order, so the subtree
+    /// of body `i` owns the contiguous tree columns `idx_tree_v .. idx_tree_v + nv_subtree[i]`.
+    pub nv_subtree: Vec<usize>,
 }
 
 impl Model {
