@@ -21,7 +21,7 @@ pub use urdyn_algorithms::*;
 pub use urdyn_model::{
     Axis, BuildOptions, Coupling, Data, DynamicsError, Frame, FrameKind, InputError, Joint,
     JointKind, JointLimits, JointSpec, JointType, LinkSpec, MimicMode, MimicSpec, Model,
-    ModelBuilder, ModelError, SplitMix64,
+    ModelBuilder, ModelError, PlacementRotation, SplitMix64,
 };
 pub use urdyn_spatial as spatial;
 pub use urdyn_urdf::{

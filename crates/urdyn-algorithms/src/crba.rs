@@ -7,13 +7,13 @@
 //! mirrored so the result is the full symmetric matrix. Mimic joints are scattered with their
 //! multipliers (`M = Gᵀ M_tree G`). Units: kg·m² (revolute–revolute), kg·m, kg.
 
-use crate::kinematics::place_body;
+use crate::kinematics::place_body_in_world;
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
-/// `data.mass_matrix`. Also fills body placements, `data.joint_axes_world` and
+/// `data.mass_matrix`. Also fills the world body placements (`data.world_x_body`), `data.joint_axes_world` and
 /// `data.composite` (world frame).
 ///
 /// ```
@@ -38,7 +38,7 @@ pub fn mass_matrix<'d>(
 pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
-        let (_, oxi) = place_body(model, data, i, q);
+        let oxi = place_body_in_world(model, data, i, q);
         // Same as `jacobian::set_joint_axes_world`, kept inline here: sharing `oxi` with the
         // composite transform below measurably speeds CRBA up (~12% on talos).
         let joint = &model.joints[i];

@@ -1,7 +1,7 @@
 //! Kinetic energy `T = ½ Σ vᵢᵀ Iᵢ vᵢ = ½ q̇ᵀ M q̇` and potential energy `V = −Σ mᵢ gᵀ cᵢ`
 //! (cᵢ the world centre of mass of body i; V = 0 at the world origin's height).
 
-use crate::kinematics::{move_body, place_body, place_body_in_parent};
+use crate::kinematics::{move_body, place_body_in_parent, place_body_in_world};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
@@ -38,7 +38,7 @@ pub fn kinetic_energy(
 }
 
 /// Potential energy (J) at `q` in the model's uniform gravity field; also fills the body
-/// placements (`data.parent_x_body`, `data.world_x_body`).
+/// placements in the world (`data.world_x_body`).
 /// Only moving bodies count (the fixed root contributes a constant, taken as 0).
 ///
 /// ```
@@ -56,7 +56,7 @@ pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> Result<f64
     data.world_x_body[0] = Transform::identity();
     let mut v = 0.0;
     for i in 1..model.nbodies() {
-        let (_, x) = place_body(model, data, i, q);
+        let x = place_body_in_world(model, data, i, q);
         let inertia = &model.inertias[i];
         let first_moment_world = x.rotation * inertia.first_moment + x.translation * inertia.mass;
         v -= model.gravity.dot(&first_moment_world);

@@ -10,7 +10,7 @@
 //! | `Local` | the frame origin | the frame's own |
 //! | `WorldAligned` | the frame origin | world |
 
-use crate::kinematics::{place_body, update_frame_placements};
+use crate::kinematics::{place_body_in_world, update_frame_placements};
 use nalgebra::{Matrix3xX, Matrix6xX, Vector6};
 use urdyn_model::{Data, InputError, JointKind, Model};
 use urdyn_spatial::{Motion, Transform};
@@ -91,7 +91,7 @@ pub fn compute_joint_jacobians(
     model.check_configuration(q)?;
     data.world_x_body[0] = Transform::identity();
     for i in 1..model.nbodies() {
-        let (_, oxi) = place_body(model, data, i, q);
+        let oxi = place_body_in_world(model, data, i, q);
         set_joint_axes_world(model, data, i, &oxi);
     }
     update_frame_placements(model, data);
@@ -177,8 +177,7 @@ pub fn frame_jacobian<'d>(
     let mut buf = [0.0; 7];
     for &body in data.body_scratch.iter().rev() {
         let joint = &model.joints[body];
-        let (local, w) = joint.place(joint.joint_q(q, &mut buf), &world);
-        data.parent_x_body[body] = local;
+        let w = joint.place_in_world(joint.joint_q(q, &mut buf), &world);
         data.world_x_body[body] = w;
         world = w;
     }

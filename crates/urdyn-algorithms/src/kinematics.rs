@@ -25,6 +25,25 @@ pub(crate) fn place_body(
     (local, world)
 }
 
+/// Places body `i` in the world only (`world_x_body[i]`) and returns `⁰X_i`: what the
+/// world-frame algorithms (FK, Jacobians, CRBA) need. The parent must be placed.
+#[inline(always)]
+pub(crate) fn place_body_in_world(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    q: &[f64],
+) -> Transform {
+    let joint = &model.joints[i];
+    let mut buf = [0.0; 7];
+    let world = joint.place_in_world(
+        joint.joint_q(q, &mut buf),
+        &data.world_x_body[model.parents[i]],
+    );
+    data.world_x_body[i] = world;
+    world
+}
+
 /// Places body `i` in its parent only (`parent_x_body[i]`) and returns `ᵖX_i`: what the
 /// body-frame recursions (RNEA, g, ABA) need.
 #[inline(always)]
@@ -59,8 +78,9 @@ pub(crate) fn move_body(
     (v, vj)
 }
 
-/// Places every body (`data.parent_x_body`, `data.world_x_body`) and every frame
-/// (`data.world_x_frame`) for configuration `q` (length nq). Positions in m, world frame.
+/// Places every body (`data.world_x_body`) and every frame (`data.world_x_frame`) in the world
+/// for configuration `q` (length nq). Positions in m, world frame. (`data.parent_x_body` is
+/// not written: the body-frame algorithms compute it themselves.)
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
@@ -78,8 +98,8 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(
     Ok(())
 }
 
-/// Places every body only (`data.parent_x_body`, `data.world_x_body`), not the frames: the
-/// cheaper part of [`forward_kinematics`] for inner loops.
+/// Places every body only (`data.world_x_body`), not the frames: the cheaper part of
+/// [`forward_kinematics`] for inner loops.
 pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
     model.check_configuration(q)?;
     data.world_x_body[0] = Transform::identity();
@@ -95,8 +115,7 @@ pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), 
         } else {
             data.world_x_body[p]
         };
-        let (local, world) = joint.place(joint.joint_q(q, &mut buf), &world_x_parent);
-        data.parent_x_body[i] = local;
+        let world = joint.place_in_world(joint.joint_q(q, &mut buf), &world_x_parent);
         data.world_x_body[i] = world;
         prev = world;
     }

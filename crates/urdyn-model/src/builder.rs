@@ -1,9 +1,9 @@
 //! Building a [`Model`] from links and joints given in any order (as a URDF lists them).
 
 use crate::ModelError;
-use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf};
+use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf, PlacementRotation};
 use crate::model::{BuildOptions, Frame, FrameKind, MimicMode, Model};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use std::collections::HashMap;
 use urdyn_spatial::{SpatialInertia, Transform};
 
@@ -365,7 +365,7 @@ impl ModelBuilder {
             name: "universe".into(),
             kind: JointKind::Floating,
             placement: Transform::identity(),
-            placement_is_translation: true,
+            placement_rotation: PlacementRotation::Identity,
             idx_q: 0,
             idx_v: 0,
             idx_tree_v: 0,
@@ -391,7 +391,7 @@ impl ModelBuilder {
                 name: "root_joint".into(),
                 kind: JointKind::Floating,
                 placement: Transform::identity(),
-                placement_is_translation: true,
+                placement_rotation: PlacementRotation::Identity,
                 idx_q: 0,
                 idx_v: 0,
                 idx_tree_v: 0,
@@ -437,7 +437,7 @@ impl ModelBuilder {
                         name: j.name.clone(),
                         kind,
                         placement,
-                        placement_is_translation: placement.rotation == Matrix3::identity(),
+                        placement_rotation: PlacementRotation::classify(&placement.rotation),
                         idx_q: 0,
                         idx_v: 0,
                         idx_tree_v: 0,

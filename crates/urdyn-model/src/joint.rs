@@ -8,8 +8,8 @@
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use urdyn_spatial::{
-    Force, Motion, Transform, mul_principal_rotation, principal_rotation, rotation_about_axis,
-    sin_cos,
+    Force, Motion, Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation,
+    rotation_about_axis, sin_cos,
 };
 
 /// A joint axis, kept specialised when it is a (signed) principal axis of the joint frame,
@@ -304,6 +304,33 @@ impl JointLimits {
     };
 }
 
+/// The structure of a joint placement's rotation `ᵖR_J`, decided from its exact entries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlacementRotation {
+    /// Exactly the identity (most joints of real robots).
+    Identity,
+    /// A rotation about principal axis `k` (0 = x, 1 = y, 2 = z): row and column `k` are
+    /// exactly `e_k`, as for an URDF `rpy` with a single non-zero angle.
+    AboutAxis(usize),
+    /// Anything else.
+    General,
+}
+
+impl PlacementRotation {
+    /// Classifies a rotation matrix by its exact entries.
+    pub fn classify(r: &Matrix3<f64>) -> PlacementRotation {
+        if *r == Matrix3::identity() {
+            return PlacementRotation::Identity;
+        }
+        for k in 0..3 {
+            if (0..3).all(|m| r[(k, m)] == f64::from(m == k) && r[(m, k)] == f64::from(m == k)) {
+                return PlacementRotation::AboutAxis(k);
+            }
+        }
+        PlacementRotation::General
+    }
+}
+
 /// A moving joint of the model (one per body except the world).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -313,11 +340,11 @@ pub struct Joint {
     pub kind: JointKind,
     /// `ᵖX_J`: joint frame in the parent **body** frame (fixed joints above already folded in).
     /// Change it through [`Joint::set_placement`], which keeps
-    /// [`Joint::placement_is_translation`] in step.
+    /// [`Joint::placement_rotation`] in step.
     pub placement: Transform,
-    /// Derived from `placement`: whether its rotation is exactly the identity (true for most
-    /// joints of real robots), which lets [`Joint::place`] skip a 3×3 product.
-    pub placement_is_translation: bool,
+    /// Derived from `placement`: the structure of its rotation, which lets [`Joint::place`]
+    /// skip most of a 3×3 product.
+    pub placement_rotation: PlacementRotation,
     /// Index of the first configuration coordinate in `q` (of the master, for a mimic joint).
     pub idx_q: usize,
     /// Index of the first velocity coordinate in `v` (of the master, for a mimic joint).
@@ -351,10 +378,10 @@ impl Joint {
             .map_or(Coupling::IDENTITY, |m| m.coupling)
     }
 
-    /// Sets `placement` and the flags derived from it.
+    /// Sets `placement` and the classification derived from it.
     pub fn set_placement(&mut self, placement: Transform) {
         self.placement = placement;
-        self.placement_is_translation = placement.rotation == Matrix3::identity();
+        self.placement_rotation = PlacementRotation::classify(&placement.rotation);
     }
 
     /// This joint's own configuration (length nq) within the generalized `q`: a sub-slice of
@@ -377,38 +404,68 @@ impl Joint {
     /// placement is a pure translation: then `ᵖR_i = Rot_k(q)` is written down directly.
     #[inline(always)]
     pub fn place_in_parent(&self, q: &[f64]) -> Transform {
-        match self.kind {
-            JointKind::Revolute(Axis::Principal { index, sign })
-                if self.placement_is_translation =>
-            {
+        match (self.kind, self.placement_rotation) {
+            (JointKind::Revolute(Axis::Principal { index, sign }), PlacementRotation::Identity) => {
                 let (s, c) = sin_cos(sign * q[0]);
                 Transform::new(principal_rotation(index, s, c), self.placement.translation)
             }
-            kind => kind.placed_transform(&self.placement, q),
+            (kind, _) => kind.placed_transform(&self.placement, q),
         }
     }
 
-    /// `(ᵖX_i, ⁰X_i)`: the child body's placement in its parent body frame,
-    /// `ᵖX_J · X_J(q)`, and in the world, `⁰X_λ · ᵖX_i`, from the joint's own configuration `q`
-    /// (length nq, see [`Joint::joint_q`]) and the parent's world placement `world_x_parent`.
+    /// `⁰X_i = ⁰X_λ · ᵖX_J · X_J(q)`: the child body's placement in the world from the joint's
+    /// own configuration `q` (length nq, see [`Joint::joint_q`]) and the parent's world
+    /// placement `world_x_parent`.
     ///
-    /// Specialised like [`Joint::place_in_parent`]; then `⁰R_i = ⁰R_λ Rot_k(q)` mixes two
-    /// columns of `⁰R_λ` (12 multiplications instead of 39 for the two rotation products).
+    /// For a revolute joint about a principal axis `k` the rotation is
+    /// `⁰R_λ · ᵖR_J · Rot_k(q)` evaluated as column mixes: 12 multiplications when `ᵖR_J = 1`,
+    /// 24 when `ᵖR_J` is a rotation about one principal axis, 39 in general.
+    #[inline(always)]
+    pub fn place_in_world(&self, q: &[f64], world_x_parent: &Transform) -> Transform {
+        match self.kind {
+            JointKind::Revolute(Axis::Principal { index, sign }) => {
+                let (s, c) = sin_cos(sign * q[0]);
+                self.revolute_in_world(index, s, c, world_x_parent)
+            }
+            kind => world_x_parent * &kind.placed_transform(&self.placement, q),
+        }
+    }
+
+    /// [`Joint::place_in_world`] of a revolute joint about principal axis `index` turned by
+    /// an angle with sine `s` and cosine `c`.
+    #[inline(always)]
+    fn revolute_in_world(
+        &self,
+        index: usize,
+        s: f64,
+        c: f64,
+        world_x_parent: &Transform,
+    ) -> Transform {
+        let wr = &world_x_parent.rotation;
+        let r = match self.placement_rotation {
+            PlacementRotation::Identity => *wr,
+            PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &self.placement.rotation),
+            PlacementRotation::General => wr * self.placement.rotation,
+        };
+        Transform::new(
+            mul_principal_rotation(&r, index, s, c),
+            wr * self.placement.translation + world_x_parent.translation,
+        )
+    }
+
+    /// `(ᵖX_i, ⁰X_i)`: [`Joint::place_in_parent`] and [`Joint::place_in_world`] together.
     #[inline(always)]
     pub fn place(&self, q: &[f64], world_x_parent: &Transform) -> (Transform, Transform) {
         match self.kind {
-            JointKind::Revolute(Axis::Principal { index, sign })
-                if self.placement_is_translation =>
-            {
+            JointKind::Revolute(Axis::Principal { index, sign }) => {
                 let (s, c) = sin_cos(sign * q[0]);
-                let t = self.placement.translation;
-                let wr = &world_x_parent.rotation;
+                let local = match self.placement_rotation {
+                    PlacementRotation::Identity => principal_rotation(index, s, c),
+                    _ => mul_principal_rotation(&self.placement.rotation, index, s, c),
+                };
                 (
-                    Transform::new(principal_rotation(index, s, c), t),
-                    Transform::new(
-                        mul_principal_rotation(wr, index, s, c),
-                        wr * t + world_x_parent.translation,
-                    ),
+                    Transform::new(local, self.placement.translation),
+                    self.revolute_in_world(index, s, c, world_x_parent),
                 )
             }
             kind => {
@@ -455,6 +512,72 @@ mod tests {
                         (fast.rotation - slow.rotation).norm() < 1e-15
                             && (fast.translation - slow.translation).norm() < 1e-15
                     );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn specialised_placements_match_the_products() {
+        let parent = Transform::new(
+            urdyn_spatial::rpy_to_matrix(-0.4, 0.9, 2.1),
+            Vector3::new(-0.3, 0.5, 0.2),
+        );
+        let rotations = [
+            (Matrix3::identity(), PlacementRotation::Identity),
+            (
+                urdyn_spatial::rpy_to_matrix(std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+                PlacementRotation::AboutAxis(0),
+            ),
+            (
+                urdyn_spatial::rpy_to_matrix(0.0, -0.7, 0.0),
+                PlacementRotation::AboutAxis(1),
+            ),
+            (
+                urdyn_spatial::rpy_to_matrix(0.0, 0.0, 2.5),
+                PlacementRotation::AboutAxis(2),
+            ),
+            (
+                urdyn_spatial::rpy_to_matrix(0.3, -0.2, 1.1),
+                PlacementRotation::General,
+            ),
+        ];
+        for (rotation, class) in rotations {
+            assert_eq!(PlacementRotation::classify(&rotation), class);
+            let mut joint = Joint {
+                name: "j".into(),
+                kind: JointKind::Planar,
+                placement: Transform::identity(),
+                placement_rotation: PlacementRotation::Identity,
+                idx_q: 0,
+                idx_v: 0,
+                idx_tree_v: 0,
+                mimic: None,
+                limits: JointLimits::UNBOUNDED,
+                source_type: "revolute",
+            };
+            joint.set_placement(Transform::new(rotation, Vector3::new(0.1, 0.2, -0.3)));
+            assert_eq!(joint.placement_rotation, class);
+            for index in 0..3 {
+                for sign in [1.0, -1.0] {
+                    for kind in [
+                        JointKind::Revolute(Axis::Principal { index, sign }),
+                        JointKind::Prismatic(Axis::Principal { index, sign }),
+                        JointKind::Revolute(Axis::General(Vector3::new(0.6, 0.0, 0.8))),
+                    ] {
+                        joint.kind = kind;
+                        let q = [0.7];
+                        let local = joint.placement * kind.transform(&q);
+                        let world = parent * local;
+                        let close = |a: &Transform, b: &Transform| {
+                            (a.rotation - b.rotation).norm() < 1e-15
+                                && (a.translation - b.translation).norm() < 1e-15
+                        };
+                        let (l, w) = joint.place(&q, &parent);
+                        assert!(close(&l, &local) && close(&w, &world), "{kind:?} {class:?}");
+                        assert!(close(&joint.place_in_parent(&q), &local));
+                        assert!(close(&joint.place_in_world(&q, &parent), &world));
+                    }
                 }
             }
         }

@@ -21,5 +21,5 @@ mod model;
 pub use builder::{JointSpec, JointType, LinkSpec, MimicSpec, ModelBuilder};
 pub use data::Data;
 pub use error::{DynamicsError, InputError, ModelError};
-pub use joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf};
+pub use joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf, PlacementRotation};
 pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, check_vector};

@@ -20,6 +20,6 @@ pub use inertia::SpatialInertia;
 pub use motion::Motion;
 pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 pub use transform::{
-    Transform, mul_principal_rotation, principal_rotation, rotation_about_axis, rpy_to_matrix,
-    sin_cos, skew,
+    Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation, rotation_about_axis,
+    rpy_to_matrix, sin_cos, skew,
 };

@@ -37,6 +37,35 @@ pub fn mul_principal_rotation(r: &Matrix3<f64>, k: usize, s: f64, c: f64) -> Mat
     Matrix3::from_columns(&[n0, n1, n2])
 }
 
+/// `r · p` for a rotation `p` about principal axis `k`, i.e. with row and column `k` of `p`
+/// exactly `e_k` (as URDF `rpy` rotations about a single axis are): only the 2×2 block of `p`
+/// orthogonal to `k` enters, so two columns of `r` mix (12 multiplications instead of 27).
+/// The result equals the full product up to rounding of the terms that are exact zeros.
+#[inline(always)]
+pub fn mul_axis_rotation(r: &Matrix3<f64>, k: usize, p: &Matrix3<f64>) -> Matrix3<f64> {
+    let c0 = Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]);
+    let c1 = Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]);
+    let c2 = Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]);
+    let (n0, n1, n2) = match k {
+        0 => (
+            c0,
+            c1 * p[(1, 1)] + c2 * p[(2, 1)],
+            c1 * p[(1, 2)] + c2 * p[(2, 2)],
+        ),
+        1 => (
+            c0 * p[(0, 0)] + c2 * p[(2, 0)],
+            c1,
+            c0 * p[(0, 2)] + c2 * p[(2, 2)],
+        ),
+        _ => (
+            c0 * p[(0, 0)] + c1 * p[(1, 0)],
+            c0 * p[(0, 1)] + c1 * p[(1, 1)],
+            c2,
+        ),
+    };
+    Matrix3::from_columns(&[n0, n1, n2])
+}
+
 /// `Rot_k(θ)` about principal axis `k` (0 = x, 1 = y, 2 = z) from `s = sin θ`, `c = cos θ`.
 #[inline]
 pub fn principal_rotation(k: usize, s: f64, c: f64) -> Matrix3<f64> {
