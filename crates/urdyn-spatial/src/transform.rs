@@ -76,6 +76,17 @@ pub fn principal_rotation(k: usize, s: f64, c: f64) -> Matrix3<f64> {
     }
 }
 
+/// `R M Rᵀ` for a **symmetric** `M`: `R M` in full, then the six distinct entries of the
+/// symmetric result (45 multiplications instead of 54).
+#[inline(always)]
+pub fn rotate_symmetric(r: &Matrix3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
+    let t = r * m;
+    let e =
+        |i: usize, j: usize| t[(i, 0)] * r[(j, 0)] + t[(i, 1)] * r[(j, 1)] + t[(i, 2)] * r[(j, 2)];
+    let (xx, yy, zz, xy, xz, yz) = (e(0, 0), e(1, 1), e(2, 2), e(0, 1), e(0, 2), e(1, 2));
+    Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+}
+
 /// Rotation matrix for a rotation of `angle` rad about the **unit** vector `axis` (Rodrigues).
 #[inline]
 pub fn rotation_about_axis(axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
@@ -232,18 +243,31 @@ impl Transform {
     /// Same value as [`Transform::act_inertia_matrix`] at a fraction of the cost.
     pub fn act_symmetric_inertia_matrix(&self, i_b: &Matrix6<f64>) -> Matrix6<f64> {
         let r = &self.rotation;
-        let rt = r.transpose();
+        let p = &self.translation;
         let a: Matrix3<f64> = i_b.fixed_view::<3, 3>(0, 0).into_owned();
         let b: Matrix3<f64> = i_b.fixed_view::<3, 3>(0, 3).into_owned();
         let c: Matrix3<f64> = i_b.fixed_view::<3, 3>(3, 3).into_owned();
-        let a1 = r * a * rt;
-        let b1 = r * b * rt;
-        let c1 = r * c * rt;
-        let sp = crate::skew(&self.translation);
-        let a1p = a1 * sp;
+        let a1 = rotate_symmetric(r, &a);
+        let b1 = r * b * r.transpose();
+        let c1 = rotate_symmetric(r, &c);
+        // A'[p] row by row (row · [p] = (row × p)ᵀ), [p]B' and [p](A'[p]) column by column.
+        let a1p = Matrix3::from_rows(&[
+            a1.row(0).transpose().cross(p).transpose(),
+            a1.row(1).transpose().cross(p).transpose(),
+            a1.row(2).transpose().cross(p).transpose(),
+        ]);
         let bl = b1 - a1p;
-        let pb = sp * b1;
-        let cl = c1 + pb + pb.transpose() - sp * a1p;
+        let pb = Matrix3::from_columns(&[
+            p.cross(&b1.column(0)),
+            p.cross(&b1.column(1)),
+            p.cross(&b1.column(2)),
+        ]);
+        let pap = Matrix3::from_columns(&[
+            p.cross(&a1p.column(0)),
+            p.cross(&a1p.column(1)),
+            p.cross(&a1p.column(2)),
+        ]);
+        let cl = c1 + pb + pb.transpose() - pap;
         let mut out = Matrix6::zeros();
         out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a1);
         out.fixed_view_mut::<3, 3>(0, 3).copy_from(&bl);
