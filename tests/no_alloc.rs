@@ -2,22 +2,35 @@
 //! every algorithm call once `Model` and `Data` exist.
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use urdyn::{BuildOptions, Data, JacobianConvention};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Only the measuring thread counts: the test harness's own threads may allocate at any
+    /// time (that once made this test fail on a loaded machine).
+    static MEASURING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if MEASURING.try_with(Cell::get).unwrap_or(false) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -50,6 +63,7 @@ fn algorithms_do_not_allocate() {
         let mut q_next = vec![0.0; model.nq];
         let frame = model.frame_id("base").unwrap_or(0);
         let before = ALLOCATIONS.load(Ordering::SeqCst);
+        MEASURING.with(|m| m.set(true));
         for _ in 0..3 {
             urdyn::forward_kinematics(&model, &mut data, &q).unwrap();
             urdyn::compute_joint_jacobians(&model, &mut data, &q).unwrap();
@@ -70,6 +84,7 @@ fn algorithms_do_not_allocate() {
             urdyn::potential_energy(&model, &mut data, &q).unwrap();
             model.integrate(&q, &qd, 1e-3, &mut q_next).unwrap();
         }
+        MEASURING.with(|m| m.set(false));
         let after = ALLOCATIONS.load(Ordering::SeqCst);
         assert_eq!(
             after - before,
