@@ -56,6 +56,7 @@ def main():
     ap.add_argument("--batches", type=int, default=20)
     ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--floating-base", action="store_true", help="free-flyer root on both sides")
     args = ap.parse_args()
     ensure_venv(args.venv)
     pin_bench = build_pinocchio_bench()
@@ -66,8 +67,9 @@ def main():
         path = os.path.join(robot_dir(), ROBOTS.get(name, name))
         best_u, best_p = {}, {}
         for _ in range(args.rounds):  # alternate the two, keep each one's best median
-            u = json.loads(subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--batches", str(args.batches)]))
-            p = json.loads(subprocess.check_output([pin_bench, path, str(args.batches)]))
+            floating = ["--floating-base"] if args.floating_base else []
+            u = json.loads(subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--batches", str(args.batches)] + floating))
+            p = json.loads(subprocess.check_output([pin_bench, path, str(args.batches), "10", "floating" if args.floating_base else "fixed"]))
             for k in KEYS:
                 best_u[k] = min(best_u.get(k, float("inf")), u["results"][k]["median_ns"])
                 best_p[k] = min(best_p.get(k, float("inf")), p["results"][k]["median_ns"])

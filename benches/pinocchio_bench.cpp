@@ -39,11 +39,15 @@ template <typename F> static std::pair<double, double> time_it(F&& f, int batche
 }
 
 int main(int argc, char** argv) {
-  if (argc < 2) { std::fprintf(stderr, "usage: %s ROBOT.urdf [batches] [batch_ms]\n", argv[0]); return 2; }
+  if (argc < 2) { std::fprintf(stderr, "usage: %s ROBOT.urdf [batches] [batch_ms] [floating]\n", argv[0]); return 2; }
   int batches = argc > 2 ? std::atoi(argv[2]) : 30;
   double batch_ms = argc > 3 ? std::atof(argv[3]) : 10.0;
+  bool floating = argc > 4 && std::string(argv[4]) == "floating";
   Model model;
-  pinocchio::urdf::buildModel(argv[1], model);
+  if (floating)
+    pinocchio::urdf::buildModel(argv[1], JointModelFreeFlyer(), model);
+  else
+    pinocchio::urdf::buildModel(argv[1], model);
   Data data(model);
   std::srand(1);
   std::vector<Eigen::VectorXd> qs, vs, as, taus;

@@ -22,6 +22,34 @@ use urdyn_spatial::{Force, Motion, Transform};
 /// Relative pivot below which a joint is considered to see no inertia.
 const PIVOT_TOLERANCE: f64 = 1e-12;
 
+/// `(L Lᵀ)⁻¹ = L⁻ᵀ L⁻¹` from the Cholesky factor `L` (lower triangle of the leading `n × n`
+/// block of `l`) of an SPD matrix: `L⁻¹` by substitution with one division per row, then the
+/// symmetric product. nalgebra's `Cholesky::inverse` solves against the identity with a
+/// division per entry, which perf showed dominating a free-flyer's ABA step.
+fn spd_inverse_from_factor(l: &Matrix6<f64>, n: usize) -> Matrix6<f64> {
+    let mut inv_diag = [0.0; 6];
+    for i in 0..n {
+        inv_diag[i] = 1.0 / l[(i, i)];
+    }
+    let mut m = Matrix6::zeros(); // L⁻¹, lower triangular
+    for j in 0..n {
+        m[(j, j)] = inv_diag[j];
+        for i in j + 1..n {
+            let s: f64 = (j..i).map(|k| l[(i, k)] * m[(k, j)]).sum();
+            m[(i, j)] = -s * inv_diag[i];
+        }
+    }
+    let mut out = Matrix6::zeros();
+    for i in 0..n {
+        for j in 0..=i {
+            let s: f64 = (i..n).map(|k| m[(k, i)] * m[(k, j)]).sum();
+            out[(i, j)] = s;
+            out[(j, i)] = s;
+        }
+    }
+    out
+}
+
 /// Forward dynamics `q̈` (length nv) for `τ` (length nv), written to and returned as
 /// `data.qdd`. Uses [`aba`], or CRBA + Cholesky when the model has mimic joints.
 ///
@@ -147,13 +175,14 @@ pub fn aba<'d>(
                 return Err(singular(d));
             }
             let uu = tau[joint.idx_v] - joint.kind.project(&pa, 0);
+            let d_inv = 1.0 / d; // one division, then products
             data.u_matrix[i].set_column(0, &u);
-            data.d_inverse[i][(0, 0)] = 1.0 / d;
+            data.d_inverse[i][(0, 0)] = d_inv;
             data.u_vector[i][0] = uu;
             if p != 0 {
-                let iam = ia - u * (u.transpose() / d);
-                let pam =
-                    pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + u * (uu / d);
+                let u_d = u * d_inv;
+                let iam = ia - u_d * u.transpose();
+                let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + u_d * uu;
                 let x = data.parent_x_body[i];
                 data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
                 let fp = x.act_force(&Force::from_vector(&pam));
@@ -164,28 +193,31 @@ pub fn aba<'d>(
         let mut u = Matrix6::zeros();
         let mut d = Matrix6::zeros();
         let mut uvec = Vector6::zeros();
-        for k in 0..nv {
-            let col = ia * joint.kind.column(k).to_vector();
-            u.set_column(k, &col);
-            let fcol = Force::from_vector(&col);
-            for kk in 0..nv {
-                d[(kk, k)] = joint.kind.project(&fcol, kk);
+        if joint.kind == JointKind::Floating {
+            // S = 1₆ (child frame): U = D = Iᴬ and u = τ − pᴬ, no products.
+            u = ia;
+            d = ia;
+            uvec = Vector6::from_column_slice(&tau[joint.idx_v..joint.idx_v + 6]) - pa.to_vector();
+        } else {
+            for k in 0..nv {
+                let col = ia * joint.kind.column(k).to_vector();
+                u.set_column(k, &col);
+                let fcol = Force::from_vector(&col);
+                for kk in 0..nv {
+                    d[(kk, k)] = joint.kind.project(&fcol, kk);
+                }
+                uvec[k] = tau[joint.idx_v + k] - joint.kind.project(&pa, k);
             }
-            uvec[k] = tau[joint.idx_v + k] - joint.kind.project(&pa, k);
         }
         let dinv = if nv == 3 {
             let d3: Matrix3<f64> = d.fixed_view::<3, 3>(0, 0).into_owned();
-            let inv = d3
-                .cholesky()
-                .ok_or_else(|| singular(d3.determinant()))?
-                .inverse();
-            let mut m = Matrix6::zeros();
-            m.fixed_view_mut::<3, 3>(0, 0).copy_from(&inv);
-            m
+            let chol = d3.cholesky().ok_or_else(|| singular(d3.determinant()))?;
+            let mut l = Matrix6::zeros();
+            l.fixed_view_mut::<3, 3>(0, 0).copy_from(chol.l_dirty());
+            spd_inverse_from_factor(&l, 3)
         } else {
-            d.cholesky()
-                .ok_or_else(|| singular(d.determinant()))?
-                .inverse()
+            let chol = d.cholesky().ok_or_else(|| singular(d.determinant()))?;
+            spd_inverse_from_factor(chol.l_dirty(), 6)
         };
         data.u_matrix[i] = u;
         data.d_inverse[i] = dinv;

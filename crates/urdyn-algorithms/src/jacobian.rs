@@ -177,7 +177,12 @@ pub fn frame_jacobian<'d>(
     let mut buf = [0.0; 7];
     for &body in data.body_scratch.iter().rev() {
         let joint = &model.joints[body];
-        let w = joint.place_in_world(joint.joint_q(q, &mut buf), &world);
+        let qi = joint.joint_q(q, &mut buf);
+        let w = if model.parents[body] == 0 {
+            joint.place_in_parent(qi) // body 0 is the world
+        } else {
+            joint.place_in_world(qi, &world)
+        };
         data.world_x_body[body] = w;
         world = w;
     }

@@ -16,10 +16,15 @@ pub(crate) fn place_body(
 ) -> (Transform, Transform) {
     let joint = &model.joints[i];
     let mut buf = [0.0; 7];
-    let (local, world) = joint.place(
-        joint.joint_q(q, &mut buf),
-        &data.world_x_body[model.parents[i]],
-    );
+    let qi = joint.joint_q(q, &mut buf);
+    let p = model.parents[i];
+    let (local, world) = if p == 0 {
+        // Body 0 is the world: ⁰X_i = ᵖX_i.
+        let x = joint.place_in_parent(qi);
+        (x, x)
+    } else {
+        joint.place(qi, &data.world_x_body[p])
+    };
     data.parent_x_body[i] = local;
     data.world_x_body[i] = world;
     (local, world)
@@ -36,10 +41,13 @@ pub(crate) fn place_body_in_world(
 ) -> Transform {
     let joint = &model.joints[i];
     let mut buf = [0.0; 7];
-    let world = joint.place_in_world(
-        joint.joint_q(q, &mut buf),
-        &data.world_x_body[model.parents[i]],
-    );
+    let qi = joint.joint_q(q, &mut buf);
+    let p = model.parents[i];
+    let world = if p == 0 {
+        joint.place_in_parent(qi) // body 0 is the world
+    } else {
+        joint.place_in_world(qi, &data.world_x_body[p])
+    };
     data.world_x_body[i] = world;
     world
 }
@@ -110,12 +118,17 @@ pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), 
     for i in 1..model.nbodies() {
         let p = model.parents[i];
         let joint = &model.joints[i];
-        let world_x_parent = if p + 1 == i {
-            prev
+        let qi = joint.joint_q(q, &mut buf);
+        let world = if p == 0 {
+            joint.place_in_parent(qi) // body 0 is the world
         } else {
-            data.world_x_body[p]
+            let world_x_parent = if p + 1 == i {
+                prev
+            } else {
+                data.world_x_body[p]
+            };
+            joint.place_in_world(qi, &world_x_parent)
         };
-        let world = joint.place_in_world(joint.joint_q(q, &mut buf), &world_x_parent);
         data.world_x_body[i] = world;
         prev = world;
     }

@@ -211,6 +211,14 @@ impl JointKind {
                 principal_column(&a_x_child.rotation, *index) * *sign,
                 Vector3::zeros(),
             ),
+            // Columns of S = 1₆: the child's axes as translations, then as rotations.
+            JointKind::Floating if k < 3 => {
+                Motion::new(principal_column(&a_x_child.rotation, k), Vector3::zeros())
+            }
+            JointKind::Floating => {
+                let w = principal_column(&a_x_child.rotation, k - 3);
+                Motion::new(a_x_child.translation.cross(&w), w)
+            }
             _ => a_x_child.act_motion(&self.column(k)),
         }
     }
@@ -409,6 +417,11 @@ impl Joint {
                 let (s, c) = sin_cos(sign * q[0]);
                 Transform::new(principal_rotation(index, s, c), self.placement.translation)
             }
+            (kind, PlacementRotation::Identity) => {
+                // ᵖX_J = (1, t): ᵖX_i = (R_J, t + t_J), no rotation product.
+                let x = kind.transform(q);
+                Transform::new(x.rotation, self.placement.translation + x.translation)
+            }
             (kind, _) => kind.placed_transform(&self.placement, q),
         }
     }
@@ -427,7 +440,7 @@ impl Joint {
                 let (s, c) = sin_cos(sign * q[0]);
                 self.revolute_in_world(index, s, c, world_x_parent)
             }
-            kind => world_x_parent * &kind.placed_transform(&self.placement, q),
+            _ => world_x_parent * &self.place_in_parent(q),
         }
     }
 
@@ -468,8 +481,8 @@ impl Joint {
                     self.revolute_in_world(index, s, c, world_x_parent),
                 )
             }
-            kind => {
-                let x = kind.placed_transform(&self.placement, q);
+            _ => {
+                let x = self.place_in_parent(q);
                 (x, world_x_parent * &x)
             }
         }
