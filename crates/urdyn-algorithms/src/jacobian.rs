@@ -68,8 +68,9 @@ pub(crate) fn set_joint_axes_world(model: &Model, data: &mut Data, i: usize, oxi
 }
 
 /// Fills `data.joint_axes_world` (the world-frame motion subspace of every tree joint, i.e.
-/// the world-convention Jacobian columns before mimic reduction), together with all body and
-/// frame placements, for configuration `q`.
+/// the world-convention Jacobian columns before mimic reduction), together with the world
+/// placements of all bodies and frames (`data.world_x_body`, `data.world_x_frame`), for
+/// configuration `q`.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -133,10 +134,10 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
 }
 
 /// The Jacobian of frame `frame` in `convention` at configuration `q` (length nq), written
-/// to and returned as `data.jacobian`. Places only the bodies that support the frame (the
-/// other placements in `data` are left as they were) and this frame. To get the Jacobians of many
-/// frames at one `q`, call [`compute_joint_jacobians`] once and then
-/// [`frame_jacobian_from_joint_jacobians`] per frame.
+/// to and returned as `data.jacobian`. Places only the bodies that support the frame (their
+/// `data.world_x_body`; the other placements in `data` are left as they were) and this
+/// frame. To get the Jacobians of many frames at one `q`, call [`compute_joint_jacobians`]
+/// once and then [`frame_jacobian_from_joint_jacobians`] per frame.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
