@@ -191,3 +191,51 @@ fn non_finite_and_wrong_length_inputs_are_typed_errors() {
         Err(InputError::UnknownFrame(_))
     ));
 }
+
+/// M, C, h and q̈ of a floating-base robot do not depend on where the base is. The world-frame
+/// recursions (CRBA, Coriolis) work at the base's position, so they stay exact kilometres away
+/// from the origin (with the world origin as reference M lost ε·|p|²: 1e-8 at 10 km).
+#[test]
+fn dynamics_do_not_depend_on_the_base_position() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/branched.urdf");
+    let options = BuildOptions {
+        floating_base: true,
+        mimic: urdyn::MimicMode::Independent,
+        ..Default::default()
+    };
+    let model = urdyn::model_from_file(path, &options).unwrap().model;
+    let mut data = Data::new(&model);
+    let mut rng = Rng(27);
+    let q = model.random_configuration(|| rng.next_f64());
+    let v = rng.vector(model.nv, 1.0);
+    let tau = rng.vector(model.nv, 1.0);
+    let eval = |data: &mut Data, q: &[f64]| {
+        let m = urdyn::mass_matrix(&model, data, q).unwrap().clone();
+        let c = urdyn::coriolis_matrix(&model, data, q, &v).unwrap().clone();
+        let h = DMatrix::from_column_slice(model.nv, 1, {
+            urdyn::nonlinear_effects(&model, data, q, &v)
+                .unwrap()
+                .as_slice()
+        });
+        let a = DMatrix::from_column_slice(model.nv, 1, {
+            urdyn::forward_dynamics(&model, data, q, &v, &tau)
+                .unwrap()
+                .as_slice()
+        });
+        [m, c, h, a]
+    };
+    let at_origin = eval(&mut data, &q);
+    for offset in [1e2, 1e4] {
+        let mut far = q.clone();
+        far[0] += offset;
+        far[1] -= 0.5 * offset;
+        far[2] += 0.25 * offset;
+        for (a, b) in eval(&mut data, &far).iter().zip(&at_origin) {
+            let rel = (a - b).abs().max() / b.abs().max();
+            assert!(rel < 1e-14, "offset {offset} m: relative change {rel:e}");
+        }
+        // The stored placements are the true world ones.
+        urdyn::mass_matrix(&model, &mut data, &far).unwrap();
+        assert!((data.world_x_body[1].translation.x - (q[0] + offset)).abs() < 1e-9);
+    }
+}

@@ -14,7 +14,7 @@
 //! joints whose velocity is `q̇` (all but planar/floating), `C = ½ ∂h/∂q̇`.
 //! Mimic joints: `C = Gᵀ C_tree G`.
 
-use crate::kinematics::{move_body, place_body};
+use crate::kinematics::{centre_on_base, move_body, place_body, restore_world_origin};
 use nalgebra::{DMatrix, Matrix6, Vector6};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, SpatialInertia, Transform, skew};
@@ -67,8 +67,10 @@ pub fn coriolis_matrix<'d>(
     model.check_velocity("qd", qd)?;
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
+    let mut origin = nalgebra::Vector3::zeros();
     for i in 1..model.nbodies() {
-        let (x, oxi) = place_body(model, data, i, q);
+        let (x, mut oxi) = place_body(model, data, i, q);
+        centre_on_base(model, data, i, &mut oxi, &mut origin);
         let (v, _) = move_body(model, data, i, &x, qd);
         let joint = &model.joints[i];
         let vw = oxi.act_motion(&v);
@@ -83,6 +85,7 @@ pub fn coriolis_matrix<'d>(
         data.composite[i] = ow;
         data.u_matrix[i] = body_coriolis_matrix(&ow, &vw);
     }
+    restore_world_origin(model, data, &origin);
     let c = &mut data.coriolis;
     c.as_mut_slice().fill(0.0);
     for i in (1..model.nbodies()).rev() {

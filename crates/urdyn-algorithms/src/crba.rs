@@ -7,14 +7,16 @@
 //! mirrored so the result is the full symmetric matrix. Mimic joints are scattered with their
 //! multipliers (`M = Gᵀ M_tree G`). Units: kg·m² (revolute–revolute), kg·m, kg.
 
-use crate::kinematics::place_body_in_world;
+use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
-/// `data.mass_matrix`. Also fills the world body placements (`data.world_x_body`), `data.joint_axes_world` and
-/// `data.composite` (world frame).
+/// `data.mass_matrix`. Also fills the world body placements (`data.world_x_body`),
+/// `data.joint_axes_world` and `data.composite`, the last two with world axes; for a
+/// floating-base model their origin is the base's position, which leaves M unchanged but exact
+/// however far the robot is from the world origin.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -37,8 +39,10 @@ pub fn mass_matrix<'d>(
 
 pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
+    let mut origin = Vector3::zeros();
     for i in 1..model.nbodies() {
-        let oxi = place_body_in_world(model, data, i, q);
+        let mut oxi = place_body_in_world(model, data, i, q);
+        centre_on_base(model, data, i, &mut oxi, &mut origin);
         // Same as `jacobian::set_joint_axes_world`, kept inline here: sharing `oxi` with the
         // composite transform below measurably speeds CRBA up (~12% on talos).
         let joint = &model.joints[i];
@@ -49,6 +53,7 @@ pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {
         }
         data.composite[i] = model.inertias[i].transformed(&oxi);
     }
+    restore_world_origin(model, data, &origin);
     if !model.has_mimic() {
         crba_backward_independent(model, data);
         return;

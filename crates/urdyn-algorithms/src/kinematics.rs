@@ -1,5 +1,6 @@
 //! Forward kinematics: `ᵖX_i = ᵖX_J · X_J(qᵢ)`, `⁰X_i = ⁰X_λ(i) · ᵖX_i`, `⁰X_f = ⁰X_b · ᵇX_f`.
 
+use nalgebra::Vector3;
 use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
@@ -84,6 +85,39 @@ pub(crate) fn move_body(
     let v = parent_x_body.inv_act_motion(&data.v[model.parents[i]]) + vj;
     data.v[i] = v;
     (v, vj)
+}
+
+/// The world-frame recursions (CRBA, Coriolis) work in a frame with the world's axes but its
+/// origin at the floating base (body 1) of a floating-base model. M and C do not depend on
+/// where that origin is, and forming positions relative to the base keeps them exact however
+/// far the robot is from the world origin: with the world origin they lose `ε |p|²` relative
+/// precision (1e-12 at 100 m, 1e-10 at 1 km), as world-frame CRBA does in general.
+///
+/// Called right after body `i` is placed in the world: for the floating base it moves the
+/// stored placement to the base-centred frame, changes `oxi` likewise and returns the shift
+/// (the base's world position), else returns zero. [`restore_world_origin`] undoes it.
+#[inline(always)]
+pub(crate) fn centre_on_base(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    oxi: &mut Transform,
+    origin: &mut Vector3<f64>,
+) {
+    if i == 1 && model.floating_base {
+        *origin = oxi.translation;
+        oxi.translation = Vector3::zeros();
+        data.world_x_body[1] = *oxi;
+    }
+}
+
+/// Adds `origin` back to every stored world placement (see [`centre_on_base`]).
+pub(crate) fn restore_world_origin(model: &Model, data: &mut Data, origin: &Vector3<f64>) {
+    if model.floating_base {
+        for x in &mut data.world_x_body[1..] {
+            x.translation += origin;
+        }
+    }
 }
 
 /// Places every body (`data.world_x_body`) and every frame (`data.world_x_frame`) in the world

@@ -27,7 +27,8 @@ pub struct Data {
     pub a: Vec<Motion>,
     /// Spatial force transmitted by each body's joint, body frame (RNEA).
     pub f: Vec<Force>,
-    /// Composite inertia of each subtree (CRBA: body frame; Coriolis: world frame).
+    /// Composite inertia of each subtree (CRBA and Coriolis: world axes, origin at the
+    /// floating base for a floating-base model, else the world origin).
     pub composite: Vec<SpatialInertia>,
     /// Joint torques/forces (RNEA), length nv.
     pub tau: DVector<f64>,
@@ -44,7 +45,9 @@ pub struct Data {
     /// A frame Jacobian (6 × nv, rows `[v; ω]`), written by the Jacobian functions.
     pub jacobian: Matrix6xX<f64>,
     /// World-frame motion subspace of every tree joint, 6 × nv_tree (columns at
-    /// `Joint::idx_tree_v`).
+    /// `Joint::idx_tree_v`). After `compute_joint_jacobians` in the world frame proper; after
+    /// CRBA and Coriolis with world axes but the origin at the floating base of a floating-base
+    /// model (see `urdyn_algorithms::mass_matrix`).
     pub joint_axes_world: Matrix6xX<f64>,
     /// Their time derivatives `Ṡ = v_i ×ₘ S` (world frame), 6 × nv_tree (Coriolis).
     /// CRBA: `Iᶜᵢ Sᵢ`, the world-frame momentum of each joint's composite body moving along
