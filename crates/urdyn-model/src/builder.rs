@@ -1,7 +1,7 @@
 //! Building a [`Model`] from links and joints given in any order (as a URDF lists them).
 
 use crate::ModelError;
-use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf, PlacementRotation};
+use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf};
 use crate::model::{BuildOptions, Frame, FrameKind, MimicMode, Model};
 use nalgebra::Vector3;
 use std::collections::HashMap;
@@ -361,18 +361,13 @@ impl ModelBuilder {
 
         // Bodies.
         let mut parents = vec![0usize];
-        let mut joints = vec![Joint {
-            name: "universe".into(),
-            kind: JointKind::Floating,
-            placement: Transform::identity(),
-            placement_rotation: PlacementRotation::Identity,
-            idx_q: 0,
-            idx_v: 0,
-            idx_tree_v: 0,
-            mimic: None,
-            limits: JointLimits::UNBOUNDED,
-            source_type: "universe",
-        }];
+        let mut joints = vec![Joint::new(
+            "universe",
+            JointKind::Floating,
+            Transform::identity(),
+            JointLimits::UNBOUNDED,
+            "universe",
+        )];
         let mut inertias = vec![SpatialInertia::zero()];
         let mut body_names = vec![if options.floating_base {
             "universe".to_string()
@@ -387,18 +382,13 @@ impl ModelBuilder {
         let mut joint_body = vec![usize::MAX; self.joints.len()];
         if options.floating_base {
             parents.push(0);
-            joints.push(Joint {
-                name: "root_joint".into(),
-                kind: JointKind::Floating,
-                placement: Transform::identity(),
-                placement_rotation: PlacementRotation::Identity,
-                idx_q: 0,
-                idx_v: 0,
-                idx_tree_v: 0,
-                mimic: None,
-                limits: JointLimits::UNBOUNDED,
-                source_type: "floating",
-            });
+            joints.push(Joint::new(
+                "root_joint",
+                JointKind::Floating,
+                Transform::identity(),
+                JointLimits::UNBOUNDED,
+                "floating",
+            ));
             inertias.push(SpatialInertia::zero());
             body_names.push(self.links[root].name.clone());
             link_body[root] = (1, Transform::identity());
@@ -433,18 +423,7 @@ impl ModelBuilder {
                 Some((kind, limits, source_type)) => {
                     let b = parents.len();
                     parents.push(pb);
-                    joints.push(Joint {
-                        name: j.name.clone(),
-                        kind,
-                        placement,
-                        placement_rotation: PlacementRotation::classify(&placement.rotation),
-                        idx_q: 0,
-                        idx_v: 0,
-                        idx_tree_v: 0,
-                        mimic: None,
-                        limits,
-                        source_type,
-                    });
+                    joints.push(Joint::new(&j.name, kind, placement, limits, source_type));
                     inertias.push(SpatialInertia::zero());
                     body_names.push(j.child.clone());
                     link_body[c] = (b, Transform::identity());

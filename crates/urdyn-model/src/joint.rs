@@ -386,6 +386,29 @@ impl Joint {
             .map_or(Coupling::IDENTITY, |m| m.coupling)
     }
 
+    /// An independent joint with the classification of `placement` derived; its coordinate
+    /// indices are 0 until the model builder numbers the coordinates.
+    pub fn new(
+        name: &str,
+        kind: JointKind,
+        placement: Transform,
+        limits: JointLimits,
+        source_type: &'static str,
+    ) -> Joint {
+        Joint {
+            name: name.to_string(),
+            kind,
+            placement,
+            placement_rotation: PlacementRotation::classify(&placement.rotation),
+            idx_q: 0,
+            idx_v: 0,
+            idx_tree_v: 0,
+            mimic: None,
+            limits,
+            source_type,
+        }
+    }
+
     /// Sets `placement` and the classification derived from it.
     pub fn set_placement(&mut self, placement: Transform) {
         self.placement = placement;
@@ -557,18 +580,14 @@ mod tests {
         ];
         for (rotation, class) in rotations {
             assert_eq!(PlacementRotation::classify(&rotation), class);
-            let mut joint = Joint {
-                name: "j".into(),
-                kind: JointKind::Planar,
-                placement: Transform::identity(),
-                placement_rotation: PlacementRotation::Identity,
-                idx_q: 0,
-                idx_v: 0,
-                idx_tree_v: 0,
-                mimic: None,
-                limits: JointLimits::UNBOUNDED,
-                source_type: "revolute",
-            };
+            let mut joint = Joint::new(
+                "j",
+                JointKind::Planar,
+                Transform::identity(),
+                JointLimits::UNBOUNDED,
+                "revolute",
+            );
+            assert_eq!(joint.placement_rotation, PlacementRotation::Identity);
             joint.set_placement(Transform::new(rotation, Vector3::new(0.1, 0.2, -0.3)));
             assert_eq!(joint.placement_rotation, class);
             for index in 0..3 {
