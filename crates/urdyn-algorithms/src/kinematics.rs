@@ -93,9 +93,11 @@ pub(crate) fn move_body(
 /// far the robot is from the world origin: with the world origin they lose `ε |p|²` relative
 /// precision (1e-12 at 100 m, 1e-10 at 1 km), as world-frame CRBA does in general.
 ///
-/// Called right after body `i` is placed in the world: for the floating base it moves the
-/// stored placement to the base-centred frame, changes `oxi` likewise and returns the shift
-/// (the base's world position), else returns zero. [`restore_world_origin`] undoes it.
+/// Called right after body `i` is placed in the world: for the floating base (body 1 of a
+/// floating-base model) it writes the base's world position to `origin` and moves `oxi` and
+/// the stored placement to the base-centred frame; for every other body it does nothing (its
+/// placement, computed from its parent's, is then base-centred too). [`restore_world_origin`]
+/// adds `origin` back once the pass is done.
 #[inline(always)]
 pub(crate) fn centre_on_base(
     model: &Model,
