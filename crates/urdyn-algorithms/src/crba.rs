@@ -143,13 +143,35 @@ fn crba_backward_independent(model: &Model, data: &mut Data) {
         }
         for row in c0..c0 + ji.kind.nv() {
             let s = &s_all[6 * row..6 * row + 6];
-            for j in row..end {
-                let f = &f_all[6 * j..6 * j + 6];
-                let val = (s[0] * f[0] + s[1] * f[1])
-                    + (s[2] * f[2] + s[3] * f[3])
-                    + (s[4] * f[4] + s[5] * f[5]);
-                ms[j * nv + row] = val;
-                ms[row * nv + j] = val;
+            // A half of S that is exactly zero (a prismatic axis; a free-flyer's columns, since
+            // the base is the frame origin here) contributes nothing: 3-term dot products.
+            let half = if s[3] == 0.0 && s[4] == 0.0 && s[5] == 0.0 {
+                Some(0)
+            } else if s[0] == 0.0 && s[1] == 0.0 && s[2] == 0.0 {
+                Some(3)
+            } else {
+                None
+            };
+            match half {
+                Some(o) => {
+                    let s = &s[o..o + 3];
+                    for j in row..end {
+                        let f = &f_all[6 * j + o..6 * j + o + 3];
+                        let val = s[0] * f[0] + s[1] * f[1] + s[2] * f[2];
+                        ms[j * nv + row] = val;
+                        ms[row * nv + j] = val;
+                    }
+                }
+                None => {
+                    for j in row..end {
+                        let f = &f_all[6 * j..6 * j + 6];
+                        let val = (s[0] * f[0] + s[1] * f[1])
+                            + (s[2] * f[2] + s[3] * f[3])
+                            + (s[4] * f[4] + s[5] * f[5]);
+                        ms[j * nv + row] = val;
+                        ms[row * nv + j] = val;
+                    }
+                }
             }
         }
         let p = model.parents[i];
