@@ -22,6 +22,15 @@ use urdyn_spatial::{Force, Motion, Transform};
 /// Relative pivot below which a joint is considered to see no inertia.
 const PIVOT_TOLERANCE: f64 = 1e-12;
 
+/// `Iᴬ_λ += ᵖX*ᵢ Iᵃ ⁱX_p` and `pᴬ_λ += ᵖX*ᵢ pᵃ`: body `i`'s articulated inertia and bias force
+/// (its body frame) passed to its parent `p`.
+#[inline(always)]
+fn add_to_parent(data: &mut Data, i: usize, p: usize, ia: &Matrix6<f64>, pa: &Vector6<f64>) {
+    let x = data.parent_x_body[i];
+    data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(ia);
+    data.bias_force[p] += x.act_force(&Force::from_vector(pa));
+}
+
 /// `(L Lᵀ)⁻¹ = L⁻ᵀ L⁻¹` from the Cholesky factor `L` (lower triangle of the leading `n × n`
 /// block of `l`) of an SPD matrix: `L⁻¹` by substitution with one division per row, then the
 /// symmetric product. nalgebra's `Cholesky::inverse` solves against the identity with a
@@ -183,10 +192,7 @@ pub fn aba<'d>(
                 let u_d = u * d_inv;
                 let iam = ia - u_d * u.transpose();
                 let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + u_d * uu;
-                let x = data.parent_x_body[i];
-                data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
-                let fp = x.act_force(&Force::from_vector(&pam));
-                data.bias_force[p] += fp;
+                add_to_parent(data, i, p, &iam, &pam);
             }
             continue;
         }
@@ -226,10 +232,7 @@ pub fn aba<'d>(
             let udinv = u * dinv;
             let iam = ia - udinv * u.transpose();
             let pam = pa.to_vector() + iam * data.bias_acceleration[i].to_vector() + udinv * uvec;
-            let x = data.parent_x_body[i];
-            data.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
-            let fp = x.act_force(&Force::from_vector(&pam));
-            data.bias_force[p] += fp;
+            add_to_parent(data, i, p, &iam, &pam);
         }
     }
     data.a[0] = Motion::new(-model.gravity, nalgebra::Vector3::zeros());

@@ -10,7 +10,7 @@
 //! | `Local` | the frame origin | the frame's own |
 //! | `WorldAligned` | the frame origin | world |
 
-use crate::kinematics::{place_body_in_world, update_frame_placements};
+use crate::kinematics::{place_body_in_world, update_frame_placements, world_placement};
 use nalgebra::{Matrix3xX, Matrix6xX, Vector6};
 use urdyn_model::{Data, InputError, JointKind, Model};
 use urdyn_spatial::{Motion, Transform};
@@ -177,13 +177,8 @@ pub fn frame_jacobian<'d>(
     let mut world = Transform::identity();
     let mut buf = [0.0; 7];
     for &body in data.body_scratch.iter().rev() {
-        let joint = &model.joints[body];
-        let qi = joint.joint_q(q, &mut buf);
-        let w = if model.parents[body] == 0 {
-            joint.place_in_parent(qi) // body 0 is the world
-        } else {
-            joint.place_in_world(qi, &world)
-        };
+        let qi = model.joints[body].joint_q(q, &mut buf);
+        let w = world_placement(model, body, qi, &world);
         data.world_x_body[body] = w;
         world = w;
     }

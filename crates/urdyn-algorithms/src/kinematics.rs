@@ -31,6 +31,23 @@ pub(crate) fn place_body(
     (local, world)
 }
 
+/// `⁰X_i` of body `i` from its joint's own configuration `qi` and its parent's world placement;
+/// the children of body 0 (the world) take `ᵖX_i` as it is, without the identity product.
+#[inline(always)]
+pub(crate) fn world_placement(
+    model: &Model,
+    i: usize,
+    qi: &[f64],
+    world_x_parent: &Transform,
+) -> Transform {
+    let joint = &model.joints[i];
+    if model.parents[i] == 0 {
+        joint.place_in_parent(qi)
+    } else {
+        joint.place_in_world(qi, world_x_parent)
+    }
+}
+
 /// Places body `i` in the world only (`world_x_body[i]`) and returns `⁰X_i`: what the
 /// world-frame algorithms (FK, Jacobians, CRBA) need. The parent must be placed.
 #[inline(always)]
@@ -40,15 +57,9 @@ pub(crate) fn place_body_in_world(
     i: usize,
     q: &[f64],
 ) -> Transform {
-    let joint = &model.joints[i];
     let mut buf = [0.0; 7];
-    let qi = joint.joint_q(q, &mut buf);
-    let p = model.parents[i];
-    let world = if p == 0 {
-        joint.place_in_parent(qi) // body 0 is the world
-    } else {
-        joint.place_in_world(qi, &data.world_x_body[p])
-    };
+    let qi = model.joints[i].joint_q(q, &mut buf);
+    let world = world_placement(model, i, qi, &data.world_x_body[model.parents[i]]);
     data.world_x_body[i] = world;
     world
 }
@@ -153,18 +164,14 @@ pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), 
     let mut buf = [0.0; 7];
     for i in 1..model.nbodies() {
         let p = model.parents[i];
-        let joint = &model.joints[i];
-        let qi = joint.joint_q(q, &mut buf);
-        let world = if p == 0 {
-            joint.place_in_parent(qi) // body 0 is the world
+        let qi = model.joints[i].joint_q(q, &mut buf);
+        // By value: a reference would pin `prev` to memory (store, then reload).
+        let world_x_parent = if p + 1 == i {
+            prev
         } else {
-            let world_x_parent = if p + 1 == i {
-                prev
-            } else {
-                data.world_x_body[p]
-            };
-            joint.place_in_world(qi, &world_x_parent)
+            data.world_x_body[p]
         };
+        let world = world_placement(model, i, qi, &world_x_parent);
         data.world_x_body[i] = world;
         prev = world;
     }
