@@ -10,11 +10,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .next()
         .unwrap_or_else(|| "robots/planar_3r.urdf".into());
     let q: Vec<f64> = args.map(|a| a.parse()).collect::<Result<_, _>>()?;
-    // The planar arms move in the xy-plane: give gravity in that plane.
-    let options = BuildOptions {
-        gravity: nalgebra::Vector3::new(0.0, -9.81, 0.0),
-        ..Default::default()
-    };
+    // Default options: fixed base, gravity (0, 0, -9.81); the shipped arms stand in the
+    // vertical (x, z)-plane, so they feel it.
+    let options = BuildOptions::default();
     let import = urdyn::model_from_file(&path, &options)?;
     let model = import.model;
     let q = if q.is_empty() {

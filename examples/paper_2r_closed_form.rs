@@ -3,15 +3,13 @@
 //!
 //! `cargo run --example paper_2r_closed_form`
 
+use urdyn::closed_form::{PlanarSystem, Style, derive};
 use urdyn::{BuildOptions, Data};
-use urdyn_reference::{PlanarSystem, Style, derive};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/planar_2r.urdf");
-    let options = BuildOptions {
-        gravity: nalgebra::Vector3::new(0.0, -9.81, 0.0),
-        ..Default::default()
-    };
+    // Default gravity (0, 0, -9.81): the shipped arms stand in the vertical (x, z)-plane.
+    let options = BuildOptions::default();
     let model = urdyn::model_from_file(path, &options)?.model;
     let closed = derive(&PlanarSystem::symbolic(&model)?, false);
     println!("{}", closed.render(Style::Text));

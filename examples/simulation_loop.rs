@@ -7,10 +7,8 @@ use urdyn::{BuildOptions, Data};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/planar_3r.urdf");
-    let options = BuildOptions {
-        gravity: nalgebra::Vector3::new(0.0, -9.81, 0.0),
-        ..Default::default()
-    };
+    // Default gravity (0, 0, -9.81): the shipped arms stand in the vertical (x, z)-plane.
+    let options = BuildOptions::default();
     let model = urdyn::model_from_file(path, &options)?.model;
     let mut data = Data::new(&model);
     let (mut q, mut v) = (vec![0.5, 0.0, 0.0], vec![0.0; 3]);

@@ -14,7 +14,8 @@
 //!
 //! The facade re-exports the public API of the workspace crates:
 //! [`urdyn_spatial`] (6-D algebra), [`urdyn_model`] (Model/Data), [`urdyn_urdf`] (import) and
-//! [`urdyn_algorithms`] (FK, Jacobians, RNEA, CRBA, g, C, h, ABA, energies).
+//! [`urdyn_algorithms`] (FK, Jacobians, RNEA, CRBA, g, C, h, ABA, energies, the motion plane)
+//! and, as [`closed_form`], [`urdyn_reference`] (closed forms of planar models).
 //! See the README's conventions table for frames, orders and signs.
 
 pub use urdyn_algorithms::*;
@@ -23,6 +24,9 @@ pub use urdyn_model::{
     JointKind, JointLimits, JointSpec, JointType, LinkSpec, MimicMode, MimicSpec, Model,
     ModelBuilder, ModelError, PlacementRotation, SplitMix64,
 };
+/// Closed-form models of planar URDFs: [`PlanarSystem`](closed_form::PlanarSystem),
+/// [`derive`](closed_form::derive), [`compare`](closed_form::compare) and rendering.
+pub use urdyn_reference as closed_form;
 pub use urdyn_spatial as spatial;
 pub use urdyn_urdf::{
     Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,

@@ -89,19 +89,14 @@ fn mass_ratios_of_1e6() {
 #[test]
 fn stretched_arm_singular_jacobian_regular_dynamics() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/planar_3r.urdf");
-    let model = urdyn::model_from_file(
-        path,
-        &BuildOptions {
-            gravity: Vector3::new(0.0, -9.81, 0.0),
-            ..Default::default()
-        },
-    )
-    .unwrap()
-    .model;
+    let model = urdyn::model_from_file(path, &BuildOptions::default())
+        .unwrap()
+        .model;
     let mut data = Data::new(&model);
+    let plane = urdyn::MotionPlane::of(&model).unwrap();
     let q = [0.4, 0.0, 0.0]; // fully stretched: the task Jacobian loses rank
-    let j = urdyn::planar_jacobian(&model, &mut data, &q, model.link_frame_id("tool").unwrap())
-        .unwrap();
+    let tool = model.link_frame_id("tool").unwrap();
+    let j = urdyn::planar_jacobian(&model, &mut data, &plane, &q, tool).unwrap();
     let jj = DMatrix::from_fn(3, 3, |r, c| j[(r, c)]);
     assert!(jj.determinant().abs() < 1e-12);
     let mut rng = Rng(13);

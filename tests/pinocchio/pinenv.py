@@ -9,8 +9,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DEFAULT_VENV = os.path.join(ROOT, ".venv-pinocchio")
 
 
-def ensure_venv(venv):
-    """Re-runs the calling script inside `venv`, creating it and installing pin if needed."""
+def ensure_venv(venv, extra=()):
+    """Re-runs the calling script inside `venv`, creating it and installing pin (and the
+    `extra` (module, PyPI package) pairs) if needed."""
     py = os.path.join(venv, "bin", "python")
     if os.path.abspath(sys.prefix) == os.path.abspath(venv):
         return
@@ -19,6 +20,10 @@ def ensure_venv(venv):
     probe = subprocess.run([py, "-c", "import pinocchio"], capture_output=True)
     if probe.returncode != 0:
         subprocess.check_call([py, "-m", "pip", "install", "-q", "pin", "example-robot-data"])
+    for module, package in extra:
+        probe = subprocess.run([py, "-c", f"import {module}"], capture_output=True)
+        if probe.returncode != 0:
+            subprocess.check_call([py, "-m", "pip", "install", "-q", package])
     os.execv(py, [py] + sys.argv)
 
 

@@ -11,8 +11,9 @@
 //! | `WorldAligned` | the frame origin | world |
 
 use crate::kinematics::{place_body_in_world, update_frame_placements, world_placement};
-use nalgebra::{Matrix3xX, Matrix6xX, Vector6};
-use urdyn_model::{Data, InputError, JointKind, Model};
+use crate::plane::MotionPlane;
+use nalgebra::{Matrix3xX, Matrix6xX};
+use urdyn_model::{Data, InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// The frame in which a Jacobian is expressed (see the module documentation).
@@ -210,72 +211,49 @@ pub fn frame_jacobian<'d>(
     Ok(&data.jacobian)
 }
 
-/// The planar task Jacobian `[ẋ, ẏ, φ̇] = J q̇` of frame `frame` for a model that moves in the
-/// world xy-plane: rows are the world x and y velocity of the frame origin (m/s) and the
-/// angular velocity about world z (rad/s), i.e. rows 0, 1 and 5 of the world-aligned
-/// Jacobian. For the paper's 3R arm this is its eq. (10).
-///
-/// Fails with [`InputError::NotPlanar`] unless every revolute axis is parallel to world z,
-/// every prismatic axis lies in the xy-plane and planar joints move in that plane, at `q`.
+/// The planar task Jacobian `[ȧ, ḃ, φ̇] = J q̇` of frame `frame` for a planar model moving in
+/// `plane` (from [`MotionPlane::of`]): rows are the velocity of the frame origin along the
+/// plane axes `e₁`, `e₂` (m/s) and the angular velocity about the plane normal `n` (rad/s),
+/// i.e. `e₁ᵀ`, `e₂ᵀ` times the linear rows and `nᵀ` times the angular rows of the
+/// world-aligned Jacobian. For an arm in the world xy-plane these are rows vx, vy, wz; for
+/// the paper's 3R arm it is its task Jacobian.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"/><link name="tip"/>
 /// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
 /// # <joint name="t" type="fixed"><parent link="b"/><child link="tip"/><origin xyz="1 0 0"/></joint></robot>"#;
 /// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let plane = urdyn_algorithms::MotionPlane::of(&model).unwrap(); // the (x, y)-plane
 /// let mut data = urdyn_model::Data::new(&model);
 /// let tip = model.frame_id("tip").unwrap();
-/// let j = urdyn_algorithms::planar_jacobian(&model, &mut data, &[0.0], tip).unwrap();
+/// let j = urdyn_algorithms::planar_jacobian(&model, &mut data, &plane, &[0.0], tip).unwrap();
 /// assert_eq!((j[(0, 0)], j[(1, 0)], j[(2, 0)]), (0.0, 1.0, 1.0)); // [ẋ, ẏ, φ̇] per q̇
 /// ```
 pub fn planar_jacobian(
     model: &Model,
     data: &mut Data,
+    plane: &MotionPlane,
     q: &[f64],
     frame: usize,
 ) -> Result<Matrix3xX<f64>, InputError> {
     if frame >= model.frames.len() {
         return Err(InputError::FrameIndex(frame));
     }
-    compute_joint_jacobians(model, data, q)?;
-    let tol = 1e-9;
-    for i in 1..model.nbodies() {
-        let joint = &model.joints[i];
-        let col = |k: usize| -> Vector6<f64> {
-            data.joint_axes_world
-                .column(joint.idx_tree_v + k)
-                .into_owned()
-        };
-        let bad = match joint.kind {
-            JointKind::Revolute(_) => {
-                let c = col(0);
-                c[3].abs() > tol || c[4].abs() > tol || c[2].abs() > tol
-            }
-            JointKind::Prismatic(_) => {
-                let c = col(0);
-                c[2].abs() > tol
-            }
-            JointKind::Planar => {
-                let n = data.world_x_body[i].rotation.column(2).into_owned();
-                n.x.abs() > tol || n.y.abs() > tol
-            }
-            JointKind::Floating => true,
-        };
-        if bad {
-            return Err(InputError::NotPlanar(format!(
-                "joint '{}' ({}) does not move in the world xy-plane",
-                joint.name,
-                joint.kind.type_name()
-            )));
-        }
+    if plane.neutral.len() != model.nbodies() {
+        return Err(InputError::NotPlanar(
+            "the motion plane was computed for another model".into(),
+        ));
     }
+    compute_joint_jacobians(model, data, q)?;
     frame_jacobian_from_joint_jacobians(model, data, frame, JacobianConvention::WorldAligned)?;
     let j = &data.jacobian;
+    let [e1, e2] = &plane.axes;
+    let n = &plane.normal;
     let mut out = Matrix3xX::zeros(model.nv);
     for c in 0..model.nv {
-        out[(0, c)] = j[(0, c)];
-        out[(1, c)] = j[(1, c)];
-        out[(2, c)] = j[(5, c)];
+        out[(0, c)] = e1.x * j[(0, c)] + e1.y * j[(1, c)] + e1.z * j[(2, c)];
+        out[(1, c)] = e2.x * j[(0, c)] + e2.y * j[(1, c)] + e2.z * j[(2, c)];
+        out[(2, c)] = n.x * j[(3, c)] + n.y * j[(4, c)] + n.z * j[(5, c)];
     }
     Ok(out)
 }

@@ -14,6 +14,7 @@
 //! | [`coriolis`] | Christoffel-consistent Coriolis matrix `C(q, q̇)` |
 //! | [`aba`](mod@aba) | forward dynamics `q̈ = M⁻¹(τ − h)` |
 //! | [`energy`] | kinetic and potential energy |
+//! | [`plane`] | whether a model is planar, its plane and plane frame |
 //!
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
 
@@ -25,6 +26,7 @@ pub mod energy;
 pub mod gravity;
 pub mod jacobian;
 pub mod kinematics;
+pub mod plane;
 pub mod rnea;
 
 pub use aba::{aba, forward_dynamics};
@@ -39,5 +41,6 @@ pub use jacobian::{
 pub use kinematics::{
     body_placements, forward_kinematics, frame_placement, update_frame_placements,
 };
+pub use plane::{MotionPlane, NotPlanarError, PLANARITY_TOLERANCE};
 pub use rnea::{nonlinear_effects, rnea};
 pub use urdyn_model::{Data, DynamicsError, InputError, Model};

@@ -3,20 +3,22 @@
 use crate::error::CliError;
 use crate::load::ModelArgs;
 use clap::Args;
-use urdyn_reference::{PlanarSystem, Style, compare, derive};
+use urdyn_reference::{NotPlanar, PlanarSystem, Style, compare, derive};
+
+const PLANAR_HELP: &str = "A model is planar when every moving joint keeps the bodies in one plane: revolute and\ncontinuous axes parallel to one world direction n (either sign), prismatic axes perpendicular\nto n, URDF planar joints with normal n; fixed mounts and frames of any orientation, trees and\nmimic joints (follow mode) allowed; within 1e-9 rad. Equations are in the plane frame P: the\nworld axes when the plane is a world coordinate plane ((x, z) for a vertical arm about y),\nangles about n = e1 x e2. Gravity: the URDF default (0, 0, -9.81) unless --gravity; its\ncomponent along n does no work. A model that is not planar is refused (exit 2) naming the\nfirst joint that leaves the plane.";
 
 /// Print the closed-form equations of a planar model.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Gravity defaults to (0, -9.81, 0) here, in the plane of an xy-planar arm.\n\nExamples:\n  urdyn derive robots/planar_2r.urdf --symbolic\n  urdyn derive robots/planar_3r.urdf --symbolic --latex\n  urdyn derive my_planar_arm.urdf            # numeric coefficients from the URDF"
+    after_help = format!("{PLANAR_HELP}\n\nExamples:\n  urdyn derive robots/planar_2r.urdf --symbolic\n  urdyn derive robots/planar_3r.urdf --symbolic --latex\n  urdyn derive my_planar_arm.urdf            # numeric coefficients from the URDF")
 )]
 pub struct DeriveArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Render LaTeX instead of plain text.
+    /// Render LaTeX (one align* environment) instead of plain text.
     #[arg(long)]
     pub latex: bool,
-    /// Use the paper's symbols (Lᵢ, mᵢ, g, …) instead of numbers (serial arms along x).
+    /// Use symbols (mᵢ, Lᵢ, rᵢ, Iᵢ, g) instead of numbers (serial chains).
     #[arg(long)]
     pub symbolic: bool,
 }
@@ -24,31 +26,23 @@ pub struct DeriveArgs {
 /// Compare the closed form with the recursive algorithms at seeded random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Exit status 1 if any quantity differs by more than the tolerance.\nGravity defaults to (0, -9.81, 0) here.\n\nExamples:\n  urdyn compare robots/planar_2r.urdf\n  urdyn compare robots/planar_3r.urdf --states 1000 --seed 7"
+    after_help = format!("Exit status 1 if any quantity differs by more than the tolerance, 2 if the model is not planar.\n\n{PLANAR_HELP}\n\nExamples:\n  urdyn compare robots/planar_2r.urdf\n  urdyn compare robots/planar_3r.urdf --states 1000 --seed 7")
 )]
 pub struct CompareArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Number of random states.
-    #[arg(long, default_value_t = 100)]
-    pub states: usize,
+    /// Number of random states (at most 1000000).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+    pub states: u64,
     /// Seed of the random states.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Compare the symbolic form (paper's parameters) instead of the numeric one.
+    /// Compare the symbolic form instead of the numeric one.
     #[arg(long)]
     pub symbolic: bool,
-    /// Relative tolerance.
-    #[arg(long, default_value_t = 1e-12)]
+    /// Relative tolerance [default: 1e-12].
+    #[arg(long, default_value = "1e-12", hide_default_value = true)]
     pub tolerance: f64,
-}
-
-fn load_planar(args: &ModelArgs) -> Result<urdyn::Model, CliError> {
-    let mut a = args.clone();
-    if a.gravity.is_none() {
-        a.gravity = Some("0,-9.81,0".into());
-    }
-    Ok(a.load()?.model)
 }
 
 fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError> {
@@ -57,56 +51,117 @@ fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError
     } else {
         PlanarSystem::numeric(model)
     };
-    s.map_err(|e| CliError::new(e.to_string()).hint("closed forms exist for models moving in the world xy-plane: revolute joints about ±z, prismatic joints in the plane"))
+    s.map_err(|e| {
+        let hint = match e {
+            NotPlanar::Motion(_) => {
+                "closed forms exist for planar models; see `urdyn derive --help` for the definition"
+            }
+            NotPlanar::Structure(_) => {
+                "use --mimic independent to give the mimic joint its own coordinate"
+            }
+            NotPlanar::Symbolic(_) => "drop --symbolic for the numeric closed form",
+        };
+        CliError::new(e.to_string()).hint(hint)
+    })
+}
+
+fn deviation_note(s: &PlanarSystem) -> Option<String> {
+    (s.plane.deviation > 1e-14).then(|| {
+        format!(
+            "note: the joints deviate from exact planarity by up to {:.1e} rad; the closed form idealises them",
+            s.plane.deviation
+        )
+    })
 }
 
 pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
-    let model = load_planar(&args.model)?;
-    let cf = derive(&system(&model, args.symbolic)?, !args.symbolic);
+    let model = args.model.load()?.model;
+    let system = system(&model, args.symbolic)?;
+    let cf = derive(&system, !args.symbolic);
     let g = model.gravity;
-    println!(
-        "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])",
+    let mut out = format!(
+        "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])\n",
         model.name,
         g.x,
         g.y,
         g.z,
         model.coordinate_names().join(", ")
     );
-    print!(
-        "{}",
-        cf.render(if args.latex {
-            Style::Latex
-        } else {
-            Style::Text
-        })
-    );
-    Ok(())
+    if let Some(note) = deviation_note(&system) {
+        out += &note;
+        out.push('\n');
+    }
+    out += &cf.render(if args.latex {
+        Style::Latex
+    } else {
+        Style::Text
+    });
+    crate::format::print(&out)
 }
 
 pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
-    let model = load_planar(&args.model)?;
-    let cf = derive(&system(&model, args.symbolic)?, !args.symbolic);
-    let c = compare(&model, &cf, args.states, args.seed);
-    println!(
-        "closed form vs recursive for '{}': {} states, seed {}, tolerance {:e} (relative)",
-        model.name, c.states, args.seed, args.tolerance
+    if !(args.tolerance.is_finite() && args.tolerance > 0.0) {
+        return Err(CliError::new(format!(
+            "--tolerance must be a positive number, got {}",
+            args.tolerance
+        )));
+    }
+    let model = args.model.load()?.model;
+    let system = system(&model, args.symbolic)?;
+    let cf = derive(&system, !args.symbolic);
+    let c = compare(&model, &cf, args.states as usize, args.seed)?;
+    // An idealised (nearly planar) model differs from its closed form at the level of its
+    // deviation; the tolerance used says so.
+    let tol = args.tolerance.max(100.0 * system.plane.deviation);
+    let mut out = format!(
+        "closed form vs recursive for '{}' in {}: {} states, seed {}, tolerance {:e} (relative)\n",
+        model.name,
+        system.plane.describe(),
+        c.states,
+        args.seed,
+        tol
     );
-    println!(
-        "  {:<8} {:>12} {:>12}  status",
+    if let Some(note) = deviation_note(&system) {
+        out += &format!("{note}; tolerance at least 100× that\n");
+    }
+    out += &format!(
+        "  {:<8} {:>12} {:>12}  status\n",
         "quantity", "max abs", "max rel"
     );
     for q in &c.quantities {
-        let ok = q.max_rel <= args.tolerance || q.max_abs <= 1e-14;
-        println!(
-            "  {:<8} {:>12.3e} {:>12.3e}  {}",
-            q.name,
-            q.max_abs,
-            q.max_rel,
-            if ok { "ok" } else { "FAIL" }
-        );
+        let status = if q.compared == 0 {
+            format!(
+                "not compared: {}",
+                q.skipped.as_deref().unwrap_or("no state")
+            )
+        } else if q.passed(tol) {
+            match (&q.skipped, q.compared < c.states) {
+                (Some(why), true) => format!(
+                    "ok at {} of {} states; not compared at the others: {why}",
+                    q.compared, c.states
+                ),
+                _ => "ok".into(),
+            }
+        } else {
+            "FAIL".into()
+        };
+        if q.compared == 0 {
+            out += &format!("  {:<8} {:>12} {:>12}  {status}\n", q.name, "-", "-");
+        } else {
+            out += &format!(
+                "  {:<8} {:>12.3e} {:>12.3e}  {status}\n",
+                q.name, q.max_abs, q.max_rel
+            );
+        }
     }
-    if c.passed(args.tolerance) {
-        println!("agree");
+    let passed = c.passed(tol);
+    if passed && c.complete() {
+        out += "agree\n";
+    } else if passed {
+        out += "agree on every quantity compared (see 'not compared' above)\n";
+    }
+    crate::format::print(&out)?;
+    if passed {
         Ok(())
     } else {
         Err(CliError {

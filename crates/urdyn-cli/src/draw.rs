@@ -1,6 +1,7 @@
 //! `urdyn draw`: an SVG picture of the robot at a configuration: links, joints, link frames,
-//! centres of mass and the tip frame. Planar models are drawn in their plane (top view);
-//! spatial ones as an isometric stick figure.
+//! centres of mass and the tip frame. Planar models are drawn in their plane, viewed along
+//! the plane normal (a side view for an arm in a vertical plane) with axes and a grid in
+//! metres; spatial ones as an isometric stick figure.
 
 use crate::error::CliError;
 use crate::load::ModelArgs;
@@ -12,7 +13,7 @@ use urdyn::{Data, Model};
 /// Draw the robot at a configuration.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Legend: grey lines = links, circles = joints, orange dots = centres of mass,\nred/green/blue = x/y/z axes of the link frames, the tip frame is labelled.\n\nExamples:\n  urdyn draw robots/planar_3r.urdf --q 0.6,-0.9,0.5 -o arm.svg\n  urdyn draw robots/branched.urdf -o branched.svg"
+    after_help = "Planar models (see `urdyn derive --help`) are drawn in their plane, seen along its normal,\nwith axes in metres; other models as an isometric stick figure.\nLegend: grey lines = links, circles = revolute joints, squares = prismatic and planar joints,\norange dots = centres of mass, red/green/blue = x/y/z axes of the link frames, the tip frame\nis labelled.\n\nExamples:\n  urdyn draw robots/planar_3r.urdf --q 0.6,-0.9,0.5 -o arm.svg\n  urdyn draw robots/branched.urdf -o branched.svg"
 )]
 pub struct DrawArgs {
     #[command(flatten)]
@@ -35,29 +36,33 @@ pub fn run(args: &DrawArgs) -> Result<(), CliError> {
     let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
     let mut data = Data::new(&model);
     urdyn::forward_kinematics(&model, &mut data, &q)?;
-    let planar = urdyn_reference::PlanarSystem::numeric(&model).is_ok();
-    draw(&args.output, &model, &data, planar, args.size, &q)
+    let plane = urdyn::MotionPlane::of(&model).ok();
+    draw(&args.output, &model, &data, plane.as_ref(), args.size, &q)
         .map_err(|e| CliError::new(format!("cannot draw {}: {e}", args.output.display())))?;
-    println!(
-        "wrote {} ({} view of '{}')",
+    crate::format::print(&format!(
+        "wrote {} ({} of '{}')\n",
         args.output.display(),
-        if planar { "planar top" } else { "isometric" },
+        match &plane {
+            Some(p) => format!("{} seen along its normal", p.describe()),
+            None => "isometric view".into(),
+        },
         model.name
-    );
-    Ok(())
+    ))
 }
 
 fn draw(
     path: &std::path::Path,
     model: &Model,
     data: &Data,
-    planar: bool,
+    plane: Option<&urdyn::MotionPlane>,
     size: u32,
     q: &[f64],
 ) -> Result<(), Box<dyn std::error::Error>> {
+    let planar = plane.is_some();
     let project = |p: &P3| -> (f64, f64) {
-        if planar {
-            (p.x, p.y)
+        if let Some(plane) = plane {
+            let [a, b] = plane.coordinates(p);
+            (a, b)
         } else {
             let s2 = std::f64::consts::SQRT_2;
             let s6 = 6f64.sqrt();
@@ -68,6 +73,14 @@ fn draw(
     let mut pts: Vec<P3> = vec![P3::zeros()];
     pts.extend(data.world_x_body.iter().map(|x| x.translation));
     pts.extend(data.world_x_frame.iter().map(|x| x.translation));
+    let coms: Vec<(usize, P3)> = (1..model.nbodies())
+        .filter_map(|b| {
+            model.inertias[b]
+                .com()
+                .map(|c| (b, data.world_x_body[b].act_point(&c)))
+        })
+        .collect();
+    pts.extend(coms.iter().map(|(_, c)| *c));
     let proj: Vec<(f64, f64)> = pts.iter().map(project).collect();
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
@@ -101,11 +114,11 @@ fn draw(
         .x_label_area_size(if planar { 30 } else { 0 })
         .y_label_area_size(if planar { 45 } else { 0 })
         .build_cartesian_2d((cx - half)..(cx + half), (cy - half)..(cy + half))?;
-    if planar {
+    if let Some(plane) = plane {
         chart
             .configure_mesh()
-            .x_desc("x [m]")
-            .y_desc("y [m]")
+            .x_desc(format!("{} [m]", plane.axis_names[0]))
+            .y_desc(format!("{} [m]", plane.axis_names[1]))
             .light_line_style(RGBColor(245, 245, 245))
             .bold_line_style(RGBColor(220, 220, 220))
             .draw()?;
@@ -132,11 +145,26 @@ fn draw(
             chart.draw_series(LineSeries::new([pr(&a), pr(&c)], link_style))?;
         }
     }
+    // A body with no child joint and no offset link frame (the last link of a pendulum, a
+    // cart-pole's pole) is drawn from its joint to its centre of mass.
+    for (b, c) in &coms {
+        let o = data.world_x_body[*b].translation;
+        let has_child = (b + 1..model.nbodies()).any(|k| {
+            model.parents[k] == *b && (data.world_x_body[k].translation - o).norm() > 1e-9
+        });
+        let has_frame = model
+            .link_frames()
+            .any(|(f, fr)| fr.body == *b && (data.world_x_frame[f].translation - o).norm() > 1e-9);
+        if !has_child && !has_frame && (c - o).norm() > 1e-9 {
+            chart.draw_series(LineSeries::new([pr(&o), pr(c)], link_style))?;
+        }
+    }
     // Frames: x red, y green, z blue.
     for (f, _) in model.link_frames() {
         let x = &data.world_x_frame[f];
         for (k, color) in [(0, RED), (1, GREEN), (2, BLUE)] {
-            if planar && k == 2 {
+            // Seen along the plane normal, an axis along it is a point.
+            if plane.is_some_and(|p| p.normal.dot(&x.rotation.column(k)).abs() > 0.99) {
                 continue;
             }
             let tip = x.translation + x.rotation.column(k) * axis_len;
@@ -146,27 +174,49 @@ fn draw(
             ))?;
         }
     }
-    // Joints and their names.
+    // Joints and their names; a label that would overprint an earlier one moves down.
+    let mut labels: Vec<(f64, f64)> = Vec::new();
+    let mut place_label = |x: f64, y: f64| -> (f64, f64) {
+        let mut y = y;
+        while labels
+            .iter()
+            .any(|(lx, ly)| (lx - x).abs() < 0.25 * span && (ly - y).abs() < 0.035 * span)
+        {
+            y -= 0.04 * span;
+        }
+        labels.push((x, y));
+        (x, y)
+    };
     for b in 1..model.nbodies() {
         let p = pr(&data.world_x_body[b].translation);
-        chart.draw_series(std::iter::once(Circle::new(p, 7, WHITE.filled())))?;
-        chart.draw_series(std::iter::once(Circle::new(p, 7, BLACK.stroke_width(2))))?;
+        if matches!(model.joints[b].kind, urdyn::JointKind::Revolute(_)) {
+            chart.draw_series(std::iter::once(Circle::new(p, 7, WHITE.filled())))?;
+            chart.draw_series(std::iter::once(Circle::new(p, 7, BLACK.stroke_width(2))))?;
+        } else {
+            let corner = |d: f64| (p.0 + d * 0.012 * span, p.1 + d * 0.012 * span);
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [corner(-1.0), corner(1.0)],
+                WHITE.filled(),
+            )))?;
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [corner(-1.0), corner(1.0)],
+                BLACK.stroke_width(2),
+            )))?;
+        }
+        let at = place_label(p.0 + 0.02 * span, p.1 - 0.03 * span);
         chart.draw_series(std::iter::once(Text::new(
             model.joints[b].name.clone(),
-            (p.0 + 0.02 * span, p.1 - 0.03 * span),
+            at,
             ("sans-serif", 12),
         )))?;
     }
     // Centres of mass.
-    for b in 1..model.nbodies() {
-        if let Some(c) = model.inertias[b].com() {
-            let w = data.world_x_body[b].act_point(&c);
-            chart.draw_series(std::iter::once(Circle::new(
-                pr(&w),
-                5,
-                RGBColor(255, 140, 0).filled(),
-            )))?;
-        }
+    for (_, c) in &coms {
+        chart.draw_series(std::iter::once(Circle::new(
+            pr(c),
+            5,
+            RGBColor(255, 140, 0).filled(),
+        )))?;
     }
     // The tip frame.
     if let Some((f, frame)) = model
@@ -175,9 +225,10 @@ fn draw(
         .or_else(|| model.link_frames().last())
     {
         let p = pr(&data.world_x_frame[f].translation);
+        let at = place_label(p.0 + 0.02 * span, p.1 + 0.04 * span);
         chart.draw_series(std::iter::once(Text::new(
             frame.name.clone(),
-            (p.0 + 0.02 * span, p.1 + 0.04 * span),
+            at,
             ("sans-serif", 14).into_font().color(&BLUE),
         )))?;
     }

@@ -74,7 +74,8 @@ pub enum ConventionArg {
     Local,
     /// Frame-origin velocity, world axes.
     WorldAligned,
-    /// Planar task Jacobian [ẋ, ẏ, φ̇] (world xy-plane models).
+    /// Planar task Jacobian [ȧ, ḃ, φ̇] in the model's plane frame (e.g. [ẋ, ż, φ̇] for an
+    /// arm in the vertical (x, z)-plane; φ about the plane normal).
     Planar,
 }
 
@@ -98,6 +99,17 @@ pub struct JacobianArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+}
+
+/// `ẋ`, `ż`, … (precomposed where Unicode has one, so columns line up).
+fn dotted(axis: &str) -> String {
+    match axis {
+        "x" => "ẋ".into(),
+        "y" => "ẏ".into(),
+        "z" => "ż".into(),
+        "w" => "ẇ".into(),
+        other => format!("{other}\u{307}"),
+    }
 }
 
 /// Labels of the velocity coordinates (`joint`, or `joint.vx` … for multi-DoF joints).
@@ -280,9 +292,14 @@ pub fn run_jacobian(args: &JacobianArgs) -> Result<(), CliError> {
         .map_err(|e| CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames"))?;
     let (rows, values): (Vec<String>, Vec<Vec<f64>>) = match args.convention {
         ConventionArg::Planar => {
-            let j = urdyn::planar_jacobian(&model, &mut data, &q, f)?;
+            let plane = urdyn::MotionPlane::of(&model).map_err(|e| {
+                CliError::new(format!("the model is not planar: {e}"))
+                    .hint("the planar convention needs a planar model (see `urdyn derive --help`); use --convention world_aligned")
+            })?;
+            let j = urdyn::planar_jacobian(&model, &mut data, &plane, &q, f)?;
+            let [a, b] = plane.axis_names;
             (
-                vec!["ẋ".into(), "ẏ".into(), "φ̇".into()],
+                vec![dotted(a), dotted(b), "φ̇".into()],
                 (0..3)
                     .map(|r| (0..model.nv).map(|c| j[(r, c)]).collect())
                     .collect(),

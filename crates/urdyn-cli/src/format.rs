@@ -54,3 +54,17 @@ pub fn matrix(
     }
     s
 }
+
+/// Writes `text` to standard output. A closed pipe (`urdyn … | head`) ends the program
+/// quietly with exit status 2; any other write error (e.g. a full disk) is an error.
+pub fn print(text: &str) -> Result<(), crate::error::CliError> {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(2),
+        Err(e) => Err(crate::error::CliError::new(format!(
+            "cannot write to standard output: {e}"
+        ))),
+    }
+}

@@ -35,13 +35,13 @@ pub struct ModelArgs {
 pub fn parse_gravity(s: &str) -> Result<[f64; 3], CliError> {
     let v: Vec<f64> = crate::state::parse_numbers(s).map_err(|e| {
         CliError::new(format!("--gravity: {e}"))
-            .hint("write three comma-separated numbers, e.g. --gravity 0,-9.81,0")
+            .hint("write three comma-separated numbers, e.g. --gravity 0,0,-9.81")
     })?;
     match v.as_slice() {
         [x, y, z] => Ok([*x, *y, *z]),
         _ => Err(
             CliError::new(format!("--gravity needs 3 numbers, got {}", v.len()))
-                .hint("e.g. --gravity 0,-9.81,0"),
+                .hint("e.g. --gravity 0,0,-9.81"),
         ),
     }
 }

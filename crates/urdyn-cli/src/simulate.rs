@@ -20,7 +20,7 @@ pub enum Integrator {
 /// Integrate the forward dynamics and write the trajectory.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "The CSV has columns t, q…, qd…, kinetic, potential, total (SI units).\nA passive run (no --tau, no --tau-file) reports the energy drift.\n\nExamples:\n  urdyn simulate robots/planar_2r.urdf --gravity 0,-9.81,0 --q0 0.3,0 --duration 5 --dt 1e-3 --output traj.csv --plot traj.svg\n  urdyn simulate robots/planar_3r.urdf --gravity 0,-9.81,0 --q0 0,0,0 --tau-file torques.csv --duration 2 --dt 1e-3"
+    after_help = "The CSV has columns t, q…, qd…, kinetic, potential, total (SI units).\nA passive run (no --tau, no --tau-file) reports the energy drift.\n\nExamples:\n  urdyn simulate robots/planar_2r.urdf --q0 0.3,0 --duration 5 --dt 1e-3 --output traj.csv --plot traj.svg\n  urdyn simulate robots/planar_3r.urdf --q0 0,0,0 --tau-file torques.csv --duration 2 --dt 1e-3"
 )]
 pub struct SimulateArgs {
     #[command(flatten)]

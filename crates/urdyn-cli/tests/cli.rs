@@ -44,8 +44,6 @@ fn dynamics_snapshot() {
         &[
             "dynamics",
             &robot("planar_3r.urdf"),
-            "--gravity",
-            "0,-9.81,0",
             "--q",
             "0.3,-0.5,0.8",
             "--qd",
@@ -244,7 +242,190 @@ fn derive_and_compare() {
     }
     let (code, _, err) = urdyn(&["derive", &robot("branched.urdf")], None);
     assert_eq!(code, 2);
-    assert!(err.contains("no planar closed form"), "{err}");
+    assert!(err.contains("the model is not planar"), "{err}");
+}
+
+fn planar_fixture(name: &str) -> String {
+    format!(
+        "{}/../../tests/fixtures/planar/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+/// Planar URDFs as users write them (vertical planes, joints about y or x, links along z,
+/// sliders, a planar joint) pass derive and compare with the default gravity; the symbolic
+/// cart-pole and the shipped vertical 2R read as in the textbooks.
+#[test]
+fn planar_urdfs_in_any_plane() {
+    for f in [
+        "acrobot.urdf",
+        "cartpole.urdf",
+        "hopper.urdf",
+        "hopper_planar_joint.urdf",
+        "rrbot.urdf",
+    ] {
+        let (code, out, err) = urdyn(&["compare", &planar_fixture(f), "--states", "20"], None);
+        assert_eq!(code, 0, "{f}: {out}{err}");
+        assert!(out.trim_end().ends_with("\nagree"), "{f}: {out}");
+        let (code, _, err) = urdyn(&["derive", &planar_fixture(f)], None);
+        assert_eq!(code, 0, "{f}: {err}");
+    }
+    let (code, out, err) = urdyn(
+        &["derive", "--symbolic", &planar_fixture("cartpole.urdf")],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    // The classic cart-pole with a uniform pole of length L₂ pivoting at the cart.
+    for line in [
+        "M11 = m₁ + m₂",
+        "M12 = (1/2)m₂L₂c₂",
+        "M22 = (1/3)m₂L₂²",
+        "C12 = −(1/2)m₂L₂s₂q̇₂",
+        "g2 = −(1/2)gm₂L₂s₂",
+    ] {
+        assert!(out.contains(line), "{line} missing from\n{out}");
+    }
+    insta::assert_snapshot!("derive_cartpole_symbolic", out);
+    let (code, out, err) = urdyn(
+        &["derive", "--symbolic", &planar_fixture("rrbot.urdf")],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    insta::assert_snapshot!("derive_rrbot_symbolic", out);
+    // The hopper's planar joint: numeric only, with a clear reason for --symbolic.
+    let (code, _, err) = urdyn(
+        &[
+            "derive",
+            "--symbolic",
+            &planar_fixture("hopper_planar_joint.urdf"),
+        ],
+        None,
+    );
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("no symbolic form") && err.contains("torso_joint"),
+        "{err}"
+    );
+}
+
+/// Models that leave every plane are refused by every planar command, naming the joint.
+#[test]
+fn non_planar_models_are_refused_with_a_reason() {
+    let tilted = planar_fixture("acrobot_tilted.urdf");
+    let branched = robot("branched.urdf");
+    let planar_2r = robot("planar_2r.urdf");
+    let cases: Vec<(&str, Vec<&str>)> = vec![
+        ("tilted_derive", vec!["derive", &tilted]),
+        ("tilted_compare", vec!["compare", &tilted]),
+        (
+            "tilted_jacobian",
+            vec![
+                "jacobian",
+                &tilted,
+                "--frame",
+                "tip",
+                "--convention",
+                "planar",
+            ],
+        ),
+        ("branched_compare", vec!["compare", &branched]),
+        (
+            "floating_derive",
+            vec!["derive", &planar_2r, "--floating-base"],
+        ),
+    ];
+    let mut report = String::new();
+    for (name, args) in cases {
+        let (code, out, err) = urdyn(&args, None);
+        assert_eq!(code, 2, "{name}: {out}{err}");
+        assert!(out.is_empty(), "{name}: {out}");
+        report += &format!(
+            "{name}:\n{}",
+            clean(&err).replace(&planar_fixture(""), "tests/fixtures/planar/")
+        );
+    }
+    insta::assert_snapshot!("planar_refusals", report);
+    // The tilted acrobot still draws (isometric), and the planar one is seen along its normal.
+    let svg = std::env::temp_dir().join(format!("urdyn-draw-tilted-{}.svg", std::process::id()));
+    let (code, out, _) = urdyn(&["draw", &tilted, "-o", svg.to_str().unwrap()], None);
+    assert_eq!(code, 0);
+    assert!(out.contains("isometric"), "{out}");
+    let (code, out, _) = urdyn(
+        &[
+            "draw",
+            &planar_fixture("acrobot.urdf"),
+            "-o",
+            svg.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 0);
+    assert!(out.contains("(y, z)-plane"), "{out}");
+    std::fs::remove_file(svg).unwrap();
+}
+
+/// The shipped 2R arm stands in a vertical plane: with no flags, g is the paper's gravity
+/// vector (q = 0 horizontal): g = [(m₁+m₂) g L₁ c₁ + m₂ g L₂ c₁₂, m₂ g L₂ c₁₂].
+#[test]
+fn shipped_arm_feels_default_gravity() {
+    let (code, out, err) = urdyn(
+        &[
+            "dynamics",
+            &robot("planar_2r.urdf"),
+            "--q",
+            "0.3,-1.2",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let g: Vec<f64> = v["g"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let (m1, m2, l1, l2, g0) = (1.5, 1.0, 1.0, 0.8, 9.81);
+    let (c1, c12) = (0.3f64.cos(), (0.3f64 - 1.2).cos());
+    let want = [
+        (m1 + m2) * g0 * l1 * c1 + m2 * g0 * l2 * c12,
+        m2 * g0 * l2 * c12,
+    ];
+    for i in 0..2 {
+        assert!((g[i] - want[i]).abs() < 1e-12, "g = {g:?}, want {want:?}");
+    }
+}
+
+/// A pendulum whose last link has no child frame is drawn to its centre of mass.
+#[test]
+fn draw_shows_every_moving_link() {
+    let urdf = r#"<robot name="p"><link name="a"/>
+      <link name="b"><inertial><origin xyz="0 0 -0.5"/><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <link name="c"><inertial><origin xyz="0 0 -0.5"/><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <joint name="j1" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0 0 2"/><axis xyz="1 0 0"/></joint>
+      <joint name="j2" type="continuous"><parent link="b"/><child link="c"/><origin xyz="0 0 -1"/><axis xyz="1 0 0"/></joint></robot>"#;
+    let dir = std::env::temp_dir().join(format!("urdyn-draw-links-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (path, svg) = (dir.join("p.urdf"), dir.join("p.svg"));
+    std::fs::write(&path, urdf).unwrap();
+    let (code, _, err) = urdyn(
+        &[
+            "draw",
+            path.to_str().unwrap(),
+            "--q",
+            "0.4,0.6",
+            "-o",
+            svg.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    // world → j1, j1 → j2 and j2 → the last link's centre of mass.
+    assert_eq!(text.matches("stroke-width=\"6\"").count(), 3, "{text}");
+    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]
@@ -257,8 +438,6 @@ fn simulate_draw_bench() {
         &[
             "simulate",
             &robot("planar_2r.urdf"),
-            "--gravity",
-            "0,-9.81,0",
             "--q0",
             "0.3,0",
             "--duration",
@@ -295,13 +474,16 @@ fn simulate_draw_bench() {
         None,
     );
     assert_eq!(code, 0);
-    assert!(out.contains("planar top view"));
+    assert!(out.contains("(x, z)-plane"), "{out}");
     let picture = std::fs::read_to_string(&arm).unwrap();
     assert!(
         picture.matches("<circle").count() >= 3 + 3,
         "joints and COM markers"
     );
-    assert!(picture.contains(">\ntool\n</text>") || picture.contains("tool"));
+    assert!(
+        picture.contains(">\ntool\n</text>"),
+        "the tip frame is labelled"
+    );
     let (code, out, _) = urdyn(
         &["draw", &robot("branched.urdf"), "-o", arm.to_str().unwrap()],
         None,
@@ -436,14 +618,7 @@ fn compare_eval_draw_snapshots() {
     insta::assert_snapshot!("compare_planar_3r", out);
     // eval: the whole JSON for one state of the 2R arm.
     let (code, out, _) = urdyn(
-        &[
-            "eval",
-            &robot("planar_2r.urdf"),
-            "--input",
-            "-",
-            "--gravity",
-            "0,-9.81,0",
-        ],
+        &["eval", &robot("planar_2r.urdf"), "--input", "-"],
         Some(
             r#"{"frames": ["tool"], "states": [{"q": [0.3, -0.5], "qd": [0.1, 0.2], "qdd": [0.5, -0.5], "tau": [1, 0]}]}"#,
         ),

@@ -117,7 +117,7 @@ pub enum InputError {
     /// A frame index out of range.
     #[error("frame index {0} is out of range")]
     FrameIndex(usize),
-    /// The model does not move in the world xy-plane (planar Jacobian).
+    /// The model is not planar, or a motion plane of another model was given.
     #[error("the model is not planar: {0}")]
     NotPlanar(String),
     /// A floating-base quaternion far from unit norm (or zero).

@@ -3,7 +3,7 @@
 use crate::derive::ClosedForm;
 use nalgebra::{DMatrix, DVector};
 use urdyn_algorithms as algo;
-use urdyn_model::{Data, Model, SplitMix64};
+use urdyn_model::{Data, InputError, JointKind, Model, SplitMix64};
 
 /// The largest difference seen for one quantity.
 #[derive(Clone, Debug, PartialEq)]
@@ -14,6 +14,10 @@ pub struct QuantityError {
     pub max_abs: f64,
     /// max |closed − recursive| / max |recursive|.
     pub max_rel: f64,
+    /// At how many of the states the quantity was compared.
+    pub compared: usize,
+    /// Why it was not compared at some states (e.g. `qdd` where M is singular).
+    pub skipped: Option<String>,
 }
 
 /// The result of [`compare`].
@@ -25,18 +29,34 @@ pub struct Comparison {
     pub quantities: Vec<QuantityError>,
 }
 
+impl QuantityError {
+    /// Whether the states it was compared at agree to `rel` (or to 1e-14 absolute where the
+    /// quantity vanishes). A quantity compared at no state does not pass.
+    pub fn passed(&self, rel: f64) -> bool {
+        self.compared > 0 && (self.max_rel <= rel || self.max_abs <= 1e-14)
+    }
+}
+
 impl Comparison {
-    /// Whether every quantity agrees to `rel` (or to 1e-14 absolute where it vanishes).
+    /// Whether every quantity compared agrees to `rel` (see [`QuantityError::passed`]);
+    /// quantities compared at no state are left out (see [`Comparison::complete`]).
     pub fn passed(&self, rel: f64) -> bool {
         self.quantities
             .iter()
-            .all(|q| q.max_rel <= rel || q.max_abs <= 1e-14)
+            .all(|q| q.compared == 0 || q.passed(rel))
+    }
+
+    /// Whether every quantity was compared at every state.
+    pub fn complete(&self) -> bool {
+        self.quantities.iter().all(|q| q.compared == self.states)
     }
 }
 
 struct Acc {
     diff: f64,
     scale: f64,
+    compared: usize,
+    skipped: Option<String>,
 }
 
 impl Acc {
@@ -46,11 +66,44 @@ impl Acc {
     }
 }
 
-/// Evaluates `closed` (derived from `model`) and the recursive algorithms at `states` seeded
-/// random states (configurations within limits, velocities, accelerations and torques
-/// uniform in [−2, 2]) and returns the worst difference per quantity.
-pub fn compare(model: &Model, closed: &ClosedForm, states: usize, seed: u64) -> Comparison {
+/// The map from urdyn's velocity `v` to the closed form's coordinate rates `q̇ = S(q) v`:
+/// identity but for URDF planar joints, whose `v` is in the child frame
+/// (`[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`).
+fn velocity_map(model: &Model, q: &[f64]) -> DMatrix<f64> {
     let n = model.nv;
+    let mut s = DMatrix::identity(n, n);
+    for b in 1..model.nbodies() {
+        let j = &model.joints[b];
+        if j.kind == JointKind::Planar {
+            let (i, iq) = (j.idx_v, j.idx_q);
+            let (sn, cs) = q[iq + 2].sin_cos();
+            s[(i, i)] = cs;
+            s[(i, i + 1)] = -sn;
+            s[(i + 1, i)] = sn;
+            s[(i + 1, i + 1)] = cs;
+        }
+    }
+    s
+}
+
+/// Evaluates `closed` (derived from `model`) and the recursive algorithms at `states` seeded
+/// random states (configurations within limits — revolute angles within [−π, π] where the
+/// limits are wider —, velocities, accelerations and torques uniform in [−2, 2]) and returns
+/// the worst difference per quantity.
+///
+/// Recursive results are read back in the plane frame of `closed` (position along `e₁`, `e₂`,
+/// angle about `n`). For URDF planar joints the closed form, which is in coordinate rates
+/// `q̇ = S(q) v`, is mapped to urdyn's velocity `v`: `M_v = SᵀMS`, `C_v = Sᵀ(C S + M Ṡ)`,
+/// `g_v = Sᵀg`, `h_v = Sᵀ(h + M Ṡ v)`, `J_v = J S`. `qdd` is not compared at states where the
+/// closed-form M has no Cholesky factor or forward dynamics reports a singular M.
+pub fn compare(
+    model: &Model,
+    closed: &ClosedForm,
+    states: usize,
+    seed: u64,
+) -> Result<Comparison, InputError> {
+    let n = model.nv;
+    let plane = &closed.system.plane;
     let mut rng = SplitMix64(seed);
     let mut data = Data::new(model);
     let names = ["FK", "J", "M", "C", "g", "h", "tau", "qdd"];
@@ -59,72 +112,116 @@ pub fn compare(model: &Model, closed: &ClosedForm, states: usize, seed: u64) -> 
         .map(|_| Acc {
             diff: 0.0,
             scale: 0.0,
+            compared: 0,
+            skipped: None,
         })
         .collect();
+    let frame_ids: Vec<usize> = closed
+        .frames
+        .iter()
+        .map(|f| model.link_frame_id(&f.name))
+        .collect::<Result<_, _>>()?;
     let p = &closed.system.symbols.values;
     for _ in 0..states {
-        let q = model.random_configuration(|| rng.next_f64());
+        let mut q = model.random_configuration(|| rng.next_f64());
+        // Angles beyond one turn say nothing new and lose the digits of φ (a URDF limit of
+        // ±1e16 rad is "continuous"): revolute angles are drawn in [−π, π] where the limits
+        // allow more.
+        for b in 1..model.nbodies() {
+            let j = &model.joints[b];
+            if j.mimic.is_none()
+                && matches!(j.kind, JointKind::Revolute(_))
+                && j.limits.upper - j.limits.lower > 2.0 * std::f64::consts::PI
+            {
+                let lo = j.limits.lower.max(-std::f64::consts::PI);
+                let hi = j.limits.upper.min(std::f64::consts::PI);
+                q[j.idx_q] = lo + (hi - lo) * rng.next_f64();
+            }
+        }
         let mut draw = || -> Vec<f64> { (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect() };
-        let (qd, qdd, tau_in) = (draw(), draw(), draw());
+        let (v, vdot, tau_in) = (draw(), draw(), draw());
+        let s = velocity_map(model, &q);
+        let sdot = velocity_map_derivative(model, &q, &v);
+        let sdot_v = &sdot * DVector::from_column_slice(&v);
+        let qd: Vec<f64> = (&s * DVector::from_column_slice(&v))
+            .iter()
+            .copied()
+            .collect();
         let ev = |e: &crate::Expr| e.eval(p, &q, &qd);
-        algo::forward_kinematics(model, &mut data, &q).expect("valid state");
-        for f in &closed.frames {
-            let id = model.link_frame_id(&f.name).expect("frame of the model");
+        algo::forward_kinematics(model, &mut data, &q)?;
+        for (f, &id) in closed.frames.iter().zip(&frame_ids) {
             let x = data.world_x_frame[id];
-            acc[0].add(ev(&f.pose[0]), x.translation.x);
-            acc[0].add(ev(&f.pose[1]), x.translation.y);
-            let phi = x.rotation[(1, 0)].atan2(x.rotation[(0, 0)]);
+            let [a, b] = plane.coordinates(&x.translation);
+            acc[0].add(ev(&f.pose[0]), a);
+            acc[0].add(ev(&f.pose[1]), b);
+            let phi = plane.angle(&x.rotation);
             let d = (ev(&f.pose[2]) - phi + std::f64::consts::PI)
                 .rem_euclid(2.0 * std::f64::consts::PI)
                 - std::f64::consts::PI;
             acc[0].add(phi + d, phi);
-            let j = algo::planar_jacobian(model, &mut data, &q, id).expect("planar model");
+        }
+        for (f, &id) in closed.frames.iter().zip(&frame_ids) {
+            let j = algo::planar_jacobian(model, &mut data, plane, &q, id)?;
+            let jq = DMatrix::from_fn(3, n, |r, k| ev(&f.jacobian[r][k]));
+            let jv = jq * &s;
             for r in 0..3 {
                 for k in 0..n {
-                    acc[1].add(ev(&f.jacobian[r][k]), j[(r, k)]);
+                    acc[1].add(jv[(r, k)], j[(r, k)]);
                 }
             }
         }
-        let m_ref = algo::mass_matrix(model, &mut data, &q)
-            .expect("valid state")
-            .clone();
-        let c_ref = algo::coriolis_matrix(model, &mut data, &q, &qd)
-            .expect("valid state")
-            .clone();
-        let g_ref = algo::gravity_torques(model, &mut data, &q)
-            .expect("valid state")
-            .clone();
-        let h_ref = algo::nonlinear_effects(model, &mut data, &q, &qd)
-            .expect("valid state")
-            .clone();
-        let tau_ref = algo::rnea(model, &mut data, &q, &qd, &qdd)
-            .expect("valid state")
-            .clone();
-        let m = DMatrix::from_fn(n, n, |i, j| ev(&closed.mass_matrix[i][j]));
-        let h = DVector::from_fn(n, |i, _| ev(&closed.nle[i]));
+        acc[0].compared += 1;
+        acc[1].compared += 1;
+        let m_ref = algo::mass_matrix(model, &mut data, &q)?.clone();
+        let c_ref = algo::coriolis_matrix(model, &mut data, &q, &v)?.clone();
+        let g_ref = algo::gravity_torques(model, &mut data, &q)?.clone();
+        let h_ref = algo::nonlinear_effects(model, &mut data, &q, &v)?.clone();
+        let tau_ref = algo::rnea(model, &mut data, &q, &v, &vdot)?.clone();
+        let mq = DMatrix::from_fn(n, n, |i, j| ev(&closed.mass_matrix[i][j]));
+        let cq = DMatrix::from_fn(n, n, |i, j| ev(&closed.coriolis[i][j]));
+        let gq = DVector::from_fn(n, |i, _| ev(&closed.gravity[i]));
+        let hq = DVector::from_fn(n, |i, _| ev(&closed.nle[i]));
+        let st = s.transpose();
+        let m = &st * &mq * &s;
+        let c = &st * (&cq * &s + &mq * &sdot);
+        let g = &st * &gq;
+        let h = &st * (&hq + &mq * &sdot_v);
         for i in 0..n {
             for j in 0..n {
                 acc[2].add(m[(i, j)], m_ref[(i, j)]);
-                acc[3].add(ev(&closed.coriolis[i][j]), c_ref[(i, j)]);
+                acc[3].add(c[(i, j)], c_ref[(i, j)]);
             }
-            acc[4].add(ev(&closed.gravity[i]), g_ref[i]);
+            acc[4].add(g[i], g_ref[i]);
             acc[5].add(h[i], h_ref[i]);
         }
-        let tau = &m * DVector::from_column_slice(&qdd) + &h;
+        let tau = &m * DVector::from_column_slice(&vdot) + &h;
         for i in 0..n {
             acc[6].add(tau[i], tau_ref[i]);
         }
-        if let (Some(chol), Ok(qdd_ref)) = (
-            m.clone().cholesky(),
-            algo::forward_dynamics(model, &mut data, &q, &qd, &tau_in),
+        for k in 2..7 {
+            acc[k].compared += 1;
+        }
+        let chol = m.clone().cholesky();
+        match (
+            chol,
+            algo::forward_dynamics(model, &mut data, &q, &v, &tau_in),
         ) {
-            let a = chol.solve(&(DVector::from_column_slice(&tau_in) - &h));
-            for i in 0..n {
-                acc[7].add(a[i], qdd_ref[i]);
+            (Some(chol), Ok(qdd_ref)) => {
+                let a = chol.solve(&(DVector::from_column_slice(&tau_in) - &h));
+                for i in 0..n {
+                    acc[7].add(a[i], qdd_ref[i]);
+                }
+                acc[7].compared += 1;
+            }
+            (chol, fd) => {
+                acc[7].skipped.get_or_insert_with(|| match (chol, fd) {
+                    (_, Err(e)) => format!("forward dynamics failed: {e}"),
+                    _ => "the closed-form M has no Cholesky factor (singular)".into(),
+                });
             }
         }
     }
-    Comparison {
+    Ok(Comparison {
         states,
         quantities: names
             .iter()
@@ -137,7 +234,28 @@ pub fn compare(model: &Model, closed: &ClosedForm, states: usize, seed: u64) -> 
                 } else {
                     a.diff
                 },
+                compared: a.compared,
+                skipped: a.skipped,
             })
             .collect(),
+    })
+}
+
+/// `Ṡ` of [`velocity_map`] along the velocity `v` (only planar joints contribute).
+fn velocity_map_derivative(model: &Model, q: &[f64], v: &[f64]) -> DMatrix<f64> {
+    let n = model.nv;
+    let mut sd = DMatrix::zeros(n, n);
+    for b in 1..model.nbodies() {
+        let j = &model.joints[b];
+        if j.kind == JointKind::Planar {
+            let (i, iq) = (j.idx_v, j.idx_q);
+            let (sn, cs) = q[iq + 2].sin_cos();
+            let w = v[i + 2];
+            sd[(i, i)] = -sn * w;
+            sd[(i, i + 1)] = -cs * w;
+            sd[(i + 1, i)] = cs * w;
+            sd[(i + 1, i + 1)] = -sn * w;
+        }
     }
+    sd
 }

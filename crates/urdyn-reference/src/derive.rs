@@ -76,10 +76,25 @@ pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
         let joint_origin = add2(&parent.0, &rotate(&b.translation, &parent.1, parent.2));
         let joint_offset = parent.2 + b.offset_angle;
         let (origin, angle) = match &b.joint {
-            PlanarJoint::Revolute { coord, sign } => {
+            PlanarJoint::Revolute { coord, coefficient } => {
                 let mut a = parent.1.clone();
-                a[*coord] += sign;
+                a[*coord] += coefficient;
                 (joint_origin, a)
+            }
+            PlanarJoint::Planar {
+                coords,
+                dir_x,
+                dir_y,
+                sign,
+            } => {
+                let (qx, qy) = (Expr::q(n, coords[0]), Expr::q(n, coords[1]));
+                let d = [
+                    &qx.scale(dir_x[0]) + &qy.scale(dir_y[0]),
+                    &qx.scale(dir_x[1]) + &qy.scale(dir_y[1]),
+                ];
+                let mut a = parent.1.clone();
+                a[coords[2]] += sign;
+                (add2(&joint_origin, &rotate(&d, &parent.1, joint_offset)), a)
             }
             PlanarJoint::Prismatic { coord, dir } => {
                 let d = [
@@ -174,105 +189,241 @@ impl ClosedForm {
             .or(self.frames.last())
     }
 
-    /// Renders the equations: pose and Jacobian of the tip frame, then M, C, g and the
-    /// parameter values, in `style`.
+    /// Renders the equations: the plane and gravity, pose and task Jacobian of the tip frame,
+    /// then M, C, g and the parameter values, in `style`. Plain text is one equation per
+    /// line under section headings; LaTeX is one complete `align*` environment with the
+    /// headings as `\text{…}` lines.
     pub fn render(&self, style: crate::Style) -> String {
-        use crate::render::render;
-        use std::fmt::Write;
+        use crate::render::{format_value, render};
+        let latex = style == crate::Style::Latex;
         let sy = &self.system.symbols;
+        let plane = &self.system.plane;
         let n = self.system.n;
         let sub = |i: usize, j: Option<usize>| -> String {
-            match (style, j) {
-                (crate::Style::Text, None) => format!("{}", i + 1),
-                (crate::Style::Text, Some(j)) => format!("{}{}", i + 1, j + 1),
-                (crate::Style::Latex, None) => format!("_{{{}}}", i + 1),
-                (crate::Style::Latex, Some(j)) => format!("_{{{}{}}}", i + 1, j + 1),
-            }
-        };
-        let mut s = String::new();
-        let eq = if style == crate::Style::Latex {
-            " &= "
-        } else {
-            " = "
-        };
-        let end = if style == crate::Style::Latex {
-            " \\\\\n"
-        } else {
-            "\n"
-        };
-        if let Some(tip) = self.tip() {
-            writeln!(s, "forward kinematics of '{}' (eqs. 2-4):", tip.name).unwrap();
-            let names = match style {
-                crate::Style::Text => ["a", "b", "φ"],
-                crate::Style::Latex => ["a", "b", "\\phi"],
+            let digits = match j {
+                None => format!("{}", i + 1),
+                Some(j) if n >= 10 => format!("{},{}", i + 1, j + 1),
+                Some(j) => format!("{}{}", i + 1, j + 1),
             };
-            for r in 0..3 {
-                write!(
-                    s,
-                    "  {}{eq}{}{end}",
-                    names[r],
-                    render(&tip.pose[r], sy, style)
-                )
-                .unwrap();
+            if latex {
+                format!("_{{{digits}}}")
+            } else {
+                digits
             }
-            writeln!(s, "task Jacobian J = ∂(a, b, φ)/∂q (eq. 10):").unwrap();
+        };
+        // Lines: (heading?, text).
+        let mut lines: Vec<(bool, String)> = Vec::new();
+        let head = |lines: &mut Vec<(bool, String)>, t: String| lines.push((true, t));
+        let eq = |lhs: String, rhs: String| {
+            if latex {
+                format!("{lhs} &= {rhs}")
+            } else {
+                format!("  {lhs} = {rhs}")
+            }
+        };
+        let [g1, g2] = [0, 1].map(|k| {
+            format_value(self.system.gravity[k].eval(&sy.values, &vec![0.0; n], &vec![0.0; n]))
+        });
+        head(
+            &mut lines,
+            format!(
+                "motion in {}; gravity in the plane ({}, {}) = ({g1}, {g2}) m/s²{}",
+                plane.describe(),
+                plane.axis_names[0],
+                plane.axis_names[1],
+                if self.system.gravity_normal.abs() > 0.0 {
+                    format!(
+                        "; its component along the normal ({} m/s²) does no work",
+                        format_value(self.system.gravity_normal)
+                    )
+                } else {
+                    String::new()
+                }
+            ),
+        );
+        for b in &self.system.bodies {
+            if let PlanarJoint::Planar { coords, .. } = &b.joint {
+                head(
+                    &mut lines,
+                    format!(
+                        "the planar joint of '{}': q{}, q{}, q{} are its x, y, θ and the equations are in their rates; urdyn's velocity for it is the child-frame [vx, vy, ω] with [q̇{}, q̇{}] = Rot(q{}) [vx, vy]",
+                        b.name,
+                        sub(coords[0], None).trim_start_matches('_'),
+                        sub(coords[1], None).trim_start_matches('_'),
+                        sub(coords[2], None).trim_start_matches('_'),
+                        sub(coords[0], None).trim_start_matches('_'),
+                        sub(coords[1], None).trim_start_matches('_'),
+                        sub(coords[2], None).trim_start_matches('_'),
+                    ),
+                );
+            }
+        }
+        if let Some(tip) = self.tip() {
+            let [a, b] = plane.axis_names;
+            let phi = if latex { "\\phi" } else { "φ" };
+            head(
+                &mut lines,
+                format!(
+                    "forward kinematics of frame '{}': position ({a}, {b}) in the plane and angle φ about the normal",
+                    tip.name
+                ),
+            );
+            for (r, name) in [a, b, phi].into_iter().enumerate() {
+                lines.push((false, eq(name.to_string(), render(&tip.pose[r], sy, style))));
+            }
+            head(
+                &mut lines,
+                format!(
+                    "task Jacobian J = ∂({a}, {b}, φ)/∂q of frame '{}'",
+                    tip.name
+                ),
+            );
             for r in 0..3 {
                 for k in 0..n {
-                    write!(
-                        s,
-                        "  J{}{eq}{}{end}",
-                        sub(r, Some(k)),
-                        render(&tip.jacobian[r][k], sy, style)
-                    )
-                    .unwrap();
+                    lines.push((
+                        false,
+                        eq(
+                            format!("J{}", sub(r, Some(k))),
+                            render(&tip.jacobian[r][k], sy, style),
+                        ),
+                    ));
                 }
             }
         }
-        writeln!(s, "mass matrix M(q) (symmetric; upper triangle):").unwrap();
+        head(
+            &mut lines,
+            "mass matrix M(q) (symmetric; upper triangle)".into(),
+        );
         for i in 0..n {
             for j in i..n {
-                write!(
-                    s,
-                    "  M{}{eq}{}{end}",
-                    sub(i, Some(j)),
-                    render(&self.mass_matrix[i][j], sy, style)
-                )
-                .unwrap();
+                lines.push((
+                    false,
+                    eq(
+                        format!("M{}", sub(i, Some(j))),
+                        render(&self.mass_matrix[i][j], sy, style),
+                    ),
+                ));
             }
         }
-        writeln!(s, "Coriolis matrix C(q, q̇) (Christoffel, Ṁ = C + Cᵀ):").unwrap();
+        head(
+            &mut lines,
+            "Coriolis matrix C(q, q̇) (Christoffel symbols of the first kind, Ṁ = C + Cᵀ)".into(),
+        );
         for i in 0..n {
             for j in 0..n {
-                write!(
-                    s,
-                    "  C{}{eq}{}{end}",
-                    sub(i, Some(j)),
-                    render(&self.coriolis[i][j], sy, style)
-                )
-                .unwrap();
+                lines.push((
+                    false,
+                    eq(
+                        format!("C{}", sub(i, Some(j))),
+                        render(&self.coriolis[i][j], sy, style),
+                    ),
+                ));
             }
         }
-        writeln!(s, "gravity g(q) = ∂V/∂q (M q̈ + C q̇ + g = τ):").unwrap();
+        head(
+            &mut lines,
+            "gravity torques g(q) = ∂V/∂q (M q̈ + C q̇ + g = τ)".into(),
+        );
         for i in 0..n {
-            write!(
-                s,
-                "  g{}{eq}{}{end}",
-                sub(i, None),
-                render(&self.gravity[i], sy, style)
-            )
-            .unwrap();
+            lines.push((
+                false,
+                eq(
+                    format!("g{}", sub(i, None)),
+                    render(&self.gravity[i], sy, style),
+                ),
+            ));
         }
-        if !sy.text.is_empty() {
-            writeln!(s, "parameters:").unwrap();
-            for (i, t) in sy.text.iter().enumerate() {
-                let name = if style == crate::Style::Latex {
-                    &sy.latex[i]
-                } else {
-                    t
-                };
-                writeln!(s, "  {name} = {}", sy.values[i]).unwrap();
+        // Parameters that appear in what is shown (a cart's moment of inertia does not).
+        let mut used = vec![false; sy.text.len()];
+        let shown = self
+            .tip()
+            .into_iter()
+            .flat_map(|t| t.pose.iter().chain(t.jacobian.iter().flatten()))
+            .chain(self.mass_matrix.iter().flatten())
+            .chain(self.coriolis.iter().flatten())
+            .chain(self.gravity.iter());
+        for e in shown {
+            for (m, _) in e.terms() {
+                for &(p, _) in &m.params {
+                    used[p] = true;
+                }
             }
         }
-        s
+        if used.iter().any(|u| *u) {
+            head(&mut lines, "parameters".into());
+            for (i, t) in sy.text.iter().enumerate().filter(|(i, _)| used[*i]) {
+                let name = if latex {
+                    sy.latex[i].clone()
+                } else {
+                    t.clone()
+                };
+                let what = &sy.descriptions[i];
+                let value = format_value(sy.values[i]);
+                lines.push((
+                    false,
+                    if latex {
+                        format!("{name} &= {value} && \\text{{{}}}", latex_text(what))
+                    } else if what.is_empty() {
+                        format!("  {name} = {value}")
+                    } else {
+                        format!("  {name} = {value}  ({what})")
+                    },
+                ));
+            }
+        }
+        if latex {
+            let body: Vec<String> = lines
+                .into_iter()
+                .map(|(h, t)| {
+                    if h {
+                        format!("&\\text{{{}}}", latex_text(&t))
+                    } else {
+                        t
+                    }
+                })
+                .collect();
+            format!(
+                "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+                body.join(" \\\\\n")
+            )
+        } else {
+            let mut s = String::new();
+            for (h, t) in lines {
+                s += &t;
+                if h {
+                    s.push(':');
+                }
+                s.push('\n');
+            }
+            s
+        }
     }
+}
+
+/// Plain words for `\text{…}`: Unicode symbols of the headings spelled in LaTeX.
+fn latex_text(t: &str) -> String {
+    let t = t
+        .replace("q̇", "$\\dot q$")
+        .replace("q̈", "$\\ddot q$")
+        .replace("Ṁ", "$\\dot M$");
+    let mut s = String::new();
+    for ch in t.chars() {
+        match ch {
+            'φ' => s += "$\\phi$",
+            'τ' => s += "$\\tau$",
+            'θ' => s += "$\\theta$",
+            'ω' => s += "$\\omega$",
+            '∂' => s += "$\\partial$",
+            'ᵀ' => s += "$^T$",
+            '−' => s += "$-$",
+            '²' => s += "$^2$",
+            '·' => s += "$\\cdot$",
+            '_' | '&' | '%' | '#' | '$' | '{' | '}' => {
+                s.push('\\');
+                s.push(ch)
+            }
+            _ => s.push(ch),
+        }
+    }
+    s
 }

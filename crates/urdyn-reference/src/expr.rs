@@ -65,6 +65,23 @@ fn normalise(angle: &mut [i32]) -> i32 {
     }
 }
 
+/// `(sin x, cos x)`, exactly `0, ±1` when `x` is a multiple of π/2 up to rounding (so a
+/// frame turned by a quarter turn adds no `6e-17` terms).
+fn exact_sin_cos(x: f64) -> (f64, f64) {
+    let quarters = x / std::f64::consts::FRAC_PI_2;
+    let k = quarters.round();
+    if (quarters - k).abs() < 1e-12 {
+        match (k as i64).rem_euclid(4) {
+            0 => (0.0, 1.0),
+            1 => (1.0, 0.0),
+            2 => (0.0, -1.0),
+            _ => (-1.0, 0.0),
+        }
+    } else {
+        x.sin_cos()
+    }
+}
+
 impl Expr {
     /// The zero expression over `n` joints.
     pub fn zero(n: usize) -> Self {
@@ -110,13 +127,13 @@ impl Expr {
 
     /// `cos(Σ kᵢqᵢ + offset)`, expanded as `cos(offset) cos(α) − sin(offset) sin(α)`.
     pub fn cos(angle: &[i32], offset: f64) -> Self {
-        let (s, c) = offset.sin_cos();
+        let (s, c) = exact_sin_cos(offset);
         Self::trig_pair(angle, (false, c), (true, -s))
     }
 
     /// `sin(Σ kᵢqᵢ + offset)`, expanded as `cos(offset) sin(α) + sin(offset) cos(α)`.
     pub fn sin(angle: &[i32], offset: f64) -> Self {
-        let (s, c) = offset.sin_cos();
+        let (s, c) = exact_sin_cos(offset);
         Self::trig_pair(angle, (true, c), (false, s))
     }
 

@@ -89,17 +89,23 @@ impl PaperArm {
         .unwrap();
         writeln!(
             s,
-            "     Joints rotate about z, links lie along x at q = 0; L = {:?} m, m = {:?} kg.",
+            "     Joints rotate about the base's z axis, links lie along x at q = 0; L = {:?} m, m = {:?} kg.",
             self.lengths, self.masses
         )
         .unwrap();
         writeln!(
             s,
-            "     The arm moves in the xy-plane: use gravity (0, -9.81, 0). -->"
+            "     The fixed joint 'mount' stands the arm in the vertical world (x, z)-plane (base x = world x,\n     base y = world z, up), so the paper's plane coordinates (a, b, phi) are (x, z, angle about -y)\n     and the URDF default gravity (0, 0, -9.81) pulls along -b. -->"
         )
         .unwrap();
         writeln!(s, "<robot name=\"{}\">", self.name).unwrap();
+        writeln!(s, "  <link name=\"world\"/>").unwrap();
         writeln!(s, "  <link name=\"base\"/>").unwrap();
+        writeln!(s, "  <joint name=\"mount\" type=\"fixed\">").unwrap();
+        writeln!(s, "    <parent link=\"world\"/>").unwrap();
+        writeln!(s, "    <child link=\"base\"/>").unwrap();
+        writeln!(s, "    <origin rpy=\"1.5707963267948966 0 0\"/>").unwrap();
+        writeln!(s, "  </joint>").unwrap();
         for i in 0..n {
             let (l, m) = (self.lengths[i], self.masses[i]);
             let (x, izz) = match self.mass_model {

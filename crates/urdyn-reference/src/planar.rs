@@ -1,39 +1,77 @@
-//! A planar system (tree of bodies moving in the world xy-plane) with symbolic or numeric
-//! parameters, read from a [`Model`].
+//! A planar system — a tree of bodies moving in one plane — with numeric or symbolic
+//! parameters, read from any planar [`Model`].
+//!
+//! Which models are planar, and the plane frame `P` everything here is expressed in, is
+//! decided by [`MotionPlane::of`] (see [`urdyn_algorithms::plane`]): revolute axes parallel
+//! to one world direction `n`, prismatic axes perpendicular to it, URDF planar joints with
+//! normal `n`, mounts and frames of any orientation.
+//!
+//! # Reading a model into the plane
+//! Each moving body gets a *plane frame*: at the body origin, aligned with `P` at the neutral
+//! configuration and turned by the body's angle `θ_b = Σ kᵢqᵢ` (the revolute joints on its
+//! support path, `kᵢ = ±1` as the axis is `±n`, times the mimic multiplier) away from it. In
+//! it, with `R_b⁰` the body's world rotation at the neutral configuration and `Π` the
+//! projection onto `(e₁, e₂)`:
+//! * joint origins: `Π (o_b⁰ − o_λ⁰)`; prismatic directions `Π R_b⁰ a`;
+//! * centres of mass: `Π R_b⁰ c` (the offset along `n` does no work and is dropped);
+//! * moment of inertia: `nᵀ I_c n` about the centre of mass, with `I_c` rotated to the world;
+//! * gravity: its in-plane part `Π g`; the component along `n` does no work.
 
 use crate::expr::Expr;
 use crate::render::Symbols;
+use nalgebra::Vector3;
 use thiserror::Error;
+use urdyn_algorithms::{MotionPlane, NotPlanarError};
 use urdyn_model::{FrameKind, JointKind, Model};
 
-/// Why a model has no planar closed form.
+/// Why a model has no planar closed form (or no symbolic one).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum NotPlanar {
-    /// A structural reason, naming the joint or link.
+    /// The model does not move in one plane.
+    #[error("the model is not planar: {0}")]
+    Motion(#[from] NotPlanarError),
+    /// It moves in a plane but the closed form cannot express it (e.g. a revolute mimic joint
+    /// with a non-integer multiplier).
     #[error("no planar closed form: {0}")]
     Structure(String),
+    /// The numeric form exists but the symbolic one does not.
+    #[error("no symbolic form: {0} (the numeric form, without --symbolic, exists)")]
+    Symbolic(String),
 }
 
-fn not_planar(msg: String) -> NotPlanar {
-    NotPlanar::Structure(msg)
-}
-
-/// How a body moves relative to its joint frame.
+/// How a body moves relative to its parent's plane frame.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PlanarJoint {
-    /// Rotation by `sign · q[coord]` about z.
+    /// Rotation by `coefficient · q[coord]` about `n` (`±1`, times an integer mimic
+    /// multiplier).
     Revolute {
         /// Coordinate index.
         coord: usize,
-        /// ±1 (axis +z or −z).
-        sign: i32,
+        /// Integer angle coefficient.
+        coefficient: i32,
     },
-    /// Translation by `q[coord] · dir` (dir in the joint frame's xy-plane).
+    /// Translation by `q[coord] · dir` (dir in the parent's plane frame; unit, times a mimic
+    /// multiplier).
     Prismatic {
         /// Coordinate index.
         coord: usize,
-        /// Unit direction in the joint frame.
+        /// Direction in the parent's plane frame.
         dir: [f64; 2],
+    },
+    /// A URDF planar joint: translation `qₓ dₓ + q_y d_y` and rotation `sign · q_θ`, with
+    /// `q = [qₓ, q_y, q_θ]` the joint's coordinates (in its own frame) and `dₓ`, `d_y` the
+    /// joint frame's x and y axes in the parent's plane frame. urdyn's velocity for this joint
+    /// is the child-frame `v = [vₓ, v_y, ω]`, related by `[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`,
+    /// `q̇_θ = ω`; the closed form is in `q̇`.
+    Planar {
+        /// Coordinate indices of `qₓ, q_y, q_θ`.
+        coords: [usize; 3],
+        /// The joint frame's x axis in the parent's plane frame.
+        dir_x: [f64; 2],
+        /// The joint frame's y axis in the parent's plane frame.
+        dir_y: [f64; 2],
+        /// ±1 as the joint's z axis is `±n`.
+        sign: i32,
     },
 }
 
@@ -46,15 +84,16 @@ pub struct PlanarBody {
     pub parent: Option<usize>,
     /// The joint.
     pub joint: PlanarJoint,
-    /// Constant rotation ψ (rad) of the joint frame about z, relative to the parent body frame.
+    /// Constant rotation ψ (rad) of the joint frame about `n`, relative to the parent's plane
+    /// frame (0 for systems read from a model, whose plane frames are aligned at q = 0).
     pub offset_angle: f64,
-    /// Joint frame origin in the parent body frame.
+    /// Joint origin in the parent's plane frame.
     pub translation: [Expr; 2],
-    /// Centre of mass in the body frame.
+    /// Centre of mass in the body's plane frame.
     pub com: [Expr; 2],
     /// Mass.
     pub mass: Expr,
-    /// Inertia about the centre of mass, about z.
+    /// Moment of inertia about the centre of mass, about `n`.
     pub inertia: Expr,
 }
 
@@ -65,9 +104,9 @@ pub struct PlanarFrame {
     pub name: String,
     /// Body (`None` = base).
     pub body: Option<usize>,
-    /// Constant rotation ψ (rad) relative to the body frame.
+    /// Angle φ (rad) of the frame relative to the body's plane frame.
     pub offset_angle: f64,
-    /// Origin in the body frame.
+    /// Origin in the body's plane frame.
     pub position: [Expr; 2],
 }
 
@@ -82,13 +121,130 @@ pub struct PlanarSystem {
     pub bodies: Vec<PlanarBody>,
     /// Link frames.
     pub frames: Vec<PlanarFrame>,
-    /// Gravity `[gx, gy]`, m/s².
+    /// Gravity's in-plane part `[g·e₁, g·e₂]`, m/s².
     pub gravity: [Expr; 2],
+    /// Gravity's component along the normal (m/s²), which does no work.
+    pub gravity_normal: f64,
+    /// The plane and plane frame `P` of the model.
+    pub plane: MotionPlane,
     /// Named parameters with their values.
     pub symbols: Symbols,
 }
 
-const TOL: f64 = 1e-12;
+/// Components below this (relative to the vector's size) are rounding, e.g. `cos(π/2)`.
+const ROUNDING: f64 = 1e-13;
+
+fn clean2(v: [f64; 2]) -> [f64; 2] {
+    let s = v[0].abs().max(v[1].abs());
+    v.map(|x| if x.abs() <= ROUNDING * s { 0.0 } else { x })
+}
+
+/// Planar geometry of one body, in numbers.
+struct BodyGeometry {
+    body: usize,
+    parent: Option<usize>,
+    joint: PlanarJoint,
+    translation: [f64; 2],
+    com: [f64; 2],
+    mass: f64,
+    inertia: f64,
+}
+
+struct FrameGeometry {
+    name: String,
+    kind: FrameKind,
+    body: Option<usize>,
+    angle: f64,
+    position: [f64; 2],
+}
+
+struct Geometry {
+    plane: MotionPlane,
+    bodies: Vec<BodyGeometry>,
+    frames: Vec<FrameGeometry>,
+    gravity: [f64; 2],
+}
+
+fn geometry(model: &Model) -> Result<Geometry, NotPlanar> {
+    let plane = MotionPlane::of(model)?;
+    let nb = model.nbodies();
+    let x0 = &plane.neutral;
+    let p2 = |v: &Vector3<f64>| clean2(plane.coordinates(v));
+    let mut bodies = Vec::with_capacity(nb.saturating_sub(1));
+    for b in 1..nb {
+        let j = &model.joints[b];
+        let r = &x0[b].rotation;
+        let k = j.coupling().multiplier;
+        let joint = match j.kind {
+            JointKind::Revolute(a) => {
+                let s = plane.sign_along_normal(&(r * a.vector()));
+                let kr = k.round();
+                if (k - kr).abs() > 1e-12 || kr.abs() > 1e6 {
+                    return Err(NotPlanar::Structure(format!(
+                        "revolute joint '{}' mimics with multiplier {k}; the closed form needs an integer multiplier (angles are integer sums of joint angles)",
+                        j.name
+                    )));
+                }
+                PlanarJoint::Revolute {
+                    coord: j.idx_v,
+                    coefficient: s * kr as i32,
+                }
+            }
+            JointKind::Prismatic(a) => {
+                let d = p2(&(r * a.vector()));
+                PlanarJoint::Prismatic {
+                    coord: j.idx_v,
+                    dir: [d[0] * k, d[1] * k],
+                }
+            }
+            JointKind::Planar => PlanarJoint::Planar {
+                coords: [j.idx_v, j.idx_v + 1, j.idx_v + 2],
+                dir_x: p2(&r.column(0).into_owned()),
+                dir_y: p2(&r.column(1).into_owned()),
+                sign: plane.sign_along_normal(&r.column(2).into_owned()),
+            },
+            JointKind::Floating => unreachable!("MotionPlane::of refuses floating joints"),
+        };
+        let parent = model.parents[b];
+        let inertia = &model.inertias[b];
+        let com = inertia.com().unwrap_or_default();
+        let n_body = r.transpose() * plane.normal;
+        let i_n = (n_body.transpose() * inertia.inertia_about_com() * n_body)[(0, 0)];
+        bodies.push(BodyGeometry {
+            body: b,
+            parent: (parent != 0).then(|| parent - 1),
+            joint,
+            translation: p2(&(x0[b].translation - x0[parent].translation)),
+            com: p2(&(r * com)),
+            mass: inertia.mass,
+            inertia: if i_n.abs() <= 1e-15 * inertia.mass.max(1.0) {
+                0.0
+            } else {
+                i_n
+            },
+        });
+    }
+    let frames = model
+        .link_frames()
+        .map(|(_, f)| {
+            let xb = &x0[f.body];
+            FrameGeometry {
+                name: f.name.clone(),
+                kind: f.kind,
+                body: (f.body != 0).then(|| f.body - 1),
+                angle: plane.angle(&(xb.rotation * f.placement.rotation)),
+                position: p2(&(xb.rotation * f.placement.translation)),
+            }
+        })
+        .collect();
+    let gravity = clean2(plane.gravity(&model.gravity));
+    Ok(Geometry {
+        plane,
+        bodies,
+        frames,
+        gravity,
+    })
+}
 
 fn coordinate_names(model: &Model) -> Vec<String> {
     model
@@ -98,286 +254,288 @@ fn coordinate_names(model: &Model) -> Vec<String> {
         .collect()
 }
 
-/// Rotation about z of a rotation matrix that must keep z fixed.
-fn planar_angle(r: &nalgebra::Matrix3<f64>, what: &str) -> Result<f64, NotPlanar> {
-    if (r[(2, 2)] - 1.0).abs() > 1e-9 {
-        return Err(not_planar(format!(
-            "{what} is rotated out of the xy-plane (its z axis is not the world z axis)"
-        )));
-    }
-    Ok(r[(1, 0)].atan2(r[(0, 0)]))
+/// `|a − b| ≤ tol · max(|a|, |b|)`.
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol * a.abs().max(b.abs())
 }
 
-/// Per moving body: index, parent (among the moving bodies), joint, angle offset ψ and the
-/// joint-origin translation (x, y).
-type BodyStructure = (usize, Option<usize>, PlanarJoint, f64, [f64; 2]);
+fn norm2(v: [f64; 2]) -> f64 {
+    v[0].hypot(v[1])
+}
 
-/// Reads the planar structure of `model`: per moving body its index, parent (as an index
-/// into the moving bodies), joint, angle offset ψ and joint-origin translation (x, y).
-fn structure(model: &Model) -> Result<Vec<BodyStructure>, NotPlanar> {
-    if model.floating_base {
-        return Err(not_planar("the model has a floating base".into()));
-    }
-    let mut out = Vec::new();
-    for b in 1..model.nbodies() {
-        let j = &model.joints[b];
-        if j.mimic.is_some() {
-            return Err(not_planar(format!(
-                "joint '{}' is a mimic joint (use --mimic independent)",
-                j.name
-            )));
+/// A unit direction with components within 1e-12 of 0 or ±1 made exact.
+fn unit(v: [f64; 2]) -> [f64; 2] {
+    let l = norm2(v);
+    let u = [v[0] / l, v[1] / l];
+    let snap = |x: f64| {
+        if x.abs() < 1e-12 {
+            0.0
+        } else if (x.abs() - 1.0).abs() < 1e-12 {
+            x.signum()
+        } else {
+            x
         }
-        let psi = planar_angle(
-            &j.placement.rotation,
-            &format!("the frame of joint '{}'", j.name),
-        )?;
-        let t = j.placement.translation;
-        let joint = match j.kind {
-            JointKind::Revolute(axis) => {
-                let a = axis.vector();
-                if a.x.abs() > TOL || a.y.abs() > TOL {
-                    return Err(not_planar(format!(
-                        "revolute joint '{}' has axis [{} {} {}], not ±z",
-                        j.name, a.x, a.y, a.z
-                    )));
-                }
-                PlanarJoint::Revolute {
-                    coord: j.idx_v,
-                    sign: if a.z > 0.0 { 1 } else { -1 },
-                }
-            }
-            JointKind::Prismatic(axis) => {
-                let a = axis.vector();
-                if a.z.abs() > TOL {
-                    return Err(not_planar(format!(
-                        "prismatic joint '{}' moves out of the xy-plane",
-                        j.name
-                    )));
-                }
-                PlanarJoint::Prismatic {
-                    coord: j.idx_v,
-                    dir: [a.x, a.y],
-                }
-            }
-            JointKind::Planar | JointKind::Floating => {
-                return Err(not_planar(format!(
-                    "joint '{}' is {} (only revolute about z and prismatic in the plane)",
-                    j.name,
-                    j.kind.type_name()
-                )));
-            }
-        };
-        let parent = (model.parents[b] != 0).then(|| model.parents[b] - 1);
-        out.push((b, parent, joint, psi, [t.x, t.y]));
-    }
-    Ok(out)
+    };
+    [snap(u[0]), snap(u[1])]
 }
 
 impl PlanarSystem {
-    /// The planar system of `model` with numeric parameters from the URDF.
+    /// The planar system of `model` with numeric parameters from the URDF (trees, any
+    /// plane, revolute, prismatic, planar and mimic joints).
     pub fn numeric(model: &Model) -> Result<PlanarSystem, NotPlanar> {
         let n = model.nv;
+        let g = geometry(model)?;
         let c = |x: f64| Expr::constant(n, x);
-        let mut bodies = Vec::new();
-        for (b, parent, joint, psi, t) in structure(model)? {
-            let inertia = &model.inertias[b];
-            let com = inertia.com().unwrap_or_default();
-            bodies.push(PlanarBody {
-                name: model.body_names[b].clone(),
-                parent,
-                joint,
-                offset_angle: psi,
-                translation: [c(t[0]), c(t[1])],
-                com: [c(com.x), c(com.y)],
-                mass: c(inertia.mass),
-                inertia: c(inertia.inertia_about_com()[(2, 2)]),
-            });
-        }
-        let mut frames = Vec::new();
-        for (_, f) in model.link_frames() {
-            let psi = planar_angle(&f.placement.rotation, &format!("link frame '{}'", f.name))?;
-            let p = f.placement.translation;
-            frames.push(PlanarFrame {
+        let c2 = |v: [f64; 2]| [c(v[0]), c(v[1])];
+        let bodies = g
+            .bodies
+            .iter()
+            .map(|b| PlanarBody {
+                name: model.body_names[b.body].clone(),
+                parent: b.parent,
+                joint: b.joint.clone(),
+                offset_angle: 0.0,
+                translation: c2(b.translation),
+                com: c2(b.com),
+                mass: c(b.mass),
+                inertia: c(b.inertia),
+            })
+            .collect();
+        let frames = g
+            .frames
+            .iter()
+            .map(|f| PlanarFrame {
                 name: f.name.clone(),
-                body: (f.body != 0).then(|| f.body - 1),
-                offset_angle: psi,
-                position: [c(p.x), c(p.y)],
-            });
-        }
+                body: f.body,
+                offset_angle: f.angle,
+                position: c2(f.position),
+            })
+            .collect();
         Ok(PlanarSystem {
             n,
             joint_names: coordinate_names(model),
             bodies,
             frames,
-            gravity: [c(model.gravity.x), c(model.gravity.y)],
+            gravity: c2(g.gravity),
+            gravity_normal: g.plane.gravity_normal(&model.gravity),
+            plane: g.plane,
             symbols: Symbols::default(),
         })
     }
 
-    /// The planar system of `model` in the paper's symbols, for a serial chain whose links lie
-    /// along their x axes (no angle offsets, no y offsets, revolute joints): `Lᵢ` the distance
-    /// from joint i to joint i+1 (or to the last link frame), `mᵢ` the masses, and the centre
-    /// of mass and inertia of each link as `Lᵢ` with no inertia (a point mass at the link end,
-    /// the paper's 2R), `Lᵢ/2` with `mᵢLᵢ²/12` (a uniform slender rod), or free symbols
-    /// `rᵢ`, `Iᵢ`. Gravity must lie along ±x or ±y and becomes the symbol `g`.
+    /// The planar system of a **serial** planar `model` in symbols, for the arms people write
+    /// (the paper's 2R/3R, RRBot, acrobot, double pendulum, cart-pole), in any plane, with
+    /// links along any in-plane direction:
+    /// * `mᵢ`: mass of body i (omitted when 0);
+    /// * `Lᵢ`: length of link i, the distance from joint i to joint i+1 (for the last link: to
+    ///   its farthest link frame, e.g. a `tool`); the direction is kept as a number (exact
+    ///   when it is along a plane axis);
+    /// * centre of mass: `Lᵢ` with no inertia when it is a point mass at the link end,
+    ///   `Lᵢ/2` with `mᵢLᵢ²/12` for a uniform slender rod, else a distance `rᵢ` along its
+    ///   direction and a moment of inertia `Iᵢ` about `n` (omitted when 0);
+    /// * `g`: the magnitude of gravity's in-plane part.
+    ///
+    /// Joint origins of the first joint and frames not at a link end stay numeric. Planar
+    /// (3-DoF) joints, mimic joints and branching trees have the numeric form only.
     pub fn symbolic(model: &Model) -> Result<PlanarSystem, NotPlanar> {
         let n = model.nv;
-        let s = structure(model)?;
-        let mut symbols = Symbols::default();
-        let gmag = model.gravity.norm();
-        let g_dir = if gmag == 0.0 {
-            [0.0, 0.0]
-        } else {
-            let d = model.gravity / gmag;
-            let axes = [[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]];
-            *axes
-                .iter()
-                .find(|a| (d.x - a[0]).abs() < TOL && (d.y - a[1]).abs() < TOL)
-                .ok_or_else(|| {
-                    not_planar(
-                        "the symbolic form needs gravity along ±x or ±y (use --gravity 0,-9.81,0)"
-                            .into(),
-                    )
-                })?
-        };
-        let g = symbols.add("g", None, gmag);
-        let gravity = [
-            Expr::param(n, g).scale(g_dir[0]),
-            Expr::param(n, g).scale(g_dir[1]),
-        ];
-        let mut bodies: Vec<PlanarBody> = Vec::new();
-        // Link lengths: translation of the next joint, or of the last link frame.
-        for (k, (b, parent, joint, psi, t)) in s.iter().enumerate() {
-            if *parent != k.checked_sub(1) {
-                return Err(not_planar(format!(
+        let geo = geometry(model)?;
+        let s = &geo.bodies;
+        for (k, b) in s.iter().enumerate() {
+            let j = &model.joints[b.body];
+            if b.parent != k.checked_sub(1) {
+                return Err(NotPlanar::Symbolic(format!(
                     "the symbolic form needs a serial chain; body '{}' branches",
-                    model.body_names[*b]
+                    model.body_names[b.body]
                 )));
             }
-            if psi.abs() > TOL
-                || t[1].abs() > TOL
-                || !matches!(joint, PlanarJoint::Revolute { sign: 1, .. })
-            {
-                return Err(not_planar(format!(
-                    "the symbolic form needs links along x and revolute joints about +z ('{}' is not)",
-                    model.joints[*b].name
+            if j.mimic.is_some() {
+                return Err(NotPlanar::Symbolic(format!(
+                    "joint '{}' is a mimic joint",
+                    j.name
+                )));
+            }
+            if matches!(b.joint, PlanarJoint::Planar { .. }) {
+                return Err(NotPlanar::Symbolic(format!(
+                    "joint '{}' is a 3-DoF planar joint",
+                    j.name
                 )));
             }
         }
-        let len_of = |k: usize| -> Option<f64> {
-            if k + 1 < s.len() {
-                Some(s[k + 1].4[0])
-            } else {
-                // The farthest link frame on the last body.
-                model
-                    .link_frames()
-                    .filter(|(_, f)| f.body == s[k].0)
-                    .map(|(_, f)| f.placement.translation.x)
-                    .fold(None, |a: Option<f64>, x| Some(a.map_or(x, |a| a.max(x))))
-                    .filter(|x| *x > 0.0)
-            }
+        let tiny = |v: [f64; 2], scale: f64| norm2(v) <= 1e-12 * scale.max(1e-300);
+        let scale = s
+            .iter()
+            .map(|b| norm2(b.translation).max(norm2(b.com)))
+            .chain(geo.frames.iter().map(|f| norm2(f.position)))
+            .fold(0.0, f64::max)
+            .max(1e-3);
+        let mut symbols = Symbols::default();
+        let c = |x: f64| Expr::constant(n, x);
+        let p = |i: usize| Expr::param(n, i);
+        // Gravity.
+        let gmag = norm2(geo.gravity);
+        let gravity = if gmag == 0.0 {
+            [Expr::zero(n), Expr::zero(n)]
+        } else {
+            let gi = symbols.add("g", None, gmag);
+            symbols.describe(gi, "gravity in the plane (m/s²)");
+            let d = unit(geo.gravity);
+            [p(gi).scale(d[0]), p(gi).scale(d[1])]
         };
         // Masses first, so products read like the paper's (m₂L₁L₂).
-        let masses: Vec<usize> = s
+        let masses: Vec<Option<usize>> = s
             .iter()
             .enumerate()
-            .map(|(k, (b, ..))| symbols.add("m", Some(k + 1), model.inertias[*b].mass))
+            .map(|(k, b)| {
+                (b.mass != 0.0).then(|| {
+                    let i = symbols.add("m", Some(k + 1), b.mass);
+                    symbols.describe(i, &format!("mass of '{}' (kg)", model.body_names[b.body]));
+                    i
+                })
+            })
             .collect();
-        let lens: Vec<Option<usize>> = (0..s.len())
-            .map(|k| len_of(k).map(|l| symbols.add("L", Some(k + 1), l)))
+        // Link vectors: to the next joint, or to the farthest link frame of the last body.
+        let link: Vec<Option<[f64; 2]>> = (0..s.len())
+            .map(|k| {
+                let v = if k + 1 < s.len() {
+                    Some(s[k + 1].translation)
+                } else {
+                    geo.frames
+                        .iter()
+                        .filter(|f| f.body == Some(k) && f.kind == FrameKind::Link)
+                        .map(|f| f.position)
+                        .max_by(|a, b| norm2(*a).total_cmp(&norm2(*b)))
+                };
+                v.filter(|v| !tiny(*v, scale))
+            })
             .collect();
-        for (k, (b, parent, joint, _, _)) in s.iter().enumerate() {
-            let inertia = &model.inertias[*b];
-            let com = inertia.com().unwrap_or_default();
-            if com.y.abs() > TOL {
-                return Err(not_planar(format!(
-                    "the centre of mass of '{}' is off the link's x axis",
-                    model.body_names[*b]
-                )));
-            }
-            let izz = inertia.inertia_about_com()[(2, 2)];
-            let m = inertia.mass;
-            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()).max(1e-300);
-            let l = lens[k].map(|li| (li, symbols.values[li]));
-            let (com_x, inertia_e) = match l {
-                Some((li, lv)) if close(com.x, lv) && izz.abs() <= 1e-15 => {
-                    (Expr::param(n, li), Expr::zero(n))
-                }
-                Some((li, lv)) if close(com.x, lv / 2.0) && close(izz, m * lv * lv / 12.0) => (
-                    Expr::param(n, li).scale(0.5),
-                    &(&Expr::param(n, masses[k]) * &Expr::param(n, li))
-                        * &Expr::param(n, li).scale(1.0 / 12.0),
-                ),
-                _ => {
-                    let r = symbols.add("r", Some(k + 1), com.x);
-                    let ie = if izz.abs() <= 1e-15 {
-                        Expr::zero(n)
-                    } else {
-                        Expr::param(n, symbols.add("I", Some(k + 1), izz))
-                    };
-                    (Expr::param(n, r), ie)
-                }
+        let lens: Vec<Option<(usize, [f64; 2])>> = link
+            .iter()
+            .enumerate()
+            .map(|(k, v)| {
+                v.map(|v| {
+                    let i = symbols.add("L", Some(k + 1), norm2(v));
+                    symbols.describe(
+                        i,
+                        &format!("length of '{}' (m)", model.body_names[s[k].body]),
+                    );
+                    (i, unit(v))
+                })
+            })
+            .collect();
+        let along = |li: usize, u: [f64; 2], scale: f64| {
+            [p(li).scale(u[0] * scale), p(li).scale(u[1] * scale)]
+        };
+        let mut bodies = Vec::with_capacity(s.len());
+        for (k, b) in s.iter().enumerate() {
+            let name = &model.body_names[b.body];
+            let translation = match k.checked_sub(1).and_then(|i| lens[i]) {
+                Some((li, u)) if !tiny(b.translation, scale) => along(li, u, 1.0),
+                _ => [c(b.translation[0]), c(b.translation[1])],
             };
-            let translation = if k == 0 {
-                let t = s[0].4[0];
-                if t.abs() > TOL {
-                    return Err(not_planar(
-                        "the symbolic form needs the first joint at the base origin".into(),
-                    ));
+            let zero_inertia = b.inertia.abs() <= 1e-15 * b.mass.max(1.0);
+            let (com, inertia) = match masses[k] {
+                None => ([Expr::zero(n), Expr::zero(n)], Expr::zero(n)),
+                Some(mi) => {
+                    let w = (!tiny(b.com, scale)).then(|| unit(b.com));
+                    let r = norm2(b.com);
+                    let same_dir =
+                        |u: [f64; 2], w: [f64; 2]| norm2([u[0] - w[0], u[1] - w[1]]) <= 1e-9;
+                    match (w, lens[k]) {
+                        (None, _) => (
+                            [Expr::zero(n), Expr::zero(n)],
+                            if zero_inertia {
+                                Expr::zero(n)
+                            } else {
+                                let ii = symbols.add("I", Some(k + 1), b.inertia);
+                                symbols.describe(ii, &format!("moment of inertia of '{name}' about its centre of mass (kg·m²)"));
+                                p(ii)
+                            },
+                        ),
+                        (Some(w), Some((li, u)))
+                            if same_dir(u, w)
+                                && close(r, symbols.values[li], 1e-12)
+                                && zero_inertia =>
+                        {
+                            (along(li, u, 1.0), Expr::zero(n))
+                        }
+                        (Some(w), Some((li, u)))
+                            if same_dir(u, w)
+                                && close(r, symbols.values[li] / 2.0, 1e-12)
+                                && close(
+                                    b.inertia,
+                                    b.mass * symbols.values[li].powi(2) / 12.0,
+                                    1e-12,
+                                ) =>
+                        {
+                            (
+                                along(li, u, 0.5),
+                                &(&p(mi) * &p(li)) * &p(li).scale(1.0 / 12.0),
+                            )
+                        }
+                        (Some(w), _) => {
+                            let ri = symbols.add("r", Some(k + 1), r);
+                            symbols.describe(
+                                ri,
+                                &format!(
+                                    "distance of the centre of mass of '{name}' from its joint (m)"
+                                ),
+                            );
+                            let ie = if zero_inertia {
+                                Expr::zero(n)
+                            } else {
+                                let ii = symbols.add("I", Some(k + 1), b.inertia);
+                                symbols.describe(ii, &format!("moment of inertia of '{name}' about its centre of mass (kg·m²)"));
+                                p(ii)
+                            };
+                            (along(ri, w, 1.0), ie)
+                        }
+                    }
                 }
-                [Expr::zero(n), Expr::zero(n)]
-            } else {
-                [
-                    Expr::param(n, lens[k - 1].expect("length of a link with a child")),
-                    Expr::zero(n),
-                ]
             };
             bodies.push(PlanarBody {
-                name: model.body_names[*b].clone(),
-                parent: *parent,
-                joint: joint.clone(),
+                name: name.clone(),
+                parent: b.parent,
+                joint: b.joint.clone(),
                 offset_angle: 0.0,
                 translation,
-                com: [com_x, Expr::zero(n)],
-                mass: Expr::param(n, masses[k]),
-                inertia: inertia_e,
+                com,
+                mass: masses[k].map_or(Expr::zero(n), p),
+                inertia,
             });
         }
-        // Frames: base frames at the origin, the last body's farthest frame at L_n, joint-frame
-        // coincident link frames at 0.
-        let mut frames = Vec::new();
-        for (_, f) in model.link_frames() {
-            if f.kind != FrameKind::Link {
-                continue;
-            }
-            let body = (f.body != 0).then(|| f.body - 1);
-            let p = f.placement.translation;
-            if f.placement.rotation[(0, 0)] < 1.0 - 1e-12 || p.y.abs() > TOL {
-                continue;
-            }
-            let x = if p.x.abs() <= TOL {
-                Expr::zero(n)
-            } else {
-                match body.and_then(|k| {
-                    lens[k].filter(|li| (symbols.values[*li] - p.x).abs() <= 1e-12 * p.x.abs())
-                }) {
-                    Some(li) => Expr::param(n, li),
-                    None => continue,
+        let frames = geo
+            .frames
+            .iter()
+            .map(|f| {
+                let position = match f.body.and_then(|k| lens[k]) {
+                    _ if tiny(f.position, scale) => [Expr::zero(n), Expr::zero(n)],
+                    Some((li, u))
+                        if norm2([
+                            f.position[0] - symbols.values[li] * u[0],
+                            f.position[1] - symbols.values[li] * u[1],
+                        ]) <= 1e-12 * scale =>
+                    {
+                        along(li, u, 1.0)
+                    }
+                    _ => [c(f.position[0]), c(f.position[1])],
+                };
+                PlanarFrame {
+                    name: f.name.clone(),
+                    body: f.body,
+                    offset_angle: f.angle,
+                    position,
                 }
-            };
-            frames.push(PlanarFrame {
-                name: f.name.clone(),
-                body,
-                offset_angle: 0.0,
-                position: [x, Expr::zero(n)],
-            });
-        }
+            })
+            .collect();
         Ok(PlanarSystem {
             n,
             joint_names: coordinate_names(model),
             bodies,
             frames,
             gravity,
+            gravity_normal: geo.plane.gravity_normal(&model.gravity),
+            plane: geo.plane,
             symbols,
         })
     }

@@ -14,6 +14,8 @@ pub struct Symbols {
     pub latex: Vec<String>,
     /// Numeric values, for evaluation.
     pub values: Vec<f64>,
+    /// What each parameter is, with its unit (`mass of 'link1' (kg)`); may be empty.
+    pub descriptions: Vec<String>,
 }
 
 impl Symbols {
@@ -32,8 +34,24 @@ impl Symbols {
         self.text.push(t);
         self.latex.push(l);
         self.values.push(value);
+        self.descriptions.push(String::new());
         self.text.len() - 1
     }
+
+    /// Sets what parameter `index` is (shown next to its value).
+    pub fn describe(&mut self, index: usize, what: &str) {
+        self.descriptions[index] = what.to_string();
+    }
+}
+
+/// A parameter value as a reader wants it: at most 12 significant digits, shortest form
+/// (`0.083`, not `0.08300000000000002`).
+pub fn format_value(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{}", if v == 0.0 { 0.0 } else { v });
+    }
+    let r: f64 = format!("{v:.11e}").parse().unwrap_or(v);
+    format!("{r}")
 }
 
 /// Output flavour.

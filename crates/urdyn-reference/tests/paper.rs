@@ -21,7 +21,8 @@ fn load(name: &str, gravity: [f64; 3]) -> Model {
         .model
 }
 
-const IN_PLANE: [f64; 3] = [0.0, -9.81, 0.0];
+/// The URDF default: the shipped arms stand in the vertical (x, z)-plane, so it lies in it.
+const IN_PLANE: [f64; 3] = [0.0, 0.0, -9.81];
 
 #[test]
 fn shipped_urdfs_are_generated_from_the_parameters() {
@@ -51,7 +52,7 @@ fn closed_forms_match_the_recursive_algorithms() {
                 PlanarSystem::numeric(&model).unwrap()
             };
             let cf = derive(&sys, !symbolic);
-            let cmp = compare(&model, &cf, 50, 1);
+            let cmp = compare(&model, &cf, 50, 1).unwrap();
             assert!(
                 cmp.passed(1e-12),
                 "{} (symbolic {symbolic}): {:?}",
