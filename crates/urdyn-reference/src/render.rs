@@ -86,7 +86,8 @@ fn superscript(p: i64) -> String {
         .collect()
 }
 
-/// A coefficient as a small fraction when it is one (`1/12`), else with 6 significant digits.
+/// A coefficient as a small fraction when it is one (`1/12`), else with 6 significant
+/// digits: plain for magnitudes in [1e-3, 1e6), else as `6.0123·10⁻⁵` (`6.0123 \cdot 10^{-5}`).
 fn coefficient(c: f64, style: Style) -> String {
     for den in 1..=48u32 {
         let num = c * den as f64;
@@ -99,13 +100,17 @@ fn coefficient(c: f64, style: Style) -> String {
             };
         }
     }
-    let s = format!("{:.6e}", c);
-    let v: f64 = s.parse().unwrap_or(c);
-    let plain = format!("{v}");
-    if plain.len() <= 12 {
-        plain
-    } else {
-        format!("{:.6}", c)
+    let sci = format!("{:.5e}", c);
+    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exp: i64 = exp.parse().unwrap_or(0);
+    if (-3..6).contains(&exp) {
+        let v: f64 = sci.parse().unwrap_or(c);
+        return format!("{v}");
+    }
+    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+    match style {
+        Style::Text => format!("{mantissa}·10{}", superscript(exp)),
+        Style::Latex => format!("{mantissa} \\cdot 10^{{{exp}}}"),
     }
 }
 
@@ -231,6 +236,8 @@ pub fn render(e: &Expr, symbols: &Symbols, style: Style) -> String {
                 let sep = if style == Style::Latex { " " } else { "" };
                 let c = if style == Style::Text && coef.contains('/') {
                     format!("({coef})")
+                } else if style == Style::Text && coef.contains('·') {
+                    format!("{coef}·")
                 } else {
                     coef
                 };

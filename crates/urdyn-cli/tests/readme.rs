@@ -1,0 +1,106 @@
+//! Every command of the README's "Two commands" and "Tour" blocks runs verbatim (with `urdyn`
+//! = this crate's binary) in a temporary copy of the files it reads, exits 0, and leaves that
+//! copy unchanged: no tracked file is overwritten and nothing is left behind.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The shell lines of the first ```sh block after `heading`, continuations joined, comments
+/// dropped.
+fn sh_block(readme: &str, heading: &str) -> Vec<String> {
+    let start = readme.find(heading).expect("heading in README");
+    let rest = &readme[start..];
+    let open = rest.find("```sh\n").expect("sh block") + 6;
+    let close = rest[open..].find("```").expect("closed block") + open;
+    let mut lines = Vec::new();
+    let mut current = String::new();
+    for line in rest[open..close].lines() {
+        let line = line.trim();
+        if line.starts_with('#') || line.is_empty() {
+            continue;
+        }
+        if let Some(cont) = line.strip_suffix('\\') {
+            current += cont;
+            continue;
+        }
+        current += line;
+        let cmd = match current.find("  #") {
+            Some(i) => current[..i].trim().to_string(),
+            None => current.trim().to_string(),
+        };
+        lines.push(cmd);
+        current.clear();
+    }
+    lines
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let target = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            copy_dir(&e.path(), &target);
+        } else {
+            std::fs::copy(e.path(), target).unwrap();
+        }
+    }
+}
+
+fn snapshot(dir: &Path, out: &mut BTreeMap<PathBuf, Vec<u8>>) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            snapshot(&e.path(), out);
+        } else {
+            out.insert(e.path(), std::fs::read(e.path()).unwrap());
+        }
+    }
+}
+
+#[test]
+fn readme_commands_run_verbatim_and_leave_the_tree_clean() {
+    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    let mut commands = sh_block(&readme, "## Two commands");
+    commands.retain(|c| c.starts_with("cargo run --release -p urdyn-cli -- "));
+    assert_eq!(commands.len(), 1, "the main command: {commands:?}");
+    let main = commands[0].replacen("cargo run --release -p urdyn-cli -- ", "urdyn ", 1);
+    let tour = sh_block(&readme, "## Tour");
+    assert!(tour.len() >= 10, "{tour:?}");
+    let dir = std::env::temp_dir().join(format!("urdyn-readme-{}", std::process::id()));
+    for sub in ["robots", "examples", "tests/fixtures"] {
+        copy_dir(&repo().join(sub), &dir.join(sub));
+    }
+    let mut before = BTreeMap::new();
+    snapshot(&dir, &mut before);
+    for cmd in std::iter::once(&main).chain(&tour) {
+        let words: Vec<&str> = cmd.split_whitespace().collect();
+        assert_eq!(words[0], "urdyn", "{cmd}");
+        let out = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+            .args(&words[1..])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "`{cmd}` failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let mut after = BTreeMap::new();
+    snapshot(&dir, &mut after);
+    assert!(
+        before == after,
+        "README commands changed or added files: {:?}",
+        after
+            .keys()
+            .filter(|k| before.get(*k) != after.get(*k))
+            .collect::<Vec<_>>()
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
