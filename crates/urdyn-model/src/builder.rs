@@ -355,6 +355,12 @@ impl ModelBuilder {
                         None => break m,
                     }
                 };
+                if !coupling.multiplier.is_finite() || !coupling.offset.is_finite() {
+                    return Err(ModelError::NonFinite {
+                        owner: format!("joint '{}'", j.name),
+                        what: "the mimic coupling composed along its mimic chain (the multipliers' product overflows)",
+                    });
+                }
                 mimic_of[ji] = Some((master, coupling));
             }
         }
@@ -477,6 +483,39 @@ impl ModelBuilder {
             }
         }
 
+        // Numbers that overflow only once fixed joints are merged (origins of 1e155 m square to
+        // infinity in the merged inertia) are refused here, naming the body.
+        for b in 1..joints.len() {
+            if !finite_transform(&joints[b].placement) {
+                return Err(ModelError::NonFinite {
+                    owner: format!("joint '{}'", joints[b].name),
+                    what: "the placement composed with the fixed joints above it (it overflows)",
+                });
+            }
+        }
+        for (b, i) in inertias.iter().enumerate() {
+            let finite = i.mass.is_finite()
+                && i.first_moment.iter().all(|x| x.is_finite())
+                && i.rotational.iter().all(|x| x.is_finite());
+            if !finite {
+                return Err(ModelError::NonFinite {
+                    owner: format!("link '{}'", body_names[b]),
+                    what: "the inertia merged from the links welded to it (it overflows)",
+                });
+            }
+        }
+        if let Some(f) = frames.iter().find(|f| !finite_transform(&f.placement)) {
+            return Err(ModelError::NonFinite {
+                owner: format!("link '{}'", f.name),
+                what: "the frame placement composed with its fixed joints (it overflows)",
+            });
+        }
+        if !options.gravity.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::NonFinite {
+                owner: "the build options".into(),
+                what: "gravity",
+            });
+        }
         let quaternion_indices = coordinate_bodies
             .iter()
             .filter(|&&b| joints[b].kind == JointKind::Floating)

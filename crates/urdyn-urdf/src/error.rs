@@ -53,6 +53,23 @@ pub enum UrdfError {
         /// The model error.
         source: ModelError,
     },
+    /// The input exceeds a stated limit (file size, node count).
+    #[error("the URDF is too large: {what} (limit {limit})")]
+    TooLarge {
+        /// What was found.
+        what: String,
+        /// The limit.
+        limit: String,
+    },
+    /// The file is not valid text in an encoding urdyn reads (UTF-8, UTF-16 with a byte-order
+    /// mark, ISO-8859-1 when declared).
+    #[error("cannot read {path}: {message}")]
+    Encoding {
+        /// The path.
+        path: String,
+        /// What is wrong, naming the encoding.
+        message: String,
+    },
     /// urdf-rs rejected a file that passed validation (should not happen; please report).
     #[error("urdf-rs could not read the validated file: {0}")]
     Backend(String),

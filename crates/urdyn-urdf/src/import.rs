@@ -20,16 +20,109 @@ pub struct Import {
 }
 
 /// Reads a URDF file (see [`model_from_str`]).
+///
+/// Only regular files of at most [`MAX_URDF_BYTES`](crate::MAX_URDF_BYTES) are read (a device,
+/// a fifo or a directory is refused before anything is read). The text may be UTF-8 (with or
+/// without a byte-order mark), UTF-16 with a byte-order mark, or — when it is not valid UTF-8 —
+/// ISO-8859-1 (Latin-1), as urdfdom reads such bytes; the import report says which.
 pub fn model_from_file(
     path: impl AsRef<std::path::Path>,
     options: &BuildOptions,
 ) -> Result<Import, UrdfError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| UrdfError::Io {
+    let (text, note) = read_text(path)?;
+    let mut import = model_from_str(&text, options)?;
+    if let Some(n) = note {
+        import.report.assumed.insert(0, n);
+    }
+    Ok(import)
+}
+
+/// Reads a regular file of bounded size as text, decoding UTF-16 (byte-order mark) and
+/// Latin-1 (not UTF-8); returns the text and a note when it was not plain UTF-8.
+pub(crate) fn read_text(path: &std::path::Path) -> Result<(String, Option<String>), UrdfError> {
+    use std::io::Read;
+    let io = |source: std::io::Error| UrdfError::Io {
         path: path.display().to_string(),
         source,
-    })?;
-    model_from_str(&text, options)
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(io(std::io::Error::other(
+            "not a regular file (devices, fifos and directories are not read)",
+        )));
+    }
+    let limit = crate::MAX_URDF_BYTES as u64;
+    if meta.len() > limit {
+        return Err(UrdfError::TooLarge {
+            what: format!("{} bytes", meta.len()),
+            limit: format!("{limit} bytes"),
+        });
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > limit {
+        return Err(UrdfError::TooLarge {
+            what: "more bytes than the limit".into(),
+            limit: format!("{limit} bytes"),
+        });
+    }
+    let enc_err = |message: String| UrdfError::Encoding {
+        path: path.display().to_string(),
+        message,
+    };
+    let utf16 = |le: bool| -> Result<String, UrdfError> {
+        if bytes.len() % 2 != 0 {
+            return Err(enc_err(
+                "UTF-16 text (byte-order mark) with an odd number of bytes".into(),
+            ));
+        }
+        let units = bytes[2..].chunks_exact(2).map(|c| {
+            if le {
+                u16::from_le_bytes([c[0], c[1]])
+            } else {
+                u16::from_be_bytes([c[0], c[1]])
+            }
+        });
+        char::decode_utf16(units)
+            .collect::<Result<String, _>>()
+            .map_err(|e| enc_err(format!("invalid UTF-16 text: {e}")))
+    };
+    match bytes.as_slice() {
+        [0xFF, 0xFE, ..] => Ok((
+            utf16(true)?,
+            Some("the file is UTF-16 (little endian): decoded".into()),
+        )),
+        [0xFE, 0xFF, ..] => Ok((
+            utf16(false)?,
+            Some("the file is UTF-16 (big endian): decoded".into()),
+        )),
+        [0xEF, 0xBB, 0xBF, rest @ ..] => String::from_utf8(rest.to_vec())
+            .map(|s| (s, None))
+            .map_err(|e| {
+                enc_err(format!(
+                    "the file starts with a UTF-8 byte-order mark but is not valid UTF-8 ({e})"
+                ))
+            }),
+        _ => match String::from_utf8(bytes) {
+            Ok(s) => Ok((s, None)),
+            Err(e) => {
+                let bytes = e.into_bytes();
+                if bytes.contains(&0) {
+                    return Err(enc_err(
+                        "binary data (NUL bytes), not text in UTF-8, UTF-16 or ISO-8859-1".into(),
+                    ));
+                }
+                // ISO-8859-1: every byte is the code point of the same value.
+                let s: String = bytes.iter().map(|&b| b as char).collect();
+                Ok((s, Some("the file is not UTF-8: read as ISO-8859-1 (Latin-1), as urdfdom keeps such bytes".into())))
+            }
+        },
+    }
 }
 
 fn pose(p: &urdf_rs::Pose) -> Transform {
@@ -113,6 +206,8 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
         }
         builder.link(l.name.clone(), inertia);
     }
+    let joint_names: std::collections::HashSet<&str> =
+        robot.joints.iter().map(|j| j.name.as_str()).collect();
     for j in &robot.joints {
         let limits = JointLimits {
             lower: j.limit.lower,
@@ -154,13 +249,29 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
                 j.name
             ));
         }
-        let mimic = j.mimic.as_ref().map(|m| MimicSpec {
-            joint: m.joint.clone(),
-            coupling: Coupling {
-                multiplier: m.multiplier.unwrap_or(1.0),
-                offset: m.offset.unwrap_or(0.0),
-            },
-        });
+        // urdfdom does not check mimic targets: a mimic naming no joint leaves an independent
+        // joint (reported).
+        let mimic_target_exists = j
+            .mimic
+            .as_ref()
+            .is_none_or(|m| joint_names.contains(m.joint.as_str()));
+        if let (false, Some(m)) = (mimic_target_exists, &j.mimic) {
+            report.ignored.push(format!(
+                "<mimic joint=\"{}\"> on joint '{}': no joint is called '{}', so '{}' is an independent joint",
+                m.joint, j.name, m.joint, j.name
+            ));
+        }
+        let mimic = j
+            .mimic
+            .as_ref()
+            .filter(|_| mimic_target_exists)
+            .map(|m| MimicSpec {
+                joint: m.joint.clone(),
+                coupling: Coupling {
+                    multiplier: m.multiplier.unwrap_or(1.0),
+                    offset: m.offset.unwrap_or(0.0),
+                },
+            });
         if let (Some(m), U::Fixed) = (&mimic, &j.joint_type) {
             report.ignored.push(format!(
                 "<mimic joint=\"{}\"> on fixed joint '{}' (a fixed joint has nothing to couple)",

@@ -60,10 +60,10 @@ pub fn lint(model: &Model) -> Vec<Finding> {
             .max(f64::MIN_POSITIVE);
         if e[0] < -1e-9 * scale {
             push(
-                Level::Warning,
+                Level::Error,
                 subject.clone(),
                 format!(
-                    "inertia is not positive semi-definite (principal moments {:.3e}, {:.3e}, {:.3e} kg·m²)",
+                    "inertia is physically impossible: not positive semi-definite (principal moments {:.3e}, {:.3e}, {:.3e} kg·m²); the mass matrix may be indefinite and forward dynamics meaningless",
                     e[0], e[1], e[2]
                 ),
             );
@@ -72,7 +72,7 @@ pub fn lint(model: &Model) -> Vec<Finding> {
                 Level::Warning,
                 subject.clone(),
                 format!(
-                    "principal moments {:.3e}, {:.3e}, {:.3e} kg·m² violate the triangle inequality",
+                    "principal moments {:.3e}, {:.3e}, {:.3e} kg·m² violate the triangle inequality (no rigid body has them)",
                     e[0], e[1], e[2]
                 ),
             );
@@ -145,6 +145,26 @@ pub fn lint(model: &Model) -> Vec<Finding> {
                 format!(
                     "lower limit {} > upper limit {}",
                     j.limits.lower, j.limits.upper
+                ),
+            );
+        }
+        if j.limits.effort < 0.0 {
+            push(
+                Level::Warning,
+                subject.clone(),
+                format!(
+                    "negative effort limit {} (a magnitude is meant)",
+                    j.limits.effort
+                ),
+            );
+        }
+        if j.limits.velocity < 0.0 {
+            push(
+                Level::Warning,
+                subject.clone(),
+                format!(
+                    "negative velocity limit {} (a magnitude is meant)",
+                    j.limits.velocity
                 ),
             );
         }

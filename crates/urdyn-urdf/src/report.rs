@@ -43,16 +43,19 @@ impl ImportReport {
                 model.root_link
             ));
         }
+        // Link frames by name: one pass, not a search per fixed joint.
+        let link_frames: std::collections::HashMap<&str, &urdyn_model::Frame> = model
+            .frames
+            .iter()
+            .filter(|f| f.kind == FrameKind::Link)
+            .map(|f| (f.name.as_str(), f))
+            .collect();
         for j in robot
             .joints
             .iter()
             .filter(|j| j.joint_type == urdf_rs::JointType::Fixed)
         {
-            if let Some(f) = model
-                .frames
-                .iter()
-                .find(|f| f.kind == FrameKind::Link && f.name == j.child.link)
-            {
+            if let Some(f) = link_frames.get(j.child.link.as_str()) {
                 self.merged.push(format!(
                     "fixed joint '{}': link '{}' merged into body '{}'",
                     j.name, j.child.link, model.body_names[f.body]

@@ -75,6 +75,19 @@ fn describe(node: Node, owner: &str) -> String {
     format!("<{}> of {}", node.tag_name().name(), owner)
 }
 
+/// An attribute value as quoted in a message: at most 40 characters.
+fn quoted(v: &str) -> String {
+    let n = v.chars().count();
+    if n <= 40 {
+        v.to_string()
+    } else {
+        format!(
+            "{}… ({n} characters)",
+            v.chars().take(40).collect::<String>()
+        )
+    }
+}
+
 /// Strictly parses `expected` whitespace-separated finite numbers from attribute `attr`.
 fn numbers(
     doc: &Document,
@@ -95,8 +108,10 @@ fn numbers(
                     doc,
                     node,
                     format!(
-                        "{} attribute {attr}=\"{text}\": '{tok}' is not a finite number",
-                        describe(node, owner)
+                        "{} attribute {attr}=\"{}\": '{}' is not a finite number",
+                        describe(node, owner),
+                        quoted(text),
+                        quoted(tok)
                     ),
                 ));
             }
@@ -105,8 +120,10 @@ fn numbers(
                     doc,
                     node,
                     format!(
-                        "{} attribute {attr}=\"{text}\": '{tok}' is not a number",
-                        describe(node, owner)
+                        "{} attribute {attr}=\"{}\": '{}' is not a number",
+                        describe(node, owner),
+                        quoted(text),
+                        quoted(tok)
                     ),
                 ));
             }
@@ -117,8 +134,9 @@ fn numbers(
             doc,
             node,
             format!(
-                "{} attribute {attr}=\"{text}\" must hold {expected} number{}, found {}",
+                "{} attribute {attr}=\"{}\" must hold {expected} number{}, found {}",
                 describe(node, owner),
+                quoted(text),
                 if expected == 1 { "" } else { "s" },
                 out.len()
             ),
@@ -144,36 +162,72 @@ fn children<'a, 'i>(node: Node<'a, 'i>, tag: &'a str) -> impl Iterator<Item = No
         .filter(move |c| c.is_element() && c.tag_name().name() == tag)
 }
 
+/// The first `<tag>` child of `node`, as urdfdom reads it; further ones are recorded in
+/// `dups` (for the import report).
 fn single<'a, 'i>(
-    doc: &Document,
     node: Node<'a, 'i>,
     tag: &'a str,
     owner: &str,
-) -> Result<Option<Node<'a, 'i>>, UrdfError> {
+    dups: &mut Vec<String>,
+) -> Option<Node<'a, 'i>> {
     let mut it = children(node, tag);
     let first = it.next();
-    if let Some(second) = it.next() {
-        return Err(invalid(
-            doc,
-            second,
-            format!("{owner} has more than one <{tag}>"),
+    let more = it.count();
+    if more > 0 {
+        dups.push(format!(
+            "{more} further <{tag}> in {owner} (the first is used, as urdfdom does)"
         ));
     }
-    Ok(first)
+    first
+}
+
+/// Writes `<tag a="v" …/>` with the attributes of `node` listed in `attrs` (values escaped):
+/// urdf-rs sees only what was validated, never unknown content.
+fn element(out: &mut String, node: Node, attrs: &[&str]) {
+    write!(out, "<{}", node.tag_name().name()).unwrap();
+    for a in attrs {
+        if let Some(v) = node.attribute(*a) {
+            write!(out, " {a}=\"{}\"", escape(v)).unwrap();
+        }
+    }
+    out.push_str("/>");
 }
 
 fn check_origin(doc: &Document, origin: Node, owner: &str) -> Result<(), UrdfError> {
     numbers(doc, origin, "xyz", 3, owner)?;
     numbers(doc, origin, "rpy", 3, owner)?;
-    numbers(doc, origin, "quat_xyzw", 4, owner)?;
+    if let Some(q) = numbers(doc, origin, "quat_xyzw", 4, owner)? {
+        let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm < 1e-6 {
+            return Err(invalid(
+                doc,
+                origin,
+                format!(
+                    "{} attribute quat_xyzw is a zero quaternion (norm {norm:e}); no rotation can be read from it",
+                    describe(origin, owner)
+                ),
+            ));
+        }
+    }
     Ok(())
 }
 
-fn check_inertial(doc: &Document, inertial: Node, owner: &str) -> Result<(), UrdfError> {
-    if let Some(o) = single(doc, inertial, "origin", owner)? {
+const ORIGIN_ATTRS: [&str; 3] = ["xyz", "rpy", "quat_xyzw"];
+
+/// Validates `<inertial>` and writes it, reduced to origin, mass and inertia, to `out`.
+fn check_inertial(
+    doc: &Document,
+    inertial: Node,
+    owner: &str,
+    dups: &mut Vec<String>,
+    out: &mut String,
+) -> Result<(), UrdfError> {
+    out.push_str("<inertial>");
+    if let Some(o) = single(inertial, "origin", owner, dups) {
         check_origin(doc, o, owner)?;
+        element(out, o, &ORIGIN_ATTRS);
     }
-    let mass = single(doc, inertial, "mass", owner)?.ok_or_else(|| {
+    let mass = single(inertial, "mass", owner, dups).ok_or_else(|| {
         invalid(
             doc,
             inertial,
@@ -181,16 +235,20 @@ fn check_inertial(doc: &Document, inertial: Node, owner: &str) -> Result<(), Urd
         )
     })?;
     required_number(doc, mass, "value", owner)?;
-    let inertia = single(doc, inertial, "inertia", owner)?.ok_or_else(|| {
+    element(out, mass, &["value"]);
+    let inertia = single(inertial, "inertia", owner, dups).ok_or_else(|| {
         invalid(
             doc,
             inertial,
             format!("<inertial> of {owner} has no <inertia>"),
         )
     })?;
-    for a in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"] {
+    const INERTIA: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+    for a in INERTIA {
         required_number(doc, inertia, a, owner)?;
     }
+    element(out, inertia, &INERTIA);
+    out.push_str("</inertial>");
     Ok(())
 }
 
@@ -209,9 +267,120 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// Largest URDF accepted, bytes (real robots' files are far below: talos's is 0.2 MB).
+pub const MAX_URDF_BYTES: usize = 64 << 20;
+/// Largest number of XML nodes (elements, text, comments) accepted.
+pub const MAX_XML_NODES: u32 = 4 << 20;
+/// Deepest element nesting accepted (URDF needs 4: robot, link, inertial, origin).
+pub const MAX_XML_DEPTH: usize = 256;
+
+/// Most attributes on one element (roxmltree checks duplicates pairwise: 200 000 attributes
+/// took a minute).
+pub const MAX_XML_ATTRIBUTES: usize = 1024;
+
+/// The byte offset of the first tag with more than [`MAX_XML_ATTRIBUTES`] attributes, found
+/// by one linear pass that skips comments, CDATA, processing instructions and quoted values.
+fn overfull_tag(text: &str) -> Option<usize> {
+    let b = text.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let rest = &text[i..];
+        let skip_to = |end: &str| rest.find(end).map_or(b.len(), |k| i + k + end.len());
+        if rest.starts_with("<!--") {
+            i = skip_to("-->");
+        } else if rest.starts_with("<![CDATA[") {
+            i = skip_to("]]>");
+        } else if rest.starts_with("<?") {
+            i = skip_to("?>");
+        } else {
+            let start = i;
+            let mut count = 0;
+            let mut quote = 0u8;
+            i += 1;
+            while i < b.len() {
+                let c = b[i];
+                if quote != 0 {
+                    if c == quote {
+                        quote = 0;
+                    }
+                } else if c == b'"' || c == b'\'' {
+                    quote = c;
+                } else if c == b'=' {
+                    count += 1;
+                    if count > MAX_XML_ATTRIBUTES {
+                        return Some(start);
+                    }
+                } else if c == b'>' {
+                    break;
+                }
+                i += 1;
+            }
+            i += 1;
+        }
+    }
+    None
+}
+
+/// Blanks a leading XML declaration that follows whitespace (urdfdom accepts such files,
+/// XML parsers do not), keeping every byte offset so positions stay right.
+fn blank_late_declaration(text: &str) -> Option<String> {
+    let start = text.len() - text.trim_start().len();
+    if start == 0 || !text[start..].starts_with("<?xml") {
+        return None;
+    }
+    let end = start + text[start..].find("?>")? + 2;
+    let mut s = String::with_capacity(text.len());
+    s.push_str(&text[..start]);
+    s.extend(
+        text[start..end]
+            .chars()
+            .map(|c| if c == '\n' { '\n' } else { ' ' }),
+    );
+    s.push_str(&text[end..]);
+    Some(s)
+}
+
 /// Runs the scan over `text`.
 pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
-    let doc = Document::parse(text).map_err(|e| {
+    if text.len() > MAX_URDF_BYTES {
+        return Err(UrdfError::TooLarge {
+            what: format!("{} bytes", text.len()),
+            limit: format!("{MAX_URDF_BYTES} bytes"),
+        });
+    }
+    let blanked = blank_late_declaration(text);
+    let text = blanked.as_deref().unwrap_or(text);
+    if let Some(at) = overfull_tag(text) {
+        let line = text[..at].matches('\n').count() + 1;
+        let col = text[..at]
+            .rsplit('\n')
+            .next()
+            .map_or(0, |l| l.chars().count())
+            + 1;
+        return Err(UrdfError::Invalid {
+            position: Position {
+                line: line as u32,
+                column: col as u32,
+            },
+            message: format!("an element with more than {MAX_XML_ATTRIBUTES} attributes"),
+        });
+    }
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: false,
+        nodes_limit: MAX_XML_NODES,
+        ..Default::default()
+    };
+    let doc = Document::parse_with_options(text, options).map_err(|e| {
+        if matches!(e, roxmltree::Error::NodesLimitReached) {
+            return UrdfError::TooLarge {
+                what: "more XML nodes than the limit".into(),
+                limit: format!("{MAX_XML_NODES} nodes"),
+            };
+        }
         let p = e.pos();
         UrdfError::Xml {
             position: Position {
@@ -221,6 +390,21 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
             message: e.to_string(),
         }
     })?;
+    // Nesting depth, without recursion (deep documents must not exhaust the stack later).
+    let mut depth = vec![0u16; doc.descendants().count() + 1];
+    for node in doc.descendants() {
+        if let Some(parent) = node.parent() {
+            let d = depth[parent.id().get() as usize] as usize + 1;
+            if d > MAX_XML_DEPTH {
+                return Err(invalid(
+                    &doc,
+                    node,
+                    format!("XML nesting too deep (more than {MAX_XML_DEPTH} levels of elements)"),
+                ));
+            }
+            depth[node.id().get() as usize] = d as u16;
+        }
+    }
     let robot = doc.root_element();
     if robot.tag_name().name() != "robot" {
         return Err(invalid(
@@ -259,6 +443,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
 
     let mut links = HashMap::new();
     let mut joints = HashMap::new();
+    let mut dups: Vec<String> = Vec::new();
     let mut ignored_counts: Vec<(String, usize)> = Vec::new();
     let mut ignore = |what: String| match ignored_counts.iter_mut().find(|(w, _)| *w == what) {
         Some((_, n)) => *n += 1,
@@ -278,11 +463,10 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                         format!("duplicate link name '{name}' (first defined at {prev})"),
                     ));
                 }
-                let inertial = single(&doc, node, "inertial", &owner)?;
+                let inertial = single(node, "inertial", &owner, &mut dups);
                 write!(out, "<link name=\"{}\">", escape(name)).unwrap();
                 if let Some(i) = inertial {
-                    check_inertial(&doc, i, &owner)?;
-                    out.push_str(&text[i.range()]);
+                    check_inertial(&doc, i, &owner, &mut dups, &mut out)?;
                 }
                 out.push_str("</link>\n");
                 for c in node.children().filter(|c| c.is_element()) {
@@ -328,8 +512,10 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                         ),
                     ));
                 }
+                // The joint reduced to what was validated, as urdf-rs may choke on the rest.
+                let mut reduced = format!("<joint name=\"{}\" type=\"{}\">", escape(name), ty);
                 for role in ["parent", "child"] {
-                    let el = single(&doc, node, role, &owner)?
+                    let el = single(node, role, &owner, &mut dups)
                         .ok_or_else(|| invalid(&doc, node, format!("{owner} has no <{role}>")))?;
                     if el.attribute("link").is_none() {
                         return Err(invalid(
@@ -338,12 +524,15 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                             format!("<{role}> of {owner} has no 'link' attribute"),
                         ));
                     }
+                    element(&mut reduced, el, &["link"]);
                 }
-                if let Some(o) = single(&doc, node, "origin", &owner)? {
+                if let Some(o) = single(node, "origin", &owner, &mut dups) {
                     check_origin(&doc, o, &owner)?;
+                    element(&mut reduced, o, &ORIGIN_ATTRS);
                 }
-                let axis = single(&doc, node, "axis", &owner)?;
+                let axis = single(node, "axis", &owner, &mut dups);
                 if let Some(a) = axis {
+                    element(&mut reduced, a, &["xyz"]);
                     let v = numbers(&doc, a, "xyz", 3, &owner)?;
                     if let Some(v) = v
                         && v.iter().all(|x| *x == 0.0)
@@ -353,9 +542,9 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                         return Err(invalid(&doc, a, format!("{owner} has a zero axis")));
                     }
                 }
-                let limit = single(&doc, node, "limit", &owner)?;
+                let limit = single(node, "limit", &owner, &mut dups);
                 if let Some(l) = limit {
-                    for a in [
+                    const LIMIT: [&str; 7] = [
                         "lower",
                         "upper",
                         "effort",
@@ -363,9 +552,11 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                         "acceleration",
                         "deceleration",
                         "jerk",
-                    ] {
+                    ];
+                    for a in LIMIT {
                         numbers(&doc, l, a, 1, &owner)?;
                     }
+                    element(&mut reduced, l, &LIMIT[..4]);
                 } else if (ty == "revolute" || ty == "prismatic") && !limits_optional {
                     return Err(invalid(
                         &doc,
@@ -375,7 +566,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                         ),
                     ));
                 }
-                if let Some(m) = single(&doc, node, "mimic", &owner)? {
+                if let Some(m) = single(node, "mimic", &owner, &mut dups) {
                     if m.attribute("joint").is_none() {
                         return Err(invalid(
                             &doc,
@@ -385,8 +576,9 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                     }
                     numbers(&doc, m, "multiplier", 1, &owner)?;
                     numbers(&doc, m, "offset", 1, &owner)?;
+                    element(&mut reduced, m, &["joint", "multiplier", "offset"]);
                 }
-                if let Some(d) = single(&doc, node, "dynamics", &owner)? {
+                if let Some(d) = single(node, "dynamics", &owner, &mut dups) {
                     numbers(&doc, d, "damping", 1, &owner)?;
                     numbers(&doc, d, "friction", 1, &owner)?;
                     ignore(
@@ -403,17 +595,8 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                         ignore(format!("<{t}> inside <joint>"));
                     }
                 }
-                // The joint minus any unknown children, as urdf-rs may choke on them.
-                write!(out, "<joint name=\"{}\" type=\"{}\">", escape(name), ty).unwrap();
-                for c in node.children().filter(|c| c.is_element()) {
-                    if matches!(
-                        c.tag_name().name(),
-                        "parent" | "child" | "origin" | "axis" | "limit" | "mimic"
-                    ) {
-                        out.push_str(&text[c.range()]);
-                    }
-                }
-                out.push_str("</joint>\n");
+                reduced.push_str("</joint>\n");
+                out.push_str(&reduced);
                 joints.insert(
                     name.to_string(),
                     JointInfo {
@@ -426,9 +609,13 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
         }
     }
     out.push_str("</robot>\n");
-    let ignored = ignored_counts
+    let ignored = dups
         .into_iter()
-        .map(|(w, n)| if n == 1 { w } else { format!("{n} × {w}") })
+        .chain(
+            ignored_counts
+                .into_iter()
+                .map(|(w, n)| if n == 1 { w } else { format!("{n} × {w}") }),
+        )
         .collect();
     let line_starts = std::iter::once(0)
         .chain(text.match_indices('\n').map(|(i, _)| i + 1))
