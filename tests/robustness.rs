@@ -234,3 +234,113 @@ fn dynamics_do_not_depend_on_the_base_position() {
         assert!((data.world_x_body[1].translation.x - (q[0] + offset)).abs() < 1e-9);
     }
 }
+
+/// A prismatic–revolute–prismatic chain with its last slider 10 000 km out: the hinge sees
+/// an inertia ~1e14 kg·m², the first slider ~2 kg. The singularity test compares each pivot
+/// with its own scale, so forward dynamics succeeds and agrees with a Cholesky solve of M
+/// (a test against the largest entry of Iᴬ called the first slider singular).
+#[test]
+fn no_false_singularity_for_a_slider_far_out() {
+    let urdf = r#"<robot name="prp"><link name="base"/>
+      <link name="a"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+      <link name="b"><inertial><mass value="0.5"/><origin xyz="0.1 0 0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+      <link name="c"><inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+      <joint name="j1" type="prismatic"><parent link="base"/><child link="a"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+      <joint name="j3" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/><limit lower="-1e8" upper="1e8" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    let model = urdyn::model_from_str(urdf, &BuildOptions::default())
+        .unwrap()
+        .model;
+    let mut data = Data::new(&model);
+    for q3 in [1.0, 1e4, 1e7] {
+        let q = [0.2, 0.7, q3];
+        let (qd, tau) = ([0.1, -0.2, 0.3], [1.0, 2.0, -1.0]);
+        let a = urdyn::forward_dynamics(&model, &mut data, &q, &qd, &tau)
+            .unwrap_or_else(|e| panic!("q3 = {q3}: {e}"))
+            .clone();
+        let m = urdyn::mass_matrix(&model, &mut data, &q).unwrap().clone();
+        let h = urdyn::nonlinear_effects(&model, &mut data, &q, &qd)
+            .unwrap()
+            .clone();
+        let want = m
+            .clone()
+            .cholesky()
+            .unwrap()
+            .solve(&(nalgebra::DVector::from_column_slice(&tau) - &h));
+        for i in 0..3 {
+            assert!(
+                (a[i] - want[i]).abs() <= 1e-6 * want[i].abs().max(1e-12),
+                "q3 = {q3}: q̈ = {a:?}, Cholesky {want:?}"
+            );
+        }
+    }
+}
+
+/// A fixed-base robot far from the world origin — welded there by an offset mount, or carried
+/// there by a first slider — has the same M and C as at the origin: the world-frame
+/// recursions are centred on the robot (with the world origin they lost 7e-4 relative at
+/// 1000 km), and M q̈ + h = τ holds.
+#[test]
+fn fixed_base_far_from_the_origin_keeps_m_and_c_exact() {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/branched.urdf"),
+    )
+    .unwrap();
+    let options = BuildOptions {
+        mimic: urdyn::MimicMode::Independent,
+        ..Default::default()
+    };
+    let near = urdyn::model_from_str(&text, &options).unwrap().model;
+    let root = near.root_link.clone();
+    let wrap = |joint: &str| {
+        text.replacen(
+            "</robot>",
+            &format!("<link name=\"far_world\"/>{joint}</robot>"),
+            1,
+        )
+        .replace("{root}", &root)
+    };
+    let mounted = wrap(
+        r#"<joint name="mount" type="fixed"><parent link="far_world"/><child link="{root}"/><origin xyz="1e6 -5e5 2.5e5" rpy="0.3 -0.2 0.1"/></joint>"#,
+    );
+    let slid = wrap(
+        r#"<link name="carriage"><inertial><mass value="3"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+        <joint name="rail" type="prismatic"><parent link="far_world"/><child link="carriage"/><axis xyz="1 0 0"/><limit lower="-1e7" upper="1e7" effort="1" velocity="1"/></joint>
+        <joint name="mount" type="fixed"><parent link="carriage"/><child link="{root}"/></joint>"#,
+    );
+    let mounted = urdyn::model_from_str(&mounted, &options).unwrap().model;
+    let slid = urdyn::model_from_str(&slid, &options).unwrap().model;
+    let mut rng = Rng(31);
+    let q = near.random_configuration(|| rng.next_f64());
+    let v = rng.vector(near.nv, 1.0);
+    let m_and_c = |model: &urdyn::Model, q: &[f64], v: &[f64]| {
+        let mut data = Data::new(model);
+        let m = urdyn::mass_matrix(model, &mut data, q).unwrap().clone();
+        let c = urdyn::coriolis_matrix(model, &mut data, q, v)
+            .unwrap()
+            .clone();
+        (m, c)
+    };
+    let close = |a: &DMatrix<f64>, b: &DMatrix<f64>, what: &str| {
+        let rel = (a - b).abs().max() / b.abs().max();
+        assert!(rel < 1e-13, "{what}: relative difference {rel:e}");
+    };
+    let (m0, c0) = m_and_c(&near, &q, &v);
+    // The mount rotates the robot, but M and C are in joint space: unchanged.
+    let (m1, c1) = m_and_c(&mounted, &q, &v);
+    close(&m1, &m0, "M mounted 1000 km out");
+    close(&c1, &c0, "C mounted 1000 km out");
+    // On the slider: the same robot at 0 and at 1000 km along the rail.
+    let at = |x: f64| {
+        let mut qs = vec![x];
+        qs.extend_from_slice(&q);
+        qs
+    };
+    let mut vs = vec![0.4];
+    vs.extend(v.iter());
+    let (ma, ca) = m_and_c(&slid, &at(0.0), &vs);
+    let (mb, cb) = m_and_c(&slid, &at(1e6), &vs);
+    close(&mb, &ma, "M on a slider at 1000 km");
+    close(&cb, &ca, "C on a slider at 1000 km");
+}

@@ -15,12 +15,54 @@ use crate::crba::crba_core;
 use crate::kinematics::{move_body, place_body_in_parent};
 use crate::rnea::rnea_core;
 use faer::dyn_stack::MemStack;
-use nalgebra::{DVector, Matrix3, Matrix6, Vector6};
+use nalgebra::{DVector, Matrix6, Vector6};
 use urdyn_model::{Axis, Data, DynamicsError, JointKind, Model};
 use urdyn_spatial::{Force, Motion, Transform};
 
 /// Relative pivot below which a joint is considered to see no inertia.
-const PIVOT_TOLERANCE: f64 = 1e-12;
+///
+/// One rule for every path (1-, 3- and 6-DoF ABA steps and the Cholesky factor of M for
+/// mimic models): a Cholesky pivot `dₖ` of `D = SᵀIᴬS` (of `M`) is singular when
+/// `dₖ ≤ PIVOT_TOLERANCE · σₖ`, where `σₖ = Σⱼ S_{jk}² Iᴬⱼⱼ` (`σₖ = M_kk`) is the pivot's own
+/// scale: the diagonal of the inertia seen along that column, in that column's units (kg for
+/// a slider, kg·m² for a hinge). Comparing with the largest entry of `Iᴬ` instead mixes units
+/// and calls a slider far from the origin singular.
+pub const PIVOT_TOLERANCE: f64 = 1e-12;
+
+/// Whether a pivot passes the test of [`PIVOT_TOLERANCE`] (false for NaN).
+#[inline]
+fn regular(pivot: f64, scale: f64) -> bool {
+    pivot > PIVOT_TOLERANCE * scale
+}
+
+/// `σₖ = Σⱼ S_{jk}² Iᴬⱼⱼ` for a motion-subspace column `s`.
+#[inline]
+fn pivot_scale(ia: &Matrix6<f64>, s: &Vector6<f64>) -> f64 {
+    (0..6).map(|j| s[j] * s[j] * ia[(j, j)]).sum()
+}
+
+/// Cholesky factor of the leading `n × n` block of `d` with the pivot test of
+/// [`PIVOT_TOLERANCE`] against `scale`; `Err((k, pivot))` at the first singular pivot.
+fn cholesky_tested(
+    d: &Matrix6<f64>,
+    n: usize,
+    scale: &[f64; 6],
+) -> Result<Matrix6<f64>, (usize, f64)> {
+    let mut l = Matrix6::zeros();
+    for k in 0..n {
+        let pivot = d[(k, k)] - (0..k).map(|j| l[(k, j)] * l[(k, j)]).sum::<f64>();
+        if !regular(pivot, scale[k]) {
+            return Err((k, pivot));
+        }
+        let lkk = pivot.sqrt();
+        l[(k, k)] = lkk;
+        for i in k + 1..n {
+            let v = d[(i, k)] - (0..k).map(|j| l[(i, j)] * l[(k, j)]).sum::<f64>();
+            l[(i, k)] = v / lkk;
+        }
+    }
+    Ok(l)
+}
 
 /// `Iᴬ_λ += ᵖX*ᵢ Iᵃ ⁱX_p` and `pᴬ_λ += ᵖX*ᵢ pᵃ`: body `i`'s articulated inertia and bias force
 /// (its body frame) passed to its parent `p`.
@@ -83,6 +125,7 @@ pub fn forward_dynamics<'d>(
         return aba(model, data, q, qd, tau);
     }
     check(model, q, qd, tau)?;
+    crate::crba::require_dense(model, data)?;
     crba_core(model, data, q);
     rnea_core(model, data, q, qd, None, true);
     let nv = model.nv;
@@ -100,17 +143,32 @@ pub fn forward_dynamics<'d>(
         stack,
         Default::default(),
     );
-    if let Err(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index }) = res {
-        let name = model
+    let joint_of = |index: usize| {
+        model
             .coordinate_bodies
             .iter()
             .map(|&b| &model.joints[b])
             .find(|j| index >= j.idx_v && index < j.idx_v + j.kind.nv())
-            .map_or_else(|| format!("#{index}"), |j| j.name.clone());
+            .map_or_else(|| format!("#{index}"), |j| j.name.clone())
+    };
+    // The pivot at column k: M_kk minus the squares of the factor's row k so far.
+    let pivot_at = |factor: &faer::Mat<f64>, k: usize| {
+        data.mass_matrix[(k, k)] - (0..k).map(|j| factor[(k, j)] * factor[(k, j)]).sum::<f64>()
+    };
+    if let Err(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index }) = res {
         return Err(DynamicsError::Singular {
-            joint: name,
-            pivot: 0.0,
+            joint: joint_of(index),
+            pivot: pivot_at(&data.factor, index),
         });
+    }
+    for k in 0..nv {
+        let lkk = data.factor[(k, k)];
+        if !regular(lkk * lkk, data.mass_matrix[(k, k)]) {
+            return Err(DynamicsError::Singular {
+                joint: joint_of(k),
+                pivot: lkk * lkk,
+            });
+        }
     }
     let stack = MemStack::new(&mut data.stack);
     faer::linalg::cholesky::llt::solve::solve_in_place(
@@ -163,8 +221,6 @@ pub fn aba<'d>(
         let nv = joint.kind.nv();
         let ia = data.articulated_inertia[i];
         let pa = data.bias_force[i];
-        // Scale for the pivot test: the largest diagonal entry (an SPD matrix's largest entry).
-        let scale = (0..6).fold(f64::MIN_POSITIVE, |m, k| m.max(ia[(k, k)]));
         let singular = |pivot: f64| DynamicsError::Singular {
             joint: joint.name.clone(),
             pivot,
@@ -180,7 +236,12 @@ pub fn aba<'d>(
                 _ => ia * s,
             };
             let d = s.dot(&u);
-            if d.is_nan() || d <= PIVOT_TOLERANCE * scale {
+            let scale = match joint.kind {
+                JointKind::Revolute(Axis::Principal { index, .. }) => ia[(index + 3, index + 3)],
+                JointKind::Prismatic(Axis::Principal { index, .. }) => ia[(index, index)],
+                _ => pivot_scale(&ia, &s),
+            };
+            if !regular(d, scale) {
                 return Err(singular(d));
             }
             let uu = tau[joint.idx_v] - joint.kind.project(&pa, 0);
@@ -215,16 +276,16 @@ pub fn aba<'d>(
                 uvec[k] = tau[joint.idx_v + k] - joint.kind.project(&pa, k);
             }
         }
-        let dinv = if nv == 3 {
-            let d3: Matrix3<f64> = d.fixed_view::<3, 3>(0, 0).into_owned();
-            let chol = d3.cholesky().ok_or_else(|| singular(d3.determinant()))?;
-            let mut l = Matrix6::zeros();
-            l.fixed_view_mut::<3, 3>(0, 0).copy_from(chol.l_dirty());
-            spd_inverse_from_factor(&l, 3)
-        } else {
-            let chol = d.cholesky().ok_or_else(|| singular(d.determinant()))?;
-            spd_inverse_from_factor(chol.l_dirty(), 6)
-        };
+        let mut scale = [0.0; 6];
+        for k in 0..nv {
+            scale[k] = if joint.kind == JointKind::Floating {
+                ia[(k, k)]
+            } else {
+                pivot_scale(&ia, &joint.kind.column(k).to_vector())
+            };
+        }
+        let l = cholesky_tested(&d, nv, &scale).map_err(|(_, pivot)| singular(pivot))?;
+        let dinv = spd_inverse_from_factor(&l, nv);
         data.u_matrix[i] = u;
         data.d_inverse[i] = dinv;
         data.u_vector[i] = uvec;

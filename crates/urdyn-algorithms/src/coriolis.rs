@@ -65,6 +65,7 @@ pub fn coriolis_matrix<'d>(
 ) -> Result<&'d DMatrix<f64>, InputError> {
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
+    crate::crba::require_dense(model, data)?;
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
     let mut origin = nalgebra::Vector3::zeros();

@@ -33,8 +33,21 @@ pub fn mass_matrix<'d>(
     q: &[f64],
 ) -> Result<&'d DMatrix<f64>, InputError> {
     model.check_configuration(q)?;
+    require_dense(model, data)?;
     crba_core(model, data, q);
     Ok(&data.mass_matrix)
+}
+
+/// Fails unless `data` holds the dense `nv × nv` matrices (see `Data::kinematic`).
+pub(crate) fn require_dense(model: &Model, data: &Data) -> Result<(), urdyn_model::InputError> {
+    if data.has_dense(model) {
+        Ok(())
+    } else {
+        Err(urdyn_model::InputError::Data(format!(
+            "this Data has no nv × nv matrices (made by Data::kinematic, or for a model with nv = {}); use Data::new",
+            data.tau.len()
+        )))
+    }
 }
 
 pub(crate) fn crba_core(model: &Model, data: &mut Data, q: &[f64]) {

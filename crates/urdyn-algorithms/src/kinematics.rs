@@ -99,16 +99,16 @@ pub(crate) fn move_body(
 }
 
 /// The world-frame recursions (CRBA, Coriolis) work in a frame with the world's axes but its
-/// origin at the floating base (body 1) of a floating-base model. M and C do not depend on
-/// where that origin is, and forming positions relative to the base keeps them exact however
-/// far the robot is from the world origin: with the world origin they lose `ε |p|²` relative
-/// precision (1e-12 at 100 m, 1e-10 at 1 km), as world-frame CRBA does in general.
+/// origin at body 1 (the floating base, or the first moving body of a fixed-base tree) at the
+/// current configuration. M and C do not depend on where that origin is, and forming
+/// positions relative to the robot keeps them exact however far it is from the world origin
+/// (a world→base offset, a first slider at 1000 km): with the world origin they lose
+/// `ε |p|²` relative precision (1e-12 at 100 m, 7e-4 at 1000 km).
 ///
-/// Called right after body `i` is placed in the world: for the floating base (body 1 of a
-/// floating-base model) it writes the base's world position to `origin` and moves `oxi` and
-/// the stored placement to the base-centred frame; for every other body it does nothing (its
-/// placement, computed from its parent's, is then base-centred too). [`restore_world_origin`]
-/// adds `origin` back once the pass is done.
+/// Called right after body `i` is placed in the world: for body 1 it writes its world
+/// position to `origin`; every child of the world (body 1 and, in a fixed-base tree, its
+/// siblings) is then moved to the centred frame, which its descendants inherit.
+/// [`restore_world_origin`] adds `origin` back once the pass is done.
 #[inline(always)]
 pub(crate) fn centre_on_base(
     model: &Model,
@@ -117,17 +117,19 @@ pub(crate) fn centre_on_base(
     oxi: &mut Transform,
     origin: &mut Vector3<f64>,
 ) {
-    if i == 1 && model.floating_base {
+    if i == 1 {
         *origin = oxi.translation;
-        oxi.translation = Vector3::zeros();
-        data.world_x_body[1] = *oxi;
+    }
+    if model.parents[i] == 0 {
+        oxi.translation -= *origin;
+        data.world_x_body[i] = *oxi;
     }
 }
 
 /// Adds `origin` back to every stored world placement (see [`centre_on_base`]).
 pub(crate) fn restore_world_origin(model: &Model, data: &mut Data, origin: &Vector3<f64>) {
-    if model.floating_base {
-        for x in &mut data.world_x_body[1..] {
+    if *origin != Vector3::zeros() {
+        for x in &mut data.world_x_body[1..model.nbodies()] {
             x.translation += origin;
         }
     }

@@ -81,19 +81,40 @@ pub struct Data {
 }
 
 impl Data {
-    /// Allocates all buffers for `model`.
+    /// Allocates all buffers for `model`, including the dense `nv × nv` matrices (`M`, `C`,
+    /// and for mimic models the Cholesky factor): `16·nv²` bytes (`24·nv²` with mimic joints),
+    /// 400 MB at nv = 5000.
     pub fn new(model: &Model) -> Data {
+        Self::allocate(model, true)
+    }
+
+    /// Buffers for the algorithms linear in the model size only — kinematics, Jacobians, RNEA,
+    /// g, h, ABA (without mimic joints), energies — without the dense `nv × nv` matrices.
+    /// The mass matrix, the Coriolis matrix and
+    /// forward dynamics of mimic models return an error with such a `Data`.
+    pub fn kinematic(model: &Model) -> Data {
+        Self::allocate(model, false)
+    }
+
+    /// Whether this `Data` holds the dense `nv × nv` matrices ([`Data::new`]) for `model`.
+    pub fn has_dense(&self, model: &Model) -> bool {
+        self.mass_matrix.nrows() == model.nv && self.coriolis.nrows() == model.nv
+    }
+
+    fn allocate(model: &Model, dense: bool) -> Data {
         let nb = model.nbodies();
         let nf = model.frames.len();
         let nv = model.nv;
+        let nd = if dense { nv } else { 0 };
+        let nfac = if dense && model.has_mimic() { nv } else { 0 };
         let req = faer::linalg::cholesky::llt::factor::cholesky_in_place_scratch::<f64>(
-            nv,
+            nfac,
             faer::Par::Seq,
             Default::default(),
         )
         .or(
             faer::linalg::cholesky::llt::solve::solve_in_place_scratch::<f64>(
-                nv,
+                nfac,
                 1,
                 faer::Par::Seq,
             ),
@@ -109,8 +130,8 @@ impl Data {
             composite: vec![SpatialInertia::zero(); nb],
             tau: DVector::zeros(nv),
             qdd: DVector::zeros(nv),
-            mass_matrix: DMatrix::zeros(nv, nv),
-            coriolis: DMatrix::zeros(nv, nv),
+            mass_matrix: DMatrix::zeros(nd, nd),
+            coriolis: DMatrix::zeros(nd, nd),
             gravity: DVector::zeros(nv),
             nle: DVector::zeros(nv),
             jacobian: Matrix6xX::zeros(nv),
@@ -125,7 +146,7 @@ impl Data {
             u_matrix: vec![Matrix6::zeros(); nb],
             d_inverse: vec![Matrix6::zeros(); nb],
             u_vector: vec![Vector6::zeros(); nb],
-            factor: faer::Mat::zeros(nv, nv),
+            factor: faer::Mat::zeros(nfac, nfac),
             scratch_v: faer::Mat::zeros(nv, 1),
             stack: MemBuffer::new(req),
             body_scratch: Vec::with_capacity(nb),

@@ -120,6 +120,9 @@ pub enum InputError {
     /// The model is not planar, or a motion plane of another model was given.
     #[error("the model is not planar: {0}")]
     NotPlanar(String),
+    /// The `Data` lacks buffers the algorithm needs (e.g. one made by `Data::kinematic`).
+    #[error("{0}")]
+    Data(String),
     /// A floating-base quaternion far from unit norm (or zero).
     #[error(
         "the quaternion of joint '{joint}' has norm {norm}; expected 1 (q = [x, y, z, qx, qy, qz, qw])"
