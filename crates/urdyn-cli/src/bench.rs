@@ -10,7 +10,7 @@ use clap::Args;
 use serde_json::json;
 use std::hint::black_box;
 use std::time::Instant;
-use urdyn::{Data, JacobianConvention, Model, SplitMix64};
+use urdyn::{JacobianConvention, Model, SplitMix64};
 
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
@@ -23,10 +23,10 @@ pub struct BenchArgs {
     /// Machine-readable output: {"robot", "nv", "results": {key: {"median_ns", "min_ns"}}}.
     #[arg(long)]
     pub json: bool,
-    /// Number of timed batches.
-    #[arg(long, default_value_t = 30)]
-    pub batches: usize,
-    /// Approximate wall time per batch, ms.
+    /// Number of timed batches (1 to 10000).
+    #[arg(long, default_value_t = 30, value_parser = clap::value_parser!(u64).range(1..=10_000))]
+    pub batches: u64,
+    /// Approximate wall time per batch, ms (more than 0, at most 10000).
     #[arg(long, default_value_t = 10.0)]
     pub batch_ms: f64,
     /// Seed of the random states.
@@ -82,7 +82,7 @@ fn time(batches: usize, batch_ms: f64, mut f: impl FnMut(usize)) -> (f64, f64) {
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let model = args.model.load()?.model;
     let st = states(&model, args.seed);
-    let mut data = Data::new(&model);
+    let mut data = crate::load::dense_data(&model)?;
     let frame = model
         .link_frame_id(&model.body_names[model.nbodies() - 1])
         .unwrap_or(0);
@@ -93,12 +93,27 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         })
         .collect::<Result<_, _>>()?;
     if model.nv > 0 {
-        urdyn::forward_dynamics(&model, &mut data, &st.q[0], &st.v[0], &tau[0])
-            .map_err(|e| CliError::new(format!("cannot time forward dynamics: {e}")))?;
+        // Every timed state must have a forward dynamics (a singular M at any of them is an
+        // error here, not a panic while timing).
+        for k in 0..tau.len() {
+            urdyn::forward_dynamics(&model, &mut data, &st.q[k], &st.v[k], &tau[k]).map_err(
+                |e| {
+                    CliError::new(format!(
+                        "cannot time forward dynamics (random state {k}): {e}"
+                    ))
+                },
+            )?;
+        }
     }
     let d = &mut data;
     let m = &model;
-    let (b, ms) = (args.batches.max(1), args.batch_ms);
+    if !(args.batch_ms > 0.0 && args.batch_ms <= 10_000.0) {
+        return Err(CliError::new(format!(
+            "--batch-ms {}: must be more than 0 and at most 10000",
+            args.batch_ms
+        )));
+    }
+    let (b, ms) = (args.batches as usize, args.batch_ms);
     let mut results: Vec<(&str, (f64, f64))> = Vec::new();
     results.push((
         "fk",
@@ -160,20 +175,24 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         for (k, (med, min)) in &results {
             r.insert(k.to_string(), json!({"median_ns": med, "min_ns": min}));
         }
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(
                 &json!({"robot": model.name, "nq": model.nq, "nv": model.nv, "results": r})
             )?
         );
     } else {
-        println!(
+        outln!(
             "urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states",
-            model.name, model.nq, model.nv, b, ms
+            model.name,
+            model.nq,
+            model.nv,
+            b,
+            ms
         );
-        println!("  {:<10} {:>12} {:>12}", "algorithm", "median ns", "min ns");
+        outln!("  {:<10} {:>12} {:>12}", "algorithm", "median ns", "min ns");
         for (k, (med, min)) in &results {
-            println!("  {:<10} {:>12.1} {:>12.1}", k, med, min);
+            outln!("  {:<10} {:>12.1} {:>12.1}", k, med, min);
         }
     }
     Ok(())

@@ -27,7 +27,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     let import = match args.model.load() {
         Ok(i) => i,
         Err(e) if args.json => {
-            println!(
+            outln!(
                 "{}",
                 serde_json::to_string_pretty(
                     &json!({"robot": path, "loaded": false, "error": e.message, "findings": []})
@@ -49,7 +49,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
             .iter()
             .map(|f| json!({"level": if f.level == Level::Error { "error" } else { "warning" }, "subject": f.subject, "message": f.message}))
             .collect();
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(
                 &json!({"robot": path, "loaded": true, "findings": list})
@@ -57,7 +57,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         );
     } else {
         for f in &findings {
-            println!(
+            outln!(
                 "{}: {f}",
                 if f.level == Level::Error {
                     "error"
@@ -66,7 +66,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
                 }
             );
         }
-        println!("{path}: loads; {errors} error(s), {warnings} warning(s)");
+        outln!("{path}: loads; {errors} error(s), {warnings} warning(s)");
     }
     if errors > 0 || (args.strict && warnings > 0) {
         return Err(CliError {

@@ -5,7 +5,10 @@ use crate::load::ModelArgs;
 use clap::Args;
 use urdyn_reference::{NotPlanar, PlanarSystem, Style, compare, derive};
 
-const PLANAR_HELP: &str = "A model is planar when every moving joint keeps the bodies in one plane: revolute and\ncontinuous axes parallel to one world direction n (either sign), prismatic axes perpendicular\nto n, URDF planar joints with normal n; fixed mounts and frames of any orientation, trees and\nmimic joints (follow mode) allowed; within 1e-9 rad. Equations are in the plane frame P: the\nworld axes when the plane is a world coordinate plane ((x, z) for a vertical arm about y),\nangles about n = e1 x e2. Gravity: the URDF default (0, 0, -9.81) unless --gravity; its\ncomponent along n does no work. A model that is not planar is refused (exit 2) naming the\nfirst joint that leaves the plane.";
+const PLANAR_HELP: &str = "A model is planar when every moving joint keeps the bodies in one plane: revolute and\ncontinuous axes parallel to one world direction n (either sign), prismatic axes perpendicular\nto n, URDF planar joints with normal n; fixed mounts and frames of any orientation, trees and\nmimic joints (follow mode) allowed; within 1e-9 rad. Equations are in the plane frame P: the\nworld axes when the plane is a world coordinate plane ((x, z) for a vertical arm about y),\nangles about n = e1 x e2. Gravity: the URDF default (0, 0, -9.81) unless --gravity; its\ncomponent along n does no work. A model that is not planar is refused (exit 2) naming the\nfirst joint that leaves the plane. Limit: at most 24 coordinates (the equations grow like\nn^5: 2.6 MB of text at n = 12).";
+
+/// Most coordinates `derive` and `compare` accept.
+const MAX_CLOSED_FORM_DOF: usize = 24;
 
 /// Print the closed-form equations of a planar model.
 #[derive(Args, Debug)]
@@ -46,6 +49,12 @@ pub struct CompareArgs {
 }
 
 fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError> {
+    if model.nv > MAX_CLOSED_FORM_DOF {
+        return Err(CliError::new(format!(
+            "'{}' has {} coordinates; closed forms are derived for at most {MAX_CLOSED_FORM_DOF} (their size grows like n^5)",
+            model.name, model.nv
+        )));
+    }
     let s = if symbolic {
         PlanarSystem::symbolic(model)
     } else {

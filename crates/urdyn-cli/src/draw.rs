@@ -24,8 +24,8 @@ pub struct DrawArgs {
     /// Output SVG file.
     #[arg(long, short)]
     pub output: std::path::PathBuf,
-    /// Picture size in pixels.
-    #[arg(long, default_value_t = 700)]
+    /// Picture size in pixels (64 to 8192).
+    #[arg(long, default_value_t = 700, value_parser = clap::value_parser!(u32).range(64..=8192))]
     pub size: u32,
 }
 
@@ -34,11 +34,20 @@ type P3 = nalgebra::Vector3<f64>;
 pub fn run(args: &DrawArgs) -> Result<(), CliError> {
     let model = args.model.load()?.model;
     let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
-    let mut data = Data::new(&model);
+    let mut data = Data::kinematic(&model);
     urdyn::forward_kinematics(&model, &mut data, &q)?;
     let plane = urdyn::MotionPlane::of(&model).ok();
-    draw(&args.output, &model, &data, plane.as_ref(), args.size, &q)
+    let path = args.output.to_string_lossy().into_owned();
+    let mut out = crate::output::Output::open(
+        "--output",
+        &path,
+        &[("the URDF", args.model.urdf.as_path())],
+    )?;
+    let mut svg = String::new();
+    draw(&mut svg, &model, &data, plane.as_ref(), args.size, &q)
         .map_err(|e| CliError::new(format!("cannot draw {}: {e}", args.output.display())))?;
+    out.put(svg.as_bytes())?;
+    out.commit()?;
     crate::format::print(&format!(
         "wrote {} ({} of '{}')\n",
         args.output.display(),
@@ -51,7 +60,7 @@ pub fn run(args: &DrawArgs) -> Result<(), CliError> {
 }
 
 fn draw(
-    path: &std::path::Path,
+    svg: &mut String,
     model: &Model,
     data: &Data,
     plane: Option<&urdyn::MotionPlane>,
@@ -98,7 +107,7 @@ fn draw(
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
     let half = 0.6 * span;
     let axis_len = 0.08 * span;
-    let root = SVGBackend::new(path, (size, size)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (size, size)).into_drawing_area();
     root.fill(&WHITE)?;
     let title = format!(
         "{} at q = [{}]",

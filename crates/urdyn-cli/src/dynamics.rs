@@ -101,6 +101,18 @@ pub struct JacobianArgs {
     pub format: Format,
 }
 
+/// An error when a result overflowed (inputs near the limits of double precision).
+pub fn ensure_finite(what: &str, values: &[f64]) -> Result<(), CliError> {
+    match values.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(CliError::new(format!(
+            "{what}[{i}] is not finite ({}): the inputs overflow double precision",
+            values[i]
+        ))
+        .hint("reduce the magnitudes of q, q̇, q̈ or gravity")),
+    }
+}
+
 /// `ẋ`, `ż`, … (precomposed where Unicode has one, so columns line up).
 fn dotted(axis: &str) -> String {
     match axis {
@@ -110,6 +122,29 @@ fn dotted(axis: &str) -> String {
         "w" => "ẇ".into(),
         other => format!("{other}\u{307}"),
     }
+}
+
+/// Labels of the configuration coordinates (`joint`, or `joint.x` … for multi-DoF joints;
+/// a floating joint's quaternion is `joint.qx` … `joint.qw`).
+pub fn configuration_labels(model: &Model) -> Vec<String> {
+    let mut out = Vec::with_capacity(model.nq);
+    for &b in &model.coordinate_bodies {
+        let j = &model.joints[b];
+        match j.kind {
+            JointKind::Floating => out.extend(
+                ["x", "y", "z", "qx", "qy", "qz", "qw"]
+                    .iter()
+                    .map(|s| format!("{}.{s}", j.name)),
+            ),
+            JointKind::Planar => out.extend(
+                ["x", "y", "theta"]
+                    .iter()
+                    .map(|s| format!("{}.{s}", j.name)),
+            ),
+            _ => out.push(j.name.clone()),
+        }
+    }
+    out
 }
 
 /// Labels of the velocity coordinates (`joint`, or `joint.vx` … for multi-DoF joints).
@@ -151,12 +186,21 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
     let q = parse_vector(&model, "--q", args.state.q.as_deref(), Space::Configuration)?;
     let qd = parse_vector(&model, "--qd", args.state.qd.as_deref(), Space::Velocity)?;
     let qdd = parse_vector(&model, "--qdd", args.state.qdd.as_deref(), Space::Velocity)?;
-    let mut data = Data::new(&model);
+    let mut data = crate::load::dense_data(&model)?;
     let m = urdyn::mass_matrix(&model, &mut data, &q)?.clone();
     let c = urdyn::coriolis_matrix(&model, &mut data, &q, &qd)?.clone();
     let g = urdyn::gravity_torques(&model, &mut data, &q)?.clone();
     let h = urdyn::nonlinear_effects(&model, &mut data, &q, &qd)?.clone();
     let tau = urdyn::rnea(&model, &mut data, &q, &qd, &qdd)?.clone();
+    for (name, v) in [
+        ("M", m.as_slice()),
+        ("C", c.as_slice()),
+        ("g", g.as_slice()),
+        ("h", h.as_slice()),
+        ("tau", tau.as_slice()),
+    ] {
+        ensure_finite(name, v)?;
+    }
     let labels = velocity_labels(&model);
     match args.format {
         Format::Json => {
@@ -167,36 +211,36 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
             };
             let out = json!({"robot": model.name, "joint_names": model.coordinate_names(), "q": q, "qd": qd, "qdd": qdd,
                 "M": rows(&m), "C": rows(&c), "g": g.as_slice(), "h": h.as_slice(), "tau": tau.as_slice()});
-            println!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Csv => {
-            print!("{}", csv_matrix("M", &labels, &labels, |r, cc| m[(r, cc)]));
-            print!("{}", csv_matrix("C", &labels, &labels, |r, cc| c[(r, cc)]));
+            out!("{}", csv_matrix("M", &labels, &labels, |r, cc| m[(r, cc)]));
+            out!("{}", csv_matrix("C", &labels, &labels, |r, cc| c[(r, cc)]));
             let vecs = ["g".to_string(), "h".into(), "tau".into()];
-            print!(
+            out!(
                 "{}",
                 csv_matrix("vector", &labels, &vecs, |r, k| [g[r], h[r], tau[r]][k])
             );
         }
         Format::Table => {
-            println!(
+            outln!(
                 "robot '{}' at q = [{}], q̇ = [{}], q̈ = [{}]",
                 model.name,
                 join(&q),
                 join(&qd),
                 join(&qdd)
             );
-            println!(
+            outln!(
                 "M(q) q̈ + C(q, q̇) q̇ + g(q) = τ   (SI units; gravity [{} {} {}] m/s²)\n",
                 num(model.gravity.x),
                 num(model.gravity.y),
                 num(model.gravity.z)
             );
-            println!(
+            outln!(
                 "{}",
                 matrix("M(q)  mass matrix", &labels, &labels, |r, cc| m[(r, cc)])
             );
-            println!(
+            outln!(
                 "{}",
                 matrix(
                     "C(q, q̇)  Coriolis matrix (Christoffel)",
@@ -206,7 +250,7 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
                 )
             );
             let cols = ["g(q)".to_string(), "h = Cq̇ + g".into(), "τ = RNEA".into()];
-            print!(
+            out!(
                 "{}",
                 matrix("generalized forces", &labels, &cols, |r, k| [
                     g[r], h[r], tau[r]
@@ -224,20 +268,23 @@ fn join(v: &[f64]) -> String {
 pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
     let model = args.model.load()?.model;
     let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
-    let mut data = Data::new(&model);
+    let mut data = Data::kinematic(&model);
     urdyn::forward_kinematics(&model, &mut data, &q)?;
     let frames: Vec<usize> = if args.frame.is_empty() {
         model.link_frames().map(|(i, _)| i).collect()
     } else {
         args.frame
             .iter()
-            .map(|n| {
-                model.frame_id(n).map_err(|e| {
-                    CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames")
-                })
-            })
+            .map(|n| crate::state::frame_arg(&model, n))
             .collect::<Result<_, _>>()?
     };
+    for &f in &frames {
+        let x = &data.world_x_frame[f];
+        ensure_finite(
+            &format!("the placement of '{}'", model.frames[f].name),
+            x.translation.as_slice(),
+        )?;
+    }
     let mut out = serde_json::Map::new();
     for &f in &frames {
         let x = &data.world_x_frame[f];
@@ -252,7 +299,7 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
                     json!({"p": [x.translation.x, x.translation.y, x.translation.z], "R": r}),
                 );
             }
-            Format::Csv => println!(
+            Format::Csv => outln!(
                 "{name},{},{},{},{}",
                 x.translation.x,
                 x.translation.y,
@@ -265,9 +312,9 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
             ),
             Format::Table => {
                 let t = x.translation;
-                println!("{name}: p = [{} {} {}] m", num(t.x), num(t.y), num(t.z));
+                outln!("{name}: p = [{} {} {}] m", num(t.x), num(t.y), num(t.z));
                 for i in 0..3 {
-                    println!(
+                    outln!(
                         "    R[{i}] = [{} {} {}]",
                         num(x.rotation[(i, 0)]),
                         num(x.rotation[(i, 1)]),
@@ -278,7 +325,7 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
         }
     }
     if args.format == Format::Json {
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!("{}", serde_json::to_string_pretty(&out)?);
     }
     Ok(())
 }
@@ -286,10 +333,8 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
 pub fn run_jacobian(args: &JacobianArgs) -> Result<(), CliError> {
     let model = args.model.load()?.model;
     let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
-    let mut data = Data::new(&model);
-    let f = model
-        .frame_id(&args.frame)
-        .map_err(|e| CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames"))?;
+    let mut data = Data::kinematic(&model);
+    let f = crate::state::frame_arg(&model, &args.frame)?;
     let (rows, values): (Vec<String>, Vec<Vec<f64>>) = match args.convention {
         ConventionArg::Planar => {
             let plane = urdyn::MotionPlane::of(&model).map_err(|e| {
@@ -323,16 +368,19 @@ pub fn run_jacobian(args: &JacobianArgs) -> Result<(), CliError> {
             )
         }
     };
+    for row in &values {
+        ensure_finite("J", row)?;
+    }
     let labels = velocity_labels(&model);
     match args.format {
-        Format::Json => println!(
+        Format::Json => outln!(
             "{}",
             serde_json::to_string_pretty(
                 &json!({"frame": args.frame, "convention": format!("{:?}", args.convention).to_lowercase(), "rows": rows, "joint_names": model.coordinate_names(), "J": values})
             )?
         ),
-        Format::Csv => print!("{}", csv_matrix("J", &rows, &labels, |r, c| values[r][c])),
-        Format::Table => print!(
+        Format::Csv => out!("{}", csv_matrix("J", &rows, &labels, |r, c| values[r][c])),
+        Format::Table => out!(
             "{}",
             matrix(
                 &format!("J of '{}' ({:?})", args.frame, args.convention),

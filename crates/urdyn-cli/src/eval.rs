@@ -11,7 +11,7 @@ use crate::load::{ModelArgs, parse_gravity};
 use clap::Args;
 use serde::Deserialize;
 use serde_json::{Map, Value, json};
-use std::io::{Read, Write};
+
 use urdyn::{Data, JacobianConvention, Model};
 
 /// Evaluate many states from a JSON file.
@@ -33,14 +33,14 @@ pub struct EvalArgs {
     pub threads: Option<usize>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Input {
+/// Everything of the input but the states (read by a first streaming pass).
+#[derive(Default)]
+struct Header {
     joint_names: Option<Vec<String>>,
     gravity: Option<Vec<f64>>,
     frames: Option<Vec<String>>,
     quantities: Option<Vec<String>>,
-    states: Vec<StateIn>,
+    has_states: bool,
 }
 
 #[derive(Deserialize)]
@@ -148,17 +148,179 @@ fn rows6(m: &nalgebra::Matrix6xX<f64>) -> Value {
     )
 }
 
-fn read_input(path: &str) -> Result<String, CliError> {
-    let mut s = String::new();
-    if path == "-" {
-        std::io::stdin()
-            .read_to_string(&mut s)
-            .map_err(|e| CliError::new(format!("cannot read standard input: {e}")))?;
-    } else {
-        s = std::fs::read_to_string(path)
-            .map_err(|e| CliError::new(format!("cannot read {path}: {e}")))?;
+/// States evaluated together (in parallel) between writes: memory stays flat in the number
+/// of states.
+const CHUNK: usize = 4096;
+
+/// The input as a regular file to read (twice): the file itself, or standard input spooled to
+/// a temporary file (removed on drop).
+struct InputFile {
+    path: std::path::PathBuf,
+    spooled: bool,
+}
+
+impl Drop for InputFile {
+    fn drop(&mut self) {
+        if self.spooled {
+            let _ = std::fs::remove_file(&self.path);
+        }
     }
-    Ok(s)
+}
+
+fn input_file(path: &str) -> Result<InputFile, CliError> {
+    if path == "-" {
+        let tmp =
+            std::env::temp_dir().join(format!("urdyn-eval-stdin-{}.json", std::process::id()));
+        let mut f = std::fs::File::create(&tmp).map_err(|e| {
+            CliError::new(format!(
+                "cannot spool standard input to {}: {e}",
+                tmp.display()
+            ))
+        })?;
+        let spool = InputFile {
+            path: tmp,
+            spooled: true,
+        };
+        std::io::copy(&mut std::io::stdin().lock(), &mut f)
+            .map_err(|e| CliError::new(format!("cannot read standard input: {e}")))?;
+        return Ok(spool);
+    }
+    let meta =
+        std::fs::metadata(path).map_err(|e| CliError::new(format!("cannot read {path}: {e}")))?;
+    if !meta.is_file() {
+        return Err(CliError::new(format!(
+            "cannot read {path}: not a regular file (devices, fifos and directories are not read; use --input - for a pipe)"
+        )));
+    }
+    Ok(InputFile {
+        path: path.into(),
+        spooled: false,
+    })
+}
+
+/// One streaming pass over the input: the header fields into `header`, every state to
+/// `on_state` (in order), without holding the states.
+fn stream_pass(
+    path: &std::path::Path,
+    label: &str,
+    header: &mut Header,
+    on_state: &mut dyn FnMut(usize, StateIn) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    use serde::de::{DeserializeSeed, Error as _, MapAccess, SeqAccess, Visitor};
+    use std::cell::RefCell;
+    let failure: RefCell<Option<CliError>> = RefCell::new(None);
+    struct Top<'a> {
+        header: &'a mut Header,
+        on_state: &'a mut dyn FnMut(usize, StateIn) -> Result<(), CliError>,
+        failure: &'a RefCell<Option<CliError>>,
+    }
+    struct States<'a> {
+        on_state: &'a mut dyn FnMut(usize, StateIn) -> Result<(), CliError>,
+        failure: &'a RefCell<Option<CliError>>,
+    }
+    impl<'de> DeserializeSeed<'de> for States<'_> {
+        type Value = ();
+        fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+            d.deserialize_seq(self)
+        }
+    }
+    impl<'de> Visitor<'de> for States<'_> {
+        type Value = ();
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("an array of states")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+            let mut i = 0;
+            while let Some(state) = seq
+                .next_element::<StateIn>()
+                .map_err(|e| A::Error::custom(format!("state {i}: {e}")))?
+            {
+                if let Err(e) = (self.on_state)(i, state) {
+                    *self.failure.borrow_mut() = Some(e);
+                    return Err(A::Error::custom("stopped"));
+                }
+                i += 1;
+            }
+            Ok(())
+        }
+    }
+    impl<'de> DeserializeSeed<'de> for Top<'_> {
+        type Value = ();
+        fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+            d.deserialize_map(self)
+        }
+    }
+    impl<'de> Visitor<'de> for Top<'_> {
+        type Value = ();
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("an object with 'states'")
+        }
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
+            let mut seen: Vec<String> = Vec::new();
+            while let Some(key) = map.next_key::<String>()? {
+                if seen.contains(&key) {
+                    return Err(A::Error::custom(format!("duplicate field `{key}`")));
+                }
+                match key.as_str() {
+                    "joint_names" => self.header.joint_names = map.next_value()?,
+                    "gravity" => self.header.gravity = map.next_value()?,
+                    "frames" => self.header.frames = map.next_value()?,
+                    "quantities" => self.header.quantities = map.next_value()?,
+                    "states" => {
+                        self.header.has_states = true;
+                        map.next_value_seed(States {
+                            on_state: &mut *self.on_state,
+                            failure: self.failure,
+                        })?
+                    }
+                    other => {
+                        return Err(A::Error::custom(format!(
+                            "unknown field `{other}`, expected one of `joint_names`, `gravity`, `frames`, `quantities`, `states`"
+                        )));
+                    }
+                }
+                seen.push(key);
+            }
+            Ok(())
+        }
+    }
+    let file = std::fs::File::open(path)
+        .map_err(|e| CliError::new(format!("cannot read {label}: {e}")))?;
+    let mut de =
+        serde_json::Deserializer::from_reader(std::io::BufReader::with_capacity(1 << 16, file));
+    let res = Top {
+        header,
+        on_state,
+        failure: &failure,
+    }
+    .deserialize(&mut de)
+    .and_then(|_| de.end());
+    if let Some(e) = failure.into_inner() {
+        return Err(e);
+    }
+    res.map_err(|e| {
+        CliError::new(format!("{label}: invalid input JSON: {e}"))
+            .hint("see `urdyn eval --help` for the input format")
+    })?;
+    if !header.has_states {
+        return Err(CliError::new(format!(
+            "{label}: invalid input JSON: missing field `states`"
+        ))
+        .hint("see `urdyn eval --help` for the input format"));
+    }
+    Ok(())
+}
+
+/// The first non-finite number of a result, as an error naming the state and quantity.
+fn finite(index: usize, key: &str, values: &[f64]) -> Result<(), CliError> {
+    match values.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(CliError::new(format!(
+            "state {index}: '{key}'[{i}] is not finite ({}): the inputs overflow double precision",
+            values[i]
+        ))
+        .hint("reduce the magnitudes of q, qd, qdd, tau or gravity")),
+    }
 }
 
 /// Evaluates one state into its JSON object.
@@ -180,50 +342,34 @@ fn eval_state(
     o.insert("qdd".into(), json!(qdd));
     o.insert("tau_in".into(), json!(tau_in));
     if want("M") {
-        o.insert(
-            "M".into(),
-            rows(urdyn::mass_matrix(model, data, q).map_err(ctx)?),
-        );
+        let m = urdyn::mass_matrix(model, data, q).map_err(ctx)?;
+        finite(index, "M", m.as_slice())?;
+        o.insert("M".into(), rows(m));
     }
     if want("C") {
-        o.insert(
-            "C".into(),
-            rows(urdyn::coriolis_matrix(model, data, q, qd).map_err(ctx)?),
-        );
+        let c = urdyn::coriolis_matrix(model, data, q, qd).map_err(ctx)?;
+        finite(index, "C", c.as_slice())?;
+        o.insert("C".into(), rows(c));
     }
     if want("g") {
-        o.insert(
-            "g".into(),
-            json!(
-                urdyn::gravity_torques(model, data, q)
-                    .map_err(ctx)?
-                    .as_slice()
-            ),
-        );
+        let g = urdyn::gravity_torques(model, data, q).map_err(ctx)?;
+        finite(index, "g", g.as_slice())?;
+        o.insert("g".into(), json!(g.as_slice()));
     }
     if want("h") {
-        o.insert(
-            "h".into(),
-            json!(
-                urdyn::nonlinear_effects(model, data, q, qd)
-                    .map_err(ctx)?
-                    .as_slice()
-            ),
-        );
+        let h = urdyn::nonlinear_effects(model, data, q, qd).map_err(ctx)?;
+        finite(index, "h", h.as_slice())?;
+        o.insert("h".into(), json!(h.as_slice()));
     }
     if want("tau") {
-        o.insert(
-            "tau".into(),
-            json!(
-                urdyn::rnea(model, data, q, qd, qdd)
-                    .map_err(ctx)?
-                    .as_slice()
-            ),
-        );
+        let t = urdyn::rnea(model, data, q, qd, qdd).map_err(ctx)?;
+        finite(index, "tau", t.as_slice())?;
+        o.insert("tau".into(), json!(t.as_slice()));
     }
     if want("qdd_fd") {
         match urdyn::forward_dynamics(model, data, q, qd, tau_in) {
             Ok(a) => {
+                finite(index, "qdd_fd", a.as_slice())?;
                 o.insert("qdd_fd".into(), json!(a.as_slice()));
             }
             Err(urdyn::DynamicsError::Input(e)) => return Err(ctx(e)),
@@ -234,16 +380,14 @@ fn eval_state(
         }
     }
     if want("kinetic_energy") {
-        o.insert(
-            "kinetic_energy".into(),
-            json!(urdyn::kinetic_energy(model, data, q, qd).map_err(ctx)?),
-        );
+        let t = urdyn::kinetic_energy(model, data, q, qd).map_err(ctx)?;
+        finite(index, "kinetic_energy", &[t])?;
+        o.insert("kinetic_energy".into(), json!(t));
     }
     if want("potential_energy") {
-        o.insert(
-            "potential_energy".into(),
-            json!(urdyn::potential_energy(model, data, q).map_err(ctx)?),
-        );
+        let v = urdyn::potential_energy(model, data, q).map_err(ctx)?;
+        finite(index, "potential_energy", &[v])?;
+        o.insert("potential_energy".into(), json!(v));
     }
     let any_jac = want("J_world") || want("J_local") || want("J_world_aligned");
     if want("fk") || any_jac {
@@ -253,6 +397,8 @@ fn eval_state(
         let mut fk = Map::new();
         for &f in frames {
             let x = &data.world_x_frame[f];
+            finite(index, "fk", x.translation.as_slice())?;
+            finite(index, "fk", x.rotation.as_slice())?;
             let r: Vec<Vec<f64>> = (0..3)
                 .map(|i| (0..3).map(|j| x.rotation[(i, j)]).collect())
                 .collect();
@@ -273,6 +419,7 @@ fn eval_state(
             for &f in frames {
                 let j = urdyn::frame_jacobian_from_joint_jacobians(model, data, f, conv)
                     .map_err(ctx)?;
+                finite(index, key, j.as_slice())?;
                 m.insert(model.frames[f].name.clone(), rows6(j));
             }
             o.insert(key.into(), Value::Object(m));
@@ -282,13 +429,31 @@ fn eval_state(
 }
 
 pub fn run(args: &EvalArgs) -> Result<(), CliError> {
-    let text = read_input(&args.input)?;
-    let input: Input = serde_json::from_str(&text).map_err(|e| {
-        CliError::new(format!("{}: invalid input JSON: {e}", args.input))
-            .hint("see `urdyn eval --help` for the input format")
-    })?;
+    if let Some(n) = args.threads
+        && !(1..=MAX_THREADS).contains(&n)
+    {
+        return Err(CliError::new(format!(
+            "--threads {n}: must be between 1 and {MAX_THREADS}"
+        )));
+    }
+    let input = input_file(&args.input)?;
+    let label = if args.input == "-" {
+        "standard input".to_string()
+    } else {
+        args.input.clone()
+    };
+    // The output is checked (not an input, its directory exists) before any work.
+    let urdf = args.model.urdf.clone();
+    let mut inputs: Vec<(&str, &std::path::Path)> = vec![("the URDF", urdf.as_path())];
+    if args.input != "-" {
+        inputs.push(("--input", std::path::Path::new(&args.input)));
+    }
+    crate::output::check_not_input("--output", &args.output, &inputs)?;
+    // Pass 1: the header fields (wherever they are in the object).
+    let mut header = Header::default();
+    stream_pass(&input.path, &label, &mut header, &mut |_, _| Ok(()))?;
     let mut model = args.model.load()?.model;
-    if let Some(g) = &input.gravity {
+    if let Some(g) = &header.gravity {
         if g.len() != 3 || g.iter().any(|x| !x.is_finite()) {
             return Err(CliError::new("input 'gravity' must be 3 finite numbers"));
         }
@@ -297,36 +462,55 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     if let Some(g) = &args.model.gravity {
         model.gravity = parse_gravity(g)?.into();
     }
-    if let Some(qs) = &input.quantities {
+    if let Some(qs) = &header.quantities {
         if let Some(bad) = qs.iter().find(|q| !QUANTITIES.contains(&q.as_str())) {
             return Err(
                 CliError::new(format!("quantities: unknown quantity '{bad}'"))
                     .hint(format!("known: {}", QUANTITIES.join(", "))),
             );
         }
+        if let Some(dup) = qs.iter().enumerate().find(|(i, q)| qs[..*i].contains(q)) {
+            return Err(CliError::new(format!(
+                "quantities: '{}' is listed twice",
+                dup.1
+            )));
+        }
     }
-    let want = |k: &str| {
-        input
-            .quantities
+    let quantities = header.quantities.clone();
+    let want = move |k: &str| {
+        quantities
             .as_ref()
             .is_none_or(|qs| qs.iter().any(|q| q == k))
     };
-    let frames: Vec<usize> = match &input.frames {
-        Some(names) => names
-            .iter()
-            .map(|n| {
-                model.link_frame_id(n).map_err(|_| {
-                    CliError::new(format!("frames: unknown link '{n}'"))
-                        .hint("`urdyn inspect` lists the links")
+    let frames: Vec<usize> = match &header.frames {
+        Some(names) => {
+            if let Some(dup) = names
+                .iter()
+                .enumerate()
+                .find(|(i, n)| names[..*i].contains(n))
+            {
+                return Err(CliError::new(format!(
+                    "frames: '{}' is listed twice",
+                    dup.1
+                )));
+            }
+            names
+                .iter()
+                .map(|n| {
+                    model.link_frame_id(n).map_err(|_| {
+                        CliError::new(format!("frames: unknown link '{n}'"))
+                            .hint("`urdyn inspect` lists the links")
+                    })
                 })
-            })
-            .collect::<Result<_, _>>()?,
+                .collect::<Result<_, _>>()?
+        }
         None => model.link_frames().map(|(i, _)| i).collect(),
     };
-    let reorder = Reorder::new(&model, input.joint_names.as_deref())?;
-    // Validate and reorder every state first, so bad input fails before any work.
-    let mut prepared = Vec::with_capacity(input.states.len());
-    for (i, s) in input.states.iter().enumerate() {
+    if model.nv > crate::load::MAX_DENSE_NV {
+        crate::load::dense_data(&model)?;
+    }
+    let reorder = Reorder::new(&model, header.joint_names.as_deref())?;
+    let prepare = |i: usize, s: StateIn| -> Result<[Vec<f64>; 4], CliError> {
         let q = reorder.apply(i, "q", &s.q, true, model.nq)?;
         let v = |name: &str, x: &Option<Vec<f64>>| -> Result<Vec<f64>, CliError> {
             match x {
@@ -334,45 +518,92 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
                 None => Ok(vec![0.0; model.nv]),
             }
         };
-        prepared.push((q, v("qd", &s.qd)?, v("qdd", &s.qdd)?, v("tau", &s.tau)?));
-    }
-    let run = || {
-        urdyn::batch::map_states(&model, prepared.len(), |data, i| {
-            let (q, qd, qdd, tau) = &prepared[i];
-            eval_state(&model, data, q, qd, qdd, tau, &want, &frames, i)
-        })
+        model
+            .check_configuration(&q)
+            .map_err(|e| CliError::new(format!("state {i}: {e}")))?;
+        Ok([q, v("qd", &s.qd)?, v("qdd", &s.qdd)?, v("tau", &s.tau)?])
     };
-    let results = match args.threads {
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build()
-            .map_err(|e| CliError::new(format!("--threads: {e}")))?
-            .install(run),
-        None => run(),
-    };
-    let states: Vec<Value> = results.into_iter().collect::<Result<_, _>>()?;
-    let out = json!({
+    // Pass 2: validate every state, so bad input fails before anything is written.
+    let mut count = 0usize;
+    stream_pass(&input.path, &label, &mut Header::default(), &mut |i, s| {
+        prepare(i, s)?;
+        count = i + 1;
+        Ok(())
+    })?;
+    // Pass 3: evaluate in chunks, writing each as it is done.
+    let mut out = crate::output::Output::open("--output", &args.output, &inputs)?;
+    // The same object (and key order) as a whole-document writer: the states go last.
+    let head = json!({
         "robot": model.name,
         "nq": model.nq,
         "nv": model.nv,
         "joint_names": model.coordinate_names(),
         "gravity": [model.gravity.x, model.gravity.y, model.gravity.z],
-        "states": states,
     });
-    let text = serde_json::to_string(&out)
+    let head = serde_json::to_string(&head)
         .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;
-    if args.output == "-" {
-        let mut so = std::io::stdout().lock();
-        so.write_all(text.as_bytes())
-            .and_then(|_| so.write_all(b"\n"))
-            .map_err(|e| CliError::new(format!("cannot write standard output: {e}")))?;
-    } else {
-        // Write next to the target and rename, so a failure never leaves half a file.
-        let tmp = format!("{}.tmp-{}", args.output, std::process::id());
-        std::fs::write(&tmp, text + "\n")
-            .map_err(|e| CliError::new(format!("cannot write {tmp}: {e}")))?;
-        std::fs::rename(&tmp, &args.output)
-            .map_err(|e| CliError::new(format!("cannot write {}: {e}", args.output)))?;
+    out.put(head[..head.len() - 1].as_bytes())?;
+    out.put(b",\"states\":[")?;
+    let pool = match args.threads {
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| CliError::new(format!("--threads: {e}")))?,
+        ),
+        None => None,
+    };
+    let started = std::time::Instant::now();
+    let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(CHUNK);
+    let mut first = 0usize;
+    let flush = |chunk: &mut Vec<[Vec<f64>; 4]>,
+                 first: &mut usize,
+                 out: &mut crate::output::Output|
+     -> Result<(), CliError> {
+        let run = || {
+            urdyn::batch::map_states(&model, chunk.len(), |data, k| {
+                let [q, qd, qdd, tau] = &chunk[k];
+                eval_state(&model, data, q, qd, qdd, tau, &want, &frames, *first + k)
+            })
+        };
+        let results = match &pool {
+            Some(p) => p.install(run),
+            None => run(),
+        };
+        let mut buf = Vec::with_capacity(chunk.len() * 256);
+        for (k, r) in results.into_iter().enumerate() {
+            if *first + k > 0 {
+                buf.push(b',');
+            }
+            serde_json::to_writer(&mut buf, &r?)
+                .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;
+        }
+        out.put(&buf)?;
+        *first += chunk.len();
+        chunk.clear();
+        Ok(())
+    };
+    stream_pass(&input.path, &label, &mut Header::default(), &mut |i, s| {
+        chunk.push(prepare(i, s)?);
+        if chunk.len() == CHUNK {
+            flush(&mut chunk, &mut first, &mut out)?;
+        }
+        Ok(())
+    })?;
+    flush(&mut chunk, &mut first, &mut out)?;
+    out.put(b"]}\n")?;
+    out.commit()?;
+    let secs = started.elapsed().as_secs_f64();
+    if args.output != "-" {
+        eprintln!(
+            "evaluated {count} state{} in {secs:.3} s ({:.0} states/s); wrote {}",
+            if count == 1 { "" } else { "s" },
+            count as f64 / secs.max(1e-9),
+            args.output
+        );
     }
     Ok(())
 }
+
+/// Most worker threads `--threads` accepts.
+pub const MAX_THREADS: usize = 1024;

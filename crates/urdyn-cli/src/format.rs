@@ -55,6 +55,28 @@ pub fn matrix(
     s
 }
 
+/// Writes formatted text to standard output through [`write_stdout`] (`print!` that never
+/// panics on a closed pipe or a full disk).
+#[macro_export]
+macro_rules! out {
+    ($($arg:tt)*) => { $crate::format::write_stdout(&format!($($arg)*)) };
+}
+
+/// [`out!`] with a newline.
+#[macro_export]
+macro_rules! outln {
+    ($($arg:tt)*) => { $crate::format::write_stdout(&format!("{}\n", format!($($arg)*))) };
+}
+
+/// Writes `text` to standard output; a closed pipe ends the program quietly with exit status
+/// 2, any other write error (e.g. `> /dev/full`) with a one-line error and exit status 2.
+pub fn write_stdout(text: &str) {
+    if let Err(e) = print(text) {
+        eprintln!("error: {}", e.message);
+        std::process::exit(2);
+    }
+}
+
 /// Writes `text` to standard output. A closed pipe (`urdyn … | head`) ends the program
 /// quietly with exit status 2; any other write error (e.g. a full disk) is an error.
 pub fn print(text: &str) -> Result<(), crate::error::CliError> {

@@ -1,6 +1,9 @@
 //! `urdyn inspect`: tree, joints, frames, masses and the import report.
 
 use crate::error::CliError;
+
+/// Deepest level drawn by indentation in the tree listing.
+const MAX_INDENT: usize = 16;
 use crate::format::num;
 use crate::load::ModelArgs;
 use clap::Args;
@@ -94,10 +97,17 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
             ),
         };
         let i = &model.inertias[b];
+        // Indentation shows the depth up to 16 levels, then the depth is written out, so the
+        // output stays linear in the number of bodies for deep chains.
+        let indent = if depth[b] <= MAX_INDENT {
+            "  ".repeat(depth[b])
+        } else {
+            format!("{}[depth {}] ", "  ".repeat(MAX_INDENT), depth[b])
+        };
         writeln!(
             s,
             "  {}{} ← {} [{}, {}] {} — mass {} kg",
-            "  ".repeat(depth[b]),
+            indent,
             model.body_names[b],
             j.name,
             j.source_type,
@@ -134,6 +144,6 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
 
 pub fn run(args: &InspectArgs) -> Result<(), CliError> {
     let import = args.model.load()?;
-    print!("{}", render(&import.model, &import.report));
+    out!("{}", render(&import.model, &import.report));
     Ok(())
 }

@@ -68,3 +68,21 @@ impl ModelArgs {
         })
     }
 }
+
+/// Most velocity coordinates for the commands that form dense `nv × nv` matrices (M, C, their
+/// factor): 16·nv² bytes, 400 MB at the limit. `fk`, `jacobian` and `draw` have no such limit.
+pub const MAX_DENSE_NV: usize = 5000;
+
+/// A [`urdyn::Data`] with the dense matrices, refused above [`MAX_DENSE_NV`].
+pub fn dense_data(model: &urdyn::Model) -> Result<urdyn::Data, CliError> {
+    if model.nv > MAX_DENSE_NV {
+        return Err(CliError::new(format!(
+            "'{}' has nv = {}: this command forms nv × nv matrices, limited to nv ≤ {MAX_DENSE_NV} ({} MB here)",
+            model.name,
+            model.nv,
+            16 * model.nv * model.nv / 1_000_000
+        ))
+        .hint("fk, jacobian and draw work on models of any size"));
+    }
+    Ok(urdyn::Data::new(model))
+}

@@ -5,7 +5,7 @@ use crate::load::ModelArgs;
 use crate::state::{Space, parse_numbers, parse_vector};
 use clap::{Args, ValueEnum};
 use plotters::prelude::*;
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use urdyn::{Data, Model};
 
 /// Integration scheme.
@@ -20,7 +20,7 @@ pub enum Integrator {
 /// Integrate the forward dynamics and write the trajectory.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "The CSV has columns t, q…, qd…, kinetic, potential, total (SI units).\nA passive run (no --tau, no --tau-file) reports the energy drift.\n\nExamples:\n  urdyn simulate robots/planar_2r.urdf --q0 0.3,0 --duration 5 --dt 1e-3 --output traj.csv --plot traj.svg\n  urdyn simulate robots/planar_3r.urdf --q0 0,0,0 --tau-file torques.csv --duration 2 --dt 1e-3"
+    after_help = "The CSV has columns t, the joint positions (q_<joint>), velocities (qd_<joint>), kinetic,\npotential, total (SI units). A passive run (no --tau, no --tau-file) reports the energy drift.\nLimits: --duration must be a whole number of --dt steps, at most 100000000 steps; --every >= 1;\nthe plot keeps at most 100000 points (every k-th sample); a --tau-file is a regular file of at\nmost 256 MiB. The CSV and the plot must be different files, neither the URDF nor the tau file.\n\nExamples:\n  urdyn simulate robots/planar_2r.urdf --q0 0.3,0 --duration 5 --dt 1e-3 --output traj.csv --plot traj.svg\n  urdyn simulate robots/planar_3r.urdf --q0 0,0,0 --tau-file torques.csv --duration 2 --dt 1e-3"
 )]
 pub struct SimulateArgs {
     #[command(flatten)]
@@ -34,8 +34,9 @@ pub struct SimulateArgs {
     /// Constant joint torques [default: 0].
     #[arg(long, allow_hyphen_values = true, conflicts_with = "tau_file")]
     pub tau: Option<String>,
-    /// Torques over time: CSV rows `t,tau1,…` (a header line is allowed), held constant
-    /// between rows (zero-order hold).
+    /// Torques over time: CSV rows `t,tau1,…` (a first line with a non-numeric token is a
+    /// header), each row applied from its time stamp until the next (zero-order hold); zero
+    /// before the first time stamp.
     #[arg(long)]
     pub tau_file: Option<std::path::PathBuf>,
     /// Simulated duration, s.
@@ -53,37 +54,70 @@ pub struct SimulateArgs {
     /// Write an SVG plot of joint angles and energy against time.
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
-    /// Write every n-th step to the CSV and plot.
-    #[arg(long, default_value_t = 1)]
-    pub every: usize,
+    /// Write every n-th step to the CSV and plot (n >= 1).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub every: u64,
 }
 
 /// Torque schedule.
 enum Torque {
     Constant(Vec<f64>),
-    Table(Vec<(f64, Vec<f64>)>),
+    /// Rows `(t, τ)` and the zero torque applied before the first.
+    Table(Vec<(f64, Vec<f64>)>, Vec<f64>),
 }
 
 impl Torque {
     fn at(&self, t: f64) -> &[f64] {
         match self {
             Torque::Constant(v) => v,
-            Torque::Table(rows) => {
-                let k = rows.partition_point(|(rt, _)| *rt <= t).max(1);
-                &rows[k - 1].1
+            Torque::Table(rows, zero) => {
+                let k = rows.partition_point(|(rt, _)| *rt <= t);
+                if k == 0 { zero } else { &rows[k - 1].1 }
             }
         }
     }
 }
 
+/// Largest tau file read, bytes.
+const MAX_TAU_FILE_BYTES: u64 = 256 << 20;
+/// Most integration steps of one run.
+const MAX_STEPS: f64 = 1e8;
+/// Most points in the plot.
+const MAX_PLOT_POINTS: usize = 100_000;
+
 fn read_tau_file(path: &std::path::Path, nv: usize) -> Result<Torque, CliError> {
+    let name = path.display();
+    let meta =
+        std::fs::metadata(path).map_err(|e| CliError::new(format!("cannot read {name}: {e}")))?;
+    if !meta.is_file() {
+        return Err(CliError::new(format!(
+            "cannot read {name}: not a regular file (devices, fifos and directories are not read)"
+        )));
+    }
+    if meta.len() > MAX_TAU_FILE_BYTES {
+        return Err(CliError::new(format!(
+            "{name}: {} bytes, more than the {MAX_TAU_FILE_BYTES}-byte limit of a tau file",
+            meta.len()
+        )));
+    }
     let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::new(format!("cannot read {}: {e}", path.display())))?;
+        .map_err(|e| CliError::new(format!("cannot read {name}: {e}")))?;
     let mut rows = Vec::new();
+    let mut seen_line = false;
     for (n, line) in text.lines().enumerate() {
-        if line.trim().is_empty() || (n == 0 && line.chars().any(|c| c.is_alphabetic())) {
+        if line.trim().is_empty() {
             continue;
         }
+        // A header: a first line none of whose fields is a number (`t,tau1,tau2`); a row such
+        // as `0,1e-3,2e-3` is data, and a row with a typo is an error, not a header.
+        if rows.is_empty()
+            && !seen_line
+            && line.split(',').all(|t| t.trim().parse::<f64>().is_err())
+        {
+            seen_line = true;
+            continue;
+        }
+        seen_line = true;
         let v = parse_numbers(line)
             .map_err(|e| CliError::new(format!("{} line {}: {e}", path.display(), n + 1)))?;
         if v.len() != nv + 1 {
@@ -109,7 +143,7 @@ fn read_tau_file(path: &std::path::Path, nv: usize) -> Result<Torque, CliError> 
     if rows.is_empty() {
         return Err(CliError::new(format!("{}: no torque rows", path.display())));
     }
-    Ok(Torque::Table(rows))
+    Ok(Torque::Table(rows, vec![0.0; nv]))
 }
 
 /// One step of the chosen integrator; returns the new (q, v).
@@ -192,6 +226,51 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             "--dt must be positive and --duration non-negative (seconds)",
         ));
     }
+    let ratio = args.duration / args.dt;
+    if ratio > MAX_STEPS {
+        return Err(CliError::new(format!(
+            "--duration {} / --dt {} is {ratio:e} steps, more than the limit of {MAX_STEPS:e}",
+            args.duration, args.dt
+        )));
+    }
+    if (ratio - ratio.round()).abs() > 1e-9 * ratio.max(1.0) {
+        return Err(CliError::new(format!(
+            "--duration {} is not a whole number of --dt {} steps ({ratio} steps)",
+            args.duration, args.dt
+        ))
+        .hint("choose a duration that is a multiple of the time step"));
+    }
+    // Outputs are checked (and opened) before the run: a bad path fails at once.
+    let urdf = args.model.urdf.clone();
+    let mut inputs: Vec<(&str, &std::path::Path)> = vec![("the URDF", urdf.as_path())];
+    if let Some(t) = &args.tau_file {
+        inputs.push(("--tau-file", t.as_path()));
+    }
+    if let (Some(o), Some(p)) = (&args.output, &args.plot)
+        && o != "-"
+        && (std::path::Path::new(o) == p.as_path()
+            || std::fs::canonicalize(o)
+                .ok()
+                .is_some_and(|c| std::fs::canonicalize(p).ok() == Some(c)))
+    {
+        return Err(CliError::new(format!(
+            "--output and --plot name the same file {o}"
+        )));
+    }
+    let mut csv = match args.output.as_deref() {
+        None => None,
+        Some(o) => Some(crate::output::Output::open("--output", o, &inputs)?),
+    };
+    let plot_out = match &args.plot {
+        None => None,
+        Some(p) => {
+            let p = p.to_string_lossy().into_owned();
+            if let Some(o) = args.output.as_deref() {
+                inputs.push(("--output", std::path::Path::new(o)));
+            }
+            Some(crate::output::Output::open("--plot", &p, &inputs)?)
+        }
+    };
     let model = args.model.load()?.model;
     let mut q = parse_vector(&model, "--q0", args.q0.as_deref(), Space::Configuration)?;
     let mut v = parse_vector(&model, "--qd0", args.qd0.as_deref(), Space::Velocity)?;
@@ -206,7 +285,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         )?),
     };
     let steps = (args.duration / args.dt).round() as usize;
-    let mut data = Data::new(&model);
+    let mut data = crate::load::dense_data(&model)?;
     let mut s = Scratch {
         q: vec![0.0; model.nq],
         v: vec![0.0; model.nv],
@@ -215,25 +294,24 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         vs: std::array::from_fn(|_| vec![0.0; model.nv]),
         vavg: vec![0.0; model.nv],
     };
-    let mut csv: Option<Box<dyn Write>> = match args.output.as_deref() {
-        None => None,
-        Some("-") => Some(Box::new(std::io::stdout().lock())),
-        Some(p) => Some(Box::new(std::io::BufWriter::new(
-            std::fs::File::create(p)
-                .map_err(|e| CliError::new(format!("cannot write {p}: {e}")))?,
-        ))),
-    };
     let labels = crate::dynamics::velocity_labels(&model);
+    let mut csv_buf = String::new();
     if let Some(w) = csv.as_mut() {
-        let qn: Vec<String> = (0..model.nq).map(|k| format!("q{k}")).collect();
+        let qn: Vec<String> = crate::dynamics::configuration_labels(&model)
+            .iter()
+            .map(|l| format!("q_{l}"))
+            .collect();
         let vn: Vec<String> = labels.iter().map(|l| format!("qd_{l}")).collect();
-        writeln!(
-            w,
-            "t,{},{},kinetic,potential,total",
-            qn.join(","),
-            vn.join(",")
+        w.put(
+            format!(
+                "t,{},{},kinetic,potential,total\n",
+                qn.join(","),
+                vn.join(",")
+            )
+            .as_bytes(),
         )?;
     }
+    let plot_every = ((steps as u64 / args.every) as usize / MAX_PLOT_POINTS + 1) as u64;
     let bar = if std::io::stderr().is_terminal() && steps >= 10_000 {
         indicatif::ProgressBar::new(steps as u64)
     } else {
@@ -247,12 +325,25 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         let t = n as f64 * args.dt;
         let (ke, pe) = energy(&model, &mut data, &q, &v)?;
         max_drift = max_drift.max((ke + pe - e0).abs());
-        if n % args.every.max(1) == 0 {
+        if let Some(k) = q.iter().chain(&v).position(|x| !x.is_finite()) {
+            return Err(CliError::new(format!(
+                "the state is not finite at t = {t} s (coordinate {k}): the motion diverged or overflowed"
+            ))
+            .hint("reduce --dt, the torques or the initial velocity"));
+        }
+        let sample = n as u64 % args.every == 0;
+        if sample {
             if let Some(w) = csv.as_mut() {
-                let nums: Vec<String> = q.iter().chain(&v).map(|x| x.to_string()).collect();
-                writeln!(w, "{t},{},{ke},{pe},{}", nums.join(","), ke + pe)?;
+                use std::fmt::Write as _;
+                csv_buf.clear();
+                write!(csv_buf, "{t}").unwrap();
+                for x in q.iter().chain(&v) {
+                    write!(csv_buf, ",{x}").unwrap();
+                }
+                writeln!(csv_buf, ",{ke},{pe},{}", ke + pe).unwrap();
+                w.put(csv_buf.as_bytes())?;
             }
-            if args.plot.is_some() {
+            if plot_out.is_some() && (n as u64 / args.every) % plot_every == 0 {
                 series.push((t, q.clone(), ke + pe));
             }
         }
@@ -275,8 +366,8 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         bar.inc(1);
     }
     bar.finish_and_clear();
-    if let Some(w) = csv.as_mut() {
-        w.flush()?;
+    if let Some(w) = csv {
+        w.commit()?;
     }
     let (ke, pe) = energy(&model, &mut data, &q, &v)?;
     let summary = format!(
@@ -296,24 +387,27 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             eprintln!("{d}");
         }
     } else {
-        println!("{summary}");
+        outln!("{summary}");
         if let Some(d) = &drift {
-            println!("{d}");
+            outln!("{d}");
         }
     }
-    if let Some(p) = &args.plot {
-        plot(p, &model, &series)
+    if let (Some(mut out), Some(p)) = (plot_out, &args.plot) {
+        let mut svg = String::new();
+        plot(&mut svg, &model, &series)
             .map_err(|e| CliError::new(format!("cannot draw {}: {e}", p.display())))?;
+        out.put(svg.as_bytes())?;
+        out.commit()?;
     }
     Ok(())
 }
 
 fn plot(
-    path: &std::path::Path,
+    svg: &mut String,
     model: &Model,
     series: &[(f64, Vec<f64>, f64)],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::new(path, (900, 640)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (900, 640)).into_drawing_area();
     root.fill(&WHITE)?;
     let (top, bottom) = root.split_vertically(400);
     let t_end = series.last().map_or(1.0, |s| s.0).max(1e-9);

@@ -40,6 +40,7 @@ pub fn parse_vector(
     let expected = out.len();
     let names = model.coordinate_names().join(",");
     if text.contains('=') {
+        let mut given: Vec<&str> = Vec::new();
         for item in text.split(',').filter(|t| !t.trim().is_empty()) {
             let (name, value) = item.split_once('=').ok_or_else(|| {
                 CliError::new(format!("{flag}: '{item}' is not NAME=VALUE"))
@@ -49,6 +50,13 @@ pub fn parse_vector(
                 CliError::new(format!("{flag}: unknown joint '{}'", name.trim()))
                     .hint(format!("the joints with coordinates are: {names}"))
             })?;
+            if given.contains(&name.trim()) {
+                return Err(CliError::new(format!(
+                    "{flag}: joint '{}' is given twice",
+                    name.trim()
+                )));
+            }
+            given.push(name.trim());
             if joint.kind.nv() != 1 {
                 return Err(CliError::new(format!(
                     "{flag}: joint '{}' has several coordinates; give the whole vector in model order",
@@ -80,4 +88,19 @@ pub fn parse_vector(
         .hint(format!("model order: {names} (or give NAME=VALUE pairs)")));
     }
     Ok(v)
+}
+
+/// The frame `name` for `--frame`, warning on standard error when a link and a joint share
+/// the name (the link's frame is used).
+pub fn frame_arg(model: &Model, name: &str) -> Result<usize, CliError> {
+    let f = model
+        .frame_id(name)
+        .map_err(|e| CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames"))?;
+    let kinds = model.frames.iter().filter(|fr| fr.name == name).count();
+    if kinds > 1 {
+        eprintln!(
+            "warning: '{name}' names both a link and a joint; using the link's frame (they coincide for a joint's child link)"
+        );
+    }
+    Ok(f)
 }

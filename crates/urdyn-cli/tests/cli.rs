@@ -456,9 +456,9 @@ fn simulate_draw_bench() {
     insta::assert_snapshot!("simulate_planar_2r", out);
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().count(), 1002);
-    assert!(
-        text.starts_with("t,q0,q1,qd_joint1,qd_joint2,kinetic,potential,total\n0,0.3,0,0,0,0,")
-    );
+    assert!(text.starts_with(
+        "t,q_joint1,q_joint2,qd_joint1,qd_joint2,kinetic,potential,total\n0,0.3,0,0,0,0,"
+    ));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<polyline"));
 
     let arm = dir.join("arm.svg");
