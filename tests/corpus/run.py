@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Corpus run: every URDF of example-robot-data plus the project's own fixtures through
+"""Corpus run: every URDF of example-robot-data and pybullet_data (both from PyPI) plus the
+project's own fixtures through
 `urdyn check --json`, reporting loaded / rejected (with the reason) / panicked.
 
 A file urdyn rejects is offered to urdfdom (through Pinocchio's URDF parser): if urdfdom
@@ -25,15 +26,23 @@ def main():
     ap.add_argument("--urdyn", default=os.path.join(ROOT, "target", "release", "urdyn"))
     ap.add_argument("--venv", default=DEFAULT_VENV)
     args = ap.parse_args()
-    ensure_venv(args.venv)
+    ensure_venv(args.venv, extra=[("pybullet_data", "pybullet")])
     import pinocchio as pin
+    import pybullet_data
 
     corpus = sorted(glob.glob(os.path.join(robot_dir(), "**", "*.urdf"), recursive=True))
+    corpus += sorted(glob.glob(os.path.join(pybullet_data.getDataPath(), "**", "*.urdf"), recursive=True))
     own = sorted(glob.glob(os.path.join(ROOT, "robots", "*.urdf")) + glob.glob(os.path.join(ROOT, "tests", "fixtures", "**", "*.urdf"), recursive=True))
     counts = {"loaded": 0, "rejected": 0, "panicked": 0}
     failures = []
     for path in corpus + own:
-        rel = os.path.relpath(path, robot_dir()) if path.startswith(robot_dir()) else os.path.relpath(path, ROOT)
+        pb = pybullet_data.getDataPath()
+        if path.startswith(robot_dir()):
+            rel = os.path.relpath(path, robot_dir())
+        elif path.startswith(pb):
+            rel = "pybullet_data/" + os.path.relpath(path, pb)
+        else:
+            rel = os.path.relpath(path, ROOT)
         r = subprocess.run([args.urdyn, "check", path, "--json", "--mimic", "follow"], capture_output=True, text=True, timeout=120)
         if r.returncode not in (0, 1, 2):
             counts["panicked"] += 1
@@ -68,9 +77,9 @@ def main():
         print(f"rejected  {rel}: {reason} [urdfdom {urdfdom}]")
         if urdfdom == "accepts" and not must_fail:
             failures.append(f"{rel}: urdyn rejects a file urdfdom accepts: {reason}")
-        if not must_fail and not path.startswith(robot_dir()):
+        if not must_fail and path.startswith(ROOT) and ".venv" not in path:
             failures.append(f"{rel}: a project file that must load was rejected")
-    print(f"\ncorpus: {len(corpus)} example-robot-data files + {len(own)} project files; "
+    print(f"\ncorpus: {len(corpus)} example-robot-data and pybullet_data files + {len(own)} project files; "
           f"loaded {counts['loaded']}, rejected {counts['rejected']}, panicked {counts['panicked']}")
     for f in failures:
         print(f"FAIL {f}")

@@ -148,6 +148,9 @@ fn rows6(m: &nalgebra::Matrix6xX<f64>) -> Value {
     )
 }
 
+/// The JSON crate the output is written with (for the fuzz targets' checks).
+pub use serde_json as json;
+
 /// States evaluated together (in parallel) between writes: memory stays flat in the number
 /// of states.
 const CHUNK: usize = 4096;
@@ -201,7 +204,7 @@ fn input_file(path: &str) -> Result<InputFile, CliError> {
 /// One streaming pass over the input: the header fields into `header`, every state to
 /// `on_state` (in order), without holding the states.
 fn stream_pass(
-    path: &std::path::Path,
+    source: &dyn Fn() -> Result<Box<dyn std::io::Read>, CliError>,
     label: &str,
     header: &mut Header,
     on_state: &mut dyn FnMut(usize, StateIn) -> Result<(), CliError>,
@@ -284,10 +287,10 @@ fn stream_pass(
             Ok(())
         }
     }
-    let file = std::fs::File::open(path)
-        .map_err(|e| CliError::new(format!("cannot read {label}: {e}")))?;
-    let mut de =
-        serde_json::Deserializer::from_reader(std::io::BufReader::with_capacity(1 << 16, file));
+    let mut de = serde_json::Deserializer::from_reader(std::io::BufReader::with_capacity(
+        1 << 16,
+        source()?,
+    ));
     let res = Top {
         header,
         on_state,
@@ -449,18 +452,87 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
         inputs.push(("--input", std::path::Path::new(&args.input)));
     }
     crate::output::check_not_input("--output", &args.output, &inputs)?;
+    let path = input.path.clone();
+    let label2 = label.clone();
+    let source = move || -> Result<Box<dyn std::io::Read>, CliError> {
+        std::fs::File::open(&path)
+            .map(|f| Box::new(f) as Box<dyn std::io::Read>)
+            .map_err(|e| CliError::new(format!("cannot read {label2}: {e}")))
+    };
+    let gravity = args
+        .model
+        .gravity
+        .as_deref()
+        .map(parse_gravity)
+        .transpose()?;
+    let pool = match args.threads {
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| CliError::new(format!("--threads: {e}")))?,
+        ),
+        None => None,
+    };
+    // The output is opened at the first write, after every state was validated.
+    let mut out: Option<crate::output::Output> = None;
+    let started = std::time::Instant::now();
+    let count = evaluate(
+        &|| Ok(args.model.load()?.model),
+        gravity,
+        &source,
+        &label,
+        pool.as_ref(),
+        &mut |bytes| {
+            if out.is_none() {
+                out = Some(crate::output::Output::open(
+                    "--output",
+                    &args.output,
+                    &inputs,
+                )?);
+            }
+            out.as_mut().map_or(Ok(()), |o| o.put(bytes))
+        },
+    )?;
+    if let Some(o) = out {
+        o.commit()?;
+    }
+    let secs = started.elapsed().as_secs_f64();
+    if args.output != "-" {
+        eprintln!(
+            "evaluated {count} state{} in {secs:.3} s ({:.0} states/s); wrote {}",
+            if count == 1 { "" } else { "s" },
+            count as f64 / secs.max(1e-9),
+            args.output
+        );
+    }
+    Ok(())
+}
+
+/// The eval pipeline on any source: a header pass, then (with the model from `load`, its
+/// gravity from the input unless `gravity` is given) a validation pass over every state, then
+/// the evaluation in chunks of [`CHUNK`] states written through `put` as they finish. Returns
+/// the number of states. `put` is first called only after every state was validated.
+pub fn evaluate(
+    load: &dyn Fn() -> Result<Model, CliError>,
+    gravity: Option<[f64; 3]>,
+    source: &dyn Fn() -> Result<Box<dyn std::io::Read>, CliError>,
+    label: &str,
+    pool: Option<&rayon::ThreadPool>,
+    put: &mut dyn FnMut(&[u8]) -> Result<(), CliError>,
+) -> Result<usize, CliError> {
     // Pass 1: the header fields (wherever they are in the object).
     let mut header = Header::default();
-    stream_pass(&input.path, &label, &mut header, &mut |_, _| Ok(()))?;
-    let mut model = args.model.load()?.model;
+    stream_pass(source, label, &mut header, &mut |_, _| Ok(()))?;
+    let mut model = load()?;
     if let Some(g) = &header.gravity {
         if g.len() != 3 || g.iter().any(|x| !x.is_finite()) {
             return Err(CliError::new("input 'gravity' must be 3 finite numbers"));
         }
         model.gravity = nalgebra::Vector3::new(g[0], g[1], g[2]);
     }
-    if let Some(g) = &args.model.gravity {
-        model.gravity = parse_gravity(g)?.into();
+    if let Some(g) = gravity {
+        model.gravity = g.into();
     }
     if let Some(qs) = &header.quantities {
         if let Some(bad) = qs.iter().find(|q| !QUANTITIES.contains(&q.as_str())) {
@@ -525,13 +597,12 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     };
     // Pass 2: validate every state, so bad input fails before anything is written.
     let mut count = 0usize;
-    stream_pass(&input.path, &label, &mut Header::default(), &mut |i, s| {
+    stream_pass(source, label, &mut Header::default(), &mut |i, s| {
         prepare(i, s)?;
         count = i + 1;
         Ok(())
     })?;
     // Pass 3: evaluate in chunks, writing each as it is done.
-    let mut out = crate::output::Output::open("--output", &args.output, &inputs)?;
     // The same object (and key order) as a whole-document writer: the states go last.
     let head = json!({
         "robot": model.name,
@@ -542,23 +613,13 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     });
     let head = serde_json::to_string(&head)
         .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;
-    out.put(head[..head.len() - 1].as_bytes())?;
-    out.put(b",\"states\":[")?;
-    let pool = match args.threads {
-        Some(n) => Some(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| CliError::new(format!("--threads: {e}")))?,
-        ),
-        None => None,
-    };
-    let started = std::time::Instant::now();
+    put(head[..head.len() - 1].as_bytes())?;
+    put(b",\"states\":[")?;
     let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(CHUNK);
     let mut first = 0usize;
     let flush = |chunk: &mut Vec<[Vec<f64>; 4]>,
                  first: &mut usize,
-                 out: &mut crate::output::Output|
+                 put: &mut dyn FnMut(&[u8]) -> Result<(), CliError>|
      -> Result<(), CliError> {
         let run = || {
             urdyn::batch::map_states(&model, chunk.len(), |data, k| {
@@ -566,7 +627,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
                 eval_state(&model, data, q, qd, qdd, tau, &want, &frames, *first + k)
             })
         };
-        let results = match &pool {
+        let results = match pool {
             Some(p) => p.install(run),
             None => run(),
         };
@@ -578,31 +639,21 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
             serde_json::to_writer(&mut buf, &r?)
                 .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;
         }
-        out.put(&buf)?;
+        put(&buf)?;
         *first += chunk.len();
         chunk.clear();
         Ok(())
     };
-    stream_pass(&input.path, &label, &mut Header::default(), &mut |i, s| {
+    stream_pass(source, label, &mut Header::default(), &mut |i, s| {
         chunk.push(prepare(i, s)?);
         if chunk.len() == CHUNK {
-            flush(&mut chunk, &mut first, &mut out)?;
+            flush(&mut chunk, &mut first, &mut *put)?;
         }
         Ok(())
     })?;
-    flush(&mut chunk, &mut first, &mut out)?;
-    out.put(b"]}\n")?;
-    out.commit()?;
-    let secs = started.elapsed().as_secs_f64();
-    if args.output != "-" {
-        eprintln!(
-            "evaluated {count} state{} in {secs:.3} s ({:.0} states/s); wrote {}",
-            if count == 1 { "" } else { "s" },
-            count as f64 / secs.max(1e-9),
-            args.output
-        );
-    }
-    Ok(())
+    flush(&mut chunk, &mut first, &mut *put)?;
+    put(b"]}\n")?;
+    Ok(count)
 }
 
 /// Most worker threads `--threads` accepts.

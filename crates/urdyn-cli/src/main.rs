@@ -1,22 +1,8 @@
 //! `urdyn`: rigid-body dynamics of any URDF from the terminal.
 
-#[macro_use]
-mod format;
-mod bench;
-mod check;
-mod closed_form;
-mod draw;
-mod dynamics;
-mod error;
-mod eval;
-mod inspect;
-mod load;
-mod output;
-mod simulate;
-mod state;
-
 use clap::{Parser, Subcommand};
-use error::CliError;
+use urdyn_cli::error::CliError;
+use urdyn_cli::{bench, check, closed_form, draw, dynamics, eval, inspect, simulate};
 
 /// URDF-driven rigid-body dynamics: kinematics, Jacobians, M, C, g, h, inverse and forward
 /// dynamics of any URDF.

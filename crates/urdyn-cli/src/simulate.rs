@@ -102,6 +102,15 @@ fn read_tau_file(path: &std::path::Path, nv: usize) -> Result<Torque, CliError> 
     }
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::new(format!("cannot read {name}: {e}")))?;
+    Ok(Torque::Table(
+        parse_tau_rows(&text, &name.to_string(), nv)?,
+        vec![0.0; nv],
+    ))
+}
+
+/// The rows `(t, τ)` of a tau file's text (`name` for messages): an optional header (a first
+/// line none of whose fields is a number), then `t,τ₁,…,τ_nv` rows with non-decreasing t.
+pub fn parse_tau_rows(text: &str, name: &str, nv: usize) -> Result<Vec<(f64, Vec<f64>)>, CliError> {
     let mut rows = Vec::new();
     let mut seen_line = false;
     for (n, line) in text.lines().enumerate() {
@@ -119,11 +128,10 @@ fn read_tau_file(path: &std::path::Path, nv: usize) -> Result<Torque, CliError> 
         }
         seen_line = true;
         let v = parse_numbers(line)
-            .map_err(|e| CliError::new(format!("{} line {}: {e}", path.display(), n + 1)))?;
+            .map_err(|e| CliError::new(format!("{name} line {}: {e}", n + 1)))?;
         if v.len() != nv + 1 {
             return Err(CliError::new(format!(
-                "{} line {}: {} values, expected t plus {nv} torques",
-                path.display(),
+                "{name} line {}: {} values, expected t plus {nv} torques",
                 n + 1,
                 v.len()
             )));
@@ -133,17 +141,16 @@ fn read_tau_file(path: &std::path::Path, nv: usize) -> Result<Torque, CliError> 
             .is_some_and(|(t, _): &(f64, Vec<f64>)| v[0] < *t)
         {
             return Err(CliError::new(format!(
-                "{} line {}: times must not decrease",
-                path.display(),
+                "{name} line {}: times must not decrease",
                 n + 1
             )));
         }
         rows.push((v[0], v[1..].to_vec()));
     }
     if rows.is_empty() {
-        return Err(CliError::new(format!("{}: no torque rows", path.display())));
+        return Err(CliError::new(format!("{name}: no torque rows")));
     }
-    Ok(Torque::Table(rows, vec![0.0; nv]))
+    Ok(rows)
 }
 
 /// One step of the chosen integrator; returns the new (q, v).

@@ -1,0 +1,744 @@
+//! Hostile and extreme input, one test per class: the outcome is an error with exit status 2
+//! (or a correct result), never a panic (101), an abort (134), a hang, a non-finite number with
+//! exit status 0, or a clobbered file.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn robot(name: &str) -> String {
+    format!("{}/../../robots/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn urdyn(args: &[&str]) -> (i32, String, String) {
+    urdyn_in(args, None)
+}
+
+fn urdyn_in(args: &[&str], stdin: Option<&[u8]>) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    if let Some(s) = stdin {
+        // The program may exit (refusing its arguments) before reading: ignore a broken pipe.
+        let _ = input.write_all(s);
+    }
+    drop(input);
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A fresh directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("urdyn-hostile-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+/// Exit status 2 with one `error:` line that contains `needle`.
+fn refused(args: &[&str], needle: &str) {
+    let (code, out, err) = urdyn(args);
+    assert_eq!(code, 2, "{args:?}: exit {code}\n{out}\n{err}");
+    assert!(err.starts_with("error: "), "{args:?}: {err}");
+    assert_eq!(err.matches("error:").count(), 1, "{args:?}: {err}");
+    assert!(
+        err.contains(needle),
+        "{args:?}: expected '{needle}' in {err}"
+    );
+}
+
+const STATES: &str = r#"{"states": [{"q": [0.1, 0.2]}]}"#;
+
+#[cfg(unix)]
+#[test]
+fn outputs_keep_links_modes_and_devices_and_leave_no_temporary() {
+    use std::os::unix::fs::{FileTypeExt, PermissionsExt};
+    let d = scratch("outputs");
+    let states = write(&d, "states.json", STATES);
+    // A symlink stays a symlink; its target gets the result and keeps mode 0600.
+    let target = d.join("target.json");
+    std::fs::write(&target, "old").unwrap();
+    std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o600)).unwrap();
+    let link = d.join("link.json");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let (code, _, err) = urdyn(&[
+        "eval",
+        &robot("planar_2r.urdf"),
+        "--input",
+        &states,
+        "-o",
+        link.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    let text = std::fs::read_to_string(&target).unwrap();
+    assert!(text.starts_with("{\"robot\":\"planar_2r\""), "{text}");
+    let mode = std::fs::metadata(&target).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o600);
+    // A replaced regular file keeps its mode too.
+    let plain = d.join("plain.svg");
+    std::fs::write(&plain, "old").unwrap();
+    std::fs::set_permissions(&plain, std::fs::Permissions::from_mode(0o640)).unwrap();
+    let (code, _, _) = urdyn(&[
+        "draw",
+        &robot("planar_2r.urdf"),
+        "-o",
+        plain.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        std::fs::metadata(&plain).unwrap().permissions().mode() & 0o777,
+        0o640
+    );
+    // A hard link keeps sharing its data.
+    let other = d.join("other.svg");
+    std::fs::hard_link(&plain, &other).unwrap();
+    let (code, _, _) = urdyn(&[
+        "draw",
+        &robot("planar_3r.urdf"),
+        "-o",
+        other.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        std::fs::read(&plain).unwrap(),
+        std::fs::read(&other).unwrap()
+    );
+    // A device is written through and stays a device: /dev/full fails cleanly, /dev/null works.
+    refused(
+        &["draw", &robot("planar_2r.urdf"), "-o", "/dev/full"],
+        "No space left",
+    );
+    assert!(
+        std::fs::metadata("/dev/full")
+            .unwrap()
+            .file_type()
+            .is_char_device()
+    );
+    let (code, _, _) = urdyn(&["draw", &robot("planar_2r.urdf"), "-o", "/dev/null"]);
+    assert_eq!(code, 0);
+    // A directory is refused; nothing is left behind anywhere.
+    refused(
+        &["draw", &robot("planar_2r.urdf"), "-o", d.to_str().unwrap()],
+        "is a directory",
+    );
+    refused(
+        &[
+            "simulate",
+            &robot("planar_2r.urdf"),
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+            "--plot",
+            d.join("missing/x.svg").to_str().unwrap(),
+        ],
+        "does not exist",
+    );
+    let left: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn an_output_that_is_an_input_is_refused_and_untouched() {
+    let d = scratch("same");
+    let urdf = d.join("arm.urdf");
+    std::fs::copy(robot("planar_2r.urdf"), &urdf).unwrap();
+    let urdf = urdf.to_string_lossy().into_owned();
+    let states = write(&d, "states.json", STATES);
+    let before = (
+        std::fs::read(&urdf).unwrap(),
+        std::fs::read(&states).unwrap(),
+    );
+    refused(
+        &["eval", &urdf, "--input", &states, "-o", &urdf],
+        "same file as the URDF",
+    );
+    refused(
+        &["eval", &urdf, "--input", &states, "-o", &states],
+        "same file as --input",
+    );
+    // The same file under another name.
+    let alias = format!("{}/./states.json", d.display());
+    refused(
+        &["eval", &urdf, "--input", &states, "-o", &alias],
+        "same file as --input",
+    );
+    refused(
+        &[
+            "simulate",
+            &urdf,
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+            "-o",
+            &format!("{}/t.csv", d.display()),
+            "--plot",
+            &format!("{}/t.csv", d.display()),
+        ],
+        "same file",
+    );
+    refused(&["draw", &urdf, "-o", &urdf], "same file as the URDF");
+    assert_eq!(
+        before,
+        (
+            std::fs::read(&urdf).unwrap(),
+            std::fs::read(&states).unwrap()
+        )
+    );
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn deep_wide_and_attribute_bombs_are_refused_quickly() {
+    let d = scratch("xml");
+    let inertial = r#"<mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>"#;
+    let deep = format!(
+        r#"<robot name="r"><link name="a"><inertial>{inertial}{}{}</inertial></link></robot>"#,
+        "<x>".repeat(30_000),
+        "</x>".repeat(30_000)
+    );
+    let deep = write(&d, "deep.urdf", &deep);
+    let wide = format!(
+        r#"<robot name="r"><link name="a"><inertial>{inertial}{}</inertial></link></robot>"#,
+        "<x/>".repeat(4_300_000)
+    );
+    let wide = write(&d, "wide.urdf", &wide);
+    let attrs: String = (0..200_000).map(|i| format!(" a{i}=\"1\"")).collect();
+    let attrs = write(
+        &d,
+        "attrs.urdf",
+        &format!("<robot name=\"r\"><link name=\"a\"{attrs}/></robot>"),
+    );
+    let t = Instant::now();
+    refused(&["inspect", &deep], "nesting too deep");
+    refused(&["inspect", &wide], "too large");
+    refused(&["inspect", &attrs], "more than 1024 attributes");
+    assert!(
+        t.elapsed() < Duration::from_secs(20),
+        "took {:?}",
+        t.elapsed()
+    );
+    // Junk inside <inertial> that is neither deep nor huge is ignored, as urdfdom does.
+    let junk = format!(
+        r#"<robot name="r"><link name="a"/><link name="b"><inertial>{inertial}{}</inertial></link><joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><axis xyz="1 0 0"/></joint></robot>"#,
+        "<x><y/></x>".repeat(1000)
+    );
+    let junk = write(&d, "junk.urdf", &junk);
+    let (code, out, err) = urdyn(&["inspect", &junk]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("further <axis>"), "{out}");
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn files_urdfdom_accepts_load() {
+    let d = scratch("compat");
+    let ws = write(
+        &d,
+        "ws.urdf",
+        "  \n<?xml version=\"1.0\"?>\n<robot name=\"r\"><link name=\"a\"/></robot>\n",
+    );
+    let (code, _, err) = urdyn(&["inspect", &ws]);
+    assert_eq!(code, 0, "{err}");
+    let ghost = write(
+        &d,
+        "ghost.urdf",
+        r#"<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="continuous"><parent link="a"/><child link="b"/><mimic joint="ghost"/></joint></robot>"#,
+    );
+    let (code, out, err) = urdyn(&["inspect", &ghost]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("nq = 1") && out.contains("independent joint"),
+        "{out}"
+    );
+    let latin1 = d.join("latin1.urdf");
+    let mut bytes = b"<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><robot name=\"r".to_vec();
+    bytes.push(0xE9); // é in Latin-1
+    bytes.extend_from_slice(b"\"><link name=\"a\"/></robot>");
+    std::fs::write(&latin1, bytes).unwrap();
+    let (code, out, err) = urdyn(&["inspect", latin1.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("robot 'ré'") && out.contains("ISO-8859-1"),
+        "{out}"
+    );
+    let utf16 = d.join("utf16.urdf");
+    let mut bytes = vec![0xFF, 0xFE];
+    for u in "<robot name=\"r16\"><link name=\"a\"/></robot>".encode_utf16() {
+        bytes.extend_from_slice(&u.to_le_bytes());
+    }
+    std::fs::write(&utf16, bytes).unwrap();
+    let (code, out, err) = urdyn(&["inspect", utf16.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("robot 'r16'") && out.contains("UTF-16"),
+        "{out}"
+    );
+    let binary = d.join("binary.urdf");
+    std::fs::write(&binary, [0x3c, 0x00, 0xff, 0x00]).unwrap();
+    refused(&["inspect", binary.to_str().unwrap()], "binary data");
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn overflow_is_refused_never_a_non_finite_result() {
+    let d = scratch("overflow");
+    // Mimic multipliers whose product overflows along a chain.
+    let mut s = String::from(r#"<robot name="m"><link name="l0"/>"#);
+    for i in 1..=400 {
+        s += &format!(
+            r#"<link name="l{i}"/><joint name="j{i}" type="continuous"><parent link="l{}"/><child link="l{i}"/><axis xyz="0 0 1"/>"#,
+            i - 1
+        );
+        if i > 1 {
+            s += &format!(r#"<mimic joint="j{}" multiplier="10"/>"#, i - 1);
+        }
+        s += "</joint>";
+    }
+    s += "</robot>";
+    let mimic = write(&d, "mimic.urdf", &s);
+    refused(&["inspect", &mimic], "overflows");
+    // Origins of 1e155 m merged through fixed joints: the merged inertia overflows.
+    let far = write(
+        &d,
+        "far.urdf",
+        r#"<robot name="f"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link><link name="c"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+        <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+        <joint name="w" type="fixed"><parent link="b"/><child link="c"/><origin xyz="1e155 1e155 0"/></joint></robot>"#,
+    );
+    refused(&["inspect", &far], "overflows");
+    // q and gravity near the limits of f64: an error, not inf with exit 0.
+    refused(
+        &[
+            "dynamics",
+            &robot("planar_2r.urdf"),
+            "--q",
+            "0.1,0.2",
+            "--qd",
+            "1e200,1e200",
+        ],
+        "not finite",
+    );
+    refused(
+        &[
+            "dynamics",
+            &robot("planar_2r.urdf"),
+            "--gravity",
+            "0,0,-1e308",
+            "--qd",
+            "1e10,0",
+        ],
+        "not finite",
+    );
+    let (code, out, err) = urdyn_in(
+        &["eval", &robot("planar_2r.urdf"), "--input", "-"],
+        Some(br#"{"states": [{"q": [0, 0], "qd": [1e200, 1e200]}]}"#),
+    );
+    assert_eq!(code, 2, "{out}{err}");
+    assert!(
+        err.contains("state 0") && err.contains("not finite"),
+        "{err}"
+    );
+    assert!(!out.contains("null"), "{out}");
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn tau_files_keep_their_first_row_and_time_stamps() {
+    let d = scratch("tau");
+    let csv = d.join("traj.csv").to_string_lossy().into_owned();
+    let sim = |tau: &str| {
+        let file = write(&d, "tau.csv", tau);
+        let (code, _, err) = urdyn(&[
+            "simulate",
+            &robot("planar_2r.urdf"),
+            "--gravity",
+            "0,0,0",
+            "--tau-file",
+            &file,
+            "--duration",
+            "1",
+            "--dt",
+            "0.25",
+            "-o",
+            &csv,
+        ]);
+        assert_eq!(code, 0, "{err}");
+        std::fs::read_to_string(&csv).unwrap()
+    };
+    // A first row with exponents is data, not a header: it moves the arm from t = 0.
+    let moved = sim("0,1e-3,2e-3\n");
+    assert_ne!(
+        moved.lines().nth(2).unwrap().split(',').nth(1).unwrap(),
+        "0",
+        "{moved}"
+    );
+    // A header (no numeric field) is skipped; before the first time stamp the torque is 0.
+    let late = sim("t,tau1,tau2\n0.5,1,1\n");
+    let row = |text: &str, k: usize| text.lines().nth(k + 1).unwrap().to_string();
+    assert_eq!(row(&late, 2), "0.5,0,0,0,0,0,0,0", "{late}");
+    assert_ne!(row(&late, 3).split(',').nth(1).unwrap(), "0", "{late}");
+    // A typo in a data row is an error, not a header.
+    let file = write(&d, "bad.csv", "0,1e-3,2x\n");
+    refused(
+        &[
+            "simulate",
+            &robot("planar_2r.urdf"),
+            "--tau-file",
+            &file,
+            "--duration",
+            "1",
+            "--dt",
+            "0.5",
+        ],
+        "not a number",
+    );
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn eval_streams_many_states() {
+    let n = 200_000;
+    let state = |i: usize| {
+        if i == 150_000 {
+            r#"{"q": [1.5]}"#.to_string()
+        } else {
+            format!(r#"{{"q": [{}, 0.5]}}"#, i as f64 * 1e-5)
+        }
+    };
+    let body = |bad: bool| {
+        let mut input = String::from(r#"{"quantities": ["M", "tau"], "states": ["#);
+        for i in 0..n {
+            if i > 0 {
+                input.push(',');
+            }
+            input += &if bad || i != 150_000 {
+                state(i)
+            } else {
+                format!(r#"{{"q": [{}, 0.5]}}"#, i as f64 * 1e-5)
+            };
+        }
+        input + "]}"
+    };
+    let input = body(false);
+
+    let d = scratch("stream");
+    let states = write(&d, "states.json", &input);
+    let out = d.join("out.json");
+    // Under a 1 GiB address-space limit (1e5 states took 6.4 GB when held in memory).
+    let cmd = format!(
+        "ulimit -v 1048576; exec '{}' eval '{}' --input '{}' -o '{}' --threads 2",
+        env!("CARGO_BIN_EXE_urdyn"),
+        robot("planar_2r.urdf"),
+        states,
+        out.display()
+    );
+    let o = Command::new("sh").arg("-c").arg(&cmd).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("states/s"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let states = v["states"].as_array().unwrap();
+    assert_eq!(states.len(), n);
+    assert_eq!(
+        states[n - 1]["q"][0].as_f64().unwrap(),
+        (n - 1) as f64 * 1e-5
+    );
+    // A bad state far down is reported before anything is written.
+    let bad = write(&d, "bad.json", &body(true));
+    let out2 = d.join("out2.json");
+    refused(
+        &[
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            &bad,
+            "-o",
+            out2.to_str().unwrap(),
+        ],
+        "state 150000: 'q' has 1 values",
+    );
+    assert!(!out2.exists());
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn large_trees_get_what_they_need_or_a_clear_error() {
+    let d = scratch("large");
+    let n = 20_000;
+    let mut s = String::from(r#"<robot name="c"><link name="l0"/>"#);
+    for i in 1..=n {
+        s += &format!(
+            r#"<link name="l{i}"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link><joint name="j{i}" type="continuous"><parent link="l{}"/><child link="l{i}"/><origin xyz="0.01 0 0"/><axis xyz="0 0 1"/></joint>"#,
+            i - 1
+        );
+    }
+    s += "</robot>";
+    let chain = write(&d, "chain.urdf", &s);
+    // fk of one frame: no nv×nv matrix (20 000² × 8 B = 3.2 GB each) is allocated.
+    let cmd = format!(
+        "ulimit -v 2097152; exec '{}' fk '{chain}' --frame l{n}",
+        env!("CARGO_BIN_EXE_urdyn")
+    );
+    let o = Command::new("sh").arg("-c").arg(&cmd).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    refused(&["dynamics", &chain], "limited to nv ≤ 5000");
+    // inspect's tree listing is linear in the depth.
+    let (code, out, _) = urdyn(&["inspect", &chain]);
+    assert_eq!(code, 0);
+    assert!(out.len() < 200 * n, "{} bytes", out.len());
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn closed_stdout_and_full_disk_exit_2() {
+    let cmds: Vec<Vec<String>> = vec![
+        vec!["inspect".into(), robot("branched.urdf")],
+        vec!["check".into(), robot("branched.urdf")],
+        vec!["dynamics".into(), robot("planar_3r.urdf")],
+        vec!["fk".into(), robot("planar_3r.urdf")],
+        vec![
+            "jacobian".into(),
+            robot("planar_3r.urdf"),
+            "--frame".into(),
+            "tool".into(),
+        ],
+        vec!["derive".into(), robot("planar_3r.urdf")],
+        vec![
+            "compare".into(),
+            robot("planar_3r.urdf"),
+            "--states".into(),
+            "3".into(),
+        ],
+        vec![
+            "bench".into(),
+            robot("planar_2r.urdf"),
+            "--batches".into(),
+            "1".into(),
+            "--batch-ms".into(),
+            "1".into(),
+        ],
+    ];
+    for c in &cmds {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+            .args(c)
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{c:?} > /dev/full: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        // A pipe whose reader is gone before the first write (`| head -0`): a quiet exit 2,
+        // never a panic.
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let o = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+            .args(c)
+            .stdout(writer)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{c:?} | head -0");
+        assert!(
+            !String::from_utf8_lossy(&o.stderr).contains("panicked"),
+            "{c:?}"
+        );
+    }
+}
+
+#[test]
+fn unbounded_work_is_refused_with_the_limit() {
+    let r2 = robot("planar_2r.urdf");
+    refused(
+        &["simulate", &r2, "--duration", "1", "--dt", "1e-300"],
+        "more than the limit",
+    );
+    refused(
+        &["simulate", &r2, "--duration", "1e12", "--dt", "1e-3"],
+        "more than the limit",
+    );
+    refused(
+        &["simulate", &r2, "--duration", "1", "--dt", "0.4"],
+        "not a whole number",
+    );
+    refused(&["bench", &r2, "--batch-ms", "1e308"], "at most 10000");
+    let (code, _, _) = urdyn(&["bench", &r2, "--batches", "1000000000000"]);
+    assert_eq!(code, 2);
+    let (code, _, _) = urdyn(&["bench", &r2, "--batches", "0"]);
+    assert_eq!(code, 2);
+    let (code, _, _) = urdyn(&["compare", &r2, "--states", "1000000000000"]);
+    assert_eq!(code, 2);
+    let (code, _, _) = urdyn(&["draw", &r2, "-o", "/dev/null", "--size", "0"]);
+    assert_eq!(code, 2);
+    let (code, _, err) = urdyn_in(
+        &["eval", &r2, "--input", "-", "--threads", "1000000"],
+        Some(STATES.as_bytes()),
+    );
+    assert_eq!(code, 2, "{err}");
+    let mut s = String::from(r#"<robot name="c"><link name="l0"/>"#);
+    for i in 1..=50 {
+        s += &format!(
+            r#"<link name="l{i}"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link><joint name="j{i}" type="continuous"><parent link="l{}"/><child link="l{i}"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>"#,
+            i - 1
+        );
+    }
+    s += "</robot>";
+    let d = scratch("unbounded");
+    let chain = write(&d, "chain50.urdf", &s);
+    let t = Instant::now();
+    refused(&["derive", &chain], "at most 24");
+    assert!(t.elapsed() < Duration::from_secs(10));
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn special_files_are_not_read() {
+    let d = scratch("special");
+    refused(&["inspect", "/dev/zero"], "not a regular file");
+    refused(
+        &["eval", &robot("planar_2r.urdf"), "--input", "/dev/urandom"],
+        "not a regular file",
+    );
+    refused(
+        &[
+            "simulate",
+            &robot("planar_2r.urdf"),
+            "--tau-file",
+            "/dev/zero",
+            "--duration",
+            "1",
+            "--dt",
+            "0.5",
+        ],
+        "not a regular file",
+    );
+    let fifo = d.join("fifo");
+    assert!(
+        Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let t = Instant::now();
+    refused(&["inspect", fifo.to_str().unwrap()], "not a regular file");
+    assert!(t.elapsed() < Duration::from_secs(5));
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn checks_catch_impossible_numbers() {
+    let d = scratch("check");
+    let zero_quat = write(
+        &d,
+        "quat.urdf",
+        r#"<robot name="q" version="1.1"><link name="a"/><link name="b"/><joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin quat_xyzw="0 0 0 0"/></joint></robot>"#,
+    );
+    refused(&["inspect", &zero_quat], "zero quaternion");
+    let limits = write(
+        &d,
+        "limits.urdf",
+        r#"<robot name="l"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="-5" velocity="-2"/></joint></robot>"#,
+    );
+    let (code, out, _) = urdyn(&["check", &limits]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("negative effort limit") && out.contains("negative velocity limit"),
+        "{out}"
+    );
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn messages_are_one_escaped_truncated_line() {
+    let d = scratch("messages");
+    let long = "1 ".repeat(5_000_000);
+    let big = write(
+        &d,
+        "big.urdf",
+        &format!(
+            r#"<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="{long}"/></joint></robot>"#
+        ),
+    );
+    let (code, _, err) = urdyn(&["inspect", &big]);
+    assert_eq!(code, 2);
+    assert!(err.len() < 3000, "{} bytes of error", err.len());
+    let forged = write(
+        &d,
+        "forged.urdf",
+        r#"<robot name="r"><link name="a"/><joint name="j" type="fixed"><parent link="a"/><child link="b&#10;error: forged&#x202e;"/></joint></robot>"#,
+    );
+    let (code, _, err) = urdyn(&["inspect", &forged]);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err.lines().filter(|l| l.starts_with("error")).count(),
+        1,
+        "{err}"
+    );
+    assert!(
+        !err.contains('\u{202e}') && err.contains("\\u{202e}"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn lenient_input_is_an_error_or_a_warning() {
+    let r2 = robot("planar_2r.urdf");
+    refused(
+        &["dynamics", &r2, "--q", "joint1=0.1,joint1=0.5"],
+        "given twice",
+    );
+    let (code, _, err) = urdyn_in(
+        &["eval", &r2, "--input", "-"],
+        Some(br#"{"frames": ["tool", "tool"], "states": [{"q": [0, 0]}]}"#),
+    );
+    assert_eq!(code, 2);
+    assert!(err.contains("listed twice"), "{err}");
+    // A link and a joint with the same name: the link's frame, with a warning.
+    let d = scratch("lenient");
+    let same = write(
+        &d,
+        "same.urdf",
+        r#"<robot name="s"><link name="a"/><link name="b"/><joint name="b" type="continuous"><parent link="a"/><child link="b"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint></robot>"#,
+    );
+    let (code, _, err) = urdyn(&["fk", &same, "--frame", "b"]);
+    assert_eq!(code, 0);
+    assert!(err.contains("names both a link and a joint"), "{err}");
+    std::fs::remove_dir_all(d).unwrap();
+}

@@ -1,0 +1,4 @@
+<robot name="r">
+  <link name="a"/>
+  <link name="a"/>
+</robot>

@@ -1,0 +1,1 @@
+<robot xmlns:xacro="http://wiki.ros.org/xacro"><link name="a"/></robot>

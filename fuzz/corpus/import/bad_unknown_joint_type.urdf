@@ -1,0 +1,3 @@
+<robot name="r"><link name="a"/><link name="b"/>
+  <joint name="j" type="revolve"><parent link="a"/><child link="b"/></joint>
+</robot>
