@@ -60,8 +60,9 @@ def main():
     args = ap.parse_args()
     ensure_venv(args.venv)
     pin_bench = build_pinocchio_bench()
-    subprocess.check_call(["cargo", "build", "--release", "-q", "-p", "urdyn-cli"], cwd=ROOT)
-    urdyn = os.path.join(ROOT, "target", "release", "urdyn")
+    # The `dist` profile (thin LTO, one codegen unit), as the figures in benches/README.md.
+    subprocess.check_call(["cargo", "build", "--profile", "dist", "-q", "-p", "urdyn-cli"], cwd=ROOT)
+    urdyn = os.path.join(ROOT, "target", "dist", "urdyn")
     rows = []
     for name in args.robots.split(","):
         path = os.path.join(robot_dir(), ROBOTS.get(name, name))

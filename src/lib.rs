@@ -32,3 +32,8 @@ pub use urdyn_urdf::{
     Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,
     model_from_str,
 };
+
+/// The README's code blocks, compiled and run as doctests (`cargo test --doc`).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -61,7 +61,13 @@ fn algorithms_do_not_allocate() {
         let qd: Vec<f64> = (0..model.nv).map(|k| 0.1 * k as f64 - 0.2).collect();
         let qdd: Vec<f64> = (0..model.nv).map(|k| 0.3 - 0.05 * k as f64).collect();
         let mut q_next = vec![0.0; model.nq];
-        let frame = model.frame_id("base").unwrap_or(0);
+        // The frame deepest in the tree (the last link frame), so every column loop runs.
+        let frame = model.link_frames().last().map(|(i, _)| i).unwrap();
+        assert!(
+            model.frames[frame].body > 1,
+            "{file}: a frame deep in the tree"
+        );
+        let plane = urdyn::MotionPlane::of(&model).ok();
         let before = ALLOCATIONS.load(Ordering::SeqCst);
         MEASURING.with(|m| m.set(true));
         for _ in 0..3 {
@@ -73,7 +79,16 @@ fn algorithms_do_not_allocate() {
                 JacobianConvention::WorldAligned,
             ] {
                 urdyn::frame_jacobian(&model, &mut data, &q, frame, conv).unwrap();
+                urdyn::compute_joint_jacobians(&model, &mut data, &q).unwrap();
+                urdyn::frame_jacobian_from_joint_jacobians(&model, &mut data, frame, conv).unwrap();
             }
+            urdyn::body_placements(&model, &mut data, &q).unwrap();
+            urdyn::update_frame_placements(&model, &mut data);
+            urdyn::frame_placement(&model, &data, frame).unwrap();
+            if let Some(plane) = &plane {
+                urdyn::planar_jacobian(&model, &mut data, plane, &q, frame).unwrap();
+            }
+            urdyn::aba(&model, &mut data, &q, &qd, &qdd).unwrap();
             urdyn::rnea(&model, &mut data, &q, &qd, &qdd).unwrap();
             urdyn::nonlinear_effects(&model, &mut data, &q, &qd).unwrap();
             urdyn::gravity_torques(&model, &mut data, &q).unwrap();
@@ -86,6 +101,11 @@ fn algorithms_do_not_allocate() {
         }
         MEASURING.with(|m| m.set(false));
         let after = ALLOCATIONS.load(Ordering::SeqCst);
+        assert_eq!(
+            plane.is_some(),
+            file.starts_with("planar"),
+            "{file}: planar or not"
+        );
         assert_eq!(
             after - before,
             0,

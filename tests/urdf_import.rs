@@ -23,15 +23,43 @@ fn messy_but_valid_file_loads_with_a_full_report() {
     let zero = m.frames[m.link_frame_id("explicit_zero").unwrap()].inertia;
     assert!(no.is_none());
     assert_eq!(zero.map(|i| i.mass), Some(0.0));
-    // The inertial origin's rotation is applied: R I Rᵀ.
-    let arm = m.frames[m.link_frame_id("arm").unwrap()]
-        .inertia
+    // The inertial origin's rotation is applied: R I Rᵀ, with principal moments that differ
+    // (so the check fails if the rotation were ignored or applied as Rᵀ I R), checked against
+    // the closed form of a rotation about z by θ: I_xx = a c² + b s², I_yy = a s² + b c²,
+    // I_xy = (a − b) s c, and about x by φ: I_yy = b c² + c' s², I_yz = (b − c') s c.
+    let urdf = r#"<robot name="r"><link name="w"/>
+      <link name="yaw"><inertial><origin rpy="0 0 0.5"/><mass value="1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.01"/></inertial></link>
+      <link name="roll"><inertial><origin rpy="0.3 0 0"/><mass value="1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.01"/></inertial></link>
+      <joint name="a" type="continuous"><parent link="w"/><child link="yaw"/></joint>
+      <joint name="b" type="continuous"><parent link="w"/><child link="roll"/></joint></robot>"#;
+    let r = urdyn::model_from_str(urdf, &BuildOptions::default())
         .unwrap()
-        .inertia_about_com();
+        .model;
+    let inertia = |name: &str| {
+        r.frames[r.link_frame_id(name).unwrap()]
+            .inertia
+            .unwrap()
+            .inertia_about_com()
+    };
+    let (a, b, c3) = (0.001, 0.002, 0.01);
     let (s, c) = 0.5f64.sin_cos();
+    let yaw = inertia("yaw");
     assert!(
-        (arm[(0, 1)] - (0.001 - 0.001) * s * c).abs() < 1e-15 && (arm[(2, 2)] - 0.01).abs() < 1e-15
+        (yaw[(0, 0)] - (a * c * c + b * s * s)).abs() < 1e-15,
+        "{yaw}"
     );
+    assert!(
+        (yaw[(1, 1)] - (a * s * s + b * c * c)).abs() < 1e-15,
+        "{yaw}"
+    );
+    assert!((yaw[(0, 1)] - (a - b) * s * c).abs() < 1e-15, "{yaw}");
+    let (s, c) = 0.3f64.sin_cos();
+    let roll = inertia("roll");
+    assert!(
+        (roll[(1, 1)] - (b * c * c + c3 * s * s)).abs() < 1e-15,
+        "{roll}"
+    );
+    assert!((roll[(1, 2)] - (b - c3) * s * c).abs() < 1e-15, "{roll}");
     insta::assert_snapshot!("messy_report", import.report.to_string());
 }
 

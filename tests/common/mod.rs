@@ -101,14 +101,27 @@ pub fn random_tree(rng: &mut Rng, n: usize, allow_mimic: bool, allow_planar: boo
             }
             one_dof.push(jname.clone());
         }
-        let origin = Transform::new(
-            rpy_to_matrix(
+        // Placements that hit each fast path: identity rotation, a rotation about one
+        // principal axis (a single-angle rpy), and general ones; sometimes no translation.
+        let rotation = match rng.below(3) {
+            0 => Matrix3::identity(),
+            1 => {
+                let mut rpy = [0.0; 3];
+                rpy[rng.below(3)] = rng.uniform(-3.0, 3.0);
+                rpy_to_matrix(rpy[0], rpy[1], rpy[2])
+            }
+            _ => rpy_to_matrix(
                 rng.uniform(-3.0, 3.0),
                 rng.uniform(-1.5, 1.5),
                 rng.uniform(-3.0, 3.0),
             ),
-            rng.vec3(0.5),
-        );
+        };
+        let translation = if rng.next_f64() < 0.2 {
+            Vector3::zeros()
+        } else {
+            rng.vec3(0.5)
+        };
+        let origin = Transform::new(rotation, translation);
         b.joint(JointSpec {
             name: jname,
             parent,
@@ -157,7 +170,32 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
     let mut data = Data::new(model);
     let exact = 1e-10;
     let m = urdyn::mass_matrix(model, &mut data, q).unwrap().clone();
-    assert_close("M symmetric", &m, &m.transpose(), exact, 1e-12);
+    // M against RNEA, column by column (τ is affine in q̈: M e_k = RNEA(q, q̇, e_k) − h),
+    // which checks both triangles independently of CRBA.
+    let h_rnea = col(urdyn::rnea(model, &mut data, q, qd, &vec![0.0; nv]).unwrap());
+    for k in 0..nv {
+        let mut e = vec![0.0; nv];
+        e[k] = 1.0;
+        let column = col(urdyn::rnea(model, &mut data, q, qd, &e).unwrap()) - &h_rnea;
+        let mk = DMatrix::from_column_slice(nv, 1, m.column(k).as_slice());
+        assert_close(
+            &format!("M column {k} = RNEA(e_k) - h"),
+            &mk,
+            &column,
+            exact,
+            1e-11,
+        );
+    }
+    // T = ½ q̇ᵀ M q̇ (the energy algorithm sums body energies, not M).
+    if nv > 0 {
+        let qdv = DMatrix::from_column_slice(nv, 1, qd);
+        let t = 0.5 * (qdv.transpose() * &m * &qdv)[(0, 0)];
+        let t_alg = urdyn::kinetic_energy(model, &mut data, q, qd).unwrap();
+        assert!(
+            (t - t_alg).abs() <= 1e-10 * (1.0 + t.abs()),
+            "T = {t_alg}, ½q̇ᵀMq̇ = {t}"
+        );
+    }
     if nv > 0 {
         assert!(
             m.clone().cholesky().is_some(),
@@ -225,67 +263,64 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
         assert_close("C = ½ ∂h/∂qd (Christoffel)", &c, &(dh * 0.5), 1e-8, 1e-9);
     }
 
-    // Jacobians against finite differences of FK, for every link frame.
+    // Jacobians against finite differences of FK, for every link frame, every convention and
+    // both public paths (frame_jacobian, and compute_joint_jacobians +
+    // frame_jacobian_from_joint_jacobians): with ṗ, ω from FK differences (world axes),
+    // WorldAligned = [ṗ; ω], World = [ṗ − ω × p; ω] (the body point at the world origin),
+    // Local = [Rᵀṗ; Rᵀω].
     urdyn::forward_kinematics(model, &mut data, &qp).unwrap();
     let xp: Vec<Transform> = data.world_x_frame.clone();
     urdyn::forward_kinematics(model, &mut data, &qm).unwrap();
     let xm: Vec<Transform> = data.world_x_frame.clone();
-    urdyn::compute_joint_jacobians(model, &mut data, q).unwrap();
+    urdyn::forward_kinematics(model, &mut data, q).unwrap();
+    let x0: Vec<Transform> = data.world_x_frame.clone();
     for (f, _) in model.link_frames() {
-        let j = urdyn::frame_jacobian_from_joint_jacobians(
-            model,
-            &mut data,
-            f,
-            JacobianConvention::WorldAligned,
-        )
-        .unwrap()
-        .clone();
-        let nu = &j * &qd_m;
         let dp = (xp[f].translation - xm[f].translation) / (2.0 * eps);
         let dr = (xp[f].rotation - xm[f].rotation) / (2.0 * eps);
-        let r = data.world_x_frame[f].rotation;
+        let (p, r) = (x0[f].translation, x0[f].rotation);
         let w = dr * r.transpose();
         let omega = Vector3::new(
             w[(2, 1)] - w[(1, 2)],
             w[(0, 2)] - w[(2, 0)],
             w[(1, 0)] - w[(0, 1)],
         ) * 0.5;
-        let got = DMatrix::from_column_slice(6, 1, nu.as_slice());
-        let want = DMatrix::from_column_slice(6, 1, &[dp.x, dp.y, dp.z, omega.x, omega.y, omega.z]);
-        assert_close(
-            &format!("J(frame {}) qd = d/dt FK", model.frames[f].name),
-            &got,
-            &want,
-            1e-6,
-            1e-7,
-        );
-        // The three conventions describe the same motion.
-        let jl = urdyn::frame_jacobian_from_joint_jacobians(
-            model,
-            &mut data,
-            f,
-            JacobianConvention::Local,
-        )
-        .unwrap()
-        .clone();
-        let jw = urdyn::frame_jacobian_from_joint_jacobians(
-            model,
-            &mut data,
-            f,
+        let expected = |conv: JacobianConvention| -> [f64; 6] {
+            let (lin, ang) = match conv {
+                JacobianConvention::WorldAligned => (dp, omega),
+                JacobianConvention::World => (dp - omega.cross(&p), omega),
+                JacobianConvention::Local => (r.transpose() * dp, r.transpose() * omega),
+            };
+            [lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]
+        };
+        for conv in [
+            JacobianConvention::WorldAligned,
             JacobianConvention::World,
-        )
-        .unwrap()
-        .clone();
-        let x = data.world_x_frame[f];
-        for k in 0..nv {
-            let from_local = x.act_motion(&urdyn::spatial::Motion::from_vector(
-                &jl.column(k).into_owned(),
-            ));
-            let diff = (from_local.to_vector() - jw.column(k)).norm();
-            assert!(
-                diff < 1e-10 * (1.0 + jw.column(k).norm()),
-                "local/world Jacobians disagree"
-            );
+            JacobianConvention::Local,
+        ] {
+            let want = DMatrix::from_column_slice(6, 1, &expected(conv));
+            let direct = urdyn::frame_jacobian(model, &mut data, q, f, conv)
+                .unwrap()
+                .clone();
+            urdyn::compute_joint_jacobians(model, &mut data, q).unwrap();
+            let via_joints = urdyn::frame_jacobian_from_joint_jacobians(model, &mut data, f, conv)
+                .unwrap()
+                .clone();
+            for (path, j) in [
+                ("frame_jacobian", &direct),
+                ("from_joint_jacobians", &via_joints),
+            ] {
+                let got = DMatrix::from_column_slice(6, 1, (j * &qd_m).as_slice());
+                assert_close(
+                    &format!(
+                        "{path} {conv:?} (frame {}) qd = d/dt FK",
+                        model.frames[f].name
+                    ),
+                    &got,
+                    &want,
+                    1e-6,
+                    1e-7,
+                );
+            }
         }
     }
 

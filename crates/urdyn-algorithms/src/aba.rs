@@ -192,8 +192,8 @@ fn check(model: &Model, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<(), Dynami
 
 /// The articulated-body algorithm (see the module documentation). Returns `data.qdd`.
 /// Fails with [`DynamicsError::Singular`] when a joint sees no inertia (e.g. a massless leaf
-/// link), and with a [`DynamicsError::Input`] for models with mimic joints in reduced
-/// coordinates (use [`forward_dynamics`]).
+/// link). For models with mimic joints in reduced coordinates, which ABA's recursion cannot
+/// absorb, it hands over to [`forward_dynamics`] (CRBA + Cholesky).
 pub fn aba<'d>(
     model: &Model,
     data: &'d mut Data,

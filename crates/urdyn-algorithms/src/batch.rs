@@ -5,8 +5,10 @@ use rayon::prelude::*;
 use urdyn_model::{Data, Model};
 
 /// Evaluates `f(&mut data, i)` for every state index `i` in `0..count` on rayon's current
-/// thread pool and returns the results in index order. `Data` is created once per worker
-/// (not per state). Run inside `rayon::ThreadPool::install` to choose the number of threads.
+/// thread pool and returns the results in index order. The indices are cut into one
+/// contiguous block per thread of the pool and each block gets one `Data`: exactly as many
+/// `Data` as threads, never one per state. Run inside `rayon::ThreadPool::install` to choose
+/// the number of threads.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -24,8 +26,22 @@ where
     T: Send,
     F: Fn(&mut Data, usize) -> T + Sync,
 {
-    (0..count)
+    let blocks = rayon::current_num_threads().clamp(1, count.max(1));
+    let per = count.div_ceil(blocks);
+    let parts: Vec<Vec<T>> = (0..blocks)
         .into_par_iter()
-        .map_init(|| Data::new(model), |data, i| f(data, i))
-        .collect()
+        .map(|b| {
+            let range = (b * per).min(count)..((b + 1) * per).min(count);
+            if range.is_empty() {
+                return Vec::new();
+            }
+            let mut data = Data::new(model);
+            range.map(|i| f(&mut data, i)).collect()
+        })
+        .collect();
+    let mut out = Vec::with_capacity(count);
+    for p in parts {
+        out.extend(p);
+    }
+    out
 }

@@ -212,7 +212,8 @@ pub fn frame_jacobian<'d>(
 }
 
 /// The planar task Jacobian `[ȧ, ḃ, φ̇] = J q̇` of frame `frame` for a planar model moving in
-/// `plane` (from [`MotionPlane::of`]): rows are the velocity of the frame origin along the
+/// `plane` (from [`MotionPlane::of`]), written to and returned as `data.planar_jacobian`
+/// (3 × nv, no allocation): rows are the velocity of the frame origin along the
 /// plane axes `e₁`, `e₂` (m/s) and the angular velocity about the plane normal `n` (rad/s),
 /// i.e. `e₁ᵀ`, `e₂ᵀ` times the linear rows and `nᵀ` times the angular rows of the
 /// world-aligned Jacobian. For an arm in the world xy-plane these are rows vx, vy, wz; for
@@ -229,13 +230,13 @@ pub fn frame_jacobian<'d>(
 /// let j = urdyn_algorithms::planar_jacobian(&model, &mut data, &plane, &[0.0], tip).unwrap();
 /// assert_eq!((j[(0, 0)], j[(1, 0)], j[(2, 0)]), (0.0, 1.0, 1.0)); // [ẋ, ẏ, φ̇] per q̇
 /// ```
-pub fn planar_jacobian(
+pub fn planar_jacobian<'d>(
     model: &Model,
-    data: &mut Data,
+    data: &'d mut Data,
     plane: &MotionPlane,
     q: &[f64],
     frame: usize,
-) -> Result<Matrix3xX<f64>, InputError> {
+) -> Result<&'d Matrix3xX<f64>, InputError> {
     if frame >= model.frames.len() {
         return Err(InputError::FrameIndex(frame));
     }
@@ -249,11 +250,11 @@ pub fn planar_jacobian(
     let j = &data.jacobian;
     let [e1, e2] = &plane.axes;
     let n = &plane.normal;
-    let mut out = Matrix3xX::zeros(model.nv);
+    let out = &mut data.planar_jacobian;
     for c in 0..model.nv {
         out[(0, c)] = e1.x * j[(0, c)] + e1.y * j[(1, c)] + e1.z * j[(2, c)];
         out[(1, c)] = e2.x * j[(0, c)] + e2.y * j[(1, c)] + e2.z * j[(2, c)];
         out[(2, c)] = n.x * j[(3, c)] + n.y * j[(4, c)] + n.z * j[(5, c)];
     }
-    Ok(out)
+    Ok(&data.planar_jacobian)
 }

@@ -1,7 +1,7 @@
 //! `urdyn dynamics`, `urdyn fk`, `urdyn jacobian`: one state, printed as labelled tables or JSON.
 
 use crate::error::CliError;
-use crate::format::{matrix, num};
+use crate::format::{matrix, num, num_in};
 use crate::load::ModelArgs;
 use crate::state::{Space, parse_vector};
 use clap::{Args, ValueEnum};
@@ -209,7 +209,8 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
                     .map(|r| (0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>())
                     .collect::<Vec<_>>()
             };
-            let out = json!({"robot": model.name, "joint_names": model.coordinate_names(), "q": q, "qd": qd, "qdd": qdd,
+            let out = json!({"robot": model.name, "joint_names": model.coordinate_names(),
+                "gravity": [model.gravity.x, model.gravity.y, model.gravity.z], "q": q, "qd": qd, "qdd": qdd,
                 "M": rows(&m), "C": rows(&c), "g": g.as_slice(), "h": h.as_slice(), "tau": tau.as_slice()});
             outln!("{}", serde_json::to_string_pretty(&out)?);
         }
@@ -312,13 +313,19 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
             ),
             Format::Table => {
                 let t = x.translation;
-                outln!("{name}: p = [{} {} {}] m", num(t.x), num(t.y), num(t.z));
+                let sc = t.abs().max();
+                outln!(
+                    "{name}: p = [{} {} {}] m",
+                    num_in(t.x, sc),
+                    num_in(t.y, sc),
+                    num_in(t.z, sc)
+                );
                 for i in 0..3 {
                     outln!(
                         "    R[{i}] = [{} {} {}]",
-                        num(x.rotation[(i, 0)]),
-                        num(x.rotation[(i, 1)]),
-                        num(x.rotation[(i, 2)])
+                        num_in(x.rotation[(i, 0)], 1.0),
+                        num_in(x.rotation[(i, 1)], 1.0),
+                        num_in(x.rotation[(i, 2)], 1.0)
                     );
                 }
             }

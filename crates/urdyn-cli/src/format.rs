@@ -2,18 +2,34 @@
 
 use std::fmt::Write;
 
-/// Formats a number compactly with 6 significant digits.
+/// Formats a number compactly with 6 significant digits (`0.000123457`, `1234.57`,
+/// `1.23457e-7`); zero is `0`.
 pub fn num(x: f64) -> String {
     if x == 0.0 {
         return "0".into();
     }
     let a = x.abs();
     if (1e-4..1e6).contains(&a) {
-        let s = format!("{:.6}", x);
-        let s = s.trim_end_matches('0').trim_end_matches('.');
+        let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            &s
+        };
         if s == "-0" { "0".into() } else { s.into() }
     } else {
         format!("{:.5e}", x)
+    }
+}
+
+/// [`num`], with values within rounding of zero relative to `scale` (the largest magnitude
+/// of the matrix or vector they belong to: `|x| ≤ 1e-13·scale`) shown as `0`.
+pub fn num_in(x: f64, scale: f64) -> String {
+    if x.abs() <= 1e-13 * scale {
+        "0".into()
+    } else {
+        num(x)
     }
 }
 
@@ -24,8 +40,15 @@ pub fn matrix(
     cols: &[String],
     value: impl Fn(usize, usize) -> f64,
 ) -> String {
+    let scale = (0..rows.len())
+        .flat_map(|r| (0..cols.len()).map(move |c| (r, c)))
+        .fold(0.0f64, |m, (r, c)| m.max(value(r, c).abs()));
     let cells: Vec<Vec<String>> = (0..rows.len())
-        .map(|r| (0..cols.len()).map(|c| num(value(r, c))).collect())
+        .map(|r| {
+            (0..cols.len())
+                .map(|c| num_in(value(r, c), scale))
+                .collect()
+        })
         .collect();
     let lw = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0);
     let widths: Vec<usize> = (0..cols.len())

@@ -1,14 +1,15 @@
 //! `urdyn inspect`: tree, joints, frames, masses and the import report.
 
 use crate::error::CliError;
-
-/// Deepest level drawn by indentation in the tree listing.
-const MAX_INDENT: usize = 16;
 use crate::format::num;
 use crate::load::ModelArgs;
 use clap::Args;
+use serde_json::json;
 use std::fmt::Write;
 use urdyn::{Axis, FrameKind, JointKind, Model};
+
+/// Deepest level drawn by indentation in the tree listing.
+const MAX_INDENT: usize = 16;
 
 /// Print the kinematic tree and the import report.
 #[derive(Args, Debug)]
@@ -18,6 +19,11 @@ use urdyn::{Axis, FrameKind, JointKind, Model};
 pub struct InspectArgs {
     #[command(flatten)]
     pub model: ModelArgs,
+    /// Machine-readable output: {"robot", "nq", "nv", "gravity", "floating_base", "root_link",
+    /// "bodies": [{"name", "parent", "joint", "type", "axis", "idx_q", "nq", "idx_v", "nv",
+    /// "mimic", "mass", "com"}], "frames": [{"name", "kind", "body", "p", "R"}], "report"}.
+    #[arg(long)]
+    pub json: bool,
 }
 
 fn axis_text(kind: &JointKind) -> String {
@@ -40,12 +46,14 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
     let mut s = String::new();
     writeln!(
         s,
-        "robot '{}': nq = {}, nv = {}, {} moving bodies, {} frames",
+        "robot '{}': nq = {}, nv = {}, {} moving bodies, {} frames ({} link, {} joint)",
         model.name,
         model.nq,
         model.nv,
         model.nbodies() - 1,
-        model.frames.len()
+        model.frames.len(),
+        model.link_frames().count(),
+        model.frames.len() - model.link_frames().count()
     )
     .unwrap();
     writeln!(
@@ -142,8 +150,76 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
     s
 }
 
+/// The inspection as JSON (see `--json`).
+pub fn render_json(model: &Model, report: &urdyn::ImportReport) -> serde_json::Value {
+    let bodies: Vec<serde_json::Value> = (1..model.nbodies())
+        .map(|b| {
+            let j = &model.joints[b];
+            let axis = match j.kind {
+                JointKind::Revolute(a) | JointKind::Prismatic(a) => {
+                    let v = a.vector();
+                    json!([v.x, v.y, v.z])
+                }
+                _ => serde_json::Value::Null,
+            };
+            let i = &model.inertias[b];
+            json!({
+                "name": model.body_names[b],
+                "parent": model.body_names[model.parents[b]],
+                "joint": j.name,
+                "type": j.source_type,
+                "axis": axis,
+                "idx_q": j.idx_q,
+                "nq": if j.mimic.is_some() { 0 } else { j.kind.nq() },
+                "idx_v": j.idx_v,
+                "nv": if j.mimic.is_some() { 0 } else { j.kind.nv() },
+                "mimic": j.mimic.as_ref().map(|m| json!({"master": m.master, "multiplier": m.coupling.multiplier, "offset": m.coupling.offset})),
+                "mass": i.mass,
+                "com": i.com().map(|c| json!([c.x, c.y, c.z])),
+            })
+        })
+        .collect();
+    let frames: Vec<serde_json::Value> = model
+        .frames
+        .iter()
+        .map(|f| {
+            let (p, r) = (f.placement.translation, f.placement.rotation);
+            json!({
+                "name": f.name,
+                "kind": if f.kind == FrameKind::Link { "link" } else { "joint" },
+                "body": model.body_names[f.body],
+                "p": [p.x, p.y, p.z],
+                "R": (0..3).map(|i| (0..3).map(|k| r[(i, k)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    json!({
+        "robot": model.name,
+        "nq": model.nq,
+        "nv": model.nv,
+        "gravity": [model.gravity.x, model.gravity.y, model.gravity.z],
+        "floating_base": model.floating_base,
+        "root_link": model.root_link,
+        "bodies": bodies,
+        "frames": frames,
+        "report": {
+            "summary": report.summary,
+            "merged": report.merged,
+            "assumed": report.assumed,
+            "ignored": report.ignored,
+            "suspicious": report.suspicious,
+        },
+    })
+}
+
 pub fn run(args: &InspectArgs) -> Result<(), CliError> {
     let import = args.model.load()?;
-    out!("{}", render(&import.model, &import.report));
+    if args.json {
+        let text = serde_json::to_string_pretty(&render_json(&import.model, &import.report))
+            .map_err(|e| CliError::new(format!("cannot serialise: {e}")))?;
+        outln!("{text}");
+    } else {
+        out!("{}", render(&import.model, &import.report));
+    }
     Ok(())
 }

@@ -124,8 +124,103 @@ fn eval_contract() {
     assert_eq!(s["fk"]["tool"]["R"].as_array().unwrap().len(), 3);
     // The paper's 2R mass matrix, eq. (13), at q2 = 0.5: M22 = m2 L2².
     assert!((s["M"][1][1].as_f64().unwrap() - 0.64).abs() < 1e-12);
-    // Numbers round-trip: the output q is bit-identical to the input.
-    assert_eq!(v["states"][1]["qd"], serde_json::json!([0.0, 0.0]));
+    // Numbers round-trip: every output number equals the library's value bit for bit
+    // (computed here independently of the CLI, with the input's gravity).
+    let mut model = urdyn::model_from_file(robot("planar_2r.urdf"), &Default::default())
+        .unwrap()
+        .model;
+    model.gravity = nalgebra::Vector3::new(0.0, -9.81, 0.0);
+    let mut data = urdyn::Data::new(&model);
+    let (q, qd, tau_in) = ([0.25, 0.5], [-0.2, 0.1], [2.0, 1.0]);
+    let num = |x: &serde_json::Value| x.as_f64().unwrap();
+    let mat = |x: &serde_json::Value, r: usize, c: usize| num(&x[r][c]);
+    let m = urdyn::mass_matrix(&model, &mut data, &q).unwrap().clone();
+    let c = urdyn::coriolis_matrix(&model, &mut data, &q, &qd)
+        .unwrap()
+        .clone();
+    for r in 0..2 {
+        for k in 0..2 {
+            assert_eq!(mat(&s["M"], r, k).to_bits(), m[(r, k)].to_bits());
+            assert_eq!(mat(&s["C"], r, k).to_bits(), c[(r, k)].to_bits());
+        }
+    }
+    let g = urdyn::gravity_torques(&model, &mut data, &q)
+        .unwrap()
+        .clone();
+    let h = urdyn::nonlinear_effects(&model, &mut data, &q, &qd)
+        .unwrap()
+        .clone();
+    let tau = urdyn::rnea(&model, &mut data, &q, &qd, &[0.0, 0.0])
+        .unwrap()
+        .clone();
+    let a = urdyn::forward_dynamics(&model, &mut data, &q, &qd, &tau_in)
+        .unwrap()
+        .clone();
+    for i in 0..2 {
+        assert_eq!(num(&s["g"][i]).to_bits(), g[i].to_bits());
+        assert_eq!(num(&s["h"][i]).to_bits(), h[i].to_bits());
+        assert_eq!(num(&s["tau"][i]).to_bits(), tau[i].to_bits());
+        assert_eq!(num(&s["qdd_fd"][i]).to_bits(), a[i].to_bits());
+    }
+    let tool = model.link_frame_id("tool").unwrap();
+    let jw = urdyn::frame_jacobian(
+        &model,
+        &mut data,
+        &q,
+        tool,
+        urdyn::JacobianConvention::World,
+    )
+    .unwrap()
+    .clone();
+    for r in 0..6 {
+        for k in 0..2 {
+            assert_eq!(
+                mat(&s["J_world"]["tool"], r, k).to_bits(),
+                jw[(r, k)].to_bits()
+            );
+        }
+    }
+    let p = data.world_x_frame[tool].translation;
+    for i in 0..3 {
+        assert_eq!(num(&s["fk"]["tool"]["p"][i]).to_bits(), p[i].to_bits());
+    }
+}
+
+/// `inspect --json` parsed back equals the library's model: masses, centres of mass, frame
+/// placements bit for bit, coordinate indices.
+#[test]
+fn inspect_json_matches_the_model() {
+    let (code, out, err) = urdyn(&["inspect", "--json", &robot("branched.urdf")], None);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let model = urdyn::model_from_file(robot("branched.urdf"), &Default::default())
+        .unwrap()
+        .model;
+    let bodies = v["bodies"].as_array().unwrap();
+    assert_eq!(bodies.len(), model.nbodies() - 1);
+    for (k, b) in bodies.iter().enumerate() {
+        let i = &model.inertias[k + 1];
+        assert_eq!(b["name"], model.body_names[k + 1].as_str());
+        assert_eq!(b["mass"].as_f64().unwrap().to_bits(), i.mass.to_bits());
+        assert_eq!(
+            b["idx_v"].as_u64().unwrap() as usize,
+            model.joints[k + 1].idx_v
+        );
+        if let Some(c) = i.com() {
+            assert_eq!(b["com"][0].as_f64().unwrap().to_bits(), c.x.to_bits());
+        }
+    }
+    let frames = v["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), model.frames.len());
+    for (f, j) in model.frames.iter().zip(frames) {
+        for i in 0..3 {
+            assert_eq!(
+                j["p"][i].as_f64().unwrap().to_bits(),
+                f.placement.translation[i].to_bits()
+            );
+        }
+    }
+    assert_eq!(v["report"]["summary"].as_str().unwrap().is_empty(), false);
 }
 
 #[test]

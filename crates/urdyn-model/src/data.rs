@@ -2,7 +2,7 @@
 
 use crate::Model;
 use faer::dyn_stack::{MemBuffer, StackReq};
-use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX, Vector6};
 use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
 
 /// Everything the algorithms write, allocated once by [`Data::new`] for one [`Model`].
@@ -44,6 +44,9 @@ pub struct Data {
     pub nle: DVector<f64>,
     /// A frame Jacobian (6 × nv, rows `[v; ω]`), written by the Jacobian functions.
     pub jacobian: Matrix6xX<f64>,
+    /// The planar task Jacobian `[ė₁·p, ė₂·p, φ̇]` (3 × nv) of the last `planar_jacobian` call,
+    /// plane-frame rows.
+    pub planar_jacobian: Matrix3xX<f64>,
     /// World-frame motion subspace of every tree joint, 6 × nv_tree (columns at
     /// `Joint::idx_tree_v`). After `compute_joint_jacobians` in the world frame proper; after
     /// CRBA and Coriolis with world axes but the origin at the floating base of a floating-base
@@ -135,6 +138,7 @@ impl Data {
             gravity: DVector::zeros(nv),
             nle: DVector::zeros(nv),
             jacobian: Matrix6xX::zeros(nv),
+            planar_jacobian: Matrix3xX::zeros(nv),
             joint_axes_world: Matrix6xX::zeros(model.nv_tree),
             joint_axes_world_dot: Matrix6xX::zeros(model.nv_tree),
             composite_axis_forces: Matrix6xX::zeros(model.nv_tree),
