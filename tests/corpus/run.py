@@ -18,7 +18,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pinocchio"))
-from pinenv import DEFAULT_VENV, ROOT, ensure_venv, robot_dir  # noqa: E402
+from pinenv import DEFAULT_VENV, PYBULLET, ROOT, ensure_venv, robot_dir  # noqa: E402
 
 
 def main():
@@ -26,7 +26,7 @@ def main():
     ap.add_argument("--urdyn", default=os.path.join(ROOT, "target", "release", "urdyn"))
     ap.add_argument("--venv", default=DEFAULT_VENV)
     args = ap.parse_args()
-    ensure_venv(args.venv, extra=[("pybullet_data", "pybullet")])
+    ensure_venv(args.venv, extra=[("pybullet_data", PYBULLET)])
     import pinocchio as pin
     import pybullet_data
 

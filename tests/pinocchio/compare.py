@@ -7,9 +7,16 @@ the shipped robots/*.urdf are included), this runs
 `urdyn eval` and Pinocchio at seeded random states and compares M, C, g, h, tau = RNEA,
 qdd = ABA, FK of every link and the three frame Jacobians of every link.
 
-Agreement: max|urdyn - pinocchio| <= 1e-9 + 1e-8 * max|pinocchio| per quantity. For qdd, where
-M is ill-conditioned, the residual |M qdd + h - tau| is checked against the same bound scaled
-by |M||qdd| + |h| + |tau| instead.
+Agreement, entry by entry: |urdyn_ij - pinocchio_ij| <= 1e-9 + 1e-8 * sqrt(r_i c_j) for matrices,
+with r_i, c_j the largest magnitudes of row i and column j of Pinocchio's matrix (so small
+entries of a large matrix do not hide behind its largest one), and <= 1e-9 + 1e-8 * max|ref| for
+vectors. Also compared: kinetic and potential energy, the placement of every joint frame
+(Pinocchio's oMi against urdyn's child link frame). For qdd the direct comparison must hold
+unless M is ill-conditioned (cond(M) > 1e6, computed), where the residual |M qdd + h - tau| is
+checked against the same bound scaled by |M||qdd| + |h| + |tau| instead. On mimic models (where
+Pinocchio 4.1's computeCoriolisMatrix is inconsistent) C is checked entry by entry against the
+Christoffel identity C = 1/2 dh/dv, with h Pinocchio's nonLinearEffects differentiated exactly
+(h is quadratic in v), plus C v = h - g. Variants Pinocchio cannot build are counted as skipped.
 
 Usage: python3 tests/pinocchio/compare.py [--urdyn target/release/urdyn] [--states 4] [--venv DIR]
 The script creates a venv (default .venv-pinocchio) and installs `pin` and
@@ -49,7 +56,7 @@ def main():
     if args.only:
         files = [f for f in files if args.only in f]
     worst = {}
-    counts = {"compared": 0, "pinocchio_rejects": 0, "urdyn_rejects": 0, "mismatch": 0}
+    counts = {"compared": 0, "pinocchio_rejects": 0, "urdyn_rejects": 0, "mismatch": 0, "skipped": 0}
     failures = []
     rng = np.random.default_rng(20261212)
 
@@ -69,6 +76,7 @@ def main():
                     counts["pinocchio_rejects"] += 1
                     print(f"skip  {label}: Pinocchio rejects it ({str(e).splitlines()[0][:100]})")
                     break
+                counts["skipped"] += 1
                 print(f"skip  {label}: Pinocchio cannot build this variant ({str(e).splitlines()[0][:100]})")
                 continue
             res = compare_one(path, pm, floating, mimic, args, rng, np, pin)
@@ -93,7 +101,8 @@ def main():
     for k in sorted(worst):
         v, where = worst[k]
         print(f"  {k:16s} {v:9.3e}   ({where})")
-    print(f"\nfiles: {len(files)}; model variants compared: {counts['compared']}; Pinocchio rejects: {counts['pinocchio_rejects']}; "
+    print(f"\nPinocchio {pin.__version__}; files: {len(files)}; model variants compared: {counts['compared']}; "
+          f"variants skipped (Pinocchio cannot build them): {counts['skipped']}; Pinocchio rejects: {counts['pinocchio_rejects']}; "
           f"urdyn rejects: {counts['urdyn_rejects']}; mismatching: {counts['mismatch']}")
     passed = counts["compared"] - counts["mismatch"]
     print(f"pinocchio-diff: {passed} passed, {len(failures)} failed")
@@ -190,8 +199,13 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
             errs[name] = float("inf")
             bad.add(f"{name} shape {got.shape} vs {ref.shape}")
             return
-        scale = ATOL + RTOL * amax(ref)
-        e = float(np.max(np.abs(got - ref)) / scale) if ref.size else 0.0
+        if ref.ndim == 2 and ref.size:
+            rows = np.max(np.abs(ref), axis=1)
+            cols = np.max(np.abs(ref), axis=0)
+            scale = ATOL + RTOL * np.sqrt(np.outer(rows, cols))
+        else:
+            scale = ATOL + RTOL * amax(ref)
+        e = float(np.max(np.abs(got - ref) / scale)) if ref.size else 0.0
         errs[name] = max(errs.get(name, 0.0), e)
         if not e <= 1.0:
             bad.add(f"{name} off by {e:.2e}")
@@ -215,22 +229,21 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
         check("M", s["M"], backm(M))
         if mimic:
             # Pinocchio 4.1's computeCoriolisMatrix is inconsistent on mimic models (its C v
-            # differs from its own h - g, and Mdot - 2C is not skew), so check urdyn's C against
-            # Pinocchio's h - g and finite-difference Mdot instead.
+            # differs from its own h - g), so check urdyn's C entry by entry against the
+            # Christoffel identity C = 1/2 dh/dv (v = qdot here: mimic variants are fixed base
+            # with 1-DoF joints), differentiating Pinocchio's h exactly (quadratic in v).
             Cu = np.array(s["C"])
             g_ref = back(pin.computeGeneralizedGravity(pm, pd, pq))
             h_ref = back(pin.nonLinearEffects(pm, pd, pq, pv))
             check("C(mimic) Cv=h-g", Cu @ v, h_ref - g_ref)
-            eps = 1e-6
-            Mp = pin.crba(pm, pd, pin.integrate(pm, pq, pv * eps)).copy()
-            Mm = pin.crba(pm, pd, pin.integrate(pm, pq, -pv * eps)).copy()
-            sym = lambda A: np.triu(A) + np.triu(A, 1).T  # noqa: E731
-            Mdot = backm((sym(Mp) - sym(Mm)) / (2 * eps))
-            skew = Mdot - 2 * Cu
-            e = amax(skew + skew.T) / (1e-6 + 1e-6 * amax(Mdot))
-            errs["C(mimic) Mdot-2C skew"] = max(errs.get("C(mimic) Mdot-2C skew", 0.0), e)
-            if not e <= 1.0:
-                bad.add(f"C(mimic): Mdot - 2C not skew ({e:.2e})")
+            dh = np.zeros((nv, nv))
+            for k in range(nv):
+                e = np.zeros(nv)
+                e[P[k]] = 1.0
+                hp = back(pin.nonLinearEffects(pm, pd, pq, pv + e))
+                hm = back(pin.nonLinearEffects(pm, pd, pq, pv - e))
+                dh[:, k] = (hp - hm) / 2.0
+            check("C(mimic) = 1/2 dh/dv", Cu, 0.5 * dh)
         else:
             check("C", s["C"], backm(pin.computeCoriolisMatrix(pm, pd, pq, pv)))
         check("g", s["g"], back(pin.computeGeneralizedGravity(pm, pd, pq)))
@@ -253,8 +266,11 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
             got = np.array(s["qdd_fd"])
             scale = ATOL + RTOL * amax(qdd_ref)
             direct = amax(got - qdd_ref) / scale
-            if direct <= 1.0:
+            cond = np.linalg.cond(backm(M)) if nv else 1.0
+            if direct <= 1.0 or cond <= 1e6:
                 errs["qdd"] = max(errs.get("qdd", 0.0), float(direct))
+                if not direct <= 1.0:
+                    bad.add(f"qdd off by {direct:.2e} with a well-conditioned M (cond {cond:.1e})")
             else:
                 Mu, hu = np.array(s["M"]), np.array(s["h"])
                 resid = Mu @ got + hu - tau_in
@@ -265,8 +281,22 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
                     print(f"   qdd direct {direct:.2e}, cond(M) {np.linalg.cond(Mu):.2e}, residual {e:.2e}")
                 if not e <= 1.0:
                     bad.add(f"qdd off by {direct:.2e} (residual {e:.2e})")
+        # Energies (Pinocchio's take q and v; its potential energy is -sum m g.c like urdyn's).
+        # On mimic models Pinocchio 4.1 has no energy algorithms: T = 1/2 v.Mv with its M, and
+        # the potential energy is left out.
+        if mimic:
+            check("kinetic_energy", [s["kinetic_energy"]], [0.5 * v @ backm(M) @ v])
+        else:
+            check("kinetic_energy", [s["kinetic_energy"]], [pin.computeKineticEnergy(pm, pd, pq, pv)])
+            check("potential_energy", [s["potential_energy"]], [pin.computePotentialEnergy(pm, pd, pq)])
         pin.computeJointJacobians(pm, pd, pq)
         pin.updateFramePlacements(pm, pd)
+        # Joint frames: Pinocchio's oMi of every joint is the frame of its child link in urdyn.
+        for jid in range(1, pm.njoints):
+            child = next((f.name for f in pm.frames if f.parentJoint == jid and f.type == pin.BODY and f.placement.isIdentity()), None)
+            if child is not None and child in s["fk"]:
+                check("joint frame.p", s["fk"][child]["p"], pd.oMi[jid].translation)
+                check("joint frame.R", s["fk"][child]["R"], pd.oMi[jid].rotation)
         for link, fk in s["fk"].items():
             fid = pm.getFrameId(link, pin.BODY) if pm.existFrame(link, pin.BODY) else pm.getFrameId(link)
             oMf = pd.oMf[fid]

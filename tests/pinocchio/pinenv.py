@@ -1,5 +1,5 @@
-"""Shared by the Pinocchio scripts: a venv with `pin` and `example-robot-data`, and where the
-example-robot-data URDFs are."""
+"""Shared by the Pinocchio scripts: a venv with `pin` and `example-robot-data` (pinned to the
+versions the README cites), and where the example-robot-data URDFs are."""
 import glob
 import os
 import subprocess
@@ -7,6 +7,10 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEFAULT_VENV = os.path.join(ROOT, ".venv-pinocchio")
+# The reference versions: results and figures in the README and benches/README.md are for these.
+PIN = "pin==4.1.0"
+ROBOTS = "example-robot-data==6.0.0"
+PYBULLET = "pybullet==3.2.7"
 
 
 def ensure_venv(venv, extra=()):
@@ -17,9 +21,12 @@ def ensure_venv(venv, extra=()):
         return
     if not os.path.exists(py):
         subprocess.check_call([sys.executable, "-m", "venv", venv])
-    probe = subprocess.run([py, "-c", "import pinocchio"], capture_output=True)
+    probe = subprocess.run(
+        [py, "-c", "import importlib.metadata as m; assert m.version('pin') == '4.1.0'; import pinocchio"],
+        capture_output=True,
+    )
     if probe.returncode != 0:
-        subprocess.check_call([py, "-m", "pip", "install", "-q", "pin", "example-robot-data"])
+        subprocess.check_call([py, "-m", "pip", "install", "-q", PIN, ROBOTS])
     for module, package in extra:
         probe = subprocess.run([py, "-c", f"import {module}"], capture_output=True)
         if probe.returncode != 0:

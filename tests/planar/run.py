@@ -21,7 +21,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pinocchio"))
-from pinenv import DEFAULT_VENV, ROOT, ensure_venv, robot_dir  # noqa: E402
+from pinenv import DEFAULT_VENV, PYBULLET, ROOT, ensure_venv, robot_dir  # noqa: E402
 
 # Planar robots users have: they must pass.
 EXPECTED_PLANAR = [
@@ -57,7 +57,7 @@ def main():
     ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--states", type=int, default=20)
     args = ap.parse_args()
-    ensure_venv(args.venv, extra=[("pybullet_data", "pybullet")])
+    ensure_venv(args.venv, extra=[("pybullet_data", PYBULLET)])
     import pybullet_data
 
     files = []
