@@ -97,7 +97,7 @@ def main():
             else:
                 print(f"ok    {label}: nv={pm.nv}, worst normalized error {max(errs.values(), default=0.0):.2e}")
 
-    print("\nworst error per quantity (max|diff| / (1e-9 + 1e-8 max|ref|), must be <= 1):")
+    print("\nworst error per quantity (max over entries of |diff| / tolerance, must be <= 1):")
     for k in sorted(worst):
         v, where = worst[k]
         print(f"  {k:16s} {v:9.3e}   ({where})")
