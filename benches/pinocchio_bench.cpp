@@ -31,7 +31,10 @@ template <typename F> static std::pair<double, double> time_it(F&& f, int batche
   std::vector<double> t;
   for (int b = 0; b < batches; ++b) {
     auto s = clk::now();
-    for (long k = 0; k < n; ++k) f(k % 64);
+    for (long k = 0; k < n; ++k) {
+      f(k % 64);
+      asm volatile("" : : : "memory");  // results in `data` count as used (DoNotOptimize)
+    }
     t.push_back(std::chrono::duration<double>(clk::now() - s).count() * 1e9 / n);
   }
   std::sort(t.begin(), t.end());

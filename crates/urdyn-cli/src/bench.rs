@@ -10,7 +10,7 @@ use clap::Args;
 use serde_json::json;
 use std::hint::black_box;
 use std::time::Instant;
-use urdyn::{JacobianConvention, Model, SplitMix64};
+use urdyn::{Data, JacobianConvention, Model, SplitMix64};
 
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
@@ -55,8 +55,19 @@ fn states(model: &Model, seed: u64) -> States {
     s
 }
 
-/// Median and minimum ns per call of `f(state index)`.
-fn time(batches: usize, batch_ms: f64, mut f: impl FnMut(usize)) -> (f64, f64) {
+/// Median and minimum ns per call of `f(data, state index)`. After every call `data` goes
+/// through `black_box`, so the results written there count as used (the C++ harness does the
+/// same with a memory clobber).
+fn time(
+    batches: usize,
+    batch_ms: f64,
+    data: &mut Data,
+    mut f: impl FnMut(&mut Data, usize),
+) -> (f64, f64) {
+    let mut f = |k: usize| {
+        f(data, k);
+        black_box(&*data);
+    };
     // Warm-up and calibration.
     let start = Instant::now();
     let mut calls = 0usize;
@@ -117,13 +128,13 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let mut results: Vec<(&str, (f64, f64))> = Vec::new();
     results.push((
         "fk",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(urdyn::body_placements(m, d, &st.q[k])).unwrap()
         }),
     ));
     results.push((
         "jacobian",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(
                 urdyn::frame_jacobian(m, d, &st.q[k], frame, JacobianConvention::WorldAligned)
                     .map(|_| ()),
@@ -133,38 +144,38 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     ));
     results.push((
         "rnea",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
         }),
     ));
     results.push((
         "crba",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap()
         }),
     ));
     results.push((
         "gravity",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(urdyn::gravity_torques(m, d, &st.q[k]).map(|_| ())).unwrap()
         }),
     ));
     results.push((
         "nle",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(urdyn::nonlinear_effects(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
         }),
     ));
     results.push((
         "coriolis",
-        time(b, ms, |k| {
+        time(b, ms, d, |d, k| {
             black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
         }),
     ));
     if model.nv > 0 {
         results.push((
             "aba",
-            time(b, ms, |k| {
+            time(b, ms, d, |d, k| {
                 black_box(urdyn::forward_dynamics(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
                     .unwrap()
             }),
