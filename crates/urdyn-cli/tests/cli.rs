@@ -459,6 +459,48 @@ fn non_planar_models_are_refused_with_a_reason() {
     std::fs::remove_file(svg).unwrap();
 }
 
+/// A model planar up to 1e-11 rad is accepted by every planar command, which say that the
+/// closed form idealises it; one tilted beyond the tolerance is refused by all of them.
+#[test]
+fn nearly_planar_models_are_treated_alike_by_every_planar_command() {
+    let text = std::fs::read_to_string(planar_fixture("acrobot.urdf")).unwrap();
+    let i = text.find("name=\"elbow\"").unwrap();
+    let j = i + text[i..].find("<axis xyz=\"1 0 0\"/>").unwrap();
+    let dir = std::env::temp_dir().join(format!("urdyn-near-planar-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (tilt, planar) in [("1e-11", true), ("1e-8", false)] {
+        let t = format!(
+            "{}<axis xyz=\"1 0 {tilt}\"/>{}",
+            &text[..j],
+            &text[j + "<axis xyz=\"1 0 0\"/>".len()..]
+        );
+        let path = dir.join(format!("acrobot_{tilt}.urdf"));
+        std::fs::write(&path, t).unwrap();
+        let p = path.to_str().unwrap();
+        let svg = dir.join("a.svg");
+        for args in [
+            vec!["derive", p],
+            vec!["compare", p, "--states", "10"],
+            vec!["jacobian", p, "--frame", "tip", "--convention", "planar"],
+        ] {
+            let (code, out, err) = urdyn(&args, None);
+            if planar {
+                assert_eq!(code, 0, "{args:?}: {out}{err}");
+                if args[0] != "jacobian" {
+                    assert!(out.contains("idealises"), "{args:?}: {out}");
+                }
+            } else {
+                assert_eq!(code, 2, "{args:?}: {out}{err}");
+                assert!(err.contains("not planar") && err.contains("elbow"), "{err}");
+            }
+        }
+        let (code, out, _) = urdyn(&["draw", p, "-o", svg.to_str().unwrap()], None);
+        assert_eq!(code, 0);
+        assert_eq!(out.contains("seen along its normal"), planar, "{out}");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
 /// The shipped 2R arm stands in a vertical plane: with no flags, g is the paper's gravity
 /// vector (q = 0 horizontal): g = [(m₁+m₂) g L₁ c₁ + m₂ g L₂ c₁₂, m₂ g L₂ c₁₂].
 #[test]
