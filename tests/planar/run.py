@@ -91,6 +91,8 @@ def main():
             outcome[name] = "not planar"
         elif code == 2 and "no planar closed form" in err:
             outcome[name] = "no closed form"
+        elif code == 2 and "closed forms are derived for at most" in err:
+            outcome[name] = "planar, too many coordinates"
         elif code == 2:
             outcome[name] = "no load"
         else:

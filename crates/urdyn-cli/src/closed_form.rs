@@ -49,12 +49,6 @@ pub struct CompareArgs {
 }
 
 fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError> {
-    if model.nv > MAX_CLOSED_FORM_DOF {
-        return Err(CliError::new(format!(
-            "'{}' has {} coordinates; closed forms are derived for at most {MAX_CLOSED_FORM_DOF} (their size grows like n^5)",
-            model.name, model.nv
-        )));
-    }
     let s = if symbolic {
         PlanarSystem::symbolic(model)
     } else {
@@ -71,6 +65,16 @@ fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError
             NotPlanar::Symbolic(_) => "drop --symbolic for the numeric closed form",
         };
         CliError::new(e.to_string()).hint(hint)
+    })
+    .and_then(|s| {
+        // Planarity first (cheap, and the better reason), then the size of the derivation.
+        if model.nv > MAX_CLOSED_FORM_DOF {
+            return Err(CliError::new(format!(
+                "'{}' has {} coordinates; closed forms are derived for at most {MAX_CLOSED_FORM_DOF} (their size grows like n^5)",
+                model.name, model.nv
+            )));
+        }
+        Ok(s)
     })
 }
 
