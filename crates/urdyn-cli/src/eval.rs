@@ -316,14 +316,7 @@ fn stream_pass(
 
 /// The first non-finite number of a result, as an error naming the state and quantity.
 fn finite(index: usize, key: &str, values: &[f64]) -> Result<(), CliError> {
-    match values.iter().position(|x| !x.is_finite()) {
-        None => Ok(()),
-        Some(i) => Err(CliError::new(format!(
-            "state {index}: '{key}'[{i}] is not finite ({}): the inputs overflow double precision",
-            values[i]
-        ))
-        .hint("reduce the magnitudes of q, qd, qdd, tau or gravity")),
-    }
+    crate::dynamics::ensure_finite(&format!("state {index}: '{key}'"), values)
 }
 
 /// Evaluates one state into its JSON object.
