@@ -17,7 +17,8 @@ pub enum MimicArg {
 /// Options shared by every command that loads a URDF.
 #[derive(Args, Debug, Clone)]
 pub struct ModelArgs {
-    /// The URDF file.
+    /// The URDF file: a regular file of at most 64 MiB (4 Mi XML nodes, 256 levels of
+    /// nesting, 1024 attributes per element), UTF-8, UTF-16 with a byte-order mark, or Latin-1.
     pub urdf: PathBuf,
     /// Gravity in the world frame, m/s² [default: 0,0,-9.81].
     #[arg(long, value_name = "GX,GY,GZ", allow_hyphen_values = true)]

@@ -11,7 +11,7 @@ use urdyn_cli::{bench, check, closed_form, draw, dynamics, eval, inspect, simula
     name = "urdyn",
     version,
     about,
-    after_help = "Run `urdyn <command> --help` for the options and examples of each command."
+    after_help = "Run `urdyn <command> --help` for the options and examples of each command.\n\nLimits: URDF files up to 64 MiB (4 Mi XML nodes, 256 levels, 1024 attributes per element),\nregular files only; dynamics, eval, simulate, bench and compare form nv x nv matrices and take\nnv <= 5000 (fk, jacobian and draw have no such limit); derive and compare at most 24\ncoordinates. Errors: one line and a hint, exit status 2 (1 for a failed compare or check)."
 )]
 struct Cli {
     #[command(subcommand)]
