@@ -110,19 +110,11 @@ fn fmt_vec(v: &Vector3<f64>) -> String {
     format!("{} {} {}", c(v.x), c(v.y), c(v.z))
 }
 
-fn order_axis(k: usize) -> Vector3<f64> {
-    let mut e = Vector3::zeros();
-    e[k] = 1.0;
-    e
-}
-
 /// The world axis `±e_k` within `tol` of `v` (unit), if any.
 fn snap_to_world_axis(v: &Vector3<f64>, tol: f64) -> Option<(usize, f64)> {
     (0..3).find_map(|k| {
         let s = v[k].signum();
-        let mut e = Vector3::zeros();
-        e[k] = s;
-        ((v - e).norm() <= tol).then_some((k, s))
+        ((v - Vector3::ith(k, s)).norm() <= tol).then_some((k, s))
     })
 }
 
@@ -202,7 +194,7 @@ impl MotionPlane {
                                 let k = (0..3)
                                     .min_by(|&x, &y| a[x].abs().total_cmp(&a[y].abs()))
                                     .unwrap_or(0);
-                                a.cross(&order_axis(k)).normalize()
+                                a.cross(&Vector3::ith(k, 1.0)).normalize()
                             }
                         }
                     };
@@ -241,35 +233,25 @@ impl MotionPlane {
                 deviation = deviation.max(angle);
             }
         }
-        // The plane frame.
-        let (axes, axis_names, normal) = match snap_to_world_axis(&normal, PLANARITY_TOLERANCE) {
-            Some((k, _)) => {
-                const NAMES: [&str; 3] = ["x", "y", "z"];
-                let (i, j) = match k {
-                    0 => (1, 2),
-                    1 => (0, 2),
-                    _ => (0, 1),
-                };
-                let (mut e1, mut e2) = (Vector3::zeros(), Vector3::zeros());
-                e1[i] = 1.0;
-                e2[j] = 1.0;
-                ([e1, e2], [NAMES[i], NAMES[j]], e1.cross(&e2))
-            }
-            None => {
-                let mut idx = [0usize, 1, 2];
-                idx.sort_by(|&a, &b| normal[a].abs().total_cmp(&normal[b].abs()));
-                let (i, j) = (idx[0].min(idx[1]), idx[0].max(idx[1]));
-                let proj = |k: usize| {
-                    let mut e = Vector3::zeros();
-                    e[k] = 1.0;
-                    e - normal * normal[k]
-                };
-                let e1 = proj(i).normalize();
-                let p2 = proj(j);
-                let e2 = (p2 - e1 * e1.dot(&p2)).normalize();
-                ([e1, e2], ["u", "w"], e1.cross(&e2))
-            }
+        // The plane frame: the two world axes least aligned with the normal, projected into the
+        // plane and orthonormalised in index order. A normal within tolerance of a world axis
+        // is made exact first, so those axes are the other two world axes themselves.
+        let snapped = snap_to_world_axis(&normal, PLANARITY_TOLERANCE);
+        let normal = snapped.map_or(normal, |(k, s)| Vector3::ith(k, s));
+        let mut idx = [0usize, 1, 2];
+        idx.sort_by(|&a, &b| normal[a].abs().total_cmp(&normal[b].abs()));
+        let (i, j) = (idx[0].min(idx[1]), idx[0].max(idx[1]));
+        let proj = |k: usize| Vector3::ith(k, 1.0) - normal * normal[k];
+        let e1 = proj(i).normalize();
+        let p2 = proj(j);
+        let e2 = (p2 - e1 * e1.dot(&p2)).normalize();
+        const NAMES: [&str; 3] = ["x", "y", "z"];
+        let axis_names = if snapped.is_some() {
+            [NAMES[i], NAMES[j]]
+        } else {
+            ["u", "w"]
         };
+        let (axes, normal) = ([e1, e2], e1.cross(&e2));
         Ok(MotionPlane {
             normal,
             axes,

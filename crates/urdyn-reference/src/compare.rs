@@ -66,24 +66,29 @@ impl Acc {
     }
 }
 
-/// The map from urdyn's velocity `v` to the closed form's coordinate rates `q̇ = S(q) v`:
-/// identity but for URDF planar joints, whose `v` is in the child frame
-/// (`[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`).
-fn velocity_map(model: &Model, q: &[f64]) -> DMatrix<f64> {
+/// The map from urdyn's velocity `v` to the closed form's coordinate rates `q̇ = S(q) v`, and
+/// its time derivative `Ṡ` along `v`: identity (and zero) but for URDF planar joints, whose
+/// `v` is in the child frame (`[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`).
+fn velocity_map(model: &Model, q: &[f64], v: &[f64]) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = model.nv;
-    let mut s = DMatrix::identity(n, n);
+    let (mut s, mut sdot) = (DMatrix::identity(n, n), DMatrix::zeros(n, n));
     for b in 1..model.nbodies() {
         let j = &model.joints[b];
         if j.kind == JointKind::Planar {
             let (i, iq) = (j.idx_v, j.idx_q);
             let (sn, cs) = q[iq + 2].sin_cos();
+            let w = v[i + 2];
             s[(i, i)] = cs;
             s[(i, i + 1)] = -sn;
             s[(i + 1, i)] = sn;
             s[(i + 1, i + 1)] = cs;
+            sdot[(i, i)] = -sn * w;
+            sdot[(i, i + 1)] = -cs * w;
+            sdot[(i + 1, i)] = cs * w;
+            sdot[(i + 1, i + 1)] = -sn * w;
         }
     }
-    s
+    (s, sdot)
 }
 
 /// Evaluates `closed` (derived from `model`) and the recursive algorithms at `states` seeded
@@ -140,8 +145,7 @@ pub fn compare(
         }
         let mut draw = || -> Vec<f64> { (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect() };
         let (v, vdot, tau_in) = (draw(), draw(), draw());
-        let s = velocity_map(model, &q);
-        let sdot = velocity_map_derivative(model, &q, &v);
+        let (s, sdot) = velocity_map(model, &q, &v);
         let sdot_v = &sdot * DVector::from_column_slice(&v);
         let qd: Vec<f64> = (&s * DVector::from_column_slice(&v))
             .iter()
@@ -239,23 +243,4 @@ pub fn compare(
             })
             .collect(),
     })
-}
-
-/// `Ṡ` of [`velocity_map`] along the velocity `v` (only planar joints contribute).
-fn velocity_map_derivative(model: &Model, q: &[f64], v: &[f64]) -> DMatrix<f64> {
-    let n = model.nv;
-    let mut sd = DMatrix::zeros(n, n);
-    for b in 1..model.nbodies() {
-        let j = &model.joints[b];
-        if j.kind == JointKind::Planar {
-            let (i, iq) = (j.idx_v, j.idx_q);
-            let (sn, cs) = q[iq + 2].sin_cos();
-            let w = v[i + 2];
-            sd[(i, i)] = -sn * w;
-            sd[(i, i + 1)] = -cs * w;
-            sd[(i + 1, i)] = cs * w;
-            sd[(i + 1, i + 1)] = -sn * w;
-        }
-    }
-    sd
 }

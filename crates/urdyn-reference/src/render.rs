@@ -47,8 +47,11 @@ impl Symbols {
 /// A parameter value as a reader wants it: at most 12 significant digits, shortest form
 /// (`0.083`, not `0.08300000000000002`).
 pub fn format_value(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{}", if v == 0.0 { 0.0 } else { v });
+    if v == 0.0 {
+        return "0".into();
+    }
+    if !v.is_finite() {
+        return format!("{v}");
     }
     let r: f64 = format!("{v:.11e}").parse().unwrap_or(v);
     format!("{r}")
