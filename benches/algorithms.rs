@@ -24,7 +24,7 @@ fn robots() -> Vec<(String, Model)> {
             ..BuildOptions::default()
         };
         let m = urdyn::model_from_file(&path, &opts).unwrap().model;
-        out.push((m.name.clone(), m));
+        out.push((m.name().to_string(), m));
     }
     out
 }
@@ -33,17 +33,17 @@ fn bench(c: &mut Criterion) {
     for (name, model) in robots() {
         let mut r = SplitMix64(1);
         let q = model.random_configuration(|| r.next_f64());
-        let v: Vec<f64> = (0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect();
-        let a: Vec<f64> = (0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect();
+        let v: Vec<f64> = (0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect();
+        let a: Vec<f64> = (0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect();
         let mut data = Data::new(&model);
         let tau = urdyn::rnea(&model, &mut data, &q, &v, &a)
             .unwrap()
             .as_slice()
             .to_vec();
         let frame = model
-            .link_frame_id(&model.body_names[model.nbodies() - 1])
+            .link_frame_id(&model.body_names()[model.nbodies() - 1])
             .unwrap();
-        let mut g = c.benchmark_group(format!("{name} (nv={})", model.nv));
+        let mut g = c.benchmark_group(format!("{name} (nv={})", model.nv()));
         g.bench_function(BenchmarkId::from_parameter("fk"), |b| {
             b.iter(|| urdyn::body_placements(&model, &mut data, black_box(&q)).unwrap())
         });
@@ -113,8 +113,8 @@ fn bench_batch(c: &mut Criterion) {
     let states: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> = (0..1000)
         .map(|_| {
             let q = model.random_configuration(|| r.next_f64());
-            let v = (0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect();
-            let t = (0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect();
+            let v = (0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect();
+            let t = (0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect();
             (q, v, t)
         })
         .collect();

@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     } else {
         q
     };
-    let qd = vec![0.1; model.nv];
+    let qd = vec![0.1; model.nv()];
     let mut data = Data::new(&model);
     println!("joints (velocity order): {:?}", model.coordinate_names());
     println!("M(q) = {}", urdyn::mass_matrix(&model, &mut data, &q)?);

@@ -12,7 +12,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let model = urdyn::model_from_file(path, &options)?.model;
     let mut data = Data::new(&model);
     let (mut q, mut v) = (vec![0.5, 0.0, 0.0], vec![0.0; 3]);
-    let mut q_next = vec![0.0; model.nq];
+    let mut q_next = vec![0.0; model.nq()];
     let dt = 1e-3;
     for step in 0..=2000 {
         // Gravity compensation on all joints plus PD on joint 1 towards 0.
@@ -21,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .to_vec();
         tau[0] += -20.0 * q[0] - 5.0 * v[0];
         let a = urdyn::forward_dynamics(&model, &mut data, &q, &v, &tau)?.clone();
-        for k in 0..model.nv {
+        for k in 0..model.nv() {
             v[k] += dt * a[k];
         }
         model.integrate(&q, &v, dt, &mut q_next)?;

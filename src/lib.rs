@@ -13,16 +13,16 @@
 //! ```
 //!
 //! The facade re-exports the public API of the workspace crates:
-//! [`urdyn_spatial`] (6-D algebra), [`urdyn_model`] (Model/Data), [`urdyn_urdf`] (import) and
-//! [`urdyn_algorithms`] (FK, Jacobians, RNEA, CRBA, g, C, h, ABA, energies, the motion plane)
+//! [`urdyn_spatial`] (6-D algebra), [`urdyn_model`] (Model, joints), [`urdyn_algorithms`] (Data and the algorithms), [`urdyn_urdf`] (import) and
+//! the algorithms (FK, Jacobians, RNEA, CRBA, g, C, h, ABA, energies, the motion plane)
 //! and, as [`closed_form`], [`urdyn_reference`] (closed forms of planar models).
 //! See the README's conventions table for frames, orders and signs.
 
 pub use urdyn_algorithms::*;
 pub use urdyn_model::{
-    Axis, BuildOptions, Coupling, Data, DynamicsError, Frame, FrameKind, InputError, Joint,
-    JointKind, JointLimits, JointSpec, JointType, LinkSpec, MimicMode, MimicSpec, Model,
-    ModelBuilder, ModelError, PlacementRotation, SplitMix64,
+    Axis, BuildOptions, Coupling, DynamicsError, Frame, FrameKind, InputError, Joint, JointKind,
+    JointLimits, JointModel, JointSpec, JointType, LinkSpec, MimicMap, MimicMode, MimicSpec, Model,
+    ModelBuilder, ModelError, MotionGeometry, Owner, PlacementRotation, SplitMix64, joint,
 };
 /// Closed-form models of planar URDFs: [`PlanarSystem`](closed_form::PlanarSystem),
 /// [`derive`](closed_form::derive), [`compare`](closed_form::compare) and rendering.

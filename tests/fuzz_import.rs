@@ -73,17 +73,17 @@ fn exercise(text: &str) {
             let _ = urdyn::lint(&model);
             let mut data = Data::new(&model);
             let q = model.neutral_configuration();
-            let v = vec![0.3; model.nv];
+            let v = vec![0.3; model.nv()];
             let _ = urdyn::rnea(&model, &mut data, &q, &v, &v);
             let _ = urdyn::mass_matrix(&model, &mut data, &q);
             let _ = urdyn::coriolis_matrix(&model, &mut data, &q, &v);
             let _ = urdyn::forward_dynamics(&model, &mut data, &q, &v, &v);
-            if !model.frames.is_empty() {
+            if !model.frames().is_empty() {
                 let _ = urdyn::frame_jacobian(
                     &model,
                     &mut data,
                     &q,
-                    model.frames.len() - 1,
+                    model.frames().len() - 1,
                     JacobianConvention::Local,
                 );
             }
@@ -114,7 +114,7 @@ fn pathological_documents_are_errors() {
     ] {
         let r = urdyn::model_from_str(text, &BuildOptions::default());
         if let Ok(i) = r {
-            assert!(i.model.nv == 0, "{text:?} loaded as a moving model");
+            assert!(i.model.nv() == 0, "{text:?} loaded as a moving model");
         }
     }
 }

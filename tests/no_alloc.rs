@@ -58,13 +58,13 @@ fn algorithms_do_not_allocate() {
         .model;
         let mut data = Data::new(&model);
         let q = model.random_configuration(|| 0.37);
-        let qd: Vec<f64> = (0..model.nv).map(|k| 0.1 * k as f64 - 0.2).collect();
-        let qdd: Vec<f64> = (0..model.nv).map(|k| 0.3 - 0.05 * k as f64).collect();
-        let mut q_next = vec![0.0; model.nq];
+        let qd: Vec<f64> = (0..model.nv()).map(|k| 0.1 * k as f64 - 0.2).collect();
+        let qdd: Vec<f64> = (0..model.nv()).map(|k| 0.3 - 0.05 * k as f64).collect();
+        let mut q_next = vec![0.0; model.nq()];
         // The frame deepest in the tree (the last link frame), so every column loop runs.
         let frame = model.link_frames().last().map(|(i, _)| i).unwrap();
         assert!(
-            model.frames[frame].body > 1,
+            model.frames()[frame].body > 1,
             "{file}: a frame deep in the tree"
         );
         let plane = urdyn::MotionPlane::of(&model).ok();
@@ -83,7 +83,7 @@ fn algorithms_do_not_allocate() {
                 urdyn::frame_jacobian_from_joint_jacobians(&model, &mut data, frame, conv).unwrap();
             }
             urdyn::body_placements(&model, &mut data, &q).unwrap();
-            urdyn::update_frame_placements(&model, &mut data);
+            urdyn::update_frame_placements(&model, &mut data).unwrap();
             urdyn::frame_placement(&model, &data, frame).unwrap();
             if let Some(plane) = &plane {
                 urdyn::planar_jacobian(&model, &mut data, plane, &q, frame).unwrap();

@@ -48,8 +48,8 @@ fn chain(n: usize, rng: &mut Rng, mass: impl Fn(usize) -> f64) -> urdyn::Model {
 fn check_inverse(model: &urdyn::Model, rng: &mut Rng) -> f64 {
     let mut data = Data::new(model);
     let q = model.random_configuration(|| rng.next_f64());
-    let qd = rng.vector(model.nv, 1.0);
-    let qdd = rng.vector(model.nv, 1.0);
+    let qd = rng.vector(model.nv(), 1.0);
+    let qdd = rng.vector(model.nv(), 1.0);
     let tau = urdyn::rnea(model, &mut data, &q, &qd, &qdd)
         .unwrap()
         .clone();
@@ -75,7 +75,7 @@ fn check_inverse(model: &urdyn::Model, rng: &mut Rng) -> f64 {
 fn a_200_dof_chain_stays_accurate() {
     let mut rng = Rng(11);
     let model = chain(200, &mut rng, |_| 1.0);
-    assert_eq!(model.nv, 200);
+    assert_eq!(model.nv(), 200);
     check_inverse(&model, &mut rng);
 }
 
@@ -120,7 +120,7 @@ fn quaternions_near_unit_are_normalised_and_far_ones_rejected() {
     let mut data = Data::new(&model);
     let mut rng = Rng(14);
     let q = model.random_configuration(|| rng.next_f64());
-    let v = rng.vector(model.nv, 1.0);
+    let v = rng.vector(model.nv(), 1.0);
     let exact = urdyn::rnea(&model, &mut data, &q, &v, &v).unwrap().clone();
     let mut off = q.clone();
     for k in 3..7 {
@@ -202,17 +202,17 @@ fn dynamics_do_not_depend_on_the_base_position() {
     let mut data = Data::new(&model);
     let mut rng = Rng(27);
     let q = model.random_configuration(|| rng.next_f64());
-    let v = rng.vector(model.nv, 1.0);
-    let tau = rng.vector(model.nv, 1.0);
+    let v = rng.vector(model.nv(), 1.0);
+    let tau = rng.vector(model.nv(), 1.0);
     let eval = |data: &mut Data, q: &[f64]| {
         let m = urdyn::mass_matrix(&model, data, q).unwrap().clone();
         let c = urdyn::coriolis_matrix(&model, data, q, &v).unwrap().clone();
-        let h = DMatrix::from_column_slice(model.nv, 1, {
+        let h = DMatrix::from_column_slice(model.nv(), 1, {
             urdyn::nonlinear_effects(&model, data, q, &v)
                 .unwrap()
                 .as_slice()
         });
-        let a = DMatrix::from_column_slice(model.nv, 1, {
+        let a = DMatrix::from_column_slice(model.nv(), 1, {
             urdyn::forward_dynamics(&model, data, q, &v, &tau)
                 .unwrap()
                 .as_slice()
@@ -231,7 +231,7 @@ fn dynamics_do_not_depend_on_the_base_position() {
         }
         // The stored placements are the true world ones.
         urdyn::mass_matrix(&model, &mut data, &far).unwrap();
-        assert!((data.world_x_body[1].translation.x - (q[0] + offset)).abs() < 1e-9);
+        assert!((data.world_x_body()[1].translation.x - (q[0] + offset)).abs() < 1e-9);
     }
 }
 
@@ -292,7 +292,7 @@ fn fixed_base_far_from_the_origin_keeps_m_and_c_exact() {
         ..Default::default()
     };
     let near = urdyn::model_from_str(&text, &options).unwrap().model;
-    let root = near.root_link.clone();
+    let root = near.root_link().to_string();
     let wrap = |joint: &str| {
         text.replacen(
             "</robot>",
@@ -313,7 +313,7 @@ fn fixed_base_far_from_the_origin_keeps_m_and_c_exact() {
     let slid = urdyn::model_from_str(&slid, &options).unwrap().model;
     let mut rng = Rng(31);
     let q = near.random_configuration(|| rng.next_f64());
-    let v = rng.vector(near.nv, 1.0);
+    let v = rng.vector(near.nv(), 1.0);
     let m_and_c = |model: &urdyn::Model, q: &[f64], v: &[f64]| {
         let mut data = Data::new(model);
         let m = urdyn::mass_matrix(model, &mut data, q).unwrap().clone();

@@ -17,10 +17,10 @@ fn messy_but_valid_file_loads_with_a_full_report() {
     )
     .unwrap();
     let m = &import.model;
-    assert_eq!(m.nv, 1);
+    assert_eq!(m.nv(), 1);
     // A missing <inertial> and an explicit zero are told apart.
-    let no = m.frames[m.link_frame_id("no_inertial").unwrap()].inertia;
-    let zero = m.frames[m.link_frame_id("explicit_zero").unwrap()].inertia;
+    let no = m.frames()[m.link_frame_id("no_inertial").unwrap()].inertia;
+    let zero = m.frames()[m.link_frame_id("explicit_zero").unwrap()].inertia;
     assert!(no.is_none());
     assert_eq!(zero.map(|i| i.mass), Some(0.0));
     // The inertial origin's rotation is applied: R I Rᵀ, with principal moments that differ
@@ -36,7 +36,7 @@ fn messy_but_valid_file_loads_with_a_full_report() {
         .unwrap()
         .model;
     let inertia = |name: &str| {
-        r.frames[r.link_frame_id(name).unwrap()]
+        r.frames()[r.link_frame_id(name).unwrap()]
             .inertia
             .unwrap()
             .inertia_about_com()
@@ -99,5 +99,5 @@ fn urdf_1_2_allows_revolute_without_limit() {
     let m = urdyn::model_from_str(text, &BuildOptions::default())
         .unwrap()
         .model;
-    assert_eq!(m.nv, 1);
+    assert_eq!(m.nv(), 1);
 }

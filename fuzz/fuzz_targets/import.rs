@@ -18,18 +18,18 @@ fuzz_target!(|data: &[u8]| {
         let _ = import.report.to_string();
         let _ = urdyn::lint(&import.model);
         let m = &import.model;
-        if m.nv > 200 {
+        if m.nv() > 200 {
             continue;
         }
         let mut d = urdyn::Data::new(m);
         let q = m.neutral_configuration();
-        let v = vec![0.1; m.nv];
+        let v = vec![0.1; m.nv()];
         let _ = urdyn::forward_kinematics(m, &mut d, &q);
         let _ = urdyn::mass_matrix(m, &mut d, &q);
         let _ = urdyn::coriolis_matrix(m, &mut d, &q, &v);
         let _ = urdyn::rnea(m, &mut d, &q, &v, &v);
         let _ = urdyn::forward_dynamics(m, &mut d, &q, &v, &v);
-        for f in 0..m.frames.len() {
+        for f in 0..m.frames().len() {
             let _ = urdyn::frame_jacobian(m, &mut d, &q, f, urdyn::JacobianConvention::World);
         }
         if let Ok(plane) = urdyn::MotionPlane::of(m) {

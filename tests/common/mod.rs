@@ -166,7 +166,7 @@ fn energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
 
 /// Checks every identity of the recursive algorithms at one state.
 pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
-    let nv = model.nv;
+    let nv = model.nv();
     let mut data = Data::new(model);
     let exact = 1e-10;
     let m = urdyn::mass_matrix(model, &mut data, q).unwrap().clone();
@@ -200,7 +200,7 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
         assert!(
             m.clone().cholesky().is_some(),
             "M of '{}' not positive definite at q = {q:?}:\n{m}",
-            model.name
+            model.name()
         );
     }
     let g = col(urdyn::gravity_torques(model, &mut data, q).unwrap());
@@ -238,7 +238,7 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
 
     // Ṁ by central differences along q ⊕ ε qd.
     let eps = 1e-6;
-    let (mut qp, mut qm) = (vec![0.0; model.nq], vec![0.0; model.nq]);
+    let (mut qp, mut qm) = (vec![0.0; model.nq()], vec![0.0; model.nq()]);
     model.integrate(q, qd, eps, &mut qp).unwrap();
     model.integrate(q, qd, -eps, &mut qm).unwrap();
     let mp = urdyn::mass_matrix(model, &mut data, &qp).unwrap().clone();
@@ -249,7 +249,7 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
     assert_close("Mdot = C + Ct", &mdot, &(&c + c.transpose()), 1e-6, 1e-7);
 
     // C = ½ ∂h/∂q̇ where q̇ = v (h is quadratic in q̇, so central differences are exact).
-    let all_vdot = model.joints[1..].iter().all(|j| j.kind.nv() == 1);
+    let all_vdot = model.joints()[1..].iter().all(|j| j.nv() == 1);
     if all_vdot {
         let mut dh = DMatrix::zeros(nv, nv);
         for k in 0..nv {
@@ -269,11 +269,11 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
     // WorldAligned = [ṗ; ω], World = [ṗ − ω × p; ω] (the body point at the world origin),
     // Local = [Rᵀṗ; Rᵀω].
     urdyn::forward_kinematics(model, &mut data, &qp).unwrap();
-    let xp: Vec<Transform> = data.world_x_frame.clone();
+    let xp: Vec<Transform> = data.world_x_frame().to_vec();
     urdyn::forward_kinematics(model, &mut data, &qm).unwrap();
-    let xm: Vec<Transform> = data.world_x_frame.clone();
+    let xm: Vec<Transform> = data.world_x_frame().to_vec();
     urdyn::forward_kinematics(model, &mut data, q).unwrap();
-    let x0: Vec<Transform> = data.world_x_frame.clone();
+    let x0: Vec<Transform> = data.world_x_frame().to_vec();
     for (f, _) in model.link_frames() {
         let dp = (xp[f].translation - xm[f].translation) / (2.0 * eps);
         let dr = (xp[f].rotation - xm[f].rotation) / (2.0 * eps);
@@ -313,7 +313,7 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
                 assert_close(
                     &format!(
                         "{path} {conv:?} (frame {}) qd = d/dt FK",
-                        model.frames[f].name
+                        model.frames()[f].name
                     ),
                     &got,
                     &want,
@@ -361,8 +361,8 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
 pub fn check_model(model: &Model, rng: &mut Rng, states: usize) {
     for _ in 0..states {
         let q = model.random_configuration(|| rng.next_f64());
-        let qd = rng.vector(model.nv, 1.5);
-        let qdd = rng.vector(model.nv, 1.5);
+        let qd = rng.vector(model.nv(), 1.5);
+        let qdd = rng.vector(model.nv(), 1.5);
         check_identities(model, &q, &qd, &qdd);
     }
 }

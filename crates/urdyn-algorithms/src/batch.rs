@@ -1,8 +1,9 @@
 //! Many states at once, in parallel (rayon): each worker thread gets its own [`Data`], so the
 //! per-state work allocates nothing beyond what `f` returns.
 
+use crate::Data;
 use rayon::prelude::*;
-use urdyn_model::{Data, Model};
+use urdyn_model::Model;
 
 /// Evaluates `f(&mut data, i)` for every state index `i` in `0..count` on rayon's current
 /// thread pool and returns the results in index order. The indices are cut into one

@@ -3,21 +3,22 @@
 //! One RNEA pass without velocities: `aᵢ = ⁱX_λ a_λ` from `a₀ = [−g; 0]`, `fᵢ = Iᵢ aᵢ`,
 //! `gᵢ = Sᵢᵀ fᵢ` with forces accumulated towards the root.
 
+use crate::Data;
 use crate::kinematics::place_body_in_parent;
-use crate::rnea::project_forces;
+use crate::rnea::{Generalized, project_forces};
 use nalgebra::DVector;
-use urdyn_model::{Data, InputError, Model};
+use urdyn_model::{InputError, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// The generalized gravity vector `g(q)` (N·m or N, length nv), written to and returned as
-/// `data.gravity`. With it, the torque that holds the robot still at `q` is `τ = g(q)`.
+/// `data.gravity()`. With it, the torque that holds the robot still at `q` is `τ = g(q)`.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
 /// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
 /// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
 /// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
-/// let mut data = urdyn_model::Data::new(&model);
+/// let mut data = urdyn_algorithms::Data::new(&model);
 /// // A 2 kg point mass 1 m along x, gravity −z, joint about +y: g = −m g L.
 /// let g = urdyn_algorithms::gravity_torques(&model, &mut data, &[0.0]).unwrap();
 /// assert!((g[0] + 2.0 * 9.81).abs() < 1e-12);
@@ -27,16 +28,18 @@ pub fn gravity_torques<'d>(
     data: &'d mut Data,
     q: &[f64],
 ) -> Result<&'d DVector<f64>, InputError> {
+    data.check_model(model)?;
     model.check_configuration(q)?;
-    data.world_x_body[0] = Transform::identity();
-    data.a[0] = Motion::new(-model.gravity, nalgebra::Vector3::zeros());
-    for i in 1..model.nbodies() {
-        let x = place_body_in_parent(model, data, i, q);
-        let a = x.inv_act_motion(&data.a[model.parents[i]]);
-        data.a[i] = a;
-        data.f[i] = model.inertias[i].apply(&a);
-    }
-    project_forces(model, data);
-    data.gravity.copy_from(&data.tau);
+    crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
+        data.world_x_body[0] = Transform::identity();
+        data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
+        for i in 1..model.nbodies() {
+            let x = place_body_in_parent(model, data, i, q);
+            let a = x.inv_act_motion(&data.a[model.parents()[i]]);
+            data.a[i] = a;
+            data.f[i] = model.inertias()[i].apply(&a);
+        }
+        project_forces(model, data, Generalized::Gravity);
+    });
     Ok(&data.gravity)
 }

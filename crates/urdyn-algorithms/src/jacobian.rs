@@ -10,10 +10,11 @@
 //! | `Local` | the frame origin | the frame's own |
 //! | `WorldAligned` | the frame origin | world |
 
-use crate::kinematics::{place_body_in_world, update_frame_placements, world_placement};
+use crate::Data;
+use crate::kinematics::{frame_placements_core, place_body_in_world, world_placement};
 use crate::plane::MotionPlane;
 use nalgebra::{Matrix3xX, Matrix6xX};
-use urdyn_model::{Data, InputError, Model};
+use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// The frame in which a Jacobian is expressed (see the module documentation).
@@ -44,27 +45,43 @@ impl JacobianConvention {
     }
 }
 
-/// Adds `scale · m` (as `[v; ω]`) to column `col` of the 6 × nv Jacobian `j`.
+/// Writes `m` (as `[v; ω]`) to column `col` of a zeroed 6-row Jacobian (added to the zeros,
+/// so that an exact zero is always `+0`).
 #[inline(always)]
-fn add_column(j: &mut Matrix6xX<f64>, col: usize, m: &Motion, scale: f64) {
+fn set_column(j: &mut Matrix6xX<f64>, col: usize, m: &Motion) {
     let c = &mut j.as_mut_slice()[6 * col..6 * col + 6];
-    c[0] += scale * m.linear.x;
-    c[1] += scale * m.linear.y;
-    c[2] += scale * m.linear.z;
-    c[3] += scale * m.angular.x;
-    c[4] += scale * m.angular.y;
-    c[5] += scale * m.angular.z;
+    c[0] += m.linear.x;
+    c[1] += m.linear.y;
+    c[2] += m.linear.z;
+    c[3] += m.angular.x;
+    c[4] += m.angular.y;
+    c[5] += m.angular.z;
 }
 
-/// Writes the world-frame motion subspace of body `i`'s joint into `data.joint_axes_world`
-/// (the body must be placed).
-#[inline]
-pub(crate) fn set_joint_axes_world(model: &Model, data: &mut Data, i: usize, oxi: &Transform) {
-    let joint = &model.joints[i];
-    for k in 0..joint.kind.nv() {
-        let s = joint.kind.column_in(k, oxi);
-        data.joint_axes_world
-            .set_column(joint.idx_tree_v + k, &s.to_vector());
+/// The Jacobian a tree-coordinate pass writes into: `data.jacobian()` itself, or for mimic
+/// models the tree Jacobian reduced afterwards by [`finish_jacobian`].
+fn tree_jacobian<'a>(
+    model: &Model,
+    jacobian: &'a mut Matrix6xX<f64>,
+    tree: &'a mut Matrix6xX<f64>,
+) -> &'a mut Matrix6xX<f64> {
+    let out = if model.mimic().is_identity() {
+        jacobian
+    } else {
+        tree
+    };
+    out.as_mut_slice().fill(0.0);
+    out
+}
+
+/// `J = J_tree G` for mimic models.
+fn finish_jacobian(model: &Model, data: &mut Data) {
+    if !model.mimic().is_identity() {
+        model.mimic().reduce_columns(
+            6,
+            data.tree_out.jacobian.as_slice(),
+            data.jacobian.as_mut_slice(),
+        );
     }
 }
 
@@ -78,7 +95,7 @@ pub(crate) fn set_joint_axes_world(model: &Model, data: &mut Data, i: usize, oxi
 /// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
 /// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
 /// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
-/// let mut data = urdyn_model::Data::new(&model);
+/// let mut data = urdyn_algorithms::Data::new(&model);
 /// use urdyn_algorithms::{compute_joint_jacobians, frame_jacobian_from_joint_jacobians, JacobianConvention};
 /// compute_joint_jacobians(&model, &mut data, &[0.0]).unwrap();
 /// let f = model.frame_id("b").unwrap();
@@ -90,52 +107,68 @@ pub fn compute_joint_jacobians(
     data: &mut Data,
     q: &[f64],
 ) -> Result<(), InputError> {
+    data.check_model(model)?;
     model.check_configuration(q)?;
-    data.world_x_body[0] = Transform::identity();
-    for i in 1..model.nbodies() {
-        let oxi = place_body_in_world(model, data, i, q);
-        set_joint_axes_world(model, data, i, &oxi);
-    }
-    update_frame_placements(model, data);
+    crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
+        data.world_x_body[0] = Transform::identity();
+        for i in 1..model.nbodies() {
+            let oxi = place_body_in_world(model, data, i, q);
+            let joint = &model.joints()[i];
+            for k in 0..joint.nv() {
+                let s = joint.kind().column_in(k, &oxi);
+                data.joint_axes_world
+                    .set_column(joint.idx_v_tree() + k, &s.to_vector());
+            }
+        }
+    });
+    frame_placements_core(model, data);
+    data.joint_jacobians_ready = true;
     Ok(())
 }
 
 /// The Jacobian of frame `frame` in `convention`, from the joint Jacobians and frame
 /// placements already in `data` (call [`compute_joint_jacobians`] first). Writes and returns
-/// `data.jacobian` (6 × nv). A mimic joint adds `multiplier ×` its column to its master's.
+/// `data.jacobian()` (6 × nv). Mimic joints enter through the map `J = J_tree G`.
 pub fn frame_jacobian_from_joint_jacobians<'d>(
     model: &Model,
     data: &'d mut Data,
     frame: usize,
     convention: JacobianConvention,
 ) -> Result<&'d Matrix6xX<f64>, InputError> {
+    data.check_model(model)?;
     let fr = model
-        .frames
+        .frames()
         .get(frame)
         .ok_or(InputError::FrameIndex(frame))?;
-    data.jacobian.as_mut_slice().fill(0.0);
+    if !data.joint_jacobians_ready {
+        return Err(InputError::Data(
+            "no joint Jacobians in this Data yet: call compute_joint_jacobians first".into(),
+        ));
+    }
     let oxf = data.world_x_frame[frame];
+    let Data {
+        jacobian,
+        tree_out,
+        joint_axes_world,
+        ..
+    } = data;
+    let out = tree_jacobian(model, jacobian, &mut tree_out.jacobian);
     let mut b = fr.body;
     while b != 0 {
-        let joint = &model.joints[b];
-        let k_mult = joint.coupling().multiplier;
-        for k in 0..joint.kind.nv() {
-            let col = Motion::from_vector(
-                &data
-                    .joint_axes_world
-                    .column(joint.idx_tree_v + k)
-                    .into_owned(),
-            );
-            let c = convention.express(&col, &oxf);
-            add_column(&mut data.jacobian, joint.idx_v + k, &c, k_mult);
+        let joint = &model.joints()[b];
+        for k in 0..joint.nv() {
+            let t = joint.idx_v_tree() + k;
+            let col = Motion::from_vector(&joint_axes_world.column(t).into_owned());
+            set_column(out, t, &convention.express(&col, &oxf));
         }
-        b = model.parents[b];
+        b = model.parents()[b];
     }
+    finish_jacobian(model, data);
     Ok(&data.jacobian)
 }
 
 /// The Jacobian of frame `frame` in `convention` at configuration `q` (length nq), written
-/// to and returned as `data.jacobian`. Places only the bodies that support the frame (their
+/// to and returned as `data.jacobian()`. Places only the bodies that support the frame (their
 /// `data.world_x_body`; the other placements in `data` are left as they were) and this
 /// frame. To get the Jacobians of many frames at one `q`, call [`compute_joint_jacobians`]
 /// once and then [`frame_jacobian_from_joint_jacobians`] per frame.
@@ -146,7 +179,7 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
 /// # <origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint></robot>"#;
 /// use urdyn_algorithms::{frame_jacobian, JacobianConvention};
 /// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
-/// let mut data = urdyn_model::Data::new(&model);
+/// let mut data = urdyn_algorithms::Data::new(&model);
 /// let f = model.frame_id("b").unwrap();
 /// let j = frame_jacobian(&model, &mut data, &[0.0], f, JacobianConvention::World).unwrap();
 /// // Rotation about z through p = (1, 0, 0): the body point at the world origin moves at
@@ -161,24 +194,39 @@ pub fn frame_jacobian<'d>(
     frame: usize,
     convention: JacobianConvention,
 ) -> Result<&'d Matrix6xX<f64>, InputError> {
-    let fr = model
-        .frames
-        .get(frame)
-        .ok_or(InputError::FrameIndex(frame))?;
+    data.check_model(model)?;
+    if frame >= model.frames().len() {
+        return Err(InputError::FrameIndex(frame));
+    }
     model.check_configuration(q)?;
+    crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
+        support_jacobian(model, data, q, frame, convention)
+    });
+    finish_jacobian(model, data);
+    Ok(&data.jacobian)
+}
+
+/// [`frame_jacobian`] on tree coordinates, into the tree Jacobian.
+fn support_jacobian(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    frame: usize,
+    convention: JacobianConvention,
+) {
+    let fr = &model.frames()[frame];
     // Place only the bodies that support the frame, root first.
     data.body_scratch.clear();
     let mut b = fr.body;
     while b != 0 {
         data.body_scratch.push(b);
-        b = model.parents[b];
+        b = model.parents()[b];
     }
     // A support path is a chain: each body's parent is the one placed just before it, so the
     // running placement stays in registers instead of a store and reload per body.
     let mut world = Transform::identity();
-    let mut buf = [0.0; 7];
     for &body in data.body_scratch.iter().rev() {
-        let qi = model.joints[body].joint_q(q, &mut buf);
+        let qi = model.joints()[body].q_of(q);
         let w = world_placement(model, body, qi, &world);
         data.world_x_body[body] = w;
         world = w;
@@ -191,28 +239,22 @@ pub fn frame_jacobian<'d>(
     let Data {
         world_x_body,
         jacobian,
+        tree_out,
+        body_scratch,
         ..
     } = data;
-    jacobian.as_mut_slice().fill(0.0);
-    // Only the joints that support the frame contribute.
-    for &b in &data.body_scratch {
-        let joint = &model.joints[b];
-        let k_mult = joint.coupling().multiplier;
-        for k in 0..joint.kind.nv() {
-            let col = joint.kind.column_in(k, &world_x_body[b]);
-            add_column(
-                jacobian,
-                joint.idx_v + k,
-                &convention.express(&col, &oxf),
-                k_mult,
-            );
+    let out = tree_jacobian(model, jacobian, &mut tree_out.jacobian);
+    for &b in body_scratch.iter() {
+        let joint = &model.joints()[b];
+        for k in 0..joint.nv() {
+            let col = joint.kind().column_in(k, &world_x_body[b]);
+            set_column(out, joint.idx_v_tree() + k, &convention.express(&col, &oxf));
         }
     }
-    Ok(&data.jacobian)
 }
 
 /// The planar task Jacobian `[ȧ, ḃ, φ̇] = J q̇` of frame `frame` for a planar model moving in
-/// `plane` (from [`MotionPlane::of`]), written to and returned as `data.planar_jacobian`
+/// `plane` (from [`MotionPlane::of`]), written to and returned as `data.planar_jacobian()`
 /// (3 × nv, no allocation): rows are the velocity of the frame origin along the
 /// plane axes `e₁`, `e₂` (m/s) and the angular velocity about the plane normal `n` (rad/s),
 /// i.e. `e₁ᵀ`, `e₂ᵀ` times the linear rows and `nᵀ` times the angular rows of the
@@ -225,7 +267,7 @@ pub fn frame_jacobian<'d>(
 /// # <joint name="t" type="fixed"><parent link="b"/><child link="tip"/><origin xyz="1 0 0"/></joint></robot>"#;
 /// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
 /// let plane = urdyn_algorithms::MotionPlane::of(&model).unwrap(); // the (x, y)-plane
-/// let mut data = urdyn_model::Data::new(&model);
+/// let mut data = urdyn_algorithms::Data::new(&model);
 /// let tip = model.frame_id("tip").unwrap();
 /// let j = urdyn_algorithms::planar_jacobian(&model, &mut data, &plane, &[0.0], tip).unwrap();
 /// assert_eq!((j[(0, 0)], j[(1, 0)], j[(2, 0)]), (0.0, 1.0, 1.0)); // [ẋ, ẏ, φ̇] per q̇
@@ -237,7 +279,8 @@ pub fn planar_jacobian<'d>(
     q: &[f64],
     frame: usize,
 ) -> Result<&'d Matrix3xX<f64>, InputError> {
-    if frame >= model.frames.len() {
+    data.check_model(model)?;
+    if frame >= model.frames().len() {
         return Err(InputError::FrameIndex(frame));
     }
     if plane.neutral.len() != model.nbodies() {
@@ -251,7 +294,7 @@ pub fn planar_jacobian<'d>(
     let [e1, e2] = &plane.axes;
     let n = &plane.normal;
     let out = &mut data.planar_jacobian;
-    for c in 0..model.nv {
+    for c in 0..model.nv() {
         out[(0, c)] = e1.x * j[(0, c)] + e1.y * j[(1, c)] + e1.z * j[(2, c)];
         out[(1, c)] = e2.x * j[(0, c)] + e2.y * j[(1, c)] + e2.z * j[(2, c)];
         out[(2, c)] = n.x * j[(3, c)] + n.y * j[(4, c)] + n.z * j[(5, c)];

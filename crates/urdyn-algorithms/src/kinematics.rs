@@ -1,7 +1,8 @@
 //! Forward kinematics: `ᵖX_i = ᵖX_J · X_J(qᵢ)`, `⁰X_i = ⁰X_λ(i) · ᵖX_i`, `⁰X_f = ⁰X_b · ᵇX_f`.
 
+use crate::Data;
 use nalgebra::Vector3;
-use urdyn_model::{Data, InputError, Model};
+use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{Motion, Transform};
 
 /// Places body `i` in its parent and in the world (`parent_x_body[i]`, `world_x_body[i]`)
@@ -15,10 +16,9 @@ pub(crate) fn place_body(
     i: usize,
     q: &[f64],
 ) -> (Transform, Transform) {
-    let joint = &model.joints[i];
-    let mut buf = [0.0; 7];
-    let qi = joint.joint_q(q, &mut buf);
-    let p = model.parents[i];
+    let joint = &model.joints()[i];
+    let qi = joint.q_of(q);
+    let p = model.parents()[i];
     let (local, world) = if p == 0 {
         // Body 0 is the world: ⁰X_i = ᵖX_i.
         let x = joint.place_in_parent(qi);
@@ -40,8 +40,8 @@ pub(crate) fn world_placement(
     qi: &[f64],
     world_x_parent: &Transform,
 ) -> Transform {
-    let joint = &model.joints[i];
-    if model.parents[i] == 0 {
+    let joint = &model.joints()[i];
+    if model.parents()[i] == 0 {
         joint.place_in_parent(qi)
     } else {
         joint.place_in_world(qi, world_x_parent)
@@ -57,9 +57,8 @@ pub(crate) fn place_body_in_world(
     i: usize,
     q: &[f64],
 ) -> Transform {
-    let mut buf = [0.0; 7];
-    let qi = model.joints[i].joint_q(q, &mut buf);
-    let world = world_placement(model, i, qi, &data.world_x_body[model.parents[i]]);
+    let qi = model.joints()[i].q_of(q);
+    let world = world_placement(model, i, qi, &data.world_x_body[model.parents()[i]]);
     data.world_x_body[i] = world;
     world
 }
@@ -73,9 +72,8 @@ pub(crate) fn place_body_in_parent(
     i: usize,
     q: &[f64],
 ) -> Transform {
-    let joint = &model.joints[i];
-    let mut buf = [0.0; 7];
-    let local = joint.place_in_parent(joint.joint_q(q, &mut buf));
+    let joint = &model.joints()[i];
+    let local = joint.place_in_parent(joint.q_of(q));
     data.parent_x_body[i] = local;
     local
 }
@@ -90,10 +88,9 @@ pub(crate) fn move_body(
     parent_x_body: &Transform,
     qd: &[f64],
 ) -> (Motion, Motion) {
-    let joint = &model.joints[i];
-    let mut vb = [0.0; 6];
-    let vj = joint.kind.motion(joint.joint_v(qd, &mut vb));
-    let v = parent_x_body.inv_act_motion(&data.v[model.parents[i]]) + vj;
+    let joint = &model.joints()[i];
+    let vj = joint.kind().motion(joint.v_of(qd));
+    let v = parent_x_body.inv_act_motion(&data.v[model.parents()[i]]) + vj;
     data.v[i] = v;
     (v, vj)
 }
@@ -120,7 +117,7 @@ pub(crate) fn centre_on_base(
     if i == 1 {
         *origin = oxi.translation;
     }
-    if model.parents[i] == 0 {
+    if model.parents()[i] == 0 {
         oxi.translation -= *origin;
         data.world_x_body[i] = *oxi;
     }
@@ -144,29 +141,37 @@ pub(crate) fn restore_world_origin(model: &Model, data: &mut Data, origin: &Vect
 /// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/>
 /// # <origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint></robot>"#;
 /// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
-/// let mut data = urdyn_model::Data::new(&model);
+/// let mut data = urdyn_algorithms::Data::new(&model);
 /// urdyn_algorithms::forward_kinematics(&model, &mut data, &[0.5]).unwrap();
 /// let f = model.frame_id("b").unwrap();
-/// assert_eq!(data.world_x_frame[f].translation.x, 1.0);
+/// assert_eq!(data.world_x_frame()[f].translation.x, 1.0);
 /// ```
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
     body_placements(model, data, q)?;
-    update_frame_placements(model, data);
+    frame_placements_core(model, data);
     Ok(())
 }
 
 /// Places every body only (`data.world_x_body`), not the frames: the cheaper part of
 /// [`forward_kinematics`] for inner loops.
 pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
+    data.check_model(model)?;
     model.check_configuration(q)?;
+    crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
+        placements_core(model, data, q)
+    });
+    Ok(())
+}
+
+/// [`body_placements`] on tree coordinates.
+pub(crate) fn placements_core(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
     // Along a chain (parent = previous body) the parent's placement is taken from registers
     // rather than reloaded from the store just made.
     let mut prev = Transform::identity();
-    let mut buf = [0.0; 7];
     for i in 1..model.nbodies() {
-        let p = model.parents[i];
-        let qi = model.joints[i].joint_q(q, &mut buf);
+        let p = model.parents()[i];
+        let qi = model.joints()[i].q_of(q);
         // By value: a reference would pin `prev` to memory (store, then reload).
         let world_x_parent = if p + 1 == i {
             prev
@@ -177,20 +182,26 @@ pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), 
         data.world_x_body[i] = world;
         prev = world;
     }
-    Ok(())
 }
 
 /// `⁰X_f = ⁰X_b · ᵇX_f` for every frame, from the body placements already in `data`.
-pub fn update_frame_placements(model: &Model, data: &mut Data) {
-    for (f, frame) in model.frames.iter().enumerate() {
+pub fn update_frame_placements(model: &Model, data: &mut Data) -> Result<(), InputError> {
+    data.check_model(model)?;
+    frame_placements_core(model, data);
+    Ok(())
+}
+
+pub(crate) fn frame_placements_core(model: &Model, data: &mut Data) {
+    for (f, frame) in model.frames().iter().enumerate() {
         data.world_x_frame[f] = data.world_x_body[frame.body] * frame.placement;
     }
 }
 
 /// Placement of frame `frame` in the world from the body placements already in `data`.
 pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<Transform, InputError> {
+    data.check_model(model)?;
     let fr = model
-        .frames
+        .frames()
         .get(frame)
         .ok_or(InputError::FrameIndex(frame))?;
     Ok(data.world_x_body[fr.body] * fr.placement)

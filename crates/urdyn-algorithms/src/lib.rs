@@ -1,8 +1,11 @@
 //! Recursive rigid-body algorithms over a [`Model`]'s topologically ordered parent array.
 //!
 //! Every algorithm has the form `algo(&model, &mut data, q, …) -> Result<&Output, _>`: it
-//! checks its inputs (lengths, finiteness; a typed [`InputError`] otherwise), writes its
-//! results into the preallocated [`Data`] and allocates nothing.
+//! checks its inputs (the `Data` made for this model, lengths, finiteness; a typed
+//! [`InputError`] otherwise), writes its results into the preallocated [`Data`] and allocates
+//! nothing. The recursions run on tree coordinates; mimic joints enter only through the map
+//! of `tree.rs` (`q_tree = G q + q₀` in, `Gᵀ` out). No algorithm matches on joint kinds: each
+//! kind's placement, `S`, bias and ABA step come from its `JointModel` implementation.
 //!
 //! | file | quantity |
 //! |---|---|
@@ -22,16 +25,19 @@ pub mod aba;
 pub mod batch;
 pub mod coriolis;
 pub mod crba;
+mod data;
 pub mod energy;
 pub mod gravity;
 pub mod jacobian;
 pub mod kinematics;
 pub mod plane;
 pub mod rnea;
+mod tree;
 
 pub use aba::{aba, forward_dynamics};
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
+pub use data::Data;
 pub use energy::{kinetic_energy, potential_energy};
 pub use gravity::gravity_torques;
 pub use jacobian::{
@@ -43,4 +49,4 @@ pub use kinematics::{
 };
 pub use plane::{MotionPlane, NotPlanarError, PLANARITY_TOLERANCE};
 pub use rnea::{nonlinear_effects, rnea};
-pub use urdyn_model::{Data, DynamicsError, InputError, Model};
+pub use urdyn_model::{DynamicsError, InputError, Model};

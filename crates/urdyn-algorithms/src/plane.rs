@@ -32,7 +32,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
-use urdyn_model::{JointKind, Model};
+use urdyn_model::{JointModel, Model, MotionGeometry};
 use urdyn_spatial::Transform;
 
 /// Largest angle (rad) by which a joint axis may deviate from parallel (revolute, planar) or
@@ -47,6 +47,16 @@ pub enum NotPlanarError {
     Floating {
         /// The floating joint.
         joint: String,
+    },
+    /// A helical joint with non-zero pitch: it translates along its rotation axis.
+    #[error(
+        "joint '{joint}' is helical (pitch {pitch} m/rad): it translates along its rotation axis, out of every plane it turns in"
+    )]
+    Screw {
+        /// The helical joint.
+        joint: String,
+        /// Its pitch, m/rad.
+        pitch: f64,
     },
     /// A revolute axis (or a planar joint's normal) is not parallel to the plane normal.
     #[error(
@@ -129,32 +139,38 @@ impl MotionPlane {
     /// (x, z)-plane.
     pub fn of(model: &Model) -> Result<MotionPlane, NotPlanarError> {
         let nb = model.nbodies();
-        let q0 = model.neutral_configuration();
+        let q0 = model.tree_configuration(&model.neutral_configuration());
         let mut neutral = vec![Transform::identity(); nb];
-        let mut buf = [0.0; 7];
-        // World directions at q0 of each joint's axis (revolute, prismatic) or normal (planar).
+        // Each joint's axis (revolute, prismatic) or normal (planar), joint frame, and whether
+        // it turns.
+        let mut local = vec![(Vector3::z(), true); nb];
         for b in 1..nb {
-            let j = &model.joints[b];
-            if j.kind == JointKind::Floating {
-                return Err(NotPlanarError::Floating {
-                    joint: j.name.clone(),
-                });
-            }
-            let qj = j.joint_q(&q0, &mut buf);
-            neutral[b] = neutral[model.parents[b]] * j.place_in_parent(qj);
+            let j = &model.joints()[b];
+            local[b] = match j.kind().geometry() {
+                MotionGeometry::Free => {
+                    return Err(NotPlanarError::Floating {
+                        joint: j.name().to_string(),
+                    });
+                }
+                MotionGeometry::Screw { pitch, .. } if pitch != 0.0 => {
+                    return Err(NotPlanarError::Screw {
+                        joint: j.name().to_string(),
+                        pitch,
+                    });
+                }
+                MotionGeometry::Screw { axis, .. } | MotionGeometry::Rotation(axis) => (axis, true),
+                MotionGeometry::Plane { normal, .. } => (normal, true),
+                MotionGeometry::Translation(axis) => (axis, false),
+            };
+            neutral[b] = neutral[model.parents()[b]] * j.place_in_parent(j.q_of(&q0));
         }
-        let dir = |b: usize| -> Vector3<f64> {
-            let r = &neutral[b].rotation;
-            match model.joints[b].kind {
-                JointKind::Revolute(a) | JointKind::Prismatic(a) => r * a.vector(),
-                _ => r.column(2).into_owned(),
-            }
-        };
-        let turns = |b: usize| !matches!(model.joints[b].kind, JointKind::Prismatic(_));
+        // World directions at q0.
+        let dir = |b: usize| -> Vector3<f64> { neutral[b].rotation * local[b].0 };
+        let turns = |b: usize| local[b].1;
         let sliders: Vec<usize> = (1..nb).filter(|&b| !turns(b)).collect();
         // The normal and what set it.
         let (normal, by) = if let Some(b) = (1..nb).find(|&b| turns(b)) {
-            (dir(b), format!("joint '{}'", model.joints[b].name))
+            (dir(b), format!("joint '{}'", model.joints()[b].name()))
         } else {
             let first = sliders.first().map(|&b| dir(b));
             let second = first.and_then(|a| {
@@ -168,11 +184,12 @@ impl MotionPlane {
                     c.normalize(),
                     format!(
                         "the prismatic joints '{}' and '{}'",
-                        model.joints[sliders[0]].name, model.joints[b].name
+                        model.joints()[sliders[0]].name(),
+                        model.joints()[b].name()
                     ),
                 ),
                 _ => {
-                    let g = model.gravity;
+                    let g = *model.gravity();
                     let perp_all = |e: &Vector3<f64>| {
                         first.is_none_or(|a| a.dot(e).abs() <= PLANARITY_TOLERANCE)
                     };
@@ -204,14 +221,14 @@ impl MotionPlane {
         };
         let mut deviation: f64 = 0.0;
         for b in 1..nb {
-            let j = &model.joints[b];
+            let j = &model.joints()[b];
             let a = dir(b);
             if turns(b) {
                 let angle = a.cross(&normal).norm().min(1.0).asin();
                 if angle > PLANARITY_TOLERANCE {
                     return Err(NotPlanarError::AxisNotParallel {
-                        joint: j.name.clone(),
-                        kind: j.kind.type_name(),
+                        joint: j.name().to_string(),
+                        kind: j.kind().type_name(),
                         axis: fmt_vec(&a),
                         normal: fmt_vec(&normal),
                         by: by.clone(),
@@ -223,7 +240,7 @@ impl MotionPlane {
                 let angle = a.dot(&normal).abs().min(1.0).asin();
                 if angle > PLANARITY_TOLERANCE {
                     return Err(NotPlanarError::PrismaticOutOfPlane {
-                        joint: j.name.clone(),
+                        joint: j.name().to_string(),
                         axis: fmt_vec(&a),
                         normal: fmt_vec(&normal),
                         by: by.clone(),

@@ -49,8 +49,8 @@ fn states(model: &Model, seed: u64) -> States {
     };
     for _ in 0..64 {
         s.q.push(model.random_configuration(|| r.next_f64()));
-        s.v.push((0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect());
-        s.a.push((0..model.nv).map(|_| r.uniform(-1.0, 1.0)).collect());
+        s.v.push((0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect());
+        s.a.push((0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect());
     }
     s
 }
@@ -95,7 +95,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let st = states(&model, args.seed);
     let mut data = crate::load::dense_data(&model)?;
     let frame = model
-        .link_frame_id(&model.body_names[model.nbodies() - 1])
+        .link_frame_id(&model.body_names()[model.nbodies() - 1])
         .unwrap_or(0);
     let tau: Vec<Vec<f64>> = (0..64)
         .map(|k| {
@@ -103,7 +103,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
                 .map(|t| t.as_slice().to_vec())
         })
         .collect::<Result<_, _>>()?;
-    if model.nv > 0 {
+    if model.nv() > 0 {
         // Every timed state must have a forward dynamics (a singular M at any of them is an
         // error here, not a panic while timing).
         for k in 0..tau.len() {
@@ -172,7 +172,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
         }),
     ));
-    if model.nv > 0 {
+    if model.nv() > 0 {
         results.push((
             "aba",
             time(b, ms, d, |d, k| {
@@ -189,15 +189,15 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         outln!(
             "{}",
             serde_json::to_string_pretty(
-                &json!({"robot": model.name, "nq": model.nq, "nv": model.nv, "results": r})
+                &json!({"robot": model.name(), "nq": model.nq(), "nv": model.nv(), "results": r})
             )?
         );
     } else {
         outln!(
             "urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states",
-            model.name,
-            model.nq,
-            model.nv,
+            model.name(),
+            model.nq(),
+            model.nv(),
             b,
             ms
         );

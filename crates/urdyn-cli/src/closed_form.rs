@@ -68,10 +68,10 @@ fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError
     })
     .and_then(|s| {
         // Planarity first (cheap, and the better reason), then the size of the derivation.
-        if model.nv > MAX_CLOSED_FORM_DOF {
+        if model.nv() > MAX_CLOSED_FORM_DOF {
             return Err(CliError::new(format!(
                 "'{}' has {} coordinates; closed forms are derived for at most {MAX_CLOSED_FORM_DOF} (their size grows like n^5)",
-                model.name, model.nv
+                model.name(), model.nv()
             )));
         }
         Ok(s)
@@ -91,10 +91,10 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
     let model = args.model.load()?.model;
     let system = system(&model, args.symbolic)?;
     let cf = derive(&system, !args.symbolic);
-    let g = model.gravity;
+    let g = model.gravity();
     let mut out = format!(
         "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])\n",
-        model.name,
+        model.name(),
         g.x,
         g.y,
         g.z,
@@ -128,7 +128,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
     let tol = args.tolerance.max(100.0 * system.plane.deviation);
     let mut out = format!(
         "closed form vs recursive for '{}' in {}: {} states, seed {}, tolerance {:e} (relative)\n",
-        model.name,
+        model.name(),
         system.plane.describe(),
         c.states,
         args.seed,

@@ -8,7 +8,7 @@ use crate::load::ModelArgs;
 use crate::state::{Space, parse_vector};
 use clap::Args;
 use plotters::prelude::*;
-use urdyn::{Data, Model};
+use urdyn::{Data, JointModel, Model};
 
 /// Draw the robot at a configuration.
 #[derive(Args, Debug)]
@@ -58,7 +58,7 @@ pub fn run(args: &DrawArgs) -> Result<(), CliError> {
             Some(p) => format!("{} seen along its normal", p.describe()),
             None => "isometric view".into(),
         },
-        model.name
+        model.name()
     ))
 }
 
@@ -83,13 +83,13 @@ fn draw(
     };
     // Points of interest and the drawing scale.
     let mut pts: Vec<P3> = vec![P3::zeros()];
-    pts.extend(data.world_x_body.iter().map(|x| x.translation));
-    pts.extend(data.world_x_frame.iter().map(|x| x.translation));
+    pts.extend(data.world_x_body().iter().map(|x| x.translation));
+    pts.extend(data.world_x_frame().iter().map(|x| x.translation));
     let coms: Vec<(usize, P3)> = (1..model.nbodies())
         .filter_map(|b| {
-            model.inertias[b]
+            model.inertias()[b]
                 .com()
-                .map(|c| (b, data.world_x_body[b].act_point(&c)))
+                .map(|c| (b, data.world_x_body()[b].act_point(&c)))
         })
         .collect();
     pts.extend(coms.iter().map(|(_, c)| *c));
@@ -114,7 +114,7 @@ fn draw(
     root.fill(&WHITE)?;
     let title = format!(
         "{} at q = [{}]",
-        model.name,
+        model.name(),
         q.iter()
             .map(|x| format!("{x:.3}"))
             .collect::<Vec<_>>()
@@ -146,13 +146,13 @@ fn draw(
     // Links: parent body origin → body origin, and body origin → each of its link frames.
     let link_style = RGBColor(120, 120, 120).stroke_width(6);
     for b in 1..model.nbodies() {
-        let a = data.world_x_body[model.parents[b]].translation;
-        let c = data.world_x_body[b].translation;
+        let a = data.world_x_body()[model.parents()[b]].translation;
+        let c = data.world_x_body()[b].translation;
         chart.draw_series(LineSeries::new([pr(&a), pr(&c)], link_style))?;
     }
     for (f, frame) in model.link_frames() {
-        let a = data.world_x_body[frame.body].translation;
-        let c = data.world_x_frame[f].translation;
+        let a = data.world_x_body()[frame.body].translation;
+        let c = data.world_x_frame()[f].translation;
         if (a - c).norm() > 1e-9 {
             chart.draw_series(LineSeries::new([pr(&a), pr(&c)], link_style))?;
         }
@@ -160,20 +160,20 @@ fn draw(
     // A body with no child joint and no offset link frame (the last link of a pendulum, a
     // cart-pole's pole) is drawn from its joint to its centre of mass.
     for (b, c) in &coms {
-        let o = data.world_x_body[*b].translation;
+        let o = data.world_x_body()[*b].translation;
         let has_child = (b + 1..model.nbodies()).any(|k| {
-            model.parents[k] == *b && (data.world_x_body[k].translation - o).norm() > 1e-9
+            model.parents()[k] == *b && (data.world_x_body()[k].translation - o).norm() > 1e-9
         });
-        let has_frame = model
-            .link_frames()
-            .any(|(f, fr)| fr.body == *b && (data.world_x_frame[f].translation - o).norm() > 1e-9);
+        let has_frame = model.link_frames().any(|(f, fr)| {
+            fr.body == *b && (data.world_x_frame()[f].translation - o).norm() > 1e-9
+        });
         if !has_child && !has_frame && (c - o).norm() > 1e-9 {
             chart.draw_series(LineSeries::new([pr(&o), pr(c)], link_style))?;
         }
     }
     // Frames: x red, y green, z blue.
     for (f, _) in model.link_frames() {
-        let x = &data.world_x_frame[f];
+        let x = &data.world_x_frame()[f];
         for (k, color) in [(0, RED), (1, GREEN), (2, BLUE)] {
             // Seen along the plane normal, an axis along it is a point.
             if plane.is_some_and(|p| p.normal.dot(&x.rotation.column(k)).abs() > 0.99) {
@@ -200,8 +200,11 @@ fn draw(
         (x, y)
     };
     for b in 1..model.nbodies() {
-        let p = pr(&data.world_x_body[b].translation);
-        if matches!(model.joints[b].kind, urdyn::JointKind::Revolute(_)) {
+        let p = pr(&data.world_x_body()[b].translation);
+        if !matches!(
+            model.joints()[b].kind().geometry(),
+            urdyn::MotionGeometry::Translation(_)
+        ) {
             chart.draw_series(std::iter::once(Circle::new(p, 7, WHITE.filled())))?;
             chart.draw_series(std::iter::once(Circle::new(p, 7, BLACK.stroke_width(2))))?;
         } else {
@@ -217,7 +220,7 @@ fn draw(
         }
         let at = place_label(p.0 + 0.02 * span, p.1 - 0.03 * span);
         chart.draw_series(std::iter::once(Text::new(
-            model.joints[b].name.clone(),
+            model.joints()[b].name().to_string(),
             at,
             ("sans-serif", 12),
         )))?;
@@ -236,7 +239,7 @@ fn draw(
         .find(|(_, fr)| fr.name == "tool")
         .or_else(|| model.link_frames().last())
     {
-        let p = pr(&data.world_x_frame[f].translation);
+        let p = pr(&data.world_x_frame()[f].translation);
         let at = place_label(p.0 + 0.02 * span, p.1 + 0.04 * span);
         chart.draw_series(std::iter::once(Text::new(
             frame.name.clone(),

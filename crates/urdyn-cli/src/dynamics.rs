@@ -6,7 +6,7 @@ use crate::load::ModelArgs;
 use crate::state::{Space, parse_vector};
 use clap::{Args, ValueEnum};
 use serde_json::json;
-use urdyn::{Data, JacobianConvention, JointKind, Model};
+use urdyn::{Data, JacobianConvention, JointModel, Model};
 
 /// Output format.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -127,41 +127,22 @@ fn dotted(axis: &str) -> String {
 /// Labels of the configuration coordinates (`joint`, or `joint.x` … for multi-DoF joints;
 /// a floating joint's quaternion is `joint.qx` … `joint.qw`).
 pub fn configuration_labels(model: &Model) -> Vec<String> {
-    let mut out = Vec::with_capacity(model.nq);
-    for &b in &model.coordinate_bodies {
-        let j = &model.joints[b];
-        match j.kind {
-            JointKind::Floating => out.extend(
-                ["x", "y", "z", "qx", "qy", "qz", "qw"]
-                    .iter()
-                    .map(|s| format!("{}.{s}", j.name)),
-            ),
-            JointKind::Planar => out.extend(
-                ["x", "y", "theta"]
-                    .iter()
-                    .map(|s| format!("{}.{s}", j.name)),
-            ),
-            _ => out.push(j.name.clone()),
-        }
-    }
-    out
+    labels(model, |j| j.kind().coordinate_labels())
 }
 
 /// Labels of the velocity coordinates (`joint`, or `joint.vx` … for multi-DoF joints).
 pub fn velocity_labels(model: &Model) -> Vec<String> {
-    let mut out = Vec::with_capacity(model.nv);
-    for &b in &model.coordinate_bodies {
-        let j = &model.joints[b];
-        match j.kind {
-            JointKind::Floating => out.extend(
-                ["vx", "vy", "vz", "wx", "wy", "wz"]
-                    .iter()
-                    .map(|s| format!("{}.{s}", j.name)),
-            ),
-            JointKind::Planar => {
-                out.extend(["vx", "vy", "w"].iter().map(|s| format!("{}.{s}", j.name)))
-            }
-            _ => out.push(j.name.clone()),
+    labels(model, |j| j.kind().velocity_labels())
+}
+
+/// `joint` for a one-coordinate joint, else `joint.<label>` per coordinate.
+fn labels(model: &Model, of: impl Fn(&urdyn::Joint) -> &'static [&'static str]) -> Vec<String> {
+    let mut out = Vec::new();
+    for &b in model.coordinate_bodies() {
+        let j = &model.joints()[b];
+        match of(j) {
+            [] => out.push(j.name().to_string()),
+            names => out.extend(names.iter().map(|s| format!("{}.{s}", j.name()))),
         }
     }
     out
@@ -209,8 +190,8 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
                     .map(|r| (0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>())
                     .collect::<Vec<_>>()
             };
-            let out = json!({"robot": model.name, "joint_names": model.coordinate_names(),
-                "gravity": [model.gravity.x, model.gravity.y, model.gravity.z], "q": q, "qd": qd, "qdd": qdd,
+            let out = json!({"robot": model.name(), "joint_names": model.coordinate_names(),
+                "gravity": [model.gravity().x, model.gravity().y, model.gravity().z], "q": q, "qd": qd, "qdd": qdd,
                 "M": rows(&m), "C": rows(&c), "g": g.as_slice(), "h": h.as_slice(), "tau": tau.as_slice()});
             outln!("{}", serde_json::to_string_pretty(&out)?);
         }
@@ -226,16 +207,16 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
         Format::Table => {
             outln!(
                 "robot '{}' at q = [{}], q̇ = [{}], q̈ = [{}]",
-                model.name,
+                model.name(),
                 join(&q),
                 join(&qd),
                 join(&qdd)
             );
             outln!(
                 "M(q) q̈ + C(q, q̇) q̇ + g(q) = τ   (SI units; gravity [{} {} {}] m/s²)\n",
-                num(model.gravity.x),
-                num(model.gravity.y),
-                num(model.gravity.z)
+                num(model.gravity().x),
+                num(model.gravity().y),
+                num(model.gravity().z)
             );
             outln!(
                 "{}",
@@ -280,16 +261,16 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
             .collect::<Result<_, _>>()?
     };
     for &f in &frames {
-        let x = &data.world_x_frame[f];
+        let x = &data.world_x_frame()[f];
         ensure_finite(
-            &format!("the placement of '{}'", model.frames[f].name),
+            &format!("the placement of '{}'", model.frames()[f].name),
             x.translation.as_slice(),
         )?;
     }
     let mut out = serde_json::Map::new();
     for &f in &frames {
-        let x = &data.world_x_frame[f];
-        let name = &model.frames[f].name;
+        let x = &data.world_x_frame()[f];
+        let name = &model.frames()[f].name;
         match args.format {
             Format::Json => {
                 let r: Vec<Vec<f64>> = (0..3)
@@ -353,7 +334,7 @@ pub fn run_jacobian(args: &JacobianArgs) -> Result<(), CliError> {
             (
                 vec![dotted(a), dotted(b), "φ̇".into()],
                 (0..3)
-                    .map(|r| (0..model.nv).map(|c| j[(r, c)]).collect())
+                    .map(|r| (0..model.nv()).map(|c| j[(r, c)]).collect())
                     .collect(),
             )
         }
@@ -370,7 +351,7 @@ pub fn run_jacobian(args: &JacobianArgs) -> Result<(), CliError> {
                     .map(|s| s.to_string())
                     .collect(),
                 (0..6)
-                    .map(|r| (0..model.nv).map(|c| j[(r, c)]).collect())
+                    .map(|r| (0..model.nv()).map(|c| j[(r, c)]).collect())
                     .collect(),
             )
         }

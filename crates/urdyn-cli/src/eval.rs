@@ -91,7 +91,7 @@ impl Reorder {
             if !seen.insert(*n) {
                 return Err(CliError::new(format!("joint_names: '{n}' appears twice")));
             }
-            blocks.push((j.idx_q, j.kind.nq(), j.idx_v, j.kind.nv()));
+            blocks.push((j.idx_q(), j.nq(), j.idx_v(), j.nv()));
         }
         if let Some(missing) = all.iter().find(|n| !seen.contains(*n)) {
             return Err(
@@ -392,14 +392,14 @@ fn eval_state(
     if want("fk") {
         let mut fk = Map::new();
         for &f in frames {
-            let x = &data.world_x_frame[f];
+            let x = &data.world_x_frame()[f];
             finite(index, "fk", x.translation.as_slice())?;
             finite(index, "fk", x.rotation.as_slice())?;
             let r: Vec<Vec<f64>> = (0..3)
                 .map(|i| (0..3).map(|j| x.rotation[(i, j)]).collect())
                 .collect();
             fk.insert(
-                model.frames[f].name.clone(),
+                model.frames()[f].name.clone(),
                 json!({"p": [x.translation.x, x.translation.y, x.translation.z], "R": r}),
             );
         }
@@ -416,7 +416,7 @@ fn eval_state(
                 let j = urdyn::frame_jacobian_from_joint_jacobians(model, data, f, conv)
                     .map_err(ctx)?;
                 finite(index, key, j.as_slice())?;
-                m.insert(model.frames[f].name.clone(), rows6(j));
+                m.insert(model.frames()[f].name.clone(), rows6(j));
             }
             o.insert(key.into(), Value::Object(m));
         }
@@ -522,10 +522,14 @@ pub fn evaluate(
         if g.len() != 3 || g.iter().any(|x| !x.is_finite()) {
             return Err(CliError::new("input 'gravity' must be 3 finite numbers"));
         }
-        model.gravity = nalgebra::Vector3::new(g[0], g[1], g[2]);
+        model
+            .set_gravity(nalgebra::Vector3::new(g[0], g[1], g[2]))
+            .map_err(|e| CliError::new(format!("input 'gravity': {e}")))?;
     }
     if let Some(g) = gravity {
-        model.gravity = g.into();
+        model
+            .set_gravity(g.into())
+            .map_err(|e| CliError::new(format!("--gravity: {e}")))?;
     }
     if let Some(qs) = &header.quantities {
         if let Some(bad) = qs.iter().find(|q| !QUANTITIES.contains(&q.as_str())) {
@@ -571,16 +575,16 @@ pub fn evaluate(
         }
         None => model.link_frames().map(|(i, _)| i).collect(),
     };
-    if model.nv > crate::load::MAX_DENSE_NV {
+    if model.nv() > crate::load::MAX_DENSE_NV {
         crate::load::dense_data(&model)?;
     }
     let reorder = Reorder::new(&model, header.joint_names.as_deref())?;
     let prepare = |i: usize, s: StateIn| -> Result<[Vec<f64>; 4], CliError> {
-        let q = reorder.apply(i, "q", &s.q, true, model.nq)?;
+        let q = reorder.apply(i, "q", &s.q, true, model.nq())?;
         let v = |name: &str, x: &Option<Vec<f64>>| -> Result<Vec<f64>, CliError> {
             match x {
-                Some(x) => reorder.apply(i, name, x, false, model.nv),
-                None => Ok(vec![0.0; model.nv]),
+                Some(x) => reorder.apply(i, name, x, false, model.nv()),
+                None => Ok(vec![0.0; model.nv()]),
             }
         };
         model
@@ -598,11 +602,11 @@ pub fn evaluate(
     // Pass 3: evaluate in chunks, writing each as it is done.
     // The same object (and key order) as a whole-document writer: the states go last.
     let head = json!({
-        "robot": model.name,
-        "nq": model.nq,
-        "nv": model.nv,
+        "robot": model.name(),
+        "nq": model.nq(),
+        "nv": model.nv(),
         "joint_names": model.coordinate_names(),
-        "gravity": [model.gravity.x, model.gravity.y, model.gravity.z],
+        "gravity": [model.gravity().x, model.gravity().y, model.gravity().z],
     });
     let head = serde_json::to_string(&head)
         .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;

@@ -6,7 +6,7 @@ use crate::load::ModelArgs;
 use clap::Args;
 use serde_json::json;
 use std::fmt::Write;
-use urdyn::{Axis, FrameKind, JointKind, Model};
+use urdyn::{FrameKind, JointKind, JointModel, Model, MotionGeometry};
 
 /// Deepest level drawn by indentation in the tree listing.
 const MAX_INDENT: usize = 16;
@@ -27,18 +27,7 @@ pub struct InspectArgs {
 }
 
 fn axis_text(kind: &JointKind) -> String {
-    let a = match kind {
-        JointKind::Revolute(a) | JointKind::Prismatic(a) => a,
-        JointKind::Planar => return "plane z=0".into(),
-        JointKind::Floating => return "6-DoF".into(),
-    };
-    let v = a.vector();
-    let tag = if matches!(a, Axis::Principal { .. }) {
-        ""
-    } else {
-        " (general)"
-    };
-    format!("axis [{} {} {}]{tag}", num(v.x), num(v.y), num(v.z))
+    kind.describe(&num)
 }
 
 /// Renders the inspection text.
@@ -47,40 +36,40 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
     writeln!(
         s,
         "robot '{}': nq = {}, nv = {}, {} moving bodies, {} frames ({} link, {} joint)",
-        model.name,
-        model.nq,
-        model.nv,
+        model.name(),
+        model.nq(),
+        model.nv(),
         model.nbodies() - 1,
-        model.frames.len(),
+        model.frames().len(),
         model.link_frames().count(),
-        model.frames.len() - model.link_frames().count()
+        model.frames().len() - model.link_frames().count()
     )
     .unwrap();
     writeln!(
         s,
         "gravity [{} {} {}] m/s², {} base, root link '{}'",
-        num(model.gravity.x),
-        num(model.gravity.y),
-        num(model.gravity.z),
-        if model.floating_base {
+        num(model.gravity().x),
+        num(model.gravity().y),
+        num(model.gravity().z),
+        if model.floating_base() {
             "floating"
         } else {
             "fixed"
         },
-        model.root_link
+        model.root_link()
     )
     .unwrap();
     writeln!(s, "\ntree (body ← joint, in coordinate order):").unwrap();
     // Depth from parents.
     let mut depth = vec![0usize; model.nbodies()];
     for b in 1..model.nbodies() {
-        depth[b] = depth[model.parents[b]] + 1;
+        depth[b] = depth[model.parents()[b]] + 1;
     }
     writeln!(
         s,
         "  {} (world{})",
-        model.body_names[0],
-        if model.floating_base {
+        model.body_names()[0],
+        if model.floating_base() {
             ""
         } else {
             ", fixed root"
@@ -88,8 +77,8 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
     )
     .unwrap();
     for b in 1..model.nbodies() {
-        let j = &model.joints[b];
-        let coords = match &j.mimic {
+        let j = &model.joints()[b];
+        let coords = match &j.mimic() {
             Some(m) => format!(
                 "mimics {} (×{} + {})",
                 m.master,
@@ -98,13 +87,13 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
             ),
             None => format!(
                 "q[{}..{}] v[{}..{}]",
-                j.idx_q,
-                j.idx_q + j.kind.nq(),
-                j.idx_v,
-                j.idx_v + j.kind.nv()
+                j.idx_q(),
+                j.idx_q() + j.nq(),
+                j.idx_v(),
+                j.idx_v() + j.nv()
             ),
         };
-        let i = &model.inertias[b];
+        let i = &model.inertias()[b];
         // Indentation shows the depth up to 16 levels, then the depth is written out, so the
         // output stays linear in the number of bodies for deep chains.
         let indent = if depth[b] <= MAX_INDENT {
@@ -116,17 +105,17 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
             s,
             "  {}{} ← {} [{}, {}] {} — mass {} kg",
             indent,
-            model.body_names[b],
-            j.name,
-            j.source_type,
-            axis_text(&j.kind),
+            model.body_names()[b],
+            j.name(),
+            j.source_type(),
+            axis_text(j.kind()),
             coords,
             num(i.mass)
         )
         .unwrap();
     }
     writeln!(s, "\nframes (link frames with their own inertia):").unwrap();
-    for f in &model.frames {
+    for f in model.frames() {
         if f.kind != FrameKind::Link {
             continue;
         }
@@ -138,7 +127,7 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
             s,
             "  {} on body '{}' at [{} {} {}]: {}",
             f.name,
-            model.body_names[f.body],
+            model.body_names()[f.body],
             num(p.x),
             num(p.y),
             num(p.z),
@@ -154,52 +143,51 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
 pub fn render_json(model: &Model, report: &urdyn::ImportReport) -> serde_json::Value {
     let bodies: Vec<serde_json::Value> = (1..model.nbodies())
         .map(|b| {
-            let j = &model.joints[b];
-            let axis = match j.kind {
-                JointKind::Revolute(a) | JointKind::Prismatic(a) => {
-                    let v = a.vector();
-                    json!([v.x, v.y, v.z])
-                }
-                _ => serde_json::Value::Null,
+            let j = &model.joints()[b];
+            let axis = match j.kind().geometry() {
+                MotionGeometry::Rotation(v)
+                | MotionGeometry::Translation(v)
+                | MotionGeometry::Screw { axis: v, .. } => json!([v.x, v.y, v.z]),
+                MotionGeometry::Plane { .. } | MotionGeometry::Free => serde_json::Value::Null,
             };
-            let i = &model.inertias[b];
+            let i = &model.inertias()[b];
             json!({
-                "name": model.body_names[b],
-                "parent": model.body_names[model.parents[b]],
-                "joint": j.name,
-                "type": j.source_type,
+                "name": model.body_names()[b],
+                "parent": model.body_names()[model.parents()[b]],
+                "joint": j.name(),
+                "type": j.source_type(),
                 "axis": axis,
-                "idx_q": j.idx_q,
-                "nq": if j.mimic.is_some() { 0 } else { j.kind.nq() },
-                "idx_v": j.idx_v,
-                "nv": if j.mimic.is_some() { 0 } else { j.kind.nv() },
-                "mimic": j.mimic.as_ref().map(|m| json!({"master": m.master, "multiplier": m.coupling.multiplier, "offset": m.coupling.offset})),
+                "idx_q": j.idx_q(),
+                "nq": if j.mimic().is_some() { 0 } else { j.nq() },
+                "idx_v": j.idx_v(),
+                "nv": if j.mimic().is_some() { 0 } else { j.nv() },
+                "mimic": j.mimic().map(|m| json!({"master": m.master, "multiplier": m.coupling.multiplier, "offset": m.coupling.offset})),
                 "mass": i.mass,
                 "com": i.com().map(|c| json!([c.x, c.y, c.z])),
             })
         })
         .collect();
     let frames: Vec<serde_json::Value> = model
-        .frames
+        .frames()
         .iter()
         .map(|f| {
             let (p, r) = (f.placement.translation, f.placement.rotation);
             json!({
                 "name": f.name,
                 "kind": if f.kind == FrameKind::Link { "link" } else { "joint" },
-                "body": model.body_names[f.body],
+                "body": model.body_names()[f.body],
                 "p": [p.x, p.y, p.z],
                 "R": (0..3).map(|i| (0..3).map(|k| r[(i, k)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
             })
         })
         .collect();
     json!({
-        "robot": model.name,
-        "nq": model.nq,
-        "nv": model.nv,
-        "gravity": [model.gravity.x, model.gravity.y, model.gravity.z],
-        "floating_base": model.floating_base,
-        "root_link": model.root_link,
+        "robot": model.name(),
+        "nq": model.nq(),
+        "nv": model.nv(),
+        "gravity": [model.gravity().x, model.gravity().y, model.gravity().z],
+        "floating_base": model.floating_base(),
+        "root_link": model.root_link(),
         "bodies": bodies,
         "frames": frames,
         "report": {

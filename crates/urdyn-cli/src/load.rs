@@ -76,12 +76,12 @@ pub const MAX_DENSE_NV: usize = 5000;
 
 /// A [`urdyn::Data`] with the dense matrices, refused above [`MAX_DENSE_NV`].
 pub fn dense_data(model: &urdyn::Model) -> Result<urdyn::Data, CliError> {
-    if model.nv > MAX_DENSE_NV {
+    if model.nv() > MAX_DENSE_NV {
         return Err(CliError::new(format!(
             "'{}' has nv = {}: this command forms nv × nv matrices, limited to nv ≤ {MAX_DENSE_NV} ({} MB here)",
-            model.name,
-            model.nv,
-            16 * model.nv * model.nv / 1_000_000
+            model.name(),
+            model.nv(),
+            16 * model.nv() * model.nv() / 1_000_000
         ))
         .hint("fk, jacobian and draw work on models of any size"));
     }

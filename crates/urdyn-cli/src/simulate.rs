@@ -171,7 +171,7 @@ fn step(
         out.copy_from_slice(a.as_slice());
         Ok(())
     };
-    let n = model.nv;
+    let n = model.nv();
     match integ {
         Integrator::SemiImplicit => {
             fd(data, q, v, &mut s.a[0])?;
@@ -283,7 +283,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let mut v = parse_vector(&model, "--qd0", args.qd0.as_deref(), Space::Velocity)?;
     let passive = args.tau.is_none() && args.tau_file.is_none();
     let torque = match &args.tau_file {
-        Some(p) => read_tau_file(p, model.nv)?,
+        Some(p) => read_tau_file(p, model.nv())?,
         None => Torque::Constant(parse_vector(
             &model,
             "--tau",
@@ -294,12 +294,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let steps = (args.duration / args.dt).round() as usize;
     let mut data = crate::load::dense_data(&model)?;
     let mut s = Scratch {
-        q: vec![0.0; model.nq],
-        v: vec![0.0; model.nv],
-        tmp: vec![0.0; model.nq],
-        a: std::array::from_fn(|_| vec![0.0; model.nv]),
-        vs: std::array::from_fn(|_| vec![0.0; model.nv]),
-        vavg: vec![0.0; model.nv],
+        q: vec![0.0; model.nq()],
+        v: vec![0.0; model.nv()],
+        tmp: vec![0.0; model.nq()],
+        a: std::array::from_fn(|_| vec![0.0; model.nv()]),
+        vs: std::array::from_fn(|_| vec![0.0; model.nv()]),
+        vavg: vec![0.0; model.nv()],
     };
     let labels = crate::dynamics::velocity_labels(&model);
     let mut csv_buf = String::new();
@@ -379,7 +379,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let (ke, pe) = energy(&model, &mut data, &q, &v)?;
     let summary = format!(
         "simulated '{}' for {} s ({} steps of {} s, {:?}); final energy {:.9} J",
-        model.name,
+        model.name(),
         args.duration,
         steps,
         args.dt,
@@ -431,7 +431,7 @@ fn plot(
     let pad = 0.05 * (hi - lo);
     let mut chart = ChartBuilder::on(&top)
         .caption(
-            format!("{}: joint coordinates", model.name),
+            format!("{}: joint coordinates", model.name()),
             ("sans-serif", 20),
         )
         .margin(10)
@@ -446,7 +446,7 @@ fn plot(
         .bold_line_style(RGBColor(215, 215, 215))
         .draw()?;
     let names = model.coordinate_names();
-    for k in 0..model.nq {
+    for k in 0..model.nq() {
         let color = Palette99::pick(k).to_rgba();
         let label = names.get(k).map_or(format!("q{k}"), |s| s.to_string());
         chart

@@ -34,7 +34,7 @@ pub fn parse_vector(
 ) -> Result<Vec<f64>, CliError> {
     let mut out = match space {
         Space::Configuration => model.neutral_configuration(),
-        Space::Velocity => vec![0.0; model.nv],
+        Space::Velocity => vec![0.0; model.nv()],
     };
     let Some(text) = text else { return Ok(out) };
     let expected = out.len();
@@ -57,23 +57,23 @@ pub fn parse_vector(
                 )));
             }
             given.push(name.trim());
-            if joint.kind.nv() != 1 {
+            if joint.nv() != 1 {
                 return Err(CliError::new(format!(
                     "{flag}: joint '{}' has several coordinates; give the whole vector in model order",
-                    joint.name
+                    joint.name()
                 )));
             }
             let v = parse_numbers(value).map_err(|e| CliError::new(format!("{flag}: {e}")))?;
             if v.len() != 1 {
                 return Err(CliError::new(format!(
                     "{flag}: joint '{}' takes one value",
-                    joint.name
+                    joint.name()
                 )));
             }
             let idx = if space == Space::Configuration {
-                joint.idx_q
+                joint.idx_q()
             } else {
-                joint.idx_v
+                joint.idx_v()
             };
             out[idx] = v[0];
         }
@@ -96,7 +96,7 @@ pub fn frame_arg(model: &Model, name: &str) -> Result<usize, CliError> {
     let f = model
         .frame_id(name)
         .map_err(|e| CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames"))?;
-    let kinds = model.frames.iter().filter(|fr| fr.name == name).count();
+    let kinds = model.frames().iter().filter(|fr| fr.name == name).count();
     if kinds > 1 {
         eprintln!(
             "warning: '{name}' names both a link and a joint; using the link's frame (they coincide for a joint's child link)"

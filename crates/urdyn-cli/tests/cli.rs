@@ -129,7 +129,9 @@ fn eval_contract() {
     let mut model = urdyn::model_from_file(robot("planar_2r.urdf"), &Default::default())
         .unwrap()
         .model;
-    model.gravity = nalgebra::Vector3::new(0.0, -9.81, 0.0);
+    model
+        .set_gravity(nalgebra::Vector3::new(0.0, -9.81, 0.0))
+        .unwrap();
     let mut data = urdyn::Data::new(&model);
     let (q, qd, tau_in) = ([0.25, 0.5], [-0.2, 0.1], [2.0, 1.0]);
     let num = |x: &serde_json::Value| x.as_f64().unwrap();
@@ -180,7 +182,7 @@ fn eval_contract() {
             );
         }
     }
-    let p = data.world_x_frame[tool].translation;
+    let p = data.world_x_frame()[tool].translation;
     for i in 0..3 {
         assert_eq!(num(&s["fk"]["tool"]["p"][i]).to_bits(), p[i].to_bits());
     }
@@ -199,20 +201,20 @@ fn inspect_json_matches_the_model() {
     let bodies = v["bodies"].as_array().unwrap();
     assert_eq!(bodies.len(), model.nbodies() - 1);
     for (k, b) in bodies.iter().enumerate() {
-        let i = &model.inertias[k + 1];
-        assert_eq!(b["name"], model.body_names[k + 1].as_str());
+        let i = &model.inertias()[k + 1];
+        assert_eq!(b["name"], model.body_names()[k + 1].as_str());
         assert_eq!(b["mass"].as_f64().unwrap().to_bits(), i.mass.to_bits());
         assert_eq!(
             b["idx_v"].as_u64().unwrap() as usize,
-            model.joints[k + 1].idx_v
+            model.joints()[k + 1].idx_v()
         );
         if let Some(c) = i.com() {
             assert_eq!(b["com"][0].as_f64().unwrap().to_bits(), c.x.to_bits());
         }
     }
     let frames = v["frames"].as_array().unwrap();
-    assert_eq!(frames.len(), model.frames.len());
-    for (f, j) in model.frames.iter().zip(frames) {
+    assert_eq!(frames.len(), model.frames().len());
+    for (f, j) in model.frames().iter().zip(frames) {
         for i in 0..3 {
             assert_eq!(
                 j["p"][i].as_f64().unwrap().to_bits(),

@@ -1,8 +1,9 @@
 //! Building a [`Model`] from links and joints given in any order (as a URDF lists them).
 
-use crate::ModelError;
-use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf};
-use crate::model::{BuildOptions, Frame, FrameKind, MimicMode, Model};
+use crate::error::Owner;
+use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, JointModel, MimicOf};
+use crate::model::{BuildOptions, Frame, FrameKind, MimicMode, Model, next_model_id};
+use crate::{MimicMap, ModelError};
 use nalgebra::Vector3;
 use std::collections::HashMap;
 use urdyn_spatial::{SpatialInertia, Transform};
@@ -47,6 +48,16 @@ pub enum JointType {
     },
     /// Free 6-DoF motion.
     Floating,
+    /// Screw motion about `axis`: rotation `q` rad with translation `pitch · q` m along it
+    /// (SDF `screw`; not a URDF type).
+    Helical {
+        /// Axis in the joint frame.
+        axis: Vector3<f64>,
+        /// m/rad.
+        pitch: f64,
+        /// Limits (rad).
+        limits: JointLimits,
+    },
 }
 
 /// A joint: parent → child link, placement of the joint frame in the parent link frame.
@@ -93,14 +104,17 @@ fn finite_transform(t: &Transform) -> bool {
         .all(|x| x.is_finite())
 }
 
+fn finite_inertia(i: &SpatialInertia) -> bool {
+    i.mass.is_finite()
+        && i.first_moment.iter().all(|x| x.is_finite())
+        && i.rotational.iter().all(|x| x.is_finite())
+}
+
 fn check_inertia(link: &LinkSpec) -> Result<(), ModelError> {
     if let Some(i) = &link.inertia {
-        let finite = i.mass.is_finite()
-            && i.first_moment.iter().all(|x| x.is_finite())
-            && i.rotational.iter().all(|x| x.is_finite());
-        if !finite {
+        if !finite_inertia(i) {
             return Err(ModelError::NonFinite {
-                owner: format!("link '{}'", link.name),
+                owner: Owner::Link(link.name.clone()),
                 what: "inertial",
             });
         }
@@ -120,6 +134,36 @@ fn unit_axis(joint: &str, axis: &Vector3<f64>) -> Result<Vector3<f64>, ModelErro
         return Err(ModelError::BadAxis(joint.to_string()));
     }
     Ok(axis / n)
+}
+
+/// Stage 1: names, parent/child structure, the root and the depth-first joint order.
+struct Topology<'a> {
+    link_index: HashMap<&'a str, usize>,
+    joint_index: HashMap<&'a str, usize>,
+    root: usize,
+    /// Joints in depth-first pre-order from the root, siblings by name.
+    order: Vec<usize>,
+    /// Parent and child link of each joint.
+    ends: Vec<(usize, usize)>,
+}
+
+/// Stage 2: what each joint moves (`None`: fixed).
+#[derive(Clone, Copy)]
+struct Moving {
+    kind: JointKind,
+    limits: JointLimits,
+    source_type: &'static str,
+}
+
+/// Stage 3: the bodies (fixed joints merged), their inertias and all frames.
+struct Bodies {
+    parents: Vec<usize>,
+    joints: Vec<Joint>,
+    inertias: Vec<SpatialInertia>,
+    body_names: Vec<String>,
+    frames: Vec<Frame>,
+    /// Body of each joint of the spec (`None` for fixed joints).
+    joint_body: Vec<Option<usize>>,
 }
 
 impl ModelBuilder {
@@ -146,10 +190,29 @@ impl ModelBuilder {
         self
     }
 
-    /// Validates the tree and builds the model: orders bodies depth-first from the root
-    /// (siblings by joint name), merges fixed joints into their parent body (keeping a frame
-    /// and the inertia of every link), resolves mimic chains and assigns coordinates.
+    /// Validates the tree and builds the model, in stages: topology (depth-first from the
+    /// root, siblings by joint name), joint kinds, mimic resolution, bodies (fixed joints
+    /// merged into their parent body, keeping a frame and the inertia of every link), then
+    /// coordinates and the mimic map.
     pub fn build(&self, options: &BuildOptions) -> Result<Model, ModelError> {
+        if !options.gravity.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::NonFinite {
+                owner: Owner::Options,
+                what: "gravity",
+            });
+        }
+        let topology = self.topology()?;
+        let moving = self.joint_kinds()?;
+        let mimic = match options.mimic {
+            MimicMode::Follow => self.resolve_mimic(&topology, &moving)?,
+            MimicMode::Independent => vec![None; self.joints.len()],
+        };
+        let bodies = self.bodies(&topology, &moving, options);
+        check_merged(&bodies)?;
+        Ok(self.assemble(bodies, &mimic, &topology, options))
+    }
+
+    fn topology(&self) -> Result<Topology<'_>, ModelError> {
         if self.links.is_empty() {
             return Err(ModelError::Empty);
         }
@@ -167,30 +230,26 @@ impl ModelBuilder {
             }
             if !finite_transform(&j.origin) {
                 return Err(ModelError::NonFinite {
-                    owner: format!("joint '{}'", j.name),
+                    owner: Owner::Joint(j.name.clone()),
                     what: "origin",
                 });
             }
         }
-
-        // Parent/child structure.
         let mut parent_joint: Vec<Option<usize>> = vec![None; self.links.len()];
         let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
+        let mut ends = Vec::with_capacity(self.joints.len());
         for (ji, j) in self.joints.iter().enumerate() {
-            let p = *link_index
-                .get(j.parent.as_str())
-                .ok_or_else(|| ModelError::MissingLink {
-                    joint: j.name.clone(),
-                    role: "parent",
-                    link: j.parent.clone(),
-                })?;
-            let c = *link_index
-                .get(j.child.as_str())
-                .ok_or_else(|| ModelError::MissingLink {
-                    joint: j.name.clone(),
-                    role: "child",
-                    link: j.child.clone(),
-                })?;
+            let find = |role: &'static str, link: &String| {
+                link_index
+                    .get(link.as_str())
+                    .copied()
+                    .ok_or_else(|| ModelError::MissingLink {
+                        joint: j.name.clone(),
+                        role,
+                        link: link.clone(),
+                    })
+            };
+            let (p, c) = (find("parent", &j.parent)?, find("child", &j.child)?);
             if p == c {
                 return Err(ModelError::Cycle(j.child.clone()));
             }
@@ -203,6 +262,7 @@ impl ModelBuilder {
             }
             parent_joint[c] = Some(ji);
             children[p].push(ji);
+            ends.push((p, c));
         }
         for ch in &mut children {
             ch.sort_by(|&a, &b| self.joints[a].name.cmp(&self.joints[b].name));
@@ -210,205 +270,232 @@ impl ModelBuilder {
         let roots: Vec<usize> = (0..self.links.len())
             .filter(|&l| parent_joint[l].is_none())
             .collect();
-        match roots.len() {
-            0 => return Err(ModelError::Cycle(self.links[0].name.clone())),
-            1 => {}
+        let root = match roots.as_slice() {
+            [] => return Err(ModelError::Cycle(self.links[0].name.clone())),
+            [r] => *r,
             _ => {
                 return Err(ModelError::MultipleRoots(
                     roots.iter().map(|&r| self.links[r].name.clone()).collect(),
                 ));
             }
-        }
-        let root = roots[0];
-
-        // Depth-first order of joints (pre-order, siblings by name).
+        };
         let mut order: Vec<usize> = Vec::with_capacity(self.joints.len());
         let mut stack: Vec<usize> = children[root].iter().rev().copied().collect();
         while let Some(ji) = stack.pop() {
             order.push(ji);
-            let c = link_index[self.joints[ji].child.as_str()];
-            stack.extend(children[c].iter().rev());
+            stack.extend(children[ends[ji].1].iter().rev());
         }
         if order.len() != self.joints.len() {
-            let unreached = (0..self.joints.len())
-                .find(|ji| !order.contains(ji))
-                .unwrap_or(0);
+            let mut reached = vec![false; self.joints.len()];
+            for &ji in &order {
+                reached[ji] = true;
+            }
+            let unreached = reached.iter().position(|r| !r).unwrap_or(0);
             return Err(ModelError::Cycle(self.joints[unreached].child.clone()));
         }
+        Ok(Topology {
+            link_index,
+            joint_index,
+            root,
+            order,
+            ends,
+        })
+    }
 
-        // Joint kinds.
-        let mut kinds: Vec<Option<(JointKind, JointLimits, &'static str)>> =
-            Vec::with_capacity(self.joints.len());
+    fn joint_kinds(&self) -> Result<Vec<Option<Moving>>, ModelError> {
+        let mut out = Vec::with_capacity(self.joints.len());
         for j in &self.joints {
-            let k = match j.joint_type {
-                JointType::Fixed => None,
-                JointType::Revolute { axis, limits } => Some((
-                    JointKind::Revolute(Axis::from_unit(unit_axis(&j.name, &axis)?)),
+            let moving = |kind, limits, source_type| {
+                Some(Moving {
+                    kind,
                     limits,
-                    "revolute",
-                )),
-                JointType::Continuous { axis } => Some((
-                    JointKind::Revolute(Axis::from_unit(unit_axis(&j.name, &axis)?)),
+                    source_type,
+                })
+            };
+            let axis = |a: &Vector3<f64>| unit_axis(&j.name, a).map(Axis::from_unit);
+            let m = match &j.joint_type {
+                JointType::Fixed => None,
+                JointType::Revolute { axis: a, limits } => {
+                    moving(JointKind::revolute(axis(a)?), *limits, "revolute")
+                }
+                JointType::Continuous { axis: a } => moving(
+                    JointKind::revolute(axis(a)?),
                     JointLimits::UNBOUNDED,
                     "continuous",
-                )),
-                JointType::Prismatic { axis, limits } => Some((
-                    JointKind::Prismatic(Axis::from_unit(unit_axis(&j.name, &axis)?)),
+                ),
+                JointType::Prismatic { axis: a, limits } => {
+                    moving(JointKind::prismatic(axis(a)?), *limits, "prismatic")
+                }
+                JointType::Helical {
+                    axis: a,
+                    pitch,
                     limits,
-                    "prismatic",
-                )),
-                JointType::Planar { axis } => {
-                    let a = unit_axis(&j.name, &axis)?;
+                } => {
+                    if !pitch.is_finite() {
+                        return Err(ModelError::NonFinite {
+                            owner: Owner::Joint(j.name.clone()),
+                            what: "pitch",
+                        });
+                    }
+                    moving(JointKind::helical(axis(a)?, *pitch), *limits, "helical")
+                }
+                JointType::Planar { axis: a } => {
+                    let a = unit_axis(&j.name, a)?;
                     if (a.z.abs() - 1.0).abs() > 1e-12 {
                         return Err(ModelError::Unsupported {
                             joint: j.name.clone(),
                             reason: format!(
                                 "planar joints must have their plane normal along the joint frame's z axis (axis is [{} {} {}]); rotate the joint <origin> instead",
-                                axis.x, axis.y, axis.z
+                                a.x, a.y, a.z
                             ),
                         });
                     }
-                    Some((JointKind::Planar, JointLimits::UNBOUNDED, "planar"))
+                    moving(JointKind::PLANAR, JointLimits::UNBOUNDED, "planar")
                 }
                 JointType::Floating => {
-                    Some((JointKind::Floating, JointLimits::UNBOUNDED, "floating"))
+                    moving(JointKind::FLOATING, JointLimits::UNBOUNDED, "floating")
                 }
             };
-            if let Some((_, lim, _)) = &k
-                && (lim.lower.is_nan()
-                    || lim.upper.is_nan()
-                    || lim.effort.is_nan()
-                    || lim.velocity.is_nan())
+            if let Some(Moving { limits: l, .. }) = &m
+                && (l.lower.is_nan()
+                    || l.upper.is_nan()
+                    || l.effort.is_nan()
+                    || l.velocity.is_nan())
             {
                 return Err(ModelError::NonFinite {
-                    owner: format!("joint '{}'", j.name),
+                    owner: Owner::Joint(j.name.clone()),
                     what: "limit",
                 });
             }
-            kinds.push(k);
+            out.push(m);
         }
+        Ok(out)
+    }
 
-        // Mimic resolution: the ultimate master and composed coupling of each mimic joint.
-        let mut mimic_of: Vec<Option<(usize, Coupling)>> = vec![None; self.joints.len()];
-        if options.mimic == MimicMode::Follow {
-            for (ji, j) in self.joints.iter().enumerate() {
-                let Some(spec) = &j.mimic else { continue };
-                if kinds[ji].is_none() {
-                    // A <mimic> on a fixed joint has nothing to couple (urdfdom and Pinocchio
-                    // ignore it too); the importer reports it.
-                    continue;
+    /// The ultimate master and composed coupling of each mimic joint (follow mode).
+    fn resolve_mimic(
+        &self,
+        topology: &Topology<'_>,
+        moving: &[Option<Moving>],
+    ) -> Result<Vec<Option<(usize, Coupling)>>, ModelError> {
+        let mut out = vec![None; self.joints.len()];
+        let scalar = |ji: usize| moving[ji].is_some_and(|m| m.kind.is_scalar());
+        for (ji, j) in self.joints.iter().enumerate() {
+            let Some(spec) = &j.mimic else { continue };
+            if moving[ji].is_none() {
+                // A <mimic> on a fixed joint has nothing to couple (urdfdom and Pinocchio
+                // ignore it too); the importer reports it.
+                continue;
+            }
+            if !spec.coupling.multiplier.is_finite() || !spec.coupling.offset.is_finite() {
+                return Err(ModelError::NonFinite {
+                    owner: Owner::Joint(j.name.clone()),
+                    what: "mimic coefficients",
+                });
+            }
+            if !scalar(ji) {
+                return Err(ModelError::MimicInvalid {
+                    joint: j.name.clone(),
+                    reason: "only one-coordinate joints (revolute, continuous, prismatic, helical) can mimic".into(),
+                });
+            }
+            let mut coupling = spec.coupling;
+            let mut master_name = &spec.joint;
+            let mut steps = 0;
+            let master = loop {
+                let m = *topology
+                    .joint_index
+                    .get(master_name.as_str())
+                    .ok_or_else(|| ModelError::MimicMissingMaster {
+                        joint: j.name.clone(),
+                        master: master_name.clone(),
+                    })?;
+                if m == ji {
+                    return Err(ModelError::MimicCycle(j.name.clone()));
                 }
-                if !spec.coupling.multiplier.is_finite() || !spec.coupling.offset.is_finite() {
-                    return Err(ModelError::NonFinite {
-                        owner: format!("joint '{}'", j.name),
-                        what: "mimic coefficients",
-                    });
-                }
-                let one_dof = |k: &Option<(JointKind, JointLimits, &'static str)>| {
-                    matches!(
-                        k,
-                        Some((JointKind::Revolute(_) | JointKind::Prismatic(_), _, _))
-                    )
-                };
-                if !one_dof(&kinds[ji]) {
+                if !scalar(m) {
                     return Err(ModelError::MimicInvalid {
                         joint: j.name.clone(),
-                        reason: "only revolute, continuous and prismatic joints can mimic".into(),
+                        reason: format!(
+                            "its master '{master_name}' is not a one-coordinate moving joint"
+                        ),
                     });
                 }
-                let mut coupling = spec.coupling;
-                let mut master_name = &spec.joint;
-                let mut steps = 0;
-                let master = loop {
-                    let m = *joint_index.get(master_name.as_str()).ok_or_else(|| {
-                        ModelError::MimicMissingMaster {
-                            joint: j.name.clone(),
-                            master: master_name.clone(),
+                match &self.joints[m].mimic {
+                    Some(next) => {
+                        // q = k1 (k2 q' + b2) + b1
+                        coupling = Coupling {
+                            multiplier: coupling.multiplier * next.coupling.multiplier,
+                            offset: coupling.multiplier * next.coupling.offset + coupling.offset,
+                        };
+                        master_name = &next.joint;
+                        steps += 1;
+                        if steps > self.joints.len() {
+                            return Err(ModelError::MimicCycle(j.name.clone()));
                         }
-                    })?;
-                    if m == ji {
-                        return Err(ModelError::MimicCycle(j.name.clone()));
                     }
-                    if !one_dof(&kinds[m]) {
-                        return Err(ModelError::MimicInvalid {
-                            joint: j.name.clone(),
-                            reason: format!(
-                                "its master '{}' is not a revolute, continuous or prismatic joint",
-                                master_name
-                            ),
-                        });
-                    }
-                    match &self.joints[m].mimic {
-                        Some(next) => {
-                            // q = k1 (k2 q' + b2) + b1
-                            coupling = Coupling {
-                                multiplier: coupling.multiplier * next.coupling.multiplier,
-                                offset: coupling.multiplier * next.coupling.offset
-                                    + coupling.offset,
-                            };
-                            master_name = &next.joint;
-                            steps += 1;
-                            if steps > self.joints.len() {
-                                return Err(ModelError::MimicCycle(j.name.clone()));
-                            }
-                        }
-                        None => break m,
-                    }
-                };
-                if !coupling.multiplier.is_finite() || !coupling.offset.is_finite() {
-                    return Err(ModelError::NonFinite {
-                        owner: format!("joint '{}'", j.name),
-                        what: "the mimic coupling composed along its mimic chain (the multipliers' product overflows)",
-                    });
+                    None => break m,
                 }
-                mimic_of[ji] = Some((master, coupling));
+            };
+            if !coupling.multiplier.is_finite() || !coupling.offset.is_finite() {
+                return Err(ModelError::NonFinite {
+                    owner: Owner::Joint(j.name.clone()),
+                    what: "the mimic coupling composed along its mimic chain (the multipliers' product overflows)",
+                });
             }
+            out[ji] = Some((master, coupling));
         }
+        Ok(out)
+    }
 
-        // Bodies.
-        let mut parents = vec![0usize];
-        let mut joints = vec![Joint::new(
+    fn bodies(
+        &self,
+        topology: &Topology<'_>,
+        moving: &[Option<Moving>],
+        options: &BuildOptions,
+    ) -> Bodies {
+        let root = topology.root;
+        let world_joint = Joint::new(
             "universe",
-            JointKind::Floating,
+            JointKind::FLOATING,
             Transform::identity(),
             JointLimits::UNBOUNDED,
             "universe",
-        )];
-        let mut inertias = vec![SpatialInertia::zero()];
-        let mut body_names = vec![if options.floating_base {
-            "universe".to_string()
-        } else {
-            self.links[root].name.clone()
-        }];
-        let mut frames: Vec<Frame> = Vec::new();
+        );
+        let mut b = Bodies {
+            parents: vec![0],
+            joints: vec![world_joint],
+            inertias: vec![SpatialInertia::zero()],
+            body_names: vec![if options.floating_base {
+                "universe".to_string()
+            } else {
+                self.links[root].name.clone()
+            }],
+            frames: Vec::new(),
+            joint_body: vec![None; self.joints.len()],
+        };
         // (body, placement of the link frame in the body frame) per link.
         let mut link_body: Vec<(usize, Transform)> =
             vec![(0, Transform::identity()); self.links.len()];
-        // Body per joint (for mimic index lookup), usize::MAX for fixed joints.
-        let mut joint_body = vec![usize::MAX; self.joints.len()];
         if options.floating_base {
-            parents.push(0);
-            joints.push(Joint::new(
+            b.parents.push(0);
+            b.joints.push(Joint::new(
                 "root_joint",
-                JointKind::Floating,
+                JointKind::FLOATING,
                 Transform::identity(),
                 JointLimits::UNBOUNDED,
                 "floating",
             ));
-            inertias.push(SpatialInertia::zero());
-            body_names.push(self.links[root].name.clone());
+            b.inertias.push(SpatialInertia::zero());
+            b.body_names.push(self.links[root].name.clone());
             link_body[root] = (1, Transform::identity());
         }
-        let add_link_frame = |frames: &mut Vec<Frame>,
-                              inertias: &mut Vec<SpatialInertia>,
-                              l: usize,
-                              body: usize,
-                              placement: Transform| {
+        let add_link_frame = |b: &mut Bodies, l: usize, body: usize, placement: Transform| {
             let inertia = self.links[l].inertia;
             if let Some(i) = &inertia {
-                inertias[body] += i.transformed(&placement);
+                b.inertias[body] += i.transformed(&placement);
             }
-            frames.push(Frame {
+            b.frames.push(Frame {
                 name: self.links[l].name.clone(),
                 kind: FrameKind::Link,
                 body,
@@ -417,131 +504,155 @@ impl ModelBuilder {
             });
         };
         let (rb, rp) = link_body[root];
-        add_link_frame(&mut frames, &mut inertias, root, rb, rp);
-        for &ji in &order {
+        add_link_frame(&mut b, root, rb, rp);
+        for &ji in &topology.order {
             let j = &self.joints[ji];
-            let p = link_index[j.parent.as_str()];
-            let c = link_index[j.child.as_str()];
+            let (p, c) = topology.ends[ji];
             let (pb, pp) = link_body[p];
             let placement = pp * j.origin;
-            match kinds[ji] {
+            match moving[ji] {
                 None => link_body[c] = (pb, placement),
-                Some((kind, limits, source_type)) => {
-                    let b = parents.len();
-                    parents.push(pb);
-                    joints.push(Joint::new(&j.name, kind, placement, limits, source_type));
-                    inertias.push(SpatialInertia::zero());
-                    body_names.push(j.child.clone());
-                    link_body[c] = (b, Transform::identity());
-                    joint_body[ji] = b;
+                Some(m) => {
+                    let body = b.parents.len();
+                    b.parents.push(pb);
+                    b.joints.push(Joint::new(
+                        &j.name,
+                        m.kind,
+                        placement,
+                        m.limits,
+                        m.source_type,
+                    ));
+                    b.inertias.push(SpatialInertia::zero());
+                    b.body_names.push(j.child.clone());
+                    link_body[c] = (body, Transform::identity());
+                    b.joint_body[ji] = Some(body);
                 }
             }
             let (cb, cp) = link_body[c];
-            frames.push(Frame {
+            b.frames.push(Frame {
                 name: j.name.clone(),
                 kind: FrameKind::Joint,
                 body: cb,
                 placement: cp,
                 inertia: None,
             });
-            add_link_frame(&mut frames, &mut inertias, c, cb, cp);
+            add_link_frame(&mut b, c, cb, cp);
         }
+        debug_assert_eq!(topology.link_index.len(), self.links.len());
+        b
+    }
 
-        // Coordinates: independent joints in body order, then mimic joints point at masters.
-        let (mut nq, mut nv, mut nv_tree) = (0, 0, 0);
+    /// Stage 5: coordinates (tree and model), the mimic map, the derived caches.
+    fn assemble(
+        &self,
+        mut b: Bodies,
+        mimic: &[Option<(usize, Coupling)>],
+        topology: &Topology<'_>,
+        options: &BuildOptions,
+    ) -> Model {
+        let nb = b.parents.len();
+        // Mimic coupling per body.
+        let mut body_mimic: Vec<Option<(usize, Coupling)>> = vec![None; nb];
+        for (ji, m) in mimic.iter().enumerate() {
+            if let Some((master, coupling)) = m
+                && let (Some(body), Some(master_body)) = (b.joint_body[ji], b.joint_body[*master])
+            {
+                body_mimic[body] = Some((master_body, *coupling));
+            }
+        }
+        let (mut nq, mut nv, mut nq_tree, mut nv_tree) = (0, 0, 0, 0);
         let mut coordinate_bodies = Vec::new();
-        let body_joint: HashMap<usize, usize> = joint_body
+        for body in 1..nb {
+            let jt = &mut b.joints[body];
+            jt.set_tree_indices(nq_tree, nv_tree);
+            nq_tree += jt.nq();
+            nv_tree += jt.nv();
+            if body_mimic[body].is_none() {
+                jt.set_indices(nq, nv);
+                nq += jt.nq();
+                nv += jt.nv();
+                coordinate_bodies.push(body);
+            }
+        }
+        let mut q_source = Vec::with_capacity(nq_tree);
+        let mut v_source = Vec::with_capacity(nv_tree);
+        for body in 1..nb {
+            match body_mimic[body] {
+                Some((mb, coupling)) => {
+                    let (iq, iv) = (b.joints[mb].idx_q(), b.joints[mb].idx_v());
+                    let master = b.joints[mb].name().to_string();
+                    let jt = &mut b.joints[body];
+                    jt.set_indices(iq, iv);
+                    jt.set_mimic(MimicOf { master, coupling });
+                    q_source.push((iq, coupling.multiplier, coupling.offset));
+                    v_source.push((iv, coupling.multiplier));
+                }
+                None => {
+                    let jt = &b.joints[body];
+                    q_source.extend((0..jt.nq()).map(|k| (jt.idx_q() + k, 1.0, 0.0)));
+                    v_source.extend((0..jt.nv()).map(|k| (jt.idx_v() + k, 1.0)));
+                }
+            }
+        }
+        let quaternions = coordinate_bodies
             .iter()
-            .enumerate()
-            .filter(|(_, b)| **b != usize::MAX)
-            .map(|(j, b)| (*b, j))
+            .filter_map(|&body| {
+                let j = &b.joints[body];
+                j.kind().unit_quaternion().map(|o| (j.idx_q() + o, body))
+            })
             .collect();
-        for (b, jt) in joints.iter_mut().enumerate().skip(1) {
-            jt.idx_tree_v = nv_tree;
-            nv_tree += jt.kind.nv();
-            let is_mimic = body_joint.get(&b).is_some_and(|&ji| mimic_of[ji].is_some());
-            if !is_mimic {
-                jt.idx_q = nq;
-                jt.idx_v = nv;
-                nq += jt.kind.nq();
-                nv += jt.kind.nv();
-                coordinate_bodies.push(b);
-            }
-        }
-        for (ji, m) in mimic_of.iter().enumerate() {
-            if let Some((master, coupling)) = m {
-                let mb = joint_body[*master];
-                let (iq, iv) = (joints[mb].idx_q, joints[mb].idx_v);
-                let name = joints[mb].name.clone();
-                let jt = &mut joints[joint_body[ji]];
-                jt.idx_q = iq;
-                jt.idx_v = iv;
-                jt.mimic = Some(MimicOf {
-                    master: name,
-                    coupling: *coupling,
-                });
-            }
-        }
-
-        // Numbers that overflow only once fixed joints are merged (origins of 1e155 m square to
-        // infinity in the merged inertia) are refused here, naming the body.
-        for b in 1..joints.len() {
-            if !finite_transform(&joints[b].placement) {
-                return Err(ModelError::NonFinite {
-                    owner: format!("joint '{}'", joints[b].name),
-                    what: "the placement composed with the fixed joints above it (it overflows)",
-                });
-            }
-        }
-        for (b, i) in inertias.iter().enumerate() {
-            let finite = i.mass.is_finite()
-                && i.first_moment.iter().all(|x| x.is_finite())
-                && i.rotational.iter().all(|x| x.is_finite());
-            if !finite {
-                return Err(ModelError::NonFinite {
-                    owner: format!("link '{}'", body_names[b]),
-                    what: "the inertia merged from the links welded to it (it overflows)",
-                });
-            }
-        }
-        if let Some(f) = frames.iter().find(|f| !finite_transform(&f.placement)) {
-            return Err(ModelError::NonFinite {
-                owner: format!("link '{}'", f.name),
-                what: "the frame placement composed with its fixed joints (it overflows)",
-            });
-        }
-        if !options.gravity.iter().all(|x| x.is_finite()) {
-            return Err(ModelError::NonFinite {
-                owner: "the build options".into(),
-                what: "gravity",
-            });
-        }
-        let quaternion_indices = coordinate_bodies
-            .iter()
-            .filter(|&&b| joints[b].kind == JointKind::Floating)
-            .map(|&b| joints[b].idx_q + 3)
-            .collect();
-        let mut nv_subtree: Vec<usize> = joints.iter().map(|j| j.kind.nv()).collect();
+        let mut nv_subtree: Vec<usize> = b.joints.iter().map(|j| j.nv()).collect();
         nv_subtree[0] = 0;
-        for b in (1..parents.len()).rev() {
-            nv_subtree[parents[b]] += nv_subtree[b];
+        for body in (1..nb).rev() {
+            nv_subtree[b.parents[body]] += nv_subtree[body];
         }
-        Ok(Model {
-            nv_subtree,
-            quaternion_indices,
+        Model {
+            id: next_model_id(),
             name: self.name.clone(),
             nq,
             nv,
+            nq_tree,
             nv_tree,
             gravity: options.gravity,
-            parents,
-            joints,
-            body_names,
-            inertias,
-            frames,
+            parents: b.parents,
+            joints: b.joints,
+            body_names: b.body_names,
+            inertias: b.inertias,
+            frames: b.frames,
             coordinate_bodies,
             floating_base: options.floating_base,
-            root_link: self.links[root].name.clone(),
-        })
+            root_link: self.links[topology.root].name.clone(),
+            quaternions,
+            nv_subtree,
+            mimic: MimicMap::new(q_source, v_source, nq, nv),
+        }
     }
+}
+
+/// Numbers that overflow only once fixed joints are merged (origins of 1e155 m square to
+/// infinity in the merged inertia) are refused, naming the body.
+fn check_merged(b: &Bodies) -> Result<(), ModelError> {
+    for j in &b.joints[1..] {
+        if !finite_transform(j.placement()) {
+            return Err(ModelError::NonFinite {
+                owner: Owner::Joint(j.name().to_string()),
+                what: "the placement composed with the fixed joints above it (it overflows)",
+            });
+        }
+    }
+    for (body, i) in b.inertias.iter().enumerate() {
+        if !finite_inertia(i) {
+            return Err(ModelError::NonFinite {
+                owner: Owner::Link(b.body_names[body].clone()),
+                what: "the inertia merged from the links welded to it (it overflows)",
+            });
+        }
+    }
+    if let Some(f) = b.frames.iter().find(|f| !finite_transform(&f.placement)) {
+        return Err(ModelError::NonFinite {
+            owner: Owner::Link(f.name.clone()),
+            what: "the frame placement composed with its fixed joints (it overflows)",
+        });
+    }
+    Ok(())
 }

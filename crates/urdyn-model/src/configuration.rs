@@ -1,10 +1,9 @@
-//! Configuration-space operations: neutral configuration, integration on the joint manifolds,
-//! random configurations.
+//! Configuration-space operations of a whole model, joint by joint through
+//! [`JointModel`](crate::joint::JointModel): neutral configuration, integration and difference
+//! on the joint manifolds, random configurations.
 
-use crate::joint::JointKind;
+use crate::joint::JointModel;
 use crate::{InputError, Model, check_vector};
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
-use urdyn_spatial::skew;
 
 impl Model {
     /// The neutral configuration: all joint values 0, identity quaternions `[0, 0, 0, 1]`.
@@ -12,17 +11,15 @@ impl Model {
         let mut q = vec![0.0; self.nq];
         for &b in &self.coordinate_bodies {
             let j = &self.joints[b];
-            if j.kind == JointKind::Floating {
-                q[j.idx_q + 6] = 1.0;
-            }
+            j.kind().neutral(&mut q[j.idx_q()..j.idx_q() + j.nq()]);
         }
         q
     }
 
     /// `q ⊕ v·dt`: moves configuration `q` along velocity `v` (length nv) for `dt` seconds,
-    /// exactly on each joint's manifold. Revolute/prismatic: `q + v dt`; planar and floating
-    /// joints: the SE(2)/SE(3) exponential of the child-frame twist `v dt` (quaternion kept
-    /// unit). Writes into `out` (length nq).
+    /// exactly on each joint's manifold (`X_J(q ⊕ v dt) = X_J(q) exp(v dt)`; revolute and
+    /// prismatic: `q + v dt`; planar and floating joints: the SE(2)/SE(3) exponential of the
+    /// child-frame twist, quaternion kept unit). Writes into `out` (length nq).
     pub fn integrate(
         &self,
         q: &[f64],
@@ -32,66 +29,32 @@ impl Model {
     ) -> Result<(), InputError> {
         self.check_configuration(q)?;
         check_vector("v", v, self.nv)?;
-        if out.len() != self.nq {
-            return Err(InputError::Length {
-                name: "out",
-                expected: self.nq,
-                got: out.len(),
-            });
-        }
-        out.copy_from_slice(q);
+        check_out(out, self.nq)?;
+        let mut step = [0.0; 6];
         for &b in &self.coordinate_bodies {
             let j = &self.joints[b];
-            let (iq, iv) = (j.idx_q, j.idx_v);
-            match j.kind {
-                JointKind::Revolute(_) | JointKind::Prismatic(_) => out[iq] = q[iq] + v[iv] * dt,
-                JointKind::Planar => {
-                    let (th, w) = (q[iq + 2], v[iv + 2] * dt);
-                    let (vx, vy) = (v[iv] * dt, v[iv + 1] * dt);
-                    // SE(2) exponential: translation V(w) [vx, vy] in the child frame.
-                    let (a, bb) = if w.abs() < 1e-8 {
-                        (1.0 - w * w / 6.0, w / 2.0)
-                    } else {
-                        (w.sin() / w, (1.0 - w.cos()) / w)
-                    };
-                    let (lx, ly) = (a * vx - bb * vy, bb * vx + a * vy);
-                    let (s, c) = th.sin_cos();
-                    out[iq] = q[iq] + c * lx - s * ly;
-                    out[iq + 1] = q[iq + 1] + s * lx + c * ly;
-                    out[iq + 2] = th + w;
-                }
-                JointKind::Floating => {
-                    let rot = UnitQuaternion::from_quaternion(Quaternion::new(
-                        q[iq + 6],
-                        q[iq + 3],
-                        q[iq + 4],
-                        q[iq + 5],
-                    ));
-                    let lin = Vector3::new(v[iv], v[iv + 1], v[iv + 2]) * dt;
-                    let phi = Vector3::new(v[iv + 3], v[iv + 4], v[iv + 5]) * dt;
-                    let th = phi.norm();
-                    let k = skew(&phi);
-                    let (c1, c2) = if th < 1e-6 {
-                        (0.5 - th * th / 24.0, 1.0 / 6.0 - th * th / 120.0)
-                    } else {
-                        (
-                            (1.0 - th.cos()) / (th * th),
-                            (th - th.sin()) / (th * th * th),
-                        )
-                    };
-                    let vmat = nalgebra::Matrix3::identity() + k * c1 + k * k * c2;
-                    let dp = rot * (vmat * lin);
-                    let new_rot = rot * UnitQuaternion::from_scaled_axis(phi);
-                    for k in 0..3 {
-                        out[iq + k] = q[iq + k] + dp[k];
-                    }
-                    let c = new_rot.coords; // [i, j, k, w]
-                    out[iq + 3] = c[0];
-                    out[iq + 4] = c[1];
-                    out[iq + 5] = c[2];
-                    out[iq + 6] = c[3];
-                }
+            let (iq, iv, nq, nv) = (j.idx_q(), j.idx_v(), j.nq(), j.nv());
+            for k in 0..nv {
+                step[k] = v[iv + k] * dt;
             }
+            j.kind()
+                .integrate(&q[iq..iq + nq], &step[..nv], &mut out[iq..iq + nq]);
+        }
+        Ok(())
+    }
+
+    /// `q₁ ⊖ q₀`: the velocity-space vector `v` (length nv) with `q₀ ⊕ v = q₁`, joint by joint
+    /// (angles of revolute joints are not wrapped; planar and floating joints take the
+    /// shortest rotation). Writes into `out`.
+    pub fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) -> Result<(), InputError> {
+        self.check_configuration(q0)?;
+        self.check_configuration(q1)?;
+        check_out(out, self.nv)?;
+        for &b in &self.coordinate_bodies {
+            let j = &self.joints[b];
+            let (iq, iv, nq, nv) = (j.idx_q(), j.idx_v(), j.nq(), j.nv());
+            j.kind()
+                .difference(&q0[iq..iq + nq], &q1[iq..iq + nq], &mut out[iv..iv + nv]);
         }
         Ok(())
     }
@@ -103,40 +66,25 @@ impl Model {
         let mut q = self.neutral_configuration();
         for &b in &self.coordinate_bodies {
             let j = &self.joints[b];
-            let iq = j.idx_q;
-            match j.kind {
-                JointKind::Revolute(_) | JointKind::Prismatic(_) => {
-                    let (lo, hi) = (j.limits.lower, j.limits.upper);
-                    q[iq] = if lo.is_finite() && hi.is_finite() && hi > lo {
-                        lo + (hi - lo) * sample()
-                    } else if matches!(j.kind, JointKind::Revolute(_)) {
-                        std::f64::consts::PI * (2.0 * sample() - 1.0)
-                    } else {
-                        2.0 * sample() - 1.0
-                    };
-                }
-                JointKind::Planar => {
-                    q[iq] = 2.0 * sample() - 1.0;
-                    q[iq + 1] = 2.0 * sample() - 1.0;
-                    q[iq + 2] = std::f64::consts::PI * (2.0 * sample() - 1.0);
-                }
-                JointKind::Floating => {
-                    for k in 0..3 {
-                        q[iq + k] = 2.0 * sample() - 1.0;
-                    }
-                    // Shoemake's uniform random quaternion.
-                    let (u1, u2, u3) = (sample(), sample(), sample());
-                    let tau = 2.0 * std::f64::consts::PI;
-                    let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-                    q[iq + 3] = a * (tau * u2).sin();
-                    q[iq + 4] = a * (tau * u2).cos();
-                    q[iq + 5] = b * (tau * u3).sin();
-                    q[iq + 6] = b * (tau * u3).cos();
-                }
-            }
+            j.kind().random(
+                j.limits(),
+                &mut sample,
+                &mut q[j.idx_q()..j.idx_q() + j.nq()],
+            );
         }
         q
     }
+}
+
+fn check_out(out: &[f64], expected: usize) -> Result<(), InputError> {
+    if out.len() != expected {
+        return Err(InputError::Length {
+            name: "out",
+            expected,
+            got: out.len(),
+        });
+    }
+    Ok(())
 }
 
 /// A small seeded generator (SplitMix64) for reproducible random states: the same seed

@@ -46,8 +46,8 @@ pub enum ModelError {
     /// A number (origin, inertia, mass, limit, mimic coefficient) is NaN or infinite.
     #[error("{what} of {owner} is not finite")]
     NonFinite {
-        /// `link 'x'` or `joint 'y'`.
-        owner: String,
+        /// The link, joint or option it belongs to.
+        owner: Owner,
         /// Which quantity.
         what: &'static str,
     },
@@ -78,6 +78,24 @@ pub enum ModelError {
     /// Mimic joints follow each other in a cycle.
     #[error("mimic joints form a cycle through '{0}'")]
     MimicCycle(String),
+    /// A placement given to a setter is not a proper rotation.
+    #[error("the placement of {owner} is not a rotation (|RᵀR − 1| = {defect:e}, or det R < 0)")]
+    NotARotation {
+        /// The joint.
+        owner: Owner,
+        /// Largest entry of `RᵀR − 1`.
+        defect: f64,
+    },
+    /// A body index out of range given to a setter.
+    #[error("body index {body} is out of range {first}..{count}")]
+    BodyIndex {
+        /// The index.
+        body: usize,
+        /// Smallest valid index.
+        first: usize,
+        /// Number of bodies.
+        count: usize,
+    },
     /// A joint type or option urdyn does not support.
     #[error("joint '{joint}': {reason}")]
     Unsupported {
@@ -86,6 +104,27 @@ pub enum ModelError {
         /// What is unsupported.
         reason: String,
     },
+}
+
+/// What a [`ModelError`] is about: a link, a joint, or the build options.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Owner {
+    /// A link (by name).
+    Link(String),
+    /// A joint (by name).
+    Joint(String),
+    /// The build options (gravity).
+    Options,
+}
+
+impl std::fmt::Display for Owner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Owner::Link(n) => write!(f, "link '{n}'"),
+            Owner::Joint(n) => write!(f, "joint '{n}'"),
+            Owner::Options => write!(f, "the build options"),
+        }
+    }
 }
 
 /// An invalid argument to an algorithm: wrong length, non-finite value or unknown name.
@@ -123,6 +162,18 @@ pub enum InputError {
     /// The `Data` lacks buffers the algorithm needs (e.g. one made by `Data::kinematic`).
     #[error("{0}")]
     Data(String),
+    /// A `Data` used with another model than the one it was made for.
+    #[error(
+        "this Data was made for another model (model '{model}' has id {model_id}, the Data was made for id {data_id}); make one with Data::new(&model)"
+    )]
+    WrongModel {
+        /// Name of the model passed.
+        model: String,
+        /// Its id.
+        model_id: u64,
+        /// The id the Data was made for.
+        data_id: u64,
+    },
     /// A floating-base quaternion far from unit norm (or zero).
     #[error(
         "the quaternion of joint '{joint}' has norm {norm}; expected 1 (q = [x, y, z, qx, qy, qz, qw])"

@@ -1,10 +1,13 @@
 //! The urdyn kinematic tree.
 //!
 //! * [`Model`]: immutable description of a robot (bodies in topological order, joints,
-//!   inertias, frames), built once by [`ModelBuilder`] (the URDF importer uses it).
-//! * [`Data`]: every buffer the algorithms need, allocated once per model, so that the
-//!   algorithms themselves never allocate.
-//! * [`joint`]: joint models ([`JointKind`]) and their coordinates.
+//!   inertias, frames), built once by [`ModelBuilder`] (the URDF importer uses it) and changed
+//!   only through its validating setters.
+//! * [`joint`]: the joint interface ([`JointModel`]) and one file per joint kind.
+//! * [`MimicMap`]: the one map `q_tree = G q + q₀` between the model's coordinates and the
+//!   tree's.
+//!
+//! The buffers the algorithms write (`Data`) live with the algorithms (`urdyn-algorithms`).
 //!
 //! Conventions: spatial vectors `[linear; angular]`; joint coordinates in depth-first order
 //! (siblings by joint name); floating-base `q = [x, y, z, qx, qy, qz, qw]` with velocity in the
@@ -13,13 +16,16 @@
 mod builder;
 mod configuration;
 pub use configuration::SplitMix64;
-mod data;
 mod error;
 pub mod joint;
+mod mimic;
 mod model;
 
 pub use builder::{JointSpec, JointType, LinkSpec, MimicSpec, ModelBuilder};
-pub use data::Data;
-pub use error::{DynamicsError, InputError, ModelError};
-pub use joint::{Axis, Coupling, Joint, JointKind, JointLimits, MimicOf, PlacementRotation};
+pub use error::{DynamicsError, InputError, ModelError, Owner};
+pub use joint::{
+    Axis, Coupling, Joint, JointKind, JointLimits, JointModel, MimicOf, MotionGeometry,
+    PlacementRotation,
+};
+pub use mimic::MimicMap;
 pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, check_vector};

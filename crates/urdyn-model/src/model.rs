@@ -1,7 +1,9 @@
 //! The immutable kinematic tree.
 
 use crate::InputError;
-use crate::joint::{Joint, JointKind};
+use crate::error::Owner;
+use crate::joint::Joint;
+use crate::{MimicMap, ModelError};
 use nalgebra::Vector3;
 use urdyn_spatial::{SpatialInertia, Transform};
 
@@ -64,54 +66,247 @@ impl Default for BuildOptions {
 }
 
 /// The kinematic tree: bodies in topological order (every parent before its children), the
-/// joints that connect them, their inertias and all frames.
+/// joints that connect them, their inertias and all frames. Built by
+/// [`ModelBuilder`](crate::ModelBuilder); read through accessors, changed only through the
+/// setters ([`Model::set_joint_placement`], [`Model::set_body_inertia`],
+/// [`Model::set_gravity`]), which validate and keep every derived quantity in step.
 ///
 /// # Indexing
 /// * Body 0 is the world. With a fixed base the URDF root link (and everything welded to it)
 ///   is merged into body 0; with a floating base body 1 is the root link.
-/// * `parents[i] < i` for every body `i ≥ 1`; `joints[i]` connects `parents[i]` to body `i`.
-///   `joints[0]` is a placeholder for the world and is never used.
+/// * `parents()[i] < i` for every body `i ≥ 1`; `joints()[i]` connects `parents()[i]` to body
+///   `i`. `joints()[0]` is a placeholder for the world and is never used.
 /// * Generalized coordinates `q` (length `nq`) and velocities `v` (length `nv`) are the
 ///   independent joints' coordinates in body order: depth-first from the root, siblings
-///   sorted by joint name (Pinocchio's order). Mimic joints in [`MimicMode::Follow`] have none.
+///   sorted by joint name (Pinocchio's order). Mimic joints in [`MimicMode::Follow`] have none
+///   of their own; [`Model::mimic`] maps `q` to the tree coordinates the algorithms use.
 #[derive(Clone, Debug)]
 pub struct Model {
-    /// Robot name.
-    pub name: String,
-    /// Number of configuration coordinates.
-    pub nq: usize,
-    /// Number of velocity coordinates (degrees of freedom).
-    pub nv: usize,
-    /// Number of velocity coordinates of the tree before mimic reduction (`≥ nv`).
-    pub nv_tree: usize,
-    /// Gravity in the world frame, m/s² (default `(0, 0, −9.81)`).
-    pub gravity: Vector3<f64>,
-    /// Parent body of each body (`parents[0] = 0`).
-    pub parents: Vec<usize>,
-    /// Joint of each body (`joints[0]` is a placeholder).
-    pub joints: Vec<Joint>,
-    /// Name of the link that defines each body (`body_names[0]` is the root link for a fixed
-    /// base, `universe` for a floating one).
-    pub body_names: Vec<String>,
-    /// Inertia of each body in its own frame, including links welded to it by fixed joints.
-    pub inertias: Vec<SpatialInertia>,
-    /// All link and joint frames.
-    pub frames: Vec<Frame>,
-    /// Bodies whose joints own coordinates, in coordinate order.
-    pub coordinate_bodies: Vec<usize>,
-    /// Whether a floating base was added.
-    pub floating_base: bool,
-    /// Name of the URDF root link.
-    pub root_link: String,
-    /// Index in `q` of the quaternion `[qx, qy, qz, qw]` of every floating joint.
-    pub quaternion_indices: Vec<usize>,
-    /// Number of tree velocity coordinates of the subtree rooted at each body (the body's own
-    /// included; `nv_subtree[0] = nv_tree`). Bodies are in depth-first order, so the subtree
-    /// of body `i` owns the contiguous tree columns `idx_tree_v .. idx_tree_v + nv_subtree[i]`.
-    pub nv_subtree: Vec<usize>,
+    pub(crate) id: u64,
+    pub(crate) name: String,
+    pub(crate) nq: usize,
+    pub(crate) nv: usize,
+    pub(crate) nq_tree: usize,
+    pub(crate) nv_tree: usize,
+    pub(crate) gravity: Vector3<f64>,
+    pub(crate) parents: Vec<usize>,
+    pub(crate) joints: Vec<Joint>,
+    pub(crate) body_names: Vec<String>,
+    pub(crate) inertias: Vec<SpatialInertia>,
+    pub(crate) frames: Vec<Frame>,
+    pub(crate) coordinate_bodies: Vec<usize>,
+    pub(crate) floating_base: bool,
+    pub(crate) root_link: String,
+    /// (index in q of a unit quaternion, body of its joint).
+    pub(crate) quaternions: Vec<(usize, usize)>,
+    pub(crate) nv_subtree: Vec<usize>,
+    pub(crate) mimic: MimicMap,
+}
+
+/// A process-unique identity for every built model (clones share it: same structure).
+pub(crate) fn next_model_id() -> u64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    NEXT.fetch_add(1, Ordering::Relaxed)
 }
 
 impl Model {
+    /// An identity shared by this model and its clones, distinct from every other model
+    /// built in this process: a `Data` records the one it was made for.
+    #[inline(always)]
+    pub fn id(&self) -> u64 {
+        self.id
+    }
+    /// Robot name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Number of configuration coordinates.
+    #[inline(always)]
+    pub fn nq(&self) -> usize {
+        self.nq
+    }
+    /// Number of velocity coordinates (degrees of freedom).
+    #[inline(always)]
+    pub fn nv(&self) -> usize {
+        self.nv
+    }
+    /// Number of tree configuration coordinates (mimic joints included, `≥ nq`).
+    #[inline(always)]
+    pub fn nq_tree(&self) -> usize {
+        self.nq_tree
+    }
+    /// Number of tree velocity coordinates (mimic joints included, `≥ nv`).
+    #[inline(always)]
+    pub fn nv_tree(&self) -> usize {
+        self.nv_tree
+    }
+    /// Gravity in the world frame, m/s² (default `(0, 0, −9.81)`).
+    #[inline(always)]
+    pub fn gravity(&self) -> &Vector3<f64> {
+        &self.gravity
+    }
+    /// Parent body of each body (`parents()[0] = 0`).
+    #[inline(always)]
+    pub fn parents(&self) -> &[usize] {
+        &self.parents
+    }
+    /// Joint of each body (`joints()[0]` is a placeholder).
+    #[inline(always)]
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+    /// Name of the link that defines each body (`body_names()[0]` is the root link for a
+    /// fixed base, `universe` for a floating one).
+    pub fn body_names(&self) -> &[String] {
+        &self.body_names
+    }
+    /// Inertia of each body in its own frame, including links welded to it by fixed joints.
+    #[inline(always)]
+    pub fn inertias(&self) -> &[SpatialInertia] {
+        &self.inertias
+    }
+    /// All link and joint frames.
+    #[inline(always)]
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+    /// Bodies whose joints own coordinates, in coordinate order.
+    pub fn coordinate_bodies(&self) -> &[usize] {
+        &self.coordinate_bodies
+    }
+    /// Whether a floating base was added.
+    pub fn floating_base(&self) -> bool {
+        self.floating_base
+    }
+    /// Name of the URDF root link.
+    pub fn root_link(&self) -> &str {
+        &self.root_link
+    }
+    /// Index in `q` of the quaternion `[qx, qy, qz, qw]` of every floating joint.
+    pub fn quaternion_indices(&self) -> impl Iterator<Item = usize> + '_ {
+        self.quaternions.iter().map(|&(i, _)| i)
+    }
+    /// Number of tree velocity coordinates of the subtree rooted at each body (the body's own
+    /// included; `nv_subtree()[0] = nv_tree`). Bodies are in depth-first order, so the subtree
+    /// of body `i` owns the contiguous tree columns `idx_v_tree .. idx_v_tree + nv_subtree[i]`.
+    #[inline(always)]
+    pub fn nv_subtree(&self) -> &[usize] {
+        &self.nv_subtree
+    }
+    /// The map from the model's coordinates to the tree's (see [`MimicMap`]).
+    #[inline(always)]
+    pub fn mimic(&self) -> &MimicMap {
+        &self.mimic
+    }
+
+    /// Changes the placement `ᵖX_J` of body `body`'s joint in its parent body (calibration),
+    /// keeping the cached rotation class right. The rotation must be orthonormal
+    /// (within 1e-9) and every entry finite.
+    pub fn set_joint_placement(
+        &mut self,
+        body: usize,
+        placement: Transform,
+    ) -> Result<(), ModelError> {
+        self.check_body(body, 1)?;
+        let owner = || Owner::Joint(self.joints[body].name().to_string());
+        let finite = placement
+            .rotation
+            .iter()
+            .chain(placement.translation.iter())
+            .all(|x| x.is_finite());
+        if !finite {
+            return Err(ModelError::NonFinite {
+                owner: owner(),
+                what: "placement",
+            });
+        }
+        let r = &placement.rotation;
+        let defect = (r.transpose() * r - nalgebra::Matrix3::identity())
+            .abs()
+            .max();
+        if defect > 1e-9 || r.determinant() < 0.0 {
+            return Err(ModelError::NotARotation {
+                owner: owner(),
+                defect,
+            });
+        }
+        self.joints[body].set_placement(placement);
+        Ok(())
+    }
+
+    /// Changes the inertia of body `body` (body frame; the sum of the links welded to it).
+    /// The mass must be finite and ≥ 0 and the inertia finite. The link frames keep the
+    /// per-link inertias read from the URDF.
+    pub fn set_body_inertia(
+        &mut self,
+        body: usize,
+        inertia: SpatialInertia,
+    ) -> Result<(), ModelError> {
+        self.check_body(body, 0)?;
+        let owner = Owner::Link(self.body_names[body].clone());
+        let finite = inertia.mass.is_finite()
+            && inertia.first_moment.iter().all(|x| x.is_finite())
+            && inertia.rotational.iter().all(|x| x.is_finite());
+        if !finite {
+            return Err(ModelError::NonFinite {
+                owner,
+                what: "inertia",
+            });
+        }
+        if inertia.mass < 0.0 {
+            return Err(ModelError::NegativeMass {
+                link: self.body_names[body].clone(),
+                mass: inertia.mass,
+            });
+        }
+        self.inertias[body] = inertia;
+        Ok(())
+    }
+
+    /// Changes gravity (world frame, m/s²); every entry must be finite.
+    pub fn set_gravity(&mut self, gravity: Vector3<f64>) -> Result<(), ModelError> {
+        if !gravity.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::NonFinite {
+                owner: Owner::Options,
+                what: "gravity",
+            });
+        }
+        self.gravity = gravity;
+        Ok(())
+    }
+
+    fn check_body(&self, body: usize, first: usize) -> Result<(), ModelError> {
+        if body < first || body >= self.nbodies() {
+            return Err(ModelError::BodyIndex {
+                body,
+                first,
+                count: self.nbodies(),
+            });
+        }
+        Ok(())
+    }
+
+    /// The body whose joint is called `name`.
+    pub fn joint_body(&self, name: &str) -> Option<usize> {
+        (1..self.nbodies()).find(|&b| self.joints[b].name() == name)
+    }
+
+    /// The tree configuration `G q + q₀` of a model configuration (allocates; the algorithms
+    /// use buffers of their `Data`).
+    pub fn tree_configuration(&self, q: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; self.nq_tree];
+        self.mimic.expand_configuration(q, &mut out);
+        out
+    }
+
+    /// The tree velocity `G v` of a model velocity (allocates).
+    pub fn tree_velocity(&self, v: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; self.nv_tree];
+        self.mimic.expand_velocity(v, &mut out);
+        out
+    }
+
     /// Number of bodies, the world included.
     #[inline]
     pub fn nbodies(&self) -> usize {
@@ -128,7 +323,7 @@ impl Model {
     pub fn coordinate_names(&self) -> Vec<&str> {
         self.coordinate_bodies
             .iter()
-            .map(|&b| self.joints[b].name.as_str())
+            .map(|&b| self.joints[b].name())
             .collect()
     }
 
@@ -137,7 +332,7 @@ impl Model {
         self.coordinate_bodies
             .iter()
             .map(|&b| (b, &self.joints[b]))
-            .find(|(_, j)| j.name == name)
+            .find(|(_, j)| j.name() == name)
     }
 
     /// Index of the frame called `name`, preferring a link frame when a link and a joint
@@ -189,14 +384,13 @@ impl Model {
     /// a norm within 1e-3 of 1 (they are normalised where used).
     pub fn check_configuration(&self, q: &[f64]) -> Result<(), InputError> {
         check_vector("q", q, self.nq)?;
-        for &iq in &self.quaternion_indices {
+        for &(iq, body) in &self.quaternions {
             let norm = q[iq..iq + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
             if (norm - 1.0).abs() > 1e-3 {
-                let joint = self.joints[1..]
-                    .iter()
-                    .find(|j| j.idx_q + 3 == iq && j.kind == JointKind::Floating)
-                    .map_or_else(String::new, |j| j.name.clone());
-                return Err(InputError::Quaternion { joint, norm });
+                return Err(InputError::Quaternion {
+                    joint: self.joints[body].name().to_string(),
+                    norm,
+                });
             }
         }
         Ok(())

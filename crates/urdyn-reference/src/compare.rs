@@ -3,7 +3,8 @@
 use crate::derive::ClosedForm;
 use nalgebra::{DMatrix, DVector};
 use urdyn_algorithms as algo;
-use urdyn_model::{Data, InputError, JointKind, Model, SplitMix64};
+use urdyn_algorithms::Data;
+use urdyn_model::{InputError, JointModel, Model, MotionGeometry, SplitMix64};
 
 /// The largest difference seen for one quantity.
 #[derive(Clone, Debug, PartialEq)]
@@ -67,25 +68,22 @@ impl Acc {
 }
 
 /// The map from urdyn's velocity `v` to the closed form's coordinate rates `q̇ = S(q) v`, and
-/// its time derivative `Ṡ` along `v`: identity (and zero) but for URDF planar joints, whose
-/// `v` is in the child frame (`[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`).
+/// its time derivative `Ṡ` along `v`, from each joint's rate matrix: identity (and zero) but
+/// for URDF planar joints, whose `v` is in the child frame (`[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`).
 fn velocity_map(model: &Model, q: &[f64], v: &[f64]) -> (DMatrix<f64>, DMatrix<f64>) {
-    let n = model.nv;
-    let (mut s, mut sdot) = (DMatrix::identity(n, n), DMatrix::zeros(n, n));
-    for b in 1..model.nbodies() {
-        let j = &model.joints[b];
-        if j.kind == JointKind::Planar {
-            let (i, iq) = (j.idx_v, j.idx_q);
-            let (sn, cs) = q[iq + 2].sin_cos();
-            let w = v[i + 2];
-            s[(i, i)] = cs;
-            s[(i, i + 1)] = -sn;
-            s[(i + 1, i)] = sn;
-            s[(i + 1, i + 1)] = cs;
-            sdot[(i, i)] = -sn * w;
-            sdot[(i, i + 1)] = -cs * w;
-            sdot[(i + 1, i)] = cs * w;
-            sdot[(i + 1, i + 1)] = -sn * w;
+    let (nq, nv) = (model.nq(), model.nv());
+    let (mut s, mut sdot) = (DMatrix::zeros(nq, nv), DMatrix::zeros(nq, nv));
+    for &b in model.coordinate_bodies() {
+        let j = &model.joints()[b];
+        let (iq, iv) = (j.idx_q(), j.idx_v());
+        let qj = &q[iq..iq + j.nq()];
+        let r = j.kind().rate_matrix(qj);
+        let rd = j.kind().rate_matrix_dot(qj, &v[iv..iv + j.nv()]);
+        for a in 0..j.nq() {
+            for c in 0..j.nv() {
+                s[(iq + a, iv + c)] = r[(a, c)];
+                sdot[(iq + a, iv + c)] = rd[(a, c)];
+            }
         }
     }
     (s, sdot)
@@ -107,7 +105,7 @@ pub fn compare(
     states: usize,
     seed: u64,
 ) -> Result<Comparison, InputError> {
-    let n = model.nv;
+    let n = model.nv();
     let plane = &closed.system.plane;
     let mut rng = SplitMix64(seed);
     let mut data = Data::new(model);
@@ -133,14 +131,14 @@ pub fn compare(
         // ±1e16 rad is "continuous"): revolute angles are drawn in [−π, π] where the limits
         // allow more.
         for b in 1..model.nbodies() {
-            let j = &model.joints[b];
-            if j.mimic.is_none()
-                && matches!(j.kind, JointKind::Revolute(_))
-                && j.limits.upper - j.limits.lower > 2.0 * std::f64::consts::PI
+            let j = &model.joints()[b];
+            if j.mimic().is_none()
+                && matches!(j.kind().geometry(), MotionGeometry::Rotation(_))
+                && j.limits().upper - j.limits().lower > 2.0 * std::f64::consts::PI
             {
-                let lo = j.limits.lower.max(-std::f64::consts::PI);
-                let hi = j.limits.upper.min(std::f64::consts::PI);
-                q[j.idx_q] = lo + (hi - lo) * rng.next_f64();
+                let lo = j.limits().lower.max(-std::f64::consts::PI);
+                let hi = j.limits().upper.min(std::f64::consts::PI);
+                q[j.idx_q()] = lo + (hi - lo) * rng.next_f64();
             }
         }
         let mut draw = || -> Vec<f64> { (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect() };
@@ -154,7 +152,7 @@ pub fn compare(
         let ev = |e: &crate::Expr| e.eval(p, &q, &qd);
         algo::forward_kinematics(model, &mut data, &q)?;
         for (f, &id) in closed.frames.iter().zip(&frame_ids) {
-            let x = data.world_x_frame[id];
+            let x = data.world_x_frame()[id];
             let [a, b] = plane.coordinates(&x.translation);
             acc[0].add(ev(&f.pose[0]), a);
             acc[0].add(ev(&f.pose[1]), b);

@@ -22,7 +22,7 @@ use crate::render::Symbols;
 use nalgebra::Vector3;
 use thiserror::Error;
 use urdyn_algorithms::{MotionPlane, NotPlanarError};
-use urdyn_model::{FrameKind, JointKind, Model};
+use urdyn_model::{FrameKind, JointModel, Model, MotionGeometry};
 
 /// Why a model has no planar closed form (or no symbolic one).
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -172,41 +172,52 @@ fn geometry(model: &Model) -> Result<Geometry, NotPlanar> {
     let p2 = |v: &Vector3<f64>| clean2(plane.coordinates(v));
     let mut bodies = Vec::with_capacity(nb.saturating_sub(1));
     for b in 1..nb {
-        let j = &model.joints[b];
+        let j = &model.joints()[b];
         let r = &x0[b].rotation;
         let k = j.coupling().multiplier;
-        let joint = match j.kind {
-            JointKind::Revolute(a) => {
-                let s = plane.sign_along_normal(&(r * a.vector()));
+        let joint = match j.kind().geometry() {
+            MotionGeometry::Rotation(a)
+            | MotionGeometry::Screw {
+                axis: a,
+                pitch: 0.0,
+            } => {
+                let s = plane.sign_along_normal(&(r * a));
                 let kr = k.round();
                 if (k - kr).abs() > 1e-12 || kr.abs() > 1e6 {
                     return Err(NotPlanar::Structure(format!(
-                        "revolute joint '{}' mimics with multiplier {k}; the closed form needs an integer multiplier (angles are integer sums of joint angles)",
-                        j.name
+                        "joint '{}' turns and mimics with multiplier {k}; the closed form needs an integer multiplier (angles are integer sums of joint angles)",
+                        j.name()
                     )));
                 }
                 PlanarJoint::Revolute {
-                    coord: j.idx_v,
+                    coord: j.idx_v(),
                     coefficient: s * kr as i32,
                 }
             }
-            JointKind::Prismatic(a) => {
-                let d = p2(&(r * a.vector()));
+            MotionGeometry::Translation(a) => {
+                let d = p2(&(r * a));
                 PlanarJoint::Prismatic {
-                    coord: j.idx_v,
+                    coord: j.idx_v(),
                     dir: [d[0] * k, d[1] * k],
                 }
             }
-            JointKind::Planar => PlanarJoint::Planar {
-                coords: [j.idx_v, j.idx_v + 1, j.idx_v + 2],
-                dir_x: p2(&r.column(0).into_owned()),
-                dir_y: p2(&r.column(1).into_owned()),
-                sign: plane.sign_along_normal(&r.column(2).into_owned()),
+            MotionGeometry::Plane { normal, axes } => PlanarJoint::Planar {
+                coords: [j.idx_v(), j.idx_v() + 1, j.idx_v() + 2],
+                dir_x: p2(&(r * axes[0])),
+                dir_y: p2(&(r * axes[1])),
+                sign: plane.sign_along_normal(&(r * normal)),
             },
-            JointKind::Floating => unreachable!("MotionPlane::of refuses floating joints"),
+            MotionGeometry::Screw { .. } | MotionGeometry::Free => {
+                // MotionPlane::of refuses these before.
+                return Err(NotPlanar::Structure(format!(
+                    "joint '{}' ({}) leaves the plane",
+                    j.name(),
+                    j.kind().type_name()
+                )));
+            }
         };
-        let parent = model.parents[b];
-        let inertia = &model.inertias[b];
+        let parent = model.parents()[b];
+        let inertia = &model.inertias()[b];
         let com = inertia.com().unwrap_or_default();
         let n_body = r.transpose() * plane.normal;
         let i_n = (n_body.transpose() * inertia.inertia_about_com() * n_body)[(0, 0)];
@@ -237,7 +248,7 @@ fn geometry(model: &Model) -> Result<Geometry, NotPlanar> {
             }
         })
         .collect();
-    let gravity = clean2(plane.gravity(&model.gravity));
+    let gravity = clean2(plane.gravity(model.gravity()));
     Ok(Geometry {
         plane,
         bodies,
@@ -283,7 +294,7 @@ impl PlanarSystem {
     /// The planar system of `model` with numeric parameters from the URDF (trees, any
     /// plane, revolute, prismatic, planar and mimic joints).
     pub fn numeric(model: &Model) -> Result<PlanarSystem, NotPlanar> {
-        let n = model.nv;
+        let n = model.nv();
         let g = geometry(model)?;
         let c = |x: f64| Expr::constant(n, x);
         let c2 = |v: [f64; 2]| [c(v[0]), c(v[1])];
@@ -291,7 +302,7 @@ impl PlanarSystem {
             .bodies
             .iter()
             .map(|b| PlanarBody {
-                name: model.body_names[b.body].clone(),
+                name: model.body_names()[b.body].clone(),
                 parent: b.parent,
                 joint: b.joint.clone(),
                 offset_angle: 0.0,
@@ -317,7 +328,7 @@ impl PlanarSystem {
             bodies,
             frames,
             gravity: c2(g.gravity),
-            gravity_normal: g.plane.gravity_normal(&model.gravity),
+            gravity_normal: g.plane.gravity_normal(model.gravity()),
             plane: g.plane,
             symbols: Symbols::default(),
         })
@@ -338,27 +349,27 @@ impl PlanarSystem {
     /// Joint origins of the first joint and frames not at a link end stay numeric. Planar
     /// (3-DoF) joints, mimic joints and branching trees have the numeric form only.
     pub fn symbolic(model: &Model) -> Result<PlanarSystem, NotPlanar> {
-        let n = model.nv;
+        let n = model.nv();
         let geo = geometry(model)?;
         let s = &geo.bodies;
         for (k, b) in s.iter().enumerate() {
-            let j = &model.joints[b.body];
+            let j = &model.joints()[b.body];
             if b.parent != k.checked_sub(1) {
                 return Err(NotPlanar::Symbolic(format!(
                     "the symbolic form needs a serial chain; body '{}' branches",
-                    model.body_names[b.body]
+                    model.body_names()[b.body]
                 )));
             }
-            if j.mimic.is_some() {
+            if j.mimic().is_some() {
                 return Err(NotPlanar::Symbolic(format!(
                     "joint '{}' is a mimic joint",
-                    j.name
+                    j.name()
                 )));
             }
             if matches!(b.joint, PlanarJoint::Planar { .. }) {
                 return Err(NotPlanar::Symbolic(format!(
                     "joint '{}' is a 3-DoF planar joint",
-                    j.name
+                    j.name()
                 )));
             }
         }
@@ -389,7 +400,7 @@ impl PlanarSystem {
             .map(|(k, b)| {
                 (b.mass != 0.0).then(|| {
                     let i = symbols.add("m", Some(k + 1), b.mass);
-                    symbols.describe(i, &format!("mass of '{}' (kg)", model.body_names[b.body]));
+                    symbols.describe(i, &format!("mass of '{}' (kg)", model.body_names()[b.body]));
                     i
                 })
             })
@@ -417,7 +428,7 @@ impl PlanarSystem {
                     let i = symbols.add("L", Some(k + 1), norm2(v));
                     symbols.describe(
                         i,
-                        &format!("length of '{}' (m)", model.body_names[s[k].body]),
+                        &format!("length of '{}' (m)", model.body_names()[s[k].body]),
                     );
                     (i, unit(v))
                 })
@@ -428,7 +439,7 @@ impl PlanarSystem {
         };
         let mut bodies = Vec::with_capacity(s.len());
         for (k, b) in s.iter().enumerate() {
-            let name = &model.body_names[b.body];
+            let name = &model.body_names()[b.body];
             let translation = match k.checked_sub(1).and_then(|i| lens[i]) {
                 Some((li, u)) if !tiny(b.translation, scale) => along(li, u, 1.0),
                 _ => [c(b.translation[0]), c(b.translation[1])],
@@ -534,7 +545,7 @@ impl PlanarSystem {
             bodies,
             frames,
             gravity,
-            gravity_normal: geo.plane.gravity_normal(&model.gravity),
+            gravity_normal: geo.plane.gravity_normal(model.gravity()),
             plane: geo.plane,
             symbols,
         })

@@ -153,7 +153,7 @@ fn erratum_eq15_gravity_convention() {
     // The paper's eq. (12), M q̈ + C q̇ − τ_g = τ, with its τ_g = g(q) would flip gravity:
     // RNEA says τ = M q̈ + C q̇ + g(q).
     let model = load("planar_2r", [9.81, 0.0, 0.0]);
-    let mut data = urdyn_model::Data::new(&model);
+    let mut data = urdyn_algorithms::Data::new(&model);
     let q = [0.4, -0.3];
     let tau = urdyn_algorithms::rnea(&model, &mut data, &q, &[0.0; 2], &[0.0; 2])
         .unwrap()

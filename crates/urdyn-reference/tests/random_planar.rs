@@ -341,7 +341,7 @@ proptest! {
             }
             Err(e) => {
                 let serial = !branch || n == 1;
-                let expected = !serial || model.has_mimic() || model.joints.iter().any(|j| j.kind == urdyn_model::JointKind::Planar);
+                let expected = !serial || model.has_mimic() || model.joints().iter().any(|j| matches!(j.kind(), urdyn_model::JointKind::Planar(_)));
                 prop_assert!(expected, "symbolic form refused: {e}");
             }
         }

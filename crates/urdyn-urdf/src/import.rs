@@ -6,7 +6,7 @@ use crate::scan::{Scan, scan};
 use nalgebra::{Matrix3, Vector3};
 use urdyn_model::{
     BuildOptions, Coupling, JointLimits, JointSpec, JointType, MimicMode, MimicSpec, Model,
-    ModelBuilder, ModelError,
+    ModelBuilder, ModelError, Owner,
 };
 use urdyn_spatial::{SpatialInertia, Transform, rpy_to_matrix};
 
@@ -165,10 +165,13 @@ fn locate(scan: &Scan, text: &str, e: &ModelError) -> Option<Position> {
         }
         ModelError::TwoParents { second, .. } => joint(second),
         ModelError::NegativeMass { link: l, .. } => link(l),
-        ModelError::NonFinite { owner, .. } => {
-            let name = owner.split('\'').nth(1).unwrap_or("");
-            joint(name).or_else(|| link(name))
-        }
+        ModelError::NonFinite { owner, .. } | ModelError::NotARotation { owner, .. } => match owner
+        {
+            Owner::Joint(name) => joint(name),
+            Owner::Link(name) => link(name),
+            Owner::Options => None,
+        },
+        ModelError::BodyIndex { .. } => None,
         ModelError::MultipleRoots(roots) => roots.get(1).and_then(|r| link(r)),
         ModelError::Empty => None,
     }
@@ -184,7 +187,7 @@ fn locate(scan: &Scan, text: &str, e: &ModelError) -> Option<Position> {
 /// let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
 ///   <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#;
 /// let import = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap();
-/// assert_eq!(import.model.nv, 1);
+/// assert_eq!(import.model.nv(), 1);
 /// assert!(import.report.to_string().contains("no <axis>"));
 /// ```
 pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, UrdfError> {

@@ -8,7 +8,7 @@
 
 use nalgebra::SymmetricEigen;
 use std::fmt;
-use urdyn_model::{JointKind, Model};
+use urdyn_model::{JointModel, Model};
 
 /// How serious a finding is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -124,47 +124,46 @@ pub fn lint(model: &Model) -> Vec<Finding> {
         }
     }
     for b in 1..model.nbodies() {
-        let j = &model.joints[b];
-        let subject = format!("joint '{}'", j.name);
-        if j.placement.translation.norm() > 10.0 {
+        let j = &model.joints()[b];
+        let subject = format!("joint '{}'", j.name());
+        if j.placement().translation.norm() > 10.0 {
             push(
                 Level::Warning,
                 subject.clone(),
                 format!(
                     "origin {:.3} m from its parent frame (millimetres for metres?)",
-                    j.placement.translation.norm()
+                    j.placement().translation.norm()
                 ),
             );
         }
-        if matches!(j.kind, JointKind::Revolute(_) | JointKind::Prismatic(_))
-            && j.limits.lower > j.limits.upper
-        {
+        if j.kind().is_scalar() && j.limits().lower > j.limits().upper {
             push(
                 Level::Warning,
                 subject.clone(),
                 format!(
                     "lower limit {} > upper limit {}",
-                    j.limits.lower, j.limits.upper
+                    j.limits().lower,
+                    j.limits().upper
                 ),
             );
         }
-        if j.limits.effort < 0.0 {
+        if j.limits().effort < 0.0 {
             push(
                 Level::Warning,
                 subject.clone(),
                 format!(
                     "negative effort limit {} (a magnitude is meant)",
-                    j.limits.effort
+                    j.limits().effort
                 ),
             );
         }
-        if j.limits.velocity < 0.0 {
+        if j.limits().velocity < 0.0 {
             push(
                 Level::Warning,
                 subject.clone(),
                 format!(
                     "negative velocity limit {} (a magnitude is meant)",
-                    j.limits.velocity
+                    j.limits().velocity
                 ),
             );
         }
@@ -173,20 +172,20 @@ pub fn lint(model: &Model) -> Vec<Finding> {
     let n = model.nbodies();
     let (mut mass, mut rot) = (vec![0.0f64; n], vec![0.0f64; n]);
     for b in (1..n).rev() {
-        mass[b] += model.inertias[b].mass;
-        rot[b] += model.inertias[b].rotational.norm();
-        let p = model.parents[b];
+        mass[b] += model.inertias()[b].mass;
+        rot[b] += model.inertias()[b].rotational.norm();
+        let p = model.parents()[b];
         mass[p] += mass[b];
         rot[p] += rot[b];
     }
     for b in 1..n {
-        if mass[b] == 0.0 && rot[b] == 0.0 && model.joints[b].mimic.is_none() {
+        if mass[b] == 0.0 && rot[b] == 0.0 && model.joints()[b].mimic().is_none() {
             push(
                 Level::Error,
-                format!("joint '{}'", model.joints[b].name),
+                format!("joint '{}'", model.joints()[b].name()),
                 format!(
                     "moves only massless links (body '{}' and its subtree): the mass matrix is singular and forward dynamics is undefined",
-                    model.body_names[b]
+                    model.body_names()[b]
                 ),
             );
         }

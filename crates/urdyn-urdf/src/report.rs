@@ -33,19 +33,19 @@ impl ImportReport {
             robot.joints.len(),
             nfixed,
             model.nbodies() - 1,
-            model.nq,
-            model.nv,
+            model.nq(),
+            model.nv(),
             model.total_mass()
         );
-        if model.floating_base {
+        if model.floating_base() {
             self.assumed.push(format!(
                 "root link '{}' attached to the world by floating joint 'root_joint'",
-                model.root_link
+                model.root_link()
             ));
         }
         // Link frames by name: one pass, not a search per fixed joint.
         let link_frames: std::collections::HashMap<&str, &urdyn_model::Frame> = model
-            .frames
+            .frames()
             .iter()
             .filter(|f| f.kind == FrameKind::Link)
             .map(|f| (f.name.as_str(), f))
@@ -58,7 +58,9 @@ impl ImportReport {
             if let Some(f) = link_frames.get(j.child.link.as_str()) {
                 self.merged.push(format!(
                     "fixed joint '{}': link '{}' merged into body '{}'",
-                    j.name, j.child.link, model.body_names[f.body]
+                    j.name,
+                    j.child.link,
+                    model.body_names()[f.body]
                 ));
             }
         }

@@ -1,0 +1,303 @@
+//! Preallocated results and workspaces of the algorithms, one `Data` per model.
+
+use faer::dyn_stack::{MemBuffer, StackReq};
+use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX};
+use urdyn_model::joint::ArticulatedStep;
+use urdyn_model::{InputError, Model};
+use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
+
+/// Everything the algorithms write, allocated once by [`Data::new`] for one [`Model`] (which
+/// it remembers: every algorithm refuses a `Data` made for another model with
+/// [`InputError::WrongModel`]).
+///
+/// Results are read through the accessors below (each names its frame and which algorithm
+/// writes it) or, more usually, from the algorithm's return value; they stay valid until the
+/// next call that writes them. Per-body arrays are indexed like [`Model::parents`]
+/// (0 = world), per-frame arrays like [`Model::frames`]. Each algorithm's scratch lives in
+/// its own workspace, so no field means different things after different calls.
+pub struct Data {
+    pub(crate) model_id: u64,
+    pub(crate) dense: bool,
+    pub(crate) parent_x_body: Vec<Transform>,
+    pub(crate) world_x_body: Vec<Transform>,
+    pub(crate) world_x_frame: Vec<Transform>,
+    pub(crate) v: Vec<Motion>,
+    pub(crate) a: Vec<Motion>,
+    pub(crate) f: Vec<Force>,
+    pub(crate) tau: DVector<f64>,
+    pub(crate) qdd: DVector<f64>,
+    pub(crate) mass_matrix: DMatrix<f64>,
+    pub(crate) coriolis: DMatrix<f64>,
+    pub(crate) gravity: DVector<f64>,
+    pub(crate) nle: DVector<f64>,
+    pub(crate) jacobian: Matrix6xX<f64>,
+    pub(crate) planar_jacobian: Matrix3xX<f64>,
+    pub(crate) joint_axes_world: Matrix6xX<f64>,
+    pub(crate) joint_jacobians_ready: bool,
+    pub(crate) kinetic_energy: f64,
+    pub(crate) potential_energy: f64,
+    pub(crate) body_scratch: Vec<usize>,
+    pub(crate) aba: AbaWorkspace,
+    pub(crate) crba: CrbaWorkspace,
+    pub(crate) coriolis_ws: CoriolisWorkspace,
+    pub(crate) tree: TreeInputs,
+    pub(crate) tree_out: TreeOutputs,
+    pub(crate) cholesky: CholeskyWorkspace,
+}
+
+/// ABA's per-body quantities (body frames).
+pub(crate) struct AbaWorkspace {
+    /// `Iᴬᵢ`.
+    pub(crate) articulated_inertia: Vec<Matrix6<f64>>,
+    /// `pᴬᵢ`.
+    pub(crate) bias_force: Vec<Force>,
+    /// `cᵢ = vᵢ ×ₘ Sᵢq̇ᵢ + cⱼ`.
+    pub(crate) bias_acceleration: Vec<Motion>,
+    /// `U`, `D⁻¹`, `u` of each joint.
+    pub(crate) steps: Vec<ArticulatedStep>,
+}
+
+/// CRBA's quantities, in the **centred frame**: world axes, origin at body 1's position.
+pub(crate) struct CrbaWorkspace {
+    /// Composite inertia `Iᶜᵢ` of each subtree.
+    pub(crate) composite: Vec<SpatialInertia>,
+    /// Motion subspace of every tree joint (6 × nv_tree).
+    pub(crate) axes: Matrix6xX<f64>,
+    /// `Iᶜᵢ Sᵢ` per tree column (6 × nv_tree).
+    pub(crate) axis_forces: Matrix6xX<f64>,
+}
+
+/// The Coriolis algorithm's quantities, in the centred frame (see [`CrbaWorkspace`]).
+pub(crate) struct CoriolisWorkspace {
+    /// Composite inertias.
+    pub(crate) composite: Vec<SpatialInertia>,
+    /// Composite body Coriolis matrices `Bᶜᵢ`.
+    pub(crate) body_matrices: Vec<Matrix6<f64>>,
+    /// `Sⱼ` (6 × nv_tree).
+    pub(crate) axes: Matrix6xX<f64>,
+    /// `Ṡⱼ = vⱼ ×ₘ Sⱼ` (6 × nv_tree).
+    pub(crate) axes_dot: Matrix6xX<f64>,
+}
+
+/// A model's coordinates mapped to the tree's (`q_tree = G q + q₀`, `v_tree = G v`) for
+/// models with mimic joints; empty otherwise.
+#[derive(Default)]
+pub(crate) struct TreeInputs {
+    pub(crate) q: Vec<f64>,
+    pub(crate) v: Vec<f64>,
+    pub(crate) a: Vec<f64>,
+}
+
+/// Tree-coordinate results before the reduction `Gᵀ · G` (mimic models only; empty otherwise).
+pub(crate) struct TreeOutputs {
+    pub(crate) tau: Vec<f64>,
+    pub(crate) mass_matrix: DMatrix<f64>,
+    pub(crate) coriolis: DMatrix<f64>,
+    pub(crate) jacobian: Matrix6xX<f64>,
+}
+
+/// Forward dynamics of mimic models: the Cholesky factor of M and its workspace.
+pub(crate) struct CholeskyWorkspace {
+    pub(crate) factor: faer::Mat<f64>,
+    pub(crate) rhs: faer::Mat<f64>,
+    pub(crate) stack: MemBuffer,
+}
+
+impl Data {
+    /// Allocates all buffers for `model`, including the dense `nv × nv` matrices (`M`, `C`,
+    /// and for mimic models the Cholesky factor and the tree matrices): about `16·nv²`
+    /// bytes, 400 MB at nv = 5000.
+    pub fn new(model: &Model) -> Data {
+        Self::allocate(model, true)
+    }
+
+    /// Buffers for the algorithms linear in the model size only — kinematics, Jacobians, RNEA,
+    /// g, h, ABA (without mimic joints), energies — without the dense `nv × nv` matrices.
+    /// The mass matrix, the Coriolis matrix and forward dynamics of mimic models return an
+    /// error with such a `Data`.
+    pub fn kinematic(model: &Model) -> Data {
+        Self::allocate(model, false)
+    }
+
+    /// Whether this `Data` holds the dense `nv × nv` matrices ([`Data::new`]).
+    pub fn has_dense(&self) -> bool {
+        self.dense
+    }
+
+    /// Fails unless this `Data` was made for `model` (or a clone of it).
+    #[inline(always)]
+    pub fn check_model(&self, model: &Model) -> Result<(), InputError> {
+        if self.model_id == model.id() {
+            Ok(())
+        } else {
+            Err(InputError::WrongModel {
+                model: model.name().to_string(),
+                model_id: model.id(),
+                data_id: self.model_id,
+            })
+        }
+    }
+
+    fn allocate(model: &Model, dense: bool) -> Data {
+        let nb = model.nbodies();
+        let nf = model.frames().len();
+        let (nv, nt) = (model.nv(), model.nv_tree());
+        let mimic = !model.mimic().is_identity();
+        let nd = if dense { nv } else { 0 };
+        let nfac = if dense && mimic { nv } else { 0 };
+        let ntd = if dense && mimic { nt } else { 0 };
+        let req = faer::linalg::cholesky::llt::factor::cholesky_in_place_scratch::<f64>(
+            nfac,
+            faer::Par::Seq,
+            Default::default(),
+        )
+        .or(
+            faer::linalg::cholesky::llt::solve::solve_in_place_scratch::<f64>(
+                nfac,
+                1,
+                faer::Par::Seq,
+            ),
+        );
+        let tree_len = |n: usize| if mimic { n } else { 0 };
+        Data {
+            model_id: model.id(),
+            dense,
+            parent_x_body: vec![Transform::identity(); nb],
+            world_x_body: vec![Transform::identity(); nb],
+            world_x_frame: vec![Transform::identity(); nf],
+            v: vec![Motion::zero(); nb],
+            a: vec![Motion::zero(); nb],
+            f: vec![Force::zero(); nb],
+            tau: DVector::zeros(nv),
+            qdd: DVector::zeros(nv),
+            mass_matrix: DMatrix::zeros(nd, nd),
+            coriolis: DMatrix::zeros(nd, nd),
+            gravity: DVector::zeros(nv),
+            nle: DVector::zeros(nv),
+            jacobian: Matrix6xX::zeros(nv),
+            planar_jacobian: Matrix3xX::zeros(nv),
+            joint_axes_world: Matrix6xX::zeros(nt),
+            joint_jacobians_ready: false,
+            kinetic_energy: 0.0,
+            potential_energy: 0.0,
+            body_scratch: Vec::with_capacity(nb),
+            aba: AbaWorkspace {
+                articulated_inertia: vec![Matrix6::zeros(); nb],
+                bias_force: vec![Force::zero(); nb],
+                bias_acceleration: vec![Motion::zero(); nb],
+                steps: vec![ArticulatedStep::ZERO; nb],
+            },
+            crba: CrbaWorkspace {
+                composite: vec![SpatialInertia::zero(); nb],
+                axes: Matrix6xX::zeros(nt),
+                axis_forces: Matrix6xX::zeros(nt),
+            },
+            coriolis_ws: CoriolisWorkspace {
+                composite: vec![SpatialInertia::zero(); nb],
+                body_matrices: vec![Matrix6::zeros(); nb],
+                axes: Matrix6xX::zeros(nt),
+                axes_dot: Matrix6xX::zeros(nt),
+            },
+            tree: TreeInputs {
+                q: vec![0.0; tree_len(model.nq_tree())],
+                v: vec![0.0; tree_len(nt)],
+                a: vec![0.0; tree_len(nt)],
+            },
+            tree_out: TreeOutputs {
+                tau: vec![0.0; tree_len(nt)],
+                mass_matrix: DMatrix::zeros(ntd, ntd),
+                coriolis: DMatrix::zeros(ntd, ntd),
+                jacobian: Matrix6xX::zeros(tree_len(nt)),
+            },
+            cholesky: CholeskyWorkspace {
+                factor: faer::Mat::zeros(nfac, nfac),
+                rhs: faer::Mat::zeros(nfac, 1),
+                stack: MemBuffer::new(req.or(StackReq::EMPTY)),
+            },
+        }
+    }
+
+    /// `ᵖX_i`: each body frame in its parent body frame (written by every algorithm that
+    /// walks the tree in body frames: RNEA, g, h, ABA, kinetic energy, Coriolis).
+    pub fn parent_x_body(&self) -> &[Transform] {
+        &self.parent_x_body
+    }
+    /// `⁰X_i`: each body frame in the world frame (kinematics, Jacobians, CRBA, Coriolis,
+    /// potential energy; `frame_jacobian` places only the bodies supporting its frame).
+    pub fn world_x_body(&self) -> &[Transform] {
+        &self.world_x_body
+    }
+    /// `⁰X_f`: every frame in the world frame (`forward_kinematics`,
+    /// `compute_joint_jacobians`; `frame_jacobian` writes its own frame).
+    pub fn world_x_frame(&self) -> &[Transform] {
+        &self.world_x_frame
+    }
+    /// Spatial velocity of each body, body frame (RNEA, h, ABA, kinetic energy, Coriolis).
+    pub fn v(&self) -> &[Motion] {
+        &self.v
+    }
+    /// Spatial acceleration of each body **plus the gravity offset** `−g` (`a₀ = [−g; 0]`),
+    /// body frame: RNEA (for its q̈), h (q̈ = 0), g (q̇ = q̈ = 0), ABA (its q̈).
+    pub fn a(&self) -> &[Motion] {
+        &self.a
+    }
+    /// Spatial force transmitted by each body's joint (the subtree's), body frame (RNEA, g, h).
+    pub fn f(&self) -> &[Force] {
+        &self.f
+    }
+    /// Joint torques/forces of the last `rnea` (length nv).
+    pub fn tau(&self) -> &DVector<f64> {
+        &self.tau
+    }
+    /// Joint accelerations of the last forward dynamics (length nv).
+    pub fn qdd(&self) -> &DVector<f64> {
+        &self.qdd
+    }
+    /// `M(q)` of the last `mass_matrix` (or forward dynamics of a mimic model), nv × nv.
+    pub fn mass_matrix(&self) -> &DMatrix<f64> {
+        &self.mass_matrix
+    }
+    /// `C(q, q̇)` of the last `coriolis_matrix`, nv × nv.
+    pub fn coriolis(&self) -> &DMatrix<f64> {
+        &self.coriolis
+    }
+    /// `g(q)` of the last `gravity_torques` (length nv).
+    pub fn gravity(&self) -> &DVector<f64> {
+        &self.gravity
+    }
+    /// `h(q, q̇)` of the last `nonlinear_effects` (or forward dynamics of a mimic model).
+    pub fn nle(&self) -> &DVector<f64> {
+        &self.nle
+    }
+    /// The frame Jacobian (6 × nv, rows `[v; ω]`) of the last Jacobian call.
+    pub fn jacobian(&self) -> &Matrix6xX<f64> {
+        &self.jacobian
+    }
+    /// The planar task Jacobian (3 × nv) of the last `planar_jacobian` call.
+    pub fn planar_jacobian(&self) -> &Matrix3xX<f64> {
+        &self.planar_jacobian
+    }
+    /// World-frame motion subspace of every tree joint (6 × nv_tree, columns at
+    /// `Joint::idx_v_tree`), from the last `compute_joint_jacobians`; `None` before one.
+    pub fn joint_axes_world(&self) -> Option<&Matrix6xX<f64>> {
+        self.joint_jacobians_ready.then_some(&self.joint_axes_world)
+    }
+    /// Kinetic energy of the last `kinetic_energy` call, J.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.kinetic_energy
+    }
+    /// Potential energy of the last `potential_energy` call, J.
+    pub fn potential_energy(&self) -> f64 {
+        self.potential_energy
+    }
+}
+
+impl std::fmt::Debug for Data {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Data")
+            .field("model_id", &self.model_id)
+            .field("nbodies", &self.v.len())
+            .field("nv", &self.tau.len())
+            .finish_non_exhaustive()
+    }
+}

@@ -1,0 +1,88 @@
+//! Helical (screw) joint: rotation by `q` rad about a unit axis `a` of the joint frame and
+//! translation `p q` m along it (pitch `p`, m/rad; SDF `screw` with thread pitch `2π p`).
+//! nq = nv = 1, `X_J(q) = (Rot(a, q), p q a)`, `S = [p a; a]` — constant in the child frame,
+//! since the rotation leaves `a` fixed. Available from [`ModelBuilder`](crate::ModelBuilder)
+//! (URDF has no such type). Uses the trait's general placement and ABA step.
+
+use super::{Axis, JointLimits, JointModel, MotionGeometry, RateMatrix, scalar};
+use nalgebra::Matrix6;
+use urdyn_spatial::{Force, Motion, Transform};
+
+/// Screw motion about `axis` with `pitch` m/rad (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Helical {
+    /// The screw axis in the joint frame.
+    pub axis: Axis,
+    /// Translation per radian along the axis, m/rad (any sign; 0 is a revolute joint).
+    pub pitch: f64,
+}
+
+impl JointModel for Helical {
+    #[inline(always)]
+    fn nq(&self) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn nv(&self) -> usize {
+        1
+    }
+    fn type_name(&self) -> &'static str {
+        "helical"
+    }
+    fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
+        format!(
+            "axis {}, pitch {} m/rad",
+            self.axis.describe(num),
+            num(self.pitch)
+        )
+    }
+    fn geometry(&self) -> MotionGeometry {
+        MotionGeometry::Screw {
+            axis: self.axis.vector(),
+            pitch: self.pitch,
+        }
+    }
+    #[inline]
+    fn transform(&self, q: &[f64]) -> Transform {
+        let a = self.axis.vector();
+        Transform::new(self.axis.rotation(q[0]), a * (self.pitch * q[0]))
+    }
+    #[inline]
+    fn motion(&self, v: &[f64]) -> Motion {
+        let a = self.axis.vector();
+        Motion::new(a * (self.pitch * v[0]), a * v[0])
+    }
+    #[inline]
+    fn column(&self, _k: usize) -> Motion {
+        let a = self.axis.vector();
+        Motion::new(a * self.pitch, a)
+    }
+    #[inline]
+    fn project(&self, f: &Force, _k: usize) -> f64 {
+        self.pitch * self.axis.dot(&f.linear) + self.axis.dot(&f.angular)
+    }
+    fn neutral(&self, q: &mut [f64]) {
+        q[0] = 0.0;
+    }
+    fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
+        q[0] = scalar::random(limits, std::f64::consts::PI, sample);
+    }
+    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        scalar::integrate(q, v, out)
+    }
+    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+        scalar::difference(q0, q1, out)
+    }
+    fn integrate_jacobians(&self, _q: &[f64], _v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        scalar::unit_jacobians()
+    }
+    fn difference_jacobians(&self, _q0: &[f64], _q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        scalar::difference_jacobians()
+    }
+    fn rate_matrix(&self, _q: &[f64]) -> RateMatrix {
+        scalar::rate()
+    }
+    fn rate_matrix_dot(&self, _q: &[f64], _v: &[f64]) -> RateMatrix {
+        RateMatrix::zeros()
+    }
+}

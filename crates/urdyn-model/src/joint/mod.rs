@@ -1,0 +1,634 @@
+//! Joint models: how a joint's coordinates move its child body relative to its parent.
+//!
+//! Every joint `i` connects parent body `λ(i)` to body `i`. With `ᵖX_J` the constant joint
+//! placement (URDF `<origin>`) and `X_J(q)` the joint motion, the body frame is
+//! `ᵖX_i = ᵖX_J · X_J(q)`. The motion subspace `S` (6 × nv, `[v; ω]` order) is expressed in the
+//! **child body frame**; body velocities obey `vᵢ = ⁱX_λ v_λ + S q̇ᵢ` and accelerations
+//! `aᵢ = ⁱX_λ a_λ + S q̈ᵢ + cⱼ + vᵢ ×ₘ S q̇ᵢ` with the joint bias `cⱼ = Ṡ q̇` (zero for every kind
+//! here: their `S` is constant in the child frame).
+//!
+//! # Where things are
+//! * [`JointModel`]: the interface every kind implements — placement, `S` and its products,
+//!   the bias, configuration operations (neutral, random, integrate, difference and their
+//!   Jacobians), the articulated-body step and the inspection text.
+//! * One file per kind: [`revolute`], [`prismatic`], [`helical`], [`planar`], [`floating`].
+//! * [`JointKind`] (this file) is the registry: the enum over the kinds, dispatching
+//!   statically. Adding a kind = its file + one variant and one line in `dispatch!`.
+//! * [`Joint`]: a joint of a built model (kind, placement, coordinate indices, limits).
+
+mod articulated;
+mod axis;
+pub mod floating;
+pub mod helical;
+pub mod lie;
+mod placement;
+pub mod planar;
+pub mod prismatic;
+pub mod revolute;
+
+pub use articulated::{
+    ArticulatedStep, PIVOT_TOLERANCE, ToParent, backward_factor, backward_general, backward_one,
+    cholesky_tested, forward_general, forward_one, pivot_scale, regular, spd_inverse_from_factor,
+};
+pub use axis::Axis;
+pub use floating::Floating;
+pub use helical::Helical;
+pub use placement::{Placement, PlacementRotation};
+pub use planar::Planar;
+pub use prismatic::Prismatic;
+pub use revolute::Revolute;
+
+use nalgebra::{Matrix6, SMatrix, Vector3};
+use urdyn_spatial::{Force, Motion, Transform};
+
+/// `q̇ = R(q) v`: the map from a joint's velocity coordinates to the rates of its
+/// configuration coordinates (top-left `nq × nv` used).
+pub type RateMatrix = SMatrix<f64, 7, 6>;
+
+/// What motion a joint allows, in its joint frame: the geometric facts planarity analysis,
+/// closed forms and drawings need, without knowing the joint's type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MotionGeometry {
+    /// Rotation about a unit axis (one coordinate, rad).
+    Rotation(Vector3<f64>),
+    /// Translation along a unit axis (one coordinate, m).
+    Translation(Vector3<f64>),
+    /// Rotation about a unit axis with translation `pitch · θ` along it (one coordinate, rad).
+    Screw {
+        /// Unit axis.
+        axis: Vector3<f64>,
+        /// m/rad.
+        pitch: f64,
+    },
+    /// Translation in the plane with unit normal `normal` and rotation about it: the first
+    /// two coordinates translate along `axes` (orthonormal, `axes[0] × axes[1] = normal`),
+    /// the third turns about `normal`.
+    Plane {
+        /// Unit normal.
+        normal: Vector3<f64>,
+        /// The in-plane directions of the two translation coordinates.
+        axes: [Vector3<f64>; 2],
+    },
+    /// Any rigid motion.
+    Free,
+}
+
+/// The interface of a joint kind. All frames are the joint's: `q` and `v` are the joint's own
+/// coordinates (lengths `nq`, `nv`), `S` and spatial vectors are in the child body frame.
+pub trait JointModel {
+    /// Number of configuration coordinates.
+    fn nq(&self) -> usize;
+    /// Number of velocity coordinates (degrees of freedom).
+    fn nv(&self) -> usize;
+    /// Short type name (`revolute`, `prismatic`, `helical`, `planar`, `floating`).
+    fn type_name(&self) -> &'static str;
+    /// Inspection text: axis, plane or pitch (`axis [0 0 1]`, `plane z=0`, …), numbers
+    /// formatted by `num`.
+    fn describe(&self, num: &dyn Fn(f64) -> String) -> String;
+    /// The geometry of the motion (see [`MotionGeometry`]).
+    fn geometry(&self) -> MotionGeometry;
+    /// Names of the configuration coordinates of a multi-coordinate joint (`x`, `y`, …);
+    /// empty for one coordinate (labelled by the joint's name alone).
+    fn coordinate_labels(&self) -> &'static [&'static str] {
+        &[]
+    }
+    /// Names of the velocity coordinates of a multi-DoF joint; empty for one DoF.
+    fn velocity_labels(&self) -> &'static [&'static str] {
+        &[]
+    }
+    /// Whether a `<mimic>` coupling `q = k q_master + b` can drive it (one coordinate that
+    /// is its velocity's integral).
+    fn is_scalar(&self) -> bool {
+        self.nq() == 1 && self.nv() == 1
+    }
+
+    /// Joint motion `X_J(q)` (child frame in the joint frame).
+    fn transform(&self, q: &[f64]) -> Transform;
+
+    /// `ᵖX_i = ᵖX_J · X_J(q)`; the default skips the rotation product for an identity
+    /// placement rotation.
+    #[inline(always)]
+    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+        let p = placement.transform();
+        match placement.rotation_class() {
+            PlacementRotation::Identity => {
+                let x = self.transform(q);
+                Transform::new(x.rotation, p.translation + x.translation)
+            }
+            _ => *p * self.transform(q),
+        }
+    }
+
+    /// `⁰X_i = ⁰X_λ · ᵖX_J · X_J(q)` from the parent's world placement.
+    #[inline(always)]
+    fn place_in_world(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> Transform {
+        world_x_parent * &self.place_in_parent(placement, q)
+    }
+
+    /// `(ᵖX_i, ⁰X_i)` together.
+    #[inline(always)]
+    fn place(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> (Transform, Transform) {
+        let x = self.place_in_parent(placement, q);
+        (x, world_x_parent * &x)
+    }
+
+    /// `S v` for the joint velocity `v`.
+    fn motion(&self, v: &[f64]) -> Motion;
+    /// Whether the bias `cⱼ = Ṡ q̇` can be non-zero (false for every kind with constant `S`).
+    #[inline(always)]
+    fn has_bias(&self) -> bool {
+        false
+    }
+    /// The joint bias acceleration `cⱼ = Ṡ q̇` (child frame).
+    #[inline(always)]
+    fn bias(&self, _q: &[f64], _v: &[f64]) -> Motion {
+        Motion::zero()
+    }
+    /// Column `k` of `S`.
+    fn column(&self, k: usize) -> Motion;
+    /// `ᴬX_i Sₖ`: column `k` of `S` expressed in frame `A` through `a_x_child` (`ᴬX_i`).
+    #[inline(always)]
+    fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
+        a_x_child.act_motion(&self.column(k))
+    }
+    /// `(Sᵀ f)ₖ` for a force in the child frame.
+    fn project(&self, f: &Force, k: usize) -> f64;
+
+    /// Writes the neutral configuration (zero motion) to `q`.
+    fn neutral(&self, q: &mut [f64]);
+    /// Writes a random configuration drawn from `sample() ∈ [0, 1)`, within `limits` where
+    /// they are finite (1-coordinate joints).
+    fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]);
+    /// `q ⊕ v`: moves `q` along the tangent vector `v` (a velocity times a duration) on the
+    /// joint's manifold, `X_J(q ⊕ v) = X_J(q) exp(v)` (child-frame twist). Writes `out`.
+    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]);
+    /// `q₁ ⊖ q₀`: the tangent vector `v` with `q₀ ⊕ v = q₁` (the shortest one). Writes `out`.
+    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]);
+    /// `(∂(q ⊕ v)/∂q, ∂(q ⊕ v)/∂v)` in tangent coordinates (`q ⊕ δ` perturbs `q`), each
+    /// `nv × nv` in the top-left block.
+    fn integrate_jacobians(&self, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>);
+    /// `(∂(q₁ ⊖ q₀)/∂q₀, ∂(q₁ ⊖ q₀)/∂q₁)` in tangent coordinates, each `nv × nv`.
+    fn difference_jacobians(&self, q0: &[f64], q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>);
+    /// Offset in `q` of a unit quaternion `[qx, qy, qz, qw]` the configuration must keep.
+    fn unit_quaternion(&self) -> Option<usize> {
+        None
+    }
+    /// `q̇ = R(q) v` (top-left `nq × nv`).
+    fn rate_matrix(&self, q: &[f64]) -> RateMatrix;
+    /// `Ṙ = d R(q(t))/dt` along `q̇ = R(q) v`.
+    fn rate_matrix_dot(&self, q: &[f64], v: &[f64]) -> RateMatrix;
+
+    /// The articulated-body backward step (see [`ArticulatedStep`]): `ia`, `pa`, `c` of the
+    /// joint's body (child frame), `tau` the joint's generalized force. `Err(pivot)` when the
+    /// joint sees no inertia ([`PIVOT_TOLERANCE`]).
+    #[inline(always)]
+    fn aba_backward(
+        &self,
+        ia: &Matrix6<f64>,
+        pa: &Force,
+        c: &Motion,
+        tau: &[f64],
+        step: &mut ArticulatedStep,
+        to_parent: bool,
+    ) -> Result<ToParent, f64> {
+        backward_general(self, ia, pa, c, tau, step, to_parent)
+    }
+    /// The articulated-body forward step: `q̈` into `qdd`, returns `a′ + S q̈`.
+    #[inline(always)]
+    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+        forward_general(self, step, a, qdd)
+    }
+}
+
+/// The joint kinds (the registry): static dispatch to each kind's [`JointModel`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointKind {
+    /// Rotation about an axis (URDF `revolute`, `continuous`).
+    Revolute(Revolute),
+    /// Translation along an axis (URDF `prismatic`).
+    Prismatic(Prismatic),
+    /// Screw motion (SDF `screw`, MJCF has none; from `ModelBuilder`).
+    Helical(Helical),
+    /// Planar motion (URDF `planar`).
+    Planar(Planar),
+    /// Free motion (URDF `floating`, or an added floating base).
+    Floating(Floating),
+}
+
+macro_rules! dispatch {
+    ($self:expr, $j:ident => $e:expr) => {
+        match $self {
+            JointKind::Revolute($j) => $e,
+            JointKind::Prismatic($j) => $e,
+            JointKind::Helical($j) => $e,
+            JointKind::Planar($j) => $e,
+            JointKind::Floating($j) => $e,
+        }
+    };
+}
+
+impl JointKind {
+    /// A revolute joint about `axis`.
+    pub fn revolute(axis: Axis) -> JointKind {
+        JointKind::Revolute(Revolute { axis })
+    }
+    /// A prismatic joint along `axis`.
+    pub fn prismatic(axis: Axis) -> JointKind {
+        JointKind::Prismatic(Prismatic { axis })
+    }
+    /// A helical joint about `axis` with `pitch` m/rad.
+    pub fn helical(axis: Axis, pitch: f64) -> JointKind {
+        JointKind::Helical(Helical { axis, pitch })
+    }
+    /// A planar joint in the joint frame's xy-plane.
+    pub const PLANAR: JointKind = JointKind::Planar(Planar);
+    /// A free-flyer.
+    pub const FLOATING: JointKind = JointKind::Floating(Floating);
+}
+
+impl JointModel for JointKind {
+    #[inline(always)]
+    fn nq(&self) -> usize {
+        dispatch!(self, j => j.nq())
+    }
+    #[inline(always)]
+    fn nv(&self) -> usize {
+        dispatch!(self, j => j.nv())
+    }
+    fn type_name(&self) -> &'static str {
+        dispatch!(self, j => j.type_name())
+    }
+    fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
+        dispatch!(self, j => j.describe(num))
+    }
+    fn geometry(&self) -> MotionGeometry {
+        dispatch!(self, j => j.geometry())
+    }
+    fn coordinate_labels(&self) -> &'static [&'static str] {
+        dispatch!(self, j => j.coordinate_labels())
+    }
+    fn velocity_labels(&self) -> &'static [&'static str] {
+        dispatch!(self, j => j.velocity_labels())
+    }
+    fn is_scalar(&self) -> bool {
+        dispatch!(self, j => j.is_scalar())
+    }
+    #[inline(always)]
+    fn transform(&self, q: &[f64]) -> Transform {
+        dispatch!(self, j => j.transform(q))
+    }
+    #[inline(always)]
+    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+        dispatch!(self, j => j.place_in_parent(placement, q))
+    }
+    #[inline(always)]
+    fn place_in_world(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> Transform {
+        dispatch!(self, j => j.place_in_world(placement, q, world_x_parent))
+    }
+    #[inline(always)]
+    fn place(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> (Transform, Transform) {
+        dispatch!(self, j => j.place(placement, q, world_x_parent))
+    }
+    #[inline(always)]
+    fn motion(&self, v: &[f64]) -> Motion {
+        dispatch!(self, j => j.motion(v))
+    }
+    #[inline(always)]
+    fn has_bias(&self) -> bool {
+        dispatch!(self, j => j.has_bias())
+    }
+    #[inline(always)]
+    fn bias(&self, q: &[f64], v: &[f64]) -> Motion {
+        dispatch!(self, j => j.bias(q, v))
+    }
+    #[inline(always)]
+    fn column(&self, k: usize) -> Motion {
+        dispatch!(self, j => j.column(k))
+    }
+    #[inline(always)]
+    fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
+        dispatch!(self, j => j.column_in(k, a_x_child))
+    }
+    #[inline(always)]
+    fn project(&self, f: &Force, k: usize) -> f64 {
+        dispatch!(self, j => j.project(f, k))
+    }
+    fn neutral(&self, q: &mut [f64]) {
+        dispatch!(self, j => j.neutral(q))
+    }
+    fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
+        dispatch!(self, j => j.random(limits, sample, q))
+    }
+    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        dispatch!(self, j => j.integrate(q, v, out))
+    }
+    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+        dispatch!(self, j => j.difference(q0, q1, out))
+    }
+    fn integrate_jacobians(&self, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        dispatch!(self, j => j.integrate_jacobians(q, v))
+    }
+    fn difference_jacobians(&self, q0: &[f64], q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        dispatch!(self, j => j.difference_jacobians(q0, q1))
+    }
+    fn unit_quaternion(&self) -> Option<usize> {
+        dispatch!(self, j => j.unit_quaternion())
+    }
+    fn rate_matrix(&self, q: &[f64]) -> RateMatrix {
+        dispatch!(self, j => j.rate_matrix(q))
+    }
+    fn rate_matrix_dot(&self, q: &[f64], v: &[f64]) -> RateMatrix {
+        dispatch!(self, j => j.rate_matrix_dot(q, v))
+    }
+    #[inline(always)]
+    fn aba_backward(
+        &self,
+        ia: &Matrix6<f64>,
+        pa: &Force,
+        c: &Motion,
+        tau: &[f64],
+        step: &mut ArticulatedStep,
+        to_parent: bool,
+    ) -> Result<ToParent, f64> {
+        dispatch!(self, j => j.aba_backward(ia, pa, c, tau, step, to_parent))
+    }
+    #[inline(always)]
+    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+        dispatch!(self, j => j.aba_forward(step, a, qdd))
+    }
+}
+
+/// Shared configuration operations of the one-coordinate joints on ℝ (revolute angles are
+/// not wrapped: urdyn keeps one coordinate per continuous joint).
+pub(crate) mod scalar {
+    use super::{JointLimits, RateMatrix};
+    use nalgebra::Matrix6;
+
+    pub fn integrate(q: &[f64], v: &[f64], out: &mut [f64]) {
+        out[0] = q[0] + v[0];
+    }
+    pub fn difference(q0: &[f64], q1: &[f64], out: &mut [f64]) {
+        out[0] = q1[0] - q0[0];
+    }
+    pub fn unit_jacobians() -> (Matrix6<f64>, Matrix6<f64>) {
+        let mut a = Matrix6::zeros();
+        a[(0, 0)] = 1.0;
+        (a, a)
+    }
+    pub fn difference_jacobians() -> (Matrix6<f64>, Matrix6<f64>) {
+        let (mut a, b) = unit_jacobians();
+        a[(0, 0)] = -1.0;
+        (a, b)
+    }
+    pub fn rate() -> RateMatrix {
+        let mut r = RateMatrix::zeros();
+        r[(0, 0)] = 1.0;
+        r
+    }
+    /// Uniform within finite limits, else in `[-half, half)`.
+    pub fn random(limits: &JointLimits, half: f64, sample: &mut dyn FnMut() -> f64) -> f64 {
+        let (lo, hi) = (limits.lower, limits.upper);
+        if lo.is_finite() && hi.is_finite() && hi > lo {
+            lo + (hi - lo) * sample()
+        } else {
+            half * (2.0 * sample() - 1.0)
+        }
+    }
+}
+
+/// Position, velocity and effort limits of a 1-DoF joint (SI units; ±∞ when unbounded).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    /// Lower position limit (rad or m).
+    pub lower: f64,
+    /// Upper position limit (rad or m).
+    pub upper: f64,
+    /// Maximum effort (N·m or N).
+    pub effort: f64,
+    /// Maximum speed (rad/s or m/s).
+    pub velocity: f64,
+}
+
+impl JointLimits {
+    /// No limits at all.
+    pub const UNBOUNDED: JointLimits = JointLimits {
+        lower: f64::NEG_INFINITY,
+        upper: f64::INFINITY,
+        effort: f64::INFINITY,
+        velocity: f64::INFINITY,
+    };
+}
+
+/// Linear coupling of a mimic joint to its master: `q = multiplier · q_master + offset`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coupling {
+    /// Multiplier (dimensionless, or m/rad for mixed types).
+    pub multiplier: f64,
+    /// Offset (rad or m).
+    pub offset: f64,
+}
+
+impl Coupling {
+    /// The identity coupling of an independent joint.
+    pub const IDENTITY: Coupling = Coupling {
+        multiplier: 1.0,
+        offset: 0.0,
+    };
+}
+
+/// What a mimic joint follows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MimicOf {
+    /// Name of the (independent) master joint, after resolving mimic chains.
+    pub master: String,
+    /// The coupling to the master.
+    pub coupling: Coupling,
+}
+
+/// A moving joint of a built model (one per body except the world). Read-only: a model's
+/// joints change only through [`Model::set_joint_placement`](crate::Model::set_joint_placement).
+///
+/// Two index spaces: the model's coordinates `q`, `v` (independent joints only;
+/// [`Joint::idx_q`], [`Joint::idx_v`]) and the **tree** coordinates, where every joint,
+/// mimic joints included, has its own (`idx_q_tree`, `idx_v_tree`; the algorithms' space,
+/// mapped to the model's by [`MimicMap`](crate::MimicMap)). Without mimic joints they agree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    name: String,
+    kind: JointKind,
+    placement: Placement,
+    idx_q: usize,
+    idx_v: usize,
+    idx_q_tree: usize,
+    idx_v_tree: usize,
+    mimic: Option<MimicOf>,
+    limits: JointLimits,
+    source_type: &'static str,
+}
+
+impl Joint {
+    /// An independent joint; indices are set by the builder.
+    pub(crate) fn new(
+        name: &str,
+        kind: JointKind,
+        placement: Transform,
+        limits: JointLimits,
+        source_type: &'static str,
+    ) -> Joint {
+        Joint {
+            name: name.to_string(),
+            kind,
+            placement: Placement::new(placement),
+            idx_q: 0,
+            idx_v: 0,
+            idx_q_tree: 0,
+            idx_v_tree: 0,
+            mimic: None,
+            limits,
+            source_type,
+        }
+    }
+
+    pub(crate) fn set_indices(&mut self, idx_q: usize, idx_v: usize) {
+        self.idx_q = idx_q;
+        self.idx_v = idx_v;
+    }
+
+    pub(crate) fn set_tree_indices(&mut self, idx_q: usize, idx_v: usize) {
+        self.idx_q_tree = idx_q;
+        self.idx_v_tree = idx_v;
+    }
+
+    pub(crate) fn set_mimic(&mut self, mimic: MimicOf) {
+        self.mimic = Some(mimic);
+    }
+
+    pub(crate) fn set_placement(&mut self, placement: Transform) {
+        self.placement = Placement::new(placement);
+    }
+
+    /// Joint name (URDF `<joint name>`; `root_joint` for an added floating base).
+    #[inline]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Kind and axis.
+    #[inline(always)]
+    pub fn kind(&self) -> &JointKind {
+        &self.kind
+    }
+    /// `ᵖX_J`: joint frame in the parent **body** frame (fixed joints above already folded in).
+    #[inline(always)]
+    pub fn placement(&self) -> &Transform {
+        self.placement.transform()
+    }
+    /// `ᵖX_J` with the class of its rotation.
+    #[inline(always)]
+    pub fn placement_with_class(&self) -> &Placement {
+        &self.placement
+    }
+    /// Index of the first configuration coordinate in the model's `q` (the master's, for a
+    /// mimic joint).
+    #[inline]
+    pub fn idx_q(&self) -> usize {
+        self.idx_q
+    }
+    /// Index of the first velocity coordinate in the model's `v` (the master's, for a mimic
+    /// joint).
+    #[inline]
+    pub fn idx_v(&self) -> usize {
+        self.idx_v
+    }
+    /// Index of the first configuration coordinate in the tree configuration.
+    #[inline(always)]
+    pub fn idx_q_tree(&self) -> usize {
+        self.idx_q_tree
+    }
+    /// Index of the first velocity coordinate in the tree velocity.
+    #[inline(always)]
+    pub fn idx_v_tree(&self) -> usize {
+        self.idx_v_tree
+    }
+    /// Number of configuration coordinates of the kind.
+    #[inline(always)]
+    pub fn nq(&self) -> usize {
+        self.kind.nq()
+    }
+    /// Number of velocity coordinates of the kind.
+    #[inline(always)]
+    pub fn nv(&self) -> usize {
+        self.kind.nv()
+    }
+    /// `Some` when this joint mimics another and has no coordinate of its own.
+    #[inline]
+    pub fn mimic(&self) -> Option<&MimicOf> {
+        self.mimic.as_ref()
+    }
+    /// Coupling of this joint to the coordinate at `idx_q`/`idx_v` (identity unless mimic).
+    #[inline]
+    pub fn coupling(&self) -> Coupling {
+        self.mimic
+            .as_ref()
+            .map_or(Coupling::IDENTITY, |m| m.coupling)
+    }
+    /// Limits (unbounded for continuous, planar and floating joints).
+    #[inline]
+    pub fn limits(&self) -> &JointLimits {
+        &self.limits
+    }
+    /// The source type this joint came from (`revolute`, `continuous`, `prismatic`, …).
+    #[inline]
+    pub fn source_type(&self) -> &'static str {
+        self.source_type
+    }
+
+    /// This joint's own configuration within a **tree** configuration.
+    #[inline(always)]
+    pub fn q_of<'a>(&self, q_tree: &'a [f64]) -> &'a [f64] {
+        &q_tree[self.idx_q_tree..self.idx_q_tree + self.kind.nq()]
+    }
+    /// This joint's own velocity-space slice within a **tree** velocity-space vector.
+    #[inline(always)]
+    pub fn v_of<'a>(&self, v_tree: &'a [f64]) -> &'a [f64] {
+        &v_tree[self.idx_v_tree..self.idx_v_tree + self.kind.nv()]
+    }
+
+    /// `ᵖX_i = ᵖX_J · X_J(q)` from the joint's own configuration.
+    #[inline(always)]
+    pub fn place_in_parent(&self, q: &[f64]) -> Transform {
+        self.kind.place_in_parent(&self.placement, q)
+    }
+    /// `⁰X_i` from the joint's own configuration and the parent's world placement.
+    #[inline(always)]
+    pub fn place_in_world(&self, q: &[f64], world_x_parent: &Transform) -> Transform {
+        self.kind.place_in_world(&self.placement, q, world_x_parent)
+    }
+    /// `(ᵖX_i, ⁰X_i)` together.
+    #[inline(always)]
+    pub fn place(&self, q: &[f64], world_x_parent: &Transform) -> (Transform, Transform) {
+        self.kind.place(&self.placement, q, world_x_parent)
+    }
+}
+
+#[cfg(test)]
+mod tests;

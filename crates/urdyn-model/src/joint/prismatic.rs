@@ -1,0 +1,121 @@
+//! Prismatic joint: translation by `q` m along a unit axis `a` of the joint frame (URDF
+//! `prismatic`). nq = nv = 1, `X_J(q) = (1, q a)`, `S = [a; 0]`.
+
+use super::{
+    ArticulatedStep, Axis, JointLimits, JointModel, MotionGeometry, Placement, RateMatrix,
+    ToParent, backward_one, forward_one, pivot_scale, scalar,
+};
+use nalgebra::{Matrix3, Matrix6, Vector3};
+use urdyn_spatial::{Force, Motion, Transform};
+
+/// Translation along `axis` (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prismatic {
+    /// The translation axis in the joint frame.
+    pub axis: Axis,
+}
+
+impl JointModel for Prismatic {
+    #[inline(always)]
+    fn nq(&self) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn nv(&self) -> usize {
+        1
+    }
+    fn type_name(&self) -> &'static str {
+        "prismatic"
+    }
+    fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
+        format!("axis {}", self.axis.describe(num))
+    }
+    fn geometry(&self) -> MotionGeometry {
+        MotionGeometry::Translation(self.axis.vector())
+    }
+    #[inline(always)]
+    fn transform(&self, q: &[f64]) -> Transform {
+        Transform::new(Matrix3::identity(), self.axis.vector() * q[0])
+    }
+    #[inline(always)]
+    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+        // ᵖX_J · (1, q a) = (ᵖR_J, t + q ᵖR_J a): no rotation product at all.
+        let p = placement.transform();
+        Transform::new(
+            p.rotation,
+            p.translation + self.axis.rotated(&p.rotation) * q[0],
+        )
+    }
+    #[inline(always)]
+    fn motion(&self, v: &[f64]) -> Motion {
+        Motion::new(self.axis.vector() * v[0], Vector3::zeros())
+    }
+    #[inline(always)]
+    fn column(&self, _k: usize) -> Motion {
+        Motion::new(self.axis.vector(), Vector3::zeros())
+    }
+    #[inline(always)]
+    fn column_in(&self, _k: usize, a_x_child: &Transform) -> Motion {
+        Motion::new(self.axis.rotated(&a_x_child.rotation), Vector3::zeros())
+    }
+    #[inline(always)]
+    fn project(&self, f: &Force, _k: usize) -> f64 {
+        self.axis.dot(&f.linear)
+    }
+    fn neutral(&self, q: &mut [f64]) {
+        q[0] = 0.0;
+    }
+    fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
+        q[0] = scalar::random(limits, 1.0, sample);
+    }
+    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        scalar::integrate(q, v, out)
+    }
+    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+        scalar::difference(q0, q1, out)
+    }
+    fn integrate_jacobians(&self, _q: &[f64], _v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        scalar::unit_jacobians()
+    }
+    fn difference_jacobians(&self, _q0: &[f64], _q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        scalar::difference_jacobians()
+    }
+    fn rate_matrix(&self, _q: &[f64]) -> RateMatrix {
+        scalar::rate()
+    }
+    fn rate_matrix_dot(&self, _q: &[f64], _v: &[f64]) -> RateMatrix {
+        RateMatrix::zeros()
+    }
+    #[inline(always)]
+    fn aba_backward(
+        &self,
+        ia: &Matrix6<f64>,
+        pa: &Force,
+        c: &Motion,
+        tau: &[f64],
+        step: &mut ArticulatedStep,
+        to_parent: bool,
+    ) -> Result<ToParent, f64> {
+        let s = self.column(0).to_vector();
+        let (u, scale) = match self.axis {
+            Axis::Principal { index, sign } => (ia.column(index) * sign, ia[(index, index)]),
+            Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
+        };
+        backward_one(
+            &s,
+            u,
+            scale,
+            self.project(pa, 0),
+            ia,
+            pa,
+            c,
+            tau[0],
+            step,
+            to_parent,
+        )
+    }
+    #[inline(always)]
+    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+        forward_one(self.column(0), step, a, qdd)
+    }
+}

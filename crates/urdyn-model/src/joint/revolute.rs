@@ -1,0 +1,208 @@
+//! Revolute joint: rotation by `q` rad about a unit axis `a` of the joint frame (URDF
+//! `revolute` and `continuous`). nq = nv = 1, `X_J(q) = (Rot(a, q), 0)`, `S = [0; a]`.
+
+use super::{
+    ArticulatedStep, Axis, JointLimits, JointModel, MotionGeometry, Placement, PlacementRotation,
+    RateMatrix, ToParent, backward_one, forward_one, pivot_scale, scalar,
+};
+use nalgebra::{Matrix6, Vector3};
+use urdyn_spatial::{
+    Force, Motion, Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation,
+    sin_cos,
+};
+
+/// Rotation about `axis` (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Revolute {
+    /// The rotation axis in the joint frame.
+    pub axis: Axis,
+}
+
+impl Revolute {
+    /// `⁰X_i` for a principal axis `index` turned by an angle with sine `s`, cosine `c`:
+    /// `⁰R_λ · ᵖR_J · Rot_k(q)` as column mixes — 12 multiplications when `ᵖR_J = 1`, 24 when
+    /// it is a rotation about one principal axis, 39 in general.
+    #[inline(always)]
+    fn principal_in_world(
+        placement: &Placement,
+        index: usize,
+        s: f64,
+        c: f64,
+        world_x_parent: &Transform,
+    ) -> Transform {
+        let wr = &world_x_parent.rotation;
+        let p = placement.transform();
+        let r = match placement.rotation_class() {
+            PlacementRotation::Identity => *wr,
+            PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
+        };
+        Transform::new(
+            mul_principal_rotation(&r, index, s, c),
+            wr * p.translation + world_x_parent.translation,
+        )
+    }
+}
+
+impl JointModel for Revolute {
+    #[inline(always)]
+    fn nq(&self) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn nv(&self) -> usize {
+        1
+    }
+    fn type_name(&self) -> &'static str {
+        "revolute"
+    }
+    fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
+        format!("axis {}", self.axis.describe(num))
+    }
+    fn geometry(&self) -> MotionGeometry {
+        MotionGeometry::Rotation(self.axis.vector())
+    }
+    #[inline(always)]
+    fn transform(&self, q: &[f64]) -> Transform {
+        Transform::new(self.axis.rotation(q[0]), Vector3::zeros())
+    }
+    #[inline(always)]
+    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+        let p = placement.transform();
+        match (self.axis, placement.rotation_class()) {
+            (Axis::Principal { index, sign }, PlacementRotation::Identity) => {
+                let (s, c) = sin_cos(sign * q[0]);
+                Transform::new(principal_rotation(index, s, c), p.translation)
+            }
+            (Axis::Principal { index, sign }, _) => {
+                let (s, c) = sin_cos(sign * q[0]);
+                Transform::new(
+                    mul_principal_rotation(&p.rotation, index, s, c),
+                    p.translation,
+                )
+            }
+            (Axis::General(_), PlacementRotation::Identity) => {
+                Transform::new(self.axis.rotation(q[0]), p.translation)
+            }
+            (Axis::General(_), _) => *p * self.transform(q),
+        }
+    }
+    #[inline(always)]
+    fn place_in_world(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> Transform {
+        match self.axis {
+            Axis::Principal { index, sign } => {
+                let (s, c) = sin_cos(sign * q[0]);
+                Self::principal_in_world(placement, index, s, c, world_x_parent)
+            }
+            Axis::General(_) => world_x_parent * &self.place_in_parent(placement, q),
+        }
+    }
+    #[inline(always)]
+    fn place(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> (Transform, Transform) {
+        match self.axis {
+            Axis::Principal { index, sign } => {
+                let (s, c) = sin_cos(sign * q[0]);
+                let p = placement.transform();
+                let local = match placement.rotation_class() {
+                    PlacementRotation::Identity => principal_rotation(index, s, c),
+                    _ => mul_principal_rotation(&p.rotation, index, s, c),
+                };
+                (
+                    Transform::new(local, p.translation),
+                    Self::principal_in_world(placement, index, s, c, world_x_parent),
+                )
+            }
+            Axis::General(_) => {
+                let x = self.place_in_parent(placement, q);
+                (x, world_x_parent * &x)
+            }
+        }
+    }
+    #[inline(always)]
+    fn motion(&self, v: &[f64]) -> Motion {
+        Motion::new(Vector3::zeros(), self.axis.vector() * v[0])
+    }
+    #[inline(always)]
+    fn column(&self, _k: usize) -> Motion {
+        Motion::new(Vector3::zeros(), self.axis.vector())
+    }
+    #[inline(always)]
+    fn column_in(&self, _k: usize, a_x_child: &Transform) -> Motion {
+        let w = self.axis.rotated(&a_x_child.rotation);
+        Motion::new(a_x_child.translation.cross(&w), w)
+    }
+    #[inline(always)]
+    fn project(&self, f: &Force, _k: usize) -> f64 {
+        self.axis.dot(&f.angular)
+    }
+    fn neutral(&self, q: &mut [f64]) {
+        q[0] = 0.0;
+    }
+    fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
+        q[0] = scalar::random(limits, std::f64::consts::PI, sample);
+    }
+    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        scalar::integrate(q, v, out)
+    }
+    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+        scalar::difference(q0, q1, out)
+    }
+    fn integrate_jacobians(&self, _q: &[f64], _v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        scalar::unit_jacobians()
+    }
+    fn difference_jacobians(&self, _q0: &[f64], _q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        scalar::difference_jacobians()
+    }
+    fn rate_matrix(&self, _q: &[f64]) -> RateMatrix {
+        scalar::rate()
+    }
+    fn rate_matrix_dot(&self, _q: &[f64], _v: &[f64]) -> RateMatrix {
+        RateMatrix::zeros()
+    }
+    #[inline(always)]
+    fn aba_backward(
+        &self,
+        ia: &Matrix6<f64>,
+        pa: &Force,
+        c: &Motion,
+        tau: &[f64],
+        step: &mut ArticulatedStep,
+        to_parent: bool,
+    ) -> Result<ToParent, f64> {
+        let s = self.column(0).to_vector();
+        // U = Iᴬ S: a signed column of Iᴬ for a principal axis, whose pivot scale is the
+        // matching diagonal entry.
+        let (u, scale) = match self.axis {
+            Axis::Principal { index, sign } => {
+                (ia.column(index + 3) * sign, ia[(index + 3, index + 3)])
+            }
+            Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
+        };
+        backward_one(
+            &s,
+            u,
+            scale,
+            self.project(pa, 0),
+            ia,
+            pa,
+            c,
+            tau[0],
+            step,
+            to_parent,
+        )
+    }
+    #[inline(always)]
+    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+        forward_one(self.column(0), step, a, qdd)
+    }
+}
