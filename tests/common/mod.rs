@@ -74,20 +74,29 @@ pub fn random_tree(rng: &mut Rng, n: usize, allow_mimic: bool, allow_planar: boo
             effort: 10.0,
             velocity: 5.0,
         };
-        let kind = rng.below(10);
+        let kind = rng.below(11);
         let joint_type = match kind {
             0..=3 => JointType::Revolute { axis, limits },
             4 => JointType::Continuous { axis },
             5 | 6 => JointType::Prismatic { axis, limits },
             7 => JointType::Fixed,
             8 if allow_planar => JointType::Planar { axis: Vector3::z() },
+            // A screw joint (ModelBuilder only: URDF has none), pitch of either sign.
+            9 => JointType::Helical {
+                axis,
+                pitch: rng.uniform(-0.3, 0.3),
+                limits,
+            },
             _ => JointType::Revolute { axis, limits },
         };
         let jname = format!("j{i}");
         let mut mimic = None;
         if matches!(
             joint_type,
-            JointType::Revolute { .. } | JointType::Continuous { .. } | JointType::Prismatic { .. }
+            JointType::Revolute { .. }
+                | JointType::Continuous { .. }
+                | JointType::Prismatic { .. }
+                | JointType::Helical { .. }
         ) {
             if allow_mimic && !one_dof.is_empty() && rng.next_f64() < 0.25 {
                 let master = one_dof[rng.below(one_dof.len())].clone();
