@@ -27,7 +27,7 @@ use urdyn_spatial::{Motion, SpatialInertia, Transform, skew};
 /// `W = [ω]`, `V = [v]`, `H = [h]` and `I v = [f; n]`:
 /// `B₁₁ = 0`, `B₁₂ = ½(HW − WH − mV − [f])`, `B₂₁ = ½(mV + WH − HW − [f])`,
 /// `B₂₂ = ½(WĪ − ĪW − VH − HV − [n])`.
-fn body_coriolis_matrix(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
+pub(crate) fn body_coriolis_matrix(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
     let w = skew(&v.angular);
     let vl = skew(&v.linear);
     let h = skew(&inertia.first_moment);

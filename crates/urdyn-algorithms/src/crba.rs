@@ -75,7 +75,7 @@ pub(crate) fn crba(model: &Model, data: &mut Data, q: &[f64]) {
 }
 
 /// Forward pass on tree coordinates: world placements, then centred subspaces and inertias.
-fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
+pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
     let mut origin = Vector3::zeros();
     let joints = model.joints();

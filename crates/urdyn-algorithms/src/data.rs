@@ -1,7 +1,7 @@
 //! Preallocated results and workspaces of the algorithms, one `Data` per model.
 
 use faer::dyn_stack::{MemBuffer, StackReq};
-use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX};
+use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX, Vector3, Vector6};
 use urdyn_model::joint::ArticulatedStep;
 use urdyn_model::{InputError, Model};
 use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
@@ -40,6 +40,21 @@ pub struct Data {
     pub(crate) aba: AbaWorkspace,
     pub(crate) crba: CrbaWorkspace,
     pub(crate) coriolis_ws: CoriolisWorkspace,
+    pub(crate) dtau_dq: DMatrix<f64>,
+    pub(crate) dtau_dv: DMatrix<f64>,
+    pub(crate) dg_dq: DMatrix<f64>,
+    pub(crate) dqdd_dq: DMatrix<f64>,
+    pub(crate) dqdd_dv: DMatrix<f64>,
+    pub(crate) minv: DMatrix<f64>,
+    pub(crate) com: Vector3<f64>,
+    pub(crate) com_velocity: Vector3<f64>,
+    pub(crate) jacobian_com: Matrix3xX<f64>,
+    pub(crate) ag: Matrix6xX<f64>,
+    pub(crate) hg: Vector6<f64>,
+    pub(crate) jacobian_dot: Matrix6xX<f64>,
+    pub(crate) deriv: DerivativesWorkspace,
+    pub(crate) minv_ws: MinvWorkspace,
+    pub(crate) com_ws: ComWorkspace,
     pub(crate) tree: TreeInputs,
     pub(crate) tree_out: TreeOutputs,
     pub(crate) cholesky: CholeskyWorkspace,
@@ -79,6 +94,46 @@ pub(crate) struct CoriolisWorkspace {
     pub(crate) axes_dot: Matrix6xX<f64>,
 }
 
+/// The RNEA derivatives' quantities (centred frame; per body, then per tree column).
+pub(crate) struct DerivativesWorkspace {
+    pub(crate) ov: Vec<Motion>,
+    /// Accelerations with the gravity offset.
+    pub(crate) oa: Vec<Motion>,
+    /// Inertias, composite after the backward pass.
+    pub(crate) oy: Vec<SpatialInertia>,
+    /// `Ḃ = (v×*)I − I(v×) + (Iv)×̄*`, composite after the backward pass.
+    pub(crate) doy: Vec<Matrix6<f64>>,
+    /// Forces `Ia + v ×* Iv`, composite after the backward pass.
+    pub(crate) of: Vec<Force>,
+    pub(crate) j: Matrix6xX<f64>,
+    pub(crate) dvdq: Matrix6xX<f64>,
+    pub(crate) dadq: Matrix6xX<f64>,
+    pub(crate) dadv: Matrix6xX<f64>,
+    pub(crate) dfda: Matrix6xX<f64>,
+    pub(crate) dfdq: Matrix6xX<f64>,
+    pub(crate) dfdv: Matrix6xX<f64>,
+    pub(crate) dytj: Matrix6xX<f64>,
+}
+
+/// The recursive M⁻¹'s quantities (centred frame).
+pub(crate) struct MinvWorkspace {
+    /// Whether this Data can compute M⁻¹ (dense, nv ≤ [`DERIVATIVES_NV_LIMIT`]).
+    pub(crate) available: bool,
+    pub(crate) j: Matrix6xX<f64>,
+    pub(crate) ia: Vec<Matrix6<f64>>,
+    pub(crate) u: Vec<Matrix6<f64>>,
+    pub(crate) dinv: Vec<Matrix6<f64>>,
+    /// `F` of pass 2 (index 0) and of each body in pass 3 (6 × nv each).
+    pub(crate) f: Vec<Matrix6xX<f64>>,
+}
+
+/// Subtree masses and first moments of the COM Jacobian (centred frame).
+pub(crate) struct ComWorkspace {
+    pub(crate) mass: Vec<f64>,
+    pub(crate) moment: Vec<Vector3<f64>>,
+    pub(crate) placement: Vec<Transform>,
+}
+
 /// A model's coordinates mapped to the tree's (`q_tree = G q + q₀`, `v_tree = G v`) for
 /// models with mimic joints; empty otherwise.
 #[derive(Default)]
@@ -94,7 +149,16 @@ pub(crate) struct TreeOutputs {
     pub(crate) mass_matrix: DMatrix<f64>,
     pub(crate) coriolis: DMatrix<f64>,
     pub(crate) jacobian: Matrix6xX<f64>,
+    pub(crate) dq: DMatrix<f64>,
+    pub(crate) dv: DMatrix<f64>,
+    pub(crate) ag: Matrix6xX<f64>,
+    pub(crate) jacobian_com: Matrix3xX<f64>,
 }
+
+/// Largest `nv` for which [`Data::new`] allocates the workspace of `M⁻¹` and the ABA
+/// derivatives (`48·nv·nbodies` bytes: 50 MB at nv = 1024); above it those functions return
+/// [`InputError::Data`].
+pub const DERIVATIVES_NV_LIMIT: usize = 1024;
 
 /// Forward dynamics of mimic models: the Cholesky factor of M and its workspace.
 pub(crate) struct CholeskyWorkspace {
@@ -154,11 +218,12 @@ impl Data {
         .or(
             faer::linalg::cholesky::llt::solve::solve_in_place_scratch::<f64>(
                 nfac,
-                1,
+                nfac.max(1),
                 faer::Par::Seq,
             ),
         );
         let tree_len = |n: usize| if mimic { n } else { 0 };
+        let minv_available = dense && nv <= DERIVATIVES_NV_LIMIT;
         Data {
             model_id: model.id(),
             dense,
@@ -198,6 +263,50 @@ impl Data {
                 axes: Matrix6xX::zeros(nt),
                 axes_dot: Matrix6xX::zeros(nt),
             },
+            dtau_dq: DMatrix::zeros(nd, nd),
+            dtau_dv: DMatrix::zeros(nd, nd),
+            dg_dq: DMatrix::zeros(nd, nd),
+            dqdd_dq: DMatrix::zeros(nd, nd),
+            dqdd_dv: DMatrix::zeros(nd, nd),
+            minv: DMatrix::zeros(nd, nd),
+            com: Vector3::zeros(),
+            com_velocity: Vector3::zeros(),
+            jacobian_com: Matrix3xX::zeros(nv),
+            ag: Matrix6xX::zeros(nv),
+            hg: Vector6::zeros(),
+            jacobian_dot: Matrix6xX::zeros(nv),
+            deriv: DerivativesWorkspace {
+                ov: vec![Motion::zero(); nb],
+                oa: vec![Motion::zero(); nb],
+                oy: vec![SpatialInertia::zero(); nb],
+                doy: vec![Matrix6::zeros(); nb],
+                of: vec![Force::zero(); nb],
+                j: Matrix6xX::zeros(nt),
+                dvdq: Matrix6xX::zeros(nt),
+                dadq: Matrix6xX::zeros(nt),
+                dadv: Matrix6xX::zeros(nt),
+                dfda: Matrix6xX::zeros(nt),
+                dfdq: Matrix6xX::zeros(nt),
+                dfdv: Matrix6xX::zeros(nt),
+                dytj: Matrix6xX::zeros(nt),
+            },
+            minv_ws: MinvWorkspace {
+                available: minv_available,
+                j: Matrix6xX::zeros(nt),
+                ia: vec![Matrix6::zeros(); nb],
+                u: vec![Matrix6::zeros(); nb],
+                dinv: vec![Matrix6::zeros(); nb],
+                f: if minv_available && !mimic {
+                    vec![Matrix6xX::zeros(nv); nb]
+                } else {
+                    Vec::new()
+                },
+            },
+            com_ws: ComWorkspace {
+                mass: vec![0.0; nb],
+                moment: vec![Vector3::zeros(); nb],
+                placement: vec![Transform::identity(); nb],
+            },
             tree: TreeInputs {
                 q: vec![0.0; tree_len(model.nq_tree())],
                 v: vec![0.0; tree_len(nt)],
@@ -208,6 +317,10 @@ impl Data {
                 mass_matrix: DMatrix::zeros(ntd, ntd),
                 coriolis: DMatrix::zeros(ntd, ntd),
                 jacobian: Matrix6xX::zeros(tree_len(nt)),
+                dq: DMatrix::zeros(ntd, ntd),
+                dv: DMatrix::zeros(ntd, ntd),
+                ag: Matrix6xX::zeros(tree_len(nt)),
+                jacobian_com: Matrix3xX::zeros(tree_len(nt)),
             },
             cholesky: CholeskyWorkspace {
                 factor: faer::Mat::zeros(nfac, nfac),
@@ -281,6 +394,55 @@ impl Data {
     /// `Joint::idx_v_tree`), from the last `compute_joint_jacobians`; `None` before one.
     pub fn joint_axes_world(&self) -> Option<&Matrix6xX<f64>> {
         self.joint_jacobians_ready.then_some(&self.joint_axes_world)
+    }
+    /// `∂τ/∂q` (nv × nv, tangent space) of the last `rnea_derivatives` / `aba_derivatives`.
+    pub fn dtau_dq(&self) -> &DMatrix<f64> {
+        &self.dtau_dq
+    }
+    /// `∂τ/∂q̇` (nv × nv) of the last `rnea_derivatives` / `aba_derivatives`.
+    pub fn dtau_dqd(&self) -> &DMatrix<f64> {
+        &self.dtau_dv
+    }
+    /// `∂g/∂q` (nv × nv) of the last `gravity_derivatives`.
+    pub fn dg_dq(&self) -> &DMatrix<f64> {
+        &self.dg_dq
+    }
+    /// `∂q̈/∂q` (nv × nv) of the last `aba_derivatives`.
+    pub fn dqdd_dq(&self) -> &DMatrix<f64> {
+        &self.dqdd_dq
+    }
+    /// `∂q̈/∂q̇` (nv × nv) of the last `aba_derivatives`.
+    pub fn dqdd_dqd(&self) -> &DMatrix<f64> {
+        &self.dqdd_dv
+    }
+    /// `M⁻¹` (nv × nv, symmetric) of the last `mass_matrix_inverse` / `aba_derivatives`.
+    pub fn minv(&self) -> &DMatrix<f64> {
+        &self.minv
+    }
+    /// Centre of mass (world frame, m) of the last COM, COM Jacobian or `ccrba` call.
+    pub fn com(&self) -> &Vector3<f64> {
+        &self.com
+    }
+    /// Velocity of the centre of mass (world frame, m/s) of the last
+    /// `center_of_mass_velocity`.
+    pub fn com_velocity(&self) -> &Vector3<f64> {
+        &self.com_velocity
+    }
+    /// `J_c` (3 × nv, world frame) of the last `jacobian_center_of_mass`.
+    pub fn jacobian_com(&self) -> &Matrix3xX<f64> {
+        &self.jacobian_com
+    }
+    /// `A_g` (6 × nv, `[linear; angular about the COM]`, world axes) of the last `ccrba`.
+    pub fn centroidal_matrix(&self) -> &Matrix6xX<f64> {
+        &self.ag
+    }
+    /// `h_g = A_g q̇` of the last `ccrba`.
+    pub fn centroidal_momentum(&self) -> &Vector6<f64> {
+        &self.hg
+    }
+    /// `J̇` (6 × nv) of the last `frame_jacobian_time_variation`.
+    pub fn jacobian_dot(&self) -> &Matrix6xX<f64> {
+        &self.jacobian_dot
     }
     /// Kinetic energy of the last `kinetic_energy` call, J.
     pub fn kinetic_energy(&self) -> f64 {

@@ -17,28 +17,46 @@
 //! | [`coriolis`] | Christoffel-consistent Coriolis matrix `C(q, q̇)` |
 //! | [`aba`](mod@aba) | forward dynamics `q̈ = M⁻¹(τ − h)` |
 //! | [`energy`] | kinetic and potential energy |
+//! | [`rnea_derivatives`](mod@rnea_derivatives) | `∂τ/∂q`, `∂τ/∂q̇`, `∂g/∂q` |
+//! | [`aba_derivatives`](mod@aba_derivatives) | `∂q̈/∂q`, `∂q̈/∂q̇`, `∂q̈/∂τ = M⁻¹` |
+//! | [`minverse`] | `M⁻¹(q)` by the recursive three-pass algorithm |
+//! | [`center_of_mass`](mod@center_of_mass) | centre of mass, its velocity and Jacobian |
+//! | [`centroidal`] | centroidal momentum matrix `A_g` and momentum `h_g` |
+//! | [`frame_motion`] | frame velocity, acceleration, `J̇` |
 //! | [`plane`] | whether a model is planar, its plane and plane frame |
 //!
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
 
 pub mod aba;
+pub mod aba_derivatives;
 pub mod batch;
+pub mod center_of_mass;
+pub mod centroidal;
 pub mod coriolis;
 pub mod crba;
 mod data;
 pub mod energy;
+pub mod frame_motion;
 pub mod gravity;
 pub mod jacobian;
 pub mod kinematics;
+pub mod minverse;
 pub mod plane;
 pub mod rnea;
+pub mod rnea_derivatives;
 mod tree;
 
 pub use aba::{aba, forward_dynamics};
+pub use aba_derivatives::aba_derivatives;
+pub use center_of_mass::{center_of_mass, center_of_mass_velocity, jacobian_center_of_mass};
+pub use centroidal::ccrba;
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
-pub use data::Data;
+pub use data::{DERIVATIVES_NV_LIMIT, Data};
 pub use energy::{kinetic_energy, potential_energy};
+pub use frame_motion::{
+    frame_acceleration, frame_classical_acceleration, frame_jacobian_time_variation, frame_velocity,
+};
 pub use gravity::gravity_torques;
 pub use jacobian::{
     JacobianConvention, compute_joint_jacobians, frame_jacobian,
@@ -47,6 +65,8 @@ pub use jacobian::{
 pub use kinematics::{
     body_placements, forward_kinematics, frame_placement, update_frame_placements,
 };
+pub use minverse::mass_matrix_inverse;
 pub use plane::{MotionPlane, NotPlanarError, PLANARITY_TOLERANCE};
 pub use rnea::{nonlinear_effects, rnea};
+pub use rnea_derivatives::{gravity_derivatives, rnea_derivatives};
 pub use urdyn_model::{DynamicsError, InputError, Model};

@@ -2,6 +2,7 @@
 //! `shoulder=0.3,elbow=-1.2` by joint name (unnamed joints take their neutral value).
 
 use crate::error::CliError;
+use urdyn::JointModel;
 use urdyn::Model;
 
 /// Which space a vector lives in.
@@ -57,7 +58,7 @@ pub fn parse_vector(
                 )));
             }
             given.push(name.trim());
-            if joint.nv() != 1 {
+            if !joint.kind().is_scalar() {
                 return Err(CliError::new(format!(
                     "{flag}: joint '{}' has several coordinates; give the whole vector in model order",
                     joint.name()

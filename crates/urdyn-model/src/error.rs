@@ -162,6 +162,10 @@ pub enum InputError {
     /// The `Data` lacks buffers the algorithm needs (e.g. one made by `Data::kinematic`).
     #[error("{0}")]
     Data(String),
+    /// The moving bodies have no mass: the centre of mass (and centroidal quantities) are
+    /// undefined.
+    #[error("the moving bodies have zero total mass: the centre of mass is undefined")]
+    Massless,
     /// A `Data` used with another model than the one it was made for.
     #[error(
         "this Data was made for another model (model '{model}' has id {model_id}, the Data was made for id {data_id}); make one with Data::new(&model)"

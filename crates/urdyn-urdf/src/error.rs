@@ -70,7 +70,4 @@ pub enum UrdfError {
         /// What is wrong, naming the encoding.
         message: String,
     },
-    /// urdf-rs rejected a file that passed validation (should not happen; please report).
-    #[error("urdf-rs could not read the validated file: {0}")]
-    Backend(String),
 }

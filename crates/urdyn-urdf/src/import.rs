@@ -193,7 +193,12 @@ fn locate(scan: &Scan, text: &str, e: &ModelError) -> Option<Position> {
 pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, UrdfError> {
     let scan = scan(text)?;
     let robot = urdf_rs::read_from_string(&scan.reduced_xml)
-        .map_err(|e| UrdfError::Backend(e.to_string()))?;
+        // The reduced document holds validated attributes only, in the shape urdf-rs reads;
+        // should urdf-rs still refuse it, the file is refused with urdf-rs's reason.
+        .map_err(|e| UrdfError::Invalid {
+            position: Position { line: 1, column: 1 },
+            message: format!("urdf-rs cannot read the document: {e}"),
+        })?;
     let mut builder = ModelBuilder::new(robot.name.clone());
     let mut report = ImportReport {
         robot: robot.name.clone(),

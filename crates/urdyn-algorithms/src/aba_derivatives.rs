@@ -1,0 +1,79 @@
+//! Derivatives of forward dynamics `q̈ = FD(q, q̇, τ)`: differentiating `ID(q, q̇, FD(q, q̇, τ)) = τ`
+//! gives `∂q̈/∂q = −M⁻¹ ∂τ/∂q`, `∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇` and `∂q̈/∂τ = M⁻¹`, with `∂τ/∂x` the
+//! analytical RNEA derivatives at `q̈ = FD(q, q̇, τ)` ([`crate::rnea_derivatives`]) and `M⁻¹`
+//! from the recursive three-pass algorithm ([`crate::mass_matrix_inverse`]), never by
+//! inverting or factoring `M` (mimic models excepted: Cholesky of `M`).
+
+use crate::Data;
+use crate::crba::require_dense;
+use crate::minverse::{minv_core, require_minv};
+use crate::rnea_derivatives::derivatives_forward;
+use nalgebra::DMatrix;
+use urdyn_model::{DynamicsError, Model};
+
+/// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)`, borrowed from `Data`.
+pub type AbaDerivatives<'d> = (&'d DMatrix<f64>, &'d DMatrix<f64>, &'d DMatrix<f64>);
+
+/// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)` at `(q, q̇, τ)` (each nv × nv), written to and returned as
+/// `data.dqdd_dq()`, `data.dqdd_dqd()`, `data.minv()`; also fills `data.qdd()` and the RNEA
+/// derivatives at that `q̈` (`data.dtau_dq()`, `data.dtau_dqd()`). Conventions as
+/// [`crate::rnea_derivatives`]. Fails with [`DynamicsError::Singular`] where FD does.
+///
+/// ```
+/// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
+/// # <origin xyz="1 0 0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+/// # <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/></joint></robot>"#;
+/// let model = urdyn_urdf::model_from_str(urdf, &Default::default()).unwrap().model;
+/// let mut data = urdyn_algorithms::Data::new(&model);
+/// // q̈ = (τ + m g L cos q) / (m L²): ∂q̈/∂q = −g sin q / L.
+/// let (dq, _, minv) = urdyn_algorithms::aba_derivatives(&model, &mut data, &[0.5], &[0.0], &[0.0]).unwrap();
+/// assert!((dq[(0, 0)] + 9.81 * 0.5f64.sin()).abs() < 1e-12);
+/// assert!((minv[(0, 0)] - 0.5).abs() < 1e-15);
+/// ```
+pub fn aba_derivatives<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+) -> Result<AbaDerivatives<'d>, DynamicsError> {
+    data.check_model(model)?;
+    require_dense(data)?;
+    require_minv(data)?;
+    crate::forward_dynamics(model, data, q, qd, tau)?;
+    minv_core(model, data, q)?;
+    let qdd = std::mem::replace(&mut data.qdd, nalgebra::DVector::zeros(0));
+    crate::tree::on_tree(
+        model,
+        data,
+        q,
+        Some(qd),
+        Some(qdd.as_slice()),
+        |data, q, qd, qdd| derivatives_forward(model, data, q, qd, qdd),
+    );
+    data.qdd = qdd;
+    crate::rnea_derivatives::derivatives_backward(model, data, true);
+    let nv = model.nv();
+    let Data {
+        minv,
+        dtau_dq,
+        dtau_dv,
+        dqdd_dq,
+        dqdd_dv,
+        ..
+    } = data;
+    let minv_view = faer::MatRef::from_column_major_slice(minv.as_slice(), nv, nv);
+    for (dst, src) in [(dqdd_dq, &*dtau_dq), (dqdd_dv, &*dtau_dv)] {
+        let out = faer::MatMut::from_column_major_slice_mut(dst.as_mut_slice(), nv, nv);
+        let rhs = faer::MatRef::from_column_major_slice(src.as_slice(), nv, nv);
+        faer::linalg::matmul::matmul(
+            out,
+            faer::Accum::Replace,
+            minv_view,
+            rhs,
+            -1.0,
+            faer::Par::Seq,
+        );
+    }
+    Ok((&data.dqdd_dq, &data.dqdd_dv, &data.minv))
+}

@@ -1,0 +1,283 @@
+//! Derivatives, M⁻¹, centre of mass, centroidal momentum and frame motion against
+//! independent computations: central finite differences in the tangent space (`q ⊕ δ`),
+//! `M⁻¹ M = 1`, `∂q̈/∂x = −M⁻¹ ∂τ/∂x`, the COM from the per-link masses of the URDF, momenta
+//! summed body by body. Random trees with floating bases, planar, helical and mimic joints,
+//! and the shipped robots.
+
+mod common;
+
+use common::{Rng, options, random_tree};
+use nalgebra::{DMatrix, DVector, Vector3};
+use urdyn::{BuildOptions, Data, JacobianConvention, MimicMode, Model};
+
+/// `q ⊕ t·dir` (dir in velocity space).
+fn step(model: &Model, q: &[f64], dir: &[f64], t: f64) -> Vec<f64> {
+    let mut out = vec![0.0; model.nq()];
+    model.integrate(q, dir, t, &mut out).unwrap();
+    out
+}
+
+fn unit(n: usize, k: usize) -> Vec<f64> {
+    let mut e = vec![0.0; n];
+    e[k] = 1.0;
+    e
+}
+
+/// Central difference of a vector function along q ⊕ h e_k, column by column.
+fn fd_q(model: &Model, q: &[f64], f: &mut dyn FnMut(&[f64]) -> DVector<f64>) -> DMatrix<f64> {
+    let n = model.nv();
+    let h = 1e-6;
+    let m = f(q).len();
+    let mut out = DMatrix::zeros(m, n);
+    for k in 0..n {
+        let e = unit(n, k);
+        let d = (f(&step(model, q, &e, h)) - f(&step(model, q, &e, -h))) / (2.0 * h);
+        out.set_column(k, &d);
+    }
+    out
+}
+
+fn fd_v(n: usize, v: &[f64], f: &mut dyn FnMut(&[f64]) -> DVector<f64>) -> DMatrix<f64> {
+    let h = 1e-6;
+    let m = f(v).len();
+    let mut out = DMatrix::zeros(m, n);
+    for k in 0..n {
+        let (mut p, mut mm) = (v.to_vec(), v.to_vec());
+        p[k] += h;
+        mm[k] -= h;
+        out.set_column(k, &((f(&p) - f(&mm)) / (2.0 * h)));
+    }
+    out
+}
+
+fn close(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>, rtol: f64) {
+    let scale = 1.0 + want.abs().max();
+    let err = (got - want).abs().max();
+    assert!(
+        err <= rtol * scale,
+        "{what}: error {err:e} (scale {scale:e})\ngot {got}\nwant {want}"
+    );
+}
+
+fn dv(x: &DVector<f64>) -> DVector<f64> {
+    x.clone()
+}
+
+fn check(model: &Model, rng: &mut Rng) {
+    let n = model.nv();
+    let mut data = Data::new(model);
+    let q = model.random_configuration(|| rng.next_f64());
+    let v = rng.vector(n, 1.0);
+    let a = rng.vector(n, 1.0);
+    let tau = rng.vector(n, 1.0);
+    // RNEA derivatives.
+    let (dq, dvv) = urdyn::rnea_derivatives(model, &mut data, &q, &v, &a).unwrap();
+    let (dq, dvv) = (dq.clone(), dvv.clone());
+    let mut d2 = Data::new(model);
+    let fq = fd_q(model, &q, &mut |x| {
+        dv(urdyn::rnea(model, &mut d2, x, &v, &a).unwrap())
+    });
+    close("dtau/dq", &dq, &fq, 1e-6);
+    let fv = fd_v(n, &v, &mut |x| {
+        dv(urdyn::rnea(model, &mut d2, &q, x, &a).unwrap())
+    });
+    close("dtau/dqd", &dvv, &fv, 1e-6);
+    let dg = urdyn::gravity_derivatives(model, &mut data, &q)
+        .unwrap()
+        .clone();
+    let fg = fd_q(model, &q, &mut |x| {
+        dv(urdyn::gravity_torques(model, &mut d2, x).unwrap())
+    });
+    close("dg/dq", &dg, &fg, 1e-6);
+    // M⁻¹ M = 1.
+    let m = urdyn::mass_matrix(model, &mut d2, &q).unwrap().clone();
+    match urdyn::mass_matrix_inverse(model, &mut data, &q) {
+        Ok(minv) => {
+            let cond = m.clone().symmetric_eigenvalues();
+            let (lo, hi) = (cond.min(), cond.max());
+            if lo > 1e-8 * hi {
+                close(
+                    "Minv M",
+                    &(minv * &m),
+                    &DMatrix::identity(n, n),
+                    1e-9 * hi / lo,
+                );
+                assert!((minv - minv.transpose()).abs().max() <= 1e-12 * minv.abs().max());
+            }
+        }
+        Err(e) => panic!("{e}"),
+    }
+    // ABA derivatives.
+    if let Ok((aq, av, minv)) = urdyn::aba_derivatives(model, &mut data, &q, &v, &tau) {
+        let (aq, av, minv) = (aq.clone(), av.clone(), minv.clone());
+        let dtq = data.dtau_dq().clone();
+        close("dqdd/dq = -Minv dtau/dq", &aq, &(-&minv * &dtq), 1e-9);
+        let faq = fd_q(model, &q, &mut |x| {
+            dv(urdyn::forward_dynamics(model, &mut d2, x, &v, &tau).unwrap())
+        });
+        let fav = fd_v(n, &v, &mut |x| {
+            dv(urdyn::forward_dynamics(model, &mut d2, &q, x, &tau).unwrap())
+        });
+        let ft = fd_v(n, &tau, &mut |x| {
+            dv(urdyn::forward_dynamics(model, &mut d2, &q, &v, x).unwrap())
+        });
+        let cond = m.symmetric_eigenvalues();
+        let rel = 1e-6 * (cond.max() / cond.min()).max(1.0).sqrt();
+        close("dqdd/dq", &aq, &faq, rel);
+        close("dqdd/dqd", &av, &fav, rel);
+        close("dqdd/dtau = Minv", &minv, &ft, rel);
+    }
+    // Centre of mass: from the per-link masses of the links the joints move.
+    if model.inertias()[1..].iter().map(|i| i.mass).sum::<f64>() > 0.0 {
+        urdyn::forward_kinematics(model, &mut d2, &q).unwrap();
+        let (mut mass, mut h) = (0.0, Vector3::zeros());
+        for (f, frame) in model.link_frames() {
+            if let (Some(i), true) = (frame.inertia, frame.body != 0) {
+                let x = d2.world_x_frame()[f];
+                mass += i.mass;
+                h += x.rotation * i.first_moment + x.translation * i.mass;
+            }
+        }
+        let c = *urdyn::center_of_mass(model, &mut data, &q).unwrap();
+        assert!(
+            (c - h / mass).norm() <= 1e-10 * (1.0 + c.norm()),
+            "com {c} vs {}",
+            h / mass
+        );
+        let jc = urdyn::jacobian_center_of_mass(model, &mut data, &q)
+            .unwrap()
+            .clone();
+        assert!((data.com() - c).norm() <= 1e-10 * (1.0 + c.norm()));
+        let fjc = fd_q(model, &q, &mut |x| {
+            let c = urdyn::center_of_mass(model, &mut d2, x).unwrap();
+            DVector::from_column_slice(c.as_slice())
+        });
+        close(
+            "J_com",
+            &DMatrix::from_iterator(3, n, jc.iter().copied()),
+            &fjc,
+            1e-6,
+        );
+        let (_, cdot) = urdyn::center_of_mass_velocity(model, &mut data, &q, &v).unwrap();
+        let jv = &jc * DVector::from_column_slice(&v);
+        assert!((cdot - Vector3::new(jv[0], jv[1], jv[2])).norm() <= 1e-10 * (1.0 + cdot.norm()));
+        // Centroidal momentum against body momenta summed in the world and moved to the COM.
+        let (ag, hg) = urdyn::ccrba(model, &mut data, &q, &v).unwrap();
+        let (ag, hg) = (ag.clone(), *hg);
+        urdyn::kinetic_energy(model, &mut d2, &q, &v).unwrap(); // body velocities
+        urdyn::forward_kinematics(model, &mut d2, &q).unwrap();
+        let (mut p, mut l) = (Vector3::zeros(), Vector3::zeros());
+        for b in 1..model.nbodies() {
+            let f = d2.world_x_body()[b].act_force(&model.inertias()[b].apply(&d2.v()[b]));
+            p += f.linear;
+            l += f.angular;
+        }
+        let l_c = l - c.cross(&p);
+        let want = nalgebra::Vector6::new(p.x, p.y, p.z, l_c.x, l_c.y, l_c.z);
+        assert!(
+            (hg - want).norm() <= 1e-9 * (1.0 + want.norm()),
+            "hg {hg} vs {want}"
+        );
+        let agv = &ag * DVector::from_column_slice(&v);
+        assert!(
+            (DVector::from_column_slice(hg.as_slice()) - agv).norm() <= 1e-10 * (1.0 + hg.norm())
+        );
+        let lin = ag.rows(0, 3).clone_owned();
+        close(
+            "A_g linear = m J_c",
+            &DMatrix::from_iterator(3, n, lin.iter().copied()),
+            &(DMatrix::from_iterator(3, n, jc.iter().copied()) * mass),
+            1e-10,
+        );
+    }
+    // Frame velocity, acceleration, classical acceleration and J̇ against differences of J.
+    let frame = model.frames().len() - 1;
+    let h = 1e-6;
+    for conv in [
+        JacobianConvention::World,
+        JacobianConvention::Local,
+        JacobianConvention::WorldAligned,
+    ] {
+        let mut jac = |x: &[f64]| {
+            let j = urdyn::frame_jacobian(model, &mut d2, x, frame, conv).unwrap();
+            DMatrix::from_iterator(6, n, j.iter().copied())
+        };
+        let j0 = jac(&q);
+        let vel = urdyn::frame_velocity(model, &mut data, &q, &v, frame, conv).unwrap();
+        let jv = &j0 * DVector::from_column_slice(&v);
+        assert!(
+            (vel.to_vector() - nalgebra::Vector6::from_column_slice(jv.as_slice())).norm()
+                <= 1e-10 * (1.0 + jv.norm())
+        );
+        let (jp, jm) = (jac(&step(model, &q, &v, h)), jac(&step(model, &q, &v, -h)));
+        let jdot_fd = (&jp - &jm) / (2.0 * h);
+        let jdot =
+            urdyn::frame_jacobian_time_variation(model, &mut data, &q, &v, frame, conv).unwrap();
+        close(
+            &format!("Jdot {conv:?}"),
+            &DMatrix::from_iterator(6, n, jdot.iter().copied()),
+            &jdot_fd,
+            1e-6,
+        );
+        // d/dt (J q̇) along q̇ = v, q̈ = a.
+        let vp: Vec<f64> = v.iter().zip(&a).map(|(x, y)| x + h * y).collect();
+        let vm: Vec<f64> = v.iter().zip(&a).map(|(x, y)| x - h * y).collect();
+        let dvel = (&jp * DVector::from_column_slice(&vp) - &jm * DVector::from_column_slice(&vm))
+            / (2.0 * h);
+        let dvel = nalgebra::Vector6::from_column_slice(dvel.as_slice());
+        match conv {
+            JacobianConvention::WorldAligned => {
+                let ca =
+                    urdyn::frame_classical_acceleration(model, &mut data, &q, &v, &a, frame, conv)
+                        .unwrap();
+                assert!(
+                    (ca.to_vector() - dvel).norm() <= 1e-6 * (1.0 + dvel.norm()),
+                    "classical {conv:?}"
+                );
+            }
+            _ => {
+                let acc =
+                    urdyn::frame_acceleration(model, &mut data, &q, &v, &a, frame, conv).unwrap();
+                assert!(
+                    (acc.to_vector() - dvel).norm() <= 1e-6 * (1.0 + dvel.norm()),
+                    "acceleration {conv:?}: {} vs {dvel}",
+                    acc.to_vector()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn random_trees_match_finite_differences() {
+    let mut rng = Rng(2026);
+    for k in 0..80 {
+        let floating = k % 2 == 1;
+        let mimic = k % 3 == 0;
+        let builder = random_tree(&mut rng, 1 + k % 8, mimic, !floating);
+        let model = builder.build(&options(floating)).unwrap();
+        check(&model, &mut rng);
+    }
+}
+
+#[test]
+fn shipped_robots_match_finite_differences() {
+    let mut rng = Rng(17);
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    for name in ["branched.urdf", "planar_2r.urdf", "planar_3r.urdf"] {
+        for floating in [false, true] {
+            if floating && name.starts_with("planar") {
+                continue; // singular on a floating base (see identities.rs)
+            }
+            for mimic in [MimicMode::Follow, MimicMode::Independent] {
+                let opts = BuildOptions {
+                    floating_base: floating,
+                    mimic,
+                    ..Default::default()
+                };
+                let model = urdyn::model_from_file(dir.join(name), &opts).unwrap().model;
+                check(&model, &mut rng);
+            }
+        }
+    }
+}
