@@ -11,6 +11,7 @@ no binding overhead to account for; each call on both sides includes writing its
 into preallocated data (Pinocchio's CRBA also symmetrises M, as urdyn returns the full M).
 
 Usage: python3 benches/compare_pinocchio.py [--robots ur5,panda,solo12,talos_full_v2] [--rounds 3] [--markdown]
+       [--floating-base] [--keys core|derivatives|KEY,KEY,...]
 """
 import argparse
 import json
@@ -28,7 +29,8 @@ ROBOTS = {
     "solo12": "solo_description/robots/solo12.urdf",
     "talos_full_v2": "talos_data/robots/talos_full_v2.urdf",
 }
-KEYS = ["fk", "jacobian", "rnea", "crba", "gravity", "nle", "coriolis", "aba"]
+CORE_KEYS = ["fk", "jacobian", "rnea", "crba", "gravity", "nle", "coriolis", "aba"]
+DERIVATIVE_KEYS = ["rnea_derivatives", "aba_derivatives", "minv", "com", "jacobian_com", "ccrba"]
 
 
 def build_pinocchio_bench():
@@ -57,7 +59,9 @@ def main():
     ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--floating-base", action="store_true", help="free-flyer root on both sides")
+    ap.add_argument("--keys", default="core", help="core, derivatives, or a comma-separated list of bench keys")
     args = ap.parse_args()
+    KEYS = {"core": CORE_KEYS, "derivatives": DERIVATIVE_KEYS}.get(args.keys) or args.keys.split(",")
     ensure_venv(args.venv)
     pin_bench = build_pinocchio_bench()
     # The `dist` profile (thin LTO, one codegen unit), as the figures in benches/README.md.
@@ -82,10 +86,10 @@ def main():
             print(f"| {name} ({nv}) | " + " | ".join(f"{bu[k] / bp[k]:.2f} ({bu[k]:.0f}/{bp[k]:.0f})" for k in KEYS) + " |")
         print("\nratio = urdyn / Pinocchio median ns per call (urdyn ns / Pinocchio ns in brackets)")
     else:
-        print(f"{'robot':<16}{'algorithm':<10}{'urdyn ns':>10}{'pin ns':>10}{'ratio':>8}")
+        print(f"{'robot':<16}{'algorithm':<18}{'urdyn ns':>10}{'pin ns':>10}{'ratio':>8}")
         for name, nv, bu, bp in rows:
             for k in KEYS:
-                print(f"{name + f' ({nv})':<16}{k:<10}{bu[k]:>10.0f}{bp[k]:>10.0f}{bu[k] / bp[k]:>8.2f}")
+                print(f"{name + f' ({nv})':<16}{k:<18}{bu[k]:>10.0f}{bp[k]:>10.0f}{bu[k] / bp[k]:>8.2f}")
     worst = max(bu[k] / bp[k] for _, _, bu, bp in rows for k in KEYS)
     print(f"\nworst ratio {worst:.2f}")
 

@@ -9,6 +9,10 @@
 #include <vector>
 
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/aba-derivatives.hpp>
+#include <pinocchio/algorithm/center-of-mass.hpp>
+#include <pinocchio/algorithm/centroidal.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/frames.hpp>
@@ -76,6 +80,13 @@ int main(int argc, char** argv) {
   auto aba_local = time_it([&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::LOCAL); }, batches, batch_ms);
   auto aba_world = time_it([&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::WORLD); }, batches, batch_ms);
   r.push_back({"aba", aba_local.first < aba_world.first ? aba_local : aba_world});
+  r.push_back({"rnea_derivatives", time_it([&](int k) { computeRNEADerivatives(model, data, qs[k], vs[k], as[k]); }, batches, batch_ms)});
+  r.push_back({"aba_derivatives", time_it([&](int k) { computeABADerivatives(model, data, qs[k], vs[k], taus[k]); }, batches, batch_ms)});
+  // Full symmetric M⁻¹ as urdyn returns it (Pinocchio fills the upper triangle).
+  r.push_back({"minv", time_it([&](int k) { computeMinverse(model, data, qs[k]); data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose().triangularView<Eigen::StrictlyLower>(); }, batches, batch_ms)});
+  r.push_back({"com", time_it([&](int k) { centerOfMass(model, data, qs[k]); }, batches, batch_ms)});
+  r.push_back({"jacobian_com", time_it([&](int k) { jacobianCenterOfMass(model, data, qs[k]); }, batches, batch_ms)});
+  r.push_back({"ccrba", time_it([&](int k) { ccrba(model, data, qs[k], vs[k]); }, batches, batch_ms)});
   std::printf("{\"robot\": \"%s\", \"nv\": %d, \"results\": {", model.name.c_str(), model.nv);
   for (size_t i = 0; i < r.size(); ++i)
     std::printf("%s\"%s\": {\"median_ns\": %.1f, \"min_ns\": %.1f}", i ? ", " : "", r[i].first.c_str(), r[i].second.first, r[i].second.second);

@@ -97,6 +97,26 @@ fn algorithms_do_not_allocate() {
             urdyn::forward_dynamics(&model, &mut data, &q, &qd, &qdd).unwrap();
             urdyn::kinetic_energy(&model, &mut data, &q, &qd).unwrap();
             urdyn::potential_energy(&model, &mut data, &q).unwrap();
+            urdyn::rnea_derivatives(&model, &mut data, &q, &qd, &qdd).unwrap();
+            urdyn::gravity_derivatives(&model, &mut data, &q).unwrap();
+            urdyn::mass_matrix_inverse(&model, &mut data, &q).unwrap();
+            urdyn::aba_derivatives(&model, &mut data, &q, &qd, &qdd).unwrap();
+            urdyn::center_of_mass(&model, &mut data, &q).unwrap();
+            urdyn::center_of_mass_velocity(&model, &mut data, &q, &qd).unwrap();
+            urdyn::jacobian_center_of_mass(&model, &mut data, &q).unwrap();
+            urdyn::ccrba(&model, &mut data, &q, &qd).unwrap();
+            for conv in [
+                JacobianConvention::World,
+                JacobianConvention::Local,
+                JacobianConvention::WorldAligned,
+            ] {
+                urdyn::frame_velocity(&model, &mut data, &q, &qd, frame, conv).unwrap();
+                urdyn::frame_acceleration(&model, &mut data, &q, &qd, &qdd, frame, conv).unwrap();
+                urdyn::frame_classical_acceleration(&model, &mut data, &q, &qd, &qdd, frame, conv)
+                    .unwrap();
+                urdyn::frame_jacobian_time_variation(&model, &mut data, &q, &qd, frame, conv)
+                    .unwrap();
+            }
             model.integrate(&q, &qd, 1e-3, &mut q_next).unwrap();
         }
         MEASURING.with(|m| m.set(false));

@@ -289,6 +289,11 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
         else:
             check("kinetic_energy", [s["kinetic_energy"]], [pin.computeKineticEnergy(pm, pd, pq, pv)])
             check("potential_energy", [s["potential_energy"]], [pin.computePotentialEnergy(pm, pd, pq)])
+        if not mimic:
+            # Pinocchio 4.1's derivative, inverse-inertia and centroidal algorithms assume no
+            # mimic joints (urdyn's reduced-coordinate ones are checked in cargo test against
+            # finite differences and the unreduced tree).
+            derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, errs, np, pin)
         pin.computeJointJacobians(pm, pd, pq)
         pin.updateFramePlacements(pm, pd)
         # Joint frames: Pinocchio's oMi of every joint is the frame of its child link in urdyn.
@@ -308,6 +313,42 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
                 J = pin.getFrameJacobian(pm, pd, fid, ref)
                 check(key, s[key][link], np.asarray(J)[:, P])
     return ("ok", errs, sorted(bad))
+
+
+def derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, errs, np, pin):
+    """computeRNEADerivatives, computeABADerivatives, computeMinverse, centerOfMass,
+    jacobianCenterOfMass and ccrba against urdyn eval's dtau_dq, dtau_dqd, dqdd_dq, dqdd_dqd,
+    Minv, com, J_com, Ag and hg (tangent-space q derivatives on both sides)."""
+    nv = pm.nv
+    if nv == 0:
+        return
+    dq, dv, _ = pin.computeRNEADerivatives(pm, pd, pq, pv, pa)
+    check("dtau_dq", s["dtau_dq"], backm(dq))
+    check("dtau_dqd", s["dtau_dqd"], backm(dv))
+    cond = np.linalg.cond(backm(M))
+    if s.get("Minv") is None or cond > 1e6:
+        errs["Minv/dqdd (skipped: singular or cond(M) > 1e6)"] = 0.0
+    else:
+        minv = np.asarray(pin.computeMinverse(pm, pd, pq))
+        minv = np.triu(minv) + np.triu(minv, 1).T
+        check("Minv", s["Minv"], backm(minv))
+        aq, av, _ = pin.computeABADerivatives(pm, pd, pq, pv, ptau)
+        check("dqdd_dq", s["dqdd_dq"], backm(aq))
+        check("dqdd_dqd", s["dqdd_dqd"], backm(av))
+    if s.get("com") is None:
+        errs["com (skipped: massless)"] = 0.0
+        return
+    check("com", s["com"], pin.centerOfMass(pm, pd, pq))
+    Jc = pin.jacobianCenterOfMass(pm, pd, pq)
+    check("J_com", s["J_com"], np.asarray(Jc)[:, perm_inverse(back, nv, np)])
+    Ag = pin.ccrba(pm, pd, pq, pv)
+    check("Ag", s["Ag"], np.asarray(Ag)[:, perm_inverse(back, nv, np)])
+    check("hg", s["hg"], np.concatenate([pd.hg.linear, pd.hg.angular]))
+
+
+def perm_inverse(back, nv, np):
+    """The column order that maps Pinocchio's v order to urdyn's (back applied to indices)."""
+    return np.asarray(back(np.arange(nv)), dtype=int)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ use urdyn_model::{DynamicsError, Model};
 pub type AbaDerivatives<'d> = (&'d DMatrix<f64>, &'d DMatrix<f64>, &'d DMatrix<f64>);
 
 /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)` at `(q, q̇, τ)` (each nv × nv), written to and returned as
-/// `data.dqdd_dq()`, `data.dqdd_dqd()`, `data.minv()`; also fills `data.qdd()` and the RNEA
+/// `data.dqdd_dq()`, `data.dqdd_dqd()`, `data.minv()`; also fills `data.qdd()`, `data.nle()` and the RNEA
 /// derivatives at that `q̈` (`data.dtau_dq()`, `data.dtau_dqd()`). Conventions as
 /// [`crate::rnea_derivatives`]. Fails with [`DynamicsError::Singular`] where FD does.
 ///
@@ -40,8 +40,29 @@ pub fn aba_derivatives<'d>(
     data.check_model(model)?;
     require_dense(data)?;
     require_minv(data)?;
-    crate::forward_dynamics(model, data, q, qd, tau)?;
-    minv_core(model, data, q)?;
+    if model.mimic().is_identity() {
+        // q̈ = M⁻¹(τ − h): M⁻¹ is needed anyway, h costs less than a second ABA.
+        data.check_model(model)?;
+        model.check_configuration(q)?;
+        model.check_velocity("qd", qd)?;
+        model.check_velocity("tau", tau)?;
+        minv_core(model, data, q)?;
+        crate::rnea::rnea_core(model, data, q, qd, &[], crate::rnea::Generalized::Nle);
+        let nv = model.nv();
+        let Data { minv, nle, qdd, .. } = data;
+        for r in 0..nv {
+            qdd[r] = 0.0;
+        }
+        for c in 0..nv {
+            let x = tau[c] - nle[c];
+            for r in 0..nv {
+                qdd[r] += minv[(r, c)] * x;
+            }
+        }
+    } else {
+        crate::forward_dynamics(model, data, q, qd, tau)?;
+        minv_core(model, data, q)?;
+    }
     let qdd = std::mem::replace(&mut data.qdd, nalgebra::DVector::zeros(0));
     crate::tree::on_tree(
         model,

@@ -121,8 +121,8 @@ pub(crate) struct MinvWorkspace {
     pub(crate) available: bool,
     pub(crate) j: Matrix6xX<f64>,
     pub(crate) ia: Vec<Matrix6<f64>>,
-    pub(crate) u: Vec<Matrix6<f64>>,
-    pub(crate) dinv: Vec<Matrix6<f64>>,
+    /// `U D⁻¹` of each joint (columns `0..nv`).
+    pub(crate) udinv: Vec<Matrix6<f64>>,
     /// `F` of pass 2 (index 0) and of each body in pass 3 (6 × nv each).
     pub(crate) f: Vec<Matrix6xX<f64>>,
 }
@@ -294,8 +294,7 @@ impl Data {
                 available: minv_available,
                 j: Matrix6xX::zeros(nt),
                 ia: vec![Matrix6::zeros(); nb],
-                u: vec![Matrix6::zeros(); nb],
-                dinv: vec![Matrix6::zeros(); nb],
+                udinv: vec![Matrix6::zeros(); nb],
                 f: if minv_available && !mimic {
                     vec![Matrix6xX::zeros(nv); nb]
                 } else {

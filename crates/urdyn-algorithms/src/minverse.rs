@@ -89,8 +89,9 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
     } = data;
     let m = minv.as_mut_slice(); // column-major: (r, c) at c·nv + r
     m.fill(0.0);
-    let f0 = &mut ws.f[0];
-    f0.as_mut_slice().fill(0.0);
+    let (f_pass2, f_bodies) = ws.f.split_at_mut(1);
+    let f0 = f_pass2[0].as_mut_slice();
+    f0.fill(0.0);
     let joints = model.joints();
     for i in (1..nb).rev() {
         let joint = &joints[i];
@@ -98,16 +99,18 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         let end = c0 + model.nv_subtree()[i];
         let p = model.parents()[i];
         let ia = ws.ia[i];
-        let mut u = Matrix6::zeros();
+        let js = ws.j.as_slice();
+        // U = Iᴬ S and D = Sᵀ U, column by column (n ≤ 6).
+        let mut u = [[0.0; 6]; 6];
         let mut d = Matrix6::zeros();
         let mut scale = [0.0; 6];
         for k in 0..n {
-            let s = ws.j.fixed_view::<6, 1>(0, c0 + k).into_owned();
+            let s = nalgebra::Vector6::from_column_slice(&js[6 * (c0 + k)..6 * (c0 + k) + 6]);
             let col = ia * s;
-            u.set_column(k, &col);
+            u[k].copy_from_slice(col.as_slice());
             scale[k] = pivot_scale(&ia, &s);
             for kk in 0..n {
-                d[(kk, k)] = ws.j.fixed_view::<6, 1>(0, c0 + kk).dot(&col);
+                d[(kk, k)] = dot6(&js[6 * (c0 + kk)..6 * (c0 + kk) + 6], col.as_slice());
             }
         }
         let l = cholesky_tested(&d, n, &scale).map_err(|(_, pivot)| DynamicsError::Singular {
@@ -120,62 +123,93 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
                 m[(c0 + b) * nv + c0 + a] = dinv[(a, b)];
             }
         }
-        let f0s = f0.as_mut_slice();
         if end > c0 + n {
             // M⁻¹ᵢ,children = −(Sᵢ Dᵢ⁻¹)ᵀ F_children.
             for a in 0..n {
-                let mut sd = nalgebra::Vector6::zeros();
+                let mut sd = [0.0; 6];
                 for b in 0..n {
-                    sd += ws.j.fixed_view::<6, 1>(0, c0 + b) * dinv[(b, a)];
+                    let sb = &js[6 * (c0 + b)..6 * (c0 + b) + 6];
+                    for r in 0..6 {
+                        sd[r] += sb[r] * dinv[(b, a)];
+                    }
                 }
                 for c in c0 + n..end {
-                    let fc = &f0s[6 * c..6 * c + 6];
-                    m[c * nv + c0 + a] = -(0..6).map(|r| sd[r] * fc[r]).sum::<f64>();
+                    m[c * nv + c0 + a] = -dot6(&sd, &f0[6 * c..6 * c + 6]);
                 }
             }
-            if p != 0 {
-                add_u_times_rows(&u, n, m, nv, c0, end, f0s, false);
-            }
-        } else {
-            add_u_times_rows(&u, n, m, nv, c0, end, f0s, true);
         }
-        ws.u[i] = u;
-        ws.dinv[i] = dinv;
+        if p != 0 || end == c0 + n {
+            // F_subtree (+)= U M⁻¹ᵢ,subtree (assigned for a leaf, whose F columns are new).
+            let leaf = end == c0 + n;
+            for c in c0..end {
+                let fc = &mut f0[6 * c..6 * c + 6];
+                if leaf {
+                    fc.fill(0.0);
+                }
+                for a in 0..n {
+                    let x = m[c * nv + c0 + a];
+                    for r in 0..6 {
+                        fc[r] += u[a][r] * x;
+                    }
+                }
+            }
+        }
+        // U D⁻¹ for pass 3 and the articulated inertia passed on: Iᴬ − U D⁻¹ Uᵀ.
+        let mut udinv = Matrix6::zeros();
+        for a in 0..n {
+            for b in 0..n {
+                for r in 0..6 {
+                    udinv[(r, a)] += u[b][r] * dinv[(b, a)];
+                }
+            }
+        }
+        ws.udinv[i] = udinv;
         if p != 0 {
-            let udinv = u * dinv;
-            let reduced = ia - udinv * u.transpose();
+            let mut reduced = ia;
+            for a in 0..n {
+                for cc in 0..6 {
+                    let ua = u[a][cc];
+                    for r in 0..6 {
+                        reduced[(r, cc)] -= udinv[(r, a)] * ua;
+                    }
+                }
+            }
             ws.ia[p] += reduced;
         }
     }
-    // Pass 3.
+    // Pass 3 (F of body i at f_bodies[i − 1]).
     for i in 1..nb {
         let joint = &joints[i];
         let (c0, n) = (joint.idx_v_tree(), joint.nv());
         let p = model.parents()[i];
-        let (head, tail) = ws.f.split_at_mut(i);
+        let js = ws.j.as_slice();
+        let (head, tail) = f_bodies.split_at_mut(i - 1);
         let fi = tail[0].as_mut_slice();
-        if p != 0 {
-            let fp = head[p].as_slice();
-            let udinv = ws.u[i] * ws.dinv[i];
-            for c in c0..nv {
+        let fp = if p != 0 {
+            Some(head[p - 1].as_slice())
+        } else {
+            None
+        };
+        let udinv = &ws.udinv[i];
+        for c in c0..nv {
+            if let Some(fp) = fp {
                 let fc = &fp[6 * c..6 * c + 6];
                 for a in 0..n {
                     let s: f64 = (0..6).map(|r| udinv[(r, a)] * fc[r]).sum();
                     m[c * nv + c0 + a] -= s;
                 }
             }
-        }
-        for c in c0..nv {
-            for r in 0..6 {
-                let mut s = 0.0;
-                for a in 0..n {
-                    s += ws.j[(r, c0 + a)] * m[c * nv + c0 + a];
+            let out = &mut fi[6 * c..6 * c + 6];
+            match fp {
+                Some(fp) => out.copy_from_slice(&fp[6 * c..6 * c + 6]),
+                None => out.fill(0.0),
+            }
+            for a in 0..n {
+                let x = m[c * nv + c0 + a];
+                let s = &js[6 * (c0 + a)..6 * (c0 + a) + 6];
+                for r in 0..6 {
+                    out[r] += s[r] * x;
                 }
-                fi[6 * c + r] = if p != 0 {
-                    s + head[p].as_slice()[6 * c + r]
-                } else {
-                    s
-                };
             }
         }
     }
@@ -188,26 +222,9 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
     Ok(())
 }
 
-/// `F[:, c0..end] (+)= U · M⁻¹[c0..c0+n, c0..end]` (`assign` for a leaf).
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn add_u_times_rows(
-    u: &Matrix6<f64>,
-    n: usize,
-    m: &[f64],
-    nv: usize,
-    c0: usize,
-    end: usize,
-    f: &mut [f64],
-    assign: bool,
-) {
-    for c in c0..end {
-        for r in 0..6 {
-            let s: f64 = (0..n).map(|a| u[(r, a)] * m[c * nv + c0 + a]).sum();
-            let x = &mut f[6 * c + r];
-            *x = if assign { s } else { *x + s };
-        }
-    }
+#[inline(always)]
+fn dot6(a: &[f64], b: &[f64]) -> f64 {
+    (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])
 }
 
 /// Mimic models: `M⁻¹` from the Cholesky factor of the CRBA `M`.

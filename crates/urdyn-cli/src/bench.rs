@@ -15,7 +15,7 @@ use urdyn::{Data, JacobianConvention, Model, SplitMix64};
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba,\nrnea_derivatives (dtau/dq and dtau/dqd together), aba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv,\ncom, jacobian_com, ccrba (A_g and h_g). Models without mass skip the last three; models whose M\nis singular skip aba_derivatives and minv.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -181,6 +181,48 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             }),
         ));
     }
+    results.push((
+        "rnea_derivatives",
+        time(b, ms, d, |d, k| {
+            black_box(urdyn::rnea_derivatives(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ()))
+                .unwrap()
+        }),
+    ));
+    if model.nv() > 0 && urdyn::mass_matrix_inverse(m, d, &st.q[0]).is_ok() {
+        results.push((
+            "aba_derivatives",
+            time(b, ms, d, |d, k| {
+                black_box(urdyn::aba_derivatives(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
+                    .unwrap()
+            }),
+        ));
+        results.push((
+            "minv",
+            time(b, ms, d, |d, k| {
+                black_box(urdyn::mass_matrix_inverse(m, d, &st.q[k]).map(|_| ())).unwrap()
+            }),
+        ));
+    }
+    if urdyn::center_of_mass(m, d, &st.q[0]).is_ok() {
+        results.push((
+            "com",
+            time(b, ms, d, |d, k| {
+                black_box(urdyn::center_of_mass(m, d, &st.q[k]).map(|_| ())).unwrap()
+            }),
+        ));
+        results.push((
+            "jacobian_com",
+            time(b, ms, d, |d, k| {
+                black_box(urdyn::jacobian_center_of_mass(m, d, &st.q[k]).map(|_| ())).unwrap()
+            }),
+        ));
+        results.push((
+            "ccrba",
+            time(b, ms, d, |d, k| {
+                black_box(urdyn::ccrba(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
+            }),
+        ));
+    }
     if args.json {
         let mut r = serde_json::Map::new();
         for (k, (med, min)) in &results {
@@ -201,9 +243,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             b,
             ms
         );
-        outln!("  {:<10} {:>12} {:>12}", "algorithm", "median ns", "min ns");
+        outln!("  {:<16} {:>12} {:>12}", "algorithm", "median ns", "min ns");
         for (k, (med, min)) in &results {
-            outln!("  {:<10} {:>12.1} {:>12.1}", k, med, min);
+            outln!("  {:<16} {:>12.1} {:>12.1}", k, med, min);
         }
     }
     Ok(())

@@ -3,7 +3,9 @@
 //! Input `{"joint_names"?, "gravity"?, "frames"?, "quantities"?, "states": [{"q", "qd"?, "qdd"?, "tau"?}]}`;
 //! output `{"robot", "nq", "nv", "joint_names", "gravity", "states": [{"q", "qd", "qdd", "tau_in", "M", "C",
 //! "g", "h", "tau", "qdd_fd", "kinetic_energy", "potential_energy", "fk", "J_world", "J_local",
-//! "J_world_aligned"}]}`, all in model order. Gravity: `--gravity` beats the file's, which beats
+//! "J_world_aligned", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "com", "J_com", "Ag",
+//! "hg"}]}`, all in model order (matrices row-major; `dqdd_*` and `Minv` at the state's
+//! `tau`; derivatives with respect to q in the tangent space). Gravity: `--gravity` beats the file's, which beats
 //! the default.
 
 use crate::error::CliError;
@@ -17,7 +19,7 @@ use urdyn::{Data, JacobianConvention, Model};
 /// Evaluate many states from a JSON file.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Examples:\n  urdyn eval robots/planar_2r.urdf --input states.json --output out.json\n  echo '{\"states\":[{\"q\":[0.1,0.2]}]}' | urdyn eval robots/planar_2r.urdf --input -\n\nInput:  {\"joint_names\": [...]?, \"gravity\": [gx,gy,gz]?, \"frames\": [...]?, \"quantities\": [...]?,\n         \"states\": [{\"q\": [...], \"qd\": [...]?, \"qdd\": [...]?, \"tau\": [...]?}]}\nQuantities: M C g h tau qdd_fd kinetic_energy potential_energy fk J_world J_local J_world_aligned (default: all)"
+    after_help = "Examples:\n  urdyn eval robots/planar_2r.urdf --input states.json --output out.json\n  echo '{\"states\":[{\"q\":[0.1,0.2]}]}' | urdyn eval robots/planar_2r.urdf --input -\n\nInput:  {\"joint_names\": [...]?, \"gravity\": [gx,gy,gz]?, \"frames\": [...]?, \"quantities\": [...]?,\n         \"states\": [{\"q\": [...], \"qd\": [...]?, \"qdd\": [...]?, \"tau\": [...]?}]}\nQuantities: M C g h tau qdd_fd kinetic_energy potential_energy fk J_world J_local J_world_aligned\n            dtau_dq dtau_dqd dqdd_dq dqdd_dqd Minv com J_com Ag hg (default: all)\n  dtau_*, dqdd_*: derivatives of tau = ID(q, qd, qdd) and qdd = FD(q, qd, tau), d/dq in the tangent\n  space (q (+) dq, floating-base dq in the base frame); Minv = inverse mass matrix; com, J_com: centre\n  of mass of the moving bodies and its Jacobian (world); Ag, hg: centroidal momentum matrix and\n  momentum [linear; angular about the COM], world axes. Undefined ones are null with <key>_error."
 )]
 pub struct EvalArgs {
     #[command(flatten)]
@@ -52,7 +54,7 @@ struct StateIn {
     tau: Option<Vec<f64>>,
 }
 
-const QUANTITIES: [&str; 12] = [
+const QUANTITIES: [&str; 21] = [
     "M",
     "C",
     "g",
@@ -65,6 +67,15 @@ const QUANTITIES: [&str; 12] = [
     "J_world",
     "J_local",
     "J_world_aligned",
+    "dtau_dq",
+    "dtau_dqd",
+    "dqdd_dq",
+    "dqdd_dqd",
+    "Minv",
+    "com",
+    "J_com",
+    "Ag",
+    "hg",
 ];
 
 /// Maps user order to model order: for each given joint, its (q range, v range) in the model.
@@ -421,7 +432,107 @@ fn eval_state(
             o.insert(key.into(), Value::Object(m));
         }
     }
+    derivative_quantities(model, data, q, qd, qdd, tau_in, want, index, &mut o)?;
     Ok(Value::Object(o))
+}
+
+/// The derivative, inverse-inertia and centroidal quantities of one state. Quantities that
+/// are undefined at a state (a singular M for `dqdd_*` and `Minv`, massless moving bodies for
+/// `com`, `J_com`, `Ag`, `hg`) are `null` with a `<key>_error` message, as `qdd_fd`.
+#[allow(clippy::too_many_arguments)]
+fn derivative_quantities(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    tau_in: &[f64],
+    want: &dyn Fn(&str) -> bool,
+    index: usize,
+    o: &mut Map<String, Value>,
+) -> Result<(), CliError> {
+    let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
+    let undefined = |o: &mut Map<String, Value>, keys: &[&str], e: &dyn std::fmt::Display| {
+        for k in keys {
+            if want(k) {
+                o.insert((*k).into(), Value::Null);
+                o.insert(format!("{k}_error"), json!(e.to_string()));
+            }
+        }
+    };
+    if want("dtau_dq") || want("dtau_dqd") {
+        let (dq, dv) = urdyn::rnea_derivatives(model, data, q, qd, qdd).map_err(ctx)?;
+        for (key, m) in [("dtau_dq", dq), ("dtau_dqd", dv)] {
+            if want(key) {
+                finite(index, key, m.as_slice())?;
+                o.insert(key.into(), rows(m));
+            }
+        }
+    }
+    if want("dqdd_dq") || want("dqdd_dqd") || want("Minv") {
+        match urdyn::aba_derivatives(model, data, q, qd, tau_in) {
+            Ok((dq, dv, minv)) => {
+                for (key, m) in [("dqdd_dq", dq), ("dqdd_dqd", dv), ("Minv", minv)] {
+                    if want(key) {
+                        finite(index, key, m.as_slice())?;
+                        o.insert(key.into(), rows(m));
+                    }
+                }
+            }
+            Err(urdyn::DynamicsError::Input(urdyn::InputError::Data(e))) => {
+                undefined(o, &["dqdd_dq", "dqdd_dqd", "Minv"], &e)
+            }
+            Err(urdyn::DynamicsError::Input(e)) => return Err(ctx(e)),
+            Err(e) => undefined(o, &["dqdd_dq", "dqdd_dqd", "Minv"], &e),
+        }
+    }
+    if want("com") || want("J_com") {
+        match urdyn::jacobian_center_of_mass(model, data, q) {
+            Ok(j) => {
+                if want("J_com") {
+                    finite(index, "J_com", j.as_slice())?;
+                    o.insert(
+                        "J_com".into(),
+                        Value::Array(
+                            (0..3)
+                                .map(|r| {
+                                    json!((0..j.ncols()).map(|c| j[(r, c)]).collect::<Vec<_>>())
+                                })
+                                .collect(),
+                        ),
+                    );
+                }
+                if want("com") {
+                    let c = data.com();
+                    finite(index, "com", c.as_slice())?;
+                    o.insert("com".into(), json!([c.x, c.y, c.z]));
+                }
+            }
+            Err(urdyn::InputError::Massless) => {
+                undefined(o, &["com", "J_com"], &urdyn::InputError::Massless)
+            }
+            Err(e) => return Err(ctx(e)),
+        }
+    }
+    if want("Ag") || want("hg") {
+        match urdyn::ccrba(model, data, q, qd) {
+            Ok((ag, hg)) => {
+                if want("Ag") {
+                    finite(index, "Ag", ag.as_slice())?;
+                    o.insert("Ag".into(), rows6(ag));
+                }
+                if want("hg") {
+                    finite(index, "hg", hg.as_slice())?;
+                    o.insert("hg".into(), json!(hg.as_slice()));
+                }
+            }
+            Err(urdyn::InputError::Massless) => {
+                undefined(o, &["Ag", "hg"], &urdyn::InputError::Massless)
+            }
+            Err(e) => return Err(ctx(e)),
+        }
+    }
+    Ok(())
 }
 
 pub fn run(args: &EvalArgs) -> Result<(), CliError> {

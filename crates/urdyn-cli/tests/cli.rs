@@ -648,7 +648,20 @@ fn simulate_draw_bench() {
     assert_eq!(
         keys,
         [
-            "fk", "jacobian", "rnea", "crba", "gravity", "nle", "coriolis", "aba"
+            "fk",
+            "jacobian",
+            "rnea",
+            "crba",
+            "gravity",
+            "nle",
+            "coriolis",
+            "aba",
+            "rnea_derivatives",
+            "aba_derivatives",
+            "minv",
+            "com",
+            "jacobian_com",
+            "ccrba"
         ]
     );
     assert!(v["results"]["rnea"]["median_ns"].as_f64().unwrap() > 0.0);

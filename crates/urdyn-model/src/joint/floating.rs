@@ -87,6 +87,7 @@ impl JointModel for Floating {
     fn velocity_labels(&self) -> &'static [&'static str] {
         &["vx", "vy", "vz", "wx", "wy", "wz"]
     }
+    super::out_of_line_placements!();
     #[inline]
     fn transform(&self, q: &[f64]) -> Transform {
         Transform::new(

@@ -42,6 +42,7 @@ impl JointModel for Helical {
             pitch: self.pitch,
         }
     }
+    super::out_of_line_placements!();
     #[inline]
     fn transform(&self, q: &[f64]) -> Transform {
         let a = self.axis.vector();

@@ -109,14 +109,7 @@ pub trait JointModel {
     /// placement rotation.
     #[inline(always)]
     fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
-        let p = placement.transform();
-        match placement.rotation_class() {
-            PlacementRotation::Identity => {
-                let x = self.transform(q);
-                Transform::new(x.rotation, p.translation + x.translation)
-            }
-            _ => *p * self.transform(q),
-        }
+        general_place_in_parent(self, placement, q)
     }
 
     /// `⁰X_i = ⁰X_λ · ᵖX_J · X_J(q)` from the parent's world placement.
@@ -209,6 +202,55 @@ pub trait JointModel {
         forward_general(self, step, a, qdd)
     }
 }
+
+/// `ᵖX_J · X_J(q)` from the joint motion alone, skipping the rotation product for an identity
+/// placement rotation (the default of [`JointModel::place_in_parent`]).
+#[inline(always)]
+pub fn general_place_in_parent<J: JointModel + ?Sized>(
+    joint: &J,
+    placement: &Placement,
+    q: &[f64],
+) -> Transform {
+    let p = placement.transform();
+    match placement.rotation_class() {
+        PlacementRotation::Identity => {
+            let x = joint.transform(q);
+            Transform::new(x.rotation, p.translation + x.translation)
+        }
+        _ => *p * joint.transform(q),
+    }
+}
+
+/// Out-of-line placements for the kinds that are rare in a tree (multi-DoF, helical): keeps the
+/// inlined dispatch of the common 1-DoF kinds small in the algorithms' loops.
+macro_rules! out_of_line_placements {
+    () => {
+        #[inline(never)]
+        fn place_in_parent(&self, placement: &super::Placement, q: &[f64]) -> Transform {
+            super::general_place_in_parent(self, placement, q)
+        }
+        #[inline(never)]
+        fn place_in_world(
+            &self,
+            placement: &super::Placement,
+            q: &[f64],
+            world_x_parent: &Transform,
+        ) -> Transform {
+            world_x_parent * &super::general_place_in_parent(self, placement, q)
+        }
+        #[inline(never)]
+        fn place(
+            &self,
+            placement: &super::Placement,
+            q: &[f64],
+            world_x_parent: &Transform,
+        ) -> (Transform, Transform) {
+            let x = super::general_place_in_parent(self, placement, q);
+            (x, world_x_parent * &x)
+        }
+    };
+}
+pub(crate) use out_of_line_placements;
 
 /// The joint kinds (the registry): static dispatch to each kind's [`JointModel`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -476,6 +518,9 @@ pub struct MimicOf {
 pub struct Joint {
     name: String,
     kind: JointKind,
+    /// `kind.nq()`, `kind.nv()` cached: read in every step of every recursion.
+    nq: usize,
+    nv: usize,
     placement: Placement,
     idx_q: usize,
     idx_v: usize,
@@ -498,6 +543,8 @@ impl Joint {
         Joint {
             name: name.to_string(),
             kind,
+            nq: kind.nq(),
+            nv: kind.nv(),
             placement: Placement::new(placement),
             idx_q: 0,
             idx_v: 0,
@@ -572,12 +619,12 @@ impl Joint {
     /// Number of configuration coordinates of the kind.
     #[inline(always)]
     pub fn nq(&self) -> usize {
-        self.kind.nq()
+        self.nq
     }
     /// Number of velocity coordinates of the kind.
     #[inline(always)]
     pub fn nv(&self) -> usize {
-        self.kind.nv()
+        self.nv
     }
     /// `Some` when this joint mimics another and has no coordinate of its own.
     #[inline]
@@ -605,28 +652,40 @@ impl Joint {
     /// This joint's own configuration within a **tree** configuration.
     #[inline(always)]
     pub fn q_of<'a>(&self, q_tree: &'a [f64]) -> &'a [f64] {
-        &q_tree[self.idx_q_tree..self.idx_q_tree + self.kind.nq()]
+        &q_tree[self.idx_q_tree..self.idx_q_tree + self.nq]
     }
     /// This joint's own velocity-space slice within a **tree** velocity-space vector.
     #[inline(always)]
     pub fn v_of<'a>(&self, v_tree: &'a [f64]) -> &'a [f64] {
-        &v_tree[self.idx_v_tree..self.idx_v_tree + self.kind.nv()]
+        &v_tree[self.idx_v_tree..self.idx_v_tree + self.nv]
     }
+
+    // The placements test for the most common kind first and dispatch the rest: a two-way
+    // branch keeps the result in registers where a five-way one spills it (measured on FK).
 
     /// `ᵖX_i = ᵖX_J · X_J(q)` from the joint's own configuration.
     #[inline(always)]
     pub fn place_in_parent(&self, q: &[f64]) -> Transform {
-        self.kind.place_in_parent(&self.placement, q)
+        match &self.kind {
+            JointKind::Revolute(r) => r.place_in_parent(&self.placement, q),
+            kind => kind.place_in_parent(&self.placement, q),
+        }
     }
     /// `⁰X_i` from the joint's own configuration and the parent's world placement.
     #[inline(always)]
     pub fn place_in_world(&self, q: &[f64], world_x_parent: &Transform) -> Transform {
-        self.kind.place_in_world(&self.placement, q, world_x_parent)
+        match &self.kind {
+            JointKind::Revolute(r) => r.place_in_world(&self.placement, q, world_x_parent),
+            kind => kind.place_in_world(&self.placement, q, world_x_parent),
+        }
     }
     /// `(ᵖX_i, ⁰X_i)` together.
     #[inline(always)]
     pub fn place(&self, q: &[f64], world_x_parent: &Transform) -> (Transform, Transform) {
-        self.kind.place(&self.placement, q, world_x_parent)
+        match &self.kind {
+            JointKind::Revolute(r) => r.place(&self.placement, q, world_x_parent),
+            kind => kind.place(&self.placement, q, world_x_parent),
+        }
     }
 }
 

@@ -90,6 +90,7 @@ impl JointModel for Planar {
     fn velocity_labels(&self) -> &'static [&'static str] {
         &["vx", "vy", "w"]
     }
+    super::out_of_line_placements!();
     #[inline]
     fn transform(&self, q: &[f64]) -> Transform {
         let (s, c) = sin_cos(q[2]);

@@ -2,11 +2,11 @@
 //! `prismatic`). nq = nv = 1, `X_J(q) = (1, q a)`, `S = [a; 0]`.
 
 use super::{
-    ArticulatedStep, Axis, JointLimits, JointModel, MotionGeometry, Placement, RateMatrix,
-    ToParent, backward_one, forward_one, pivot_scale, scalar,
+    ArticulatedStep, Axis, JointLimits, JointModel, MotionGeometry, Placement, PlacementRotation,
+    RateMatrix, ToParent, backward_one, forward_one, pivot_scale, scalar,
 };
 use nalgebra::{Matrix3, Matrix6, Vector3};
-use urdyn_spatial::{Force, Motion, Transform};
+use urdyn_spatial::{Force, Motion, Transform, mul_axis_rotation};
 
 /// Translation along `axis` (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -44,6 +44,39 @@ impl JointModel for Prismatic {
         Transform::new(
             p.rotation,
             p.translation + self.axis.rotated(&p.rotation) * q[0],
+        )
+    }
+    #[inline(always)]
+    fn place_in_world(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> Transform {
+        // ⁰X_λ · (ᵖR_J, t + q ᵖR_J a) = (⁰R_λ ᵖR_J, ⁰R_λ t + q ⁰R_λ ᵖR_J a + ⁰p_λ), with the
+        // rotation product specialised on the placement's class.
+        let p = placement.transform();
+        let wr = &world_x_parent.rotation;
+        let r = match placement.rotation_class() {
+            PlacementRotation::Identity => *wr,
+            PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
+        };
+        Transform::new(
+            r,
+            wr * p.translation + self.axis.rotated(&r) * q[0] + world_x_parent.translation,
+        )
+    }
+    #[inline(always)]
+    fn place(
+        &self,
+        placement: &Placement,
+        q: &[f64],
+        world_x_parent: &Transform,
+    ) -> (Transform, Transform) {
+        (
+            self.place_in_parent(placement, q),
+            self.place_in_world(placement, q, world_x_parent),
         )
     }
     #[inline(always)]
