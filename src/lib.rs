@@ -30,7 +30,7 @@ pub use urdyn_reference as closed_form;
 pub use urdyn_spatial as spatial;
 pub use urdyn_urdf::{
     Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,
-    model_from_str,
+    model_from_str, read_urdf_text,
 };
 
 /// The README's code blocks, compiled and run as doctests (`cargo test --doc`).

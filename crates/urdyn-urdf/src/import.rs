@@ -38,6 +38,13 @@ pub fn model_from_file(
     Ok(import)
 }
 
+/// Reads a URDF file as text, with the checks and decodings of [`model_from_file`] (regular
+/// file, size limit, UTF-8/UTF-16/Latin-1): for callers that keep the text (e.g. to rebuild the
+/// model elsewhere with [`model_from_str`]).
+pub fn read_urdf_text(path: impl AsRef<std::path::Path>) -> Result<String, UrdfError> {
+    read_text(path.as_ref()).map(|(text, _)| text)
+}
+
 /// Reads a regular file of bounded size as text, decoding UTF-16 (byte-order mark) and
 /// Latin-1 (not UTF-8); returns the text and a note when it was not plain UTF-8.
 pub(crate) fn read_text(path: &std::path::Path) -> Result<(String, Option<String>), UrdfError> {

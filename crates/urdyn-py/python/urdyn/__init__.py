@@ -1,0 +1,15 @@
+"""urdyn: URDF-driven rigid-body dynamics from numpy.
+
+    import urdyn
+    m = urdyn.Model.from_urdf("robot.urdf")          # floating_base=False, mimic="follow", gravity=None
+    M = m.mass_matrix(q); tau = m.rnea(q, qd, qdd); qdd = m.aba(q, qd, tau)
+    TAU = m.rnea_batch(Q, QD, QDD)                   # (N, nv), in parallel
+
+Joint order is the model's (``m.joint_names``); spatial vectors are [linear; angular]; SI
+units. See ``help(urdyn.Model)`` for every method with its equation, frames and shapes.
+"""
+
+from ._urdyn import ClosedForm, Model, SingularError, UrdfError, compare, derive
+
+__all__ = ["Model", "ClosedForm", "UrdfError", "SingularError", "derive", "compare"]
+__version__ = "0.1.0"

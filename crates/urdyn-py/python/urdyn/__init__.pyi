@@ -1,0 +1,140 @@
+"""Type stubs of urdyn's Python package (the extension module `urdyn._urdyn`).
+
+Shapes: q (nq,), velocity-space vectors qd, qdd, tau (nv,); batches (N, nq) / (N, nv).
+Inputs are numpy float64 arrays or anything numpy converts (lists); outputs are new arrays.
+"""
+
+from os import PathLike
+from typing import Literal, Optional, Sequence, Tuple, TypedDict, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = Union[npt.ArrayLike, Sequence[float]]
+F64 = npt.NDArray[np.float64]
+Convention = Literal["world", "local", "world_aligned", "planar"]
+
+class UrdfError(Exception):
+    """A URDF that cannot be imported; `line`, `column` locate the element (1-based) or are None."""
+
+    line: Optional[int]
+    column: Optional[int]
+
+class SingularError(ArithmeticError):
+    """The mass matrix is singular at this state: forward dynamics is undefined."""
+
+class ClosedForm:
+    """Closed form (M, C, g, FK, task Jacobian) of a planar model."""
+
+    text: str
+    latex: str
+
+class Quantity(TypedDict):
+    name: str
+    max_abs: float
+    max_rel: float
+    compared: int
+    skipped: Optional[str]
+
+class Comparison(TypedDict):
+    passed: bool
+    tolerance: float
+    quantities: list[Quantity]
+    table: str
+
+class Model:
+    """A robot model from a URDF with its preallocated buffers; picklable."""
+
+    @staticmethod
+    def from_urdf(
+        path: Union[str, PathLike[str]],
+        floating_base: bool = False,
+        mimic: Literal["follow", "independent"] = "follow",
+        gravity: Optional[Sequence[float]] = None,
+    ) -> Model:
+        """Loads a URDF file (gravity default [0, 0, -9.81] m/s²). Raises UrdfError."""
+    @staticmethod
+    def from_urdf_string(
+        text: str,
+        floating_base: bool = False,
+        mimic: Literal["follow", "independent"] = "follow",
+        gravity: Optional[Sequence[float]] = None,
+    ) -> Model:
+        """Loads a URDF document given as a string. Raises UrdfError."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def nq(self) -> int:
+        """Number of configuration coordinates."""
+    @property
+    def nv(self) -> int:
+        """Number of velocity coordinates (degrees of freedom)."""
+    @property
+    def joint_names(self) -> list[str]:
+        """Joints with coordinates, in the order of q and v."""
+    @property
+    def frame_names(self) -> list[str]:
+        """Every link and joint frame."""
+    @property
+    def gravity(self) -> F64:
+        """Gravity in the world frame, m/s², (3,)."""
+    @property
+    def floating_base(self) -> bool: ...
+    def neutral(self) -> F64:
+        """Neutral configuration (nq,)."""
+    def random_configuration(self, seed: int = 0) -> F64:
+        """Seeded random configuration within the limits (nq,)."""
+    def mass_matrix(self, q: ArrayLike) -> F64:
+        """M(q), (nv, nv), full symmetric (CRBA)."""
+    def coriolis(self, q: ArrayLike, qd: ArrayLike) -> F64:
+        """Christoffel C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ."""
+    def gravity_torque(self, q: ArrayLike) -> F64:
+        """g(q) = ∂V/∂q, (nv,)."""
+    def nle(self, q: ArrayLike, qd: ArrayLike) -> F64:
+        """h(q, qd) = C qd + g, (nv,)."""
+    def rnea(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64:
+        """τ = M qdd + C qd + g, (nv,)."""
+    def aba(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
+        """qdd = M⁻¹(τ − h), (nv,). Raises SingularError."""
+    def kinetic_energy(self, q: ArrayLike, qd: ArrayLike) -> float:
+        """½ qdᵀ M qd, J."""
+    def potential_energy(self, q: ArrayLike) -> float:
+        """−Σ mᵢ gᵀcᵢ, J."""
+    def fk(self, q: ArrayLike, frame: str) -> F64:
+        """World placement of a frame, 4×4 homogeneous transform."""
+    def jacobian(self, q: ArrayLike, frame: str, convention: Convention = "world_aligned") -> F64:
+        """(6, nv) Jacobian, rows [v; ω] ("world": body point at the world origin, world axes;
+        "local": frame origin, frame axes; "world_aligned": frame origin, world axes);
+        "planar": (3, nv) planar task Jacobian of a planar model."""
+    def frame_velocity(self, q: ArrayLike, qd: ArrayLike, frame: str, convention: Convention = "world_aligned") -> F64:
+        """Spatial velocity [v; ω] of a frame, (6,)."""
+    def rnea_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64]:
+        """(∂τ/∂q, ∂τ/∂qd), each (nv, nv); ∂/∂q in the tangent space (q ⊕ δq)."""
+    def dtau_dq(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64: ...
+    def dtau_dqd(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64: ...
+    def aba_derivatives(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Tuple[F64, F64, F64]:
+        """(∂qdd/∂q, ∂qdd/∂qd, M⁻¹), each (nv, nv). Raises SingularError."""
+    def dqdd_dq(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64: ...
+    def dqdd_dqd(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64: ...
+    def Minv(self, q: ArrayLike) -> F64:
+        """M⁻¹(q), (nv, nv) (recursive, not by inverting M). Raises SingularError."""
+    def com(self, q: ArrayLike) -> F64:
+        """Centre of mass of the moving bodies, world frame, (3,)."""
+    def J_com(self, q: ArrayLike) -> F64:
+        """COM Jacobian (3, nv), world frame."""
+    def Ag(self, q: ArrayLike) -> F64:
+        """Centroidal momentum matrix (6, nv), [linear; angular about the COM], world axes."""
+    def hg(self, q: ArrayLike, qd: ArrayLike) -> F64:
+        """Centroidal momentum A_g qd, (6,)."""
+    def rnea_batch(self, Q: ArrayLike, QD: ArrayLike, QDD: ArrayLike) -> F64:
+        """(N, nv) torques of N states, in parallel (GIL released)."""
+    def aba_batch(self, Q: ArrayLike, QD: ArrayLike, TAU: ArrayLike) -> F64:
+        """(N, nv) accelerations of N states, in parallel. Raises SingularError."""
+    def mass_matrix_batch(self, Q: ArrayLike) -> F64:
+        """(N, nv, nv) mass matrices of N configurations, in parallel."""
+
+def derive(model: Model, symbolic: bool = False) -> ClosedForm:
+    """Closed form of a planar model from its Lagrangian. Raises ValueError if not planar."""
+
+def compare(model: Model, states: int = 20, seed: int = 1, tolerance: float = 1e-12, symbolic: bool = False) -> Comparison:
+    """Closed form vs recursive algorithms at seeded random states."""

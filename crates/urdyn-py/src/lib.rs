@@ -1,0 +1,965 @@
+//! Python bindings of urdyn: a thin layer converting numpy arrays (or lists) to slices,
+//! calling the library and returning new numpy arrays. Every quantity keeps the library's
+//! conventions (see the README's table and `python/urdyn/__init__.pyi`): joint order is the
+//! model's (`Model.joint_names`), spatial vectors `[linear; angular]`, SI units.
+//!
+//! Errors become Python exceptions: `urdyn.UrdfError` (with `line`, `column`) for import
+//! errors, `ValueError` naming the argument for wrong shapes or non-finite numbers,
+//! `urdyn.SingularError` for a singular mass matrix. Nothing panics across the boundary.
+
+use numpy::{
+    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{PyArithmeticError, PyException, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rayon::prelude::*;
+use std::sync::Mutex;
+use urdyn::{BuildOptions, Data, DynamicsError, InputError, JacobianConvention, MimicMode};
+
+/// A numpy matrix result.
+type Mat<'py> = Bound<'py, PyArray2<f64>>;
+/// What `Model.__reduce__` returns: the rebuilding function and its arguments.
+type Reduced<'py> = (Bound<'py, PyAny>, (String, bool, String, Option<Vec<f64>>));
+
+pyo3::create_exception!(
+    urdyn,
+    UrdfError,
+    PyException,
+    "A URDF that cannot be imported; `line` and `column` (1-based, or None) locate the element."
+);
+pyo3::create_exception!(
+    urdyn,
+    SingularError,
+    PyArithmeticError,
+    "The mass matrix is singular at this state (a joint sees no inertia): forward dynamics is undefined."
+);
+
+fn input_err(e: InputError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn dynamics_err(e: DynamicsError) -> PyErr {
+    match e {
+        DynamicsError::Input(e) => input_err(e),
+        e @ DynamicsError::Singular { .. } => SingularError::new_err(e.to_string()),
+    }
+}
+
+fn urdf_err(py: Python<'_>, e: urdyn::UrdfError) -> PyErr {
+    let position = match &e {
+        urdyn::UrdfError::Xml { position, .. } | urdyn::UrdfError::Invalid { position, .. } => {
+            Some(*position)
+        }
+        urdyn::UrdfError::Model { position, .. } => *position,
+        _ => None,
+    };
+    let err = UrdfError::new_err(e.to_string());
+    let value = err.value(py);
+    let _ = value.setattr("line", position.map(|p| p.line));
+    let _ = value.setattr("column", position.map(|p| p.column));
+    err
+}
+
+/// A vector argument: a float64 numpy array read in place when it is contiguous, anything
+/// else (lists, other dtypes, strided arrays) converted.
+enum Vector<'py> {
+    Array(PyReadonlyArray1<'py, f64>),
+    Owned(Vec<f64>),
+}
+
+impl Vector<'_> {
+    fn slice(&self) -> &[f64] {
+        match self {
+            Vector::Array(a) => a.as_slice().unwrap_or(&[]),
+            Vector::Owned(v) => v,
+        }
+    }
+}
+
+fn vector<'py>(name: &str, x: &Bound<'py, PyAny>, len: usize) -> PyResult<Vector<'py>> {
+    let v = match x.cast::<PyArray1<f64>>() {
+        Ok(a) if a.is_contiguous() => Vector::Array(a.readonly()),
+        _ => Vector::Owned(x.extract::<Vec<f64>>().map_err(|_| {
+            PyValueError::new_err(format!("{name} must be a 1-D sequence of {len} numbers"))
+        })?),
+    };
+    let s = v.slice();
+    if s.len() != len {
+        return Err(PyValueError::new_err(format!(
+            "{name} has length {}, expected {len}",
+            s.len()
+        )));
+    }
+    if let Some((i, x)) = s.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "{name}[{i}] is not finite ({x})"
+        )));
+    }
+    Ok(v)
+}
+
+/// A 2-D `(N, len)` batch argument, C-contiguous float64 (converted if need be).
+fn batch<'py>(
+    py: Python<'py>,
+    name: &str,
+    x: &Bound<'py, PyAny>,
+    len: usize,
+) -> PyResult<PyReadonlyArray2<'py, f64>> {
+    let np = py.import("numpy")?;
+    let a = np
+        .call_method1("ascontiguousarray", (x, "float64"))
+        .map_err(|_| {
+            PyValueError::new_err(format!("{name} must be an (N, {len}) array of numbers"))
+        })?;
+    let a = a
+        .cast_into::<PyArray2<f64>>()
+        .map_err(|_| PyValueError::new_err(format!("{name} must be a 2-D (N, {len}) array")))?;
+    let shape = a.shape();
+    if shape[1] != len {
+        return Err(PyValueError::new_err(format!(
+            "{name} has shape ({}, {}), expected (N, {len})",
+            shape[0], shape[1]
+        )));
+    }
+    Ok(a.readonly())
+}
+
+fn matrix<'py>(
+    py: Python<'py>,
+    rows: usize,
+    cols: usize,
+    at: impl Fn(usize, usize) -> f64,
+) -> Bound<'py, PyArray2<f64>> {
+    let out = PyArray2::<f64>::zeros(py, [rows, cols], false);
+    // SAFETY: the array was just created here and is not shared yet.
+    let s = unsafe { out.as_slice_mut() }.expect("a new array is contiguous");
+    for r in 0..rows {
+        for c in 0..cols {
+            s[r * cols + c] = at(r, c);
+        }
+    }
+    out
+}
+
+fn dmatrix<'py>(py: Python<'py>, m: &nalgebra::DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
+    matrix(py, m.nrows(), m.ncols(), |r, c| m[(r, c)])
+}
+
+fn mimic_mode(mimic: &str) -> PyResult<MimicMode> {
+    match mimic {
+        "follow" => Ok(MimicMode::Follow),
+        "independent" => Ok(MimicMode::Independent),
+        other => Err(PyValueError::new_err(format!(
+            "mimic must be 'follow' or 'independent', got '{other}'"
+        ))),
+    }
+}
+
+fn convention(name: &str) -> PyResult<Option<JacobianConvention>> {
+    match name {
+        "world" => Ok(Some(JacobianConvention::World)),
+        "local" => Ok(Some(JacobianConvention::Local)),
+        "world_aligned" => Ok(Some(JacobianConvention::WorldAligned)),
+        "planar" => Ok(None),
+        other => Err(PyValueError::new_err(format!(
+            "convention must be 'world', 'local', 'world_aligned' or 'planar', got '{other}'"
+        ))),
+    }
+}
+
+/// A robot model loaded from a URDF, with its preallocated buffers.
+///
+/// Build it with `Model.from_urdf(path, floating_base=False, mimic="follow", gravity=None)` or
+/// `Model.from_urdf_string(text, ...)`. Configurations `q` have length `nq`, velocity-space
+/// vectors (`qd`, `qdd`, `tau`) length `nv`, in the order of `joint_names`. Floating base:
+/// `q[:7] = [x, y, z, qx, qy, qz, qw]`, velocities in the base frame. Picklable (by its URDF
+/// text and options), so it can be sent to worker processes.
+#[pyclass(module = "urdyn", name = "Model", frozen)]
+struct Model {
+    inner: urdyn::Model,
+    data: Mutex<Data>,
+    urdf: String,
+    floating_base: bool,
+    mimic: String,
+    gravity: Option<[f64; 3]>,
+}
+
+impl Model {
+    fn build(
+        py: Python<'_>,
+        urdf: String,
+        floating_base: bool,
+        mimic: &str,
+        gravity: Option<Vec<f64>>,
+    ) -> PyResult<Model> {
+        let g = match &gravity {
+            None => None,
+            Some(g) if g.len() == 3 && g.iter().all(|x| x.is_finite()) => Some([g[0], g[1], g[2]]),
+            Some(_) => {
+                return Err(PyValueError::new_err(
+                    "gravity must be 3 finite numbers [gx, gy, gz] (m/s²)",
+                ));
+            }
+        };
+        let mut options = BuildOptions {
+            floating_base,
+            mimic: mimic_mode(mimic)?,
+            ..Default::default()
+        };
+        if let Some(g) = g {
+            options.gravity = nalgebra::Vector3::new(g[0], g[1], g[2]);
+        }
+        let model = urdyn::model_from_str(&urdf, &options)
+            .map_err(|e| urdf_err(py, e))?
+            .model;
+        let data = Mutex::new(Data::new(&model));
+        Ok(Model {
+            inner: model,
+            data,
+            urdf,
+            floating_base,
+            mimic: mimic.to_string(),
+            gravity: g,
+        })
+    }
+
+    fn with_data<R>(&self, f: impl FnOnce(&urdyn::Model, &mut Data) -> R) -> R {
+        let mut data = self.data.lock().unwrap_or_else(|p| p.into_inner());
+        f(&self.inner, &mut data)
+    }
+
+    fn q<'py>(&self, name: &str, x: &Bound<'py, PyAny>) -> PyResult<Vector<'py>> {
+        vector(name, x, self.inner.nq())
+    }
+
+    fn v<'py>(&self, name: &str, x: &Bound<'py, PyAny>) -> PyResult<Vector<'py>> {
+        vector(name, x, self.inner.nv())
+    }
+
+    fn frame(&self, frame: &str) -> PyResult<usize> {
+        self.inner.frame_id(frame).map_err(input_err)
+    }
+
+    /// Runs `f(model, data, i, q_i, row)` for every row of a batch, in parallel (one `Data`
+    /// per block of rows), with the GIL released.
+    fn run_batch(
+        &self,
+        py: Python<'_>,
+        n: usize,
+        out: &mut [f64],
+        width: usize,
+        f: impl Fn(&urdyn::Model, &mut Data, usize, &mut [f64]) -> Result<(), String> + Sync,
+    ) -> PyResult<()> {
+        let model = &self.inner;
+        let result = py.detach(|| {
+            let threads = rayon::current_num_threads().max(1);
+            let per = n.div_ceil(threads).max(1);
+            out.par_chunks_mut((per * width).max(1))
+                .enumerate()
+                .try_for_each(|(b, chunk)| {
+                    let mut data = Data::new(model);
+                    for (k, row) in chunk.chunks_mut(width.max(1)).enumerate() {
+                        f(model, &mut data, b * per + k, row)?;
+                    }
+                    Ok::<(), String>(())
+                })
+        });
+        result.map_err(PyValueError::new_err)
+    }
+}
+
+#[pymethods]
+impl Model {
+    /// Loads a URDF file. `mimic` is "follow" (mimic joints have no coordinate) or
+    /// "independent"; `gravity` `[gx, gy, gz]` m/s² (default `[0, 0, -9.81]`).
+    #[staticmethod]
+    #[pyo3(signature = (path, floating_base=false, mimic="follow", gravity=None))]
+    fn from_urdf(
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        floating_base: bool,
+        mimic: &str,
+        gravity: Option<Vec<f64>>,
+    ) -> PyResult<Model> {
+        let text = urdyn::read_urdf_text(&path).map_err(|e| urdf_err(py, e))?;
+        Model::build(py, text, floating_base, mimic, gravity)
+    }
+
+    /// Loads a URDF document given as a string (see `from_urdf`).
+    #[staticmethod]
+    #[pyo3(signature = (text, floating_base=false, mimic="follow", gravity=None))]
+    fn from_urdf_string(
+        py: Python<'_>,
+        text: String,
+        floating_base: bool,
+        mimic: &str,
+        gravity: Option<Vec<f64>>,
+    ) -> PyResult<Model> {
+        Model::build(py, text, floating_base, mimic, gravity)
+    }
+
+    /// Robot name.
+    #[getter]
+    fn name(&self) -> String {
+        self.inner.name().to_string()
+    }
+    /// Number of configuration coordinates.
+    #[getter]
+    fn nq(&self) -> usize {
+        self.inner.nq()
+    }
+    /// Number of velocity coordinates (degrees of freedom).
+    #[getter]
+    fn nv(&self) -> usize {
+        self.inner.nv()
+    }
+    /// Names of the joints with coordinates, in the order of q and v.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.inner
+            .coordinate_names()
+            .into_iter()
+            .map(String::from)
+            .collect()
+    }
+    /// Names of every link and joint frame (`fk`, `jacobian` accept them).
+    #[getter]
+    fn frame_names(&self) -> Vec<String> {
+        let mut seen = std::collections::HashSet::new();
+        self.inner
+            .frames()
+            .iter()
+            .filter(|f| seen.insert(f.name.clone()))
+            .map(|f| f.name.clone())
+            .collect()
+    }
+    /// Gravity in the world frame, m/s², shape (3,).
+    #[getter]
+    fn gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.gravity().as_slice())
+    }
+    /// Whether a 6-DoF floating base `root_joint` was added.
+    #[getter]
+    fn floating_base(&self) -> bool {
+        self.floating_base
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Model('{}', nq={}, nv={}, floating_base={}, mimic='{}')",
+            self.inner.name(),
+            self.inner.nq(),
+            self.inner.nv(),
+            if self.floating_base { "True" } else { "False" },
+            self.mimic
+        )
+    }
+
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Reduced<'py>> {
+        let f = py.import("urdyn._urdyn")?.getattr("_model_from_state")?;
+        Ok((
+            f,
+            (
+                self.urdf.clone(),
+                self.floating_base,
+                self.mimic.clone(),
+                self.gravity.map(|g| g.to_vec()),
+            ),
+        ))
+    }
+
+    /// The neutral configuration (zeros, identity quaternions), shape (nq,).
+    fn neutral<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.inner.neutral_configuration())
+    }
+
+    /// A random configuration within the joint limits (seeded), shape (nq,).
+    #[pyo3(signature = (seed=0))]
+    fn random_configuration<'py>(&self, py: Python<'py>, seed: u64) -> Bound<'py, PyArray1<f64>> {
+        let mut r = urdyn::SplitMix64(seed);
+        PyArray1::from_vec(py, self.inner.random_configuration(|| r.next_f64()))
+    }
+
+    /// Joint-space mass matrix M(q), (nv, nv), full symmetric (CRBA).
+    fn mass_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q("q", q)?;
+        self.with_data(|m, d| urdyn::mass_matrix(m, d, q.slice()).map(|x| dmatrix(py, x)))
+            .map_err(input_err)
+    }
+
+    /// Christoffel Coriolis matrix C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ.
+    fn coriolis<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        self.with_data(|m, d| {
+            urdyn::coriolis_matrix(m, d, q.slice(), qd.slice()).map(|x| dmatrix(py, x))
+        })
+        .map_err(input_err)
+    }
+
+    /// Generalized gravity g(q) = ∂V/∂q, (nv,): the torque that holds the robot still.
+    fn gravity_torque<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.q("q", q)?;
+        self.with_data(|m, d| {
+            urdyn::gravity_torques(m, d, q.slice()).map(|x| PyArray1::from_slice(py, x.as_slice()))
+        })
+        .map_err(input_err)
+    }
+
+    /// Nonlinear effects h(q, qd) = C qd + g, (nv,).
+    fn nle<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        self.with_data(|m, d| {
+            urdyn::nonlinear_effects(m, d, q.slice(), qd.slice())
+                .map(|x| PyArray1::from_slice(py, x.as_slice()))
+        })
+        .map_err(input_err)
+    }
+
+    /// Inverse dynamics τ = M qdd + C qd + g (RNEA), (nv,).
+    fn rnea<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
+        self.with_data(|m, d| {
+            urdyn::rnea(m, d, q.slice(), qd.slice(), qdd.slice())
+                .map(|x| PyArray1::from_slice(py, x.as_slice()))
+        })
+        .map_err(input_err)
+    }
+
+    /// Forward dynamics qdd = M⁻¹(τ − h) (ABA; CRBA + Cholesky with mimic joints), (nv,).
+    /// Raises SingularError when M is singular.
+    fn aba<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, qd, tau) = (self.q("q", q)?, self.v("qd", qd)?, self.v("tau", tau)?);
+        self.with_data(|m, d| {
+            urdyn::forward_dynamics(m, d, q.slice(), qd.slice(), tau.slice())
+                .map(|x| PyArray1::from_slice(py, x.as_slice()))
+        })
+        .map_err(dynamics_err)
+    }
+
+    /// Kinetic energy ½ qdᵀ M qd, J.
+    fn kinetic_energy(&self, q: &Bound<'_, PyAny>, qd: &Bound<'_, PyAny>) -> PyResult<f64> {
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        self.with_data(|m, d| urdyn::kinetic_energy(m, d, q.slice(), qd.slice()))
+            .map_err(input_err)
+    }
+
+    /// Potential energy −Σ mᵢ gᵀcᵢ, J.
+    fn potential_energy(&self, q: &Bound<'_, PyAny>) -> PyResult<f64> {
+        let q = self.q("q", q)?;
+        self.with_data(|m, d| urdyn::potential_energy(m, d, q.slice()))
+            .map_err(input_err)
+    }
+
+    /// Placement of a link or joint frame in the world, as a 4×4 homogeneous transform.
+    fn fk<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q("q", q)?;
+        let f = self.frame(frame)?;
+        let x = self
+            .with_data(|m, d| {
+                urdyn::body_placements(m, d, q.slice())?;
+                urdyn::frame_placement(m, d, f)
+            })
+            .map_err(input_err)?;
+        Ok(matrix(py, 4, 4, |r, c| match (r, c) {
+            (3, 3) => 1.0,
+            (3, _) => 0.0,
+            (r, 3) => x.translation[r],
+            (r, c) => x.rotation[(r, c)],
+        }))
+    }
+
+    /// Geometric Jacobian of a frame, (6, nv), rows [v; ω]: convention "world" (the body
+    /// point at the world origin, world axes), "local" (frame origin, frame axes),
+    /// "world_aligned" (frame origin, world axes); "planar" gives the (3, nv) planar task
+    /// Jacobian [ė₁·p, ė₂·p, φ̇] of a planar model.
+    #[pyo3(signature = (q, frame, convention="world_aligned"))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        convention: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let conv = self::convention(convention)?;
+        let q = self.q("q", q)?;
+        let f = self.frame(frame)?;
+        match conv {
+            Some(conv) => self
+                .with_data(|m, d| {
+                    urdyn::frame_jacobian(m, d, q.slice(), f, conv)
+                        .map(|j| matrix(py, 6, j.ncols(), |r, c| j[(r, c)]))
+                })
+                .map_err(input_err),
+            None => {
+                let plane = urdyn::MotionPlane::of(&self.inner)
+                    .map_err(|e| PyValueError::new_err(format!("convention 'planar': {e}")))?;
+                self.with_data(|m, d| {
+                    urdyn::planar_jacobian(m, d, &plane, q.slice(), f)
+                        .map(|j| matrix(py, 3, j.ncols(), |r, c| j[(r, c)]))
+                })
+                .map_err(input_err)
+            }
+        }
+    }
+
+    /// (dtau_dq, dtau_dqd): analytical derivatives of τ = RNEA(q, qd, qdd), each (nv, nv);
+    /// d/dq in the tangent space (q ⊕ δq, floating-base δq in the base frame).
+    fn rnea_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<(Mat<'py>, Mat<'py>)> {
+        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
+        self.with_data(|m, d| {
+            urdyn::rnea_derivatives(m, d, q.slice(), qd.slice(), qdd.slice())
+                .map(|(a, b)| (dmatrix(py, a), dmatrix(py, b)))
+        })
+        .map_err(input_err)
+    }
+
+    /// ∂τ/∂q of RNEA(q, qd, qdd), (nv, nv) (see `rnea_derivatives`).
+    fn dtau_dq<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        Ok(self.rnea_derivatives(py, q, qd, qdd)?.0)
+    }
+
+    /// ∂τ/∂qd of RNEA(q, qd, qdd), (nv, nv).
+    fn dtau_dqd<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        Ok(self.rnea_derivatives(py, q, qd, qdd)?.1)
+    }
+
+    /// (dqdd_dq, dqdd_dqd, Minv): derivatives of qdd = FD(q, qd, tau) (∂qdd/∂tau = Minv), each
+    /// (nv, nv). Raises SingularError when M is singular.
+    fn aba_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<(Mat<'py>, Mat<'py>, Mat<'py>)> {
+        let (q, qd, tau) = (self.q("q", q)?, self.v("qd", qd)?, self.v("tau", tau)?);
+        self.with_data(|m, d| {
+            urdyn::aba_derivatives(m, d, q.slice(), qd.slice(), tau.slice())
+                .map(|(a, b, c)| (dmatrix(py, a), dmatrix(py, b), dmatrix(py, c)))
+        })
+        .map_err(dynamics_err)
+    }
+
+    /// ∂qdd/∂q of FD(q, qd, tau), (nv, nv).
+    fn dqdd_dq<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        Ok(self.aba_derivatives(py, q, qd, tau)?.0)
+    }
+
+    /// ∂qdd/∂qd of FD(q, qd, tau), (nv, nv).
+    fn dqdd_dqd<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        Ok(self.aba_derivatives(py, q, qd, tau)?.1)
+    }
+
+    /// The inverse mass matrix M⁻¹(q), (nv, nv), by the recursive three-pass algorithm.
+    #[pyo3(name = "Minv")]
+    fn minv<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q("q", q)?;
+        self.with_data(|m, d| urdyn::mass_matrix_inverse(m, d, q.slice()).map(|x| dmatrix(py, x)))
+            .map_err(dynamics_err)
+    }
+
+    /// Centre of mass of the moving bodies, world frame, (3,).
+    fn com<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.q("q", q)?;
+        self.with_data(|m, d| {
+            urdyn::center_of_mass(m, d, q.slice()).map(|c| PyArray1::from_slice(py, c.as_slice()))
+        })
+        .map_err(input_err)
+    }
+
+    /// Jacobian of the centre of mass, world frame, (3, nv): ċ = J_com qd.
+    #[pyo3(name = "J_com")]
+    fn j_com<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q("q", q)?;
+        self.with_data(|m, d| {
+            urdyn::jacobian_center_of_mass(m, d, q.slice())
+                .map(|j| matrix(py, 3, j.ncols(), |r, c| j[(r, c)]))
+        })
+        .map_err(input_err)
+    }
+
+    /// Centroidal momentum matrix A_g(q), (6, nv): rows [linear; angular about the COM],
+    /// world axes; h_g = A_g qd.
+    #[pyo3(name = "Ag")]
+    fn ag<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q("q", q)?;
+        let zeros = vec![0.0; self.inner.nv()];
+        self.with_data(|m, d| {
+            urdyn::ccrba(m, d, q.slice(), &zeros)
+                .map(|(a, _)| matrix(py, 6, a.ncols(), |r, c| a[(r, c)]))
+        })
+        .map_err(input_err)
+    }
+
+    /// Centroidal momentum h_g = A_g qd, (6,): [linear (kg·m/s); angular about the COM].
+    fn hg<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        self.with_data(|m, d| {
+            urdyn::ccrba(m, d, q.slice(), qd.slice())
+                .map(|(_, h)| PyArray1::from_slice(py, h.as_slice()))
+        })
+        .map_err(input_err)
+    }
+
+    /// Spatial velocity [v; ω] of a frame, (6,), in `convention` (see `jacobian`).
+    #[pyo3(signature = (q, qd, frame, convention="world_aligned"))]
+    fn frame_velocity<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        frame: &str,
+        convention: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let conv = self::convention(convention)?
+            .ok_or_else(|| PyValueError::new_err("frame_velocity has no 'planar' convention"))?;
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        let f = self.frame(frame)?;
+        self.with_data(|m, d| {
+            urdyn::frame_velocity(m, d, q.slice(), qd.slice(), f, conv)
+                .map(|v| PyArray1::from_slice(py, v.to_vector().as_slice()))
+        })
+        .map_err(input_err)
+    }
+
+    /// RNEA over a batch: Q (N, nq), QD and QDD (N, nv) → (N, nv), in parallel with the GIL
+    /// released.
+    #[pyo3(name = "rnea_batch")]
+    fn rnea_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (nq, nv) = (self.inner.nq(), self.inner.nv());
+        let (q, qd, qdd) = (
+            batch(py, "Q", q, nq)?,
+            batch(py, "QD", qd, nv)?,
+            batch(py, "QDD", qdd, nv)?,
+        );
+        let n = q.shape()[0];
+        same_rows(n, &[("QD", qd.shape()[0]), ("QDD", qdd.shape()[0])])?;
+        let out = PyArray2::<f64>::zeros(py, [n, nv], false);
+        let (qs, vs, as_) = (q.as_slice()?, qd.as_slice()?, qdd.as_slice()?);
+        // SAFETY: a new array, not shared until returned.
+        let o = unsafe { out.as_slice_mut() }?;
+        self.run_batch(py, n, o, nv, |m, d, i, row| {
+            let t = urdyn::rnea(
+                m,
+                d,
+                &qs[i * nq..(i + 1) * nq],
+                &vs[i * nv..(i + 1) * nv],
+                &as_[i * nv..(i + 1) * nv],
+            )
+            .map_err(|e| format!("state {i}: {e}"))?;
+            row.copy_from_slice(t.as_slice());
+            Ok(())
+        })?;
+        Ok(out)
+    }
+
+    /// Forward dynamics over a batch: Q (N, nq), QD and TAU (N, nv) → (N, nv). A singular M at
+    /// any state raises SingularError naming it.
+    #[pyo3(name = "aba_batch")]
+    fn aba_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (nq, nv) = (self.inner.nq(), self.inner.nv());
+        let (q, qd, tau) = (
+            batch(py, "Q", q, nq)?,
+            batch(py, "QD", qd, nv)?,
+            batch(py, "TAU", tau, nv)?,
+        );
+        let n = q.shape()[0];
+        same_rows(n, &[("QD", qd.shape()[0]), ("TAU", tau.shape()[0])])?;
+        let out = PyArray2::<f64>::zeros(py, [n, nv], false);
+        let (qs, vs, ts) = (q.as_slice()?, qd.as_slice()?, tau.as_slice()?);
+        // SAFETY: a new array, not shared until returned.
+        let o = unsafe { out.as_slice_mut() }?;
+        let singular = std::sync::atomic::AtomicBool::new(false);
+        let r = self.run_batch(py, n, o, nv, |m, d, i, row| {
+            match urdyn::forward_dynamics(
+                m,
+                d,
+                &qs[i * nq..(i + 1) * nq],
+                &vs[i * nv..(i + 1) * nv],
+                &ts[i * nv..(i + 1) * nv],
+            ) {
+                Ok(a) => {
+                    row.copy_from_slice(a.as_slice());
+                    Ok(())
+                }
+                Err(e @ DynamicsError::Singular { .. }) => {
+                    singular.store(true, std::sync::atomic::Ordering::Relaxed);
+                    Err(format!("state {i}: {e}"))
+                }
+                Err(e) => Err(format!("state {i}: {e}")),
+            }
+        });
+        match r {
+            Err(e) if singular.load(std::sync::atomic::Ordering::Relaxed) => {
+                Err(SingularError::new_err(e.value(py).to_string()))
+            }
+            r => r.map(|_| out),
+        }
+    }
+
+    /// Mass matrices over a batch: Q (N, nq) → (N, nv, nv).
+    #[pyo3(name = "mass_matrix_batch")]
+    fn mass_matrix_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let (nq, nv) = (self.inner.nq(), self.inner.nv());
+        let q = batch(py, "Q", q, nq)?;
+        let n = q.shape()[0];
+        let out = PyArray3::<f64>::zeros(py, [n, nv, nv], false);
+        let qs = q.as_slice()?;
+        // SAFETY: a new array, not shared until returned.
+        let o = unsafe { out.as_slice_mut() }?;
+        self.run_batch(py, n, o, nv * nv, |m, d, i, block| {
+            let mm = urdyn::mass_matrix(m, d, &qs[i * nq..(i + 1) * nq])
+                .map_err(|e| format!("state {i}: {e}"))?;
+            for r in 0..nv {
+                for c in 0..nv {
+                    block[r * nv + c] = mm[(r, c)];
+                }
+            }
+            Ok(())
+        })?;
+        Ok(out)
+    }
+}
+
+fn same_rows(n: usize, others: &[(&str, usize)]) -> PyResult<()> {
+    for (name, rows) in others {
+        if *rows != n {
+            return Err(PyValueError::new_err(format!(
+                "{name} has {rows} rows, Q has {n}"
+            )));
+        }
+    }
+    Ok(())
+}
+
+#[pyfunction]
+#[pyo3(signature = (urdf, floating_base, mimic, gravity))]
+fn _model_from_state(
+    py: Python<'_>,
+    urdf: String,
+    floating_base: bool,
+    mimic: &str,
+    gravity: Option<Vec<f64>>,
+) -> PyResult<Model> {
+    Model::build(py, urdf, floating_base, mimic, gravity)
+}
+
+/// The closed form of a planar model: M, C, g, FK and the task Jacobian.
+#[pyclass(module = "urdyn", name = "ClosedForm", frozen)]
+struct ClosedForm {
+    /// The equations as text.
+    #[pyo3(get)]
+    text: String,
+    /// The equations as LaTeX (one `align*`).
+    #[pyo3(get)]
+    latex: String,
+}
+
+#[pymethods]
+impl ClosedForm {
+    fn __str__(&self) -> String {
+        self.text.clone()
+    }
+    fn __repr__(&self) -> String {
+        format!("ClosedForm(<{} lines>)", self.text.lines().count())
+    }
+}
+
+fn planar_system(
+    model: &urdyn::Model,
+    symbolic: bool,
+) -> PyResult<urdyn::closed_form::PlanarSystem> {
+    let s = if symbolic {
+        urdyn::closed_form::PlanarSystem::symbolic(model)
+    } else {
+        urdyn::closed_form::PlanarSystem::numeric(model)
+    };
+    s.map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// Derives the closed form of a planar model from its Lagrangian (`symbolic=True` names the
+/// parameters mᵢ, Lᵢ, …). Raises ValueError for a model that is not planar.
+#[pyfunction]
+#[pyo3(signature = (model, symbolic=false))]
+fn derive(model: &Model, symbolic: bool) -> PyResult<ClosedForm> {
+    let system = planar_system(&model.inner, symbolic)?;
+    let cf = urdyn::closed_form::derive(&system, !symbolic);
+    Ok(ClosedForm {
+        text: cf.render(urdyn::closed_form::Style::Text),
+        latex: cf.render(urdyn::closed_form::Style::Latex),
+    })
+}
+
+/// Compares the closed form with the recursive algorithms at `states` seeded random states.
+/// Returns {"passed": bool, "tolerance": float, "quantities": [{"name", "max_abs",
+/// "max_rel", "compared", "skipped"}], "table": str}.
+#[pyfunction]
+#[pyo3(signature = (model, states=20, seed=1, tolerance=1e-12, symbolic=false))]
+fn compare<'py>(
+    py: Python<'py>,
+    model: &Model,
+    states: usize,
+    seed: u64,
+    tolerance: f64,
+    symbolic: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(PyValueError::new_err("tolerance must be a positive number"));
+    }
+    if !(1..=1_000_000).contains(&states) {
+        return Err(PyValueError::new_err(
+            "states must be between 1 and 1000000",
+        ));
+    }
+    let system = planar_system(&model.inner, symbolic)?;
+    let cf = urdyn::closed_form::derive(&system, !symbolic);
+    let c = urdyn::closed_form::compare(&model.inner, &cf, states, seed).map_err(input_err)?;
+    let tol = tolerance.max(100.0 * system.plane.deviation);
+    let list = PyList::empty(py);
+    let mut table = format!(
+        "{:<8} {:>12} {:>12}  status\n",
+        "quantity", "max abs", "max rel"
+    );
+    for q in &c.quantities {
+        let d = PyDict::new(py);
+        d.set_item("name", q.name)?;
+        d.set_item("max_abs", q.max_abs)?;
+        d.set_item("max_rel", q.max_rel)?;
+        d.set_item("compared", q.compared)?;
+        d.set_item("skipped", q.skipped.clone())?;
+        list.append(d)?;
+        let status = if q.compared == 0 {
+            "not compared"
+        } else if q.passed(tol) {
+            "ok"
+        } else {
+            "FAIL"
+        };
+        table += &format!(
+            "{:<8} {:>12.3e} {:>12.3e}  {status}\n",
+            q.name, q.max_abs, q.max_rel
+        );
+    }
+    let out = PyDict::new(py);
+    out.set_item("passed", c.passed(tol))?;
+    out.set_item("tolerance", tol)?;
+    out.set_item("quantities", list)?;
+    out.set_item("table", table)?;
+    Ok(out)
+}
+
+#[pymodule]
+fn _urdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Model>()?;
+    m.add_class::<ClosedForm>()?;
+    m.add_function(wrap_pyfunction!(derive, m)?)?;
+    m.add_function(wrap_pyfunction!(compare, m)?)?;
+    m.add_function(wrap_pyfunction!(_model_from_state, m)?)?;
+    m.add("UrdfError", m.py().get_type::<UrdfError>())?;
+    m.add("SingularError", m.py().get_type::<SingularError>())?;
+    Ok(())
+}

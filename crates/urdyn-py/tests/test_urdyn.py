@@ -1,0 +1,262 @@
+"""urdyn's Python package against Pinocchio (pip `pin`, the version the differential test
+pins) on example-robot-data robots, fixed base and free-flyer, and its own contracts: batch =
+loop, exceptions, pickling, lists accepted, closed forms, the Dask example."""
+
+import glob
+import os
+import pickle
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import urdyn
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
+ROBOTS = {
+    "ur5": "ur_description/urdf/ur5_robot.urdf",
+    "panda": "panda_description/urdf/panda.urdf",
+    "solo12": "solo_description/robots/solo12.urdf",
+    "talos": "talos_data/robots/talos_full_v2.urdf",
+}
+ATOL, RTOL = 1e-9, 1e-8
+
+
+def robot_dir():
+    import pinocchio  # noqa: F401  (installs the cmeel prefix)
+
+    for site in sys.path:
+        cands = glob.glob(os.path.join(site, "cmeel.prefix", "share", "example-robot-data", "robots"))
+        if cands:
+            return cands[0]
+    pytest.skip("example-robot-data is not installed")
+
+
+def close(got, ref, what):
+    got, ref = np.asarray(got, float), np.asarray(ref, float)
+    assert got.shape == ref.shape, f"{what}: shape {got.shape} vs {ref.shape}"
+    scale = ATOL + RTOL * max(1.0, float(np.max(np.abs(ref))) if ref.size else 0.0)
+    err = float(np.max(np.abs(got - ref))) if ref.size else 0.0
+    assert err <= scale * 10, f"{what}: off by {err:.3e} (scale {scale:.1e})"
+
+
+class Pair:
+    """A urdyn model and the Pinocchio model of the same URDF, with the maps between their
+    coordinate orders (urdyn: depth-first, siblings by joint name; one angle per continuous
+    joint where Pinocchio keeps (cos, sin))."""
+
+    def __init__(self, path, floating):
+        import pinocchio as pin
+
+        self.pin = pin
+        self.m = urdyn.Model.from_urdf(path, floating_base=floating, mimic="independent")
+        self.pm = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
+        self.pd = self.pm.createData()
+        assert self.m.nv == self.pm.nv
+        ids = {self.pm.names[i]: i for i in range(1, self.pm.njoints)}
+        self.blocks = []
+        uq = uv = 0
+        for name in self.m.joint_names:
+            j = self.pm.joints[ids[name]]
+            kind = {(7, 6): "free", (2, 1): "unbounded", (1, 1): "plain"}[(j.nq, j.nv)]
+            bq, bv = {"free": (7, 6), "unbounded": (1, 1), "plain": (1, 1)}[kind]
+            self.blocks.append((uq, uv, bq, bv, j.idx_q, j.idx_v, kind))
+            uq, uv = uq + bq, uv + bv
+        self.P = np.zeros(self.m.nv, dtype=int)
+        for u_q, u_v, bq, bv, p_q, p_v, kind in self.blocks:
+            self.P[u_v:u_v + bv] = np.arange(p_v, p_v + bv)
+
+    def pin_q(self, q):
+        out = np.zeros(self.pm.nq)
+        for u_q, u_v, bq, bv, p_q, p_v, kind in self.blocks:
+            if kind == "unbounded":
+                out[p_q], out[p_q + 1] = np.cos(q[u_q]), np.sin(q[u_q])
+            else:
+                out[p_q:p_q + bq] = q[u_q:u_q + bq]
+        return out
+
+    def pin_v(self, v):
+        out = np.zeros(self.pm.nv)
+        out[self.P] = v
+        return out
+
+    def vec(self, x):
+        return np.asarray(x)[self.P]
+
+    def mat(self, x):
+        return np.asarray(x)[np.ix_(self.P, self.P)]
+
+    def cols(self, x):
+        return np.asarray(x)[:, self.P]
+
+
+def pairs():
+    out = []
+    for name in ["ur5", "panda", "solo12"]:
+        for floating in [False, True]:
+            out.append(pytest.param(name, floating, id=f"{name}-{'ff' if floating else 'fixed'}"))
+    return out
+
+
+@pytest.mark.parametrize("name,floating", pairs())
+def test_every_method_against_pinocchio(name, floating):
+    pr = Pair(os.path.join(robot_dir(), ROBOTS[name]), floating)
+    pin, pm, pd, m = pr.pin, pr.pm, pr.pd, pr.m
+    rng = np.random.default_rng(7)
+    for seed in range(3):
+        q = m.random_configuration(seed)
+        qd, qdd, tau = rng.normal(size=(3, m.nv))
+        pq, pv, pa, pt = pr.pin_q(q), pr.pin_v(qd), pr.pin_v(qdd), pr.pin_v(tau)
+        M = pin.crba(pm, pd, pq)
+        M = np.triu(M) + np.triu(M, 1).T
+        close(m.mass_matrix(q), pr.mat(M), "M")
+        close(m.coriolis(q, qd), pr.mat(pin.computeCoriolisMatrix(pm, pd, pq, pv)), "C")
+        close(m.gravity_torque(q), pr.vec(pin.computeGeneralizedGravity(pm, pd, pq)), "g")
+        close(m.nle(q, qd), pr.vec(pin.nonLinearEffects(pm, pd, pq, pv)), "h")
+        close(m.rnea(q, qd, qdd), pr.vec(pin.rnea(pm, pd, pq, pv, pa)), "rnea")
+        close(m.aba(q, qd, tau), pr.vec(pin.aba(pm, pd, pq, pv, pt)), "aba")
+        close(m.kinetic_energy(q, qd), pin.computeKineticEnergy(pm, pd, pq, pv), "T")
+        close(m.potential_energy(q), pin.computePotentialEnergy(pm, pd, pq), "V")
+        dq, dv, _ = pin.computeRNEADerivatives(pm, pd, pq, pv, pa)
+        ud, uv = m.rnea_derivatives(q, qd, qdd)
+        close(ud, pr.mat(dq), "dtau_dq")
+        close(uv, pr.mat(dv), "dtau_dqd")
+        close(m.dtau_dq(q, qd, qdd), ud, "dtau_dq method")
+        aq, av, minv = pin.computeABADerivatives(pm, pd, pq, pv, pt)
+        minv = np.triu(minv) + np.triu(minv, 1).T
+        gq, gv, gm = m.aba_derivatives(q, qd, tau)
+        close(gq, pr.mat(aq), "dqdd_dq")
+        close(gv, pr.mat(av), "dqdd_dqd")
+        close(gm, pr.mat(minv), "Minv (aba_derivatives)")
+        close(m.Minv(q), pr.mat(minv), "Minv")
+        close(m.com(q), pin.centerOfMass(pm, pd, pq), "com")
+        close(m.J_com(q), pr.cols(pin.jacobianCenterOfMass(pm, pd, pq)), "J_com")
+        Ag = pin.ccrba(pm, pd, pq, pv)
+        close(m.Ag(q), pr.cols(Ag), "Ag")
+        close(m.hg(q, qd), np.concatenate([pd.hg.linear, pd.hg.angular]), "hg")
+        pin.computeJointJacobians(pm, pd, pq)
+        pin.updateFramePlacements(pm, pd)
+        for frame in m.frame_names[-3:]:
+            if not pm.existFrame(frame):
+                continue
+            fid = pm.getFrameId(frame, pin.BODY) if pm.existFrame(frame, pin.BODY) else pm.getFrameId(frame)
+            X = m.fk(q, frame)
+            close(X[:3, :3], pd.oMf[fid].rotation, "fk.R")
+            close(X[:3, 3], pd.oMf[fid].translation, "fk.p")
+            close(X[3], [0, 0, 0, 1], "fk last row")
+            for conv, ref in (("world", pin.WORLD), ("local", pin.LOCAL), ("world_aligned", pin.LOCAL_WORLD_ALIGNED)):
+                J = m.jacobian(q, frame, convention=conv)
+                close(J, pr.cols(pin.getFrameJacobian(pm, pd, fid, ref)), f"J {conv}")
+                close(m.frame_velocity(q, qd, frame, convention=conv), J @ qd, f"frame velocity {conv}")
+
+
+def test_batches_equal_loops():
+    m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]), floating_base=True)
+    rng = np.random.default_rng(3)
+    n = 257
+    Q = np.stack([m.random_configuration(k) for k in range(n)])
+    QD, QDD = rng.normal(size=(2, n, m.nv))
+    T = m.rnea_batch(Q, QD, QDD)
+    assert T.shape == (n, m.nv)
+    for k in range(0, n, 17):
+        np.testing.assert_array_equal(T[k], m.rnea(Q[k], QD[k], QDD[k]))
+    A = m.aba_batch(Q, QD, T)
+    np.testing.assert_allclose(A, QDD, rtol=1e-8, atol=1e-8)
+    for k in range(0, n, 31):
+        np.testing.assert_array_equal(A[k], m.aba(Q[k], QD[k], T[k]))
+    MM = m.mass_matrix_batch(Q[:20])
+    assert MM.shape == (20, m.nv, m.nv)
+    for k in range(20):
+        np.testing.assert_array_equal(MM[k], m.mass_matrix(Q[k]))
+    # Lists and non-contiguous arrays are accepted.
+    np.testing.assert_array_equal(m.rnea_batch(Q[:3].tolist(), QD[:3].tolist(), QDD[:3].tolist()), T[:3])
+    np.testing.assert_array_equal(m.rnea(list(Q[0]), QD[0][::1], np.asfortranarray(QDD[0])), T[0])
+    empty = m.rnea_batch(np.zeros((0, m.nq)), np.zeros((0, m.nv)), np.zeros((0, m.nv)))
+    assert empty.shape == (0, m.nv)
+
+
+def test_exceptions():
+    with pytest.raises(urdyn.UrdfError) as e:
+        urdyn.Model.from_urdf_string('<robot name="r">\n  <link name="a"/>\n  <joint name="j" type="revolute"><parent link="a"/><child link="missing"/></joint>\n</robot>')
+    assert e.value.line == 3 and e.value.column is not None
+    with pytest.raises(urdyn.UrdfError):
+        urdyn.Model.from_urdf("/nonexistent/robot.urdf")
+    m = urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "planar_2r.urdf"))
+    with pytest.raises(ValueError, match="q has length 3, expected 2"):
+        m.mass_matrix([0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"qd\[1\] is not finite"):
+        m.rnea([0, 0], [0, float("nan")], [0, 0])
+    with pytest.raises(ValueError, match="QD has shape"):
+        m.rnea_batch(np.zeros((4, 2)), np.zeros((4, 3)), np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="QDD has 3 rows"):
+        m.rnea_batch(np.zeros((4, 2)), np.zeros((4, 2)), np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="unknown frame"):
+        m.fk([0, 0], "nope")
+    with pytest.raises(ValueError, match="convention"):
+        m.jacobian([0, 0], "tool", convention="body")
+    with pytest.raises(ValueError, match="mimic"):
+        urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "planar_2r.urdf"), mimic="sometimes")
+    massless_leaf = '<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>'
+    s = urdyn.Model.from_urdf_string(massless_leaf)
+    with pytest.raises(urdyn.SingularError):
+        s.aba([0.0], [0.0], [1.0])
+    with pytest.raises(urdyn.SingularError):
+        s.aba_batch([[0.0]], [[0.0]], [[1.0]])
+    with pytest.raises(ValueError, match="zero total mass"):
+        s.com([0.0])
+    with pytest.raises(ValueError, match="not planar"):
+        urdyn.derive(urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "branched.urdf"), floating_base=True))
+
+
+def test_pickle_round_trip():
+    for floating, mimic, gravity in [(False, "follow", None), (True, "independent", [0.1, -9.0, 0.2])]:
+        m = urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "branched.urdf"), floating_base=floating, mimic=mimic, gravity=gravity)
+        m2 = pickle.loads(pickle.dumps(m))
+        assert repr(m2) == repr(m) and m2.joint_names == m.joint_names
+        np.testing.assert_array_equal(m2.gravity, m.gravity)
+        q = m.random_configuration(5)
+        v = np.linspace(-1, 1, m.nv)
+        np.testing.assert_array_equal(m2.rnea(q, v, v), m.rnea(q, v, v))
+
+
+def test_closed_forms_and_repr():
+    m = urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "planar_2r.urdf"))
+    assert repr(m) == "Model('planar_2r', nq=2, nv=2, floating_base=False, mimic='follow')"
+    cf = urdyn.derive(m, symbolic=True)
+    assert "M11" in cf.text and "\\begin{align*}" in cf.latex
+    c = urdyn.compare(m, states=5)
+    assert c["passed"] and {q["name"] for q in c["quantities"]} >= {"M", "C", "g", "qdd"}
+    J = m.jacobian([0.3, -0.4], "tool", convention="planar")
+    assert J.shape == (3, 2)
+    assert m.Ag([0.3, -0.4]).shape == (6, 2) and m.J_com([0.3, -0.4]).shape == (3, 2)
+    assert urdyn.Model.__doc__ and "Picklable" in urdyn.Model.__doc__
+    assert "(nv, nv)" in urdyn.Model.mass_matrix.__doc__
+
+
+def test_dask_example_runs_on_a_local_cluster():
+    pytest.importorskip("dask.distributed")
+    script = os.path.join(ROOT, "examples", "python", "dask_batch.py")
+    run = subprocess.run([sys.executable, script, "--states", "20000", "--workers", "2", "--check"], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "agree with a local rnea_batch" in run.stdout
+
+
+def test_tour_example_runs():
+    script = os.path.join(ROOT, "examples", "python", "tour.py")
+    run = subprocess.run([sys.executable, script, "--no-plot"], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "closed form vs recursive" in run.stdout
+
+
+def test_readme_python_blocks_run():
+    """The README's Python command and tour block, verbatim, from the repository root."""
+    readme = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
+    line = next(s for s in readme.splitlines() if s.startswith('python -c "import urdyn'))
+    code = line[len('python -c "'):-1]
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    block = readme.split("### Python\n\n```python\n", 1)[1].split("```", 1)[0]
+    run = subprocess.run([sys.executable, "-c", block], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert "ok" in run.stdout
