@@ -207,6 +207,7 @@ pub fn frame_jacobian<'d>(
 }
 
 /// [`frame_jacobian`] on tree coordinates, into the tree Jacobian.
+#[inline(always)]
 fn support_jacobian(
     model: &Model,
     data: &mut Data,

@@ -87,8 +87,8 @@ impl JointModel for Floating {
     fn velocity_labels(&self) -> &'static [&'static str] {
         &["vx", "vy", "vz", "wx", "wy", "wz"]
     }
-    super::out_of_line_placements!();
-    #[inline]
+    // Out of line: the placements compose it (see `Joint::place_in_world`).
+    #[inline(never)]
     fn transform(&self, q: &[f64]) -> Transform {
         Transform::new(
             rotation_of(q).to_rotation_matrix().into_inner(),

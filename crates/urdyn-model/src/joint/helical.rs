@@ -42,8 +42,8 @@ impl JointModel for Helical {
             pitch: self.pitch,
         }
     }
-    super::out_of_line_placements!();
-    #[inline]
+    // Out of line: the placements compose it (see `Joint::place_in_world`).
+    #[inline(never)]
     fn transform(&self, q: &[f64]) -> Transform {
         let a = self.axis.vector();
         Transform::new(self.axis.rotation(q[0]), a * (self.pitch * q[0]))

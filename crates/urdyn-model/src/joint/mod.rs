@@ -221,37 +221,6 @@ pub fn general_place_in_parent<J: JointModel + ?Sized>(
     }
 }
 
-/// Out-of-line placements for the kinds that are rare in a tree (multi-DoF, helical): keeps the
-/// inlined dispatch of the common 1-DoF kinds small in the algorithms' loops.
-macro_rules! out_of_line_placements {
-    () => {
-        #[inline(never)]
-        fn place_in_parent(&self, placement: &super::Placement, q: &[f64]) -> Transform {
-            super::general_place_in_parent(self, placement, q)
-        }
-        #[inline(never)]
-        fn place_in_world(
-            &self,
-            placement: &super::Placement,
-            q: &[f64],
-            world_x_parent: &Transform,
-        ) -> Transform {
-            world_x_parent * &super::general_place_in_parent(self, placement, q)
-        }
-        #[inline(never)]
-        fn place(
-            &self,
-            placement: &super::Placement,
-            q: &[f64],
-            world_x_parent: &Transform,
-        ) -> (Transform, Transform) {
-            let x = super::general_place_in_parent(self, placement, q);
-            (x, world_x_parent * &x)
-        }
-    };
-}
-pub(crate) use out_of_line_placements;
-
 /// The joint kinds (the registry): static dispatch to each kind's [`JointModel`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum JointKind {
@@ -660,15 +629,18 @@ impl Joint {
         &v_tree[self.idx_v_tree..self.idx_v_tree + self.nv]
     }
 
-    // The placements test for the most common kind first and dispatch the rest: a two-way
-    // branch keeps the result in registers where a five-way one spills it (measured on FK).
+    // The placements take the 1-DoF kinds' specialised paths and compose the others from
+    // their joint motion `X_J(q)` (computed out of line): every arm then yields its transform
+    // in registers. A plain five-way dispatch, or out-of-line placements of the rare kinds,
+    // merge results through memory and measured up to 40 % slower on FK.
 
     /// `ᵖX_i = ᵖX_J · X_J(q)` from the joint's own configuration.
     #[inline(always)]
     pub fn place_in_parent(&self, q: &[f64]) -> Transform {
         match &self.kind {
             JointKind::Revolute(r) => r.place_in_parent(&self.placement, q),
-            kind => kind.place_in_parent(&self.placement, q),
+            JointKind::Prismatic(p) => p.place_in_parent(&self.placement, q),
+            kind => general_place_in_parent(kind, &self.placement, q),
         }
     }
     /// `⁰X_i` from the joint's own configuration and the parent's world placement.
@@ -676,7 +648,8 @@ impl Joint {
     pub fn place_in_world(&self, q: &[f64], world_x_parent: &Transform) -> Transform {
         match &self.kind {
             JointKind::Revolute(r) => r.place_in_world(&self.placement, q, world_x_parent),
-            kind => kind.place_in_world(&self.placement, q, world_x_parent),
+            JointKind::Prismatic(p) => p.place_in_world(&self.placement, q, world_x_parent),
+            kind => world_x_parent * &general_place_in_parent(kind, &self.placement, q),
         }
     }
     /// `(ᵖX_i, ⁰X_i)` together.
@@ -684,7 +657,11 @@ impl Joint {
     pub fn place(&self, q: &[f64], world_x_parent: &Transform) -> (Transform, Transform) {
         match &self.kind {
             JointKind::Revolute(r) => r.place(&self.placement, q, world_x_parent),
-            kind => kind.place(&self.placement, q, world_x_parent),
+            JointKind::Prismatic(p) => p.place(&self.placement, q, world_x_parent),
+            kind => {
+                let x = general_place_in_parent(kind, &self.placement, q);
+                (x, world_x_parent * &x)
+            }
         }
     }
 }

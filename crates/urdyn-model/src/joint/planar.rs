@@ -90,8 +90,8 @@ impl JointModel for Planar {
     fn velocity_labels(&self) -> &'static [&'static str] {
         &["vx", "vy", "w"]
     }
-    super::out_of_line_placements!();
-    #[inline]
+    // Out of line: the placements compose it (see `Joint::place_in_world`).
+    #[inline(never)]
     fn transform(&self, q: &[f64]) -> Transform {
         let (s, c) = sin_cos(q[2]);
         Transform::new(
