@@ -98,8 +98,8 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         let (c0, n) = (joint.idx_v_tree(), joint.nv());
         let end = c0 + model.nv_subtree()[i];
         let p = model.parents()[i];
-        let ia = ws.ia[i];
         let js = ws.j.as_slice();
+        let ia = &ws.ia[i];
         // U = Iᴬ S and D = Sᵀ U, column by column (n ≤ 6).
         let mut u = [[0.0; 6]; 6];
         let mut d = Matrix6::zeros();
@@ -108,7 +108,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             let s = nalgebra::Vector6::from_column_slice(&js[6 * (c0 + k)..6 * (c0 + k) + 6]);
             let col = ia * s;
             u[k].copy_from_slice(col.as_slice());
-            scale[k] = pivot_scale(&ia, &s);
+            scale[k] = pivot_scale(ia, &s);
             for kk in 0..n {
                 d[(kk, k)] = dot6(&js[6 * (c0 + kk)..6 * (c0 + kk) + 6], col.as_slice());
             }
@@ -165,16 +165,20 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         }
         ws.udinv[i] = udinv;
         if p != 0 {
-            let mut reduced = ia;
+            // Iᴬ_λ += Iᴬᵢ − U D⁻¹ Uᵀ, in place (p < i).
+            let (head, tail) = ws.ia.split_at_mut(i);
+            let (child, parent) = (tail[0].as_mut_slice(), head[p].as_mut_slice());
             for a in 0..n {
                 for cc in 0..6 {
                     let ua = u[a][cc];
                     for r in 0..6 {
-                        reduced[(r, cc)] -= udinv[(r, a)] * ua;
+                        child[cc * 6 + r] -= udinv[(r, a)] * ua;
                     }
                 }
             }
-            ws.ia[p] += reduced;
+            for (x, y) in parent.iter_mut().zip(child.iter()) {
+                *x += *y;
+            }
         }
     }
     // Pass 3 (F of body i at f_bodies[i − 1]).
