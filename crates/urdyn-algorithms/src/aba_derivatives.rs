@@ -11,10 +11,6 @@ use crate::rnea_derivatives::derivatives_forward;
 use nalgebra::DMatrix;
 use urdyn_model::{DynamicsError, Model};
 
-/// Up to this nv the products `M⁻¹ ∂τ/∂x` are plain loops (skipping the structural zeros of
-/// `∂τ/∂x`), above it faer's blocked product.
-const SMALL_PRODUCT: usize = 24;
-
 /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)`, borrowed from `Data`.
 pub type AbaDerivatives<'d> = (&'d DMatrix<f64>, &'d DMatrix<f64>, &'d DMatrix<f64>);
 
@@ -87,40 +83,18 @@ pub fn aba_derivatives<'d>(
         dqdd_dv,
         ..
     } = data;
-    if nv <= SMALL_PRODUCT {
-        // Small matrices: a plain column-major product (the compiler vectorises the row loop)
-        // costs less than setting up a blocked one.
-        let mi = minv.as_slice();
-        for (dst, src) in [(dqdd_dq, &*dtau_dq), (dqdd_dv, &*dtau_dv)] {
-            let (d, b) = (dst.as_mut_slice(), src.as_slice());
-            d.fill(0.0);
-            for c in 0..nv {
-                let out = &mut d[c * nv..(c + 1) * nv];
-                for k in 0..nv {
-                    let x = -b[c * nv + k];
-                    if x != 0.0 {
-                        let col = &mi[k * nv..(k + 1) * nv];
-                        for r in 0..nv {
-                            out[r] += col[r] * x;
-                        }
-                    }
-                }
-            }
-        }
-    } else {
-        let minv_view = faer::MatRef::from_column_major_slice(minv.as_slice(), nv, nv);
-        for (dst, src) in [(dqdd_dq, &*dtau_dq), (dqdd_dv, &*dtau_dv)] {
-            let out = faer::MatMut::from_column_major_slice_mut(dst.as_mut_slice(), nv, nv);
-            let rhs = faer::MatRef::from_column_major_slice(src.as_slice(), nv, nv);
-            faer::linalg::matmul::matmul(
-                out,
-                faer::Accum::Replace,
-                minv_view,
-                rhs,
-                -1.0,
-                faer::Par::Seq,
-            );
-        }
+    let minv_view = faer::MatRef::from_column_major_slice(minv.as_slice(), nv, nv);
+    for (dst, src) in [(dqdd_dq, &*dtau_dq), (dqdd_dv, &*dtau_dv)] {
+        let out = faer::MatMut::from_column_major_slice_mut(dst.as_mut_slice(), nv, nv);
+        let rhs = faer::MatRef::from_column_major_slice(src.as_slice(), nv, nv);
+        faer::linalg::matmul::matmul(
+            out,
+            faer::Accum::Replace,
+            minv_view,
+            rhs,
+            -1.0,
+            faer::Par::Seq,
+        );
     }
     Ok((&data.dqdd_dq, &data.dqdd_dv, &data.minv))
 }

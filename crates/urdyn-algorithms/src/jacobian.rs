@@ -199,10 +199,14 @@ pub fn frame_jacobian<'d>(
         return Err(InputError::FrameIndex(frame));
     }
     model.check_configuration(q)?;
-    crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
-        support_jacobian(model, data, q, frame, convention)
-    });
-    finish_jacobian(model, data);
+    if model.mimic().is_identity() {
+        support_jacobian(model, data, q, frame, convention);
+    } else {
+        crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
+            support_jacobian(model, data, q, frame, convention)
+        });
+        finish_jacobian(model, data);
+    }
     Ok(&data.jacobian)
 }
 
