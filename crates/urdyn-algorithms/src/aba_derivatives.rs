@@ -38,14 +38,13 @@ pub fn aba_derivatives<'d>(
     tau: &[f64],
 ) -> Result<AbaDerivatives<'d>, DynamicsError> {
     data.check_model(model)?;
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    model.check_velocity("tau", tau)?;
     require_dense(data)?;
     require_minv(data)?;
     if model.mimic().is_identity() {
         // q̈ = M⁻¹(τ − h): M⁻¹ is needed anyway, h costs less than a second ABA.
-        data.check_model(model)?;
-        model.check_configuration(q)?;
-        model.check_velocity("qd", qd)?;
-        model.check_velocity("tau", tau)?;
         minv_core(model, data, q)?;
         crate::rnea::rnea_core(model, data, q, qd, &[], crate::rnea::Generalized::Nle);
         let nv = model.nv();

@@ -62,28 +62,5 @@ impl JointModel for Helical {
     fn project(&self, f: &Force, _k: usize) -> f64 {
         self.pitch * self.axis.dot(&f.linear) + self.axis.dot(&f.angular)
     }
-    fn neutral(&self, q: &mut [f64]) {
-        q[0] = 0.0;
-    }
-    fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
-        q[0] = scalar::random(limits, std::f64::consts::PI, sample);
-    }
-    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
-        scalar::integrate(q, v, out)
-    }
-    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
-        scalar::difference(q0, q1, out)
-    }
-    fn integrate_jacobians(&self, _q: &[f64], _v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
-        scalar::unit_jacobians()
-    }
-    fn difference_jacobians(&self, _q0: &[f64], _q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
-        scalar::difference_jacobians()
-    }
-    fn rate_matrix(&self, _q: &[f64]) -> RateMatrix {
-        scalar::rate()
-    }
-    fn rate_matrix_dot(&self, _q: &[f64], _v: &[f64]) -> RateMatrix {
-        RateMatrix::zeros()
-    }
+    super::scalar_configuration!(std::f64::consts::PI);
 }
