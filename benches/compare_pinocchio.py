@@ -12,6 +12,11 @@ into preallocated data (Pinocchio's CRBA also symmetrises M, as urdyn returns th
 
 Usage: python3 benches/compare_pinocchio.py [--robots ur5,panda,solo12,talos_full_v2] [--rounds 3] [--markdown]
        [--floating-base] [--keys core|derivatives|KEY,KEY,...]
+
+`--robots` takes example-robot-data names, URDF paths, and generated models `chain:N` / `tree:N`
+(N revolute joints with generic axes, written by benches/generate_models.py into
+target/bench-models/); `--robots sizes` is the sweep of benches/README.md (chains and binary
+trees of 6, 12, 25, 50, 100 and 200 joints).
 """
 import argparse
 import json
@@ -23,6 +28,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "pinocchio"))
 from pinenv import DEFAULT_VENV, ROOT, cmeel_prefix, ensure_venv, robot_dir  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from generate_models import generate  # noqa: E402
+
 ROBOTS = {
     "ur5": "ur_description/urdf/ur5_robot.urdf",
     "panda": "panda_description/urdf/panda.urdf",
@@ -30,6 +38,7 @@ ROBOTS = {
     "talos_full_v2": "talos_data/robots/talos_full_v2.urdf",
 }
 CORE_KEYS = ["fk", "jacobian", "rnea", "crba", "gravity", "nle", "coriolis", "aba"]
+SIZES = ",".join(f"{shape}:{n}" for shape in ("chain", "tree") for n in (6, 12, 25, 50, 100, 200))
 DERIVATIVE_KEYS = ["rnea_derivatives", "aba_derivatives", "minv", "com", "jacobian_com", "ccrba"]
 
 
@@ -51,6 +60,18 @@ def build_pinocchio_bench():
     return out
 
 
+def robot_path(name):
+    """An example-robot-data robot, a URDF path, or a generated `chain:N` / `tree:N`."""
+    shape, _, n = name.partition(":")
+    if shape in ("chain", "tree") and n.isdigit():
+        out = os.path.join(ROOT, "target", "bench-models", f"{shape}_{n}.urdf")
+        os.makedirs(os.path.dirname(out), exist_ok=True)
+        with open(out, "w") as fh:
+            fh.write(generate(shape, int(n)))
+        return out
+    return os.path.join(robot_dir(), ROBOTS.get(name, name))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--robots", default=",".join(ROBOTS))
@@ -68,8 +89,8 @@ def main():
     subprocess.check_call(["cargo", "build", "--profile", "dist", "-q", "-p", "urdyn-cli"], cwd=ROOT)
     urdyn = os.path.join(ROOT, "target", "dist", "urdyn")
     rows = []
-    for name in args.robots.split(","):
-        path = os.path.join(robot_dir(), ROBOTS.get(name, name))
+    for name in (SIZES if args.robots == "sizes" else args.robots).split(","):
+        path = robot_path(name)
         best_u, best_p = {}, {}
         for _ in range(args.rounds):  # alternate the two, keep each one's best median
             floating = ["--floating-base"] if args.floating_base else []

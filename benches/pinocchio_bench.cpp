@@ -2,6 +2,11 @@
 // in one run: 64 random states, a warm-up, batches of ~10 ms, median and min ns per call.
 // Built by benches/compare_pinocchio.py against the pip-installed Pinocchio (and Debian's
 // Eigen), -O3 -DNDEBUG. Prints one JSON object in `urdyn bench --json`'s shape.
+//
+//   pinocchio_bench ROBOT.urdf [batches] [batch_ms] [fixed|floating] [KEY,KEY,...|all] [calls]
+//
+// With `calls`, each selected key is called exactly that many times, untimed (for instruction
+// counts under callgrind, as `urdyn bench --calls`).
 #include <chrono>
 #include <cstdio>
 #include <algorithm>
@@ -46,10 +51,12 @@ template <typename F> static std::pair<double, double> time_it(F&& f, int batche
 }
 
 int main(int argc, char** argv) {
-  if (argc < 2) { std::fprintf(stderr, "usage: %s ROBOT.urdf [batches] [batch_ms] [floating]\n", argv[0]); return 2; }
+  if (argc < 2) { std::fprintf(stderr, "usage: %s ROBOT.urdf [batches] [batch_ms] [fixed|floating] [KEY,...|all] [calls]\n", argv[0]); return 2; }
   int batches = argc > 2 ? std::atoi(argv[2]) : 30;
   double batch_ms = argc > 3 ? std::atof(argv[3]) : 10.0;
   bool floating = argc > 4 && std::string(argv[4]) == "floating";
+  std::string keys = argc > 5 ? std::string(",") + argv[5] + "," : ",all,";
+  long calls = argc > 6 ? std::atol(argv[6]) : -1;
   Model model;
   if (floating)
     pinocchio::urdf::buildModel(argv[1], JointModelFreeFlyer(), model);
@@ -70,23 +77,37 @@ int main(int argc, char** argv) {
     if (model.frames[f].type == BODY && model.frames[f].parentJoint == (JointIndex)(model.njoints - 1)) { frame = f; break; }
   Data::Matrix6x J(6, model.nv);
   std::vector<std::pair<std::string, std::pair<double, double>>> r;
-  r.push_back({"fk", time_it([&](int k) { forwardKinematics(model, data, qs[k]); }, batches, batch_ms)});
-  r.push_back({"jacobian", time_it([&](int k) { J.setZero(); computeFrameJacobian(model, data, qs[k], frame, LOCAL_WORLD_ALIGNED, J); }, batches, batch_ms)});
-  r.push_back({"rnea", time_it([&](int k) { rnea(model, data, qs[k], vs[k], as[k]); }, batches, batch_ms)});
-  r.push_back({"crba", time_it([&](int k) { crba(model, data, qs[k], Convention::WORLD); data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>(); }, batches, batch_ms)});
-  r.push_back({"gravity", time_it([&](int k) { computeGeneralizedGravity(model, data, qs[k]); }, batches, batch_ms)});
-  r.push_back({"nle", time_it([&](int k) { nonLinearEffects(model, data, qs[k], vs[k]); }, batches, batch_ms)});
-  r.push_back({"coriolis", time_it([&](int k) { computeCoriolisMatrix(model, data, qs[k], vs[k]); }, batches, batch_ms)});
-  auto aba_local = time_it([&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::LOCAL); }, batches, batch_ms);
-  auto aba_world = time_it([&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::WORLD); }, batches, batch_ms);
-  r.push_back({"aba", aba_local.first < aba_world.first ? aba_local : aba_world});
-  r.push_back({"rnea_derivatives", time_it([&](int k) { computeRNEADerivatives(model, data, qs[k], vs[k], as[k]); }, batches, batch_ms)});
-  r.push_back({"aba_derivatives", time_it([&](int k) { computeABADerivatives(model, data, qs[k], vs[k], taus[k]); }, batches, batch_ms)});
+  auto bench = [&](const char* key, auto&& f) {
+    if (keys != ",all," && keys.find(std::string(",") + key + ",") == std::string::npos) return;
+    if (calls >= 0) {
+      for (long k = 0; k < calls; ++k) { f(k % 64); asm volatile("" : : : "memory"); }
+      r.push_back({key, {0.0, 0.0}});
+    } else {
+      r.push_back({key, time_it(f, batches, batch_ms)});
+    }
+  };
+  bench("fk", [&](int k) { forwardKinematics(model, data, qs[k]); });
+  bench("jacobian", [&](int k) { J.setZero(); computeFrameJacobian(model, data, qs[k], frame, LOCAL_WORLD_ALIGNED, J); });
+  bench("rnea", [&](int k) { rnea(model, data, qs[k], vs[k], as[k]); });
+  bench("crba", [&](int k) { crba(model, data, qs[k], Convention::WORLD); data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>(); });
+  bench("gravity", [&](int k) { computeGeneralizedGravity(model, data, qs[k]); });
+  bench("nle", [&](int k) { nonLinearEffects(model, data, qs[k], vs[k]); });
+  bench("coriolis", [&](int k) { computeCoriolisMatrix(model, data, qs[k], vs[k]); });
+  // The faster of the two conventions (LOCAL when counting: the faster one on every robot here).
+  bench("aba", [&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::LOCAL); });
+  if (calls < 0 && !r.empty() && r.back().first == "aba") {
+    auto local = r.back().second;
+    r.pop_back();
+    bench("aba", [&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::WORLD); });
+    if (local.first < r.back().second.first) r.back().second = local;
+  }
+  bench("rnea_derivatives", [&](int k) { computeRNEADerivatives(model, data, qs[k], vs[k], as[k]); });
+  bench("aba_derivatives", [&](int k) { computeABADerivatives(model, data, qs[k], vs[k], taus[k]); });
   // Full symmetric M⁻¹ as urdyn returns it (Pinocchio fills the upper triangle).
-  r.push_back({"minv", time_it([&](int k) { computeMinverse(model, data, qs[k]); data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose().triangularView<Eigen::StrictlyLower>(); }, batches, batch_ms)});
-  r.push_back({"com", time_it([&](int k) { centerOfMass(model, data, qs[k]); }, batches, batch_ms)});
-  r.push_back({"jacobian_com", time_it([&](int k) { jacobianCenterOfMass(model, data, qs[k]); }, batches, batch_ms)});
-  r.push_back({"ccrba", time_it([&](int k) { ccrba(model, data, qs[k], vs[k]); }, batches, batch_ms)});
+  bench("minv", [&](int k) { computeMinverse(model, data, qs[k]); data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose().triangularView<Eigen::StrictlyLower>(); });
+  bench("com", [&](int k) { centerOfMass(model, data, qs[k]); });
+  bench("jacobian_com", [&](int k) { jacobianCenterOfMass(model, data, qs[k]); });
+  bench("ccrba", [&](int k) { ccrba(model, data, qs[k], vs[k]); });
   std::printf("{\"robot\": \"%s\", \"nv\": %d, \"results\": {", model.name.c_str(), model.nv);
   for (size_t i = 0; i < r.size(); ++i)
     std::printf("%s\"%s\": {\"median_ns\": %.1f, \"min_ns\": %.1f}", i ? ", " : "", r[i].first.c_str(), r[i].second.first, r[i].second.second);

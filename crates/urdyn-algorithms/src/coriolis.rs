@@ -17,38 +17,22 @@
 //! `∂S/∂q` here; every kind today has constant `S` in its child frame.
 
 use crate::Data;
-use crate::kinematics::{centre_on_base, move_body, place_body, restore_world_origin};
-use nalgebra::{DMatrix, Matrix6, Vector6};
-use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, SpatialInertia, Transform, skew};
+use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
+use nalgebra::{DMatrix, Matrix6, Vector3};
+use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
+use urdyn_spatial::{BodyCoriolis, Motion, SpatialInertia, Transform};
 
 /// The body Coriolis matrix `B = ½[(v×*) I − I (v×ₘ) + (I v)×̄*]` of inertia `I` (world
-/// frame) moving with `v`, assembled by 3×3 blocks. With `I = [[m 1, −[h]], [[h], Ī]]`,
-/// `W = [ω]`, `V = [v]`, `H = [h]` and `I v = [f; n]`:
-/// `B₁₁ = 0`, `B₁₂ = ½(HW − WH − mV − [f])`, `B₂₁ = ½(mV + WH − HW − [f])`,
-/// `B₂₂ = ½(WĪ − ĪW − VH − HV − [n])`.
+/// frame) moving with `v`, as a 6×6 matrix (see [`BodyCoriolis`]).
 pub(crate) fn body_coriolis_matrix(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
-    let w = skew(&v.angular);
-    let vl = skew(&v.linear);
-    let h = skew(&inertia.first_moment);
-    let f = inertia.apply(v);
-    let (wh, hw) = (w * h, h * w);
-    let mv = vl * inertia.mass;
-    let fl = skew(&f.linear);
-    let b12 = (hw - wh - mv - fl) * 0.5;
-    let b21 = (mv + wh - hw - fl) * 0.5;
-    let ib = &inertia.rotational;
-    let b22 = (w * ib - ib * w - vl * h - h * vl - skew(&f.angular)) * 0.5;
-    let mut b = Matrix6::zeros();
-    b.fixed_view_mut::<3, 3>(0, 3).copy_from(&b12);
-    b.fixed_view_mut::<3, 3>(3, 0).copy_from(&b21);
-    b.fixed_view_mut::<3, 3>(3, 3).copy_from(&b22);
-    b
+    BodyCoriolis::new(inertia, v).matrix()
 }
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
-/// returned as `data.coriolis()`. Also fills the placements (`data.parent_x_body()`,
-/// `data.world_x_body()`) and body velocities `data.v()`.
+/// returned as `data.coriolis()`. Also fills the world placements (`data.world_x_body()`).
+///
+/// Cost: one pass over the bodies plus 18 multiply-adds for every pair of columns `(j, i)`
+/// with `j` on `i`'s support path — O(n·depth), like CRBA.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -79,9 +63,9 @@ pub fn coriolis_matrix<'d>(
         ..
     } = data;
     if model.mimic().is_identity() {
-        coriolis_backward(model, coriolis_ws, coriolis);
+        coriolis_backward(model, coriolis_ws, coriolis.as_mut_slice());
     } else {
-        coriolis_backward(model, coriolis_ws, &mut tree_out.coriolis);
+        coriolis_backward(model, coriolis_ws, tree_out.coriolis.as_mut_slice());
         model
             .mimic()
             .reduce_matrix(tree_out.coriolis.as_slice(), coriolis.as_mut_slice());
@@ -89,68 +73,100 @@ pub fn coriolis_matrix<'d>(
     Ok(&data.coriolis)
 }
 
-/// Placements, velocities, centred subspaces, their rates, inertias and body Coriolis
-/// matrices (tree coordinates).
+/// Placements, world velocities `ovᵢ = ov_λ + Σₖ Sₖ q̇ₖ` (spatial velocities in one frame
+/// add), centred subspaces and their rates `[Sₖ; Ṡₖ]`, inertias and body Coriolis matrices
+/// (tree coordinates).
 fn coriolis_forward(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
     data.world_x_body[0] = Transform::identity();
-    data.v[0] = Motion::zero();
-    let mut origin = nalgebra::Vector3::zeros();
+    let mut origin = Vector3::zeros();
+    let joints = model.joints();
+    data.coriolis_ws.velocities[0] = Motion::zero();
     for i in 1..model.nbodies() {
-        let (x, mut oxi) = place_body(model, data, i, q);
+        let mut oxi = place_body_in_world(model, data, i, q);
         centre_on_base(model, data, i, &mut oxi, &mut origin);
-        let (v, _) = move_body(model, data, i, &x, qd);
-        let joint = &model.joints()[i];
-        let vw = oxi.act_motion(&v);
+        let joint = &joints[i];
         let ws = &mut data.coriolis_ws;
-        for k in 0..joint.nv() {
+        let mut ov = ws.velocities[model.parents()[i]];
+        let (c0, nv) = (joint.idx_v_tree(), joint.nv());
+        let qdi = joint.v_of(qd);
+        for k in 0..nv {
             let s = joint.kind().column_in(k, &oxi);
-            ws.axes.set_column(joint.idx_v_tree() + k, &s.to_vector());
-            ws.axes_dot
-                .set_column(joint.idx_v_tree() + k, &vw.cross(&s).to_vector());
+            ws.columns[c0 + k][..6].copy_from_slice(s.to_vector().as_slice());
+            ov += s * qdi[k];
+        }
+        ws.velocities[i] = ov;
+        for k in 0..nv {
+            let col = &mut ws.columns[c0 + k];
+            let s = Motion::new(
+                Vector3::new(col[0], col[1], col[2]),
+                Vector3::new(col[3], col[4], col[5]),
+            );
+            col[6..].copy_from_slice(ov.cross(&s).to_vector().as_slice());
         }
         let ow = model.inertias()[i].transformed(&oxi);
         ws.composite[i] = ow;
-        ws.body_matrices[i] = body_coriolis_matrix(&ow, &vw);
+        ws.body_matrices[i] = BodyCoriolis::new(&ow, &ov);
     }
     restore_world_origin(model, data, &origin);
 }
 
-/// The backward pass into the `nv_tree × nv_tree` matrix `c`.
-fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: &mut DMatrix<f64>) {
-    c.as_mut_slice().fill(0.0);
+/// The backward pass into the column-major `nv_tree × nv_tree` matrix `c`. For column `i`
+/// (joint body `b`, composites `Iᶜ`, `Bᶜ` of `b`'s subtree) and every column `j` on its support
+/// path: `C_ji = Sⱼ · f₁` with `f₁ = Iᶜ Ṡᵢ + Bᶜ Sᵢ`, and `C_ij = Ṡⱼ · (Iᶜ Sᵢ) + Sⱼ · (Bᶜᵀ Sᵢ)`
+/// (which for two columns of one joint is the same `Sᵢ · (Iᶜ Ṡⱼ + Bᶜ Sⱼ)`). Every entry on a
+/// support path is assigned exactly once; the others are structural zeros, zero since
+/// `Data::new` and never written (the matrix is private to `Data`).
+fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: &mut [f64]) {
+    let n = model.nv_tree();
     let joints = model.joints();
+    let parent_columns = model.parent_columns();
+    let crate::data::CoriolisWorkspace {
+        composite,
+        body_matrices,
+        columns,
+        ..
+    } = ws;
     for i in (1..model.nbodies()).rev() {
         let ji = &joints[i];
-        let ic = ws.composite[i];
-        let bc = ws.body_matrices[i];
-        for k in 0..ji.nv() {
-            let col = ji.idx_v_tree() + k;
-            let s: Vector6<f64> = ws.axes.column(col).into_owned();
-            let sd: Vector6<f64> = ws.axes_dot.column(col).into_owned();
-            let f1 = ic.apply(&Motion::from_vector(&sd)).to_vector() + bc * s;
-            let f2 = ic.apply(&Motion::from_vector(&s)).to_vector();
-            let f3 = bc.transpose() * s;
-            let mut b = i;
-            while b != 0 {
-                let jb = &joints[b];
-                for kk in 0..jb.nv() {
-                    let row = jb.idx_v_tree() + kk;
-                    let sb = ws.axes.column(row);
-                    c[(row, col)] += sb.dot(&f1);
-                    if b != i {
-                        let sdb = ws.axes_dot.column(row);
-                        c[(col, row)] += f2.dot(&sdb) + f3.dot(&sb);
-                    }
-                }
-                b = model.parents()[b];
+        let ic = composite[i];
+        let bc = body_matrices[i];
+        for col in ji.idx_v_tree()..ji.idx_v_tree() + ji.nv() {
+            let sc = &columns[col];
+            let s = Motion::new(
+                Vector3::new(sc[0], sc[1], sc[2]),
+                Vector3::new(sc[3], sc[4], sc[5]),
+            );
+            let sd = Motion::new(
+                Vector3::new(sc[6], sc[7], sc[8]),
+                Vector3::new(sc[9], sc[10], sc[11]),
+            );
+            let f1 = (ic.apply(&sd) + bc.apply(&s)).to_vector();
+            let f2 = ic.apply(&s).to_vector();
+            let f3 = bc.apply_transpose(&s).to_vector();
+            // [Bᶜᵀ Sᵢ; Iᶜ Sᵢ] against [Sⱼ; Ṡⱼ].
+            let g = [
+                f3[0], f3[1], f3[2], f3[3], f3[4], f3[5], f2[0], f2[1], f2[2], f2[3], f2[4], f2[5],
+            ];
+            let f1 = [f1[0], f1[1], f1[2], f1[3], f1[4], f1[5]];
+            c[col * n + col] = dot6(&sc[..6], &f1);
+            let mut r = parent_columns[col];
+            while r != NO_COLUMN {
+                let sr = &columns[r];
+                c[col * n + r] = dot6(&sr[..6], &f1);
+                c[r * n + col] = dot6(&sr[..6], &g[..6]) + dot6(&sr[6..], &g[6..]);
+                r = parent_columns[r];
             }
         }
         let p = model.parents()[i];
         if p != 0 {
-            let ci = ws.composite[i];
-            ws.composite[p] += ci;
-            let bi = ws.body_matrices[i];
-            ws.body_matrices[p] += bi;
+            composite[p] += ic;
+            body_matrices[p] += bc;
         }
     }
+}
+
+#[inline(always)]
+fn dot6(a: &[f64], b: &[f64]) -> f64 {
+    let (a, b) = (&a[..6], &b[..6]);
+    (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])
 }

@@ -4,7 +4,7 @@ use faer::dyn_stack::{MemBuffer, StackReq};
 use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX, Vector3, Vector6};
 use urdyn_model::joint::ArticulatedStep;
 use urdyn_model::{InputError, Model};
-use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
+use urdyn_spatial::{BodyCoriolis, Force, Motion, SpatialInertia, Transform};
 
 /// Everything the algorithms write, allocated once by [`Data::new`] for one [`Model`] (which
 /// it remembers: every algorithm refuses a `Data` made for another model with
@@ -87,11 +87,11 @@ pub(crate) struct CoriolisWorkspace {
     /// Composite inertias.
     pub(crate) composite: Vec<SpatialInertia>,
     /// Composite body Coriolis matrices `Bᶜᵢ`.
-    pub(crate) body_matrices: Vec<Matrix6<f64>>,
-    /// `Sⱼ` (6 × nv_tree).
-    pub(crate) axes: Matrix6xX<f64>,
-    /// `Ṡⱼ = vⱼ ×ₘ Sⱼ` (6 × nv_tree).
-    pub(crate) axes_dot: Matrix6xX<f64>,
+    pub(crate) body_matrices: Vec<BodyCoriolis>,
+    /// World spatial velocities `ovᵢ` (centred frame).
+    pub(crate) velocities: Vec<Motion>,
+    /// Per tree column `j`: `[Sⱼ; Ṡⱼ]` with `Ṡⱼ = ovⱼ ×ₘ Sⱼ` (centred frame).
+    pub(crate) columns: Vec<[f64; 12]>,
 }
 
 /// The RNEA derivatives' quantities (centred frame; per body, then per tree column).
@@ -259,9 +259,9 @@ impl Data {
             },
             coriolis_ws: CoriolisWorkspace {
                 composite: vec![SpatialInertia::zero(); nb],
-                body_matrices: vec![Matrix6::zeros(); nb],
-                axes: Matrix6xX::zeros(nt),
-                axes_dot: Matrix6xX::zeros(nt),
+                body_matrices: vec![BodyCoriolis::zero(); nb],
+                velocities: vec![Motion::zero(); nb],
+                columns: vec![[0.0; 12]; nt],
             },
             dtau_dq: DMatrix::zeros(nd, nd),
             dtau_dv: DMatrix::zeros(nd, nd),

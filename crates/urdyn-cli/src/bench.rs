@@ -15,7 +15,7 @@ use urdyn::{Data, JacobianConvention, Model, SplitMix64};
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba,\nrnea_derivatives (dtau/dq and dtau/dqd together), aba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv,\ncom, jacobian_com, ccrba (A_g and h_g). Models without mass skip the last three; models whose M\nis singular skip aba_derivatives and minv.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba,\nrnea_derivatives (dtau/dq and dtau/dqd together), aba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv,\ncom, jacobian_com, ccrba (A_g and h_g). Models without mass skip the last three; models whose M\nis singular skip aba_derivatives and minv.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -32,6 +32,42 @@ pub struct BenchArgs {
     /// Seed of the random states.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Time only these keys (comma-separated, from the list below); all by default.
+    #[arg(long, value_delimiter = ',')]
+    pub keys: Vec<String>,
+    /// Instead of timing, make exactly this many calls of each selected key (cycling through
+    /// the states) and report no times: for instruction counts under
+    /// `valgrind --tool=callgrind`, where the difference between `--calls N` and `--calls 0`
+    /// divided by N is the count per call (at most 10000000).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(0..=10_000_000))]
+    pub calls: Option<u64>,
+}
+
+/// Every key `urdyn bench` knows, in output order.
+pub const KEYS: [&str; 14] = [
+    "fk",
+    "jacobian",
+    "rnea",
+    "crba",
+    "gravity",
+    "nle",
+    "coriolis",
+    "aba",
+    "rnea_derivatives",
+    "aba_derivatives",
+    "minv",
+    "com",
+    "jacobian_com",
+    "ccrba",
+];
+
+/// How each selected key is measured.
+#[derive(Clone, Copy)]
+enum Mode {
+    /// Median and minimum over `batches` batches of about `ms` milliseconds.
+    Timed { batches: usize, ms: f64 },
+    /// Exactly `calls` calls, untimed.
+    Count { calls: usize },
 }
 
 struct States {
@@ -58,15 +94,19 @@ fn states(model: &Model, seed: u64) -> States {
 /// Median and minimum ns per call of `f(data, state index)`. After every call `data` goes
 /// through `black_box`, so the results written there count as used (the C++ harness does the
 /// same with a memory clobber).
-fn time(
-    batches: usize,
-    batch_ms: f64,
-    data: &mut Data,
-    mut f: impl FnMut(&mut Data, usize),
-) -> (f64, f64) {
+fn time(mode: Mode, data: &mut Data, mut f: impl FnMut(&mut Data, usize)) -> (f64, f64) {
     let mut f = |k: usize| {
         f(data, k);
         black_box(&*data);
+    };
+    let (batches, batch_ms) = match mode {
+        Mode::Timed { batches, ms } => (batches, ms),
+        Mode::Count { calls } => {
+            for k in 0..calls {
+                f(k % 64);
+            }
+            return (0.0, 0.0);
+        }
     };
     // Warm-up and calibration.
     let start = Instant::now();
@@ -91,6 +131,12 @@ fn time(
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
+    if let Some(k) = args.keys.iter().find(|k| !KEYS.contains(&k.as_str())) {
+        return Err(CliError::new(format!(
+            "--keys: unknown key '{k}' (known: {})",
+            KEYS.join(", ")
+        )));
+    }
     let model = args.model.load()?.model;
     let st = states(&model, args.seed);
     let mut data = crate::load::dense_data(&model)?;
@@ -124,106 +170,97 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             args.batch_ms
         )));
     }
-    let (b, ms) = (args.batches as usize, args.batch_ms);
+    let mode = match args.calls {
+        Some(calls) => Mode::Count {
+            calls: calls as usize,
+        },
+        None => Mode::Timed {
+            batches: args.batches as usize,
+            ms: args.batch_ms,
+        },
+    };
+    let wanted = |key: &str| args.keys.is_empty() || args.keys.iter().any(|k| k == key);
     let mut results: Vec<(&str, (f64, f64))> = Vec::new();
-    results.push((
-        "fk",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::body_placements(m, d, &st.q[k])).unwrap()
-        }),
-    ));
-    results.push((
-        "jacobian",
-        time(b, ms, d, |d, k| {
-            black_box(
-                urdyn::frame_jacobian(m, d, &st.q[k], frame, JacobianConvention::WorldAligned)
-                    .map(|_| ()),
-            )
-            .unwrap()
-        }),
-    ));
-    results.push((
-        "rnea",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
-        }),
-    ));
-    results.push((
-        "crba",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap()
-        }),
-    ));
-    results.push((
-        "gravity",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::gravity_torques(m, d, &st.q[k]).map(|_| ())).unwrap()
-        }),
-    ));
-    results.push((
-        "nle",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::nonlinear_effects(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
-        }),
-    ));
-    results.push((
-        "coriolis",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
-        }),
-    ));
-    if model.nv() > 0 {
-        results.push((
-            "aba",
-            time(b, ms, d, |d, k| {
-                black_box(urdyn::forward_dynamics(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
-                    .unwrap()
-            }),
-        ));
+    // Times the closure under `key` when that key is selected (a macro, so each timed loop
+    // stays monomorphic: no indirect call inside it).
+    macro_rules! bench {
+        ($key:literal, $f:expr) => {
+            if wanted($key) {
+                results.push(($key, time(mode, d, $f)));
+            }
+        };
     }
-    results.push((
-        "rnea_derivatives",
-        time(b, ms, d, |d, k| {
-            black_box(urdyn::rnea_derivatives(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ()))
+    bench!("fk", |d, k| {
+        black_box(urdyn::body_placements(m, d, &st.q[k])).unwrap()
+    });
+    bench!("jacobian", |d, k| {
+        black_box(
+            urdyn::frame_jacobian(m, d, &st.q[k], frame, JacobianConvention::WorldAligned)
+                .map(|_| ()),
+        )
+        .unwrap()
+    });
+    bench!("rnea", |d, k| {
+        black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
+    });
+    bench!("crba", |d, k| {
+        black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap()
+    });
+    bench!("gravity", |d, k| {
+        black_box(urdyn::gravity_torques(m, d, &st.q[k]).map(|_| ())).unwrap()
+    });
+    bench!("nle", |d, k| {
+        black_box(urdyn::nonlinear_effects(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
+    });
+    bench!("coriolis", |d, k| {
+        black_box(urdyn::coriolis_matrix(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
+    });
+    if model.nv() > 0 {
+        bench!("aba", |d, k| {
+            black_box(urdyn::forward_dynamics(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
                 .unwrap()
-        }),
-    ));
+        });
+    }
+    bench!("rnea_derivatives", |d, k| {
+        black_box(urdyn::rnea_derivatives(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
+    });
     if model.nv() > 0 && urdyn::mass_matrix_inverse(m, d, &st.q[0]).is_ok() {
-        results.push((
-            "aba_derivatives",
-            time(b, ms, d, |d, k| {
-                black_box(urdyn::aba_derivatives(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
-                    .unwrap()
-            }),
-        ));
-        results.push((
-            "minv",
-            time(b, ms, d, |d, k| {
-                black_box(urdyn::mass_matrix_inverse(m, d, &st.q[k]).map(|_| ())).unwrap()
-            }),
-        ));
+        bench!("aba_derivatives", |d, k| {
+            black_box(urdyn::aba_derivatives(m, d, &st.q[k], &st.v[k], &tau[k]).map(|_| ()))
+                .unwrap()
+        });
+        bench!("minv", |d, k| {
+            black_box(urdyn::mass_matrix_inverse(m, d, &st.q[k]).map(|_| ())).unwrap()
+        });
     }
     if urdyn::center_of_mass(m, d, &st.q[0]).is_ok() {
-        results.push((
-            "com",
-            time(b, ms, d, |d, k| {
-                black_box(urdyn::center_of_mass(m, d, &st.q[k]).map(|_| ())).unwrap()
-            }),
-        ));
-        results.push((
-            "jacobian_com",
-            time(b, ms, d, |d, k| {
-                black_box(urdyn::jacobian_center_of_mass(m, d, &st.q[k]).map(|_| ())).unwrap()
-            }),
-        ));
-        results.push((
-            "ccrba",
-            time(b, ms, d, |d, k| {
-                black_box(urdyn::ccrba(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
-            }),
-        ));
+        bench!("com", |d, k| {
+            black_box(urdyn::center_of_mass(m, d, &st.q[k]).map(|_| ())).unwrap()
+        });
+        bench!("jacobian_com", |d, k| {
+            black_box(urdyn::jacobian_center_of_mass(m, d, &st.q[k]).map(|_| ())).unwrap()
+        });
+        bench!("ccrba", |d, k| {
+            black_box(urdyn::ccrba(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
+        });
     }
-    if args.json {
+    if let Mode::Count { calls } = mode {
+        let keys: Vec<&str> = results.iter().map(|(k, _)| *k).collect();
+        if args.json {
+            outln!(
+                "{}",
+                serde_json::to_string_pretty(&json!({"robot": model.name(), "nq": model.nq(),
+                    "nv": model.nv(), "calls": calls, "keys": keys}))?
+            );
+        } else {
+            outln!(
+                "urdyn bench '{}': {} untimed calls each of {}",
+                model.name(),
+                calls,
+                keys.join(", ")
+            );
+        }
+    } else if args.json {
         let mut r = serde_json::Map::new();
         for (k, (med, min)) in &results {
             r.insert(k.to_string(), json!({"median_ns": med, "min_ns": min}));
@@ -240,8 +277,8 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             model.name(),
             model.nq(),
             model.nv(),
-            b,
-            ms
+            args.batches,
+            args.batch_ms
         );
         outln!("  {:<16} {:>12} {:>12}", "algorithm", "median ns", "min ns");
         for (k, (med, min)) in &results {

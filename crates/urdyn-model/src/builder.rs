@@ -606,6 +606,24 @@ impl ModelBuilder {
         for body in (1..nb).rev() {
             nv_subtree[b.parents[body]] += nv_subtree[body];
         }
+        let mut parent_columns = vec![crate::model::NO_COLUMN; nv_tree];
+        for body in 1..nb {
+            let j = &b.joints[body];
+            let mut above = b.parents[body];
+            while above != 0 && b.joints[above].nv() == 0 {
+                above = b.parents[above];
+            }
+            let mut prev = if above == 0 {
+                crate::model::NO_COLUMN
+            } else {
+                let a = &b.joints[above];
+                a.idx_v_tree() + a.nv() - 1
+            };
+            for c in j.idx_v_tree()..j.idx_v_tree() + j.nv() {
+                parent_columns[c] = prev;
+                prev = c;
+            }
+        }
         Model {
             id: next_model_id(),
             name: self.name.clone(),
@@ -624,6 +642,7 @@ impl ModelBuilder {
             root_link: self.links[topology.root].name.clone(),
             quaternions,
             nv_subtree,
+            parent_columns,
             mimic: MimicMap::new(q_source, v_source, nq, nv),
         }
     }

@@ -28,4 +28,4 @@ pub use joint::{
     PlacementRotation,
 };
 pub use mimic::MimicMap;
-pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, check_vector};
+pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, NO_COLUMN, check_vector};

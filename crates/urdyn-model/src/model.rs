@@ -100,8 +100,12 @@ pub struct Model {
     /// (index in q of a unit quaternion, body of its joint).
     pub(crate) quaternions: Vec<(usize, usize)>,
     pub(crate) nv_subtree: Vec<usize>,
+    pub(crate) parent_columns: Vec<usize>,
     pub(crate) mimic: MimicMap,
 }
+
+/// In [`Model::parent_columns`]: no column before this one on its support path.
+pub const NO_COLUMN: usize = usize::MAX;
 
 /// A process-unique identity for every built model (clones share it: same structure).
 pub(crate) fn next_model_id() -> u64 {
@@ -193,6 +197,15 @@ impl Model {
     #[inline(always)]
     pub fn nv_subtree(&self) -> &[usize] {
         &self.nv_subtree
+    }
+    /// For each tree velocity column `c`, the column before it on its support path (towards
+    /// the root): the previous coordinate of the same joint, else the last coordinate of the
+    /// nearest ancestor joint that has one; [`NO_COLUMN`] for the first coordinate of a joint
+    /// with no moving ancestor. Following it from `c` visits every column `j` with
+    /// `M_jc ≠ 0` structurally (Pinocchio's `parents_fromRow`), in decreasing order.
+    #[inline(always)]
+    pub fn parent_columns(&self) -> &[usize] {
+        &self.parent_columns
     }
     /// The map from the model's coordinates to the tree's (see [`MimicMap`]).
     #[inline(always)]

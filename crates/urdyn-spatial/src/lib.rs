@@ -10,11 +10,13 @@
 //! * [`SpatialInertia`] is stored as mass `m`, first moment `h = m c` and rotational inertia `Ī`
 //!   about the **frame origin** (not the centre of mass); composite inertias are plain sums.
 
+mod body_coriolis;
 mod force;
 mod inertia;
 mod motion;
 mod transform;
 
+pub use body_coriolis::BodyCoriolis;
 pub use force::Force;
 pub use inertia::SpatialInertia;
 pub use motion::Motion;

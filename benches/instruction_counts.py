@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Instructions per call of urdyn and of Pinocchio (C++), counted by valgrind's callgrind.
+
+Timings on a shared machine move by ±20 %; instruction counts of the same binary on the same
+input do not, so a change can be judged without noise. Each side runs its bench harness twice
+under `valgrind --tool=callgrind` — once with `--calls N` and once with `--calls 0` for a key
+(`urdyn bench --keys K --calls N`, `pinocchio_bench … K N`) — and the difference over N is the
+count per call (model loading, state generation and the harness cancel out). The binaries are
+the ones `benches/compare_pinocchio.py` times (urdyn's `dist` profile, Pinocchio -O3).
+
+Instruction counts are not time (a vectorised or cache-friendly loop can do more instructions
+in less time); benches/README.md reports both.
+
+Usage: python3 benches/instruction_counts.py [--robots ur5,panda,solo12,talos_full_v2|sizes]
+       [--keys core|derivatives|KEY,...] [--floating-base] [--calls 200] [--markdown]
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "pinocchio"))
+from pinenv import DEFAULT_VENV, ROOT, ensure_venv  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_pinocchio as cp  # noqa: E402
+
+
+def collected(cmd):
+    """Total instructions of one run of `cmd` under callgrind."""
+    out = subprocess.run(
+        ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null"] + cmd,
+        capture_output=True, text=True, check=True,
+    )
+    m = re.search(r"Collected : (\d+)", out.stderr)
+    if not m:
+        sys.exit(f"no instruction count from callgrind for {' '.join(cmd)}:\n{out.stderr}")
+    return int(m.group(1))
+
+
+_baseline = {}
+
+
+def per_call(make_cmd, calls, base_key):
+    """(count with `calls` calls − count with none) / calls; the run without calls does not
+    depend on the key, so it is made once per (side, robot)."""
+    if base_key not in _baseline:
+        _baseline[base_key] = collected(make_cmd(0))
+    return (collected(make_cmd(calls)) - _baseline[base_key]) / calls
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--robots", default=",".join(cp.ROBOTS))
+    ap.add_argument("--keys", default="core")
+    ap.add_argument("--floating-base", action="store_true")
+    ap.add_argument("--calls", type=int, default=200)
+    ap.add_argument("--venv", default=DEFAULT_VENV)
+    ap.add_argument("--markdown", action="store_true")
+    args = ap.parse_args()
+    keys = {"core": cp.CORE_KEYS, "derivatives": cp.DERIVATIVE_KEYS}.get(args.keys) or args.keys.split(",")
+    ensure_venv(args.venv)
+    pin_bench = cp.build_pinocchio_bench()
+    subprocess.check_call(["cargo", "build", "--profile", "dist", "-q", "-p", "urdyn-cli"], cwd=ROOT)
+    urdyn = os.path.join(ROOT, "target", "dist", "urdyn")
+    base = "floating" if args.floating_base else "fixed"
+    rows = []
+    for name in (cp.SIZES if args.robots == "sizes" else args.robots).split(","):
+        path = cp.robot_path(name)
+        u, p = {}, {}
+        for k in keys:
+            u[k] = per_call(lambda n: [urdyn, "bench", path, "--mimic", "independent", "--keys", k, "--calls", str(n)]
+                            + (["--floating-base"] if args.floating_base else []), args.calls, ("urdyn", path))
+            p[k] = per_call(lambda n: [pin_bench, path, "1", "1", base, k, str(n)], args.calls, ("pin", path))
+        rows.append((name, u, p))
+    if args.markdown:
+        print("| robot | " + " | ".join(keys) + " |")
+        print("|---|" + "---|" * len(keys))
+        for name, u, p in rows:
+            print(f"| {name} | " + " | ".join(f"{u[k] / p[k]:.2f} ({u[k]:.0f}/{p[k]:.0f})" for k in keys) + " |")
+        print("\nratio = urdyn / Pinocchio instructions per call (urdyn / Pinocchio in brackets)")
+    else:
+        print(f"{'robot':<16}{'algorithm':<18}{'urdyn instr':>13}{'pin instr':>13}{'ratio':>8}")
+        for name, u, p in rows:
+            for k in keys:
+                print(f"{name:<16}{k:<18}{u[k]:>13.0f}{p[k]:>13.0f}{u[k] / p[k]:>8.2f}")
+
+
+if __name__ == "__main__":
+    main()
