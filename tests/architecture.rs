@@ -116,6 +116,46 @@ fn joint_jacobians_keep_their_meaning_after_other_algorithms() {
     );
 }
 
+/// `frame_jacobian` clears only the columns its previous call wrote: Jacobians of frames on
+/// different branches, one after another on one `Data` (and after the joint-Jacobian path,
+/// which writes every column), equal each one computed on a fresh `Data`.
+#[test]
+fn frame_jacobians_in_turn_equal_fresh_ones() {
+    let mut rng = Rng(11);
+    for case in 0..12 {
+        let model = random_tree(&mut rng, 9, case % 3 == 0, case % 4 == 1)
+            .build(&options(case % 2 == 0))
+            .unwrap();
+        let q = model.random_configuration(|| rng.next_f64());
+        let mut data = Data::new(&model);
+        let nf = model.frames().len();
+        for step in 0..3 * nf {
+            let frame = (step * 7 + case) % nf;
+            let conv = [
+                JacobianConvention::World,
+                JacobianConvention::Local,
+                JacobianConvention::WorldAligned,
+            ][step % 3];
+            if step % 5 == 4 {
+                urdyn::compute_joint_jacobians(&model, &mut data, &q).unwrap();
+                urdyn::frame_jacobian_from_joint_jacobians(
+                    &model,
+                    &mut data,
+                    (frame + 1) % nf,
+                    conv,
+                )
+                .unwrap();
+            }
+            let got = urdyn::frame_jacobian(&model, &mut data, &q, frame, conv)
+                .unwrap()
+                .clone();
+            let mut fresh = Data::new(&model);
+            let want = urdyn::frame_jacobian(&model, &mut fresh, &q, frame, conv).unwrap();
+            assert_eq!(&got, want, "case {case}, step {step}, frame {frame}");
+        }
+    }
+}
+
 /// `set_joint_placement`, `set_body_inertia` and `set_gravity` against models built with the
 /// new values: bit-for-bit the same quantities, whichever placement fast path applies before
 /// and after the change.

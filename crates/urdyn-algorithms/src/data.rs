@@ -37,6 +37,10 @@ pub struct Data {
     pub(crate) kinetic_energy: f64,
     pub(crate) potential_energy: f64,
     pub(crate) body_scratch: Vec<usize>,
+    /// The bodies whose columns of `jacobian` the last `frame_jacobian` wrote (all other
+    /// columns are zero) when `jacobian_support_known`; otherwise any column may be non-zero.
+    pub(crate) jacobian_support: Vec<usize>,
+    pub(crate) jacobian_support_known: bool,
     pub(crate) aba: AbaWorkspace,
     pub(crate) crba: CrbaWorkspace,
     pub(crate) coriolis_ws: CoriolisWorkspace,
@@ -246,6 +250,8 @@ impl Data {
             kinetic_energy: 0.0,
             potential_energy: 0.0,
             body_scratch: Vec::with_capacity(nb),
+            jacobian_support: Vec::with_capacity(nb),
+            jacobian_support_known: false,
             aba: AbaWorkspace {
                 articulated_inertia: vec![Matrix6::zeros(); nb],
                 bias_force: vec![Force::zero(); nb],

@@ -82,6 +82,7 @@ fn finish_jacobian(model: &Model, data: &mut Data) {
             data.tree_out.jacobian.as_slice(),
             data.jacobian.as_mut_slice(),
         );
+        data.jacobian_support_known = false;
     }
 }
 
@@ -146,6 +147,7 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
         ));
     }
     let oxf = data.world_x_frame[frame];
+    data.jacobian_support_known = false; // every column is cleared and rewritten here
     let Data {
         jacobian,
         tree_out,
@@ -220,42 +222,94 @@ fn support_jacobian(
     convention: JacobianConvention,
 ) {
     let fr = &model.frames()[frame];
-    // Place only the bodies that support the frame, root first.
+    // The bodies that support the frame, from the frame's body up.
     data.body_scratch.clear();
     let mut b = fr.body;
     while b != 0 {
         data.body_scratch.push(b);
         b = model.parents()[b];
     }
-    // A support path is a chain: each body's parent is the one placed just before it, so the
-    // running placement stays in registers instead of a store and reload per body.
-    let mut world = Transform::identity();
-    for &body in data.body_scratch.iter().rev() {
-        let qi = model.joints()[body].q_of(q);
-        let w = world_placement(model, body, qi, &world);
-        data.world_x_body[body] = w;
-        world = w;
-    }
-    data.world_x_body[0] = Transform::identity();
-    let oxf = world * fr.placement;
-    data.world_x_frame[frame] = oxf;
-    // Read the placements in place (a copy of each 96-byte transform costs more than the
-    // column arithmetic) while writing the Jacobian.
     let Data {
         world_x_body,
+        world_x_frame,
         jacobian,
         tree_out,
         body_scratch,
+        jacobian_support,
+        jacobian_support_known,
         ..
     } = data;
-    let out = tree_jacobian(model, jacobian, &mut tree_out.jacobian);
+    let out = if model.mimic().is_identity() {
+        // `data.jacobian` itself: only the columns of the last call's support path can be
+        // non-zero, and the columns of this path are all overwritten below, so only the old
+        // path's bodies that are not on this one are cleared (a whole 6 × nv fill was an
+        // eighth of a talos Jacobian). Both paths list bodies in decreasing order.
+        if *jacobian_support_known {
+            let (mut i, mut j) = (0, 0);
+            while i < jacobian_support.len() {
+                let old = jacobian_support[i];
+                match body_scratch.get(j) {
+                    Some(&new) if new == old => {
+                        i += 1;
+                        j += 1;
+                    }
+                    Some(&new) if new > old => j += 1,
+                    _ => {
+                        let joint = &model.joints()[old];
+                        let c0 = joint.idx_v_tree();
+                        jacobian.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())].fill(0.0);
+                        i += 1;
+                    }
+                }
+            }
+        } else {
+            jacobian.as_mut_slice().fill(0.0);
+        }
+        jacobian_support.clone_from(body_scratch);
+        *jacobian_support_known = true;
+        jacobian
+    } else {
+        tree_jacobian(model, jacobian, &mut tree_out.jacobian)
+    };
+    // A support path is a chain: each body's parent is the one placed just before it, so the
+    // running placement stays in registers instead of a store and reload per body.
+    world_x_body[0] = Transform::identity();
+    let mut world = Transform::identity();
+    for &body in body_scratch.iter().rev() {
+        let w = world_placement(model, body, model.joints()[body].q_of(q), &world);
+        world_x_body[body] = w;
+        world = w;
+    }
+    let oxf = world * fr.placement;
+    world_x_frame[frame] = oxf;
+    // Then the columns, reading the placements in place (a copy of each 96-byte transform
+    // costs more than the column arithmetic; computing the columns inside the placement loop
+    // measured slower too).
+    let cols = out.as_mut_slice();
     for &b in body_scratch.iter() {
         let joint = &model.joints()[b];
         for k in 0..joint.nv() {
             let col = joint.kind().column_in(k, &world_x_body[b]);
-            set_column(out, joint.idx_v_tree() + k, &convention.express(&col, &oxf));
+            write_column(
+                cols,
+                joint.idx_v_tree() + k,
+                &convention.express(&col, &oxf),
+            );
         }
     }
+}
+
+/// Writes `m` as `[v; ω]` to column `col` of a 6-row column-major Jacobian, overwriting it
+/// (`+ 0.0` turns a `−0` into `+0`, as adding to a zeroed column would).
+#[inline(always)]
+fn write_column(cols: &mut [f64], col: usize, m: &Motion) {
+    let c = &mut cols[6 * col..6 * col + 6];
+    c[0] = m.linear.x + 0.0;
+    c[1] = m.linear.y + 0.0;
+    c[2] = m.linear.z + 0.0;
+    c[3] = m.angular.x + 0.0;
+    c[4] = m.angular.y + 0.0;
+    c[5] = m.angular.z + 0.0;
 }
 
 /// The planar task Jacobian `[ȧ, ḃ, φ̇] = J q̇` of frame `frame` for a planar model moving in

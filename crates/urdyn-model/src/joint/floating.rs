@@ -21,6 +21,26 @@ fn rotation_of(q: &[f64]) -> UnitQuaternion<f64> {
     UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
 }
 
+/// The rotation matrix of the quaternion `q[3..7]` (x, y, z, w) normalised, as
+/// `R = 1 + s(w[u] + [u]²)` with `u = (x, y, z)`, `s = 2/|q|²` (the normalisation costs one
+/// division, no square root).
+#[inline(always)]
+fn rotation_matrix_of(q: &[f64]) -> Matrix3<f64> {
+    let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
+    let s = 2.0 / (x * x + y * y + z * z + w * w);
+    let (xs, ys, zs) = (x * s, y * s, z * s);
+    let (wx, wy, wz) = (w * xs, w * ys, w * zs);
+    let (xx, xy, xz) = (x * xs, x * ys, x * zs);
+    let (yy, yz, zz) = (y * ys, y * zs, z * zs);
+    #[rustfmt::skip]
+    let r = Matrix3::new(
+        1.0 - (yy + zz), xy - wz,         xz + wy,
+        xy + wz,         1.0 - (xx + zz), yz - wx,
+        xz - wy,         yz + wx,         1.0 - (xx + yy),
+    );
+    r
+}
+
 /// `V(φ) = I + (1 − cos θ)/θ² [φ] + (θ − sin θ)/θ³ [φ]²`, the left Jacobian of SO(3).
 fn left_so3(phi: &Vector3<f64>) -> Matrix3<f64> {
     let t = phi.norm();
@@ -90,10 +110,7 @@ impl JointModel for Floating {
     // Out of line: the placements compose it (see `Joint::place_in_world`).
     #[inline(never)]
     fn transform(&self, q: &[f64]) -> Transform {
-        Transform::new(
-            rotation_of(q).to_rotation_matrix().into_inner(),
-            Vector3::new(q[0], q[1], q[2]),
-        )
+        Transform::new(rotation_matrix_of(q), Vector3::new(q[0], q[1], q[2]))
     }
     #[inline]
     fn motion(&self, v: &[f64]) -> Motion {
@@ -231,4 +248,25 @@ fn quaternion_rate(q: &[f64]) -> nalgebra::Matrix4x3<f64> {
         -y, x, w, //
         -x, -y, -z,
     ) * 0.5
+}
+
+#[cfg(test)]
+mod quaternion_tests {
+    use super::*;
+
+    /// The direct formula against nalgebra's normalise-then-convert, on quaternions of norm
+    /// near and away from one (the configuration check allows |q| within 1e-3 of 1).
+    #[test]
+    fn rotation_matrix_matches_nalgebra() {
+        let mut r = crate::SplitMix64(7);
+        for _ in 0..200 {
+            let scale = r.uniform(0.5, 2.0);
+            let q: Vec<f64> = (0..7).map(|_| r.uniform(-1.0, 1.0) * scale).collect();
+            let expected = rotation_of(&q).to_rotation_matrix().into_inner();
+            assert!(
+                (rotation_matrix_of(&q) - expected).abs().max() < 1e-14,
+                "{q:?}"
+            );
+        }
+    }
 }
