@@ -100,6 +100,46 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         let p = model.parents()[i];
         let js = ws.j.as_slice();
         let ia = &ws.ia[i];
+        if n == 1 {
+            // The 1-DoF step (almost every joint): scalars instead of the n × n algebra.
+            let s6 = &js[6 * c0..6 * c0 + 6];
+            let s = nalgebra::Vector6::from_column_slice(s6);
+            let u = ia * s;
+            let d = dot6(s6, u.as_slice());
+            if !regular(d, pivot_scale(ia, &s)) {
+                return Err(DynamicsError::Singular {
+                    joint: joint.name().to_string(),
+                    pivot: d,
+                });
+            }
+            let dinv = 1.0 / d;
+            m[c0 * nv + c0] = dinv;
+            let sd = s * dinv;
+            for c in c0 + 1..end {
+                m[c * nv + c0] = -dot6(sd.as_slice(), &f0[6 * c..6 * c + 6]);
+            }
+            if p != 0 || end == c0 + 1 {
+                let leaf = end == c0 + 1;
+                for c in c0..end {
+                    let fc = &mut f0[6 * c..6 * c + 6];
+                    let x = m[c * nv + c0];
+                    for r in 0..6 {
+                        fc[r] = if leaf { 0.0 } else { fc[r] } + u[r] * x;
+                    }
+                }
+            }
+            let ud = u * dinv;
+            let mut udinv = Matrix6::zeros();
+            udinv.set_column(0, &ud);
+            ws.udinv[i] = udinv;
+            if p != 0 {
+                // Iᴬ_λ += Iᴬᵢ − u uᵀ / d.
+                let (head, tail) = ws.ia.split_at_mut(i);
+                let (child, parent) = (&tail[0], &mut head[p]);
+                *parent += child - ud * u.transpose();
+            }
+            continue;
+        }
         // U = Iᴬ S and D = Sᵀ U, column by column (n ≤ 6).
         let mut u = [[0.0; 6]; 6];
         let mut d = Matrix6::zeros();
@@ -195,6 +235,30 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             None
         };
         let udinv = &ws.udinv[i];
+        if n == 1 {
+            let ud: [f64; 6] = udinv.column(0).into_owned().into();
+            let s = &js[6 * c0..6 * c0 + 6];
+            for c in c0..nv {
+                let out = &mut fi[6 * c..6 * c + 6];
+                match fp {
+                    Some(fp) => {
+                        let fc = &fp[6 * c..6 * c + 6];
+                        let x = m[c * nv + c0] - dot6(&ud, fc);
+                        m[c * nv + c0] = x;
+                        for r in 0..6 {
+                            out[r] = fc[r] + s[r] * x;
+                        }
+                    }
+                    None => {
+                        let x = m[c * nv + c0];
+                        for r in 0..6 {
+                            out[r] = s[r] * x;
+                        }
+                    }
+                }
+            }
+            continue;
+        }
         for c in c0..nv {
             if let Some(fp) = fp {
                 let fc = &fp[6 * c..6 * c + 6];
