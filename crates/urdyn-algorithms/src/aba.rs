@@ -163,22 +163,32 @@ pub fn aba<'d>(
     for i in (1..nb).rev() {
         let joint = &joints[i];
         let p = model.parents()[i];
-        let ws = &mut data.aba;
-        let ia = ws.articulated_inertia[i];
-        let pa = ws.bias_force[i];
-        let c = ws.bias_acceleration[i];
+        // By reference: a copy of the 288-byte Iᴬ per body showed up as memmove in perf.
+        let crate::data::AbaWorkspace {
+            articulated_inertia,
+            bias_force,
+            bias_acceleration,
+            steps,
+        } = &mut data.aba;
         let up = joint
             .kind()
-            .aba_backward(&ia, &pa, &c, joint.v_of(tau), &mut ws.steps[i], p != 0)
+            .aba_backward(
+                &articulated_inertia[i],
+                &bias_force[i],
+                &bias_acceleration[i],
+                joint.v_of(tau),
+                &mut steps[i],
+                p != 0,
+            )
             .map_err(|pivot| DynamicsError::Singular {
                 joint: joint.name().to_string(),
                 pivot,
             })?;
         if let Some((iam, pam)) = up {
             // Iᴬ_λ += ᵖX*ᵢ Iᵃ ⁱX_p, pᴬ_λ += ᵖX*ᵢ pᵃ.
-            let x = data.parent_x_body[i];
-            ws.articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
-            ws.bias_force[p] += x.act_force(&Force::from_vector(&pam));
+            let x = &data.parent_x_body[i];
+            articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
+            bias_force[p] += x.act_force(&Force::from_vector(&pam));
         }
     }
     data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());

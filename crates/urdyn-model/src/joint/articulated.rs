@@ -41,6 +41,9 @@ pub struct ArticulatedStep {
     pub d_inv: Matrix6<f64>,
     /// `u = τ − Sᵀ pᴬ` (first `nv` entries).
     pub u_vec: Vector6<f64>,
+    /// `D⁻¹u`, for the kinds whose forward step needs only that (the free joint: `S = 1`, so
+    /// `U = D = Iᴬ` and `q̈ = D⁻¹u − a′`; it leaves `u` and `d_inv` unset).
+    pub d_inv_u: Vector6<f64>,
 }
 
 impl ArticulatedStep {
@@ -57,6 +60,7 @@ impl ArticulatedStep {
             0.0, 0.0,
         ),
         u_vec: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        d_inv_u: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     };
 }
 
@@ -226,6 +230,53 @@ pub fn cholesky_tested(
         }
     }
     Ok(l)
+}
+
+/// `x = A⁻¹ b` for a symmetric 6×6 `A` by an `L D Lᵀ` factorization (no square roots, no
+/// inverse), testing each pivot `dₖ` against `scale[k]` with the rule of [`PIVOT_TOLERANCE`]
+/// (the pivots are those of the Cholesky factorization, `dₖ = lₖₖ²`). `Err((k, dₖ))` at the
+/// first singular pivot.
+pub fn ldlt_solve_tested(
+    a: &Matrix6<f64>,
+    b: &Vector6<f64>,
+    scale: &[f64; 6],
+) -> Result<Vector6<f64>, (usize, f64)> {
+    let mut l = Matrix6::<f64>::zeros(); // unit lower triangle (strictly lower part stored)
+    let mut d = [0.0; 6];
+    let mut d_inv = [0.0; 6];
+    for k in 0..6 {
+        let mut pivot = a[(k, k)];
+        for j in 0..k {
+            pivot -= l[(k, j)] * l[(k, j)] * d[j];
+        }
+        if !regular(pivot, scale[k]) {
+            return Err((k, pivot));
+        }
+        d[k] = pivot;
+        d_inv[k] = 1.0 / pivot;
+        for i in k + 1..6 {
+            let mut v = a[(i, k)];
+            for j in 0..k {
+                v -= l[(i, j)] * l[(k, j)] * d[j];
+            }
+            l[(i, k)] = v * d_inv[k];
+        }
+    }
+    let mut x = *b;
+    for i in 0..6 {
+        for j in 0..i {
+            x[i] -= l[(i, j)] * x[j];
+        }
+    }
+    for i in 0..6 {
+        x[i] *= d_inv[i];
+    }
+    for i in (0..6).rev() {
+        for j in i + 1..6 {
+            x[i] -= l[(j, i)] * x[j];
+        }
+    }
+    Ok(x)
 }
 
 /// `(L Lᵀ)⁻¹ = L⁻ᵀ L⁻¹` from the Cholesky factor `L` (lower triangle of the leading `n × n`

@@ -8,7 +8,7 @@ use super::axis::principal_column;
 use super::lie::{coeff4, coeff5, cosc, sinc3};
 use super::{
     ArticulatedStep, JointLimits, JointModel, MotionGeometry, RateMatrix, ToParent,
-    backward_factor, forward_general,
+    ldlt_solve_tested,
 };
 use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6};
 use urdyn_spatial::{Force, Motion, Transform, skew};
@@ -219,22 +219,33 @@ impl JointModel for Floating {
         &self,
         ia: &Matrix6<f64>,
         pa: &Force,
-        c: &Motion,
+        _c: &Motion,
         tau: &[f64],
         step: &mut ArticulatedStep,
         to_parent: bool,
     ) -> Result<ToParent, f64> {
-        // S = 1₆ (child frame): U = D = Iᴬ and u = τ − pᴬ, no products.
-        let uvec = Vector6::from_column_slice(&tau[..6]) - pa.to_vector();
+        // S = 1₆ (child frame): U = D = Iᴬ and u = τ − pᴬ. The forward step needs only
+        // D⁻¹u (q̈ = D⁻¹(u − Uᵀa′) = D⁻¹u − a′), solved here without forming D⁻¹, and the
+        // parent receives Iᵃ = Iᴬ − Iᴬ D⁻¹ Iᴬ = 0 and pᵃ = pᴬ + Iᵃc + U D⁻¹ u = τ exactly.
+        let tau = Vector6::from_column_slice(&tau[..6]);
+        let uvec = tau - pa.to_vector();
         let mut scale = [0.0; 6];
         for k in 0..6 {
             scale[k] = ia[(k, k)];
         }
-        backward_factor(*ia, ia, uvec, &scale, 6, ia, pa, c, step, to_parent)
+        step.d_inv_u = ldlt_solve_tested(ia, &uvec, &scale).map_err(|(_, pivot)| pivot)?;
+        step.u_vec = uvec;
+        Ok(to_parent.then(|| (Matrix6::zeros(), tau)))
     }
     #[inline(always)]
     fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
-        forward_general(self, step, a, qdd)
+        // q̈ = D⁻¹u − a′ and a = a′ + S q̈ = D⁻¹u.
+        let y = step.d_inv_u;
+        let av = a.to_vector();
+        for k in 0..6 {
+            qdd[k] = y[k] - av[k];
+        }
+        Motion::from_vector(&y)
     }
 }
 

@@ -28,7 +28,8 @@ pub mod revolute;
 
 pub use articulated::{
     ArticulatedStep, PIVOT_TOLERANCE, ToParent, backward_factor, backward_general, backward_one,
-    cholesky_tested, forward_general, forward_one, pivot_scale, regular, spd_inverse_from_factor,
+    cholesky_tested, forward_general, forward_one, ldlt_solve_tested, pivot_scale, regular,
+    spd_inverse_from_factor,
 };
 pub use axis::Axis;
 pub use floating::Floating;
