@@ -665,6 +665,44 @@ fn simulate_draw_bench() {
         ]
     );
     assert!(v["results"]["rnea"]["median_ns"].as_f64().unwrap() > 0.0);
+    // --keys selects, in the fixed output order; --calls counts instead of timing.
+    let (code, out, err) = urdyn(
+        &[
+            "bench",
+            &robot("planar_3r.urdf"),
+            "--json",
+            "--batches",
+            "2",
+            "--batch-ms",
+            "1",
+            "--keys",
+            "aba,crba",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let keys: Vec<&String> = v["results"].as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["crba", "aba"]);
+    let (code, out, err) = urdyn(
+        &[
+            "bench",
+            &robot("planar_3r.urdf"),
+            "--json",
+            "--keys",
+            "minv",
+            "--calls",
+            "5",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["calls"], 5);
+    assert_eq!(v["keys"], serde_json::json!(["minv"]));
+    let (code, _, err) = urdyn(&["bench", &robot("planar_3r.urdf"), "--keys", "mass"], None);
+    assert_eq!(code, 2);
+    assert!(err.contains("unknown key 'mass'"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
