@@ -42,7 +42,7 @@ pub(crate) fn world_placement(
 ) -> Transform {
     let joint = &model.joints()[i];
     if model.parents()[i] == 0 {
-        joint.place_in_parent(qi)
+        joint.place_in_world_root(qi)
     } else {
         joint.place_in_world(qi, world_x_parent)
     }

@@ -41,6 +41,14 @@ fn rotation_matrix_of(q: &[f64]) -> Matrix3<f64> {
     r
 }
 
+impl Floating {
+    /// `X_J(q)`: translation `q[0..3]`, rotation of the quaternion `q[3..7]`.
+    #[inline(always)]
+    pub(crate) fn motion_transform(q: &[f64]) -> Transform {
+        Transform::new(rotation_matrix_of(q), Vector3::new(q[0], q[1], q[2]))
+    }
+}
+
 /// `V(φ) = I + (1 − cos θ)/θ² [φ] + (θ − sin θ)/θ³ [φ]²`, the left Jacobian of SO(3).
 fn left_so3(phi: &Vector3<f64>) -> Matrix3<f64> {
     let t = phi.norm();
@@ -107,10 +115,12 @@ impl JointModel for Floating {
     fn velocity_labels(&self) -> &'static [&'static str] {
         &["vx", "vy", "vz", "wx", "wy", "wz"]
     }
-    // Out of line: the placements compose it (see `Joint::place_in_world`).
+    // Out of line: the placements compose it (see `Joint::place_in_world`), except
+    // `Joint::place_in_parent`, which inlines `Floating::motion_transform` (a floating joint
+    // is a child of the world in every model the importer builds).
     #[inline(never)]
     fn transform(&self, q: &[f64]) -> Transform {
-        Transform::new(rotation_matrix_of(q), Vector3::new(q[0], q[1], q[2]))
+        Floating::motion_transform(q)
     }
     #[inline]
     fn motion(&self, v: &[f64]) -> Motion {

@@ -676,6 +676,25 @@ impl Joint {
             kind => general_place_in_parent(kind, &self.placement, q),
         }
     }
+    /// [`Joint::place_in_parent`] for a joint whose parent is the world, where the free
+    /// joint of a floating base sits: that kind is inlined here too (the world-frame passes
+    /// use this; inlining it in `place_in_parent` measured 3–7 % slower on RNEA).
+    #[inline(always)]
+    pub fn place_in_world_root(&self, q: &[f64]) -> Transform {
+        match &self.kind {
+            JointKind::Floating(_) => {
+                let x = Floating::motion_transform(q);
+                let p = self.placement.transform();
+                match self.placement.rotation_class() {
+                    PlacementRotation::Identity => {
+                        Transform::new(x.rotation, p.translation + x.translation)
+                    }
+                    _ => *p * x,
+                }
+            }
+            _ => self.place_in_parent(q),
+        }
+    }
     /// `⁰X_i` from the joint's own configuration and the parent's world placement.
     #[inline(always)]
     pub fn place_in_world(&self, q: &[f64], world_x_parent: &Transform) -> Transform {
