@@ -265,17 +265,23 @@ fn support_jacobian(
         } else {
             jacobian.as_mut_slice().fill(0.0);
         }
-        jacobian_support.clone_from(body_scratch);
+        // This path becomes the recorded support (a swap: no copy); it is read from there.
+        std::mem::swap(jacobian_support, body_scratch);
         *jacobian_support_known = true;
         jacobian
     } else {
         tree_jacobian(model, jacobian, &mut tree_out.jacobian)
     };
+    let path: &[usize] = if model.mimic().is_identity() {
+        jacobian_support
+    } else {
+        body_scratch
+    };
     // A support path is a chain: each body's parent is the one placed just before it, so the
     // running placement stays in registers instead of a store and reload per body.
     world_x_body[0] = Transform::identity();
     let mut world = Transform::identity();
-    for &body in body_scratch.iter().rev() {
+    for &body in path.iter().rev() {
         let w = world_placement(model, body, model.joints()[body].q_of(q), &world);
         world_x_body[body] = w;
         world = w;
@@ -286,7 +292,7 @@ fn support_jacobian(
     // costs more than the column arithmetic; computing the columns inside the placement loop
     // measured slower too).
     let cols = out.as_mut_slice();
-    for &b in body_scratch.iter() {
+    for &b in path.iter() {
         let joint = &model.joints()[b];
         for k in 0..joint.nv() {
             let col = joint.kind().column_in(k, &world_x_body[b]);

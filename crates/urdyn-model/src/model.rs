@@ -398,8 +398,10 @@ impl Model {
     pub fn check_configuration(&self, q: &[f64]) -> Result<(), InputError> {
         check_vector("q", q, self.nq)?;
         for &(iq, body) in &self.quaternions {
-            let norm = q[iq..iq + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
-            if (norm - 1.0).abs() > 1e-3 {
+            // |q| within 1e-3 of 1, tested on |q|² (no square root unless it fails).
+            let norm2 = q[iq..iq + 4].iter().map(|x| x * x).sum::<f64>();
+            if !((1.0 - 1e-3) * (1.0 - 1e-3)..=(1.0 + 1e-3) * (1.0 + 1e-3)).contains(&norm2) {
+                let norm = norm2.sqrt();
                 return Err(InputError::Quaternion {
                     joint: self.joints[body].name().to_string(),
                     norm,
