@@ -83,10 +83,16 @@ pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
         let mut oxi = place_body_in_world(model, data, i, q);
         centre_on_base(model, data, i, &mut oxi, &mut origin);
         let joint = &joints[i];
-        let axes = &mut data.crba.axes;
-        for k in 0..joint.nv() {
+        let axes = data.crba.axes.as_mut_slice();
+        let c0 = joint.idx_v_tree();
+        let mut put = |k: usize| {
             let s = joint.kind().column_in(k, &oxi);
-            axes.set_column(joint.idx_v_tree() + k, &s.to_vector());
+            axes[6 * (c0 + k)..6 * (c0 + k) + 6].copy_from_slice(s.to_vector().as_slice());
+        };
+        if joint.nv() == 1 {
+            put(0); // almost every joint: no loop
+        } else {
+            (0..joint.nv()).for_each(&mut put);
         }
         data.crba.composite[i] = model.inertias()[i].transformed(&oxi);
     }

@@ -83,8 +83,14 @@ impl SpatialInertia {
     /// This inertia (given in `B`) expressed in `A`, where `a_x_b` is `B`'s placement in `A`:
     /// `m' = m`, `h' = u + m p` with `u = R h`, and
     /// `Ī' = R Ī Rᵀ − (p wᵀ + w pᵀ) + (2 u·p + m p·p) 1` with `w = u + ½ m p`
-    /// (i.e. `R Ī Rᵀ − [u][p] − [p][u] − m[p]²`). Only the six distinct entries of the
-    /// symmetric results are computed.
+    /// (i.e. `R Ī Rᵀ − [u][p] − [p][u] − m[p]²`).
+    ///
+    /// `R Ī Rᵀ` is formed from the columns `rₖ` of `R` without a matrix product: with
+    /// `Ī − Ī₂₂ 1 = [[a, b, d], [b, c, e], [d, e, 0]]` (so `R (Ī − Ī₂₂ 1) Rᵀ = R Ī Rᵀ − Ī₂₂ 1`),
+    /// that matrix is `U Vᵀ + V Uᵀ` with `U = [e₀, e₁]`, `V = [½a e₀ + b e₁ + d e₂, ½c e₁ + e e₂]`,
+    /// so `R Ī Rᵀ = G + Gᵀ + Ī₂₂ 1` with `G = r₀ v₀ᵀ + r₁ v₁ᵀ`, `vₖ = R Vₖ`. The translation
+    /// terms join `G` as `− p wᵀ`: 61 multiplications in all, against 76 for `R Ī` then the
+    /// six distinct entries of `(R Ī) Rᵀ`.
     #[inline(always)]
     pub fn transformed(&self, a_x_b: &Transform) -> SpatialInertia {
         let r = &a_x_b.rotation;
@@ -92,15 +98,26 @@ impl SpatialInertia {
         let m = self.mass;
         let u = r * self.first_moment;
         let w = u + p * (0.5 * m);
-        let d = 2.0 * u.dot(p) + m * p.dot(p);
-        // A = R Ī, then the upper triangle of A Rᵀ.
-        let a = r * self.rotational;
-        let e = |i: usize, j: usize| {
-            a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)]
-                - (p[i] * w[j] + w[i] * p[j])
-        };
-        let (xx, yy, zz) = (e(0, 0) + d, e(1, 1) + d, e(2, 2) + d);
-        let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+        let i = &self.rotational;
+        let s22 = i[(2, 2)];
+        let (a, b, c, d, e) = (
+            i[(0, 0)] - s22,
+            i[(0, 1)],
+            i[(1, 1)] - s22,
+            i[(0, 2)],
+            i[(1, 2)],
+        );
+        let (r0, r1, r2) = (r.column(0), r.column(1), r.column(2));
+        let v0 = r0 * (0.5 * a) + r1 * b + r2 * d;
+        let v1 = r1 * (0.5 * c) + r2 * e;
+        let g = |i: usize, j: usize| r0[i] * v0[j] + r1[i] * v1[j] - p[i] * w[j];
+        let diag = s22 + 2.0 * u.dot(p) + m * p.dot(p);
+        let (xx, yy, zz) = (
+            2.0 * g(0, 0) + diag,
+            2.0 * g(1, 1) + diag,
+            2.0 * g(2, 2) + diag,
+        );
+        let (xy, xz, yz) = (g(0, 1) + g(1, 0), g(0, 2) + g(2, 0), g(1, 2) + g(2, 1));
         SpatialInertia {
             mass: m,
             first_moment: u + p * m,
@@ -146,6 +163,47 @@ impl AddAssign for SpatialInertia {
 mod tests {
     use super::*;
     use crate::rpy_to_matrix;
+
+    /// `transformed` against the 6×6 congruence `X* I X` on many placements and inertias
+    /// (including a point mass, whose Ī about its COM is zero).
+    #[test]
+    fn transform_matches_congruence_on_many_cases() {
+        let mut k = 0.0f64;
+        for case in 0..50 {
+            k += 0.37;
+            let ic = if case % 7 == 0 {
+                Matrix3::zeros()
+            } else {
+                let b = Matrix3::new(
+                    k.sin(),
+                    0.2,
+                    k.cos(),
+                    -0.1,
+                    0.5 * k.sin(),
+                    0.3,
+                    0.2,
+                    k.cos(),
+                    0.4,
+                );
+                b * b.transpose()
+            };
+            let i = SpatialInertia::from_mass_com_inertia(
+                0.5 + case as f64 * 0.1,
+                Vector3::new(k.cos(), -0.3 * k, 0.2),
+                ic,
+            );
+            let x = Transform::new(
+                rpy_to_matrix(k, -0.6 * k, 2.0 * k),
+                Vector3::new(0.3 * k, -k.sin(), 1.5),
+            );
+            let direct = i.transformed(&x).matrix();
+            let congruence = x.act_inertia_matrix(&i.matrix());
+            assert!(
+                (direct - congruence).norm() < 1e-12 * (1.0 + congruence.norm()),
+                "case {case}"
+            );
+        }
+    }
 
     #[test]
     fn transform_matches_matrix_congruence() {
