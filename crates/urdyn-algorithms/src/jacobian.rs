@@ -294,6 +294,18 @@ fn support_jacobian(
     let cols = out.as_mut_slice();
     for &b in path.iter() {
         let joint = &model.joints()[b];
+        if convention == JacobianConvention::WorldAligned {
+            // The world-aligned column is the world one taken about the frame origin: the
+            // column of body b placed at ⁰p_b − ⁰p_f (one shift per body instead of a cross
+            // product per column).
+            let x = &world_x_body[b];
+            let shifted = Transform::new(x.rotation, x.translation - oxf.translation);
+            for k in 0..joint.nv() {
+                let col = joint.kind().column_in(k, &shifted);
+                write_column(cols, joint.idx_v_tree() + k, &col);
+            }
+            continue;
+        }
         for k in 0..joint.nv() {
             let col = joint.kind().column_in(k, &world_x_body[b]);
             write_column(
