@@ -146,12 +146,19 @@ fn frame_jacobians_in_turn_equal_fresh_ones() {
                 )
                 .unwrap();
             }
-            let got = urdyn::frame_jacobian(&model, &mut data, &q, frame, conv)
-                .unwrap()
-                .clone();
-            let mut fresh = Data::new(&model);
-            let want = urdyn::frame_jacobian(&model, &mut fresh, &q, frame, conv).unwrap();
-            assert_eq!(&got, want, "case {case}, step {step}, frame {frame}");
+            // This frame, then (same support path) another frame on its body if there is one.
+            let body = model.frames()[frame].body;
+            let sibling = (0..nf)
+                .find(|&f| f != frame && model.frames()[f].body == body)
+                .unwrap_or(frame);
+            for f in [frame, sibling] {
+                let got = urdyn::frame_jacobian(&model, &mut data, &q, f, conv)
+                    .unwrap()
+                    .clone();
+                let mut fresh = Data::new(&model);
+                let want = urdyn::frame_jacobian(&model, &mut fresh, &q, f, conv).unwrap();
+                assert_eq!(&got, want, "case {case}, step {step}, frame {f}");
+            }
         }
     }
 }

@@ -37,10 +37,11 @@ pub struct Data {
     pub(crate) kinetic_energy: f64,
     pub(crate) potential_energy: f64,
     pub(crate) body_scratch: Vec<usize>,
-    /// The bodies whose columns of `jacobian` the last `frame_jacobian` wrote (all other
-    /// columns are zero) when `jacobian_support_known`; otherwise any column may be non-zero.
+    /// `Some(b)` when the last writer of `jacobian` was `frame_jacobian` for a frame on body
+    /// `b`: then only the columns of `b`'s support path, listed in `jacobian_support` (from `b`
+    /// up), can be non-zero. `None`: any column may be non-zero.
     pub(crate) jacobian_support: Vec<usize>,
-    pub(crate) jacobian_support_known: bool,
+    pub(crate) jacobian_support_body: Option<usize>,
     pub(crate) aba: AbaWorkspace,
     pub(crate) crba: CrbaWorkspace,
     pub(crate) coriolis_ws: CoriolisWorkspace,
@@ -251,7 +252,7 @@ impl Data {
             potential_energy: 0.0,
             body_scratch: Vec::with_capacity(nb),
             jacobian_support: Vec::with_capacity(nb),
-            jacobian_support_known: false,
+            jacobian_support_body: None,
             aba: AbaWorkspace {
                 articulated_inertia: vec![Matrix6::zeros(); nb],
                 bias_force: vec![Force::zero(); nb],

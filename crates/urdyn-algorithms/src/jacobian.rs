@@ -82,7 +82,7 @@ fn finish_jacobian(model: &Model, data: &mut Data) {
             data.tree_out.jacobian.as_slice(),
             data.jacobian.as_mut_slice(),
         );
-        data.jacobian_support_known = false;
+        data.jacobian_support_body = None;
     }
 }
 
@@ -147,7 +147,7 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
         ));
     }
     let oxf = data.world_x_frame[frame];
-    data.jacobian_support_known = false; // every column is cleared and rewritten here
+    data.jacobian_support_body = None; // every column is cleared and rewritten here
     let Data {
         jacobian,
         tree_out,
@@ -222,12 +222,17 @@ fn support_jacobian(
     convention: JacobianConvention,
 ) {
     let fr = &model.frames()[frame];
-    // The bodies that support the frame, from the frame's body up.
-    data.body_scratch.clear();
-    let mut b = fr.body;
-    while b != 0 {
-        data.body_scratch.push(b);
-        b = model.parents()[b];
+    let identity = model.mimic().is_identity();
+    // The bodies that support the frame, from the frame's body up: already in
+    // `jacobian_support` when the last call was for a frame on the same body.
+    let same_path = identity && data.jacobian_support_body == Some(fr.body);
+    if !same_path {
+        data.body_scratch.clear();
+        let mut b = fr.body;
+        while b != 0 {
+            data.body_scratch.push(b);
+            b = model.parents()[b];
+        }
     }
     let Data {
         world_x_body,
@@ -236,15 +241,18 @@ fn support_jacobian(
         tree_out,
         body_scratch,
         jacobian_support,
-        jacobian_support_known,
+        jacobian_support_body,
         ..
     } = data;
-    let out = if model.mimic().is_identity() {
+    let out = if same_path {
+        // Every non-zero column is on this path and is overwritten below.
+        jacobian
+    } else if identity {
         // `data.jacobian` itself: only the columns of the last call's support path can be
         // non-zero, and the columns of this path are all overwritten below, so only the old
         // path's bodies that are not on this one are cleared (a whole 6 × nv fill was an
         // eighth of a talos Jacobian). Both paths list bodies in decreasing order.
-        if *jacobian_support_known {
+        if jacobian_support_body.is_some() {
             let (mut i, mut j) = (0, 0);
             while i < jacobian_support.len() {
                 let old = jacobian_support[i];
@@ -267,12 +275,12 @@ fn support_jacobian(
         }
         // This path becomes the recorded support (a swap: no copy); it is read from there.
         std::mem::swap(jacobian_support, body_scratch);
-        *jacobian_support_known = true;
+        *jacobian_support_body = Some(fr.body);
         jacobian
     } else {
         tree_jacobian(model, jacobian, &mut tree_out.jacobian)
     };
-    let path: &[usize] = if model.mimic().is_identity() {
+    let path: &[usize] = if identity {
         jacobian_support
     } else {
         body_scratch
