@@ -18,15 +18,9 @@
 
 use crate::Data;
 use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
-use nalgebra::{DMatrix, Matrix6, Vector3};
+use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
-use urdyn_spatial::{BodyCoriolis, Motion, SpatialInertia, Transform};
-
-/// The body Coriolis matrix `B = ½[(v×*) I − I (v×ₘ) + (I v)×̄*]` of inertia `I` (world
-/// frame) moving with `v`, as a 6×6 matrix (see [`BodyCoriolis`]).
-pub(crate) fn body_coriolis_matrix(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
-    BodyCoriolis::new(inertia, v).matrix()
-}
+use urdyn_spatial::{BodyCoriolis, Motion, Transform};
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
 /// returned as `data.coriolis()`. Also fills the world placements (`data.world_x_body()`).
@@ -143,17 +137,14 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
             let f1 = (ic.apply(&sd) + bc.apply(&s)).to_vector();
             let f2 = ic.apply(&s).to_vector();
             let f3 = bc.apply_transpose(&s).to_vector();
-            // [Bᶜᵀ Sᵢ; Iᶜ Sᵢ] against [Sⱼ; Ṡⱼ].
-            let g = [
-                f3[0], f3[1], f3[2], f3[3], f3[4], f3[5], f2[0], f2[1], f2[2], f2[3], f2[4], f2[5],
-            ];
-            let f1 = [f1[0], f1[1], f1[2], f1[3], f1[4], f1[5]];
-            c[col * n + col] = dot6(&sc[..6], &f1);
+            let (f1, f2, f3) = (f1.as_slice(), f2.as_slice(), f3.as_slice());
+            c[col * n + col] = dot6(&sc[..6], f1);
             let mut r = parent_columns[col];
             while r != NO_COLUMN {
                 let sr = &columns[r];
-                c[col * n + r] = dot6(&sr[..6], &f1);
-                c[r * n + col] = dot6(&sr[..6], &g[..6]) + dot6(&sr[6..], &g[6..]);
+                c[col * n + r] = dot6(&sr[..6], f1);
+                // Bᶜᵀ Sᵢ against Sⱼ, Iᶜ Sᵢ against Ṡⱼ.
+                c[r * n + col] = dot6(&sr[..6], f3) + dot6(&sr[6..], f2);
                 r = parent_columns[r];
             }
         }

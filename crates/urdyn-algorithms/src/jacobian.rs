@@ -253,23 +253,12 @@ fn support_jacobian(
         // path's bodies that are not on this one are cleared (a whole 6 × nv fill was an
         // eighth of a talos Jacobian). Both paths list bodies in decreasing order.
         if jacobian_support_body.is_some() {
-            let (mut i, mut j) = (0, 0);
-            while i < jacobian_support.len() {
-                let old = jacobian_support[i];
-                match body_scratch.get(j) {
-                    Some(&new) if new == old => {
-                        i += 1;
-                        j += 1;
-                    }
-                    Some(&new) if new > old => j += 1,
-                    _ => {
-                        let joint = &model.joints()[old];
-                        let c0 = joint.idx_v_tree();
-                        jacobian.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())].fill(0.0);
-                        i += 1;
-                    }
-                }
-            }
+            clear_columns_off_path(
+                model,
+                jacobian.as_mut_slice(),
+                jacobian_support,
+                body_scratch,
+            );
         } else {
             jacobian.as_mut_slice().fill(0.0);
         }
@@ -321,6 +310,20 @@ fn support_jacobian(
                 joint.idx_v_tree() + k,
                 &convention.express(&col, &oxf),
             );
+        }
+    }
+}
+
+/// Zeroes the columns of the bodies of `old` that are not in `new` (both support paths, listed
+/// from a body up, so in decreasing order): one merge pass.
+fn clear_columns_off_path(model: &Model, cols: &mut [f64], old: &[usize], new: &[usize]) {
+    let mut new = new.iter().peekable();
+    for &b in old {
+        while new.next_if(|&&n| n > b).is_some() {}
+        if new.next_if(|&&n| n == b).is_none() {
+            let joint = &model.joints()[b];
+            let c0 = joint.idx_v_tree();
+            cols[6 * c0..6 * (c0 + joint.nv())].fill(0.0);
         }
     }
 }

@@ -129,9 +129,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
                 }
             }
             let ud = u * dinv;
-            let mut udinv = Matrix6::zeros();
-            udinv.set_column(0, &ud);
-            ws.udinv[i] = udinv;
+            ws.udinv[i].set_column(0, &ud); // the only column pass 3 reads for n = 1
             if p != 0 {
                 // Iᴬ_λ += Iᴬᵢ − u uᵀ / d.
                 let (head, tail) = ws.ia.split_at_mut(i);

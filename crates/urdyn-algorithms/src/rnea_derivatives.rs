@@ -14,12 +14,11 @@
 //! reduced coordinates, `Gᵀ (∂τ_tree/∂q_tree) G`.
 
 use crate::Data;
-use crate::coriolis::body_coriolis_matrix;
 use crate::crba::require_dense;
 use crate::kinematics::{centre_on_base, move_body, place_body, restore_world_origin};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{BodyCoriolis, Motion, Transform};
 
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` (each nv × nv, row = torque, column = coordinate),
 /// written to and returned as `data.dtau_dq()`, `data.dtau_dqd()`.
@@ -115,7 +114,7 @@ pub(crate) fn derivatives_forward(
         let oh = oy.apply(&ov);
         ws.of[i] = oy.apply(&oa) + ov.cross_force(&oh);
         ws.oy[i] = oy;
-        ws.doy[i] = body_coriolis_matrix(&oy, &ov) * 2.0;
+        ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * 2.0;
         for k in 0..joint.nv() {
             let c = joint.idx_v_tree() + k;
             let s = kind.column_in(k, &oxi);

@@ -2,7 +2,7 @@
 
 use crate::{Force, Motion, SpatialInertia, skew};
 use nalgebra::{Matrix3, Matrix6, Vector3};
-use std::ops::{AddAssign, Mul};
+use std::ops::AddAssign;
 
 /// The body Coriolis matrix `B = ½[(v×*) I − I (v×ₘ) + (I v)×̄*]` of a body of spatial inertia
 /// `I` moving with spatial velocity `v` (both in one frame `A`), where `(f×̄*) m := m ×* f`.
@@ -114,18 +114,6 @@ impl AddAssign for BodyCoriolis {
     }
 }
 
-impl Mul<f64> for BodyCoriolis {
-    type Output = BodyCoriolis;
-    #[inline(always)]
-    fn mul(self, k: f64) -> BodyCoriolis {
-        BodyCoriolis {
-            b12: self.b12 * k,
-            b21: self.b21 * k,
-            b22: self.b22 * k,
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -198,10 +186,11 @@ mod tests {
             assert!((bm - expected * m.to_vector()).abs().max() < 1e-13);
             let btm = b.apply_transpose(&m).to_vector();
             assert!((btm - expected.transpose() * m.to_vector()).abs().max() < 1e-13);
+            let other = BodyCoriolis::new(&sample(seed + 1.0).0, &sample(seed + 1.0).1);
             let mut sum = b;
-            sum += BodyCoriolis::new(&sample(seed + 1.0).0, &sample(seed + 1.0).1) * 2.0;
-            let both = expected
-                + BodyCoriolis::new(&sample(seed + 1.0).0, &sample(seed + 1.0).1).matrix() * 2.0;
+            sum += other;
+            sum += other;
+            let both = expected + other.matrix() * 2.0;
             assert!((sum.matrix() - both).abs().max() < 1e-12);
         }
     }

@@ -116,8 +116,8 @@ impl JointModel for Floating {
         &["vx", "vy", "vz", "wx", "wy", "wz"]
     }
     // Out of line: the placements compose it (see `Joint::place_in_world`), except
-    // `Joint::place_in_parent`, which inlines `Floating::motion_transform` (a floating joint
-    // is a child of the world in every model the importer builds).
+    // `Joint::place_in_world_root`, which inlines `Floating::motion_transform` (a floating
+    // joint is a child of the world in every model the importer builds).
     #[inline(never)]
     fn transform(&self, q: &[f64]) -> Transform {
         Floating::motion_transform(q)

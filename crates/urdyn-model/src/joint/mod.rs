@@ -222,6 +222,19 @@ pub fn general_place_in_parent<J: JointModel + ?Sized>(
     }
 }
 
+/// `ᵖX_J · x` for a joint motion `x` already computed (the inlined free joint), without the
+/// rotation product for an identity placement rotation. [`general_place_in_parent`] spells
+/// the same match out with the out-of-line `X_J(q)` called inside its arms: routing that
+/// through this helper measured 5 % slower on a free-flyer's FK.
+#[inline(always)]
+fn compose_placement(placement: &Placement, x: Transform) -> Transform {
+    let p = placement.transform();
+    match placement.rotation_class() {
+        PlacementRotation::Identity => Transform::new(x.rotation, p.translation + x.translation),
+        _ => *p * x,
+    }
+}
+
 /// The joint kinds (the registry): static dispatch to each kind's [`JointModel`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum JointKind {
@@ -683,14 +696,7 @@ impl Joint {
     pub fn place_in_world_root(&self, q: &[f64]) -> Transform {
         match &self.kind {
             JointKind::Floating(_) => {
-                let x = Floating::motion_transform(q);
-                let p = self.placement.transform();
-                match self.placement.rotation_class() {
-                    PlacementRotation::Identity => {
-                        Transform::new(x.rotation, p.translation + x.translation)
-                    }
-                    _ => *p * x,
-                }
+                compose_placement(&self.placement, Floating::motion_transform(q))
             }
             _ => self.place_in_parent(q),
         }
