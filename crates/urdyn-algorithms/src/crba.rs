@@ -85,14 +85,14 @@ pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
         let joint = &joints[i];
         let axes = data.crba.axes.as_mut_slice();
         let c0 = joint.idx_v_tree();
-        let mut put = |k: usize| {
-            let s = joint.kind().column_in(k, &oxi);
-            axes[6 * (c0 + k)..6 * (c0 + k) + 6].copy_from_slice(s.to_vector().as_slice());
-        };
         if joint.nv() == 1 {
-            put(0); // almost every joint: no loop
+            // Almost every joint: one column, no loop.
+            let s = joint.kind().column_in(0, &oxi);
+            axes[6 * c0..6 * c0 + 6].copy_from_slice(s.to_vector().as_slice());
         } else {
-            (0..joint.nv()).for_each(&mut put);
+            joint
+                .kind()
+                .columns_in(&oxi, &mut axes[6 * c0..6 * (c0 + joint.nv())]);
         }
         data.crba.composite[i] = model.inertias()[i].transformed(&oxi);
     }

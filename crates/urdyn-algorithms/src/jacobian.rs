@@ -115,11 +115,11 @@ pub fn compute_joint_jacobians(
         for i in 1..model.nbodies() {
             let oxi = place_body_in_world(model, data, i, q);
             let joint = &model.joints()[i];
-            for k in 0..joint.nv() {
-                let s = joint.kind().column_in(k, &oxi);
-                data.joint_axes_world
-                    .set_column(joint.idx_v_tree() + k, &s.to_vector());
-            }
+            let c0 = joint.idx_v_tree();
+            joint.kind().columns_in(
+                &oxi,
+                &mut data.joint_axes_world.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
+            );
         }
     });
     frame_placements_core(model, data);

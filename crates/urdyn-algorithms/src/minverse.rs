@@ -74,12 +74,11 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         let mut oxi = place_body_in_world(model, data, i, q);
         centre_on_base(model, data, i, &mut oxi, &mut origin);
         let joint = &model.joints()[i];
-        for k in 0..joint.nv() {
-            let s = joint.kind().column_in(k, &oxi);
-            data.minv_ws
-                .j
-                .set_column(joint.idx_v_tree() + k, &s.to_vector());
-        }
+        let c0 = joint.idx_v_tree();
+        joint.kind().columns_in(
+            &oxi,
+            &mut data.minv_ws.j.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
+        );
         data.minv_ws.ia[i] = model.inertias()[i].transformed(&oxi).matrix();
     }
     restore_world_origin(model, data, &origin);

@@ -149,6 +149,18 @@ impl JointModel for Floating {
             Motion::new(a_x_child.translation.cross(&w), w)
         }
     }
+    #[inline(always)]
+    fn columns_in(&self, a_x_child: &Transform, out: &mut [f64]) {
+        // Column k < 3: [r_k; 0]; column 3 + k: [p × r_k; r_k], r_k the k-th column of R.
+        let (r, p) = (&a_x_child.rotation, &a_x_child.translation);
+        let out = &mut out[..36];
+        for k in 0..3 {
+            let w = principal_column(r, k);
+            let pw = p.cross(&w);
+            out[6 * k..6 * k + 6].copy_from_slice(&[w.x, w.y, w.z, 0.0, 0.0, 0.0]);
+            out[18 + 6 * k..24 + 6 * k].copy_from_slice(&[pw.x, pw.y, pw.z, w.x, w.y, w.z]);
+        }
+    }
     #[inline]
     fn project(&self, f: &Force, k: usize) -> f64 {
         if k < 3 { f.linear[k] } else { f.angular[k - 3] }

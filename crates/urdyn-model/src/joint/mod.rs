@@ -155,6 +155,14 @@ pub trait JointModel {
     fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
         a_x_child.act_motion(&self.column(k))
     }
+    /// `ᴬX_i S`, all columns: column `k` as `[linear; angular]` at `out[6k .. 6k + 6]`
+    /// (`out` holds `6 nv` numbers).
+    #[inline(always)]
+    fn columns_in(&self, a_x_child: &Transform, out: &mut [f64]) {
+        for (k, o) in out.chunks_exact_mut(6).take(self.nv()).enumerate() {
+            o.copy_from_slice(self.column_in(k, a_x_child).to_vector().as_slice());
+        }
+    }
     /// `(Sᵀ f)ₖ` for a force in the child frame.
     fn project(&self, f: &Force, k: usize) -> f64;
 
@@ -353,6 +361,10 @@ impl JointModel for JointKind {
     #[inline(always)]
     fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
         dispatch!(self, j => j.column_in(k, a_x_child))
+    }
+    #[inline(always)]
+    fn columns_in(&self, a_x_child: &Transform, out: &mut [f64]) {
+        dispatch!(self, j => j.columns_in(a_x_child, out))
     }
     #[inline(always)]
     fn project(&self, f: &Force, k: usize) -> f64 {

@@ -80,10 +80,14 @@ fn specialised_placements_match_the_products() {
                 &world,
                 1e-15
             ));
+            let mut all = vec![f64::NAN; 6 * kind.nv()];
+            kind.columns_in(&world, &mut all);
             for k in 0..kind.nv() {
                 let a = kind.column_in(k, &world);
                 let b = world.act_motion(&kind.column(k));
                 assert!((a.to_vector() - b.to_vector()).norm() < 1e-15, "{kind:?}");
+                let c = nalgebra::Vector6::from_column_slice(&all[6 * k..6 * k + 6]);
+                assert!((c - b.to_vector()).norm() < 1e-15, "{kind:?} columns_in");
             }
         }
     }
