@@ -20,7 +20,7 @@ use crate::Data;
 use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
-use urdyn_spatial::{BodyCoriolis, Motion, Transform};
+use urdyn_spatial::{BodyCoriolis, Motion, Transform, dot6};
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
 /// returned as `data.coriolis()`. Also fills the world placements (`data.world_x_body()`).
@@ -154,10 +154,4 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
             body_matrices[p] += bc;
         }
     }
-}
-
-#[inline(always)]
-fn dot6(a: &[f64], b: &[f64]) -> f64 {
-    let (a, b) = (&a[..6], &b[..6]);
-    (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])
 }

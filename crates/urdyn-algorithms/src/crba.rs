@@ -12,7 +12,7 @@ use crate::Data;
 use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Transform, dot6};
 
 /// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
 /// `data.mass_matrix()`. Also fills the world body placements (`data.world_x_body()`).
@@ -83,17 +83,11 @@ pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
         let mut oxi = place_body_in_world(model, data, i, q);
         centre_on_base(model, data, i, &mut oxi, &mut origin);
         let joint = &joints[i];
-        let axes = data.crba.axes.as_mut_slice();
         let c0 = joint.idx_v_tree();
-        if joint.nv() == 1 {
-            // Almost every joint: one column, no loop.
-            let s = joint.kind().column_in(0, &oxi);
-            axes[6 * c0..6 * c0 + 6].copy_from_slice(s.to_vector().as_slice());
-        } else {
-            joint
-                .kind()
-                .columns_in(&oxi, &mut axes[6 * c0..6 * (c0 + joint.nv())]);
-        }
+        joint.kind().columns_in(
+            &oxi,
+            &mut data.crba.axes.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
+        );
         data.crba.composite[i] = model.inertias()[i].transformed(&oxi);
     }
     restore_world_origin(model, data, &origin);
@@ -156,10 +150,7 @@ fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f
                 }
                 None => {
                     for j in row..end {
-                        let f = &f_all[6 * j..6 * j + 6];
-                        let val = (s[0] * f[0] + s[1] * f[1])
-                            + (s[2] * f[2] + s[3] * f[3])
-                            + (s[4] * f[4] + s[5] * f[5]);
+                        let val = dot6(s, &f_all[6 * j..6 * j + 6]);
                         ms[j * nv + row] = val;
                         ms[row * nv + j] = val;
                     }

@@ -19,7 +19,7 @@ use faer::dyn_stack::MemStack;
 use nalgebra::{DMatrix, Matrix6};
 use urdyn_model::joint::{cholesky_tested, pivot_scale, regular, spd_inverse_from_factor};
 use urdyn_model::{DynamicsError, InputError, JointModel, Model};
-use urdyn_spatial::Transform;
+use urdyn_spatial::{Transform, dot6};
 
 /// `M⁻¹(q)` (nv × nv, full and symmetric), written to and returned as `data.minv()`.
 /// Fails with [`DynamicsError::Singular`] when a joint sees no inertia.
@@ -285,11 +285,6 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         }
     }
     Ok(())
-}
-
-#[inline(always)]
-fn dot6(a: &[f64], b: &[f64]) -> f64 {
-    (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])
 }
 
 /// Mimic models: `M⁻¹` from the Cholesky factor of the CRBA `M`.

@@ -50,8 +50,10 @@ impl BodyCoriolis {
         let (w, vl) = (&v.angular, &v.linear);
         let h = &inertia.first_moment;
         let m = inertia.mass;
-        let f = vl * m - h.cross(w); // linear part of I v
-        let n = inertia.rotational * w + h.cross(vl); // angular part of I v
+        let Force {
+            linear: f,
+            angular: n,
+        } = inertia.apply(v); // I v
         let wh_mv = w.cross(h) + vl * m;
         // [ω]Ī − Ī[ω] = A + Aᵀ with A = [ω]Ī (Ī symmetric); [v][h] + [h][v] = h vᵀ + v hᵀ
         // − 2 (v·h) 1 (from [a][b] = b aᵀ − (a·b) 1). Both symmetric; −[n] is the skew part.

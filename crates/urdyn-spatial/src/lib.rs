@@ -19,7 +19,7 @@ mod transform;
 pub use body_coriolis::BodyCoriolis;
 pub use force::Force;
 pub use inertia::SpatialInertia;
-pub use motion::Motion;
+pub use motion::{Motion, dot6};
 pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 pub use transform::{
     Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation, rotation_about_axis,

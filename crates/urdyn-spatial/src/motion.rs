@@ -150,3 +150,12 @@ impl Mul<f64> for Motion {
         }
     }
 }
+
+/// The power pairing [`Motion::dot`] of a motion and a force stored as `[linear; angular]`
+/// 6-slices (the column storage of the algorithms' workspaces), summed in pairs. Reads the
+/// first six entries of each.
+#[inline(always)]
+pub fn dot6(a: &[f64], b: &[f64]) -> f64 {
+    let (a, b) = (&a[..6], &b[..6]);
+    (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])
+}
