@@ -70,6 +70,9 @@ enum Mode {
     Count { calls: usize },
 }
 
+/// How many random states every key cycles through.
+const STATES: usize = 64;
+
 struct States {
     q: Vec<Vec<f64>>,
     v: Vec<Vec<f64>>,
@@ -83,7 +86,7 @@ fn states(model: &Model, seed: u64) -> States {
         v: vec![],
         a: vec![],
     };
-    for _ in 0..64 {
+    for _ in 0..STATES {
         s.q.push(model.random_configuration(|| r.next_f64()));
         s.v.push((0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect());
         s.a.push((0..model.nv()).map(|_| r.uniform(-1.0, 1.0)).collect());
@@ -103,7 +106,7 @@ fn time(mode: Mode, data: &mut Data, mut f: impl FnMut(&mut Data, usize)) -> (f6
         Mode::Timed { batches, ms } => (batches, ms),
         Mode::Count { calls } => {
             for k in 0..calls {
-                f(k % 64);
+                f(k % STATES);
             }
             return (0.0, 0.0);
         }
@@ -111,17 +114,17 @@ fn time(mode: Mode, data: &mut Data, mut f: impl FnMut(&mut Data, usize)) -> (f6
     // Warm-up and calibration.
     let start = Instant::now();
     let mut calls = 0usize;
-    while start.elapsed().as_secs_f64() < 0.02 || calls < 64 {
-        f(calls % 64);
+    while start.elapsed().as_secs_f64() < 0.02 || calls < STATES {
+        f(calls % STATES);
         calls += 1;
     }
     let per_call = start.elapsed().as_secs_f64() / calls as f64;
-    let n = ((batch_ms * 1e-3 / per_call) as usize).max(64);
+    let n = ((batch_ms * 1e-3 / per_call) as usize).max(STATES);
     let mut t: Vec<f64> = (0..batches)
         .map(|_| {
             let s = Instant::now();
             for k in 0..n {
-                f(k % 64);
+                f(k % STATES);
             }
             s.elapsed().as_secs_f64() * 1e9 / n as f64
         })
