@@ -58,15 +58,19 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     } else {
         for f in &findings {
             outln!(
-                "{}: {f}",
+                "{}: {}",
                 if f.level == Level::Error {
                     "error"
                 } else {
                     "warning"
-                }
+                },
+                urdyn_urdf::one_line(&f.to_string())
             );
         }
-        outln!("{path}: loads; {errors} error(s), {warnings} warning(s)");
+        outln!(
+            "{}: loads; {errors} error(s), {warnings} warning(s)",
+            urdyn_urdf::one_line(&path)
+        );
     }
     if errors > 0 || (args.strict && warnings > 0) {
         return Err(CliError {

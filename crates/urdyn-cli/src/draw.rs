@@ -33,7 +33,7 @@ type P3 = nalgebra::Vector3<f64>;
 
 pub fn run(args: &DrawArgs) -> Result<(), CliError> {
     if args.model.gravity.is_some() {
-        eprintln!("warning: --gravity does not change a drawing");
+        errln!("warning: --gravity does not change a drawing");
     }
     let model = args.model.load()?.model;
     let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;

@@ -1,7 +1,7 @@
 //! `urdyn dynamics`, `urdyn fk`, `urdyn jacobian`: one state, printed as labelled tables or JSON.
 
 use crate::error::CliError;
-use crate::format::{matrix, num, num_in};
+use crate::format::{csv_field, csv_record, matrix, num};
 use crate::load::ModelArgs;
 use crate::state::{Space, parse_vector};
 use clap::{Args, ValueEnum};
@@ -154,10 +154,11 @@ fn csv_matrix(
     cols: &[String],
     v: impl Fn(usize, usize) -> f64,
 ) -> String {
-    let mut s = format!("{name},{}\n", cols.join(","));
+    let mut s = csv_record(std::iter::once(name).chain(cols.iter().map(String::as_str)));
+    s.push('\n');
     for (r, label) in rows.iter().enumerate() {
         let cells: Vec<String> = (0..cols.len()).map(|c| format!("{}", v(r, c))).collect();
-        s += &format!("{label},{}\n", cells.join(","));
+        s += &format!("{},{}\n", csv_field(label), cells.join(","));
     }
     s
 }
@@ -282,7 +283,8 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
                 );
             }
             Format::Csv => outln!(
-                "{name},{},{},{},{}",
+                "{},{},{},{},{}",
+                csv_field(name),
                 x.translation.x,
                 x.translation.y,
                 x.translation.z,
@@ -294,19 +296,19 @@ pub fn run_fk(args: &FkArgs) -> Result<(), CliError> {
             ),
             Format::Table => {
                 let t = x.translation;
-                let sc = t.abs().max();
                 outln!(
-                    "{name}: p = [{} {} {}] m",
-                    num_in(t.x, sc),
-                    num_in(t.y, sc),
-                    num_in(t.z, sc)
+                    "{}: p = [{} {} {}] m",
+                    urdyn_urdf::one_line(name),
+                    num(t.x),
+                    num(t.y),
+                    num(t.z)
                 );
                 for i in 0..3 {
                     outln!(
                         "    R[{i}] = [{} {} {}]",
-                        num_in(x.rotation[(i, 0)], 1.0),
-                        num_in(x.rotation[(i, 1)], 1.0),
-                        num_in(x.rotation[(i, 2)], 1.0)
+                        num(x.rotation[(i, 0)]),
+                        num(x.rotation[(i, 1)]),
+                        num(x.rotation[(i, 2)])
                     );
                 }
             }

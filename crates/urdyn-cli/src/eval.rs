@@ -24,7 +24,8 @@ use urdyn::{Data, JacobianConvention, Model};
 pub struct EvalArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// The states file (`-` = standard input).
+    /// The states file (`-` = standard input, at most 1 GiB: it is spooled to an unnamed
+    /// temporary file; a named file has no size limit).
     #[arg(long, short)]
     pub input: String,
     /// Where to write the result (`-` = standard output, the default).
@@ -166,38 +167,58 @@ pub use serde_json as json;
 /// of states.
 const CHUNK: usize = 4096;
 
-/// The input as a regular file to read (twice): the file itself, or standard input spooled to
-/// a temporary file (removed on drop).
-struct InputFile {
-    path: std::path::PathBuf,
-    spooled: bool,
+/// Longest standard input `--input -` takes, bytes (it is kept in an unnamed temporary file
+/// to be read twice: once to validate every state, once to evaluate them). A file given by
+/// name has no limit (it is streamed twice).
+pub const MAX_STDIN_BYTES: u64 = 1 << 30;
+
+/// The input to read (twice): the named file, or standard input spooled to an unnamed
+/// temporary file (no name another user could plant a link at; gone when the process ends,
+/// however it ends).
+enum InputFile {
+    Path(std::path::PathBuf),
+    Spool(std::fs::File),
 }
 
-impl Drop for InputFile {
-    fn drop(&mut self) {
-        if self.spooled {
-            let _ = std::fs::remove_file(&self.path);
+impl InputFile {
+    /// A reader from the start of the input.
+    fn reader(&self, label: &str) -> Result<Box<dyn std::io::Read>, CliError> {
+        use std::io::Seek;
+        let err = |e: std::io::Error| CliError::new(format!("cannot read {label}: {e}"));
+        match self {
+            InputFile::Path(p) => std::fs::File::open(p)
+                .map(|f| Box::new(f) as Box<dyn std::io::Read>)
+                .map_err(err),
+            InputFile::Spool(f) => {
+                let mut f = f.try_clone().map_err(err)?;
+                f.rewind().map_err(err)?;
+                Ok(Box::new(f))
+            }
         }
     }
 }
 
 fn input_file(path: &str) -> Result<InputFile, CliError> {
     if path == "-" {
-        let tmp =
-            std::env::temp_dir().join(format!("urdyn-eval-stdin-{}.json", std::process::id()));
-        let mut f = std::fs::File::create(&tmp).map_err(|e| {
+        use std::io::Read;
+        let mut f = tempfile::tempfile().map_err(|e| {
             CliError::new(format!(
-                "cannot spool standard input to {}: {e}",
-                tmp.display()
+                "cannot create a temporary file for standard input: {e}"
             ))
         })?;
-        let spool = InputFile {
-            path: tmp,
-            spooled: true,
-        };
-        std::io::copy(&mut std::io::stdin().lock(), &mut f)
-            .map_err(|e| CliError::new(format!("cannot read standard input: {e}")))?;
-        return Ok(spool);
+        let copied = std::io::copy(
+            &mut std::io::stdin().lock().take(MAX_STDIN_BYTES + 1),
+            &mut f,
+        )
+        .map_err(|e| CliError::new(format!("cannot read standard input: {e}")))?;
+        if copied > MAX_STDIN_BYTES {
+            return Err(CliError::new(format!(
+                "standard input is longer than the limit of {} MiB for --input -",
+                MAX_STDIN_BYTES >> 20
+            ))
+            .hint("write the states to a file and pass --input FILE (no size limit)"));
+        }
+        return Ok(InputFile::Spool(f));
     }
     let meta =
         std::fs::metadata(path).map_err(|e| CliError::new(format!("cannot read {path}: {e}")))?;
@@ -206,10 +227,7 @@ fn input_file(path: &str) -> Result<InputFile, CliError> {
             "cannot read {path}: not a regular file (devices, fifos and directories are not read; use --input - for a pipe)"
         )));
     }
-    Ok(InputFile {
-        path: path.into(),
-        spooled: false,
-    })
+    Ok(InputFile::Path(path.into()))
 }
 
 /// One streaming pass over the input: the header fields into `header`, every state to
@@ -556,13 +574,8 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
         inputs.push(("--input", std::path::Path::new(&args.input)));
     }
     crate::output::check_not_input("--output", &args.output, &inputs)?;
-    let path = input.path.clone();
     let label2 = label.clone();
-    let source = move || -> Result<Box<dyn std::io::Read>, CliError> {
-        std::fs::File::open(&path)
-            .map(|f| Box::new(f) as Box<dyn std::io::Read>)
-            .map_err(|e| CliError::new(format!("cannot read {label2}: {e}")))
-    };
+    let source = move || input.reader(&label2);
     let gravity = args
         .model
         .gravity
@@ -603,7 +616,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     }
     let secs = started.elapsed().as_secs_f64();
     if args.output != "-" {
-        eprintln!(
+        errln!(
             "evaluated {count} state{} in {secs:.3} s ({:.0} states/s); wrote {}",
             if count == 1 { "" } else { "s" },
             count as f64 / secs.max(1e-9),

@@ -23,14 +23,32 @@ pub fn num(x: f64) -> String {
     }
 }
 
-/// [`num`], with values within rounding of zero relative to `scale` (the largest magnitude
-/// of the matrix or vector they belong to: `|x| ≤ 1e-13·scale`) shown as `0`.
-pub fn num_in(x: f64, scale: f64) -> String {
-    if x.abs() <= 1e-13 * scale {
-        "0".into()
-    } else {
-        num(x)
+/// `text` as one CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break
+/// (quotes doubled), and, when it starts with `=`, `+`, `-`, `@`, a tab or a carriage return,
+/// prefixed with `'` and quoted, so a spreadsheet shows a joint named `=HYPERLINK(…)` as text
+/// instead of running it as a formula. Numbers are written as they are, not through this.
+pub fn csv_field(text: &str) -> std::borrow::Cow<'_, str> {
+    let formula = text.starts_with(['=', '+', '-', '@', '\t', '\r']);
+    if !formula && !text.contains([',', '"', '\n', '\r']) {
+        return text.into();
     }
+    let mut s = String::with_capacity(text.len() + 4);
+    s.push('"');
+    if formula {
+        s.push('\'');
+    }
+    s.push_str(&text.replace('"', "\"\""));
+    s.push('"');
+    s.into()
+}
+
+/// A CSV record of text fields (see [`csv_field`]), without the line end.
+pub fn csv_record<'a>(fields: impl IntoIterator<Item = &'a str>) -> String {
+    fields
+        .into_iter()
+        .map(csv_field)
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// A matrix with row and column labels, columns aligned.
@@ -40,15 +58,16 @@ pub fn matrix(
     cols: &[String],
     value: impl Fn(usize, usize) -> f64,
 ) -> String {
-    let scale = (0..rows.len())
-        .flat_map(|r| (0..cols.len()).map(move |c| (r, c)))
-        .fold(0.0f64, |m, (r, c)| m.max(value(r, c).abs()));
+    let rows: Vec<String> = rows
+        .iter()
+        .map(|r| urdyn_urdf::one_line(r).into_owned())
+        .collect();
+    let cols: Vec<String> = cols
+        .iter()
+        .map(|c| urdyn_urdf::one_line(c).into_owned())
+        .collect();
     let cells: Vec<Vec<String>> = (0..rows.len())
-        .map(|r| {
-            (0..cols.len())
-                .map(|c| num_in(value(r, c), scale))
-                .collect()
-        })
+        .map(|r| (0..cols.len()).map(|c| num(value(r, c))).collect())
         .collect();
     let lw = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0);
     let widths: Vec<usize> = (0..cols.len())
@@ -91,11 +110,21 @@ macro_rules! outln {
     ($($arg:tt)*) => { $crate::format::write_stdout(&format!("{}\n", format!($($arg)*))) };
 }
 
+/// `eprintln!` that never panics: a standard error that cannot be written (a full device, a
+/// closed descriptor) loses the message but not the exit status.
+#[macro_export]
+macro_rules! errln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 /// Writes `text` to standard output; a closed pipe ends the program quietly with exit status
 /// 2, any other write error (e.g. `> /dev/full`) with a one-line error and exit status 2.
 pub fn write_stdout(text: &str) {
     if let Err(e) = print(text) {
-        eprintln!("error: {}", e.message);
+        errln!("error: {}", e.message);
         std::process::exit(2);
     }
 }
@@ -104,6 +133,7 @@ pub fn write_stdout(text: &str) {
 /// quietly with exit status 2; any other write error (e.g. a full disk) is an error.
 pub fn print(text: &str) -> Result<(), crate::error::CliError> {
     use std::io::Write as _;
+    crate::output::check_stdout_open()?;
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         Ok(()) => Ok(()),

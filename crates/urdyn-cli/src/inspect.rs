@@ -7,6 +7,7 @@ use clap::Args;
 use serde_json::json;
 use std::fmt::Write;
 use urdyn::{FrameKind, JointKind, JointModel, Model, MotionGeometry};
+use urdyn_urdf::one_line;
 
 /// Deepest level drawn by indentation in the tree listing.
 const MAX_INDENT: usize = 16;
@@ -36,7 +37,7 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
     writeln!(
         s,
         "robot '{}': nq = {}, nv = {}, {} moving bodies, {} frames ({} link, {} joint)",
-        model.name(),
+        one_line(model.name()),
         model.nq(),
         model.nv(),
         model.nbodies() - 1,
@@ -56,7 +57,7 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
         } else {
             "fixed"
         },
-        model.root_link()
+        one_line(model.root_link())
     )
     .unwrap();
     writeln!(s, "\ntree (body ← joint, in coordinate order):").unwrap();
@@ -68,7 +69,7 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
     writeln!(
         s,
         "  {} (world{})",
-        model.body_names()[0],
+        one_line(&model.body_names()[0]),
         if model.floating_base() {
             ""
         } else {
@@ -81,7 +82,7 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
         let coords = match &j.mimic() {
             Some(m) => format!(
                 "mimics {} (×{} + {})",
-                m.master,
+                one_line(&m.master),
                 num(m.coupling.multiplier),
                 num(m.coupling.offset)
             ),
@@ -105,8 +106,8 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
             s,
             "  {}{} ← {} [{}, {}] {} — mass {} kg",
             indent,
-            model.body_names()[b],
-            j.name(),
+            one_line(&model.body_names()[b]),
+            one_line(j.name()),
             j.source_type(),
             axis_text(j.kind()),
             coords,
@@ -126,8 +127,8 @@ pub fn render(model: &Model, report: &urdyn::ImportReport) -> String {
         writeln!(
             s,
             "  {} on body '{}' at [{} {} {}]: {}",
-            f.name,
-            model.body_names()[f.body],
+            one_line(&f.name),
+            one_line(&model.body_names()[f.body]),
             num(p.x),
             num(p.y),
             num(p.z),

@@ -66,34 +66,21 @@ fn main() {
 }
 
 fn report(e: &CliError) {
-    eprintln!("error: {}", shown(&e.message));
+    urdyn_cli::errln!("error: {}", shown(&e.message));
     if let Some(h) = &e.hint {
-        eprintln!("  hint: {}", shown(h));
+        urdyn_cli::errln!("  hint: {}", shown(h));
     }
 }
 
 /// Longest error message printed, characters.
 const MAX_MESSAGE_CHARS: usize = 2000;
 
-/// A message as printed: one line, control and bidirectional-override characters escaped
-/// (`\n`, `\u{202e}`) so input text cannot forge lines or reorder the terminal, and
-/// truncated to [`MAX_MESSAGE_CHARS`].
+/// A message as printed: one line (control and bidirectional-override characters escaped by
+/// `urdyn_urdf::one_line`) truncated to [`MAX_MESSAGE_CHARS`].
 fn shown(message: &str) -> String {
-    let mut s = String::new();
     let total = message.chars().count();
-    for c in message.chars().take(MAX_MESSAGE_CHARS) {
-        match c {
-            '\n' => s.push_str("\\n"),
-            '\r' => s.push_str("\\r"),
-            '\t' => s.push(' '),
-            c if c.is_control()
-                || matches!(c, '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}') =>
-            {
-                s.push_str(&format!("\\u{{{:x}}}", c as u32))
-            }
-            c => s.push(c),
-        }
-    }
+    let kept: String = message.chars().take(MAX_MESSAGE_CHARS).collect();
+    let mut s = urdyn_urdf::one_line(&kept).into_owned();
     if total > MAX_MESSAGE_CHARS {
         s.push_str(&format!(
             "… ({} more characters)",

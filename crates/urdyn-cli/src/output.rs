@@ -1,26 +1,41 @@
 //! Output files that never clobber what they should not.
 //!
-//! * `-` is standard output.
-//! * A new file, or an existing regular file with one link, is written to a temporary file in
-//!   the same directory and renamed over the target when complete ([`Output::commit`]): a
-//!   failed run leaves the old file (or none) and no temporary behind, and an existing file
-//!   keeps its permissions.
-//! * A symlink, a file with several hard links, a device or a fifo is written *through*
-//!   (opened and written in place), so the link, the device node and the mode stay.
+//! Opening an output touches nothing that exists: every file result is written to a
+//! temporary file first, and the target changes only in [`Output::commit`], once the whole
+//! result is there. A run that fails (bad input found late, an overflow in the last state, a
+//! full disk, Ctrl-C or SIGTERM) leaves the target exactly as it was and no temporary file.
+//!
+//! * `-` is standard output (streamed; a closed standard output is an error).
+//! * A new file, or an existing regular file with one link, is written to a temporary file
+//!   in the same directory (a random name created exclusively) and renamed over the target;
+//!   an existing file keeps its permissions.
+//! * A symbolic link to a regular file: the same, on the file the link names (the link
+//!   stays a link). A link to nothing is refused (creating files through dangling links is
+//!   how a planted link redirects output).
+//! * A regular file with several hard links is written in place at commit (so every name
+//!   sees the result), from a complete unnamed temporary file.
+//! * A device or a fifo is written through as the result comes (it has no content to lose).
 //! * A directory, a missing parent directory, or a path that is one of the command's inputs
 //!   (the same file, however it is named) is refused before any work is done.
 
 use crate::error::CliError;
 use std::fs::{File, OpenOptions};
-use std::io::Write;
+use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, Once};
 
 enum Sink {
     Stdout(std::io::StdoutLock<'static>),
-    Direct(File),
-    Temp {
+    /// A device or a fifo, written as the result comes.
+    Stream(File),
+    /// A complete result renamed over `target` at commit.
+    Replace {
+        file: tempfile::NamedTempFile,
+        target: PathBuf,
+    },
+    /// A complete result copied into `target` (a file with several hard links) at commit.
+    Copy {
         file: File,
-        tmp: PathBuf,
         target: PathBuf,
     },
 }
@@ -29,6 +44,39 @@ enum Sink {
 pub struct Output {
     sink: Option<Sink>,
     name: String,
+}
+
+/// Temporary files to remove when a signal ends the program.
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+static HANDLER: Once = Once::new();
+
+/// Installs (once) the SIGINT/SIGTERM/SIGHUP handler that removes the registered temporary
+/// files and exits with status 130.
+pub fn install_signal_cleanup() {
+    HANDLER.call_once(|| {
+        let _ = ctrlc::set_handler(|| {
+            if let Ok(list) = TEMPORARIES.lock() {
+                for p in list.iter() {
+                    let _ = std::fs::remove_file(p);
+                }
+            }
+            let _ = writeln!(std::io::stderr(), "error: interrupted; nothing was written");
+            std::process::exit(130);
+        });
+    });
+}
+
+fn register(path: &Path) {
+    install_signal_cleanup();
+    if let Ok(mut list) = TEMPORARIES.lock() {
+        list.push(path.to_path_buf());
+    }
+}
+
+fn unregister(path: &Path) {
+    if let Ok(mut list) = TEMPORARIES.lock() {
+        list.retain(|p| p != path);
+    }
 }
 
 /// Whether two paths name the same existing file (same device and inode on Unix).
@@ -45,6 +93,25 @@ fn same_file(a: &Path, b: &Path) -> bool {
             _ => false,
         },
         _ => false,
+    }
+}
+
+/// Fails when standard output is not open (`urdyn … >&-`): writes to a closed descriptor
+/// would otherwise vanish without an error.
+pub fn check_stdout_open() -> Result<(), CliError> {
+    use std::os::fd::AsFd;
+    static OPEN: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    let open = OPEN.get_or_init(|| {
+        std::io::stdout()
+            .as_fd()
+            .try_clone_to_owned()
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    });
+    match open {
+        Ok(()) => Ok(()),
+        Err(e) => Err(CliError::new(format!("standard output is not open: {e}"))
+            .hint("redirect it to a file, or pass --output FILE where the command has it")),
     }
 }
 
@@ -67,20 +134,45 @@ pub fn check_not_input(flag: &str, path: &str, inputs: &[(&str, &Path)]) -> Resu
 
 impl Output {
     /// Opens `path` (`-` = standard output) for the option `flag`, refusing the inputs.
+    /// Nothing that exists is changed until [`Output::commit`].
     pub fn open(flag: &str, path: &str, inputs: &[(&str, &Path)]) -> Result<Output, CliError> {
         let err = |m: String| CliError::new(format!("{flag} {path}: {m}"));
         if path == "-" {
+            check_stdout_open()?;
             return Ok(Output {
                 sink: Some(Sink::Stdout(std::io::stdout().lock())),
                 name: "standard output".into(),
             });
         }
         check_not_input(flag, path, inputs)?;
-        let target = PathBuf::from(path);
-        let link = std::fs::symlink_metadata(&target).ok();
+        let given = PathBuf::from(path);
+        let link = std::fs::symlink_metadata(&given).ok();
+        let is_link = link.as_ref().is_some_and(|l| l.file_type().is_symlink());
+        // The file the result belongs to: a symbolic link's final target.
+        let target = if is_link {
+            std::fs::canonicalize(&given).map_err(|e| {
+                err(format!(
+                    "is a symbolic link to a missing or unreachable file ({e}); refusing to \
+                     create a file through it"
+                ))
+            })?
+        } else {
+            given.clone()
+        };
         let meta = std::fs::metadata(&target).ok();
         if meta.as_ref().is_some_and(|m| m.is_dir()) {
             return Err(err("is a directory".into()));
+        }
+        if meta.as_ref().is_some_and(|m| !m.is_file()) {
+            // A device or a fifo: nothing to lose, written as it comes.
+            let file = OpenOptions::new()
+                .write(true)
+                .open(&target)
+                .map_err(|e| err(e.to_string()))?;
+            return Ok(Output {
+                sink: Some(Sink::Stream(file)),
+                name: path.to_string(),
+            });
         }
         #[cfg(unix)]
         let links = {
@@ -89,44 +181,55 @@ impl Output {
         };
         #[cfg(not(unix))]
         let links = 1;
-        let through = link.as_ref().is_some_and(|l| l.file_type().is_symlink())
-            || meta.as_ref().is_some_and(|m| !m.is_file())
-            || links > 1;
-        let sink = if through {
-            let regular = meta.as_ref().is_some_and(|m| m.is_file());
-            let file = OpenOptions::new()
+        let dir = match target.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        if !dir.is_dir() {
+            return Err(err(format!(
+                "the directory {} does not exist",
+                dir.display()
+            )));
+        }
+        if let Some(m) = &meta
+            && m.permissions().readonly()
+        {
+            return Err(err("is read-only".into()));
+        }
+        let sink = if links > 1 {
+            // Check now that the file can be written, without changing it.
+            OpenOptions::new()
                 .write(true)
-                .truncate(regular)
                 .open(&target)
                 .map_err(|e| err(e.to_string()))?;
-            Sink::Direct(file)
+            let file = tempfile::tempfile_in(&dir)
+                .or_else(|_| tempfile::tempfile())
+                .map_err(|e| err(format!("cannot create a temporary file: {e}")))?;
+            Sink::Copy { file, target }
         } else {
-            let dir = match target.parent() {
-                Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-                _ => PathBuf::from("."),
-            };
-            if !dir.is_dir() {
-                return Err(err(format!(
-                    "the directory {} does not exist",
-                    dir.display()
-                )));
-            }
             let file_name = target
                 .file_name()
                 .ok_or_else(|| err("names no file".into()))?
                 .to_string_lossy()
                 .into_owned();
-            let tmp = dir.join(format!(".{file_name}.urdyn-{}.tmp", std::process::id()));
-            let file = OpenOptions::new()
-                .write(true)
-                .create_new(true)
-                .open(&tmp)
-                .map_err(|e| err(format!("cannot create {}: {e}", tmp.display())))?;
+            let file = tempfile::Builder::new()
+                .prefix(&format!(".{file_name}."))
+                .suffix(".urdyn.tmp")
+                .make_in(&dir, |p| {
+                    OpenOptions::new().write(true).create_new(true).open(p)
+                })
+                .map_err(|e| {
+                    err(format!(
+                        "cannot create a temporary file in {}: {e}",
+                        dir.display()
+                    ))
+                })?;
+            register(file.path());
             if let Some(m) = &meta {
                 // Keep the mode of the file being replaced.
-                let _ = std::fs::set_permissions(&tmp, m.permissions());
+                let _ = std::fs::set_permissions(file.path(), m.permissions());
             }
-            Sink::Temp { file, tmp, target }
+            Sink::Replace { file, target }
         };
         Ok(Output {
             sink: Some(sink),
@@ -134,7 +237,7 @@ impl Output {
         })
     }
 
-    /// Finishes the output: flushes, and renames a temporary file over the target.
+    /// Finishes the output: flushes, then puts the complete result in place.
     pub fn commit(mut self) -> Result<(), CliError> {
         let name = self.name.clone();
         let err = |e: std::io::Error| CliError::new(format!("cannot write {name}: {e}"));
@@ -143,19 +246,28 @@ impl Output {
                 Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(2),
                 r => r.map_err(err),
             },
-            Some(Sink::Direct(mut f)) => f.flush().map_err(err),
-            Some(Sink::Temp {
-                mut file,
-                tmp,
-                target,
-            }) => {
-                let done = file.flush().and_then(|_| file.sync_all());
-                drop(file);
-                if let Err(e) = done.and_then(|_| std::fs::rename(&tmp, &target)) {
-                    let _ = std::fs::remove_file(&tmp);
-                    return Err(err(e));
-                }
-                Ok(())
+            Some(Sink::Stream(mut f)) => f.flush().map_err(err),
+            Some(Sink::Replace { mut file, target }) => {
+                let path = file.path().to_path_buf();
+                let done = file.flush().and_then(|_| file.as_file().sync_all());
+                let result = done
+                    .map_err(err)
+                    .and_then(|_| file.persist(&target).map(|_| ()).map_err(|e| err(e.error)));
+                unregister(&path);
+                result
+            }
+            Some(Sink::Copy { mut file, target }) => {
+                file.flush().map_err(err)?;
+                file.rewind().map_err(err)?;
+                let mut out = OpenOptions::new()
+                    .write(true)
+                    .truncate(true)
+                    .open(&target)
+                    .map_err(err)?;
+                std::io::copy(&mut file, &mut out)
+                    .and_then(|_| out.sync_all())
+                    .map(|_| ())
+                    .map_err(err)
             }
             None => Ok(()),
         }
@@ -176,7 +288,8 @@ impl Write for Output {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
         match self.sink.as_mut() {
             Some(Sink::Stdout(s)) => s.write(buf),
-            Some(Sink::Direct(f)) | Some(Sink::Temp { file: f, .. }) => f.write(buf),
+            Some(Sink::Stream(f)) | Some(Sink::Copy { file: f, .. }) => f.write(buf),
+            Some(Sink::Replace { file, .. }) => file.write(buf),
             None => Ok(0),
         }
     }
@@ -184,7 +297,8 @@ impl Write for Output {
     fn flush(&mut self) -> std::io::Result<()> {
         match self.sink.as_mut() {
             Some(Sink::Stdout(s)) => s.flush(),
-            Some(Sink::Direct(f)) | Some(Sink::Temp { file: f, .. }) => f.flush(),
+            Some(Sink::Stream(f)) | Some(Sink::Copy { file: f, .. }) => f.flush(),
+            Some(Sink::Replace { file, .. }) => file.flush(),
             None => Ok(()),
         }
     }
@@ -192,11 +306,12 @@ impl Write for Output {
 
 impl Drop for Output {
     /// An output dropped without [`Output::commit`] (an error on the way) leaves no
-    /// temporary file.
+    /// temporary file and the target as it was.
     fn drop(&mut self) {
-        if let Some(Sink::Temp { file, tmp, .. }) = self.sink.take() {
-            drop(file);
-            let _ = std::fs::remove_file(tmp);
+        if let Some(Sink::Replace { file, .. }) = self.sink.take() {
+            let path = file.path().to_path_buf();
+            drop(file); // NamedTempFile removes itself
+            unregister(&path);
         }
     }
 }

@@ -309,14 +309,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             .map(|l| format!("q_{l}"))
             .collect();
         let vn: Vec<String> = labels.iter().map(|l| format!("qd_{l}")).collect();
-        w.put(
-            format!(
-                "t,{},{},kinetic,potential,total\n",
-                qn.join(","),
-                vn.join(",")
-            )
-            .as_bytes(),
-        )?;
+        let header = crate::format::csv_record(
+            ["t"]
+                .into_iter()
+                .chain(qn.iter().map(String::as_str))
+                .chain(vn.iter().map(String::as_str))
+                .chain(["kinetic", "potential", "total"]),
+        );
+        w.put(format!("{header}\n").as_bytes())?;
     }
     let plot_every = ((steps as u64 / args.every) as usize / MAX_PLOT_POINTS + 1) as u64;
     let bar = if std::io::stderr().is_terminal() && steps >= 10_000 {
@@ -389,9 +389,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let drift = passive.then(|| format!("passive run: energy drift max |E(t) − E(0)| = {:.3e} J ({:.3e} relative to E(0) = {:.6} J)", max_drift, max_drift / e0.abs().max(1e-300), e0));
     // Keep standard output clean when the CSV goes there.
     if args.output.as_deref() == Some("-") {
-        eprintln!("{summary}");
+        errln!("{summary}");
         if let Some(d) = &drift {
-            eprintln!("{d}");
+            errln!("{d}");
         }
     } else {
         outln!("{summary}");

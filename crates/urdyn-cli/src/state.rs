@@ -99,7 +99,7 @@ pub fn frame_arg(model: &Model, name: &str) -> Result<usize, CliError> {
         .map_err(|e| CliError::new(e.to_string()).hint("`urdyn inspect` lists the frames"))?;
     let kinds = model.frames().iter().filter(|fr| fr.name == name).count();
     if kinds > 1 {
-        eprintln!(
+        errln!(
             "warning: '{name}' names both a link and a joint; using the link's frame (they coincide for a joint's child link)"
         );
     }

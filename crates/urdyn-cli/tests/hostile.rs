@@ -735,3 +735,360 @@ fn lenient_input_is_an_error_or_a_warning() {
     assert!(err.contains("names both a link and a joint"), "{err}");
     std::fs::remove_dir_all(d).unwrap();
 }
+
+// ---- Round 2 (issue "Hostile input, round 2") ----
+
+/// A 2R arm with joints named `a` and `b` (XML-escaped by the caller) and links named `la`, `lb`.
+fn arm_named(a: &str, b: &str, la: &str, lb: &str) -> String {
+    format!(
+        r#"<robot name="named"><link name="base"/>
+<link name="{la}"><inertial><origin xyz="0.5 0 0"/><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<link name="{lb}"><inertial><origin xyz="0.5 0 0"/><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<joint name="{a}" type="continuous"><parent link="base"/><child link="{la}"/><axis xyz="0 1 0"/></joint>
+<joint name="{b}" type="continuous"><parent link="{la}"/><child link="{lb}"/><origin xyz="1 0 0"/><axis xyz="0 1 0"/></joint>
+</robot>"#
+    )
+}
+
+/// The entries of `dir` (names), sorted.
+fn entries(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+#[cfg(unix)]
+#[test]
+fn a_failed_run_leaves_every_kind_of_output_as_it_was() {
+    let d = scratch("keep");
+    let data = d.join("p.csv");
+    let link = d.join("l.csv");
+    let hard = d.join("h.csv");
+    std::fs::write(&data, "DATA\n").unwrap();
+    std::os::unix::fs::symlink(&data, &link).unwrap();
+    std::fs::hard_link(&data, &hard).unwrap();
+    let missing = d.join("nonexistent.urdf");
+    for out in [&link, &hard, &data] {
+        let out = out.to_str().unwrap();
+        // simulate: the URDF is missing, or an option is bad: the file is untouched.
+        for args in [
+            vec![
+                "simulate",
+                missing.to_str().unwrap(),
+                "--duration",
+                "1",
+                "--dt",
+                "0.1",
+                "-o",
+                out,
+            ],
+            vec![
+                "simulate",
+                &robot("planar_2r.urdf"),
+                "--q0",
+                "abc",
+                "--duration",
+                "1",
+                "--dt",
+                "0.1",
+                "-o",
+                out,
+                "--plot",
+                d.join("plot.svg").to_str().unwrap(),
+            ],
+        ] {
+            let (code, _, err) = urdyn(&args);
+            assert_eq!(code, 2, "{args:?}: {err}");
+            assert_eq!(
+                std::fs::read_to_string(&data).unwrap(),
+                "DATA\n",
+                "{args:?}"
+            );
+        }
+    }
+    // eval: a state far down the file overflows during the evaluation (after the first
+    // chunks were computed): the target, reached through a symlink, a hard link or by its
+    // name, keeps its content.
+    let mut states = String::from(r#"{"states": ["#);
+    for i in 0..4600 {
+        let qd = if i == 4500 { "1e200" } else { "0.1" };
+        states += &format!(
+            r#"{}{{"q": [0.1, 0.2], "qd": [{qd}, 0.3]}}"#,
+            if i > 0 { "," } else { "" }
+        );
+    }
+    states += "]}";
+    let input = write(&d, "states.json", &states);
+    for out in [&link, &hard, &data] {
+        let (code, _, err) = urdyn(&[
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            &input,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains("state 4500"), "{err}");
+        assert_eq!(std::fs::read_to_string(&data).unwrap(), "DATA\n");
+    }
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    // A successful run through the hard link is seen under both names.
+    let ok = write(&d, "ok.json", STATES);
+    let (code, _, err) = urdyn(&[
+        "eval",
+        &robot("planar_2r.urdf"),
+        "--input",
+        &ok,
+        "-o",
+        hard.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        std::fs::read_to_string(&data)
+            .unwrap()
+            .starts_with("{\"robot\"")
+    );
+    // A dangling symlink is refused (no file is created through it).
+    let dangling = d.join("dangling.json");
+    std::os::unix::fs::symlink(d.join("nowhere/planted.json"), &dangling).unwrap();
+    refused(
+        &[
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            &ok,
+            "-o",
+            dangling.to_str().unwrap(),
+        ],
+        "symbolic link to a missing",
+    );
+    let names = entries(&d);
+    assert!(!names.iter().any(|n| n.contains("tmp")), "{names:?}");
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn standard_input_is_spooled_without_a_name_bounded_and_cleaned_up_on_signals() {
+    let d = scratch("spool");
+    let tmp = d.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    // While urdyn waits for the rest of standard input, nothing with a name exists in TMPDIR
+    // (no predictable name a local user could plant a symlink at).
+    let mut child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args([
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            "-",
+            "-o",
+            d.join("o.json").to_str().unwrap(),
+        ])
+        .env("TMPDIR", &tmp)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    input
+        .write_all(br#"{"states": [{"q": [0.1, 0.2]},"#)
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    assert_eq!(entries(&tmp), Vec::<String>::new());
+    input.write_all(br#"{"q": [0.3, 0.4]}]}"#).unwrap();
+    drop(input);
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(entries(&tmp), Vec::<String>::new());
+    // The spool is bounded: past the limit stated in --help, an error (and no file).
+    let mut child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args(["eval", &robot("planar_2r.urdf"), "--input", "-"])
+        .env("TMPDIR", &tmp)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    let block = vec![b' '; 1 << 20];
+    let writer = std::thread::spawn(move || {
+        for _ in 0..1100 {
+            if input.write_all(&block).is_err() {
+                break;
+            }
+        }
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("longer than the limit of 1024 MiB"), "{err}");
+    let (_, help, _) = urdyn(&["eval", "--help"]);
+    assert!(help.contains("at most 1 GiB"), "{help}");
+    assert_eq!(entries(&tmp), Vec::<String>::new());
+    // SIGTERM in the middle of a run leaves no temporary output file and the old file.
+    let mut states = String::from(r#"{"states": ["#);
+    for i in 0..1_000_000 {
+        states += &format!(r#"{}{{"q": [0.1, {i}]}}"#, if i > 0 { "," } else { "" });
+    }
+    states += "]}";
+    let input = write(&d, "many.json", &states);
+    let target = d.join("out.json");
+    std::fs::write(&target, "OLD").unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args([
+            "eval",
+            &robot("planar_2r.urdf"),
+            "--input",
+            &input,
+            "-o",
+            target.to_str().unwrap(),
+            "--threads",
+            "1",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the evaluation has begun writing (its temporary file exists), then stop it.
+    let start = std::time::Instant::now();
+    while !entries(&d).iter().any(|n| n.ends_with(".urdyn.tmp")) && start.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(
+        entries(&d).iter().any(|n| n.ends_with(".urdyn.tmp")),
+        "{:?}",
+        entries(&d)
+    );
+    Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "OLD");
+    let names = entries(&d);
+    assert!(
+        !names.iter().any(|n| n.contains("tmp") && n != "tmp"),
+        "{names:?}"
+    );
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+/// Splits CSV text into records of fields (RFC 4180: quoted fields, doubled quotes, line
+/// breaks inside quotes).
+fn parse_csv(text: &str) -> Vec<Vec<String>> {
+    let mut records = vec![];
+    let mut record = vec![];
+    let mut field = String::new();
+    let mut quoted = false;
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            (true, '"') => quoted = false,
+            (true, c) => field.push(c),
+            (false, '"') => quoted = true,
+            (false, ',') => record.push(std::mem::take(&mut field)),
+            (false, '\n') => {
+                record.push(std::mem::take(&mut field));
+                records.push(std::mem::take(&mut record));
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    records
+}
+
+#[test]
+fn names_cannot_inject_csv_cells_formulas_or_terminal_lines() {
+    let d = scratch("inject");
+    let evil = "j,=HYPERLINK(&quot;http://x&quot;),&#10;9";
+    let urdf = write(
+        &d,
+        "evil.urdf",
+        &arm_named(
+            evil,
+            "=cmd",
+            "l&#13;&#10;fake: loads; 0 error(s), 0 warning(s)",
+            "l\u{202e}b",
+        ),
+    );
+    let csv = d.join("t.csv");
+    let (code, _, err) = urdyn(&[
+        "simulate",
+        &urdf,
+        "--duration",
+        "0.1",
+        "--dt",
+        "0.1",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let records = parse_csv(&text);
+    assert_eq!(records.len(), 3, "{text}"); // the header, t = 0 and t = 0.1
+    let header = &records[0];
+    assert_eq!(header.len(), 1 + 2 + 2 + 3, "{header:?}");
+    assert!(
+        header
+            .iter()
+            .any(|f| f == "q_j,=HYPERLINK(\"http://x\"),\n9"),
+        "{header:?}"
+    );
+    assert!(
+        records.iter().all(|r| r.len() == header.len()),
+        "{records:?}"
+    );
+    let (code, out, err) = urdyn(&["dynamics", &urdf, "--format", "csv"]);
+    assert_eq!(code, 0, "{err}");
+    let records = parse_csv(&out);
+    // Every row has the width of the header; a name starting with '=' is text ('=…).
+    let cols = records[0].len();
+    assert_eq!(cols, 3, "{:?}", records[0]);
+    assert!(
+        records.iter().all(|r| r.len() == cols || r.len() == 4),
+        "{records:?}"
+    );
+    assert!(records[0].iter().any(|f| f == "'=cmd"), "{:?}", records[0]);
+    // inspect and check: the CR/LF in a link name cannot forge a line; the bidi override is
+    // escaped.
+    for cmd in ["inspect", "check"] {
+        let (code, out, err) = urdyn(&[cmd, &urdf]);
+        assert_eq!(code, 0, "{err}");
+        assert!(!out.lines().any(|l| l.starts_with("fake")), "{cmd}:\n{out}");
+        assert!(
+            !out.contains('\r') && !out.contains('\u{202e}'),
+            "{cmd}:\n{out}"
+        );
+        if cmd == "inspect" {
+            assert!(out.contains("l\\r\\nfake"), "{out}");
+            assert!(out.contains("l\\u{202e}b"), "{out}");
+        }
+    }
+    std::fs::remove_dir_all(d).unwrap();
+}
