@@ -140,7 +140,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             KEYS.join(", ")
         )));
     }
-    let model = args.model.load()?.model;
+    let model = args.model.load_dynamics()?.model;
     let st = states(&model, args.seed);
     let mut data = crate::load::dense_data(&model)?;
     let frame = model

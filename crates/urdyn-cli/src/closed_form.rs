@@ -88,7 +88,7 @@ fn deviation_note(s: &PlanarSystem) -> Option<String> {
 }
 
 pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
-    let model = args.model.load()?.model;
+    let model = args.model.load_dynamics()?.model;
     let system = system(&model, args.symbolic)?;
     let cf = derive(&system, !args.symbolic);
     let g = model.gravity();
@@ -119,7 +119,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
             args.tolerance
         )));
     }
-    let model = args.model.load()?.model;
+    let model = args.model.load_dynamics()?.model;
     let system = system(&model, args.symbolic)?;
     let cf = derive(&system, !args.symbolic);
     let c = compare(&model, &cf, args.states as usize, args.seed)?;
@@ -142,7 +142,9 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
         "quantity", "max abs", "max rel"
     );
     for q in &c.quantities {
-        let status = if q.compared == 0 {
+        let status = if q.non_finite > 0 {
+            format!("FAIL: {} non-finite value(s)", q.non_finite)
+        } else if q.compared == 0 {
             format!(
                 "not compared: {}",
                 q.skipped.as_deref().unwrap_or("no state")

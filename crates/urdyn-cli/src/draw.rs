@@ -13,7 +13,7 @@ use urdyn::{Data, JointModel, Model};
 /// Draw the robot at a configuration.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Planar models (see `urdyn derive --help`) are drawn in their plane, seen along its normal,\nwith axes in metres; other models as an isometric stick figure.\nLegend: grey lines = links, circles = revolute joints, squares = prismatic and planar joints,\norange dots = centres of mass, red/green/blue = x/y/z axes of the link frames, the tip frame\nis labelled.\n\nExamples:\n  urdyn draw robots/planar_3r.urdf --q 0.6,-0.9,0.5 -o arm.svg\n  urdyn draw robots/branched.urdf -o branched.svg"
+    after_help = "Planar models (see `urdyn derive --help`) are drawn in their plane, seen along its normal,\nwith axes in metres; other models as an isometric stick figure.\nLegend: grey lines = links, circles = revolute joints, squares = prismatic and planar joints,\norange dots = centres of mass, red/green/blue = x/y/z axes of the link frames, the tip frame\nis labelled; the first 200 joints are named.\nLimits: at most 10000 moving bodies; coordinates within ±1e12 m.\n\nExamples:\n  urdyn draw robots/planar_3r.urdf --q 0.6,-0.9,0.5 -o arm.svg\n  urdyn draw robots/branched.urdf -o branched.svg"
 )]
 pub struct DrawArgs {
     #[command(flatten)]
@@ -31,11 +31,43 @@ pub struct DrawArgs {
 
 type P3 = nalgebra::Vector3<f64>;
 
+/// Most moving bodies a drawing takes (the work is linear in them past the labels).
+pub const MAX_DRAW_BODIES: usize = 10_000;
+/// Joints whose names are written (the first ones in coordinate order); the others are drawn
+/// unlabelled.
+const MAX_JOINT_LABELS: usize = 200;
+/// How far a label moves down to clear the earlier ones, in steps, before it overprints.
+const MAX_LABEL_SHIFTS: usize = 32;
+/// Largest coordinate a drawing or plot takes (m, rad, J): beyond it there is nothing to
+/// see at any page size, and the plotting crate's tick search does not end.
+pub const MAX_PLOT_COORDINATE: f64 = 1e12;
+
+/// Fails unless `lo..hi` (the extent of `what`) is finite and within ±[`MAX_PLOT_COORDINATE`].
+pub fn check_plot_range(what: &str, lo: f64, hi: f64) -> Result<(), String> {
+    if !(lo.is_finite() && hi.is_finite())
+        || lo.abs() > MAX_PLOT_COORDINATE
+        || hi.abs() > MAX_PLOT_COORDINATE
+    {
+        return Err(format!(
+            "{what} spans [{lo:e}, {hi:e}], beyond the ±{MAX_PLOT_COORDINATE:e} a plot can show"
+        ));
+    }
+    Ok(())
+}
+
 pub fn run(args: &DrawArgs) -> Result<(), CliError> {
     if args.model.gravity.is_some() {
         errln!("warning: --gravity does not change a drawing");
     }
     let model = args.model.load()?.model;
+    if model.nbodies() - 1 > MAX_DRAW_BODIES {
+        return Err(CliError::new(format!(
+            "'{}' has {} moving bodies; draw takes at most {MAX_DRAW_BODIES}",
+            model.name(),
+            model.nbodies() - 1
+        ))
+        .hint("inspect lists the tree of a model of any size"));
+    }
     let q = parse_vector(&model, "--q", args.q.as_deref(), Space::Configuration)?;
     let mut data = Data::kinematic(&model);
     urdyn::forward_kinematics(&model, &mut data, &q)?;
@@ -106,8 +138,15 @@ fn draw(
         y0 = y0.min(*y);
         y1 = y1.max(*y);
     }
-    let span = (x1 - x0).max(y1 - y0).max(0.1);
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    check_plot_range("the drawing", x0, x1)?;
+    check_plot_range("the drawing", y0, y1)?;
+    // At least 1e-9 of the distance from the origin: a window narrower than the coordinates'
+    // resolution would leave the plotting crate no distinct tick positions.
+    let span = (x1 - x0)
+        .max(y1 - y0)
+        .max(0.1)
+        .max(1e-9 * cx.abs().max(cy.abs()));
     let half = 0.6 * span;
     let axis_len = 0.08 * span;
     let root = SVGBackend::with_string(svg, (size, size)).into_drawing_area();
@@ -159,15 +198,23 @@ fn draw(
     }
     // A body with no child joint and no offset link frame (the last link of a pendulum, a
     // cart-pole's pole) is drawn from its joint to its centre of mass.
+    let mut extended = vec![false; model.nbodies()];
+    for k in 1..model.nbodies() {
+        let p = model.parents()[k];
+        if (data.world_x_body()[k].translation - data.world_x_body()[p].translation).norm() > 1e-9 {
+            extended[p] = true;
+        }
+    }
+    for (f, fr) in model.link_frames() {
+        if (data.world_x_frame()[f].translation - data.world_x_body()[fr.body].translation).norm()
+            > 1e-9
+        {
+            extended[fr.body] = true;
+        }
+    }
     for (b, c) in &coms {
         let o = data.world_x_body()[*b].translation;
-        let has_child = (b + 1..model.nbodies()).any(|k| {
-            model.parents()[k] == *b && (data.world_x_body()[k].translation - o).norm() > 1e-9
-        });
-        let has_frame = model.link_frames().any(|(f, fr)| {
-            fr.body == *b && (data.world_x_frame()[f].translation - o).norm() > 1e-9
-        });
-        if !has_child && !has_frame && (c - o).norm() > 1e-9 {
+        if !extended[*b] && (c - o).norm() > 1e-9 {
             chart.draw_series(LineSeries::new([pr(&o), pr(c)], link_style))?;
         }
     }
@@ -190,10 +237,13 @@ fn draw(
     let mut labels: Vec<(f64, f64)> = Vec::new();
     let mut place_label = |x: f64, y: f64| -> (f64, f64) {
         let mut y = y;
-        while labels
-            .iter()
-            .any(|(lx, ly)| (lx - x).abs() < 0.25 * span && (ly - y).abs() < 0.035 * span)
-        {
+        for _ in 0..MAX_LABEL_SHIFTS {
+            if !labels
+                .iter()
+                .any(|(lx, ly)| (lx - x).abs() < 0.25 * span && (ly - y).abs() < 0.035 * span)
+            {
+                break;
+            }
             y -= 0.04 * span;
         }
         labels.push((x, y));
@@ -217,6 +267,9 @@ fn draw(
                 [corner(-1.0), corner(1.0)],
                 BLACK.stroke_width(2),
             )))?;
+        }
+        if b > MAX_JOINT_LABELS {
+            continue;
         }
         let at = place_label(p.0 + 0.02 * span, p.1 - 0.03 * span);
         chart.draw_series(std::iter::once(Text::new(

@@ -164,7 +164,7 @@ fn csv_matrix(
 }
 
 pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
-    let model = args.model.load()?.model;
+    let model = args.model.load_dynamics()?.model;
     let q = parse_vector(&model, "--q", args.state.q.as_deref(), Space::Configuration)?;
     let qd = parse_vector(&model, "--qd", args.state.qd.as_deref(), Space::Velocity)?;
     let qdd = parse_vector(&model, "--qdd", args.state.qdd.as_deref(), Space::Velocity)?;

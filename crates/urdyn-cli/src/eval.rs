@@ -595,7 +595,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     let mut out: Option<crate::output::Output> = None;
     let started = std::time::Instant::now();
     let count = evaluate(
-        &|| Ok(args.model.load()?.model),
+        &|| Ok(args.model.load_dynamics()?.model),
         gravity,
         &source,
         &label,

@@ -30,6 +30,12 @@ pub struct ModelArgs {
     /// How to treat `<mimic>` joints.
     #[arg(long, value_enum, default_value_t = MimicArg::Follow)]
     pub mimic: MimicArg,
+    /// Compute dynamics even when a link's inertia is physically impossible (not positive
+    /// semi-definite, negative mass): results such as a negative kinetic energy are then
+    /// meaningless. Without it dynamics, eval, simulate, derive, compare and bench refuse
+    /// such a model (exit 2, naming the link); `urdyn check` lists every such link.
+    #[arg(long)]
+    pub allow_impossible_inertia: bool,
 }
 
 /// Parses `gx,gy,gz`.
@@ -67,6 +73,23 @@ impl ModelArgs {
                 _ => "fix the URDF at the position given; `urdyn inspect` lists what loads",
             })
         })
+    }
+}
+
+impl ModelArgs {
+    /// [`ModelArgs::load`] for the commands that compute dynamics: a model with a physically
+    /// impossible inertia is refused, naming the link, unless `--allow-impossible-inertia`.
+    pub fn load_dynamics(&self) -> Result<Import, CliError> {
+        let import = self.load()?;
+        if !self.allow_impossible_inertia
+            && let Some(f) = urdyn_urdf::lint::first_impossible_inertia(&import.model)
+        {
+            return Err(CliError::new(format!("{}: {f}", self.urdf.display())).hint(
+                "fix the <inertia> (`urdyn check` lists every such link), or pass \
+                 --allow-impossible-inertia to compute anyway",
+            ));
+        }
+        Ok(import)
     }
 }
 

@@ -102,6 +102,9 @@ pub fn check_stdout_open() -> Result<(), CliError> {
     use std::os::fd::AsFd;
     static OPEN: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
     let open = OPEN.get_or_init(|| {
+        if stdout_was_closed_at_start() {
+            return Err("it was closed when urdyn started".into());
+        }
         std::io::stdout()
             .as_fd()
             .try_clone_to_owned()
@@ -113,6 +116,26 @@ pub fn check_stdout_open() -> Result<(), CliError> {
         Err(e) => Err(CliError::new(format!("standard output is not open: {e}"))
             .hint("redirect it to a file, or pass --output FILE where the command has it")),
     }
+}
+
+/// Whether descriptor 1 is the `/dev/null` that Rust's runtime opens (read-write) in place of
+/// a standard output that was closed when the program started (`urdyn … >&-`); a shell's
+/// `> /dev/null` opens it write-only.
+fn stdout_was_closed_at_start() -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        let is_null =
+            std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p == Path::new("/dev/null"));
+        let read_write = std::fs::read_to_string("/proc/self/fdinfo/1").is_ok_and(|info| {
+            info.lines()
+                .find_map(|l| l.strip_prefix("flags:"))
+                .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+                .is_some_and(|flags| flags & 0o3 == 0o2)
+        });
+        is_null && read_write
+    }
+    #[cfg(not(target_os = "linux"))]
+    false
 }
 
 /// Refuses `path` when it is one of `inputs` (`(flag, path)` pairs, for the message).

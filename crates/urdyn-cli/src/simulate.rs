@@ -278,7 +278,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             Some(crate::output::Output::open("--plot", &p, &inputs)?)
         }
     };
-    let model = args.model.load()?.model;
+    let model = args.model.load_dynamics()?.model;
     let mut q = parse_vector(&model, "--q0", args.q0.as_deref(), Space::Configuration)?;
     let mut v = parse_vector(&model, "--qd0", args.qd0.as_deref(), Space::Velocity)?;
     let passive = args.tau.is_none() && args.tau_file.is_none();
@@ -373,10 +373,21 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         bar.inc(1);
     }
     bar.finish_and_clear();
+    let (ke, pe) = energy(&model, &mut data, &q, &v)?;
+    // The plot is drawn before either output is put in place: a trajectory that cannot be
+    // plotted leaves both files as they were.
+    let svg = match &args.plot {
+        Some(p) => {
+            let mut svg = String::new();
+            plot(&mut svg, &model, &series)
+                .map_err(|e| CliError::new(format!("cannot draw {}: {e}", p.display())))?;
+            Some(svg)
+        }
+        None => None,
+    };
     if let Some(w) = csv {
         w.commit()?;
     }
-    let (ke, pe) = energy(&model, &mut data, &q, &v)?;
     let summary = format!(
         "simulated '{}' for {} s ({} steps of {} s, {:?}); final energy {:.9} J",
         model.name(),
@@ -399,10 +410,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             outln!("{d}");
         }
     }
-    if let (Some(mut out), Some(p)) = (plot_out, &args.plot) {
-        let mut svg = String::new();
-        plot(&mut svg, &model, &series)
-            .map_err(|e| CliError::new(format!("cannot draw {}: {e}", p.display())))?;
+    if let (Some(mut out), Some(svg)) = (plot_out, svg) {
         out.put(svg.as_bytes())?;
         out.commit()?;
     }
@@ -425,8 +433,9 @@ fn plot(
             hi = hi.max(*x);
         }
     }
-    if !(hi > lo) {
-        (lo, hi) = (lo - 1.0, lo + 1.0);
+    crate::draw::check_plot_range("the joint coordinates", lo, hi)?;
+    if !(hi - lo > 1e-9 * lo.abs().max(hi.abs())) {
+        (lo, hi) = (lo - 1.0 - 1e-9 * lo.abs(), lo + 1.0 + 1e-9 * lo.abs());
     }
     let pad = 0.05 * (hi - lo);
     let mut chart = ChartBuilder::on(&top)
@@ -469,6 +478,8 @@ fn plot(
     let (elo, ehi) = series.iter().fold((0.0f64, 0.0f64), |(a, b), s| {
         (a.min(s.2 - e0), b.max(s.2 - e0))
     });
+    crate::draw::check_plot_range("the energy drift", elo, ehi)?;
+    crate::draw::check_plot_range("the time", 0.0, t_end)?;
     let (elo, ehi) = if ehi - elo <= 0.0 {
         (-1e-12, 1e-12)
     } else {

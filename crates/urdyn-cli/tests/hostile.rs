@@ -1092,3 +1092,262 @@ fn names_cannot_inject_csv_cells_formulas_or_terminal_lines() {
     }
     std::fs::remove_dir_all(d).unwrap();
 }
+
+/// A planar 2R arm (in the x-z plane, joints about y) with link 1 of mass `m1` and the second
+/// joint `l` along x; link 2 is a unit mass 0.5 past its joint with izz 1 (M22 = 1.25).
+fn long_arm(l: &str, m1: &str) -> String {
+    format!(
+        r#"<robot name="long"><link name="base"/>
+<link name="l1"><inertial><origin xyz="0.5 0 0"/><mass value="{m1}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+<link name="l2"><inertial><origin xyz="0.5 0 0"/><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="1" iyz="0" izz="0"/></inertial></link>
+<joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 1 0"/></joint>
+<joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="{l} 0 0"/><axis xyz="0 1 0"/></joint>
+</robot>"#
+    )
+}
+
+#[test]
+fn compare_fails_on_non_finite_values_and_tables_never_show_a_non_zero_as_0() {
+    let d = scratch("nonfinite");
+    // L = 1e160: L² overflows; compare must not "agree" (NaN differences once vanished in max).
+    let far = write(&d, "far.urdf", &long_arm("1e160", "1"));
+    let (code, out, err) = urdyn(&["compare", &far, "--states", "3"]);
+    assert_ne!(code, 0, "{out}{err}");
+    assert!(!out.contains("\nagree"), "{out}");
+    // A 1e308 kg first link: M12 = M22 = 1.25-ish entries next to 1e308 are printed, not 0.
+    let heavy = write(&d, "heavy.urdf", &long_arm("1", "1e300"));
+    let (code, out, err) = urdyn(&["dynamics", &heavy, "--q", "0.3,0.2"]);
+    assert_eq!(code, 0, "{err}");
+    let m_rows: Vec<&str> = out
+        .lines()
+        .skip_while(|l| !l.starts_with("M"))
+        .skip(2)
+        .take(2)
+        .collect();
+    assert!(
+        m_rows[1].split_whitespace().skip(1).all(|c| c != "0"),
+        "{out}"
+    );
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn impossible_inertia_is_refused_by_the_dynamics_commands() {
+    let d = scratch("impossible");
+    let urdf = write(
+        &d,
+        "neg.urdf",
+        r#"<robot name="neg"><link name="base"/>
+<link name="bad"><inertial><mass value="1"/><inertia ixx="-1" ixy="0" ixz="0" iyy="-1" iyz="0" izz="-1"/></inertial></link>
+<joint name="j" type="continuous"><parent link="base"/><child link="bad"/><axis xyz="1 0 0"/></joint></robot>"#,
+    );
+    let states = write(&d, "s.json", r#"{"states": [{"q": [0.1], "qd": [1]}]}"#);
+    for args in [
+        vec!["dynamics", urdf.as_str(), "--qd", "1"],
+        vec!["eval", urdf.as_str(), "--input", states.as_str()],
+        vec![
+            "simulate",
+            urdf.as_str(),
+            "--duration",
+            "0.1",
+            "--dt",
+            "0.1",
+        ],
+        vec!["bench", urdf.as_str(), "--batches", "1", "--batch-ms", "1"],
+    ] {
+        refused(&args, "link 'bad': inertia is physically impossible");
+    }
+    // Asked for explicitly, the numbers are computed (and are what the inertia says).
+    let (code, out, err) = urdyn(&[
+        "eval",
+        &urdf,
+        "--input",
+        &states,
+        "--allow-impossible-inertia",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"kinetic_energy\":-0.5"), "{out}");
+    // check reports it as an error (exit 1), inspect and fk still work.
+    assert_eq!(urdyn(&["check", &urdf]).0, 1);
+    assert_eq!(urdyn(&["fk", &urdf]).0, 0);
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn plots_of_huge_ranges_are_refused_not_hung() {
+    let d = scratch("plots");
+    // Joint origins at ±1.7e308: the drawing's extent is not finite.
+    let huge = write(
+        &d,
+        "huge.urdf",
+        r#"<robot name="huge"><link name="a"/><link name="b"/><link name="c"/>
+<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><origin xyz="1.7e308 0 0"/><axis xyz="0 1 0"/></joint>
+<joint name="j2" type="continuous"><parent link="b"/><child link="c"/><origin xyz="-1.7e308 0 1.7e308"/><axis xyz="0 1 0"/></joint></robot>"#,
+    );
+    refused(
+        &["draw", &huge, "-o", d.join("h.svg").to_str().unwrap()],
+        "beyond",
+    );
+    // A slider pushed to 1e300 by a constant force: the plot is refused, no file is written.
+    let slider = write(
+        &d,
+        "slider.urdf",
+        r#"<robot name="s"><link name="a"/><link name="b"><inertial><mass value="1e-300"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+<joint name="x" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="1 0 0"/><limit lower="-1e308" upper="1e308" effort="1" velocity="1"/></joint></robot>"#,
+    );
+    let csv = d.join("s.csv");
+    let svg = d.join("s.svg");
+    let (code, _, err) = urdyn(&[
+        "simulate",
+        &slider,
+        "--gravity",
+        "0,0,0",
+        "--tau",
+        "1",
+        "--duration",
+        "1",
+        "--dt",
+        "0.5",
+        "-o",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("beyond"), "{err}");
+    assert!(!csv.exists() && !svg.exists());
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn big_inputs_take_linear_time_or_a_stated_limit() {
+    let d = scratch("linear");
+    // 160 000 distinct unknown tags: the import report's counts are kept in an index.
+    let mut text = String::from(r#"<robot name="t"><link name="a"/>"#);
+    for i in 0..160_000 {
+        text += &format!("<tag{i}/>");
+    }
+    text += "</robot>";
+    let tags = write(&d, "tags.urdf", &text);
+    let start = std::time::Instant::now();
+    let (code, out, err) = urdyn(&["inspect", &tags]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("<tag159999>"));
+    // Generous for a debug build on a loaded machine; the old linear search took > 120 s.
+    assert!(start.elapsed().as_secs() < 60, "{:?}", start.elapsed());
+    // draw: a star of 20 000 links is refused with the limit; 5 000 links draw in linear time.
+    let star = |n: usize| {
+        let mut s = String::from(r#"<robot name="star"><link name="base"/>"#);
+        for i in 0..n {
+            s += &format!(
+                r#"<link name="l{i}"/><joint name="j{i}" type="continuous"><parent link="base"/><child link="l{i}"/><origin xyz="{} 0 0"/><axis xyz="0 1 0"/></joint>"#,
+                i as f64 * 1e-3
+            );
+        }
+        s + "</robot>"
+    };
+    let big = write(&d, "big.urdf", &star(20_000));
+    refused(
+        &["draw", &big, "-o", d.join("b.svg").to_str().unwrap()],
+        "at most 10000",
+    );
+    let ok = write(&d, "ok.urdf", &star(5_000));
+    let start = std::time::Instant::now();
+    let (code, _, err) = urdyn(&["draw", &ok, "-o", d.join("o.svg").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(start.elapsed().as_secs() < 60, "{:?}", start.elapsed());
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn prefixed_elements_are_not_urdf_elements() {
+    let d = scratch("xacro");
+    let only = write(
+        &d,
+        "only.urdf",
+        r#"<robot name="x" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:link name="a"/></robot>"#,
+    );
+    let (code, _, err) = urdyn(&["inspect", &only]);
+    assert_eq!(code, 2, "{err}");
+    let mixed = write(
+        &d,
+        "mixed.urdf",
+        r#"<robot name="x" xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="a"/><xacro:link name="b"/></robot>"#,
+    );
+    let (code, out, err) = urdyn(&["inspect", &mixed]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("<xacro:link>"), "{out}");
+    assert!(!out.contains("'b'"), "{out}");
+    // A default namespace changes nothing.
+    let default = write(
+        &d,
+        "default.urdf",
+        r#"<robot name="x" xmlns="urn:x"><link name="a"/></robot>"#,
+    );
+    assert_eq!(urdyn(&["inspect", &default]).0, 0);
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[test]
+fn random_states_stay_finite_with_huge_limits() {
+    let d = scratch("limits");
+    let urdf = write(
+        &d,
+        "wide.urdf",
+        r#"<robot name="w"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<link name="c"><inertial><origin xyz="0.3 0 0"/><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<joint name="x" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="1 0 0"/><limit lower="-1.7e308" upper="1.7e308" effort="1" velocity="1"/></joint>
+<joint name="r" type="continuous"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/></joint></robot>"#,
+    );
+    let (code, out, err) = urdyn(&["compare", &urdf, "--states", "20"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("agree"), "{out}");
+    let (code, _, err) = urdyn(&["bench", &urdf, "--batches", "1", "--batch-ms", "1"]);
+    assert_eq!(code, 0, "{err}");
+    std::fs::remove_dir_all(d).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn closed_stdout_is_an_error_and_a_full_stderr_is_not_a_panic() {
+    // Standard output closed (`>&-`): an error (exit 2), not a silent exit 0.
+    for args in [
+        vec!["dynamics".to_string(), robot("planar_3r.urdf")],
+        vec![
+            "eval".into(),
+            robot("planar_2r.urdf"),
+            "--input".into(),
+            "-".into(),
+        ],
+    ] {
+        let script = format!(
+            "exec {} \"$@\" >&- <<'EOF'\n{STATES}\nEOF",
+            env!("CARGO_BIN_EXE_urdyn")
+        );
+        let o = Command::new("sh")
+            .arg("-c")
+            .arg(&script)
+            .arg("sh")
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(String::from_utf8_lossy(&o.stderr).contains("standard output is not open"));
+    }
+    // An error with standard error on a full device: exit 2, never a panic (101).
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args(["inspect", "/nonexistent.urdf"])
+        .stderr(full)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}

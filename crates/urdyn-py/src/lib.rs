@@ -896,7 +896,8 @@ fn derive(model: &Model, symbolic: bool) -> PyResult<ClosedForm> {
 
 /// Compares the closed form with the recursive algorithms at `states` seeded random states.
 /// Returns {"passed": bool, "tolerance": float, "quantities": [{"name", "max_abs",
-/// "max_rel", "compared", "skipped"}], "table": str}.
+/// "max_rel", "compared", "skipped", "non_finite"}], "table": str}; any non-finite value
+/// (closed form or recursive) fails.
 #[pyfunction]
 #[pyo3(signature = (model, states=20, seed=1, tolerance=1e-12, symbolic=false))]
 fn compare<'py>(
@@ -931,8 +932,11 @@ fn compare<'py>(
         d.set_item("max_rel", q.max_rel)?;
         d.set_item("compared", q.compared)?;
         d.set_item("skipped", q.skipped.clone())?;
+        d.set_item("non_finite", q.non_finite)?;
         list.append(d)?;
-        let status = if q.compared == 0 {
+        let status = if q.non_finite > 0 {
+            "FAIL (non-finite)"
+        } else if q.compared == 0 {
             "not compared"
         } else if q.passed(tol) {
             "ok"

@@ -19,6 +19,8 @@ pub struct QuantityError {
     pub compared: usize,
     /// Why it was not compared at some states (e.g. `qdd` where M is singular).
     pub skipped: Option<String>,
+    /// How many values (closed form or recursive) were not finite: any makes it fail.
+    pub non_finite: usize,
 }
 
 /// The result of [`compare`].
@@ -32,19 +34,21 @@ pub struct Comparison {
 
 impl QuantityError {
     /// Whether the states it was compared at agree to `rel` (or to 1e-14 absolute where the
-    /// quantity vanishes). A quantity compared at no state does not pass.
+    /// quantity vanishes). A quantity compared at no state, or with any non-finite value,
+    /// does not pass.
     pub fn passed(&self, rel: f64) -> bool {
-        self.compared > 0 && (self.max_rel <= rel || self.max_abs <= 1e-14)
+        self.compared > 0 && self.non_finite == 0 && (self.max_rel <= rel || self.max_abs <= 1e-14)
     }
 }
 
 impl Comparison {
     /// Whether every quantity compared agrees to `rel` (see [`QuantityError::passed`]);
-    /// quantities compared at no state are left out (see [`Comparison::complete`]).
+    /// quantities compared at no state are left out (see [`Comparison::complete`]), but a
+    /// non-finite value anywhere fails.
     pub fn passed(&self, rel: f64) -> bool {
         self.quantities
             .iter()
-            .all(|q| q.compared == 0 || q.passed(rel))
+            .all(|q| q.non_finite == 0 && (q.compared == 0 || q.passed(rel)))
     }
 
     /// Whether every quantity was compared at every state.
@@ -58,10 +62,18 @@ struct Acc {
     scale: f64,
     compared: usize,
     skipped: Option<String>,
+    non_finite: usize,
 }
 
 impl Acc {
+    /// Records one pair; a non-finite value (which `f64::max` would drop) is counted and
+    /// makes the differences infinite.
     fn add(&mut self, got: f64, want: f64) {
+        if !(got.is_finite() && want.is_finite()) {
+            self.non_finite += 1;
+            self.diff = f64::INFINITY;
+            return;
+        }
         self.diff = self.diff.max((got - want).abs());
         self.scale = self.scale.max(want.abs());
     }
@@ -117,6 +129,7 @@ pub fn compare(
             scale: 0.0,
             compared: 0,
             skipped: None,
+            non_finite: 0,
         })
         .collect();
     let frame_ids: Vec<usize> = closed
@@ -238,6 +251,7 @@ pub fn compare(
                 },
                 compared: a.compared,
                 skipped: a.skipped,
+                non_finite: a.non_finite,
             })
             .collect(),
     })

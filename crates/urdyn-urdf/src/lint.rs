@@ -36,6 +36,50 @@ impl fmt::Display for Finding {
     }
 }
 
+/// The principal moments about the centre of mass (ascending) and the round-off scale of
+/// their computation (`I_c` comes from `Ī + m[c]²`, so `m|c|²` bounds its cancellation).
+fn principal_moments(i: &urdyn_spatial::SpatialInertia) -> ([f64; 3], f64) {
+    let eig = SymmetricEigen::new(i.inertia_about_com()).eigenvalues;
+    let mut e = [eig[0], eig[1], eig[2]];
+    e.sort_by(f64::total_cmp);
+    let scale = e[2]
+        .abs()
+        .max(i.mass * i.com().map_or(0.0, |c| c.norm_squared()))
+        .max(f64::MIN_POSITIVE);
+    (e, scale)
+}
+
+/// Why `inertia` is one no body can have (rotational inertia about the centre of mass not
+/// positive semi-definite beyond round-off, or a negative mass), or `None`.
+pub fn impossible_inertia(inertia: &urdyn_spatial::SpatialInertia) -> Option<String> {
+    if inertia.mass < 0.0 {
+        return Some(format!(
+            "inertia is physically impossible: negative mass {:e} kg",
+            inertia.mass
+        ));
+    }
+    let (e, scale) = principal_moments(inertia);
+    (e[0] < -1e-9 * scale).then(|| {
+        format!(
+            "inertia is physically impossible: not positive semi-definite (principal moments {:.3e}, {:.3e}, {:.3e} kg·m²); the mass matrix may be indefinite and forward dynamics meaningless",
+            e[0], e[1], e[2]
+        )
+    })
+}
+
+/// The first link of `model` whose own inertia is physically impossible (see
+/// [`impossible_inertia`]), as a finding naming it.
+pub fn first_impossible_inertia(model: &Model) -> Option<Finding> {
+    model.link_frames().find_map(|(_, f)| {
+        let message = impossible_inertia(f.inertia.as_ref()?)?;
+        Some(Finding {
+            level: Level::Error,
+            subject: format!("link '{}'", f.name),
+            message,
+        })
+    })
+}
+
 /// Lints `model` (see the module documentation). Findings are in model order.
 pub fn lint(model: &Model) -> Vec<Finding> {
     let mut out = Vec::new();
@@ -50,23 +94,9 @@ pub fn lint(model: &Model) -> Vec<Finding> {
         let Some(i) = &f.inertia else { continue };
         let subject = format!("link '{}'", f.name);
         let ic = i.inertia_about_com();
-        let eig = SymmetricEigen::new(ic).eigenvalues;
-        let mut e = [eig[0], eig[1], eig[2]];
-        e.sort_by(f64::total_cmp);
-        // Round-off scale: I_c comes from Ī + m[c]², so m|c|² bounds its cancellation error.
-        let scale = e[2]
-            .abs()
-            .max(i.mass * i.com().map_or(0.0, |c| c.norm_squared()))
-            .max(f64::MIN_POSITIVE);
-        if e[0] < -1e-9 * scale {
-            push(
-                Level::Error,
-                subject.clone(),
-                format!(
-                    "inertia is physically impossible: not positive semi-definite (principal moments {:.3e}, {:.3e}, {:.3e} kg·m²); the mass matrix may be indefinite and forward dynamics meaningless",
-                    e[0], e[1], e[2]
-                ),
-            );
+        let (e, scale) = principal_moments(i);
+        if let Some(message) = impossible_inertia(i) {
+            push(Level::Error, subject.clone(), message);
         } else if e[0] + e[1] < e[2] - 1e-6 * scale {
             push(
                 Level::Warning,

@@ -157,9 +157,29 @@ fn required_number(doc: &Document, node: Node, attr: &str, owner: &str) -> Resul
         })
 }
 
+/// The element's name as urdfdom matches it: `<xacro:link>` (a prefixed name) is not
+/// `<link>` for urdfdom's XML parser, which compares whole names, so it is `None` here;
+/// an unprefixed name in a default namespace is the plain name.
+fn plain_name<'a>(node: Node<'a, '_>) -> Option<&'a str> {
+    let tag = node.tag_name();
+    match tag.namespace() {
+        Some(uri) if node.lookup_prefix(uri).is_some_and(|p| !p.is_empty()) => None,
+        _ => Some(tag.name()),
+    }
+}
+
+/// The element's name as written (`xacro:link`), for messages.
+fn written_name(node: Node<'_, '_>) -> String {
+    let tag = node.tag_name();
+    match tag.namespace().and_then(|uri| node.lookup_prefix(uri)) {
+        Some(prefix) if !prefix.is_empty() => format!("{prefix}:{}", tag.name()),
+        _ => tag.name().to_string(),
+    }
+}
+
 fn children<'a, 'i>(node: Node<'a, 'i>, tag: &'a str) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
     node.children()
-        .filter(move |c| c.is_element() && c.tag_name().name() == tag)
+        .filter(move |c| c.is_element() && plain_name(*c) == Some(tag))
 }
 
 /// The first `<tag>` child of `node`, as urdfdom reads it; further ones are recorded in
@@ -406,13 +426,13 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
         }
     }
     let robot = doc.root_element();
-    if robot.tag_name().name() != "robot" {
+    if plain_name(robot) != Some("robot") {
         return Err(invalid(
             &doc,
             robot,
             format!(
                 "the root element is <{}>, expected <robot>",
-                robot.tag_name().name()
+                written_name(robot)
             ),
         ));
     }
@@ -444,13 +464,19 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
     let mut links = HashMap::new();
     let mut joints = HashMap::new();
     let mut dups: Vec<String> = Vec::new();
+    // What was ignored, in order of first appearance, with a count (an index by text keeps
+    // this linear in the number of elements).
     let mut ignored_counts: Vec<(String, usize)> = Vec::new();
-    let mut ignore = |what: String| match ignored_counts.iter_mut().find(|(w, _)| *w == what) {
-        Some((_, n)) => *n += 1,
-        None => ignored_counts.push((what, 1)),
+    let mut ignored_index: HashMap<String, usize> = HashMap::new();
+    let mut ignore = |what: String| match ignored_index.get(&what) {
+        Some(&k) => ignored_counts[k].1 += 1,
+        None => {
+            ignored_index.insert(what.clone(), ignored_counts.len());
+            ignored_counts.push((what, 1));
+        }
     };
     for node in robot.children().filter(|n| n.is_element()) {
-        match node.tag_name().name() {
+        match plain_name(node).unwrap_or("") {
             "link" => {
                 let name = node.attribute("name").ok_or_else(|| {
                     invalid(&doc, node, "<link> without a 'name' attribute".into())
@@ -470,13 +496,12 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                 }
                 out.push_str("</link>\n");
                 for c in node.children().filter(|c| c.is_element()) {
-                    match c.tag_name().name() {
-                        "inertial" => {}
-                        "visual" | "collision" => ignore(format!(
-                            "<{}> (geometry is not needed for dynamics; meshes are never loaded)",
-                            c.tag_name().name()
+                    match plain_name(c) {
+                        Some("inertial") => {}
+                        Some(t @ ("visual" | "collision")) => ignore(format!(
+                            "<{t}> (geometry is not needed for dynamics; meshes are never loaded)"
                         )),
-                        other => ignore(format!("<{other}> inside <link>")),
+                        _ => ignore(format!("<{}> inside <link>", written_name(c))),
                     }
                 }
                 links.insert(
@@ -587,12 +612,13 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                     );
                 }
                 for c in node.children().filter(|c| c.is_element()) {
-                    let t = c.tag_name().name();
                     if !matches!(
-                        t,
-                        "parent" | "child" | "origin" | "axis" | "limit" | "mimic" | "dynamics"
+                        plain_name(c),
+                        Some(
+                            "parent" | "child" | "origin" | "axis" | "limit" | "mimic" | "dynamics"
+                        )
                     ) {
-                        ignore(format!("<{t}> inside <joint>"));
+                        ignore(format!("<{}> inside <joint>", written_name(c)));
                     }
                 }
                 reduced.push_str("</joint>\n");
@@ -605,7 +631,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
                     },
                 );
             }
-            other => ignore(format!("<{other}>")),
+            _ => ignore(format!("<{}>", written_name(node))),
         }
     }
     out.push_str("</robot>\n");

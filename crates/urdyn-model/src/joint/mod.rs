@@ -474,16 +474,27 @@ pub(crate) mod scalar {
         r[(0, 0)] = 1.0;
         r
     }
-    /// Uniform within finite limits, else in `[-half, half)`.
+    /// Uniform within the limits when they are finite and at most [`MAX_RANDOM_SPAN`] apart;
+    /// otherwise (unbounded, or limits such as ±1.7e308) uniform in a window of width
+    /// `2·half` inside the limits, around 0 where they allow: always a finite, moderate value.
     pub fn random(limits: &JointLimits, half: f64, sample: &mut dyn FnMut() -> f64) -> f64 {
         let (lo, hi) = (limits.lower, limits.upper);
-        if lo.is_finite() && hi.is_finite() && hi > lo {
-            lo + (hi - lo) * sample()
-        } else {
-            half * (2.0 * sample() - 1.0)
+        if lo.is_finite() && hi.is_finite() && hi > lo && hi - lo <= super::MAX_RANDOM_SPAN {
+            return lo + (hi - lo) * sample();
         }
+        if !(hi > lo) {
+            return half * (2.0 * sample() - 1.0);
+        }
+        let b = (lo.max(-half) + 2.0 * half).min(hi);
+        let a = (b - 2.0 * half).max(lo);
+        a + (b - a) * sample()
     }
 }
+
+/// Widest span of joint limits that random configurations are drawn across (m or rad): wider
+/// limits are sampled in a window inside them (`bench`, `compare` and the tests draw states
+/// of moderate size, never 1e308).
+pub const MAX_RANDOM_SPAN: f64 = 1e3;
 
 /// Position, velocity and effort limits of a 1-DoF joint (SI units; ±∞ when unbounded).
 #[derive(Clone, Copy, Debug, PartialEq)]
