@@ -5,7 +5,7 @@
 //! inverting or factoring `M` (mimic models excepted: Cholesky of `M`).
 
 use crate::Data;
-use crate::crba::require_dense;
+use crate::crba::require_derivatives;
 use crate::minverse::{minv_core, require_minv};
 use crate::rnea_derivatives::derivatives_forward;
 use nalgebra::DMatrix;
@@ -41,7 +41,7 @@ pub fn aba_derivatives<'d>(
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
     model.check_velocity("tau", tau)?;
-    require_dense(data)?;
+    require_derivatives(data)?;
     require_minv(data)?;
     if model.mimic().is_identity() {
         // q̈ = M⁻¹(τ − h): M⁻¹ is needed anyway, h costs less than a second ABA.

@@ -27,6 +27,17 @@ where
     T: Send,
     F: Fn(&mut Data, usize) -> T + Sync,
 {
+    map_states_with(model, count, Data::new, f)
+}
+
+/// [`map_states`] with each thread's `Data` made by `make` (e.g. `Data::dynamics` when no
+/// derivative is asked for, a quarter of the memory of `Data::new`).
+pub fn map_states_with<T, F, D>(model: &Model, count: usize, make: D, f: F) -> Vec<T>
+where
+    T: Send,
+    F: Fn(&mut Data, usize) -> T + Sync,
+    D: Fn(&Model) -> Data + Sync,
+{
     let blocks = rayon::current_num_threads().clamp(1, count.max(1));
     let per = count.div_ceil(blocks);
     let parts: Vec<Vec<T>> = (0..blocks)
@@ -36,7 +47,7 @@ where
             if range.is_empty() {
                 return Vec::new();
             }
-            let mut data = Data::new(model);
+            let mut data = make(model);
             range.map(|i| f(&mut data, i)).collect()
         })
         .collect();

@@ -53,6 +53,18 @@ pub(crate) fn require_dense(data: &Data) -> Result<(), InputError> {
     }
 }
 
+/// Fails unless `data` holds the derivative matrices and M⁻¹ (see `Data::new`).
+pub(crate) fn require_derivatives(data: &Data) -> Result<(), InputError> {
+    require_dense(data)?;
+    if data.has_derivatives() {
+        Ok(())
+    } else {
+        Err(InputError::Data(
+            "this Data has no derivative matrices (made by Data::dynamics); use Data::new".into(),
+        ))
+    }
+}
+
 /// CRBA on the model's coordinates (inputs checked).
 pub(crate) fn crba(model: &Model, data: &mut Data, q: &[f64]) {
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {

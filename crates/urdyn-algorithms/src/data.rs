@@ -18,6 +18,7 @@ use urdyn_spatial::{BodyCoriolis, Force, Motion, SpatialInertia, Transform};
 pub struct Data {
     pub(crate) model_id: u64,
     pub(crate) dense: bool,
+    pub(crate) derivatives: bool,
     pub(crate) parent_x_body: Vec<Transform>,
     pub(crate) world_x_body: Vec<Transform>,
     pub(crate) world_x_frame: Vec<Transform>,
@@ -173,11 +174,21 @@ pub(crate) struct CholeskyWorkspace {
 }
 
 impl Data {
-    /// Allocates all buffers for `model`, including the dense `nv × nv` matrices (`M`, `C`,
-    /// and for mimic models the Cholesky factor and the tree matrices): about `16·nv²`
-    /// bytes, 400 MB at nv = 5000.
+    /// Allocates all buffers for `model`, for every algorithm: the dense `nv × nv` matrices
+    /// (`M`, `C`, the derivatives `∂τ/∂q`, `∂τ/∂q̇`, `∂g/∂q`, `∂q̈/∂q`, `∂q̈/∂q̇`, `M⁻¹`, and
+    /// for mimic models the Cholesky factor and the tree matrices) and M⁻¹'s `6 × nv` blocks
+    /// per body: about `64·nv² + 48·nv·nb` bytes (plus `32·nv²` with mimic joints), 0.7 GB at
+    /// nv = 2500. [`Data::dynamics`] takes a quarter of that.
     pub fn new(model: &Model) -> Data {
-        Self::allocate(model, true)
+        Self::allocate(model, true, true)
+    }
+
+    /// Buffers for everything but the derivatives and M⁻¹: kinematics, Jacobians, M, C, g, h,
+    /// RNEA, ABA, energies, centre of mass, centroidal momentum; about `16·nv²` bytes of dense
+    /// matrices (plus `32·nv²` with mimic joints). `rnea_derivatives`, `gravity_derivatives`,
+    /// `aba_derivatives` and `mass_matrix_inverse` return an error with such a `Data`.
+    pub fn dynamics(model: &Model) -> Data {
+        Self::allocate(model, true, false)
     }
 
     /// Buffers for the algorithms linear in the model size only — kinematics, Jacobians, RNEA,
@@ -185,12 +196,18 @@ impl Data {
     /// The mass matrix, the Coriolis matrix and forward dynamics of mimic models return an
     /// error with such a `Data`.
     pub fn kinematic(model: &Model) -> Data {
-        Self::allocate(model, false)
+        Self::allocate(model, false, false)
     }
 
-    /// Whether this `Data` holds the dense `nv × nv` matrices ([`Data::new`]).
+    /// Whether this `Data` holds the dense `nv × nv` matrices ([`Data::new`],
+    /// [`Data::dynamics`]).
     pub fn has_dense(&self) -> bool {
         self.dense
+    }
+
+    /// Whether this `Data` holds the derivative matrices and M⁻¹ ([`Data::new`]).
+    pub fn has_derivatives(&self) -> bool {
+        self.dense && self.derivatives
     }
 
     /// Fails unless this `Data` was made for `model` (or a clone of it).
@@ -207,7 +224,7 @@ impl Data {
         }
     }
 
-    fn allocate(model: &Model, dense: bool) -> Data {
+    fn allocate(model: &Model, dense: bool, derivatives: bool) -> Data {
         let nb = model.nbodies();
         let nf = model.frames().len();
         let (nv, nt) = (model.nv(), model.nv_tree());
@@ -228,10 +245,12 @@ impl Data {
             ),
         );
         let tree_len = |n: usize| if mimic { n } else { 0 };
-        let minv_available = dense && nv <= DERIVATIVES_NV_LIMIT;
+        let minv_available = dense && derivatives && nv <= DERIVATIVES_NV_LIMIT;
+        let nder = if dense && derivatives { nv } else { 0 };
         Data {
             model_id: model.id(),
             dense,
+            derivatives,
             parent_x_body: vec![Transform::identity(); nb],
             world_x_body: vec![Transform::identity(); nb],
             world_x_frame: vec![Transform::identity(); nf],
@@ -270,12 +289,12 @@ impl Data {
                 velocities: vec![Motion::zero(); nb],
                 columns: vec![[0.0; 12]; nt],
             },
-            dtau_dq: DMatrix::zeros(nd, nd),
-            dtau_dv: DMatrix::zeros(nd, nd),
-            dg_dq: DMatrix::zeros(nd, nd),
-            dqdd_dq: DMatrix::zeros(nd, nd),
-            dqdd_dv: DMatrix::zeros(nd, nd),
-            minv: DMatrix::zeros(nd, nd),
+            dtau_dq: DMatrix::zeros(nder, nder),
+            dtau_dv: DMatrix::zeros(nder, nder),
+            dg_dq: DMatrix::zeros(nder, nder),
+            dqdd_dq: DMatrix::zeros(nder, nder),
+            dqdd_dv: DMatrix::zeros(nder, nder),
+            minv: DMatrix::zeros(nder, nder),
             com: Vector3::zeros(),
             com_velocity: Vector3::zeros(),
             jacobian_com: Matrix3xX::zeros(nv),

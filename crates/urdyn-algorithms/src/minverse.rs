@@ -13,7 +13,7 @@
 //! Cholesky factor of the CRBA mass matrix instead.
 
 use crate::Data;
-use crate::crba::{crba, require_dense};
+use crate::crba::{crba, require_derivatives};
 use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
 use faer::dyn_stack::MemStack;
 use nalgebra::{DMatrix, Matrix6};
@@ -40,7 +40,7 @@ pub fn mass_matrix_inverse<'d>(
 ) -> Result<&'d DMatrix<f64>, DynamicsError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
-    require_dense(data)?;
+    require_derivatives(data)?;
     require_minv(data)?;
     minv_core(model, data, q)?;
     Ok(&data.minv)

@@ -14,7 +14,7 @@
 //! reduced coordinates, `Gᵀ (∂τ_tree/∂q_tree) G`.
 
 use crate::Data;
-use crate::crba::require_dense;
+use crate::crba::require_derivatives;
 use crate::kinematics::{centre_on_base, move_body, place_body, restore_world_origin};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
@@ -44,7 +44,7 @@ pub fn rnea_derivatives<'d>(
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
     model.check_velocity("qdd", qdd)?;
-    require_dense(data)?;
+    require_derivatives(data)?;
     crate::tree::on_tree(model, data, q, Some(qd), Some(qdd), |data, q, qd, qdd| {
         derivatives_forward(model, data, q, qd, qdd)
     });
@@ -61,7 +61,7 @@ pub fn gravity_derivatives<'d>(
 ) -> Result<&'d DMatrix<f64>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
-    require_dense(data)?;
+    require_derivatives(data)?;
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
         derivatives_forward(model, data, q, &[], &[])
     });

@@ -142,7 +142,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     }
     let model = args.model.load_dynamics()?.model;
     let st = states(&model, args.seed);
-    let mut data = crate::load::dense_data(&model)?;
+    crate::load::dense_data(&model)?;
+    // Every algorithm, the derivatives included.
+    let mut data = urdyn::Data::new(&model);
     let frame = model
         .link_frame_id(&model.body_names()[model.nbodies() - 1])
         .unwrap_or(0);

@@ -12,7 +12,7 @@ use crate::error::CliError;
 use crate::load::{ModelArgs, parse_gravity};
 use clap::Args;
 use serde::Deserialize;
-use serde_json::{Map, Value, json};
+use serde_json::{Value, json};
 
 use urdyn::{Data, JacobianConvention, Model};
 
@@ -144,28 +144,103 @@ impl Reorder {
     }
 }
 
-fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|r| json!((0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>()))
-            .collect(),
-    )
+/// A matrix written as its rows (`[[…], …]`) without building a JSON tree.
+struct Rows<'a>(Box<dyn Fn(usize, usize) -> f64 + 'a>, usize, usize);
+
+impl serde::Serialize for Rows<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        struct Row<'a>(&'a Rows<'a>, usize);
+        impl serde::Serialize for Row<'_> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                let mut seq = s.serialize_seq(Some(self.0.2))?;
+                for c in 0..self.0.2 {
+                    seq.serialize_element(&(self.0.0)(self.1, c))?;
+                }
+                seq.end()
+            }
+        }
+        let mut seq = s.serialize_seq(Some(self.1))?;
+        for r in 0..self.1 {
+            seq.serialize_element(&Row(self, r))?;
+        }
+        seq.end()
+    }
 }
 
-fn rows6(m: &nalgebra::Matrix6xX<f64>) -> Value {
-    Value::Array(
-        (0..6)
-            .map(|r| json!((0..m.ncols()).map(|c| m[(r, c)]).collect::<Vec<_>>()))
-            .collect(),
-    )
+/// A JSON object written as text as its fields come, in order: a state's result takes the
+/// memory of its text, not of a JSON tree (ten times more for a 2500-joint model's
+/// Jacobians).
+struct Obj(Vec<u8>);
+
+impl Obj {
+    fn new() -> Obj {
+        Obj(vec![b'{'])
+    }
+
+    fn key(&mut self, key: &str) {
+        if self.0.len() > 1 {
+            self.0.push(b',');
+        }
+        // Writing to a Vec cannot fail; a string key always serialises.
+        let _ = serde_json::to_writer(&mut self.0, key);
+        self.0.push(b':');
+    }
+
+    fn insert(&mut self, key: &str, value: impl serde::Serialize) {
+        self.key(key);
+        let _ = serde_json::to_writer(&mut self.0, &value);
+    }
+
+    fn insert_obj(&mut self, key: &str, value: Obj) {
+        self.key(key);
+        self.0.extend_from_slice(&value.finish());
+    }
+
+    fn finish(mut self) -> Vec<u8> {
+        self.0.push(b'}');
+        self.0
+    }
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> impl serde::Serialize + '_ {
+    Rows(Box::new(move |r, c| m[(r, c)]), m.nrows(), m.ncols())
+}
+
+fn rows6(m: &nalgebra::Matrix6xX<f64>) -> impl serde::Serialize + '_ {
+    Rows(Box::new(move |r, c| m[(r, c)]), 6, m.ncols())
+}
+
+fn rows3(m: &nalgebra::Matrix3xX<f64>) -> impl serde::Serialize + '_ {
+    Rows(Box::new(move |r, c| m[(r, c)]), 3, m.ncols())
 }
 
 /// The JSON crate the output is written with (for the fuzz targets' checks).
 pub use serde_json as json;
 
-/// States evaluated together (in parallel) between writes: memory stays flat in the number
-/// of states.
+/// Most states evaluated together (in parallel) between writes: memory stays flat in the
+/// number of states.
 const CHUNK: usize = 4096;
+
+/// Numbers a chunk of results holds at most (fewer states per chunk for large models), about
+/// 100 MB of JSON text.
+const CHUNK_NUMBERS: usize = 4 << 20;
+
+/// How many numbers one state's result holds, from the quantities asked for.
+fn numbers_per_state(model: &Model, want: &dyn Fn(&str) -> bool, frames: usize) -> usize {
+    let (nq, nv) = (model.nq(), model.nv());
+    let square = [
+        "M", "C", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv",
+    ];
+    let jacobians = ["J_world", "J_local", "J_world_aligned"];
+    let mut n = nq + 3 * nv + 8 * nv + 16;
+    n += square.iter().filter(|k| want(k)).count() * nv * nv;
+    n += jacobians.iter().filter(|k| want(k)).count() * 6 * nv * frames;
+    if want("fk") {
+        n += 12 * frames;
+    }
+    n + 9 * nv
+}
 
 /// Longest standard input `--input -` takes, bytes (it is kept in an unnamed temporary file
 /// to be read twice: once to validate every state, once to evaluate them). A file given by
@@ -359,67 +434,67 @@ fn eval_state(
     want: &dyn Fn(&str) -> bool,
     frames: &[usize],
     index: usize,
-) -> Result<Value, CliError> {
+) -> Result<Vec<u8>, CliError> {
     let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
-    let mut o = Map::new();
-    o.insert("q".into(), json!(q));
-    o.insert("qd".into(), json!(qd));
-    o.insert("qdd".into(), json!(qdd));
-    o.insert("tau_in".into(), json!(tau_in));
+    let mut o = Obj::new();
+    o.insert("q", json!(q));
+    o.insert("qd", json!(qd));
+    o.insert("qdd", json!(qdd));
+    o.insert("tau_in", json!(tau_in));
     if want("M") {
         let m = urdyn::mass_matrix(model, data, q).map_err(ctx)?;
         finite(index, "M", m.as_slice())?;
-        o.insert("M".into(), rows(m));
+        o.insert("M", rows(m));
     }
     if want("C") {
         let c = urdyn::coriolis_matrix(model, data, q, qd).map_err(ctx)?;
         finite(index, "C", c.as_slice())?;
-        o.insert("C".into(), rows(c));
+        o.insert("C", rows(c));
     }
     if want("g") {
         let g = urdyn::gravity_torques(model, data, q).map_err(ctx)?;
         finite(index, "g", g.as_slice())?;
-        o.insert("g".into(), json!(g.as_slice()));
+        o.insert("g", json!(g.as_slice()));
     }
     if want("h") {
         let h = urdyn::nonlinear_effects(model, data, q, qd).map_err(ctx)?;
         finite(index, "h", h.as_slice())?;
-        o.insert("h".into(), json!(h.as_slice()));
+        o.insert("h", json!(h.as_slice()));
     }
     if want("tau") {
         let t = urdyn::rnea(model, data, q, qd, qdd).map_err(ctx)?;
         finite(index, "tau", t.as_slice())?;
-        o.insert("tau".into(), json!(t.as_slice()));
+        o.insert("tau", json!(t.as_slice()));
     }
     if want("qdd_fd") {
         match urdyn::forward_dynamics(model, data, q, qd, tau_in) {
             Ok(a) => {
                 finite(index, "qdd_fd", a.as_slice())?;
-                o.insert("qdd_fd".into(), json!(a.as_slice()));
+                o.insert("qdd_fd", json!(a.as_slice()));
             }
             Err(urdyn::DynamicsError::Input(e)) => return Err(ctx(e)),
             Err(e) => {
-                o.insert("qdd_fd".into(), Value::Null);
-                o.insert("qdd_fd_error".into(), json!(e.to_string()));
+                o.insert("qdd_fd", Value::Null);
+                o.insert("qdd_fd_error", json!(e.to_string()));
             }
         }
     }
     if want("kinetic_energy") {
         let t = urdyn::kinetic_energy(model, data, q, qd).map_err(ctx)?;
         finite(index, "kinetic_energy", &[t])?;
-        o.insert("kinetic_energy".into(), json!(t));
+        o.insert("kinetic_energy", json!(t));
     }
     if want("potential_energy") {
         let v = urdyn::potential_energy(model, data, q).map_err(ctx)?;
         finite(index, "potential_energy", &[v])?;
-        o.insert("potential_energy".into(), json!(v));
+        o.insert("potential_energy", json!(v));
     }
     let any_jac = want("J_world") || want("J_local") || want("J_world_aligned");
     if want("fk") || any_jac {
         urdyn::compute_joint_jacobians(model, data, q).map_err(ctx)?;
     }
     if want("fk") {
-        let mut fk = Map::new();
+        let mut fk = Obj::new();
         for &f in frames {
             let x = &data.world_x_frame()[f];
             finite(index, "fk", x.translation.as_slice())?;
@@ -428,11 +503,11 @@ fn eval_state(
                 .map(|i| (0..3).map(|j| x.rotation[(i, j)]).collect())
                 .collect();
             fk.insert(
-                model.frames()[f].name.clone(),
+                &model.frames()[f].name,
                 json!({"p": [x.translation.x, x.translation.y, x.translation.z], "R": r}),
             );
         }
-        o.insert("fk".into(), Value::Object(fk));
+        o.insert_obj("fk", fk);
     }
     for (key, conv) in [
         ("J_world", JacobianConvention::World),
@@ -440,18 +515,18 @@ fn eval_state(
         ("J_world_aligned", JacobianConvention::WorldAligned),
     ] {
         if want(key) {
-            let mut m = Map::new();
+            let mut m = Obj::new();
             for &f in frames {
                 let j = urdyn::frame_jacobian_from_joint_jacobians(model, data, f, conv)
                     .map_err(ctx)?;
                 finite(index, key, j.as_slice())?;
-                m.insert(model.frames()[f].name.clone(), rows6(j));
+                m.insert(&model.frames()[f].name, rows6(j));
             }
-            o.insert(key.into(), Value::Object(m));
+            o.insert_obj(key, m);
         }
     }
     derivative_quantities(model, data, q, qd, qdd, tau_in, want, index, &mut o)?;
-    Ok(Value::Object(o))
+    Ok(o.finish())
 }
 
 /// The derivative, inverse-inertia and centroidal quantities of one state. Quantities that
@@ -467,14 +542,14 @@ fn derivative_quantities(
     tau_in: &[f64],
     want: &dyn Fn(&str) -> bool,
     index: usize,
-    o: &mut Map<String, Value>,
+    o: &mut Obj,
 ) -> Result<(), CliError> {
     let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
-    let undefined = |o: &mut Map<String, Value>, keys: &[&str], e: &dyn std::fmt::Display| {
+    let undefined = |o: &mut Obj, keys: &[&str], e: &dyn std::fmt::Display| {
         for k in keys {
             if want(k) {
-                o.insert((*k).into(), Value::Null);
-                o.insert(format!("{k}_error"), json!(e.to_string()));
+                o.insert(k, Value::Null);
+                o.insert(&format!("{k}_error"), e.to_string());
             }
         }
     };
@@ -483,7 +558,7 @@ fn derivative_quantities(
         for (key, m) in [("dtau_dq", dq), ("dtau_dqd", dv)] {
             if want(key) {
                 finite(index, key, m.as_slice())?;
-                o.insert(key.into(), rows(m));
+                o.insert(key, rows(m));
             }
         }
     }
@@ -493,7 +568,7 @@ fn derivative_quantities(
                 for (key, m) in [("dqdd_dq", dq), ("dqdd_dqd", dv), ("Minv", minv)] {
                     if want(key) {
                         finite(index, key, m.as_slice())?;
-                        o.insert(key.into(), rows(m));
+                        o.insert(key, rows(m));
                     }
                 }
             }
@@ -509,21 +584,12 @@ fn derivative_quantities(
             Ok(j) => {
                 if want("J_com") {
                     finite(index, "J_com", j.as_slice())?;
-                    o.insert(
-                        "J_com".into(),
-                        Value::Array(
-                            (0..3)
-                                .map(|r| {
-                                    json!((0..j.ncols()).map(|c| j[(r, c)]).collect::<Vec<_>>())
-                                })
-                                .collect(),
-                        ),
-                    );
+                    o.insert("J_com", rows3(j));
                 }
                 if want("com") {
                     let c = data.com();
                     finite(index, "com", c.as_slice())?;
-                    o.insert("com".into(), json!([c.x, c.y, c.z]));
+                    o.insert("com", json!([c.x, c.y, c.z]));
                 }
             }
             Err(urdyn::InputError::Massless) => {
@@ -537,11 +603,11 @@ fn derivative_quantities(
             Ok((ag, hg)) => {
                 if want("Ag") {
                     finite(index, "Ag", ag.as_slice())?;
-                    o.insert("Ag".into(), rows6(ag));
+                    o.insert("Ag", rows6(ag));
                 }
                 if want("hg") {
                     finite(index, "hg", hg.as_slice())?;
-                    o.insert("hg".into(), json!(hg.as_slice()));
+                    o.insert("hg", json!(hg.as_slice()));
                 }
             }
             Err(urdyn::InputError::Massless) => {
@@ -736,14 +802,30 @@ pub fn evaluate(
         .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;
     put(head[..head.len() - 1].as_bytes())?;
     put(b",\"states\":[")?;
-    let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(CHUNK);
+    // States per chunk: as many as keep a chunk's results near CHUNK_NUMBERS numbers, so
+    // memory stays flat in the number of states and bounded in nv and the frames asked for.
+    let per_state = numbers_per_state(&model, &want, frames.len());
+    let chunk_len = (CHUNK_NUMBERS / per_state.max(1)).clamp(1, CHUNK);
+    // Only the derivatives and M⁻¹ need the derivative matrices (three quarters of Data::new).
+    let derivatives = ["dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv"]
+        .iter()
+        .any(|k| want(k));
+    let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(chunk_len);
     let mut first = 0usize;
     let flush = |chunk: &mut Vec<[Vec<f64>; 4]>,
                  first: &mut usize,
                  put: &mut dyn FnMut(&[u8]) -> Result<(), CliError>|
      -> Result<(), CliError> {
+        let make = |m: &Model| {
+            if derivatives {
+                Data::new(m)
+            } else {
+                Data::dynamics(m)
+            }
+        };
+        // Each state is serialised where it is computed: a chunk holds text, not JSON trees.
         let run = || {
-            urdyn::batch::map_states(&model, chunk.len(), |data, k| {
+            urdyn::batch::map_states_with(&model, chunk.len(), make, |data, k| {
                 let [q, qd, qdd, tau] = &chunk[k];
                 eval_state(&model, data, q, qd, qdd, tau, &want, &frames, *first + k)
             })
@@ -752,13 +834,12 @@ pub fn evaluate(
             Some(p) => p.install(run),
             None => run(),
         };
-        let mut buf = Vec::with_capacity(chunk.len() * 256);
+        let mut buf = Vec::new();
         for (k, r) in results.into_iter().enumerate() {
             if *first + k > 0 {
                 buf.push(b',');
             }
-            serde_json::to_writer(&mut buf, &r?)
-                .map_err(|e| CliError::new(format!("cannot serialise the result: {e}")))?;
+            buf.extend_from_slice(&r?);
         }
         put(&buf)?;
         *first += chunk.len();
@@ -767,7 +848,7 @@ pub fn evaluate(
     };
     stream_pass(source, label, &mut Header::default(), &mut |i, s| {
         chunk.push(prepare(i, s)?);
-        if chunk.len() == CHUNK {
+        if chunk.len() == chunk_len {
             flush(&mut chunk, &mut first, &mut *put)?;
         }
         Ok(())

@@ -94,10 +94,12 @@ impl ModelArgs {
 }
 
 /// Most velocity coordinates for the commands that form dense `nv × nv` matrices (M, C, their
-/// factor): 16·nv² bytes, 400 MB at the limit. `fk`, `jacobian` and `draw` have no such limit.
+/// factor; `urdyn::Data::dynamics`): 16·nv² bytes, 400 MB at the limit (48·nv² with mimic
+/// joints). The derivatives and M⁻¹ stop at `urdyn::DERIVATIVES_NV_LIMIT`. `fk`, `jacobian` and `draw` have no such limit.
 pub const MAX_DENSE_NV: usize = 5000;
 
-/// A [`urdyn::Data`] with the dense matrices, refused above [`MAX_DENSE_NV`].
+/// A [`urdyn::Data`] with the dense matrices but not the derivatives
+/// (`urdyn::Data::dynamics`), refused above [`MAX_DENSE_NV`].
 pub fn dense_data(model: &urdyn::Model) -> Result<urdyn::Data, CliError> {
     if model.nv() > MAX_DENSE_NV {
         return Err(CliError::new(format!(
@@ -108,5 +110,5 @@ pub fn dense_data(model: &urdyn::Model) -> Result<urdyn::Data, CliError> {
         ))
         .hint("fk, jacobian and draw work on models of any size"));
     }
-    Ok(urdyn::Data::new(model))
+    Ok(urdyn::Data::dynamics(model))
 }

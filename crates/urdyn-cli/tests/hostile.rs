@@ -1351,3 +1351,52 @@ fn closed_stdout_is_an_error_and_a_full_stderr_is_not_a_panic() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// A chain of `n` continuous joints alternating between the y and z axes.
+fn chain(n: usize) -> String {
+    let mut s = String::from(r#"<robot name="chain"><link name="l0"/>"#);
+    for i in 1..=n {
+        s += &format!(
+            r#"<link name="l{i}"><inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+<joint name="j{i}" type="continuous"><parent link="l{}"/><child link="l{i}"/><origin xyz="0.2 0 0"/><axis xyz="0 {} {}"/></joint>"#,
+            i - 1,
+            i % 2,
+            1 - i % 2
+        );
+    }
+    s + "</robot>"
+}
+
+#[cfg(unix)]
+#[test]
+fn eval_memory_is_flat_in_the_number_of_states_for_large_results() {
+    let d = scratch("evalmem");
+    let urdf = write(&d, "chain.urdf", &chain(40));
+    let q = vec!["0.3"; 40].join(",");
+    let mut states = String::from(r#"{"states": ["#);
+    for i in 0..1000 {
+        states += &format!(r#"{}{{"q": [{q}]}}"#, if i > 0 { "," } else { "" });
+    }
+    states += "]}";
+    let input = write(&d, "states.json", &states);
+    let out = d.join("out.json");
+    // Every quantity (40 000 numbers a state, 40 MB of JSON trees per 1000 states the old
+    // way): under a 1.5 GB address-space limit it must finish, not abort.
+    let script = format!(
+        "ulimit -v 1500000; exec {} eval {urdf} --input {input} -o {} --threads 2",
+        env!("CARGO_BIN_EXE_urdyn"),
+        out.display()
+    );
+    let o = Command::new("sh").arg("-c").arg(&script).output().unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["states"].as_array().unwrap().len(), 1000);
+    assert_eq!(v["states"][999]["M"].as_array().unwrap().len(), 40);
+    std::fs::remove_dir_all(d).unwrap();
+}
