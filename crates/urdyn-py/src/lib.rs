@@ -5,13 +5,19 @@
 //!
 //! Errors become Python exceptions: `urdyn.UrdfError` (with `line`, `column`) for import
 //! errors, `ValueError` naming the argument for wrong shapes or non-finite numbers,
-//! `urdyn.SingularError` for a singular mass matrix. Nothing panics across the boundary.
+//! `TypeError` for bytes, strings or complex numbers given as numbers, `urdyn.SingularError`
+//! for a singular mass matrix, `FloatingPointError` for a result that overflows (naming the
+//! method, and in a batch the lowest failing row), `MemoryError` past the size limits (nv × nv
+//! matrices for nv ≤ 5000, derivatives and M⁻¹ for nv ≤ 1024, as on the command line).
+//! Nothing panics across the boundary, and no call waits on another for the model's buffers.
 
 use numpy::{
     PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
     PyUntypedArrayMethods,
 };
-use pyo3::exceptions::{PyArithmeticError, PyException, PyValueError};
+use pyo3::exceptions::{
+    PyArithmeticError, PyException, PyFloatingPointError, PyMemoryError, PyTypeError, PyValueError,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rayon::prelude::*;
@@ -37,7 +43,76 @@ pyo3::create_exception!(
 );
 
 fn input_err(e: InputError) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    match e {
+        InputError::Data(m) => PyMemoryError::new_err(format!(
+            "{m} (the Python package keeps nv × nv matrices for nv ≤ {MAX_DENSE_NV} and the derivatives and M⁻¹ for nv ≤ {})",
+            urdyn::DERIVATIVES_NV_LIMIT
+        )),
+        e => PyValueError::new_err(e.to_string()),
+    }
+}
+
+/// Most velocity coordinates for the methods that form `nv × nv` matrices (M, C and those
+/// built on them), as for the command line's `dynamics`/`eval`: `fk`, `jacobian`, `rnea`,
+/// `gravity_torque`, `nle`, `aba` (without mimic joints), the energies, the centre of mass and
+/// the centroidal momentum work at any size.
+const MAX_DENSE_NV: usize = 5000;
+
+/// Most coordinates `derive` and `compare` take, as on the command line (the equations grow
+/// like n⁵).
+const MAX_CLOSED_FORM_DOF: usize = 24;
+
+/// The `Data` a model gets: everything up to `DERIVATIVES_NV_LIMIT`, then M and C without the
+/// derivatives up to [`MAX_DENSE_NV`], then the algorithms linear in the model size only.
+fn new_data(model: &urdyn::Model) -> Data {
+    let nv = model.nv();
+    if nv <= urdyn::DERIVATIVES_NV_LIMIT {
+        Data::new(model)
+    } else if nv <= MAX_DENSE_NV {
+        Data::dynamics(model)
+    } else {
+        Data::kinematic(model)
+    }
+}
+
+/// A result whose every number is finite, or `FloatingPointError` naming the method: an
+/// overflow (a velocity of 1e200, a gravity of 1e308, a link 1e160 m long) never returns
+/// `inf` or `nan`.
+trait Finite: Sized {
+    fn all_finite(&self) -> bool;
+    fn finite(self, what: &str) -> PyResult<Self> {
+        if self.all_finite() {
+            Ok(self)
+        } else {
+            Err(PyFloatingPointError::new_err(format!(
+                "{what}: the result is not finite (it overflows at this state or with this model)"
+            )))
+        }
+    }
+}
+
+impl Finite for f64 {
+    fn all_finite(&self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl<D: numpy::ndarray::Dimension> Finite for Bound<'_, numpy::PyArray<f64, D>> {
+    fn all_finite(&self) -> bool {
+        self.readonly().as_array().iter().all(|x| x.is_finite())
+    }
+}
+
+impl<A: Finite, B: Finite> Finite for (A, B) {
+    fn all_finite(&self) -> bool {
+        self.0.all_finite() && self.1.all_finite()
+    }
+}
+
+impl<A: Finite, B: Finite, C: Finite> Finite for (A, B, C) {
+    fn all_finite(&self) -> bool {
+        self.0.all_finite() && self.1.all_finite() && self.2.all_finite()
+    }
 }
 
 fn dynamics_err(e: DynamicsError) -> PyErr {
@@ -78,9 +153,50 @@ impl Vector<'_> {
     }
 }
 
+/// Refuses what converts to numbers without being numbers: `bytes`/`str` (whose items are
+/// character codes) and complex values (whose imaginary part would be dropped).
+fn refuse_non_real(name: &str, x: &Bound<'_, PyAny>) -> PyResult<()> {
+    use pyo3::types::{PyByteArray, PyBytes, PyComplex, PyString};
+    if x.is_instance_of::<PyBytes>()
+        || x.is_instance_of::<PyByteArray>()
+        || x.is_instance_of::<PyString>()
+    {
+        return Err(PyTypeError::new_err(format!(
+            "{name} must be numbers (a numpy array or a list), not {}",
+            x.get_type().name()?
+        )));
+    }
+    if let Ok(kind) = x.getattr("dtype").and_then(|d| d.getattr("kind")) {
+        if kind.extract::<String>().is_ok_and(|k| k == "c") {
+            return Err(PyTypeError::new_err(format!(
+                "{name} is complex; urdyn takes real numbers (pass .real if the imaginary part is 0)"
+            )));
+        }
+    } else if let Ok(items) = x.try_iter() {
+        for item in items {
+            let item = item?;
+            if item.is_instance_of::<PyComplex>() {
+                return Err(PyTypeError::new_err(format!(
+                    "{name} holds a complex number; urdyn takes real numbers"
+                )));
+            }
+            // Rows of a nested list (a batch given as lists).
+            if item.is_instance_of::<pyo3::types::PyList>()
+                || item.is_instance_of::<pyo3::types::PyTuple>()
+            {
+                refuse_non_real(name, &item)?;
+            }
+        }
+    }
+    Ok(())
+}
+
 fn vector<'py>(name: &str, x: &Bound<'py, PyAny>, len: usize) -> PyResult<Vector<'py>> {
+    refuse_non_real(name, x)?;
     let v = match x.cast::<PyArray1<f64>>() {
-        Ok(a) if a.is_contiguous() => Vector::Array(a.readonly()),
+        // Read in place only when the memory is a plain slice (contiguous and aligned).
+        Ok(a) if a.readonly().as_slice().is_ok() => Vector::Array(a.readonly()),
+        Ok(a) => Vector::Owned(a.readonly().as_array().to_vec()),
         _ => Vector::Owned(x.extract::<Vec<f64>>().map_err(|_| {
             PyValueError::new_err(format!("{name} must be a 1-D sequence of {len} numbers"))
         })?),
@@ -107,6 +223,7 @@ fn batch<'py>(
     x: &Bound<'py, PyAny>,
     len: usize,
 ) -> PyResult<PyReadonlyArray2<'py, f64>> {
+    refuse_non_real(name, x)?;
     let np = py.import("numpy")?;
     let a = np
         .call_method1("ascontiguousarray", (x, "float64"))
@@ -214,7 +331,7 @@ impl Model {
         let model = urdyn::model_from_str(&urdf, &options)
             .map_err(|e| urdf_err(py, e))?
             .model;
-        let data = Mutex::new(Data::new(&model));
+        let data = Mutex::new(new_data(&model));
         Ok(Model {
             inner: model,
             data,
@@ -225,9 +342,16 @@ impl Model {
         })
     }
 
+    /// Runs `f` with the model's buffers. When they are in use — a call re-entered from the
+    /// same thread (a `__del__` run by the garbage collector while a result array is being
+    /// allocated) or made from another thread — `f` gets fresh buffers instead of waiting:
+    /// no call ever waits on another.
     fn with_data<R>(&self, f: impl FnOnce(&urdyn::Model, &mut Data) -> R) -> R {
-        let mut data = self.data.lock().unwrap_or_else(|p| p.into_inner());
-        f(&self.inner, &mut data)
+        match self.data.try_lock() {
+            Ok(mut data) => f(&self.inner, &mut data),
+            Err(std::sync::TryLockError::Poisoned(p)) => f(&self.inner, &mut p.into_inner()),
+            Err(std::sync::TryLockError::WouldBlock) => f(&self.inner, &mut new_data(&self.inner)),
+        }
     }
 
     fn q<'py>(&self, name: &str, x: &Bound<'py, PyAny>) -> PyResult<Vector<'py>> {
@@ -242,31 +366,85 @@ impl Model {
         self.inner.frame_id(frame).map_err(input_err)
     }
 
-    /// Runs `f(model, data, i, q_i, row)` for every row of a batch, in parallel (one `Data`
-    /// per block of rows), with the GIL released.
+    /// Runs `f(model, data, i, row)` for every row of a batch, in parallel (one `Data` per
+    /// thread) with the GIL released, in blocks of [`BATCH_BLOCK`] rows between which
+    /// Ctrl-C (any pending signal) is honoured. A row whose result is not finite raises
+    /// `FloatingPointError`; of several failing rows the lowest is named.
     fn run_batch(
         &self,
         py: Python<'_>,
         n: usize,
         out: &mut [f64],
         width: usize,
-        f: impl Fn(&urdyn::Model, &mut Data, usize, &mut [f64]) -> Result<(), String> + Sync,
+        f: impl Fn(&urdyn::Model, &mut Data, usize, &mut [f64]) -> Result<(), RowError> + Sync,
     ) -> PyResult<()> {
         let model = &self.inner;
-        let result = py.detach(|| {
-            let threads = rayon::current_num_threads().max(1);
-            let per = n.div_ceil(threads).max(1);
-            out.par_chunks_mut((per * width).max(1))
-                .enumerate()
-                .try_for_each(|(b, chunk)| {
-                    let mut data = Data::new(model);
-                    for (k, row) in chunk.chunks_mut(width.max(1)).enumerate() {
-                        f(model, &mut data, b * per + k, row)?;
-                    }
-                    Ok::<(), String>(())
-                })
-        });
-        result.map_err(PyValueError::new_err)
+        let threads = rayon::current_num_threads().max(1);
+        let datas: Vec<Mutex<Data>> = (0..threads.min(n.max(1)))
+            .map(|_| Mutex::new(new_data(model)))
+            .collect();
+        let mut start = 0;
+        while start < n {
+            let end = (start + BATCH_BLOCK).min(n);
+            let block = &mut out[start * width..end * width];
+            let failure = py.detach(|| {
+                let per = (end - start).div_ceil(datas.len()).max(1);
+                block
+                    .par_chunks_mut((per * width).max(1))
+                    .enumerate()
+                    .filter_map(|(b, chunk)| {
+                        let mut data = datas[b].lock().unwrap_or_else(|p| p.into_inner());
+                        for (k, row) in chunk.chunks_mut(width.max(1)).enumerate() {
+                            let i = start + b * per + k;
+                            if let Err(e) = f(model, &mut data, i, row) {
+                                return Some(e);
+                            }
+                            if !row.iter().all(|x| x.is_finite()) {
+                                return Some(RowError::NonFinite(i));
+                            }
+                        }
+                        None
+                    })
+                    .min_by_key(RowError::row)
+            });
+            if let Some(e) = failure {
+                return Err(e.into_py());
+            }
+            py.check_signals()?;
+            start = end;
+        }
+        Ok(())
+    }
+}
+
+/// Rows a batch computes between two checks for Ctrl-C.
+const BATCH_BLOCK: usize = 1 << 14;
+
+/// Why a batch row failed.
+enum RowError {
+    /// Bad input (ValueError).
+    Input(usize, String),
+    /// A singular mass matrix (SingularError).
+    Singular(usize, String),
+    /// A result that is not finite (FloatingPointError).
+    NonFinite(usize),
+}
+
+impl RowError {
+    fn row(&self) -> usize {
+        match self {
+            RowError::Input(i, _) | RowError::Singular(i, _) | RowError::NonFinite(i) => *i,
+        }
+    }
+
+    fn into_py(self) -> PyErr {
+        match self {
+            RowError::Input(i, e) => PyValueError::new_err(format!("state {i}: {e}")),
+            RowError::Singular(i, e) => SingularError::new_err(format!("state {i}: {e}")),
+            RowError::NonFinite(i) => PyFloatingPointError::new_err(format!(
+                "state {i}: the result is not finite (it overflows at this state)"
+            )),
+        }
     }
 }
 
@@ -391,6 +569,7 @@ impl Model {
         let q = self.q("q", q)?;
         self.with_data(|m, d| urdyn::mass_matrix(m, d, q.slice()).map(|x| dmatrix(py, x)))
             .map_err(input_err)
+            .and_then(|r| r.finite("mass_matrix"))
     }
 
     /// Christoffel Coriolis matrix C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ.
@@ -405,6 +584,7 @@ impl Model {
             urdyn::coriolis_matrix(m, d, q.slice(), qd.slice()).map(|x| dmatrix(py, x))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("coriolis"))
     }
 
     /// Generalized gravity g(q) = ∂V/∂q, (nv,): the torque that holds the robot still.
@@ -418,6 +598,7 @@ impl Model {
             urdyn::gravity_torques(m, d, q.slice()).map(|x| PyArray1::from_slice(py, x.as_slice()))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("gravity_torque"))
     }
 
     /// Nonlinear effects h(q, qd) = C qd + g, (nv,).
@@ -433,6 +614,7 @@ impl Model {
                 .map(|x| PyArray1::from_slice(py, x.as_slice()))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("nle"))
     }
 
     /// Inverse dynamics τ = M qdd + C qd + g (RNEA), (nv,).
@@ -449,6 +631,7 @@ impl Model {
                 .map(|x| PyArray1::from_slice(py, x.as_slice()))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("rnea"))
     }
 
     /// Forward dynamics qdd = M⁻¹(τ − h) (ABA; CRBA + Cholesky with mimic joints), (nv,).
@@ -466,6 +649,7 @@ impl Model {
                 .map(|x| PyArray1::from_slice(py, x.as_slice()))
         })
         .map_err(dynamics_err)
+        .and_then(|r| r.finite("aba"))
     }
 
     /// Kinetic energy ½ qdᵀ M qd, J.
@@ -473,6 +657,7 @@ impl Model {
         let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
         self.with_data(|m, d| urdyn::kinetic_energy(m, d, q.slice(), qd.slice()))
             .map_err(input_err)
+            .and_then(|r| r.finite("kinetic_energy"))
     }
 
     /// Potential energy −Σ mᵢ gᵀcᵢ, J.
@@ -480,6 +665,7 @@ impl Model {
         let q = self.q("q", q)?;
         self.with_data(|m, d| urdyn::potential_energy(m, d, q.slice()))
             .map_err(input_err)
+            .and_then(|r| r.finite("potential_energy"))
     }
 
     /// Placement of a link or joint frame in the world, as a 4×4 homogeneous transform.
@@ -497,12 +683,13 @@ impl Model {
                 urdyn::frame_placement(m, d, f)
             })
             .map_err(input_err)?;
-        Ok(matrix(py, 4, 4, |r, c| match (r, c) {
+        matrix(py, 4, 4, |r, c| match (r, c) {
             (3, 3) => 1.0,
             (3, _) => 0.0,
             (r, 3) => x.translation[r],
             (r, c) => x.rotation[(r, c)],
-        }))
+        })
+        .finite("fk")
     }
 
     /// Geometric Jacobian of a frame, (6, nv), rows [v; ω]: convention "world" (the body
@@ -520,7 +707,7 @@ impl Model {
         let conv = self::convention(convention)?;
         let q = self.q("q", q)?;
         let f = self.frame(frame)?;
-        match conv {
+        let j = match conv {
             Some(conv) => self
                 .with_data(|m, d| {
                     urdyn::frame_jacobian(m, d, q.slice(), f, conv)
@@ -536,7 +723,8 @@ impl Model {
                 })
                 .map_err(input_err)
             }
-        }
+        };
+        j?.finite("jacobian")
     }
 
     /// (dtau_dq, dtau_dqd): analytical derivatives of τ = RNEA(q, qd, qdd), each (nv, nv);
@@ -554,6 +742,7 @@ impl Model {
                 .map(|(a, b)| (dmatrix(py, a), dmatrix(py, b)))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("rnea_derivatives"))
     }
 
     /// ∂τ/∂q of RNEA(q, qd, qdd), (nv, nv) (see `rnea_derivatives`).
@@ -593,6 +782,7 @@ impl Model {
                 .map(|(a, b, c)| (dmatrix(py, a), dmatrix(py, b), dmatrix(py, c)))
         })
         .map_err(dynamics_err)
+        .and_then(|r| r.finite("aba_derivatives"))
     }
 
     /// ∂qdd/∂q of FD(q, qd, tau), (nv, nv).
@@ -627,6 +817,7 @@ impl Model {
         let q = self.q("q", q)?;
         self.with_data(|m, d| urdyn::mass_matrix_inverse(m, d, q.slice()).map(|x| dmatrix(py, x)))
             .map_err(dynamics_err)
+            .and_then(|r| r.finite("Minv"))
     }
 
     /// Centre of mass of the moving bodies, world frame, (3,).
@@ -640,6 +831,7 @@ impl Model {
             urdyn::center_of_mass(m, d, q.slice()).map(|c| PyArray1::from_slice(py, c.as_slice()))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("com"))
     }
 
     /// Jacobian of the centre of mass, world frame, (3, nv): ċ = J_com qd.
@@ -655,6 +847,7 @@ impl Model {
                 .map(|j| matrix(py, 3, j.ncols(), |r, c| j[(r, c)]))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("J_com"))
     }
 
     /// Centroidal momentum matrix A_g(q), (6, nv): rows [linear; angular about the COM],
@@ -672,6 +865,7 @@ impl Model {
                 .map(|(a, _)| matrix(py, 6, a.ncols(), |r, c| a[(r, c)]))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("Ag"))
     }
 
     /// Centroidal momentum h_g = A_g qd, (6,): [linear (kg·m/s); angular about the COM].
@@ -687,6 +881,7 @@ impl Model {
                 .map(|(_, h)| PyArray1::from_slice(py, h.as_slice()))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("hg"))
     }
 
     /// Spatial velocity [v; ω] of a frame, (6,), in `convention` (see `jacobian`).
@@ -708,6 +903,7 @@ impl Model {
                 .map(|v| PyArray1::from_slice(py, v.to_vector().as_slice()))
         })
         .map_err(input_err)
+        .and_then(|r| r.finite("frame_velocity"))
     }
 
     /// RNEA over a batch: Q (N, nq), QD and QDD (N, nv) → (N, nv), in parallel with the GIL
@@ -740,7 +936,7 @@ impl Model {
                 &vs[i * nv..(i + 1) * nv],
                 &as_[i * nv..(i + 1) * nv],
             )
-            .map_err(|e| format!("state {i}: {e}"))?;
+            .map_err(|e| RowError::Input(i, e.to_string()))?;
             row.copy_from_slice(t.as_slice());
             Ok(())
         })?;
@@ -769,8 +965,7 @@ impl Model {
         let (qs, vs, ts) = (q.as_slice()?, qd.as_slice()?, tau.as_slice()?);
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
-        let singular = std::sync::atomic::AtomicBool::new(false);
-        let r = self.run_batch(py, n, o, nv, |m, d, i, row| {
+        self.run_batch(py, n, o, nv, |m, d, i, row| {
             match urdyn::forward_dynamics(
                 m,
                 d,
@@ -783,18 +978,12 @@ impl Model {
                     Ok(())
                 }
                 Err(e @ DynamicsError::Singular { .. }) => {
-                    singular.store(true, std::sync::atomic::Ordering::Relaxed);
-                    Err(format!("state {i}: {e}"))
+                    Err(RowError::Singular(i, e.to_string()))
                 }
-                Err(e) => Err(format!("state {i}: {e}")),
+                Err(e) => Err(RowError::Input(i, e.to_string())),
             }
-        });
-        match r {
-            Err(e) if singular.load(std::sync::atomic::Ordering::Relaxed) => {
-                Err(SingularError::new_err(e.value(py).to_string()))
-            }
-            r => r.map(|_| out),
-        }
+        })?;
+        Ok(out)
     }
 
     /// Mass matrices over a batch: Q (N, nq) → (N, nv, nv).
@@ -813,7 +1002,7 @@ impl Model {
         let o = unsafe { out.as_slice_mut() }?;
         self.run_batch(py, n, o, nv * nv, |m, d, i, block| {
             let mm = urdyn::mass_matrix(m, d, &qs[i * nq..(i + 1) * nq])
-                .map_err(|e| format!("state {i}: {e}"))?;
+                .map_err(|e| RowError::Input(i, e.to_string()))?;
             for r in 0..nv {
                 for c in 0..nv {
                     block[r * nv + c] = mm[(r, c)];
@@ -873,6 +1062,13 @@ fn planar_system(
     model: &urdyn::Model,
     symbolic: bool,
 ) -> PyResult<urdyn::closed_form::PlanarSystem> {
+    if model.nv() > MAX_CLOSED_FORM_DOF {
+        return Err(PyValueError::new_err(format!(
+            "'{}' has {} coordinates; derive and compare take at most {MAX_CLOSED_FORM_DOF} (the equations grow like n⁵)",
+            model.name(),
+            model.nv()
+        )));
+    }
     let s = if symbolic {
         urdyn::closed_form::PlanarSystem::symbolic(model)
     } else {

@@ -7,6 +7,7 @@
 
 Joint order is the model's (``m.joint_names``); spatial vectors are [linear; angular]; SI
 units. See ``help(urdyn.Model)`` for every method with its equation, frames and shapes.
+A result that overflows raises FloatingPointError, never returns inf or nan.
 """
 
 from ._urdyn import ClosedForm, Model, SingularError, UrdfError, compare, derive

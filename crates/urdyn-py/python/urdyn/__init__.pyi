@@ -35,6 +35,7 @@ class Quantity(TypedDict):
     max_rel: float
     compared: int
     skipped: Optional[str]
+    non_finite: int
 
 class Comparison(TypedDict):
     passed: bool
@@ -43,7 +44,12 @@ class Comparison(TypedDict):
     table: str
 
 class Model:
-    """A robot model from a URDF with its preallocated buffers; picklable."""
+    """A robot model from a URDF with its preallocated buffers; picklable.
+
+    Every method raises FloatingPointError (naming it; in a batch, the lowest failing row)
+    rather than return inf or nan, TypeError for bytes, str or complex input, and MemoryError
+    past the size limits (nv x nv matrices for nv <= 5000, derivatives and Minv for
+    nv <= 1024). Long batches honour Ctrl-C."""
 
     @staticmethod
     def from_urdf(

@@ -1,0 +1,172 @@
+"""Hostile input through the Python package (issue "Hostile input, round 2"): no NaN/inf
+result without an exception, no abort on huge models, no deadlock from a garbage-collector
+re-entry, Ctrl-C honoured in long batches, and no silent conversion of bytes or complex
+numbers."""
+
+import gc
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import threading
+
+import numpy as np
+import pytest
+
+import urdyn
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
+ARM3 = os.path.join(ROOT, "robots", "planar_3r.urdf")
+
+
+def long_arm(length):
+    return f"""<robot name="long"><link name="base"/>
+<link name="l1"><inertial><origin xyz="0.5 0 0"/><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+<link name="l2"><inertial><origin xyz="0.5 0 0"/><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="1" iyz="0" izz="0"/></inertial></link>
+<joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 1 0"/></joint>
+<joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="{length} 0 0"/><axis xyz="0 1 0"/></joint>
+</robot>"""
+
+
+def test_non_finite_results_raise_floating_point_error():
+    m = urdyn.Model.from_urdf(ARM3)
+    q, z = np.array([0.3, -0.5, 0.8]), np.zeros(3)
+    big = np.full(3, 1e200)
+    with pytest.raises(FloatingPointError, match="rnea"):
+        m.rnea(q, big, z)
+    with pytest.raises(FloatingPointError, match="nle"):
+        m.nle(q, big)
+    with pytest.raises(FloatingPointError, match="kinetic_energy"):
+        m.kinetic_energy(q, big)
+    with pytest.raises(FloatingPointError, match="aba"):
+        m.aba(q, z, np.array([1e308, -1e308, 1e308]))
+    g = urdyn.Model.from_urdf(ARM3, gravity=[0, 0, -1e308])
+    with pytest.raises(FloatingPointError, match="gravity_torque"):
+        g.gravity_torque(q)
+    far = urdyn.Model.from_urdf_string(long_arm("1e160"))
+    with pytest.raises(FloatingPointError, match="mass_matrix"):
+        far.mass_matrix([0.1, 0.2])
+    # Batches name the lowest failing row.
+    n = 40000
+    Q, QD, QDD = np.tile(q, (n, 1)), np.zeros((n, 3)), np.zeros((n, 3))
+    QD[31000] = big
+    QD[20001] = big
+    with pytest.raises(FloatingPointError, match="state 20001"):
+        m.rnea_batch(Q, QD, QDD)
+    with pytest.raises(FloatingPointError, match="state 20001"):
+        m.aba_batch(Q, QD, QDD)
+    # A finite result is unchanged by the checks.
+    assert np.all(np.isfinite(m.rnea_batch(Q[:10], np.zeros((10, 3)), QDD[:10])))
+
+
+def test_bytes_complex_and_unaligned_inputs():
+    m = urdyn.Model.from_urdf(ARM3)
+    with pytest.raises(TypeError, match="bytes"):
+        m.mass_matrix(b"abc")
+    with pytest.raises(TypeError, match="str"):
+        m.mass_matrix("abc")
+    with pytest.raises(TypeError, match="complex"):
+        m.mass_matrix(np.array([0.1, 0.2, 0.3 + 1j]))
+    with pytest.raises(TypeError, match="complex"):
+        m.mass_matrix([0.1, 0.2, 0.3 + 1j])
+    with pytest.raises(TypeError, match="complex"):
+        m.mass_matrix_batch(np.zeros((2, 3), complex))
+    # An unaligned float64 array is read correctly (copied), not as "length 0".
+    buf = np.zeros(3 * 8 + 1, np.uint8)
+    q = np.frombuffer(buf.data, dtype=np.float64, count=3, offset=1)
+    assert not q.flags.aligned
+    q = q.copy() if q.flags.writeable is False and False else q
+    ref = m.mass_matrix(np.zeros(3))
+    np.testing.assert_array_equal(m.mass_matrix(q), ref)
+
+
+def test_huge_models_raise_instead_of_aborting():
+    # A 20 000-joint star loads (kinematics work at any size); dense methods raise MemoryError
+    # naming the limit instead of aborting the interpreter.
+    n = 20000
+    parts = ['<robot name="star"><link name="base"/>']
+    for i in range(n):
+        parts.append(
+            f'<link name="l{i}"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>'
+            f'<joint name="j{i}" type="continuous"><parent link="base"/><child link="l{i}"/><origin xyz="{i * 1e-3} 0 0"/><axis xyz="0 1 0"/></joint>'
+        )
+    parts.append("</robot>")
+    m = urdyn.Model.from_urdf_string("".join(parts))
+    q = np.zeros(n)
+    assert m.fk(q, "l7")[0, 3] == pytest.approx(7e-3)
+    assert m.rnea(q, q, q).shape == (n,)
+    with pytest.raises(MemoryError, match="5000"):
+        m.mass_matrix(q)
+
+
+def test_a_gc_reentry_does_not_deadlock():
+    # A __del__ that calls the model while the garbage collector runs inside a result
+    # allocation: run in a subprocess with a timeout so a deadlock fails instead of hanging.
+    code = textwrap.dedent(
+        f"""
+        import gc, numpy as np, urdyn
+        m = urdyn.Model.from_urdf({ARM3!r})
+        class Trap:
+            def __init__(self):
+                self.me = self
+            def __del__(self):
+                m.mass_matrix([0.1, 0.2, 0.3])
+        gc.set_threshold(1, 1, 1)
+        for _ in range(2000):
+            Trap()
+            m.mass_matrix([0.3, -0.5, 0.8])
+            m.rnea_derivatives([0.3, -0.5, 0.8], [0, 0, 0], [0, 0, 0])
+        print("ok")
+        """
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "ok"
+
+
+def test_ctrl_c_interrupts_a_long_batch():
+    code = textwrap.dedent(
+        f"""
+        import numpy as np, urdyn, time, sys
+        m = urdyn.Model.from_urdf({ARM3!r})
+        n = 6_000_000
+        Q = np.zeros((n, 3)); print("ready", flush=True)
+        t = time.time()
+        try:
+            m.aba_batch(Q, Q, Q)
+            print("finished", time.time() - t)
+        except KeyboardInterrupt:
+            print("interrupted", time.time() - t)
+        """
+    )
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "ready"
+    threading.Event().wait(0.5)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    word, secs = out.split()
+    assert word == "interrupted", out
+    assert float(secs) < 5.0, out
+
+
+def test_derive_and_compare_have_the_cli_limit():
+    parts = ['<robot name="chain"><link name="l0"/>']
+    for i in range(1, 31):
+        parts.append(
+            f'<link name="l{i}"><inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0"/></inertial></link>'
+            f'<joint name="j{i}" type="continuous"><parent link="l{i - 1}"/><child link="l{i}"/><origin xyz="0.2 0 0"/><axis xyz="0 1 0"/></joint>'
+        )
+    parts.append("</robot>")
+    m = urdyn.Model.from_urdf_string("".join(parts))
+    with pytest.raises(ValueError, match="at most 24"):
+        urdyn.derive(m)
+    with pytest.raises(ValueError, match="at most 24"):
+        urdyn.compare(m)
+
+
+def test_compare_fails_on_non_finite_values():
+    far = urdyn.Model.from_urdf_string(long_arm("1e160"))
+    r = urdyn.compare(far, states=3)
+    assert not r["passed"]
+    assert any(q["non_finite"] > 0 for q in r["quantities"])
