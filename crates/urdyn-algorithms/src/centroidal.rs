@@ -49,9 +49,22 @@ pub fn ccrba<'d>(
         ..
     } = data;
     let out = if identity { ag } else { &mut tree_out.ag };
-    // Composites (centred frame: origin at body 1) and the subtree momenta along each column.
+    // Each body's origin relative to body 1's, summed along the tree from the offsets (the
+    // robot's own lever arms; a root other than body 1 by the difference of placements).
+    let nb = model.nbodies();
+    let origin_rel = &mut crba.positions;
+    for i in 1..nb {
+        let p = model.parents()[i];
+        origin_rel[i] = if p == 0 {
+            world_x_body[i].translation - world_x_body[1].translation
+        } else {
+            origin_rel[p] + crba.offsets[i]
+        };
+    }
+    // Composites about each body's origin, the subtree momenta along each column, and the
+    // whole robot's inertia about body 1's origin.
     let mut total = SpatialInertia::zero();
-    for i in (1..model.nbodies()).rev() {
+    for i in (1..nb).rev() {
         let joint = &model.joints()[i];
         let ci = crba.composite[i];
         for k in 0..joint.nv() {
@@ -61,18 +74,23 @@ pub fn ccrba<'d>(
         }
         let p = model.parents()[i];
         if p != 0 {
-            crba.composite[p] += ci;
+            crba.composite[p] += ci.translated(&crba.offsets[i]);
         } else {
-            total += ci;
+            total += ci.translated(&origin_rel[i]);
         }
     }
-    let com = total.first_moment / total.mass; // relative to body 1
-    for c in 0..out.ncols() {
-        let f = Vector3::new(out[(0, c)], out[(1, c)], out[(2, c)]);
-        let n = Vector3::new(out[(3, c)], out[(4, c)], out[(5, c)]) + f.cross(&com);
-        out[(3, c)] = n.x;
-        out[(4, c)] = n.y;
-        out[(5, c)] = n.z;
+    let com = total.first_moment / total.mass; // relative to body 1's origin
+    // Angular rows about the centre of mass: n_c = n_i + f × (c − pᵢ).
+    for b in 1..nb {
+        let joint = &model.joints()[b];
+        let lever = com - origin_rel[b];
+        for c in joint.idx_v_tree()..joint.idx_v_tree() + joint.nv() {
+            let f = Vector3::new(out[(0, c)], out[(1, c)], out[(2, c)]);
+            let n = Vector3::new(out[(3, c)], out[(4, c)], out[(5, c)]) + f.cross(&lever);
+            out[(3, c)] = n.x;
+            out[(4, c)] = n.y;
+            out[(5, c)] = n.z;
+        }
     }
     data.com = com + world_x_body[1].translation;
     if !identity {

@@ -3,9 +3,11 @@
 //! recursive O(n·depth) algorithm (Echeandia & Wensing 2021; Pinocchio's
 //! `computeCoriolisMatrix`), never by finite differences.
 //!
-//! All quantities are in the **world frame**: `Sⱼ` the world motion subspace of joint j,
-//! `Ṡⱼ = vⱼ ×ₘ Sⱼ` with `vⱼ` the world spatial velocity of body j, `Iᵢ` the world spatial
-//! inertia and `Bᵢ = ½[(vᵢ×*) Iᵢ − Iᵢ (vᵢ×ₘ) + (Iᵢ vᵢ)×̄*]` the body Coriolis matrix
+//! All quantities have **world axes**, each body's about its own origin (translation-invariant,
+//! and no lever arm longer than the robot's own; they move between bodies by the offsets of
+//! their origins, `n += d × f` for forces, `T(d)` for inertias and body Coriolis matrices):
+//! `Sⱼ` the motion subspace of joint j, `Ṡⱼ = vⱼ ×ₘ Sⱼ` with `vⱼ` the spatial velocity of
+//! body j, `Iᵢ` the spatial inertia and `Bᵢ = ½[(vᵢ×*) Iᵢ − Iᵢ (vᵢ×ₘ) + (Iᵢ vᵢ)×̄*]` the body Coriolis matrix
 //! (`(f×̄*) v := v ×* f`), which satisfies `Bᵢ vᵢ = vᵢ ×* Iᵢ vᵢ` and `Bᵢ + Bᵢᵀ = İᵢ`.
 //! With composites `Iᶜ`, `Bᶜ` (sums over subtrees), for `j ⪯ i` (j on the path from i to the
 //! root): `C_ji = Sⱼᵀ (Iᶜᵢ Ṡᵢ + Bᶜᵢ Sᵢ)` and `C_ij = Sᵢᵀ (Iᶜᵢ Ṡⱼ + Bᶜᵢ Sⱼ)` (j ≠ i).
@@ -17,10 +19,10 @@
 //! `∂S/∂q` here; every kind today has constant `S` in its child frame.
 
 use crate::Data;
-use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
+use crate::kinematics::place_body_with_offset;
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
-use urdyn_spatial::{BodyCoriolis, Motion, Transform, dot6};
+use urdyn_spatial::{BodyCoriolis, Force, Motion, Transform, dot6};
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
 /// returned as `data.coriolis()`. Also fills the world placements (`data.world_x_body()`).
@@ -67,28 +69,35 @@ pub fn coriolis_matrix<'d>(
     Ok(&data.coriolis)
 }
 
-/// Placements, world velocities `ovᵢ = ov_λ + Σₖ Sₖ q̇ₖ` (spatial velocities in one frame
-/// add), centred subspaces and their rates `[Sₖ; Ṡₖ]`, inertias and body Coriolis matrices
-/// (tree coordinates).
+/// Placements, velocities `vᵢ = T(dᵢ) v_λ + Σₖ Sₖ q̇ₖ` (world axes about each body's origin:
+/// `T(d)` adds `ω × d` to the linear part), subspaces and their rates `[Sₖ; Ṡₖ]`, inertias and
+/// body Coriolis matrices (tree coordinates).
 fn coriolis_forward(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
     data.world_x_body[0] = Transform::identity();
-    let mut origin = Vector3::zeros();
     let joints = model.joints();
     data.coriolis_ws.velocities[0] = Motion::zero();
     for i in 1..model.nbodies() {
-        let mut oxi = place_body_in_world(model, data, i, q);
-        centre_on_base(model, data, i, &mut oxi, &mut origin);
+        let (rotation, d) = place_body_with_offset(model, data, i, q);
+        let axes_only = Transform {
+            rotation,
+            translation: Vector3::zeros(),
+        };
         let joint = &joints[i];
         let ws = &mut data.coriolis_ws;
-        let mut ov = ws.velocities[model.parents()[i]];
+        let parent_v = ws.velocities[model.parents()[i]];
+        let mut ov = Motion::new(
+            parent_v.linear + parent_v.angular.cross(&d),
+            parent_v.angular,
+        );
         let (c0, nv) = (joint.idx_v_tree(), joint.nv());
         let qdi = joint.v_of(qd);
         for k in 0..nv {
-            let s = joint.kind().column_in(k, &oxi);
+            let s = joint.kind().column_in(k, &axes_only);
             ws.columns[c0 + k][..6].copy_from_slice(s.to_vector().as_slice());
             ov += s * qdi[k];
         }
         ws.velocities[i] = ov;
+        ws.offsets[i] = d;
         for k in 0..nv {
             let col = &mut ws.columns[c0 + k];
             let s = Motion::new(
@@ -97,11 +106,10 @@ fn coriolis_forward(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
             );
             col[6..].copy_from_slice(ov.cross(&s).to_vector().as_slice());
         }
-        let ow = model.inertias()[i].transformed(&oxi);
+        let ow = model.inertias()[i].transformed(&axes_only);
         ws.composite[i] = ow;
         ws.body_matrices[i] = BodyCoriolis::new(&ow, &ov);
     }
-    restore_world_origin(model, data, &origin);
 }
 
 /// The backward pass into the column-major `nv_tree × nv_tree` matrix `c`. For column `i`
@@ -118,8 +126,15 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
         composite,
         body_matrices,
         columns,
+        offsets,
         ..
     } = ws;
+    let moved = |f: &mut [f64; 6], d: &Vector3<f64>| {
+        let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
+        f[3] += n.x;
+        f[4] += n.y;
+        f[5] += n.z;
+    };
     for i in (1..model.nbodies()).rev() {
         let ji = &joints[i];
         let ic = composite[i];
@@ -134,24 +149,44 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
                 Vector3::new(sc[6], sc[7], sc[8]),
                 Vector3::new(sc[9], sc[10], sc[11]),
             );
-            let f1 = (ic.apply(&sd) + bc.apply(&s)).to_vector();
-            let f2 = ic.apply(&s).to_vector();
-            let f3 = bc.apply_transpose(&s).to_vector();
-            let (f1, f2, f3) = (f1.as_slice(), f2.as_slice(), f3.as_slice());
-            c[col * n + col] = dot6(&sc[..6], f1);
+            let arr = |f: Force| -> [f64; 6] {
+                [
+                    f.linear.x,
+                    f.linear.y,
+                    f.linear.z,
+                    f.angular.x,
+                    f.angular.y,
+                    f.angular.z,
+                ]
+            };
+            let mut f1 = arr(ic.apply(&sd) + bc.apply(&s));
+            let mut f2 = arr(ic.apply(&s));
+            let mut f3 = arr(bc.apply_transpose(&s));
+            c[col * n + col] = dot6(&sc[..6], &f1);
+            // Up the support path; the forces move to each ancestor body's origin as the walk
+            // leaves a body.
+            let mut body = i;
             let mut r = parent_columns[col];
             while r != NO_COLUMN {
+                while r < joints[body].idx_v_tree() {
+                    let d = &offsets[body];
+                    moved(&mut f1, d);
+                    moved(&mut f2, d);
+                    moved(&mut f3, d);
+                    body = model.parents()[body];
+                }
                 let sr = &columns[r];
-                c[col * n + r] = dot6(&sr[..6], f1);
+                c[col * n + r] = dot6(&sr[..6], &f1);
                 // Bᶜᵀ Sᵢ against Sⱼ, Iᶜ Sᵢ against Ṡⱼ.
-                c[r * n + col] = dot6(&sr[..6], f3) + dot6(&sr[6..], f2);
+                c[r * n + col] = dot6(&sr[..6], &f3) + dot6(&sr[6..], &f2);
                 r = parent_columns[r];
             }
         }
         let p = model.parents()[i];
         if p != 0 {
-            composite[p] += ic;
-            body_matrices[p] += bc;
+            let d = offsets[i];
+            composite[p] += ic.translated(&d);
+            body_matrices[p] += bc.translated(&d);
         }
     }
 }

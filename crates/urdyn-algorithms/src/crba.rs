@@ -1,24 +1,26 @@
 //! Composite-rigid-body algorithm: the joint-space mass matrix `M(q)`.
 //!
-//! In a frame with world axes (where composite inertias are plain sums, Pinocchio's scheme):
-//! `Iᶜᵢ = Iᵢ + Σ_{children c} Iᶜ_c`, and for every joint `i` and every joint `j` on the path
-//! from `i` to the root (`j = i` included), `M_ji = Sⱼᵀ Iᶜᵢ Sᵢ`, `S` the motion subspaces in
-//! that frame. Only those blocks are visited (the others are structurally zero, and stay zero:
+//! With world axes, each body's quantities about its own origin `pᵢ` (translation-invariant:
+//! nothing depends on where the robot is, and no lever arm longer than the robot's own
+//! appears): `Iᶜᵢ = Iᵢ + Σ_{children c} T(d_c) Iᶜ_c` (`T(d)` the parallel-axis shift by the
+//! offset `d_c = p_c − pᵢ`), and for every joint `i` and every joint `j` on the path from `i`
+//! to the root (`j = i` included), `M_ji = Sⱼᵀ Fᵢ` with `Fᵢ = Iᶜᵢ Sᵢ` moved to `j`'s body
+//! origin (`n += d × f` across each offset). Only those blocks are visited (the others are structurally zero, and stay zero:
 //! the matrix is private to `Data`); the lower triangle is mirrored so the result is the full
 //! symmetric matrix. One backward pass on tree coordinates; mimic joints enter through the
 //! map `M = Gᵀ M_tree G` (`crate::tree`). Units: kg·m² (revolute–revolute), kg·m, kg.
 
 use crate::Data;
-use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
+use crate::kinematics::place_body_with_offset;
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{Motion, Transform, dot6};
 
 /// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
 /// `data.mass_matrix()`. Also fills the world body placements (`data.world_x_body()`).
-/// Internally the composite inertias and motion subspaces are formed with world axes and the
-/// origin at body 1's position, which leaves M unchanged but exact however far the robot is
-/// from the world origin.
+/// Internally each body's composite inertia and motion subspace are formed with world axes
+/// about its own origin, and moved between bodies by their offsets only: M is exact however
+/// far the robot is from the world origin and however long its links are.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>
@@ -86,36 +88,42 @@ pub(crate) fn crba(model: &Model, data: &mut Data, q: &[f64]) {
     }
 }
 
-/// Forward pass on tree coordinates: world placements, then centred subspaces and inertias.
+/// Forward pass on tree coordinates: world placements, and each body's subspace, inertia
+/// (world axes, about its origin) and offset from its parent.
 pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
-    let mut origin = Vector3::zeros();
     let joints = model.joints();
     for i in 1..model.nbodies() {
-        let mut oxi = place_body_in_world(model, data, i, q);
-        centre_on_base(model, data, i, &mut oxi, &mut origin);
+        let (rotation, d) = place_body_with_offset(model, data, i, q);
+        let axes_only = Transform {
+            rotation,
+            translation: Vector3::zeros(),
+        };
         let joint = &joints[i];
         let c0 = joint.idx_v_tree();
         joint.kind().columns_in(
-            &oxi,
+            &axes_only,
             &mut data.crba.axes.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
         );
-        data.crba.composite[i] = model.inertias()[i].transformed(&oxi);
+        data.crba.composite[i] = model.inertias()[i].transformed(&axes_only);
+        data.crba.offsets[i] = d;
     }
-    restore_world_origin(model, data, &origin);
 }
 
 /// The backward pass into the column-major `nv_tree × nv_tree` matrix `ms`: every entry on a
-/// support path is assigned exactly once. Row block `i` is `Sᵢᵀ [Iᶜ_j S_j]` over the joints
-/// `j` of `i`'s subtree, whose columns are contiguous (depth-first order): `F_j = Iᶜ_j S_j` is
-/// kept per column, so each row is a run of 6-vector dot products over consecutive memory
-/// (Pinocchio's row-wise scheme) rather than a walk up the support path.
+/// support path is assigned exactly once. Row block `i` is `Sᵢᵀ [F_j]` over the joints `j`
+/// of `i`'s subtree, whose columns are contiguous (depth-first order): `F_j = Iᶜ_j S_j` is
+/// kept per column and moved, with the whole subtree's, to the parent's origin once body `i`
+/// is done, so each row is a run of 6-vector dot products over consecutive memory (Pinocchio's
+/// row-wise scheme) rather than a walk up the support path.
 fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f64]) {
     let nv = model.nv_tree();
     let crate::data::CrbaWorkspace {
         composite,
         axes,
         axis_forces,
+        offsets,
+        ..
     } = ws;
     let s_all = axes.as_slice(); // column c of S at 6c .. 6c + 6
     let f_all = axis_forces.as_mut_slice();
@@ -171,7 +179,15 @@ fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f
         }
         let p = model.parents()[i];
         if p != 0 {
-            let ci = composite[i];
+            // The subtree's forces and composite inertia, to the parent's origin.
+            let d = offsets[i];
+            for f in f_all[6 * c0..6 * end].chunks_exact_mut(6) {
+                let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
+                f[3] += n.x;
+                f[4] += n.y;
+                f[5] += n.z;
+            }
+            let ci = composite[i].translated(&d);
             composite[p] += ci;
         }
     }

@@ -80,24 +80,31 @@ pub(crate) struct AbaWorkspace {
 
 /// CRBA's quantities, in the **centred frame**: world axes, origin at body 1's position.
 pub(crate) struct CrbaWorkspace {
-    /// Composite inertia `Iᶜᵢ` of each subtree.
+    /// Composite inertia `Iᶜᵢ` of each subtree, world axes, about body `i`'s origin.
     pub(crate) composite: Vec<SpatialInertia>,
-    /// Motion subspace of every tree joint (6 × nv_tree).
+    /// Motion subspace of every tree joint (6 × nv_tree), world axes, about its child body's
+    /// origin.
     pub(crate) axes: Matrix6xX<f64>,
-    /// `Iᶜᵢ Sᵢ` per tree column (6 × nv_tree).
+    /// `Iᶜᵢ Sᵢ` per tree column (6 × nv_tree), about the origin of the body being processed.
     pub(crate) axis_forces: Matrix6xX<f64>,
+    /// `dᵢ = pᵢ − p_λ(i)`, the offset of each body's origin from its parent's, world axes.
+    pub(crate) offsets: Vec<Vector3<f64>>,
+    /// Each body's origin relative to body 1's (the centroidal momentum's lever arms).
+    pub(crate) positions: Vec<Vector3<f64>>,
 }
 
-/// The Coriolis algorithm's quantities, in the centred frame (see [`CrbaWorkspace`]).
+/// The Coriolis algorithm's quantities (see [`CrbaWorkspace`]).
 pub(crate) struct CoriolisWorkspace {
-    /// Composite inertias.
+    /// Composite inertias (world axes, about each body's origin).
     pub(crate) composite: Vec<SpatialInertia>,
-    /// Composite body Coriolis matrices `Bᶜᵢ`.
+    /// Composite body Coriolis matrices `Bᶜᵢ` (world axes, about each body's origin).
     pub(crate) body_matrices: Vec<BodyCoriolis>,
-    /// World spatial velocities `ovᵢ` (centred frame).
+    /// Spatial velocities `vᵢ` (world axes, about each body's origin).
     pub(crate) velocities: Vec<Motion>,
-    /// Per tree column `j`: `[Sⱼ; Ṡⱼ]` with `Ṡⱼ = ovⱼ ×ₘ Sⱼ` (centred frame).
+    /// Per tree column `j`: `[Sⱼ; Ṡⱼ]` with `Ṡⱼ = vⱼ ×ₘ Sⱼ` (about its body's origin).
     pub(crate) columns: Vec<[f64; 12]>,
+    /// `dᵢ = pᵢ − p_λ(i)`, world axes.
+    pub(crate) offsets: Vec<Vector3<f64>>,
 }
 
 /// The RNEA derivatives' quantities (centred frame; per body, then per tree column).
@@ -119,6 +126,8 @@ pub(crate) struct DerivativesWorkspace {
     pub(crate) dfdq: Matrix6xX<f64>,
     pub(crate) dfdv: Matrix6xX<f64>,
     pub(crate) dytj: Matrix6xX<f64>,
+    /// `dᵢ = pᵢ − p_λ(i)`, world axes (every quantity above is about its body's origin).
+    pub(crate) offsets: Vec<Vector3<f64>>,
 }
 
 /// The recursive M⁻¹'s quantities (centred frame).
@@ -129,6 +138,8 @@ pub(crate) struct MinvWorkspace {
     pub(crate) ia: Vec<Matrix6<f64>>,
     /// `U D⁻¹` of each joint (columns `0..nv`).
     pub(crate) udinv: Vec<Matrix6<f64>>,
+    /// `dᵢ = pᵢ − p_λ(i)`, world axes (every quantity here is about its body's origin).
+    pub(crate) offsets: Vec<Vector3<f64>>,
     /// `F` of pass 2 (index 0) and of each body in pass 3 (6 × nv each).
     pub(crate) f: Vec<Matrix6xX<f64>>,
 }
@@ -282,12 +293,15 @@ impl Data {
                 composite: vec![SpatialInertia::zero(); nb],
                 axes: Matrix6xX::zeros(nt),
                 axis_forces: Matrix6xX::zeros(nt),
+                offsets: vec![Vector3::zeros(); nb],
+                positions: vec![Vector3::zeros(); nb],
             },
             coriolis_ws: CoriolisWorkspace {
                 composite: vec![SpatialInertia::zero(); nb],
                 body_matrices: vec![BodyCoriolis::zero(); nb],
                 velocities: vec![Motion::zero(); nb],
                 columns: vec![[0.0; 12]; nt],
+                offsets: vec![Vector3::zeros(); nb],
             },
             dtau_dq: DMatrix::zeros(nder, nder),
             dtau_dv: DMatrix::zeros(nder, nder),
@@ -315,12 +329,14 @@ impl Data {
                 dfdq: Matrix6xX::zeros(nt),
                 dfdv: Matrix6xX::zeros(nt),
                 dytj: Matrix6xX::zeros(nt),
+                offsets: vec![Vector3::zeros(); nb],
             },
             minv_ws: MinvWorkspace {
                 available: minv_available,
                 j: Matrix6xX::zeros(nt),
                 ia: vec![Matrix6::zeros(); nb],
                 udinv: vec![Matrix6::zeros(); nb],
+                offsets: vec![Vector3::zeros(); nb],
                 f: if minv_available && !mimic {
                     vec![Matrix6xX::zeros(nv); nb]
                 } else {

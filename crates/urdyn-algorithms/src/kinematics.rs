@@ -95,7 +95,56 @@ pub(crate) fn move_body(
     (v, vj)
 }
 
-/// The world-frame recursions (CRBA, Coriolis) work in a frame with the world's axes but its
+/// Places body `i` in the world (`world_x_body[i]`) and returns `(⁰R_i, dᵢ)`: its rotation and
+/// the offset `dᵢ = pᵢ − p_λ` of its origin from its parent's, formed as `⁰R_λ ᵖpᵢ` from the
+/// joint's own placement rather than as a difference of world positions (which would lose
+/// `ε|p|` however far out the robot is). The body-centred recursions (CRBA, centroidal
+/// momentum) express each body's quantities with world axes about its own origin and move
+/// them between bodies by these offsets only: no number they form depends on where the
+/// robot is, and the lever arms they form are the robot's own (a link 1e8 m long costs no
+/// digits of the inertia of the body at its end). The parent must be placed.
+#[inline(always)]
+pub(crate) fn place_body_with_offset(
+    model: &Model,
+    data: &mut Data,
+    i: usize,
+    q: &[f64],
+) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+    let joint = &model.joints()[i];
+    let qi = joint.q_of(q);
+    let p = model.parents()[i];
+    let local = if p == 0 {
+        joint.place_in_world_root(qi)
+    } else {
+        joint.place_in_parent(qi)
+    };
+    let parent = data.world_x_body[p];
+    let d = parent.rotation * local.translation;
+    let rotation = parent.rotation * local.rotation;
+    data.world_x_body[i] = Transform {
+        rotation,
+        translation: parent.translation + d,
+    };
+    (rotation, d)
+}
+
+/// A force-from-motion matrix (`[f; n] = B [v; ω]`) given about a point `B` taken about
+/// `A = B − d`: `Xᵀ B X` with `X = [[1, −[d]], [0, 1]]` the motion transform from `A` to `B`.
+pub(crate) fn moved_matrix(b: &nalgebra::Matrix6<f64>, d: &Vector3<f64>) -> nalgebra::Matrix6<f64> {
+    let mut x = nalgebra::Matrix6::identity();
+    x.fixed_view_mut::<3, 3>(0, 3).copy_from(&-urdyn_spatial::skew(d));
+    x.transpose() * b * x
+}
+
+/// `[v; ω]` (a motion 6-vector about a point `A`) taken about `A + d`: `[v + ω × d; ω]`.
+#[inline(always)]
+pub(crate) fn shifted_motion(m: &[f64], d: &Vector3<f64>) -> [f64; 6] {
+    let w = Vector3::new(m[3], m[4], m[5]);
+    let l = Vector3::new(m[0], m[1], m[2]) + w.cross(d);
+    [l.x, l.y, l.z, m[3], m[4], m[5]]
+}
+
+/// The world-frame recursions (Coriolis) work in a frame with the world's axes but its
 /// origin at body 1 (the floating base, or the first moving body of a fixed-base tree) at the
 /// current configuration. M and C do not depend on where that origin is, and forming
 /// positions relative to the robot keeps them exact however far it is from the world origin

@@ -14,7 +14,7 @@
 
 use crate::Data;
 use crate::crba::{crba, require_derivatives};
-use crate::kinematics::{centre_on_base, place_body_in_world, restore_world_origin};
+use crate::kinematics::{moved_matrix, place_body_with_offset, shifted_motion};
 use faer::dyn_stack::MemStack;
 use nalgebra::{DMatrix, Matrix6};
 use urdyn_model::joint::{cholesky_tested, pivot_scale, regular, spd_inverse_from_factor};
@@ -68,20 +68,24 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
     let nv = model.nv();
     let nb = model.nbodies();
     // Pass 1.
+    // World axes about each body's own origin (see `place_body_with_offset`): quantities move
+    // between bodies by the offsets only, so M⁻¹ is exact however far the robot is.
     data.world_x_body[0] = Transform::identity();
-    let mut origin = nalgebra::Vector3::zeros();
     for i in 1..nb {
-        let mut oxi = place_body_in_world(model, data, i, q);
-        centre_on_base(model, data, i, &mut oxi, &mut origin);
+        let (rotation, d) = place_body_with_offset(model, data, i, q);
+        let axes_only = Transform {
+            rotation,
+            translation: nalgebra::Vector3::zeros(),
+        };
         let joint = &model.joints()[i];
         let c0 = joint.idx_v_tree();
         joint.kind().columns_in(
-            &oxi,
+            &axes_only,
             &mut data.minv_ws.j.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
         );
-        data.minv_ws.ia[i] = model.inertias()[i].transformed(&oxi).matrix();
+        data.minv_ws.ia[i] = model.inertias()[i].transformed(&axes_only).matrix();
+        data.minv_ws.offsets[i] = d;
     }
-    restore_world_origin(model, data, &origin);
     // Pass 2.
     let Data {
         minv, minv_ws: ws, ..
@@ -130,10 +134,12 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             let ud = u * dinv;
             ws.udinv[i].set_column(0, &ud); // the only column pass 3 reads for n = 1
             if p != 0 {
-                // Iᴬ_λ += Iᴬᵢ − u uᵀ / d.
+                let off = ws.offsets[i];
+                move_forces(&mut f0[6 * c0..6 * end], &off);
+                // Iᴬ_λ += T(d)(Iᴬᵢ − u uᵀ / d).
                 let (head, tail) = ws.ia.split_at_mut(i);
                 let (child, parent) = (&tail[0], &mut head[p]);
-                *parent += child - ud * u.transpose();
+                *parent += moved_matrix(&(child - ud * u.transpose()), &off);
             }
             continue;
         }
@@ -213,9 +219,12 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
                     }
                 }
             }
-            for (x, y) in parent.iter_mut().zip(child.iter()) {
+            let off = ws.offsets[i];
+            let moved = moved_matrix(&Matrix6::from_column_slice(child), &off);
+            for (x, y) in parent.iter_mut().zip(moved.iter()) {
                 *x += *y;
             }
+            move_forces(&mut f0[6 * c0..6 * end], &off);
         }
     }
     // Pass 3 (F of body i at f_bodies[i − 1]).
@@ -232,6 +241,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             None
         };
         let udinv = &ws.udinv[i];
+        let off = ws.offsets[i];
         if n == 1 {
             let ud: [f64; 6] = udinv.column(0).into_owned().into();
             let s = &js[6 * c0..6 * c0 + 6];
@@ -239,7 +249,8 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
                 let out = &mut fi[6 * c..6 * c + 6];
                 match fp {
                     Some(fp) => {
-                        let fc = &fp[6 * c..6 * c + 6];
+                        // The parent's column, about this body's origin.
+                        let fc = &shifted_motion(&fp[6 * c..6 * c + 6], &off);
                         let x = m[c * nv + c0] - dot6(&ud, fc);
                         m[c * nv + c0] = x;
                         for r in 0..6 {
@@ -257,16 +268,16 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             continue;
         }
         for c in c0..nv {
-            if let Some(fp) = fp {
-                let fc = &fp[6 * c..6 * c + 6];
+            let fc = fp.map(|fp| shifted_motion(&fp[6 * c..6 * c + 6], &off));
+            if let Some(fc) = &fc {
                 for a in 0..n {
                     let s: f64 = (0..6).map(|r| udinv[(r, a)] * fc[r]).sum();
                     m[c * nv + c0 + a] -= s;
                 }
             }
             let out = &mut fi[6 * c..6 * c + 6];
-            match fp {
-                Some(fp) => out.copy_from_slice(&fp[6 * c..6 * c + 6]),
+            match &fc {
+                Some(fc) => out.copy_from_slice(fc),
                 None => out.fill(0.0),
             }
             for a in 0..n {
@@ -285,6 +296,16 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         }
     }
     Ok(())
+}
+
+/// Force columns `[f; n]` (6 numbers each) about a point `B` taken about `B − d`: `n += d × f`.
+fn move_forces(columns: &mut [f64], d: &nalgebra::Vector3<f64>) {
+    for f in columns.chunks_exact_mut(6) {
+        let n = d.cross(&nalgebra::Vector3::new(f[0], f[1], f[2]));
+        f[3] += n.x;
+        f[4] += n.y;
+        f[5] += n.z;
+    }
 }
 
 /// Mimic models: `M⁻¹` from the Cholesky factor of the CRBA `M`.

@@ -15,7 +15,7 @@
 
 use crate::Data;
 use crate::crba::require_derivatives;
-use crate::kinematics::{centre_on_base, move_body, place_body, restore_world_origin};
+use crate::kinematics::{move_body, place_body};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{BodyCoriolis, Motion, Transform};
@@ -83,14 +83,20 @@ pub(crate) fn derivatives_forward(
     data.a[0] = minus_g;
     data.deriv.ov[0] = Motion::zero();
     data.deriv.oa[0] = minus_g;
-    let mut origin = nalgebra::Vector3::zeros();
     let joints = model.joints();
     for i in 1..model.nbodies() {
-        let (x, mut oxi) = place_body(model, data, i, q);
-        centre_on_base(model, data, i, &mut oxi, &mut origin);
+        let (x, oxi) = place_body(model, data, i, q);
+        let p = model.parents()[i];
+        // World axes about the body's own origin; `d` from the local placement (see
+        // `place_body_with_offset`), not from a difference of world positions.
+        let d = data.world_x_body[p].rotation * x.translation;
+        let oxi = Transform {
+            rotation: oxi.rotation,
+            translation: nalgebra::Vector3::zeros(),
+        };
+        data.deriv.offsets[i] = d;
         let joint = &joints[i];
         let kind = joint.kind();
-        let p = model.parents()[i];
         let (v, vj) = if qd.is_empty() {
             data.v[i] = Motion::zero();
             (Motion::zero(), Motion::zero())
@@ -107,7 +113,8 @@ pub(crate) fn derivatives_forward(
         data.a[i] = a;
         let ws = &mut data.deriv;
         let (ov, oa) = (oxi.act_motion(&v), oxi.act_motion(&a));
-        let (ov_p, oa_p) = (ws.ov[p], ws.oa[p]);
+        // The parent's velocity and acceleration about this body's origin.
+        let (ov_p, oa_p) = (shifted(&ws.ov[p], &d), shifted(&ws.oa[p], &d));
         ws.ov[i] = ov;
         ws.oa[i] = oa;
         let oy = model.inertias()[i].transformed(&oxi);
@@ -127,8 +134,25 @@ pub(crate) fn derivatives_forward(
             set(&mut ws.dadv, c, &(dj + dvdq).to_vector());
         }
     }
-    restore_world_origin(model, data, &origin);
 }
+
+/// A spatial motion vector about a point `A` taken about `A + d` (same axes): `v + ω × d`.
+#[inline(always)]
+fn shifted(m: &Motion, d: &nalgebra::Vector3<f64>) -> Motion {
+    Motion::new(m.linear + m.angular.cross(d), m.angular)
+}
+
+/// A force-like column (6-vector `[f; n]` about a point `B`) taken about `B − d`:
+/// `n += d × f`.
+#[inline(always)]
+fn move_force(m: &mut nalgebra::Matrix6xX<f64>, c: usize, d: &nalgebra::Vector3<f64>) {
+    let f = &mut m.as_mut_slice()[6 * c..6 * c + 6];
+    let n = d.cross(&nalgebra::Vector3::new(f[0], f[1], f[2]));
+    f[3] += n.x;
+    f[4] += n.y;
+    f[5] += n.z;
+}
+
 
 #[inline(always)]
 fn set(m: &mut nalgebra::Matrix6xX<f64>, c: usize, v: &Vector6<f64>) {
@@ -221,9 +245,22 @@ pub(crate) fn derivatives_backward(model: &Model, data: &mut Data, with_velocity
             set(&mut deriv.dfdq, c, &add);
         }
         if p != 0 {
-            deriv.oy[p] += oy;
-            deriv.doy[p] += doy;
-            deriv.of[p] += of;
+            // The subtree's force columns, inertia, its rate and the net force, to the parent's
+            // origin.
+            let d = deriv.offsets[i];
+            for c in c0..end {
+                move_force(&mut deriv.dfda, c, &d);
+                move_force(&mut deriv.dytj, c, &d);
+                move_force(&mut deriv.dfdq, c, &d);
+                if with_velocity {
+                    move_force(&mut deriv.dfdv, c, &d);
+                }
+            }
+            deriv.oy[p] += oy.translated(&d);
+            deriv.doy[p] += crate::kinematics::moved_matrix(&doy, &d);
+            let mut f = of;
+            f.angular += d.cross(&of.linear);
+            deriv.of[p] += f;
         }
     }
     if mimic {

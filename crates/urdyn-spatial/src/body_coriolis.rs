@@ -79,6 +79,24 @@ impl BodyCoriolis {
         }
     }
 
+    /// This matrix (given about a point `B`) taken about `A`, where `d = B − A` and the axes
+    /// are the same: `B' = Xᵀ B X` with `X` the motion transform from `A` to `B`, which keeps
+    /// `b₁₂`, `b₂₁` and gives `B₂₂' = B₂₂ + [d][b₁₂] − [b₂₁][d]`
+    /// `= B₂₂ + b₁₂ dᵀ − d b₂₁ᵀ + (b₂₁·d − b₁₂·d) 1`.
+    #[inline(always)]
+    pub fn translated(&self, d: &Vector3<f64>) -> BodyCoriolis {
+        let mut b22 = self.b22 + self.b12 * d.transpose() - d * self.b21.transpose();
+        let diag = self.b21.dot(d) - self.b12.dot(d);
+        b22[(0, 0)] += diag;
+        b22[(1, 1)] += diag;
+        b22[(2, 2)] += diag;
+        BodyCoriolis {
+            b12: self.b12,
+            b21: self.b21,
+            b22,
+        }
+    }
+
     /// `B m` (a force in the frame of `B`).
     #[inline(always)]
     pub fn apply(&self, m: &Motion) -> Force {

@@ -80,6 +80,27 @@ impl SpatialInertia {
         0.5 * m.dot(&self.apply(m))
     }
 
+    /// This inertia (given about a point `B`) taken about `A`, where `d = B − A` and the axes
+    /// are the same: `m' = m`, `h' = h + m d`, `Ī' = Ī − (d wᵀ + w dᵀ) + (2 h·d + m d·d) 1`
+    /// with `w = h + ½ m d` (the parallel-axis theorem; [`SpatialInertia::transformed`] by a
+    /// pure translation `d`, without the rotation's products).
+    #[inline(always)]
+    pub fn translated(&self, d: &Vector3<f64>) -> SpatialInertia {
+        let m = self.mass;
+        let u = self.first_moment;
+        let w = u + d * (0.5 * m);
+        let diag = 2.0 * u.dot(d) + m * d.dot(d);
+        let mut r = self.rotational - (d * w.transpose() + w * d.transpose());
+        r[(0, 0)] += diag;
+        r[(1, 1)] += diag;
+        r[(2, 2)] += diag;
+        SpatialInertia {
+            mass: m,
+            first_moment: u + d * m,
+            rotational: r,
+        }
+    }
+
     /// This inertia (given in `B`) expressed in `A`, where `a_x_b` is `B`'s placement in `A`:
     /// `m' = m`, `h' = u + m p` with `u = R h`, and
     /// `Ī' = R Ī Rᵀ − (p wᵀ + w pᵀ) + (2 u·p + m p·p) 1` with `w = u + ½ m p`
