@@ -344,3 +344,190 @@ fn fixed_base_far_from_the_origin_keeps_m_and_c_exact() {
     close(&mb, &ma, "M on a slider at 1000 km");
     close(&cb, &ca, "C on a slider at 1000 km");
 }
+
+/// Random robots carried by one to three sliders (random axes) at the root: wherever the
+/// sliders put them, up to 1e7 m out, every joint-space quantity is what it is with the sliders
+/// at 0 (the world-axis recursions work about each body's own origin; centring on the base
+/// alone lost 4.5e-5 of M at 1e6 m and made M⁻¹ "singular" at 1e7 m).
+#[test]
+fn random_robots_on_far_sliders_have_the_dynamics_they_have_at_the_origin() {
+    let mut rng = Rng(2024);
+    for case in 0..24 {
+        let links = 2 + rng.below(6);
+        let mut b = common::random_tree(&mut rng, links, false, false);
+        let sliders = 1 + rng.below(3);
+        b.link("w", None);
+        for s in 0..sliders {
+            let (parent, child) = (
+                if s == 0 {
+                    "w".to_string()
+                } else {
+                    format!("s{s}")
+                },
+                if s + 1 == sliders {
+                    "l0".to_string()
+                } else {
+                    format!("s{}", s + 1)
+                },
+            );
+            if s + 1 < sliders {
+                b.link(child.clone(), Some(random_inertia(&mut rng)));
+            }
+            b.joint(JointSpec {
+                name: format!("slider{s}"),
+                parent,
+                child,
+                origin: Transform::new(
+                    rpy_to_matrix(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0.0),
+                    rng.vec3(0.5),
+                ),
+                joint_type: JointType::Prismatic {
+                    axis: rng.vec3(1.0) + Vector3::new(0.1, 0.0, 0.0),
+                    limits: JointLimits::UNBOUNDED,
+                },
+                mimic: None,
+            });
+        }
+        let model = b.build(&BuildOptions::default()).unwrap();
+        let slider_cols: Vec<usize> = (0..sliders)
+            .map(|s| {
+                let name = format!("slider{s}");
+                model
+                    .joints()
+                    .iter()
+                    .find(|j| j.name() == name)
+                    .unwrap()
+                    .idx_q()
+            })
+            .collect();
+        let mut q0 = model.random_configuration(|| rng.next_f64());
+        for &c in &slider_cols {
+            q0[c] = 0.0;
+        }
+        let mut far = q0.clone();
+        for &c in &slider_cols {
+            far[c] = rng.uniform(-1e7, 1e7);
+        }
+        let (qd, qdd, tau) = (
+            rng.vector(model.nv(), 1.0),
+            rng.vector(model.nv(), 1.0),
+            rng.vector(model.nv(), 1.0),
+        );
+        let all = |q: &[f64]| -> Vec<(&'static str, DMatrix<f64>)> {
+            let mut d = Data::new(&model);
+            let m = urdyn::mass_matrix(&model, &mut d, q).unwrap().clone();
+            let c = urdyn::coriolis_matrix(&model, &mut d, q, &qd)
+                .unwrap()
+                .clone();
+            let h = urdyn::nonlinear_effects(&model, &mut d, q, &qd)
+                .unwrap()
+                .clone();
+            let t = urdyn::rnea(&model, &mut d, q, &qd, &qdd).unwrap().clone();
+            let a = urdyn::forward_dynamics(&model, &mut d, q, &qd, &tau)
+                .unwrap()
+                .clone();
+            let (dq, dv) = urdyn::rnea_derivatives(&model, &mut d, q, &qd, &qdd).unwrap();
+            let (dq, dv) = (dq.clone(), dv.clone());
+            let minv = urdyn::mass_matrix_inverse(&model, &mut d, q)
+                .unwrap()
+                .clone();
+            let (aq, av, _) = urdyn::aba_derivatives(&model, &mut d, q, &qd, &tau).unwrap();
+            let (aq, av) = (aq.clone(), av.clone());
+            let col =
+                |v: nalgebra::DVector<f64>| DMatrix::from_column_slice(v.len(), 1, v.as_slice());
+            vec![
+                ("M", m),
+                ("C", c),
+                ("h", col(h)),
+                ("tau", col(t)),
+                ("qdd", col(a)),
+                ("dtau_dq", dq),
+                ("dtau_dqd", dv),
+                ("Minv", minv),
+                ("dqdd_dq", aq),
+                ("dqdd_dqd", av),
+            ]
+        };
+        for ((name, a), (_, b)) in all(&far).into_iter().zip(all(&q0)) {
+            let rel = (&a - &b).abs().max() / b.abs().max().max(1e-300);
+            assert!(
+                rel <= 1e-12,
+                "case {case}: {name} at sliders {:?} differs from the origin by {rel:e} relative",
+                slider_cols.iter().map(|&c| far[c]).collect::<Vec<_>>()
+            );
+        }
+    }
+}
+
+/// A link of length L upstream of joint k changes nothing of the dynamics of joint k and its
+/// descendants among themselves (the lower-right blocks of M, and of C with the upstream
+/// joints at rest): checked for L up to 1e10 on random chains, where expressing every inertia
+/// about one point cancelled ε L² of them (M22 of a 2R arm read 1.5037 for 1.25 at L = 1e8 and
+/// −31145 at 1e10).
+#[test]
+fn long_links_cost_no_digits_of_the_dynamics_beyond_them() {
+    let build = |seed: u64, k: usize, scale: f64| {
+        let mut rng = Rng(seed);
+        let n = 6;
+        let mut b = ModelBuilder::new("chain");
+        b.link("l0", None);
+        for i in 1..=n {
+            b.link(format!("l{i}"), Some(random_inertia(&mut rng)));
+            let mut p = rng.vec3(0.3);
+            if i == k {
+                p *= scale;
+            }
+            b.joint(JointSpec {
+                name: format!("j{i}"),
+                parent: format!("l{}", i - 1),
+                child: format!("l{i}"),
+                origin: Transform::new(
+                    rpy_to_matrix(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), 0.0),
+                    p,
+                ),
+                joint_type: JointType::Revolute {
+                    axis: rng.vec3(1.0) + Vector3::new(0.0, 0.0, 0.3),
+                    limits: JointLimits::UNBOUNDED,
+                },
+                mimic: None,
+            });
+        }
+        b.build(&BuildOptions::default()).unwrap()
+    };
+    for seed in 0..12u64 {
+        let k = 2 + (seed as usize % 5); // joints k..=6 (1-based) beyond the long link
+        let base = build(seed, k, 1.0);
+        let mut rng = Rng(seed + 100);
+        let q = rng.vector(6, 3.0);
+        let mut qd = rng.vector(6, 1.0);
+        for v in qd.iter_mut().take(k - 1) {
+            *v = 0.0;
+        }
+        let block = |model: &urdyn::Model| {
+            let mut d = Data::new(model);
+            let m = urdyn::mass_matrix(model, &mut d, &q).unwrap().clone();
+            let c = urdyn::coriolis_matrix(model, &mut d, &q, &qd)
+                .unwrap()
+                .clone();
+            let r = k - 1..6;
+            (
+                m.view((k - 1, k - 1), (r.len(), r.len())).into_owned(),
+                c.view((k - 1, k - 1), (r.len(), r.len())).into_owned(),
+            )
+        };
+        let (m0, c0) = block(&base);
+        for scale in [1e3, 1e6, 1e10] {
+            let (m1, c1) = block(&build(seed, k, scale));
+            let rm = (&m1 - &m0).abs().max() / m0.abs().max();
+            let rc = (&c1 - &c0).abs().max() / c0.abs().max().max(1e-300);
+            assert!(
+                rm <= 1e-12,
+                "seed {seed}, L×{scale:e}: M block differs by {rm:e}"
+            );
+            assert!(
+                rc <= 1e-12,
+                "seed {seed}, L×{scale:e}: C block differs by {rc:e}"
+            );
+        }
+    }
+}

@@ -6,7 +6,7 @@
 //! `S_k = [v_k; ω_k]`, `m_sub(k)` the mass of its subtree) — O(n).
 
 use crate::Data;
-use crate::kinematics::{centre_on_base, move_body, place_body, restore_world_origin};
+use crate::kinematics::{move_body, place_body};
 use nalgebra::{Matrix3xX, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{Motion, Transform};
@@ -120,17 +120,19 @@ pub fn jacobian_center_of_mass<'d>(
 
 /// Tree coordinates: subtree masses and first moments (centred frame), then the columns.
 fn com_jacobian_core(model: &Model, data: &mut Data, q: &[f64], m: f64) {
+    // World axes about each body's own origin, moved between bodies by the offsets of their
+    // origins (see `place_body_with_offset`): the columns do not depend on where the robot is.
     data.world_x_body[0] = Transform::identity();
-    let mut origin = Vector3::zeros();
     let nb = model.nbodies();
     for i in 1..nb {
-        let mut oxi = crate::kinematics::place_body_in_world(model, data, i, q);
-        centre_on_base(model, data, i, &mut oxi, &mut origin);
+        let (rotation, d) = crate::kinematics::place_body_with_offset(model, data, i, q);
         let inertia = &model.inertias()[i];
         data.com_ws.mass[i] = inertia.mass;
-        data.com_ws.moment[i] =
-            oxi.rotation * inertia.first_moment + oxi.translation * inertia.mass;
-        data.com_ws.placement[i] = oxi;
+        data.com_ws.moment[i] = rotation * inertia.first_moment;
+        data.com_ws.placement[i] = Transform {
+            rotation,
+            translation: d,
+        };
     }
     let mut total = Vector3::zeros();
     let identity = model.mimic().is_identity();
@@ -145,22 +147,32 @@ fn com_jacobian_core(model: &Model, data: &mut Data, q: &[f64], m: f64) {
     } else {
         &mut tree_out.jacobian_com
     };
+    let origin = data.world_x_body[1].translation;
     for i in (1..nb).rev() {
         let joint = &model.joints()[i];
         let (ms, hs) = (com_ws.mass[i], com_ws.moment[i]);
+        let Transform {
+            rotation,
+            translation: d,
+        } = com_ws.placement[i];
+        let axes_only = Transform {
+            rotation,
+            translation: Vector3::zeros(),
+        };
         for k in 0..joint.nv() {
-            let s = joint.kind().column_in(k, &com_ws.placement[i]);
+            let s = joint.kind().column_in(k, &axes_only);
             let c = (s.linear * ms + s.angular.cross(&hs)) / m;
             out.set_column(joint.idx_v_tree() + k, &c);
         }
         let p = model.parents()[i];
         if p != 0 {
+            // The first moment about the parent's origin: h + m d.
             com_ws.mass[p] += ms;
-            com_ws.moment[p] += hs;
+            com_ws.moment[p] += hs + d * ms;
         } else {
-            total += hs;
+            // About body 1's origin.
+            total += hs + (data.world_x_body[i].translation - origin) * ms;
         }
     }
-    restore_world_origin(model, data, &origin);
     data.com = total / m + origin;
 }

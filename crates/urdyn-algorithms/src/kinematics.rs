@@ -132,7 +132,8 @@ pub(crate) fn place_body_with_offset(
 /// `A = B − d`: `Xᵀ B X` with `X = [[1, −[d]], [0, 1]]` the motion transform from `A` to `B`.
 pub(crate) fn moved_matrix(b: &nalgebra::Matrix6<f64>, d: &Vector3<f64>) -> nalgebra::Matrix6<f64> {
     let mut x = nalgebra::Matrix6::identity();
-    x.fixed_view_mut::<3, 3>(0, 3).copy_from(&-urdyn_spatial::skew(d));
+    x.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&-urdyn_spatial::skew(d));
     x.transpose() * b * x
 }
 
@@ -142,43 +143,6 @@ pub(crate) fn shifted_motion(m: &[f64], d: &Vector3<f64>) -> [f64; 6] {
     let w = Vector3::new(m[3], m[4], m[5]);
     let l = Vector3::new(m[0], m[1], m[2]) + w.cross(d);
     [l.x, l.y, l.z, m[3], m[4], m[5]]
-}
-
-/// The world-frame recursions (Coriolis) work in a frame with the world's axes but its
-/// origin at body 1 (the floating base, or the first moving body of a fixed-base tree) at the
-/// current configuration. M and C do not depend on where that origin is, and forming
-/// positions relative to the robot keeps them exact however far it is from the world origin
-/// (a world→base offset, a first slider at 1000 km): with the world origin they lose
-/// `ε |p|²` relative precision (1e-12 at 100 m, 7e-4 at 1000 km).
-///
-/// Called right after body `i` is placed in the world: for body 1 it writes its world
-/// position to `origin`; every child of the world (body 1 and, in a fixed-base tree, its
-/// siblings) is then moved to the centred frame, which its descendants inherit.
-/// [`restore_world_origin`] adds `origin` back once the pass is done.
-#[inline(always)]
-pub(crate) fn centre_on_base(
-    model: &Model,
-    data: &mut Data,
-    i: usize,
-    oxi: &mut Transform,
-    origin: &mut Vector3<f64>,
-) {
-    if i == 1 {
-        *origin = oxi.translation;
-    }
-    if model.parents()[i] == 0 {
-        oxi.translation -= *origin;
-        data.world_x_body[i] = *oxi;
-    }
-}
-
-/// Adds `origin` back to every stored world placement (see [`centre_on_base`]).
-pub(crate) fn restore_world_origin(model: &Model, data: &mut Data, origin: &Vector3<f64>) {
-    if *origin != Vector3::zeros() {
-        for x in &mut data.world_x_body[1..model.nbodies()] {
-            x.translation += origin;
-        }
-    }
 }
 
 /// Places every body (`data.world_x_body`) and every frame (`data.world_x_frame`) in the world

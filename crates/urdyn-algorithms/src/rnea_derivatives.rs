@@ -153,7 +153,6 @@ fn move_force(m: &mut nalgebra::Matrix6xX<f64>, c: usize, d: &nalgebra::Vector3<
     f[5] += n.z;
 }
 
-
 #[inline(always)]
 fn set(m: &mut nalgebra::Matrix6xX<f64>, c: usize, v: &Vector6<f64>) {
     m.as_mut_slice()[6 * c..6 * c + 6].copy_from_slice(v.as_slice());

@@ -91,6 +91,13 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
     let model = args.model.load_dynamics()?.model;
     let system = system(&model, args.symbolic)?;
     let cf = derive(&system, !args.symbolic);
+    if let Some(what) = cf.non_finite() {
+        return Err(CliError::new(format!(
+            "'{}': the closed form overflows ({what} has a coefficient that is not finite)",
+            model.name()
+        ))
+        .hint("the model's lengths or masses are too large for f64; --symbolic prints the equations with the parameters as symbols"));
+    }
     let g = model.gravity();
     let mut out = format!(
         "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])\n",

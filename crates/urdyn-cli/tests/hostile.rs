@@ -1400,3 +1400,25 @@ fn eval_memory_is_flat_in_the_number_of_states_for_large_results() {
     assert_eq!(v["states"][999]["M"].as_array().unwrap().len(), 40);
     std::fs::remove_dir_all(d).unwrap();
 }
+
+#[test]
+fn long_links_give_exact_inertias_and_derive_refuses_overflow() {
+    let d = scratch("longlinks");
+    for l in ["1", "1e5", "1e8", "1e10"] {
+        let urdf = write(&d, &format!("arm{l}.urdf"), &long_arm(l, "1"));
+        let (code, out, err) = urdyn(&["dynamics", &urdf, "--q", "0.3,0.2", "--format", "json"]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let m22 = v["M"][1][1].as_f64().unwrap();
+        assert!((m22 - 1.25).abs() <= 1e-15, "L = {l}: M22 = {m22}");
+    }
+    // The numeric closed form keeps M22 = 5/4 next to a 1e16 M11 (T was pruned as a whole).
+    let urdf = write(&d, "arm.urdf", &long_arm("1e8", "1"));
+    let (code, out, err) = urdyn(&["derive", &urdf]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("M22 = 5/4"), "{out}");
+    // L = 1e160: L² overflows; derive refuses instead of printing M = 0.
+    let urdf = write(&d, "arm160.urdf", &long_arm("1e160", "1"));
+    refused(&["derive", &urdf], "the closed form overflows");
+    std::fs::remove_dir_all(d).unwrap();
+}

@@ -1084,6 +1084,11 @@ fn planar_system(
 fn derive(model: &Model, symbolic: bool) -> PyResult<ClosedForm> {
     let system = planar_system(&model.inner, symbolic)?;
     let cf = urdyn::closed_form::derive(&system, !symbolic);
+    if let Some(what) = cf.non_finite() {
+        return Err(PyFloatingPointError::new_err(format!(
+            "derive: the closed form overflows ({what} has a coefficient that is not finite); symbolic=True prints it with the parameters as symbols"
+        )));
+    }
     Ok(ClosedForm {
         text: cf.render(urdyn::closed_form::Style::Text),
         latex: cf.render(urdyn::closed_form::Style::Latex),

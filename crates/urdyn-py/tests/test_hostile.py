@@ -170,3 +170,29 @@ def test_compare_fails_on_non_finite_values():
     r = urdyn.compare(far, states=3)
     assert not r["passed"]
     assert any(q["non_finite"] > 0 for q in r["quantities"])
+
+
+MOBILE = """<robot name="mobile"><link name="world"/>
+<link name="bx"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<link name="by"><inertial><mass value="3"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<link name="a1"><inertial><origin xyz="0.3 0.1 0"/><mass value="1"/><inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0" izz="0.01"/></inertial></link>
+<link name="a2"><inertial><origin xyz="0.2 0 0.1"/><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+<joint name="px" type="prismatic"><parent link="world"/><child link="bx"/><axis xyz="1 0 0"/><limit lower="-1e12" upper="1e12" effort="1" velocity="1"/></joint>
+<joint name="py" type="prismatic"><parent link="bx"/><child link="by"/><axis xyz="0 1 0"/><limit lower="-1e12" upper="1e12" effort="1" velocity="1"/></joint>
+<joint name="r1" type="continuous"><parent link="by"/><child link="a1"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
+<joint name="r2" type="continuous"><parent link="a1"/><child link="a2"/><origin xyz="0.6 0 0"/><axis xyz="0 1 0"/></joint>
+</robot>"""
+
+
+def test_a_mobile_base_far_out_has_the_dynamics_it_has_at_the_origin():
+    m = urdyn.Model.from_urdf_string(MOBILE)
+    qd, tau = np.array([0.1, 0.2, 0.3, 0.4]), np.array([1.0, 2.0, 3.0, 4.0])
+    at = lambda y: np.array([0.3, y, 0.4, -0.7])
+    for y in [1e6, 1e7]:
+        np.testing.assert_array_equal(m.mass_matrix(at(y)), m.mass_matrix(at(0.0)))
+        np.testing.assert_array_equal(m.coriolis(at(y), qd), m.coriolis(at(0.0), qd))
+        np.testing.assert_array_equal(m.Minv(at(y)), m.Minv(at(0.0)))
+        for a, b in zip(m.aba_derivatives(at(y), qd, tau), m.aba_derivatives(at(0.0), qd, tau)):
+            np.testing.assert_array_equal(a, b)
+        for a, b in zip(m.rnea_derivatives(at(y), qd, tau), m.rnea_derivatives(at(0.0), qd, tau)):
+            np.testing.assert_array_equal(a, b)

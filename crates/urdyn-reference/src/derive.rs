@@ -42,6 +42,40 @@ pub struct ClosedForm {
     pub frames: Vec<FramePose>,
 }
 
+impl ClosedForm {
+    /// The first quantity with a coefficient that is not finite (`"M12"`, `"g1"`, `"FK of
+    /// 'tool'"`, …), or `None`: a closed form to print or evaluate has none.
+    pub fn non_finite(&self) -> Option<String> {
+        let n = self.mass_matrix.len();
+        for i in 0..n {
+            for j in 0..n {
+                if !self.mass_matrix[i][j].is_finite() {
+                    return Some(format!("M{}{}", i + 1, j + 1));
+                }
+                if !self.coriolis[i][j].is_finite() {
+                    return Some(format!("C{}{}", i + 1, j + 1));
+                }
+            }
+            if !self.gravity[i].is_finite() {
+                return Some(format!("g{}", i + 1));
+            }
+            if !self.nle[i].is_finite() {
+                return Some(format!("h{}", i + 1));
+            }
+        }
+        if !self.kinetic_energy.is_finite() || !self.potential_energy.is_finite() {
+            return Some("T or V".into());
+        }
+        self.frames
+            .iter()
+            .find(|f| {
+                f.pose.iter().any(|e| !e.is_finite())
+                    || f.jacobian.iter().flatten().any(|e| !e.is_finite())
+            })
+            .map(|f| format!("FK and J of '{}'", f.name))
+    }
+}
+
 type Planar = ([Expr; 2], Vec<i32>, f64); // origin, angle coefficients, angle offset
 
 fn rotate(v: &[Expr; 2], angle: &[i32], offset: f64) -> [Expr; 2] {
@@ -116,8 +150,9 @@ pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
         v = v - &b.mass * &gc;
         state.push((origin, angle, joint_offset));
     }
-    let t = tidy(t);
-    let v = tidy(v);
+    // T and V are not pruned as wholes: a term is round-off only next to the terms of the same
+    // entry (a 1e8 m link's 1e16 q̇₁² must not prune the 1.25 q̇₂² of M22), so each entry of
+    // M, g, C, h, FK and J is pruned on its own.
     let mass_matrix: Vec<Vec<Expr>> = (0..n)
         .map(|j| (0..n).map(|k| tidy(t.diff_qd(j).diff_qd(k))).collect())
         .collect();

@@ -266,6 +266,12 @@ impl Expr {
         d
     }
 
+    /// Whether every coefficient is finite (a numeric closed form of a model with 1e160 m
+    /// links overflows).
+    pub fn is_finite(&self) -> bool {
+        self.terms.values().all(|c| c.is_finite())
+    }
+
     /// Drops terms whose coefficient is below `rel · max|coefficient|` (round-off of numeric
     /// coefficients); exact symbolic work never needs it.
     pub fn prune(&self, rel: f64) -> Expr {
