@@ -482,7 +482,7 @@ pub(crate) mod scalar {
         if lo.is_finite() && hi.is_finite() && hi > lo && hi - lo <= super::MAX_RANDOM_SPAN {
             return lo + (hi - lo) * sample();
         }
-        if !(hi > lo) {
+        if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
             return half * (2.0 * sample() - 1.0);
         }
         let b = (lo.max(-half) + 2.0 * half).min(hi);
