@@ -260,7 +260,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         } else {
             outln!(
                 "urdyn bench '{}': {} untimed calls each of {}",
-                model.name(),
+                urdyn_urdf::one_line(model.name()),
                 calls,
                 keys.join(", ")
             );
@@ -279,7 +279,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     } else {
         outln!(
             "urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states",
-            model.name(),
+            urdyn_urdf::one_line(model.name()),
             model.nq(),
             model.nv(),
             args.batches,

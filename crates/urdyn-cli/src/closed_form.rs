@@ -101,11 +101,11 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
     let g = model.gravity();
     let mut out = format!(
         "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])\n",
-        model.name(),
+        urdyn_urdf::one_line(model.name()),
         g.x,
         g.y,
         g.z,
-        model.coordinate_names().join(", ")
+        urdyn_urdf::one_line(&model.coordinate_names().join(", "))
     );
     if let Some(note) = deviation_note(&system) {
         out += &note;
@@ -135,7 +135,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {
     let tol = args.tolerance.max(100.0 * system.plane.deviation);
     let mut out = format!(
         "closed form vs recursive for '{}' in {}: {} states, seed {}, tolerance {:e} (relative)\n",
-        model.name(),
+        urdyn_urdf::one_line(model.name()),
         system.plane.describe(),
         c.states,
         args.seed,

@@ -90,7 +90,7 @@ pub fn run(args: &DrawArgs) -> Result<(), CliError> {
             Some(p) => format!("{} seen along its normal", p.describe()),
             None => "isometric view".into(),
         },
-        model.name()
+        urdyn_urdf::one_line(model.name())
     ))
 }
 

@@ -208,7 +208,7 @@ pub fn run_dynamics(args: &DynamicsArgs) -> Result<(), CliError> {
         Format::Table => {
             outln!(
                 "robot '{}' at q = [{}], q̇ = [{}], q̈ = [{}]",
-                model.name(),
+                urdyn_urdf::one_line(model.name()),
                 join(&q),
                 join(&qd),
                 join(&qdd)

@@ -390,7 +390,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     let summary = format!(
         "simulated '{}' for {} s ({} steps of {} s, {:?}); final energy {:.9} J",
-        model.name(),
+        urdyn_urdf::one_line(model.name()),
         args.duration,
         steps,
         args.dt,

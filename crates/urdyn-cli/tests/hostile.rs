@@ -1077,7 +1077,7 @@ fn names_cannot_inject_csv_cells_formulas_or_terminal_lines() {
     assert!(records[0].iter().any(|f| f == "'=cmd"), "{:?}", records[0]);
     // inspect and check: the CR/LF in a link name cannot forge a line; the bidi override is
     // escaped.
-    for cmd in ["inspect", "check"] {
+    for cmd in ["inspect", "check", "derive", "dynamics", "fk"] {
         let (code, out, err) = urdyn(&[cmd, &urdf]);
         assert_eq!(code, 0, "{err}");
         assert!(!out.lines().any(|l| l.starts_with("fake")), "{cmd}:\n{out}");

@@ -16,6 +16,8 @@
 mod builder;
 mod configuration;
 pub use configuration::SplitMix64;
+mod display;
+pub use display::one_line;
 mod error;
 pub mod joint;
 mod mimic;

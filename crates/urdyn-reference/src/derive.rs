@@ -282,7 +282,7 @@ impl ClosedForm {
                     &mut lines,
                     format!(
                         "the planar joint of '{}': q{}, q{}, q{} are its x, y, θ and the equations are in their rates; urdyn's velocity for it is the child-frame [vx, vy, ω] with [q̇{}, q̇{}] = Rot(q{}) [vx, vy]",
-                        b.name,
+                        urdyn_model::one_line(&b.name),
                         sub(coords[0], None).trim_start_matches('_'),
                         sub(coords[1], None).trim_start_matches('_'),
                         sub(coords[2], None).trim_start_matches('_'),
@@ -300,7 +300,7 @@ impl ClosedForm {
                 &mut lines,
                 format!(
                     "forward kinematics of frame '{}': position ({a}, {b}) in the plane and angle φ about the normal",
-                    tip.name
+                    urdyn_model::one_line(&tip.name)
                 ),
             );
             for (r, name) in [a, b, phi].into_iter().enumerate() {
@@ -310,7 +310,7 @@ impl ClosedForm {
                 &mut lines,
                 format!(
                     "task Jacobian J = ∂({a}, {b}, φ)/∂q of frame '{}'",
-                    tip.name
+                    urdyn_model::one_line(&tip.name)
                 ),
             );
             for r in 0..3 {

@@ -400,7 +400,13 @@ impl PlanarSystem {
             .map(|(k, b)| {
                 (b.mass != 0.0).then(|| {
                     let i = symbols.add("m", Some(k + 1), b.mass);
-                    symbols.describe(i, &format!("mass of '{}' (kg)", model.body_names()[b.body]));
+                    symbols.describe(
+                        i,
+                        &format!(
+                            "mass of '{}' (kg)",
+                            urdyn_model::one_line(&model.body_names()[b.body])
+                        ),
+                    );
                     i
                 })
             })
@@ -428,7 +434,10 @@ impl PlanarSystem {
                     let i = symbols.add("L", Some(k + 1), norm2(v));
                     symbols.describe(
                         i,
-                        &format!("length of '{}' (m)", model.body_names()[s[k].body]),
+                        &format!(
+                            "length of '{}' (m)",
+                            urdyn_model::one_line(&model.body_names()[s[k].body])
+                        ),
                     );
                     (i, unit(v))
                 })
@@ -459,7 +468,7 @@ impl PlanarSystem {
                                 Expr::zero(n)
                             } else {
                                 let ii = symbols.add("I", Some(k + 1), b.inertia);
-                                symbols.describe(ii, &format!("moment of inertia of '{name}' about its centre of mass (kg·m²)"));
+                                symbols.describe(ii, &format!("moment of inertia of '{}' about its centre of mass (kg·m²)", urdyn_model::one_line(name)));
                                 p(ii)
                             },
                         ),

@@ -14,5 +14,6 @@ mod scan;
 pub use error::{Position, UrdfError};
 pub use import::{Import, model_from_file, model_from_str, read_urdf_text};
 pub use lint::{Finding, Level, lint};
-pub use report::{ImportReport, one_line};
+pub use report::ImportReport;
 pub use scan::{MAX_URDF_BYTES, MAX_XML_ATTRIBUTES, MAX_XML_DEPTH, MAX_XML_NODES};
+pub use urdyn_model::one_line;
