@@ -131,10 +131,33 @@ pub(crate) fn place_body_with_offset(
 /// A force-from-motion matrix (`[f; n] = B [v; ω]`) given about a point `B` taken about
 /// `A = B − d`: `Xᵀ B X` with `X = [[1, −[d]], [0, 1]]` the motion transform from `A` to `B`.
 pub(crate) fn moved_matrix(b: &nalgebra::Matrix6<f64>, d: &Vector3<f64>) -> nalgebra::Matrix6<f64> {
-    let mut x = nalgebra::Matrix6::identity();
-    x.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&-urdyn_spatial::skew(d));
-    x.transpose() * b * x
+    // With B = [[A, P], [Q, D]]: Xᵀ B X = [[A, E], [[d]A + Q, D − Q[d] + [d]E]], E = P − A[d];
+    // M[d] has rows mᵣ × d, [d]M has columns d × m_c (72 multiplications against 432).
+    use nalgebra::Matrix3;
+    let times_skew = |m: &Matrix3<f64>| {
+        let r = |k: usize| m.row(k).transpose().cross(d).transpose();
+        Matrix3::from_rows(&[r(0), r(1), r(2)])
+    };
+    let skew_times = |m: &Matrix3<f64>| {
+        Matrix3::from_columns(&[
+            d.cross(&m.column(0).into_owned()),
+            d.cross(&m.column(1).into_owned()),
+            d.cross(&m.column(2).into_owned()),
+        ])
+    };
+    let a: Matrix3<f64> = b.fixed_view::<3, 3>(0, 0).into_owned();
+    let p: Matrix3<f64> = b.fixed_view::<3, 3>(0, 3).into_owned();
+    let q: Matrix3<f64> = b.fixed_view::<3, 3>(3, 0).into_owned();
+    let dd: Matrix3<f64> = b.fixed_view::<3, 3>(3, 3).into_owned();
+    let e = p - times_skew(&a);
+    let mut out = nalgebra::Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
+    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&e);
+    out.fixed_view_mut::<3, 3>(3, 0)
+        .copy_from(&(skew_times(&a) + q));
+    out.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(dd - times_skew(&q) + skew_times(&e)));
+    out
 }
 
 /// `[v; ω]` (a motion 6-vector about a point `A`) taken about `A + d`: `[v + ω × d; ω]`.
@@ -218,4 +241,23 @@ pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<Trans
         .get(frame)
         .ok_or(InputError::FrameIndex(frame))?;
     Ok(data.world_x_body[fr.body] * fr.placement)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The block form of `Xᵀ B X` equals the product of the 6 × 6 matrices.
+    #[test]
+    fn moved_matrix_is_the_transformed_product() {
+        let b =
+            nalgebra::Matrix6::from_fn(|r, c| ((r * 7 + c * 3) % 11) as f64 - 4.5 + 0.1 * r as f64);
+        let d = Vector3::new(0.3, -1.7, 2.2);
+        let mut x = nalgebra::Matrix6::identity();
+        x.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&-urdyn_spatial::skew(&d));
+        let want = x.transpose() * b * x;
+        let got = moved_matrix(&b, &d);
+        assert!((got - want).abs().max() < 1e-12, "{got} vs {want}");
+    }
 }
