@@ -19,7 +19,7 @@
 //! `∂S/∂q` here; every kind today has constant `S` in its child frame.
 
 use crate::Data;
-use crate::kinematics::place_body_with_offset;
+use crate::kinematics::{move_forces, place_body_with_offset};
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
 use urdyn_spatial::{BodyCoriolis, Force, Motion, Transform, dot6};
@@ -129,12 +129,6 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
         offsets,
         ..
     } = ws;
-    let moved = |f: &mut [f64; 6], d: &Vector3<f64>| {
-        let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
-        f[3] += n.x;
-        f[4] += n.y;
-        f[5] += n.z;
-    };
     for i in (1..model.nbodies()).rev() {
         let ji = &joints[i];
         let ic = composite[i];
@@ -170,9 +164,9 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
             while r != NO_COLUMN {
                 while r < joints[body].idx_v_tree() {
                     let d = &offsets[body];
-                    moved(&mut f1, d);
-                    moved(&mut f2, d);
-                    moved(&mut f3, d);
+                    move_forces(&mut f1, d);
+                    move_forces(&mut f2, d);
+                    move_forces(&mut f3, d);
                     body = model.parents()[body];
                 }
                 let sr = &columns[r];

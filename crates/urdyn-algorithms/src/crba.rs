@@ -181,12 +181,7 @@ fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f
         if p != 0 {
             // The subtree's forces and composite inertia, to the parent's origin.
             let d = offsets[i];
-            for f in f_all[6 * c0..6 * end].chunks_exact_mut(6) {
-                let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
-                f[3] += n.x;
-                f[4] += n.y;
-                f[5] += n.z;
-            }
+            crate::kinematics::move_forces(&mut f_all[6 * c0..6 * end], &d);
             let ci = composite[i].translated(&d);
             composite[p] += ci;
         }

@@ -160,6 +160,18 @@ pub(crate) fn moved_matrix(b: &nalgebra::Matrix6<f64>, d: &Vector3<f64>) -> nalg
     out
 }
 
+/// Force columns `[f; n]` (6 numbers each, one after another) given about a point `B` taken
+/// about `B − d`: `n += d × f`.
+#[inline(always)]
+pub(crate) fn move_forces(columns: &mut [f64], d: &Vector3<f64>) {
+    for f in columns.chunks_exact_mut(6) {
+        let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
+        f[3] += n.x;
+        f[4] += n.y;
+        f[5] += n.z;
+    }
+}
+
 /// `[v; ω]` (a motion 6-vector about a point `A`) taken about `A + d`: `[v + ω × d; ω]`.
 #[inline(always)]
 pub(crate) fn shifted_motion(m: &[f64], d: &Vector3<f64>) -> [f64; 6] {

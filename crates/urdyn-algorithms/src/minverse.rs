@@ -14,7 +14,7 @@
 
 use crate::Data;
 use crate::crba::{crba, require_derivatives};
-use crate::kinematics::{moved_matrix, place_body_with_offset, shifted_motion};
+use crate::kinematics::{move_forces, moved_matrix, place_body_with_offset, shifted_motion};
 use faer::dyn_stack::MemStack;
 use nalgebra::{DMatrix, Matrix6};
 use urdyn_model::joint::{cholesky_tested, pivot_scale, regular, spd_inverse_from_factor};
@@ -296,16 +296,6 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         }
     }
     Ok(())
-}
-
-/// Force columns `[f; n]` (6 numbers each) about a point `B` taken about `B − d`: `n += d × f`.
-fn move_forces(columns: &mut [f64], d: &nalgebra::Vector3<f64>) {
-    for f in columns.chunks_exact_mut(6) {
-        let n = d.cross(&nalgebra::Vector3::new(f[0], f[1], f[2]));
-        f[3] += n.x;
-        f[4] += n.y;
-        f[5] += n.z;
-    }
 }
 
 /// Mimic models: `M⁻¹` from the Cholesky factor of the CRBA `M`.

@@ -15,7 +15,7 @@
 
 use crate::Data;
 use crate::crba::require_derivatives;
-use crate::kinematics::{move_body, place_body};
+use crate::kinematics::{move_body, move_forces, place_body};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{BodyCoriolis, Motion, Transform};
@@ -142,16 +142,6 @@ fn shifted(m: &Motion, d: &nalgebra::Vector3<f64>) -> Motion {
     Motion::new(m.linear + m.angular.cross(d), m.angular)
 }
 
-/// A force-like column (6-vector `[f; n]` about a point `B`) taken about `B − d`:
-/// `n += d × f`.
-#[inline(always)]
-fn move_force(m: &mut nalgebra::Matrix6xX<f64>, c: usize, d: &nalgebra::Vector3<f64>) {
-    let f = &mut m.as_mut_slice()[6 * c..6 * c + 6];
-    let n = d.cross(&nalgebra::Vector3::new(f[0], f[1], f[2]));
-    f[3] += n.x;
-    f[4] += n.y;
-    f[5] += n.z;
-}
 
 #[inline(always)]
 fn set(m: &mut nalgebra::Matrix6xX<f64>, c: usize, v: &Vector6<f64>) {
@@ -248,11 +238,11 @@ pub(crate) fn derivatives_backward(model: &Model, data: &mut Data, with_velocity
             // origin.
             let d = deriv.offsets[i];
             for c in c0..end {
-                move_force(&mut deriv.dfda, c, &d);
-                move_force(&mut deriv.dytj, c, &d);
-                move_force(&mut deriv.dfdq, c, &d);
+                for m in [&mut deriv.dfda, &mut deriv.dytj, &mut deriv.dfdq] {
+                    move_forces(&mut m.as_mut_slice()[6 * c..6 * c + 6], &d);
+                }
                 if with_velocity {
-                    move_force(&mut deriv.dfdv, c, &d);
+                    move_forces(&mut deriv.dfdv.as_mut_slice()[6 * c..6 * c + 6], &d);
                 }
             }
             deriv.oy[p] += oy.translated(&d);
