@@ -119,7 +119,10 @@ def amax(x):
 def compare_one(path, pm, floating, mimic, args, rng, np, pin):
     pd = pm.createData()
     # Model order of urdyn (inspect through eval with no states).
-    cmd = [args.urdyn, "eval", path, "--input", "-", "--mimic", "follow" if mimic else "independent"] + (["--floating-base"] if floating else [])
+    # Pinocchio computes with whatever inertias a file has (romeo's LHipPitch_link is not
+    # positive semi-definite); the comparison is of the numbers, so urdyn is asked to as well.
+    cmd = [args.urdyn, "eval", path, "--input", "-", "--allow-impossible-inertia",
+           "--mimic", "follow" if mimic else "independent"] + (["--floating-base"] if floating else [])
     head = subprocess.run(cmd, input=json.dumps({"states": []}), capture_output=True, text=True)
     if head.returncode != 0:
         return ("reject", head.stderr.strip().splitlines()[0] if head.stderr.strip() else "exit %d" % head.returncode)

@@ -142,7 +142,6 @@ fn shifted(m: &Motion, d: &nalgebra::Vector3<f64>) -> Motion {
     Motion::new(m.linear + m.angular.cross(d), m.angular)
 }
 
-
 #[inline(always)]
 fn set(m: &mut nalgebra::Matrix6xX<f64>, c: usize, v: &Vector6<f64>) {
     m.as_mut_slice()[6 * c..6 * c + 6].copy_from_slice(v.as_slice());

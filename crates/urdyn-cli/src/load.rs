@@ -30,10 +30,12 @@ pub struct ModelArgs {
     /// How to treat `<mimic>` joints.
     #[arg(long, value_enum, default_value_t = MimicArg::Follow)]
     pub mimic: MimicArg,
-    /// Compute dynamics even when a link's inertia is physically impossible (not positive
-    /// semi-definite, negative mass): results such as a negative kinetic energy are then
-    /// meaningless. Without it dynamics, eval, simulate, derive, compare and bench refuse
-    /// such a model (exit 2, naming the link); `urdyn check` lists every such link.
+    /// Compute dynamics even when a moving body's inertia (its links' merged, as the dynamics
+    /// use it) is physically impossible (not positive semi-definite, negative mass): results
+    /// such as a negative kinetic energy are then meaningless. Without it dynamics, eval,
+    /// simulate, derive, compare and bench refuse such a model (exit 2, naming the body); a
+    /// link whose own inertia is impossible inside a physical body (a tiny antenna fixed to a
+    /// heavy base) is not refused. `urdyn check` lists every such link.
     #[arg(long)]
     pub allow_impossible_inertia: bool,
 }
@@ -78,7 +80,7 @@ impl ModelArgs {
 
 impl ModelArgs {
     /// [`ModelArgs::load`] for the commands that compute dynamics: a model with a physically
-    /// impossible inertia is refused, naming the link, unless `--allow-impossible-inertia`.
+    /// impossible body inertia is refused, naming the body, unless `--allow-impossible-inertia`.
     pub fn load_dynamics(&self) -> Result<Import, CliError> {
         let import = self.load()?;
         if !self.allow_impossible_inertia

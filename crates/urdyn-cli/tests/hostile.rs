@@ -1155,7 +1155,7 @@ fn impossible_inertia_is_refused_by_the_dynamics_commands() {
         ],
         vec!["bench", urdf.as_str(), "--batches", "1", "--batch-ms", "1"],
     ] {
-        refused(&args, "link 'bad': inertia is physically impossible");
+        refused(&args, "body 'bad': inertia is physically impossible");
     }
     // Asked for explicitly, the numbers are computed (and are what the inertia says).
     let (code, out, err) = urdyn(&[
@@ -1170,6 +1170,20 @@ fn impossible_inertia_is_refused_by_the_dynamics_commands() {
     // check reports it as an error (exit 1), inspect and fk still work.
     assert_eq!(urdyn(&["check", &urdf]).0, 1);
     assert_eq!(urdyn(&["fk", &urdf]).0, 0);
+    // A link impossible on its own, fixed to a heavy body that stays physical (TIAGo's
+    // antenna): check flags the link, the dynamics commands compute.
+    let antenna = write(
+        &d,
+        "antenna.urdf",
+        r#"<robot name="a"><link name="base"/>
+<link name="arm"><inertial><mass value="5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<link name="antenna"><inertial><mass value="0.01"/><inertia ixx="-3.5e-8" ixy="0" ixz="0" iyy="3.5e-8" iyz="0" izz="9e-8"/></inertial></link>
+<joint name="j" type="continuous"><parent link="base"/><child link="arm"/><axis xyz="1 0 0"/></joint>
+<joint name="fix" type="fixed"><parent link="arm"/><child link="antenna"/></joint></robot>"#,
+    );
+    assert_eq!(urdyn(&["check", &antenna]).0, 1);
+    let (code, _, err) = urdyn(&["dynamics", &antenna]);
+    assert_eq!(code, 0, "{err}");
     std::fs::remove_dir_all(d).unwrap();
 }
 

@@ -67,14 +67,17 @@ pub fn impossible_inertia(inertia: &urdyn_spatial::SpatialInertia) -> Option<Str
     })
 }
 
-/// The first link of `model` whose own inertia is physically impossible (see
-/// [`impossible_inertia`]), as a finding naming it.
+/// The first moving body of `model` whose inertia — its links' merged, as the dynamics use
+/// it — is physically impossible (see [`impossible_inertia`]), as a finding naming it: with
+/// one, kinetic energy can be negative and M indefinite. A link whose own inertia is
+/// impossible but whose body's is not (a tiny antenna fixed to a heavy base, as in TIAGo's
+/// URDF) is only a `check` error: the dynamics are those of a physical body.
 pub fn first_impossible_inertia(model: &Model) -> Option<Finding> {
-    model.link_frames().find_map(|(_, f)| {
-        let message = impossible_inertia(f.inertia.as_ref()?)?;
+    (1..model.nbodies()).find_map(|b| {
+        let message = impossible_inertia(&model.inertias()[b])?;
         Some(Finding {
             level: Level::Error,
-            subject: format!("link '{}'", f.name),
+            subject: format!("body '{}'", model.body_names()[b]),
             message,
         })
     })
