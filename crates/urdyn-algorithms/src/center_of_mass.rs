@@ -125,14 +125,12 @@ fn com_jacobian_core(model: &Model, data: &mut Data, q: &[f64], m: f64) {
     data.world_x_body[0] = Transform::identity();
     let nb = model.nbodies();
     for i in 1..nb {
-        let (rotation, d) = crate::kinematics::place_body_with_offset(model, data, i, q);
+        let (axes_only, d) = crate::kinematics::place_body_with_offset(model, data, i, q);
         let inertia = &model.inertias()[i];
         data.com_ws.mass[i] = inertia.mass;
-        data.com_ws.moment[i] = rotation * inertia.first_moment;
-        data.com_ws.placement[i] = Transform {
-            rotation,
-            translation: d,
-        };
+        data.com_ws.moment[i] = axes_only.rotation * inertia.first_moment;
+        data.com_ws.placement[i] = axes_only;
+        data.com_ws.offsets[i] = d;
     }
     let mut total = Vector3::zeros();
     let identity = model.mimic().is_identity();
@@ -151,16 +149,9 @@ fn com_jacobian_core(model: &Model, data: &mut Data, q: &[f64], m: f64) {
     for i in (1..nb).rev() {
         let joint = &model.joints()[i];
         let (ms, hs) = (com_ws.mass[i], com_ws.moment[i]);
-        let Transform {
-            rotation,
-            translation: d,
-        } = com_ws.placement[i];
-        let axes_only = Transform {
-            rotation,
-            translation: Vector3::zeros(),
-        };
+        let d = com_ws.offsets[i];
         for k in 0..joint.nv() {
-            let s = joint.kind().column_in(k, &axes_only);
+            let s = joint.kind().column_in(k, &com_ws.placement[i]);
             let c = (s.linear * ms + s.angular.cross(&hs)) / m;
             out.set_column(joint.idx_v_tree() + k, &c);
         }

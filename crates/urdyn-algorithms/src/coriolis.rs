@@ -19,10 +19,10 @@
 //! `∂S/∂q` here; every kind today has constant `S` in its child frame.
 
 use crate::Data;
-use crate::kinematics::{move_forces, place_body_with_offset};
+use crate::kinematics::{move_forces, place_body_with_offset, shifted};
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
-use urdyn_spatial::{BodyCoriolis, Force, Motion, Transform, dot6};
+use urdyn_spatial::{BodyCoriolis, Motion, Transform, dot6};
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
 /// returned as `data.coriolis()`. Also fills the world placements (`data.world_x_body()`).
@@ -77,18 +77,10 @@ fn coriolis_forward(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
     let joints = model.joints();
     data.coriolis_ws.velocities[0] = Motion::zero();
     for i in 1..model.nbodies() {
-        let (rotation, d) = place_body_with_offset(model, data, i, q);
-        let axes_only = Transform {
-            rotation,
-            translation: Vector3::zeros(),
-        };
+        let (axes_only, d) = place_body_with_offset(model, data, i, q);
         let joint = &joints[i];
         let ws = &mut data.coriolis_ws;
-        let parent_v = ws.velocities[model.parents()[i]];
-        let mut ov = Motion::new(
-            parent_v.linear + parent_v.angular.cross(&d),
-            parent_v.angular,
-        );
+        let mut ov = shifted(&ws.velocities[model.parents()[i]], &d);
         let (c0, nv) = (joint.idx_v_tree(), joint.nv());
         let qdi = joint.v_of(qd);
         for k in 0..nv {
@@ -143,19 +135,9 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
                 Vector3::new(sc[6], sc[7], sc[8]),
                 Vector3::new(sc[9], sc[10], sc[11]),
             );
-            let arr = |f: Force| -> [f64; 6] {
-                [
-                    f.linear.x,
-                    f.linear.y,
-                    f.linear.z,
-                    f.angular.x,
-                    f.angular.y,
-                    f.angular.z,
-                ]
-            };
-            let mut f1 = arr(ic.apply(&sd) + bc.apply(&s));
-            let mut f2 = arr(ic.apply(&s));
-            let mut f3 = arr(bc.apply_transpose(&s));
+            let mut f1: [f64; 6] = (ic.apply(&sd) + bc.apply(&s)).to_vector().into();
+            let mut f2: [f64; 6] = ic.apply(&s).to_vector().into();
+            let mut f3: [f64; 6] = bc.apply_transpose(&s).to_vector().into();
             c[col * n + col] = dot6(&sc[..6], &f1);
             // Up the support path; the forces move to each ancestor body's origin as the walk
             // leaves a body.

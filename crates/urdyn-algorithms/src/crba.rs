@@ -94,11 +94,7 @@ pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
     data.world_x_body[0] = Transform::identity();
     let joints = model.joints();
     for i in 1..model.nbodies() {
-        let (rotation, d) = place_body_with_offset(model, data, i, q);
-        let axes_only = Transform {
-            rotation,
-            translation: Vector3::zeros(),
-        };
+        let (axes_only, d) = place_body_with_offset(model, data, i, q);
         let joint = &joints[i];
         let c0 = joint.idx_v_tree();
         joint.kind().columns_in(

@@ -147,8 +147,12 @@ pub(crate) struct MinvWorkspace {
 /// Subtree masses and first moments of the COM Jacobian (centred frame).
 pub(crate) struct ComWorkspace {
     pub(crate) mass: Vec<f64>,
+    /// Subtree first moments, world axes, about each body's origin.
     pub(crate) moment: Vec<Vector3<f64>>,
+    /// Each body's world axes at its own origin (zero translation).
     pub(crate) placement: Vec<Transform>,
+    /// `dᵢ = pᵢ − p_λ(i)`, world axes.
+    pub(crate) offsets: Vec<Vector3<f64>>,
 }
 
 /// A model's coordinates mapped to the tree's (`q_tree = G q + q₀`, `v_tree = G v`) for
@@ -347,6 +351,7 @@ impl Data {
                 mass: vec![0.0; nb],
                 moment: vec![Vector3::zeros(); nb],
                 placement: vec![Transform::identity(); nb],
+                offsets: vec![Vector3::zeros(); nb],
             },
             tree: TreeInputs {
                 q: vec![0.0; tree_len(model.nq_tree())],

@@ -95,8 +95,8 @@ pub(crate) fn move_body(
     (v, vj)
 }
 
-/// Places body `i` in the world (`world_x_body[i]`) and returns `(⁰R_i, dᵢ)`: its rotation and
-/// the offset `dᵢ = pᵢ − p_λ` of its origin from its parent's, formed as `⁰R_λ ᵖpᵢ` from the
+/// Places body `i` in the world (`world_x_body[i]`) and returns `(⁰X̃_i, dᵢ)`: its placement
+/// with world axes at its own origin (rotation `⁰R_i`, zero translation) and the offset `dᵢ = pᵢ − p_λ` of its origin from its parent's, formed as `⁰R_λ ᵖpᵢ` from the
 /// joint's own placement rather than as a difference of world positions (which would lose
 /// `ε|p|` however far out the robot is). The body-centred recursions (CRBA, centroidal
 /// momentum) express each body's quantities with world axes about its own origin and move
@@ -109,7 +109,7 @@ pub(crate) fn place_body_with_offset(
     data: &mut Data,
     i: usize,
     q: &[f64],
-) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+) -> (Transform, Vector3<f64>) {
     let joint = &model.joints()[i];
     let qi = joint.q_of(q);
     let p = model.parents()[i];
@@ -125,7 +125,11 @@ pub(crate) fn place_body_with_offset(
         rotation,
         translation: parent.translation + d,
     };
-    (rotation, d)
+    let axes_only = Transform {
+        rotation,
+        translation: Vector3::zeros(),
+    };
+    (axes_only, d)
 }
 
 /// A force-from-motion matrix (`[f; n] = B [v; ω]`) given about a point `B` taken about
@@ -172,7 +176,13 @@ pub(crate) fn move_forces(columns: &mut [f64], d: &Vector3<f64>) {
     }
 }
 
-/// `[v; ω]` (a motion 6-vector about a point `A`) taken about `A + d`: `[v + ω × d; ω]`.
+/// A spatial motion about a point `A` taken about `A + d` (same axes): `[v + ω × d; ω]`.
+#[inline(always)]
+pub(crate) fn shifted(m: &Motion, d: &Vector3<f64>) -> Motion {
+    Motion::new(m.linear + m.angular.cross(d), m.angular)
+}
+
+/// [`shifted`] on a motion stored as 6 numbers `[v; ω]`.
 #[inline(always)]
 pub(crate) fn shifted_motion(m: &[f64], d: &Vector3<f64>) -> [f64; 6] {
     let w = Vector3::new(m[3], m[4], m[5]);

@@ -72,11 +72,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
     // between bodies by the offsets only, so M⁻¹ is exact however far the robot is.
     data.world_x_body[0] = Transform::identity();
     for i in 1..nb {
-        let (rotation, d) = place_body_with_offset(model, data, i, q);
-        let axes_only = Transform {
-            rotation,
-            translation: nalgebra::Vector3::zeros(),
-        };
+        let (axes_only, d) = place_body_with_offset(model, data, i, q);
         let joint = &model.joints()[i];
         let c0 = joint.idx_v_tree();
         joint.kind().columns_in(

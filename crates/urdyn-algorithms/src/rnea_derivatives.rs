@@ -15,7 +15,7 @@
 
 use crate::Data;
 use crate::crba::require_derivatives;
-use crate::kinematics::{move_body, move_forces, place_body};
+use crate::kinematics::{move_body, move_forces, place_body, shifted};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{BodyCoriolis, Motion, Transform};
@@ -134,12 +134,6 @@ pub(crate) fn derivatives_forward(
             set(&mut ws.dadv, c, &(dj + dvdq).to_vector());
         }
     }
-}
-
-/// A spatial motion vector about a point `A` taken about `A + d` (same axes): `v + ω × d`.
-#[inline(always)]
-fn shifted(m: &Motion, d: &nalgebra::Vector3<f64>) -> Motion {
-    Motion::new(m.linear + m.angular.cross(d), m.angular)
 }
 
 #[inline(always)]

@@ -144,27 +144,19 @@ impl Reorder {
     }
 }
 
-/// A matrix written as its rows (`[[…], …]`) without building a JSON tree.
-struct Rows<'a>(Box<dyn Fn(usize, usize) -> f64 + 'a>, usize, usize);
+/// A matrix written as its rows (`[[…], …]`) without building a JSON tree: entry `(r, c)`
+/// from `.0`, `.1` rows, `.2` columns.
+struct Rows<F>(F, usize, usize);
 
-impl serde::Serialize for Rows<'_> {
+impl<F: Fn(usize, usize) -> f64> serde::Serialize for Rows<F> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeSeq;
-        struct Row<'a>(&'a Rows<'a>, usize);
-        impl serde::Serialize for Row<'_> {
+        struct Row<'a, F>(&'a Rows<F>, usize);
+        impl<F: Fn(usize, usize) -> f64> serde::Serialize for Row<'_, F> {
             fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-                let mut seq = s.serialize_seq(Some(self.0.2))?;
-                for c in 0..self.0.2 {
-                    seq.serialize_element(&(self.0.0)(self.1, c))?;
-                }
-                seq.end()
+                s.collect_seq((0..self.0.2).map(|c| (self.0.0)(self.1, c)))
             }
         }
-        let mut seq = s.serialize_seq(Some(self.1))?;
-        for r in 0..self.1 {
-            seq.serialize_element(&Row(self, r))?;
-        }
-        seq.end()
+        s.collect_seq((0..self.1).map(|r| Row(self, r)))
     }
 }
 
@@ -204,15 +196,15 @@ impl Obj {
 }
 
 fn rows(m: &nalgebra::DMatrix<f64>) -> impl serde::Serialize + '_ {
-    Rows(Box::new(move |r, c| m[(r, c)]), m.nrows(), m.ncols())
+    Rows(move |r, c| m[(r, c)], m.nrows(), m.ncols())
 }
 
 fn rows6(m: &nalgebra::Matrix6xX<f64>) -> impl serde::Serialize + '_ {
-    Rows(Box::new(move |r, c| m[(r, c)]), 6, m.ncols())
+    Rows(move |r, c| m[(r, c)], 6, m.ncols())
 }
 
 fn rows3(m: &nalgebra::Matrix3xX<f64>) -> impl serde::Serialize + '_ {
-    Rows(Box::new(move |r, c| m[(r, c)]), 3, m.ncols())
+    Rows(move |r, c| m[(r, c)], 3, m.ncols())
 }
 
 /// The JSON crate the output is written with (for the fuzz targets' checks).
@@ -233,13 +225,15 @@ fn numbers_per_state(model: &Model, want: &dyn Fn(&str) -> bool, frames: usize) 
         "M", "C", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv",
     ];
     let jacobians = ["J_world", "J_local", "J_world_aligned"];
-    let mut n = nq + 3 * nv + 8 * nv + 16;
+    // The inputs (q, and qd, qdd, tau_in of nv each), the vectors of nv (g, h, tau, qdd_fd),
+    // J_com (3 nv), Ag (6 nv) and some slack (an over-estimate only shortens chunks), scalars.
+    let mut n = nq + 3 * nv + 17 * nv + 16;
     n += square.iter().filter(|k| want(k)).count() * nv * nv;
     n += jacobians.iter().filter(|k| want(k)).count() * 6 * nv * frames;
     if want("fk") {
         n += 12 * frames;
     }
-    n + 9 * nv
+    n
 }
 
 /// Longest standard input `--input -` takes, bytes (it is kept in an unnamed temporary file
