@@ -1,33 +1,62 @@
 //! # urdyn — URDF-driven rigid-body dynamics
 //!
 //! ```
-//! use urdyn::{Data, BuildOptions};
-//! let import = urdyn::model_from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/planar_2r.urdf"), &BuildOptions::default()).unwrap();
-//! let model = import.model;
+//! use urdyn::{BuildOptions, Data};
+//! // The paper's 2R arm: point masses m = (1.5, 1) kg at the ends of links L = (1, 0.8) m,
+//! // moving in the vertical plane (q = 0 horizontal), gravity 9.81 m/s².
+//! let model = urdyn::model_from_str(urdyn::robots::PLANAR_2R, &BuildOptions::default())?.model;
 //! let mut data = Data::new(&model);
-//! let q = [0.3, -0.5];
-//! let m = urdyn::mass_matrix(&model, &mut data, &q).unwrap().clone();
-//! let g = urdyn::gravity_torques(&model, &mut data, &q).unwrap().clone();
-//! assert!((m.clone() - m.transpose()).norm() < 1e-14);
-//! assert_eq!(g.len(), 2);
+//! let (q1, q2) = (0.3, -0.5);
+//! let m = urdyn::mass_matrix(&model, &mut data, &[q1, q2])?.clone();
+//! let g = urdyn::gravity_torques(&model, &mut data, &[q1, q2])?.clone();
+//! // M against the paper's eq. 13 (docs/paper.md); g = ∂V/∂q with the arm horizontal at q = 0,
+//! // V = g₀ (m₁ l₁ sin q₁ + m₂ (l₁ sin q₁ + l₂ sin(q₁ + q₂))) (erratum 4 on eq. 15).
+//! let (m1, m2, l1, l2, g0) = (1.5, 1.0, 1.0, 0.8, 9.81);
+//! let m12 = m2 * l2 * l2 + m2 * l1 * l2 * q2.cos();
+//! assert!((m[(0, 0)] - ((m1 + m2) * l1 * l1 + m2 * l2 * l2 + 2.0 * m2 * l1 * l2 * q2.cos())).abs() < 1e-12);
+//! assert!((m[(0, 1)] - m12).abs() < 1e-12 && (m[(1, 0)] - m12).abs() < 1e-12);
+//! assert!((m[(1, 1)] - m2 * l2 * l2).abs() < 1e-12);
+//! assert!((g[0] - ((m1 + m2) * g0 * l1 * q1.cos() + m2 * g0 * l2 * (q1 + q2).cos())).abs() < 1e-12);
+//! assert!((g[1] - m2 * g0 * l2 * (q1 + q2).cos()).abs() < 1e-12);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! The facade re-exports the public API of the workspace crates:
-//! [`urdyn_spatial`] (6-D algebra), [`urdyn_model`] (Model, joints), [`urdyn_algorithms`] (Data and the algorithms), [`urdyn_urdf`] (import) and
-//! the algorithms (FK, Jacobians, RNEA, CRBA, g, C, h, ABA, energies, the motion plane)
-//! and, as [`closed_form`], [`urdyn_reference`] (closed forms of planar models).
-//! See the README's conventions table for frames, orders and signs.
+//! The facade is the public API: the algorithms and their [`Data`], the [`Model`] and its
+//! builder, the URDF import, and, as modules, [`spatial`] (6-D algebra), [`joint`] (the joint
+//! models), [`algorithms`] (one module per algorithm, with the equations and frames of each
+//! quantity), [`batch`] (many states on all cores) and [`closed_form`] (closed forms of planar
+//! models), [`robots`] (the shipped URDFs as text). [`nalgebra`] is re-exported, with the matrix types the algorithms return, so a user
+//! crate needs no version of its own. See the README's conventions table for frames, orders
+//! and signs.
 
-pub use urdyn_algorithms::*;
+pub use nalgebra;
+pub use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Matrix6xX, Vector3, Vector6};
+
+/// One module per algorithm: the equation, the frame of every quantity, the cost.
+pub use urdyn_algorithms as algorithms;
+/// Many states at once, split over the cores (rayon), one [`Data`] per worker.
+pub use urdyn_algorithms::batch;
+pub use urdyn_algorithms::{
+    AbaDerivatives, DERIVATIVES_NV_LIMIT, Data, JacobianConvention, MotionPlane, NotPlanarError,
+    PLANARITY_TOLERANCE, aba, aba_derivatives, body_placements, ccrba, center_of_mass,
+    center_of_mass_velocity, compute_joint_jacobians, coriolis_matrix, forward_dynamics,
+    forward_kinematics, frame_acceleration, frame_classical_acceleration, frame_jacobian,
+    frame_jacobian_from_joint_jacobians, frame_jacobian_time_variation, frame_placement,
+    frame_velocity, gravity_derivatives, gravity_torques, jacobian_center_of_mass, kinetic_energy,
+    mass_matrix, mass_matrix_inverse, nonlinear_effects, planar_jacobian, potential_energy, rnea,
+    rnea_derivatives, update_frame_placements,
+};
 pub use urdyn_model::{
     Axis, BuildOptions, Coupling, DynamicsError, Frame, FrameKind, InputError, Joint, JointKind,
     JointLimits, JointModel, JointSpec, JointType, LinkSpec, MimicMap, MimicMode, MimicSpec, Model,
     ModelBuilder, ModelError, MotionGeometry, Owner, PlacementRotation, SplitMix64, joint,
 };
 /// Closed-form models of planar URDFs: [`PlanarSystem`](closed_form::PlanarSystem),
-/// [`derive`](closed_form::derive), [`compare`](closed_form::compare) and rendering.
+/// [`derive`](fn@closed_form::derive), [`compare`](fn@closed_form::compare) and rendering.
 pub use urdyn_reference as closed_form;
+pub mod robots;
 pub use urdyn_spatial as spatial;
+pub use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
 pub use urdyn_urdf::{
     Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,
     model_from_str, read_urdf_text,

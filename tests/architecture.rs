@@ -403,3 +403,38 @@ fn random_trees_with_helical_joints_satisfy_identities() {
     }
     assert!(with_helical >= 20, "{with_helical}");
 }
+
+/// `docs/architecture.md`'s diagram names every crate and every module of the algorithm and
+/// closed-form crates, so a new file cannot land without its place in the picture.
+#[test]
+fn the_architecture_diagram_names_every_crate_and_module() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let doc = std::fs::read_to_string(format!("{root}/docs/architecture.md")).unwrap();
+    let start = doc.find("```\n").unwrap() + 4;
+    let diagram = &doc[start..start + doc[start..].find("```").unwrap()];
+    let words: std::collections::HashSet<&str> = diagram
+        .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '-'))
+        .collect();
+    let mut missing = Vec::new();
+    for entry in std::fs::read_dir(format!("{root}/crates")).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if !words.contains(name.as_str()) {
+            missing.push(name);
+        }
+    }
+    for dir in ["crates/urdyn-algorithms/src", "crates/urdyn-reference/src"] {
+        for entry in std::fs::read_dir(format!("{root}/{dir}")).unwrap() {
+            let file = entry.unwrap().file_name().into_string().unwrap();
+            let Some(module) = file.strip_suffix(".rs") else {
+                continue;
+            };
+            if !["lib", "data"].contains(&module) && !words.contains(module) {
+                missing.push(format!("{dir}/{file}"));
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "docs/architecture.md's diagram does not name {missing:?}"
+    );
+}

@@ -18,7 +18,7 @@ use crate::kinematics::{move_body, place_body_in_parent};
 use crate::rnea::{Generalized, rnea_core};
 use faer::dyn_stack::MemStack;
 use nalgebra::DVector;
-use urdyn_model::joint::regular;
+use urdyn_model::internals::regular;
 use urdyn_model::{DynamicsError, JointModel, Model};
 use urdyn_spatial::{Force, Motion, Transform};
 

@@ -1,6 +1,6 @@
 //! Derivatives of forward dynamics `q̈ = FD(q, q̇, τ)`: differentiating `ID(q, q̇, FD(q, q̇, τ)) = τ`
 //! gives `∂q̈/∂q = −M⁻¹ ∂τ/∂q`, `∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇` and `∂q̈/∂τ = M⁻¹`, with `∂τ/∂x` the
-//! analytical RNEA derivatives at `q̈ = FD(q, q̇, τ)` ([`crate::rnea_derivatives`]) and `M⁻¹`
+//! analytical RNEA derivatives at `q̈ = FD(q, q̇, τ)` ([`rnea_derivatives`](fn@crate::rnea_derivatives)) and `M⁻¹`
 //! from the recursive three-pass algorithm ([`crate::mass_matrix_inverse`]), never by
 //! inverting or factoring `M` (mimic models excepted: Cholesky of `M`).
 
@@ -17,7 +17,7 @@ pub type AbaDerivatives<'d> = (&'d DMatrix<f64>, &'d DMatrix<f64>, &'d DMatrix<f
 /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)` at `(q, q̇, τ)` (each nv × nv), written to and returned as
 /// `data.dqdd_dq()`, `data.dqdd_dqd()`, `data.minv()`; also fills `data.qdd()`, `data.nle()` and the RNEA
 /// derivatives at that `q̈` (`data.dtau_dq()`, `data.dtau_dqd()`). Conventions as
-/// [`crate::rnea_derivatives`]. Fails with [`DynamicsError::Singular`] where FD does.
+/// [`rnea_derivatives`](fn@crate::rnea_derivatives). Fails with [`DynamicsError::Singular`] where FD does.
 ///
 /// ```
 /// # let urdf = r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="2"/>

@@ -47,7 +47,7 @@ pub mod rnea_derivatives;
 mod tree;
 
 pub use aba::{aba, forward_dynamics};
-pub use aba_derivatives::aba_derivatives;
+pub use aba_derivatives::{AbaDerivatives, aba_derivatives};
 pub use center_of_mass::{center_of_mass, center_of_mass_velocity, jacobian_center_of_mass};
 pub use centroidal::ccrba;
 pub use coriolis::coriolis_matrix;

@@ -17,7 +17,7 @@ use crate::crba::{crba, require_derivatives};
 use crate::kinematics::{move_forces, moved_matrix, place_body_with_offset, shifted_motion};
 use faer::dyn_stack::MemStack;
 use nalgebra::{DMatrix, Matrix6};
-use urdyn_model::joint::{cholesky_tested, pivot_scale, regular, spd_inverse_from_factor};
+use urdyn_model::internals::{cholesky_tested, pivot_scale, regular, spd_inverse_from_factor};
 use urdyn_model::{DynamicsError, InputError, JointModel, Model};
 use urdyn_spatial::{Transform, dot6};
 

@@ -99,23 +99,21 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
         .hint("the model's lengths or masses are too large for f64; --symbolic prints the equations with the parameters as symbols"));
     }
     let g = model.gravity();
-    let mut out = format!(
-        "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])\n",
+    let mut title = vec![format!(
+        "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])",
         urdyn_urdf::one_line(model.name()),
         g.x,
         g.y,
         g.z,
         urdyn_urdf::one_line(&model.coordinate_names().join(", "))
-    );
-    if let Some(note) = deviation_note(&system) {
-        out += &note;
-        out.push('\n');
-    }
-    out += &cf.render(if args.latex {
+    )];
+    title.extend(deviation_note(&system));
+    let style = if args.latex {
         Style::Latex
     } else {
         Style::Text
-    });
+    };
+    let out = cf.render_titled(style, &title);
     crate::format::print(&out)
 }
 

@@ -135,6 +135,28 @@ pub fn velocity_labels(model: &Model) -> Vec<String> {
     labels(model, |j| j.kind().velocity_labels())
 }
 
+/// SI units of the configuration coordinates, in the order of [`configuration_labels`].
+pub fn configuration_units(model: &Model) -> Vec<&'static str> {
+    units(model, |j| j.kind().coordinate_units())
+}
+
+/// SI units of the velocity coordinates, in the order of [`velocity_labels`].
+pub fn velocity_units(model: &Model) -> Vec<&'static str> {
+    units(model, |j| j.kind().velocity_units())
+}
+
+fn units(
+    model: &Model,
+    of: impl Fn(&urdyn::Joint) -> &'static [&'static str],
+) -> Vec<&'static str> {
+    let joints = model.joints();
+    model
+        .coordinate_bodies()
+        .iter()
+        .flat_map(|&b| of(&joints[b]).iter().copied())
+        .collect()
+}
+
 /// `joint` for a one-coordinate joint, else `joint.<label>` per coordinate.
 fn labels(model: &Model, of: impl Fn(&urdyn::Joint) -> &'static [&'static str]) -> Vec<String> {
     let mut out = Vec::new();

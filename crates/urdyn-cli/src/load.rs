@@ -70,10 +70,19 @@ impl ModelArgs {
             options.gravity = parse_gravity(g)?.into();
         }
         urdyn::model_from_file(&self.urdf, &options).map_err(|e| {
-            CliError::new(format!("{}: {e}", self.urdf.display())).hint(match e {
-                urdyn::UrdfError::Io { .. } => "check the path",
-                _ => "fix the URDF at the position given; `urdyn inspect` lists what loads",
-            })
+            let (message, hint) = match e {
+                // These name the path themselves.
+                urdyn::UrdfError::Io { .. } => (e.to_string(), "check the path"),
+                urdyn::UrdfError::Encoding { .. } => (
+                    e.to_string(),
+                    "save the file as UTF-8 (or declare its encoding)",
+                ),
+                _ => (
+                    format!("{}: {e}", self.urdf.display()),
+                    "fix the URDF at the position given; `urdyn inspect` lists what loads",
+                ),
+            };
+            CliError::new(message).hint(hint)
         })
     }
 }

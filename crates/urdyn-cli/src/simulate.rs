@@ -20,7 +20,7 @@ pub enum Integrator {
 /// Integrate the forward dynamics and write the trajectory.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "The CSV has columns t, the joint positions (q_<joint>), velocities (qd_<joint>), kinetic,\npotential, total (SI units). A passive run (no --tau, no --tau-file) reports the energy drift.\nLimits: --duration must be a whole number of --dt steps, at most 100000000 steps; --every >= 1;\nthe plot keeps at most 100000 points (every k-th sample); a --tau-file is a regular file of at\nmost 256 MiB. The CSV and the plot must be different files, neither the URDF nor the tau file.\n\nExamples:\n  urdyn simulate robots/planar_2r.urdf --q0 0.3,0 --duration 5 --dt 1e-3 --output traj.csv --plot traj.svg\n  urdyn simulate robots/planar_3r.urdf --q0 0,0,0 --tau-file torques.csv --duration 2 --dt 1e-3"
+    after_help = "The CSV has columns t, the joint positions (q_<joint>), velocities (qd_<joint>), kinetic,\npotential, total energy, each header naming its SI unit (`t [s]`, `q_elbow [rad]`, `qd_slider [m/s]`,\n`kinetic [J]`; quaternion components `[1]`). A passive run (no --tau, no --tau-file) reports the energy drift.\nLimits: --duration must be a whole number of --dt steps, at most 100000000 steps; --every >= 1;\nthe plot keeps at most 100000 points (every k-th sample); a --tau-file is a regular file of at\nmost 256 MiB. The CSV and the plot must be different files, neither the URDF nor the tau file.\n\nExamples:\n  urdyn simulate robots/planar_2r.urdf --q0 0.3,0 --duration 5 --dt 1e-3 --output traj.csv --plot traj.svg\n  urdyn simulate robots/planar_3r.urdf --q0 0,0,0 --tau-file torques.csv --duration 2 --dt 1e-3"
 )]
 pub struct SimulateArgs {
     #[command(flatten)]
@@ -304,18 +304,22 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let labels = crate::dynamics::velocity_labels(&model);
     let mut csv_buf = String::new();
     if let Some(w) = csv.as_mut() {
-        let qn: Vec<String> = crate::dynamics::configuration_labels(&model)
+        // Every column names its SI unit: `t [s]`, `q_joint1 [rad]`, `qd_slider [m/s]`, ….
+        let qn = crate::dynamics::configuration_labels(&model)
+            .into_iter()
+            .zip(crate::dynamics::configuration_units(&model))
+            .map(|(l, u)| format!("q_{l} [{u}]"));
+        let vn = labels
             .iter()
-            .map(|l| format!("q_{l}"))
+            .zip(crate::dynamics::velocity_units(&model))
+            .map(|(l, u)| format!("qd_{l} [{u}]"));
+        let columns: Vec<String> = ["t [s]".to_string()]
+            .into_iter()
+            .chain(qn)
+            .chain(vn)
+            .chain(["kinetic [J]", "potential [J]", "total [J]"].map(String::from))
             .collect();
-        let vn: Vec<String> = labels.iter().map(|l| format!("qd_{l}")).collect();
-        let header = crate::format::csv_record(
-            ["t"]
-                .into_iter()
-                .chain(qn.iter().map(String::as_str))
-                .chain(vn.iter().map(String::as_str))
-                .chain(["kinetic", "potential", "total"]),
-        );
+        let header = crate::format::csv_record(columns.iter().map(String::as_str));
         w.put(format!("{header}\n").as_bytes())?;
     }
     let plot_every = ((steps as u64 / args.every) as usize / MAX_PLOT_POINTS + 1) as u64;
@@ -397,7 +401,21 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         args.integrator,
         ke + pe
     );
-    let drift = passive.then(|| format!("passive run: energy drift max |E(t) − E(0)| = {:.3e} J ({:.3e} relative to E(0) = {:.6} J)", max_drift, max_drift / e0.abs().max(1e-300), e0));
+    // A relative drift needs a reference: E(0) = 0 (an arm at rest at the potential's zero)
+    // has none, and dividing by its rounding residue would print 1e290.
+    let relative = |e0: f64| {
+        if e0.abs() > 1e-9 {
+            format!("{:.3e} relative to E(0) = {e0:.6} J", max_drift / e0.abs())
+        } else {
+            format!("E(0) = {e0:.1e} J, so no relative figure")
+        }
+    };
+    let drift = passive.then(|| {
+        format!(
+            "passive run: energy drift max |E(t) − E(0)| = {max_drift:.3e} J ({})",
+            relative(e0)
+        )
+    });
     // Keep standard output clean when the CSV goes there.
     if args.output.as_deref() == Some("-") {
         errln!("{summary}");

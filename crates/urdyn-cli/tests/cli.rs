@@ -596,7 +596,7 @@ fn simulate_draw_bench() {
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().count(), 1002);
     assert!(text.starts_with(
-        "t,q_joint1,q_joint2,qd_joint1,qd_joint2,kinetic,potential,total\n0,0.3,0,0,0,0,"
+        "t [s],q_joint1 [rad],q_joint2 [rad],qd_joint1 [rad/s],qd_joint2 [rad/s],kinetic [J],potential [J],total [J]\n0,0.3,0,0,0,0,"
     ));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<polyline"));
 
@@ -835,4 +835,33 @@ fn compare_eval_draw_snapshots() {
         out.replace(svg.to_str().unwrap(), "arm.svg")
     );
     std::fs::remove_file(svg).unwrap();
+}
+
+/// A file that cannot be read (missing, not text) is named once in the error, not twice; an
+/// invalid one is named before the position.
+#[test]
+fn load_errors_name_the_path_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("nope.urdf");
+    let binary = dir.path().join("binary.urdf");
+    std::fs::write(&binary, [0xff, 0xfe, 0x00, 0xd8, 0x00, 0x00, 0x3c]).unwrap();
+    let invalid = dir.path().join("invalid.urdf");
+    std::fs::write(&invalid, "<robot name='r'><link name='a'/><joint name='j' type='fixed'><parent link='a'/><child link='zz'/></joint></robot>").unwrap();
+    for (path, what) in [
+        (&missing, "No such file"),
+        (&binary, ""),
+        (&invalid, "line 1"),
+    ] {
+        let p = path.to_str().unwrap();
+        for cmd in ["inspect", "dynamics"] {
+            let (code, _, err) = urdyn(&[cmd, p], None);
+            assert_eq!(code, 2, "{cmd} {p}: {err}");
+            assert_eq!(
+                err.matches(p).count(),
+                1,
+                "{cmd} {p}: path not named exactly once: {err}"
+            );
+            assert!(err.starts_with("error: ") && err.contains(what), "{err}");
+        }
+    }
 }

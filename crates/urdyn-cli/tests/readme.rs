@@ -104,3 +104,89 @@ fn readme_commands_run_verbatim_and_leave_the_tree_clean() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Every `$ urdyn …` line in a ```text block of `docs/*.md` is run from the repository root;
+/// the lines after it (to the next `$` line or the block's end) are its output, stdout then
+/// stderr, exactly, where a line `...` stands for any number of lines. A shown error line means
+/// exit status 2, otherwise 0. So the documented output cannot drift from the binary's.
+#[test]
+fn documented_output_matches_the_binary() {
+    let mut checked = 0;
+    for entry in std::fs::read_dir(repo().join("docs")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "md") {
+            continue;
+        }
+        let doc = std::fs::read_to_string(&path).unwrap();
+        for block in doc.split("```text\n").skip(1) {
+            let block = &block[..block.find("```").expect("closed block")];
+            let mut sessions: Vec<(String, Vec<&str>)> = Vec::new();
+            for line in block.lines() {
+                if let Some(cmd) = line.strip_prefix("$ ") {
+                    sessions.push((cmd.to_string(), Vec::new()));
+                } else if let Some((_, shown)) = sessions.last_mut() {
+                    shown.push(line);
+                }
+            }
+            for (cmd, shown) in sessions {
+                let words: Vec<&str> = cmd.split_whitespace().collect();
+                assert_eq!(words[0], "urdyn", "{}: {cmd}", path.display());
+                let out = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+                    .args(&words[1..])
+                    .current_dir(repo())
+                    .output()
+                    .unwrap();
+                let text = String::from_utf8(out.stdout).unwrap()
+                    + &String::from_utf8(out.stderr).unwrap();
+                let actual: Vec<&str> = text.lines().collect();
+                let expected_code = if shown.iter().any(|l| l.starts_with("error: ")) {
+                    2
+                } else {
+                    0
+                };
+                assert_eq!(
+                    out.status.code(),
+                    Some(expected_code),
+                    "{}: {cmd}\n{text}",
+                    path.display()
+                );
+                assert!(
+                    matches_with_ellipsis(&shown, &actual),
+                    "{}: the output of `{cmd}` is not what the document shows.\nshown:\n{}\nactual:\n{text}",
+                    path.display(),
+                    shown.join("\n")
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 4, "only {checked} documented commands found");
+}
+
+/// Whether `actual` is `shown` with each `...` line standing for zero or more lines.
+fn matches_with_ellipsis(shown: &[&str], actual: &[&str]) -> bool {
+    match shown.split_first() {
+        None => actual.is_empty(),
+        Some((&"...", rest)) => {
+            (0..=actual.len()).any(|k| matches_with_ellipsis(rest, &actual[k..]))
+        }
+        Some((line, rest)) => {
+            actual.first() == Some(line) && matches_with_ellipsis(rest, &actual[1..])
+        }
+    }
+}
+
+#[test]
+fn ellipsis_matching_is_strict_about_shown_lines() {
+    assert!(matches_with_ellipsis(
+        &["a", "...", "d"],
+        &["a", "b", "c", "d"]
+    ));
+    assert!(matches_with_ellipsis(&["...", "c"], &["a", "b", "c"]));
+    assert!(
+        !matches_with_ellipsis(&["b", "..."], &["a", "b"]),
+        "a first line omitted without ..."
+    );
+    assert!(!matches_with_ellipsis(&["a", "c"], &["a", "b", "c"]));
+    assert!(!matches_with_ellipsis(&["a"], &["a", "b"]));
+}

@@ -3,7 +3,8 @@
 //! on the joint manifolds, random configurations.
 
 use crate::joint::JointModel;
-use crate::{InputError, Model, check_vector};
+use crate::model::check_vector;
+use crate::{InputError, Model};
 
 impl Model {
     /// The neutral configuration: all joint values 0, identity quaternions `[0, 0, 0, 1]`.
@@ -88,7 +89,10 @@ fn check_out(out: &[f64], expected: usize) -> Result<(), InputError> {
 }
 
 /// A small seeded generator (SplitMix64) for reproducible random states: the same seed
-/// gives the same sequence on every machine.
+/// gives the same sequence on every machine. Public on purpose: `urdyn bench --seed`, the
+/// Python `random_configuration(seed)` and the benchmarks draw their states from it; Python's
+/// `m.random_configuration(seed)` is `model.random_configuration(|| rng.next_f64())` with
+/// `rng = SplitMix64(seed)`.
 #[derive(Clone, Debug)]
 pub struct SplitMix64(pub u64);
 

@@ -30,4 +30,16 @@ pub use joint::{
     PlacementRotation,
 };
 pub use mimic::MimicMap;
-pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, NO_COLUMN, check_vector};
+pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, NO_COLUMN};
+
+/// Building blocks the algorithm crate shares with the joint models (the articulated-body
+/// pivots and factorisations, input checks). Not part of the public API: no stability promise,
+/// not re-exported by the `urdyn` facade.
+#[doc(hidden)]
+pub mod internals {
+    pub use crate::joint::articulated::{
+        backward_factor, backward_general, backward_one, cholesky_tested, forward_general,
+        forward_one, ldlt_solve_tested, pivot_scale, regular, spd_inverse_from_factor,
+    };
+    pub use crate::model::check_vector;
+}

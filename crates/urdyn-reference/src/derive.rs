@@ -229,6 +229,13 @@ impl ClosedForm {
     /// line under section headings; LaTeX is one complete `align*` environment with the
     /// headings as `\text{…}` lines.
     pub fn render(&self, style: crate::Style) -> String {
+        self.render_titled(style, &[])
+    }
+
+    /// [`render`](Self::render) with `title` lines first (plain words, as the headings): in
+    /// LaTeX they are `\text{…}` rows inside the same `align*`, so the output is one valid
+    /// LaTeX fragment.
+    pub fn render_titled(&self, style: crate::Style, title: &[String]) -> String {
         use crate::render::{format_value, render};
         let latex = style == crate::Style::Latex;
         let sy = &self.system.symbols;
@@ -407,15 +414,16 @@ impl ClosedForm {
             }
         }
         if latex {
-            let body: Vec<String> = lines
-                .into_iter()
-                .map(|(h, t)| {
+            let body: Vec<String> = title
+                .iter()
+                .map(|t| format!("&\\text{{{}}}", latex_text(t)))
+                .chain(lines.into_iter().map(|(h, t)| {
                     if h {
                         format!("&\\text{{{}}}", latex_text(&t))
                     } else {
                         t
                     }
-                })
+                }))
                 .collect();
             format!(
                 "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
@@ -423,6 +431,10 @@ impl ClosedForm {
             )
         } else {
             let mut s = String::new();
+            for t in title {
+                s += t;
+                s.push('\n');
+            }
             for (h, t) in lines {
                 s += &t;
                 if h {
@@ -435,15 +447,27 @@ impl ClosedForm {
     }
 }
 
-/// Plain words for `\text{…}`: Unicode symbols of the headings spelled in LaTeX.
+/// Plain words for `\text{…}`: Unicode symbols of the headings spelled in LaTeX (math in
+/// `$…$`), LaTeX's special characters escaped, so any link or joint name is safe.
 fn latex_text(t: &str) -> String {
-    let t = t
-        .replace("q̇", "$\\dot q$")
-        .replace("q̈", "$\\ddot q$")
-        .replace("Ṁ", "$\\dot M$");
     let mut s = String::new();
-    for ch in t.chars() {
+    let mut chars = t.chars().peekable();
+    while let Some(ch) = chars.next() {
+        // A letter with a combining dot (U+0307) or diaeresis (U+0308) above: q̇, q̈.
+        let accent = match chars.peek() {
+            Some('\u{307}') => Some("dot"),
+            Some('\u{308}') => Some("ddot"),
+            _ => None,
+        };
+        if let Some(accent) = accent
+            && ch.is_ascii_alphabetic()
+        {
+            chars.next();
+            s += &format!("$\\{accent}{{{ch}}}$");
+            continue;
+        }
         match ch {
+            'Ṁ' => s += "$\\dot{M}$",
             'φ' => s += "$\\phi$",
             'τ' => s += "$\\tau$",
             'θ' => s += "$\\theta$",
@@ -453,6 +477,9 @@ fn latex_text(t: &str) -> String {
             '−' => s += "$-$",
             '²' => s += "$^2$",
             '·' => s += "$\\cdot$",
+            '\\' => s += "\\textbackslash{}",
+            '~' => s += "\\textasciitilde{}",
+            '^' => s += "\\textasciicircum{}",
             '_' | '&' | '%' | '#' | '$' | '{' | '}' => {
                 s.push('\\');
                 s.push(ch)

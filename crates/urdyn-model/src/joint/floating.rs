@@ -106,6 +106,12 @@ impl JointModel for Floating {
     fn describe(&self, _num: &dyn Fn(f64) -> String) -> String {
         "6-DoF".into()
     }
+    fn coordinate_units(&self) -> &'static [&'static str] {
+        &["m", "m", "m", "1", "1", "1", "1"]
+    }
+    fn velocity_units(&self) -> &'static [&'static str] {
+        &["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"]
+    }
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Free
     }

@@ -36,6 +36,12 @@ impl JointModel for Helical {
             num(self.pitch)
         )
     }
+    fn coordinate_units(&self) -> &'static [&'static str] {
+        &["rad"]
+    }
+    fn velocity_units(&self) -> &'static [&'static str] {
+        &["rad/s"]
+    }
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Screw {
             axis: self.axis.vector(),

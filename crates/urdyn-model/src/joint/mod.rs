@@ -16,7 +16,7 @@
 //!   statically. Adding a kind = its file + one variant and one line in `dispatch!`.
 //! * [`Joint`]: a joint of a built model (kind, placement, coordinate indices, limits).
 
-mod articulated;
+pub(crate) mod articulated;
 mod axis;
 pub mod floating;
 pub mod helical;
@@ -26,10 +26,9 @@ pub mod planar;
 pub mod prismatic;
 pub mod revolute;
 
-pub use articulated::{
-    ArticulatedStep, PIVOT_TOLERANCE, ToParent, backward_factor, backward_general, backward_one,
-    cholesky_tested, forward_general, forward_one, ldlt_solve_tested, pivot_scale, regular,
-    spd_inverse_from_factor,
+pub use articulated::{ArticulatedStep, PIVOT_TOLERANCE, ToParent};
+use articulated::{
+    backward_general, backward_one, forward_general, forward_one, ldlt_solve_tested, pivot_scale,
 };
 pub use axis::Axis;
 pub use floating::Floating;
@@ -97,6 +96,11 @@ pub trait JointModel {
     fn velocity_labels(&self) -> &'static [&'static str] {
         &[]
     }
+    /// SI unit of each configuration coordinate (`rad`, `m`, `1` for a quaternion component),
+    /// `nq` entries.
+    fn coordinate_units(&self) -> &'static [&'static str];
+    /// SI unit of each velocity coordinate (`rad/s`, `m/s`), `nv` entries.
+    fn velocity_units(&self) -> &'static [&'static str];
     /// Whether a `<mimic>` coupling `q = k q_master + b` can drive it (one coordinate that
     /// is its velocity's integral).
     fn is_scalar(&self) -> bool {
@@ -312,6 +316,12 @@ impl JointModel for JointKind {
     }
     fn velocity_labels(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.velocity_labels())
+    }
+    fn coordinate_units(&self) -> &'static [&'static str] {
+        dispatch!(self, j => j.coordinate_units())
+    }
+    fn velocity_units(&self) -> &'static [&'static str] {
+        dispatch!(self, j => j.velocity_units())
     }
     fn is_scalar(&self) -> bool {
         dispatch!(self, j => j.is_scalar())

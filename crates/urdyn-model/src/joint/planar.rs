@@ -78,6 +78,12 @@ impl JointModel for Planar {
     fn describe(&self, _num: &dyn Fn(f64) -> String) -> String {
         "plane z=0".into()
     }
+    fn coordinate_units(&self) -> &'static [&'static str] {
+        &["m", "m", "rad"]
+    }
+    fn velocity_units(&self) -> &'static [&'static str] {
+        &["m/s", "m/s", "rad/s"]
+    }
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Plane {
             normal: Vector3::z(),

@@ -30,6 +30,12 @@ impl JointModel for Prismatic {
     fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         format!("axis {}", self.axis.describe(num))
     }
+    fn coordinate_units(&self) -> &'static [&'static str] {
+        &["m"]
+    }
+    fn velocity_units(&self) -> &'static [&'static str] {
+        &["m/s"]
+    }
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Translation(self.axis.vector())
     }

@@ -59,6 +59,12 @@ impl JointModel for Revolute {
     fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         format!("axis {}", self.axis.describe(num))
     }
+    fn coordinate_units(&self) -> &'static [&'static str] {
+        &["rad"]
+    }
+    fn velocity_units(&self) -> &'static [&'static str] {
+        &["rad/s"]
+    }
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Rotation(self.axis.vector())
     }

@@ -287,3 +287,28 @@ fn aba_steps_match_the_dense_formulas() {
         );
     }
 }
+
+/// Units agree with the motion each coordinate makes: one per coordinate, `m` for a
+/// translation, `rad` for a rotation (a screw's coordinate is its angle), and the velocity unit
+/// is the coordinate's per second (quaternion components, unitless, have angular rates).
+#[test]
+fn units_follow_the_geometry() {
+    for kind in kinds() {
+        let (cu, vu) = (kind.coordinate_units(), kind.velocity_units());
+        assert_eq!((cu.len(), vu.len()), (kind.nq(), kind.nv()), "{kind:?}");
+        let expected: &[&str] = match kind.geometry() {
+            MotionGeometry::Rotation(_) | MotionGeometry::Screw { .. } => &["rad"],
+            MotionGeometry::Translation(_) => &["m"],
+            MotionGeometry::Plane { .. } => &["m", "m", "rad"],
+            MotionGeometry::Free => &["m", "m", "m", "1", "1", "1", "1"],
+        };
+        assert_eq!(cu, expected, "{kind:?}");
+        let rates: Vec<String> = match kind.geometry() {
+            MotionGeometry::Free => ["m", "m", "m", "rad", "rad", "rad"]
+                .map(|u| format!("{u}/s"))
+                .to_vec(),
+            _ => cu.iter().map(|u| format!("{u}/s")).collect(),
+        };
+        assert_eq!(vu, rates, "{kind:?}");
+    }
+}
