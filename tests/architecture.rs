@@ -438,3 +438,108 @@ fn the_architecture_diagram_names_every_crate_and_module() {
         "docs/architecture.md's diagram does not name {missing:?}"
     );
 }
+
+/// Mass and centre of mass count the same bodies: `total_mass` is the URDF masses of the links
+/// that move (summed from the link frames, not from the merged bodies), `fixed_mass` those
+/// welded to the world, and the centroidal linear momentum is `total_mass · ċ` with ċ from the
+/// COM velocity algorithm.
+#[test]
+fn total_mass_counts_the_bodies_the_com_counts() {
+    let base = r#"<robot name="r">
+      <link name="base"><inertial><mass value="7"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+      <link name="plate"><inertial><mass value="0.5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+      <link name="arm"><inertial><origin xyz="0.3 0 0"/><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+      <link name="hand"><inertial><mass value="0.25"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+      <joint name="weld" type="fixed"><parent link="base"/><child link="plate"/></joint>
+      <joint name="shoulder" type="revolute"><parent link="plate"/><child link="arm"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="wrist" type="fixed"><origin xyz="0.6 0 0"/><parent link="arm"/><child link="hand"/></joint>
+    </robot>"#;
+    let mut rng = Rng(5);
+    for floating in [false, true] {
+        let model = urdyn::model_from_str(base, &options(floating))
+            .unwrap()
+            .model;
+        let (mut moving, mut fixed) = (0.0, 0.0);
+        for (_, frame) in model.link_frames() {
+            let m = frame.inertia.map_or(0.0, |i| i.mass);
+            if frame.body == 0 {
+                fixed += m
+            } else {
+                moving += m
+            }
+        }
+        assert_eq!(moving + fixed, 9.75);
+        assert_eq!(model.total_mass(), moving, "floating {floating}");
+        assert_eq!(model.fixed_mass(), fixed, "floating {floating}");
+        assert_eq!(model.total_mass(), if floating { 9.75 } else { 2.25 });
+        let mut data = Data::new(&model);
+        let q = model.random_configuration(|| rng.next_f64());
+        let v = rng.vector(model.nv(), 1.0);
+        let cdot = *urdyn::center_of_mass_velocity(&model, &mut data, &q, &v)
+            .unwrap()
+            .1;
+        let (_, hg) = urdyn::ccrba(&model, &mut data, &q, &v).unwrap();
+        let linear = Vector3::new(hg[0], hg[1], hg[2]);
+        assert!((linear - model.total_mass() * cdot).norm() < 1e-12 * (1.0 + linear.norm()));
+    }
+}
+
+/// `Data::v()` and `Data::a()` keep RNEA's meaning — every body's velocity and acceleration
+/// *with the gravity offset*, body frame — whatever frame-motion function runs after it; and that
+/// meaning is checked independently: `a_b` equals the gravity-free spatial acceleration of the
+/// body's own link frame (`frame_acceleration`, Local) plus `[R_bᵀ(−g); 0]`.
+#[test]
+fn rnea_body_accelerations_keep_their_meaning_after_frame_motion() {
+    let mut rng = Rng(17);
+    for _ in 0..10 {
+        let model = random_tree(&mut rng, 6, false, false)
+            .build(&options(true))
+            .unwrap();
+        let q = model.random_configuration(|| rng.next_f64());
+        let (v, a) = (rng.vector(model.nv(), 1.0), rng.vector(model.nv(), 1.0));
+        let mut data = Data::new(&model);
+        urdyn::rnea(&model, &mut data, &q, &v, &a).unwrap();
+        let (vs, accs) = (data.v().to_vec(), data.a().to_vec());
+        let g = model.gravity();
+        for b in 1..model.nbodies() {
+            let frame = model.link_frame_id(&model.body_names()[b]).unwrap();
+            let local = urdyn::frame_acceleration(
+                &model,
+                &mut data,
+                &q,
+                &v,
+                &a,
+                frame,
+                JacobianConvention::Local,
+            )
+            .unwrap();
+            urdyn::frame_velocity(&model, &mut data, &q, &v, frame, JacobianConvention::World)
+                .unwrap();
+            urdyn::frame_jacobian_time_variation(
+                &model,
+                &mut data,
+                &q,
+                &v,
+                frame,
+                JacobianConvention::Local,
+            )
+            .unwrap();
+            urdyn::forward_kinematics(&model, &mut data, &q).unwrap();
+            let r = data.world_x_body()[b].rotation;
+            let offset = r.transpose() * (-g);
+            let want = (local.linear + offset, local.angular);
+            let got = (accs[b].linear, accs[b].angular);
+            let scale = 1.0 + got.0.norm() + got.1.norm();
+            assert!(
+                (got.0 - want.0).norm() + (got.1 - want.1).norm() <= 1e-10 * scale,
+                "body {b}"
+            );
+            assert_eq!(data.v(), &vs[..], "v changed by the frame-motion functions");
+            assert_eq!(
+                data.a(),
+                &accs[..],
+                "a changed by the frame-motion functions"
+            );
+        }
+    }
+}

@@ -38,6 +38,10 @@ pub struct Data {
     pub(crate) kinetic_energy: f64,
     pub(crate) potential_energy: f64,
     pub(crate) body_scratch: Vec<usize>,
+    /// Body velocities and gravity-free accelerations of `frame_motion` (support path only),
+    /// kept apart from `v`/`a`, whose meaning (every body, `a` with the gravity offset) belongs
+    /// to RNEA and its kin.
+    pub(crate) frame_motion: FrameMotionWorkspace,
     /// `Some(b)` when the last writer of `jacobian` was `frame_jacobian` for a frame on body
     /// `b`: then only the columns of `b`'s support path, listed in `jacobian_support` (from `b`
     /// up), can be non-zero. `None`: any column may be non-zero.
@@ -105,6 +109,13 @@ pub(crate) struct CoriolisWorkspace {
     pub(crate) columns: Vec<[f64; 12]>,
     /// `dᵢ = pᵢ − p_λ(i)`, world axes.
     pub(crate) offsets: Vec<Vector3<f64>>,
+}
+
+/// `frame_motion`'s body velocities and gravity-free accelerations, body frames, written on
+/// the support path of the frame asked for.
+pub(crate) struct FrameMotionWorkspace {
+    pub(crate) v: Vec<Motion>,
+    pub(crate) a: Vec<Motion>,
 }
 
 /// The RNEA derivatives' quantities (centred frame; per body, then per tree column).
@@ -285,6 +296,10 @@ impl Data {
             kinetic_energy: 0.0,
             potential_energy: 0.0,
             body_scratch: Vec::with_capacity(nb),
+            frame_motion: FrameMotionWorkspace {
+                v: vec![Motion::zero(); nb],
+                a: vec![Motion::zero(); nb],
+            },
             jacobian_support: Vec::with_capacity(nb),
             jacobian_support_body: None,
             aba: AbaWorkspace {
@@ -382,7 +397,8 @@ impl Data {
         &self.parent_x_body
     }
     /// `⁰X_i`: each body frame in the world frame (kinematics, Jacobians, CRBA, Coriolis,
-    /// potential energy; `frame_jacobian` places only the bodies supporting its frame).
+    /// potential energy; `frame_jacobian`, `frame_velocity`, `frame_acceleration` and `J̇`
+    /// place only the bodies supporting their frame).
     pub fn world_x_body(&self) -> &[Transform] {
         &self.world_x_body
     }
@@ -391,12 +407,14 @@ impl Data {
     pub fn world_x_frame(&self) -> &[Transform] {
         &self.world_x_frame
     }
-    /// Spatial velocity of each body, body frame (RNEA, h, ABA, kinetic energy, Coriolis).
+    /// Spatial velocity of each body, body frame (RNEA, h, ABA, kinetic energy, Coriolis; not
+    /// the frame-motion functions, which keep theirs apart).
     pub fn v(&self) -> &[Motion] {
         &self.v
     }
     /// Spatial acceleration of each body **plus the gravity offset** `−g` (`a₀ = [−g; 0]`),
-    /// body frame: RNEA (for its q̈), h (q̈ = 0), g (q̇ = q̈ = 0), ABA (its q̈).
+    /// body frame: RNEA (for its q̈), h (q̈ = 0), g (q̇ = q̈ = 0), ABA (its q̈). Nothing else
+    /// writes it (`frame_acceleration`'s gravity-free accelerations are kept apart).
     pub fn a(&self) -> &[Motion] {
         &self.a
     }

@@ -8,13 +8,14 @@
 
 use crate::Data;
 use crate::jacobian::JacobianConvention;
-use crate::kinematics::{move_body, place_body};
+use crate::kinematics::place_body;
 use nalgebra::Matrix6xX;
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{Motion, Transform};
 
-/// Forward pass on tree coordinates: placements, body velocities and gravity-free
-/// accelerations (empty `qdd`: zero) of the bodies supporting `body`, root first.
+/// Forward pass on tree coordinates: placements (`world_x_body`), body velocities and
+/// gravity-free accelerations (empty `qdd`: zero; into `data.frame_motion`) of the bodies
+/// supporting `body`, root first.
 fn support_motion(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64], body: usize) {
     data.body_scratch.clear();
     let mut b = body;
@@ -23,21 +24,25 @@ fn support_motion(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[
         b = model.parents()[b];
     }
     data.world_x_body[0] = Transform::identity();
-    data.v[0] = Motion::zero();
-    data.a[0] = Motion::zero();
+    data.frame_motion.v[0] = Motion::zero();
+    data.frame_motion.a[0] = Motion::zero();
     for n in (0..data.body_scratch.len()).rev() {
         let i = data.body_scratch[n];
         let (x, _) = place_body(model, data, i, q);
-        let (v, vj) = move_body(model, data, i, &x, qd);
         let joint = &model.joints()[i];
-        let mut a = x.inv_act_motion(&data.a[model.parents()[i]]) + v.cross(&vj);
+        let p = model.parents()[i];
+        let vj = joint.kind().motion(joint.v_of(qd));
+        let motion = &mut data.frame_motion;
+        let v = x.inv_act_motion(&motion.v[p]) + vj;
+        let mut a = x.inv_act_motion(&motion.a[p]) + v.cross(&vj);
         if !qdd.is_empty() {
             a += joint.kind().motion(joint.v_of(qdd));
         }
         if joint.kind().has_bias() {
             a += joint.kind().bias(joint.q_of(q), joint.v_of(qd));
         }
-        data.a[i] = a;
+        motion.v[i] = v;
+        motion.a[i] = a;
     }
 }
 
@@ -87,7 +92,13 @@ pub fn frame_velocity(
     crate::tree::on_tree(model, data, q, Some(qd), None, |data, q, qd, _| {
         support_motion(model, data, q, qd, &[], body)
     });
-    Ok(express(model, data, frame, &data.v[body], convention))
+    Ok(express(
+        model,
+        data,
+        frame,
+        &data.frame_motion.v[body],
+        convention,
+    ))
 }
 
 /// The spatial acceleration of frame `frame` at `(q, q̇, q̈)` in `convention` (gravity not
@@ -110,12 +121,19 @@ pub fn frame_acceleration(
     crate::tree::on_tree(model, data, q, Some(qd), Some(qdd), |data, q, qd, qdd| {
         support_motion(model, data, q, qd, qdd, body)
     });
-    Ok(express(model, data, frame, &data.a[body], convention))
+    Ok(express(
+        model,
+        data,
+        frame,
+        &data.frame_motion.a[body],
+        convention,
+    ))
 }
 
-/// The classical acceleration of the frame origin, `a + [ω × v; 0]` from the spatial velocity
-/// and acceleration in `convention` (`Local` or `WorldAligned`: the second derivative of the
-/// origin's position, in frame or world axes).
+/// The classical acceleration `a + [ω × v; 0]` from the spatial velocity and acceleration in
+/// `convention`: `Local`, `WorldAligned`: the second derivative of the frame origin's position,
+/// in frame or world axes; `World`: that of the body point passing through the world origin
+/// (Pinocchio's `getFrameClassicalAcceleration` with `WORLD`).
 pub fn frame_classical_acceleration(
     model: &Model,
     data: &mut Data,
@@ -127,7 +145,7 @@ pub fn frame_classical_acceleration(
 ) -> Result<Motion, InputError> {
     let a = frame_acceleration(model, data, q, qd, qdd, frame, convention)?;
     let body = model.frames()[frame].body;
-    let v = express(model, data, frame, &data.v[body], convention);
+    let v = express(model, data, frame, &data.frame_motion.v[body], convention);
     Ok(Motion::new(
         a.linear + v.angular.cross(&v.linear),
         a.angular,
@@ -167,7 +185,7 @@ pub fn frame_jacobian_time_variation<'d>(
 fn jacobian_dot_core(model: &Model, data: &mut Data, frame: usize, convention: JacobianConvention) {
     let fr = &model.frames()[frame];
     let oxf = data.world_x_body[fr.body] * fr.placement;
-    let ov_frame_body = data.world_x_body[fr.body].act_motion(&data.v[fr.body]);
+    let ov_frame_body = data.world_x_body[fr.body].act_motion(&data.frame_motion.v[fr.body]);
     // Velocity of the frame origin, world axes.
     let p = oxf.translation;
     let pdot = ov_frame_body.linear + ov_frame_body.angular.cross(&p);
@@ -176,10 +194,11 @@ fn jacobian_dot_core(model: &Model, data: &mut Data, frame: usize, convention: J
         jacobian_dot,
         tree_out,
         world_x_body,
-        v,
+        frame_motion,
         body_scratch,
         ..
     } = data;
+    let v = &frame_motion.v;
     let out = if identity {
         jacobian_dot
     } else {

@@ -41,7 +41,9 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         }
         Err(e) => return Err(e),
     };
-    let findings = lint(&import.model);
+    // What the import had to assume or ignore that changes the physics, then the lint.
+    let mut findings = import.report.warnings.clone();
+    findings.extend(lint(&import.model));
     let errors = findings.iter().filter(|f| f.level == Level::Error).count();
     let warnings = findings.len() - errors;
     if args.json {

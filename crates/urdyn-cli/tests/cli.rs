@@ -650,6 +650,7 @@ fn simulate_draw_bench() {
         [
             "fk",
             "jacobian",
+            "jacobian_alternating",
             "rnea",
             "crba",
             "gravity",
@@ -657,6 +658,7 @@ fn simulate_draw_bench() {
             "coriolis",
             "aba",
             "rnea_derivatives",
+            "rnea_derivatives_full",
             "aba_derivatives",
             "minv",
             "com",
@@ -864,4 +866,40 @@ fn load_errors_name_the_path_once() {
             assert!(err.starts_with("error: ") && err.contains(what), "{err}");
         }
     }
+}
+
+/// What the import assumed or ignored that changes the physics is a `check` warning: a mimic
+/// naming no joint (an independent joint instead), a moving joint without `<axis>`.
+#[test]
+fn check_warns_about_physics_changing_import_assumptions() {
+    let ghost = format!(
+        "{}/../../tests/fixtures/mimic_missing_master.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let (_, out, err) = urdyn(&["check", &ghost], None);
+    assert!(
+        out.contains("warning: joint 'j': <mimic joint=\"ghost\"> names no joint"),
+        "{out}{err}"
+    );
+    assert!(!out.contains("0 warning(s)"), "{out}");
+    let dir = tempfile::tempdir().unwrap();
+    let no_axis = dir.path().join("no_axis.urdf");
+    std::fs::write(
+        &no_axis,
+        r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+        <joint name="hinge" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#,
+    )
+    .unwrap();
+    let (code, out, _) = urdyn(&["check", no_axis.to_str().unwrap(), "--json"], None);
+    assert_eq!(code, 0, "{out}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let findings = v["findings"].as_array().unwrap();
+    assert!(
+        findings.iter().any(|f| f["level"] == "warning"
+            && f["subject"] == "joint 'hinge'"
+            && f["message"].as_str().unwrap().contains("no <axis>")),
+        "{out}"
+    );
+    let (code, _, _) = urdyn(&["check", no_axis.to_str().unwrap(), "--strict"], None);
+    assert_eq!(code, 1);
 }

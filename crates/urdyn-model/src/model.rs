@@ -379,9 +379,17 @@ impl Model {
             .filter(|(_, f)| f.kind == FrameKind::Link)
     }
 
-    /// Total mass of the moving bodies plus the root link, kg.
+    /// Total mass of the moving bodies, kg: the bodies the centre of mass, the centroidal
+    /// momentum and the energies count (as Pinocchio's `computeTotalMass`). The links welded to
+    /// the world (a fixed base) are [`fixed_mass`](Self::fixed_mass).
     pub fn total_mass(&self) -> f64 {
-        self.inertias.iter().map(|i| i.mass).sum()
+        self.inertias[1..].iter().map(|i| i.mass).sum()
+    }
+
+    /// Mass of the links welded to the world (the fixed root and what is fixed to it), kg: in
+    /// no dynamics quantity. 0 with a floating base (the root link then moves).
+    pub fn fixed_mass(&self) -> f64 {
+        self.inertias[0].mass
     }
 
     /// Whether body `ancestor` is `body` or one of its ancestors.

@@ -1,7 +1,6 @@
 //! Spatial force vectors (wrenches, momenta).
 
 use nalgebra::{Vector3, Vector6};
-use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 
 /// A spatial force `[f; n]` (force N first, moment N·m about the frame origin second),
 /// expressed in a frame chosen by the caller. Momenta use the same type (kg·m/s, kg·m²/s).
@@ -52,54 +51,4 @@ impl Force {
     }
 }
 
-impl Add for Force {
-    type Output = Force;
-    #[inline]
-    fn add(self, o: Force) -> Force {
-        Force {
-            linear: self.linear + o.linear,
-            angular: self.angular + o.angular,
-        }
-    }
-}
-
-impl AddAssign for Force {
-    #[inline]
-    fn add_assign(&mut self, o: Force) {
-        self.linear += o.linear;
-        self.angular += o.angular;
-    }
-}
-
-impl Sub for Force {
-    type Output = Force;
-    #[inline]
-    fn sub(self, o: Force) -> Force {
-        Force {
-            linear: self.linear - o.linear,
-            angular: self.angular - o.angular,
-        }
-    }
-}
-
-impl Neg for Force {
-    type Output = Force;
-    #[inline]
-    fn neg(self) -> Force {
-        Force {
-            linear: -self.linear,
-            angular: -self.angular,
-        }
-    }
-}
-
-impl Mul<f64> for Force {
-    type Output = Force;
-    #[inline]
-    fn mul(self, s: f64) -> Force {
-        Force {
-            linear: self.linear * s,
-            angular: self.angular * s,
-        }
-    }
-}
+crate::linear_ops!(Force);

@@ -10,6 +10,65 @@
 //! * [`SpatialInertia`] is stored as mass `m`, first moment `h = m c` and rotational inertia `Ī`
 //!   about the **frame origin** (not the centre of mass); composite inertias are plain sums.
 
+/// `+`, `+=`, `−`, unary `−` and `· f64` of a spatial vector type with fields `linear` and
+/// `angular` (motions and forces are a vector space each; they are never added to each other).
+macro_rules! linear_ops {
+    ($t:ident) => {
+        impl std::ops::Add for $t {
+            type Output = $t;
+            #[inline]
+            fn add(self, o: $t) -> $t {
+                $t {
+                    linear: self.linear + o.linear,
+                    angular: self.angular + o.angular,
+                }
+            }
+        }
+
+        impl std::ops::AddAssign for $t {
+            #[inline]
+            fn add_assign(&mut self, o: $t) {
+                self.linear += o.linear;
+                self.angular += o.angular;
+            }
+        }
+
+        impl std::ops::Sub for $t {
+            type Output = $t;
+            #[inline]
+            fn sub(self, o: $t) -> $t {
+                $t {
+                    linear: self.linear - o.linear,
+                    angular: self.angular - o.angular,
+                }
+            }
+        }
+
+        impl std::ops::Neg for $t {
+            type Output = $t;
+            #[inline]
+            fn neg(self) -> $t {
+                $t {
+                    linear: -self.linear,
+                    angular: -self.angular,
+                }
+            }
+        }
+
+        impl std::ops::Mul<f64> for $t {
+            type Output = $t;
+            #[inline]
+            fn mul(self, s: f64) -> $t {
+                $t {
+                    linear: self.linear * s,
+                    angular: self.angular * s,
+                }
+            }
+        }
+    };
+}
+pub(crate) use linear_ops;
+
 mod body_coriolis;
 mod force;
 mod inertia;

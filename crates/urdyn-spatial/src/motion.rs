@@ -2,7 +2,6 @@
 
 use crate::Force;
 use nalgebra::{Matrix6, Vector3, Vector6};
-use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 
 /// A spatial motion vector `[v; ω]` (linear m/s first, angular rad/s second), expressed in a
 /// frame chosen by the caller (see the crate conventions).
@@ -99,57 +98,7 @@ impl Motion {
     }
 }
 
-impl Add for Motion {
-    type Output = Motion;
-    #[inline]
-    fn add(self, o: Motion) -> Motion {
-        Motion {
-            linear: self.linear + o.linear,
-            angular: self.angular + o.angular,
-        }
-    }
-}
-
-impl AddAssign for Motion {
-    #[inline]
-    fn add_assign(&mut self, o: Motion) {
-        self.linear += o.linear;
-        self.angular += o.angular;
-    }
-}
-
-impl Sub for Motion {
-    type Output = Motion;
-    #[inline]
-    fn sub(self, o: Motion) -> Motion {
-        Motion {
-            linear: self.linear - o.linear,
-            angular: self.angular - o.angular,
-        }
-    }
-}
-
-impl Neg for Motion {
-    type Output = Motion;
-    #[inline]
-    fn neg(self) -> Motion {
-        Motion {
-            linear: -self.linear,
-            angular: -self.angular,
-        }
-    }
-}
-
-impl Mul<f64> for Motion {
-    type Output = Motion;
-    #[inline]
-    fn mul(self, s: f64) -> Motion {
-        Motion {
-            linear: self.linear * s,
-            angular: self.angular * s,
-        }
-    }
-}
+crate::linear_ops!(Motion);
 
 /// The power pairing [`Motion::dot`] of a motion and a force stored as `[linear; angular]`
 /// 6-slices (the column storage of the algorithms' workspaces), summed in pairs. Reads the

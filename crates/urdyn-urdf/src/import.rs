@@ -263,6 +263,13 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
                 "joint '{}' has no <axis>: assumed (1, 0, 0)",
                 j.name
             ));
+            report.warnings.push(crate::lint::Finding {
+                level: crate::lint::Level::Warning,
+                subject: format!("joint '{}'", j.name),
+                message: "has no <axis>, so it moves along/about x (1, 0, 0), the URDF default; \
+                          state the axis if that is meant"
+                    .into(),
+            });
         }
         // urdfdom does not check mimic targets: a mimic naming no joint leaves an independent
         // joint (reported).
@@ -275,6 +282,14 @@ pub fn model_from_str(text: &str, options: &BuildOptions) -> Result<Import, Urdf
                 "<mimic joint=\"{}\"> on joint '{}': no joint is called '{}', so '{}' is an independent joint",
                 m.joint, j.name, m.joint, j.name
             ));
+            report.warnings.push(crate::lint::Finding {
+                level: crate::lint::Level::Warning,
+                subject: format!("joint '{}'", j.name),
+                message: format!(
+                    "<mimic joint=\"{}\"> names no joint of the model: the mimic is ignored and '{}' moves independently",
+                    m.joint, j.name
+                ),
+            });
         }
         let mimic = j
             .mimic

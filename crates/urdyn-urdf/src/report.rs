@@ -18,6 +18,10 @@ pub struct ImportReport {
     pub ignored: Vec<String>,
     /// Values that load but look physically wrong.
     pub suspicious: Vec<String>,
+    /// The items of `assumed` and `ignored` that change the physics (a joint without `<axis>`
+    /// moving about x, a `<mimic>` naming no joint leaving an independent joint): `urdyn check`
+    /// reports them as warnings, with the lint's findings.
+    pub warnings: Vec<crate::lint::Finding>,
 }
 
 impl ImportReport {
@@ -28,14 +32,22 @@ impl ImportReport {
             .filter(|j| j.joint_type == urdf_rs::JointType::Fixed)
             .count();
         self.summary = format!(
-            "{} links, {} joints ({} fixed), {} moving bodies, nq = {}, nv = {}, total mass {:.6} kg",
+            "{} links, {} joints ({} fixed), {} moving bodies, nq = {}, nv = {}, total mass {:.6} kg{}",
             robot.links.len(),
             robot.joints.len(),
             nfixed,
             model.nbodies() - 1,
             model.nq(),
             model.nv(),
-            model.total_mass()
+            model.total_mass(),
+            if model.fixed_mass() > 0.0 {
+                format!(
+                    " moving (+ {:.6} kg welded to the world)",
+                    model.fixed_mass()
+                )
+            } else {
+                String::new()
+            }
         );
         if model.floating_base() {
             self.assumed.push(format!(

@@ -425,6 +425,72 @@ impl JointModel for JointKind {
     }
 }
 
+/// The members the one-coordinate joints along or about a unit `axis` (prismatic, revolute)
+/// share, for their `JointModel` impl: sizes, name, inspection text, units and the
+/// articulated-body steps. `$offset` is where the axis sits in `S = [linear; angular]` (0 for a
+/// translation, 3 for a rotation): for a principal axis `U = Iᴬ S` is then a signed column of
+/// `Iᴬ` and its pivot scale the matching diagonal entry, with no product.
+macro_rules! axis_joint_members {
+    ($name:literal, $unit:literal, $rate:literal, $offset:expr) => {
+        #[inline(always)]
+        fn nq(&self) -> usize {
+            1
+        }
+        #[inline(always)]
+        fn nv(&self) -> usize {
+            1
+        }
+        fn type_name(&self) -> &'static str {
+            $name
+        }
+        fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
+            format!("axis {}", self.axis.describe(num))
+        }
+        fn coordinate_units(&self) -> &'static [&'static str] {
+            &[$unit]
+        }
+        fn velocity_units(&self) -> &'static [&'static str] {
+            &[$rate]
+        }
+        #[inline(always)]
+        fn aba_backward(
+            &self,
+            ia: &Matrix6<f64>,
+            pa: &Force,
+            c: &Motion,
+            tau: &[f64],
+            step: &mut ArticulatedStep,
+            to_parent: bool,
+        ) -> Result<ToParent, f64> {
+            let s = self.column(0).to_vector();
+            let (u, scale) = match self.axis {
+                Axis::Principal { index, sign } => (
+                    ia.column(index + $offset) * sign,
+                    ia[(index + $offset, index + $offset)],
+                ),
+                Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
+            };
+            backward_one(
+                &s,
+                u,
+                scale,
+                self.project(pa, 0),
+                ia,
+                pa,
+                c,
+                tau[0],
+                step,
+                to_parent,
+            )
+        }
+        #[inline(always)]
+        fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+            forward_one(self.column(0), step, a, qdd)
+        }
+    };
+}
+pub(crate) use axis_joint_members;
+
 /// The configuration operations of a one-coordinate joint on ℝ, for its `JointModel` impl:
 /// unlimited coordinates are drawn in `[-half, half)`.
 macro_rules! scalar_configuration {

@@ -16,26 +16,7 @@ pub struct Prismatic {
 }
 
 impl JointModel for Prismatic {
-    #[inline(always)]
-    fn nq(&self) -> usize {
-        1
-    }
-    #[inline(always)]
-    fn nv(&self) -> usize {
-        1
-    }
-    fn type_name(&self) -> &'static str {
-        "prismatic"
-    }
-    fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
-        format!("axis {}", self.axis.describe(num))
-    }
-    fn coordinate_units(&self) -> &'static [&'static str] {
-        &["m"]
-    }
-    fn velocity_units(&self) -> &'static [&'static str] {
-        &["m/s"]
-    }
+    super::axis_joint_members!("prismatic", "m", "m/s", 0);
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Translation(self.axis.vector())
     }
@@ -102,36 +83,4 @@ impl JointModel for Prismatic {
         self.axis.dot(&f.linear)
     }
     super::scalar_configuration!(1.0);
-    #[inline(always)]
-    fn aba_backward(
-        &self,
-        ia: &Matrix6<f64>,
-        pa: &Force,
-        c: &Motion,
-        tau: &[f64],
-        step: &mut ArticulatedStep,
-        to_parent: bool,
-    ) -> Result<ToParent, f64> {
-        let s = self.column(0).to_vector();
-        let (u, scale) = match self.axis {
-            Axis::Principal { index, sign } => (ia.column(index) * sign, ia[(index, index)]),
-            Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
-        };
-        backward_one(
-            &s,
-            u,
-            scale,
-            self.project(pa, 0),
-            ia,
-            pa,
-            c,
-            tau[0],
-            step,
-            to_parent,
-        )
-    }
-    #[inline(always)]
-    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
-        forward_one(self.column(0), step, a, qdd)
-    }
 }

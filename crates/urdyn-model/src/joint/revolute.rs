@@ -45,26 +45,7 @@ impl Revolute {
 }
 
 impl JointModel for Revolute {
-    #[inline(always)]
-    fn nq(&self) -> usize {
-        1
-    }
-    #[inline(always)]
-    fn nv(&self) -> usize {
-        1
-    }
-    fn type_name(&self) -> &'static str {
-        "revolute"
-    }
-    fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
-        format!("axis {}", self.axis.describe(num))
-    }
-    fn coordinate_units(&self) -> &'static [&'static str] {
-        &["rad"]
-    }
-    fn velocity_units(&self) -> &'static [&'static str] {
-        &["rad/s"]
-    }
+    super::axis_joint_members!("revolute", "rad", "rad/s", 3);
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Rotation(self.axis.vector())
     }
@@ -152,40 +133,4 @@ impl JointModel for Revolute {
         self.axis.dot(&f.angular)
     }
     super::scalar_configuration!(std::f64::consts::PI);
-    #[inline(always)]
-    fn aba_backward(
-        &self,
-        ia: &Matrix6<f64>,
-        pa: &Force,
-        c: &Motion,
-        tau: &[f64],
-        step: &mut ArticulatedStep,
-        to_parent: bool,
-    ) -> Result<ToParent, f64> {
-        let s = self.column(0).to_vector();
-        // U = Iᴬ S: a signed column of Iᴬ for a principal axis, whose pivot scale is the
-        // matching diagonal entry.
-        let (u, scale) = match self.axis {
-            Axis::Principal { index, sign } => {
-                (ia.column(index + 3) * sign, ia[(index + 3, index + 3)])
-            }
-            Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
-        };
-        backward_one(
-            &s,
-            u,
-            scale,
-            self.project(pa, 0),
-            ia,
-            pa,
-            c,
-            tau[0],
-            step,
-            to_parent,
-        )
-    }
-    #[inline(always)]
-    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
-        forward_one(self.column(0), step, a, qdd)
-    }
 }
