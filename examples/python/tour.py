@@ -24,11 +24,11 @@ def main():
     m = urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "planar_3r.urdf"))
     print(m, "joints:", m.joint_names)
     q, qd, qdd = np.array([0.3, -0.5, 0.8]), np.array([0.1, 0.2, -0.3]), np.zeros(3)
-    M, C, g = m.mass_matrix(q), m.coriolis(q, qd), m.gravity_torque(q)
+    M, C, g = m.mass_matrix(q), m.coriolis_matrix(q, qd), m.gravity_torques(q)
     tau = m.rnea(q, qd, qdd)
     print("M =\n", M, "\ng =", g)
     print("M qdd + C qd + g - tau =", np.abs(M @ qdd + C @ qd + g - tau).max())
-    print("aba(rnea(qdd)) - qdd =", np.abs(m.aba(q, qd, tau) - qdd).max())
+    print("forward_dynamics(rnea(qdd)) - qdd =", np.abs(m.forward_dynamics(q, qd, tau) - qdd).max())
 
     print("\nclosed form vs recursive (planar_3r):")
     print(urdyn.derive(m, symbolic=True).text.splitlines()[0])
@@ -51,7 +51,7 @@ def main():
             print("matplotlib is not installed: no plot")
             return
         angles = np.linspace(-np.pi, np.pi, 200)
-        gs = np.array([m.gravity_torque([a, 0.0, 0.0]) for a in angles])
+        gs = np.array([m.gravity_torques([a, 0.0, 0.0]) for a in angles])
         plt.plot(angles, gs)
         plt.xlabel("q1 (rad)")
         plt.ylabel("g(q) (N·m)")

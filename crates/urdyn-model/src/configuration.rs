@@ -60,6 +60,31 @@ impl Model {
         Ok(())
     }
 
+    /// Lower and upper position limits per configuration coordinate: a one-coordinate joint's
+    /// URDF limits when `upper > lower`, else (a continuous joint, limits absent or empty)
+    /// ±∞; every coordinate of a multi-coordinate joint ±∞ except quaternion components, ±1.
+    /// The limits `random_configuration` samples within (it draws unlimited values from a
+    /// bounded window).
+    pub fn position_limits(&self) -> (Vec<f64>, Vec<f64>) {
+        let mut lo = vec![f64::NEG_INFINITY; self.nq()];
+        let mut hi = vec![f64::INFINITY; self.nq()];
+        for &b in &self.coordinate_bodies {
+            let j = &self.joints[b];
+            let (l, u) = (j.limits().lower, j.limits().upper);
+            if j.nq() == 1 && u > l {
+                lo[j.idx_q()] = l;
+                hi[j.idx_q()] = u;
+            }
+            if let Some(o) = j.kind().unit_quaternion() {
+                for k in j.idx_q() + o..j.idx_q() + o + 4 {
+                    lo[k] = -1.0;
+                    hi[k] = 1.0;
+                }
+            }
+        }
+        (lo, hi)
+    }
+
     /// A configuration drawn from `sample() ∈ [0, 1)`: each limited joint uniformly within its
     /// limits, unlimited angles in [−π, π), unlimited translations in [−1, 1) m, quaternions
     /// uniform on the unit sphere. Deterministic for a deterministic `sample`.

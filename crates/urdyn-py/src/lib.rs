@@ -12,11 +12,11 @@
 //! Nothing panics across the boundary, and no call waits on another for the model's buffers.
 
 use numpy::{
-    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
-    PyUntypedArrayMethods,
+    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{
-    PyArithmeticError, PyException, PyFloatingPointError, PyMemoryError, PyTypeError, PyValueError,
+    PyArithmeticError, PyException, PyFloatingPointError, PyMemoryError, PyOSError, PyTypeError,
+    PyValueError,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -26,6 +26,8 @@ use urdyn::{BuildOptions, Data, DynamicsError, InputError, JacobianConvention, M
 
 /// A numpy matrix result.
 type Mat<'py> = Bound<'py, PyArray2<f64>>;
+/// A numpy vector result.
+type Vec1<'py> = Bound<'py, PyArray1<f64>>;
 /// What `Model.__reduce__` returns: the rebuilding function and its arguments.
 type Reduced<'py> = (Bound<'py, PyAny>, (String, bool, String, Option<Vec<f64>>));
 
@@ -116,9 +118,28 @@ impl<A: Finite, B: Finite, C: Finite> Finite for (A, B, C) {
 }
 
 fn dynamics_err(e: DynamicsError) -> PyErr {
+    singular_err(e, None)
+}
+
+/// `SingularError` with attributes `joint` (the joint whose pivot vanished), `pivot` (its
+/// value) and `row` (the batch row, None outside a batch); other errors as `input_err`.
+fn singular_err(e: DynamicsError, row: Option<usize>) -> PyErr {
     match e {
         DynamicsError::Input(e) => input_err(e),
-        e @ DynamicsError::Singular { .. } => SingularError::new_err(e.to_string()),
+        DynamicsError::Singular { ref joint, pivot } => {
+            let message = match row {
+                Some(i) => format!("state {i}: {e}"),
+                None => e.to_string(),
+            };
+            let err = SingularError::new_err(message);
+            Python::attach(|py| {
+                let value = err.value(py);
+                let _ = value.setattr("joint", joint.clone());
+                let _ = value.setattr("pivot", pivot);
+                let _ = value.setattr("row", row);
+            });
+            err
+        }
     }
 }
 
@@ -130,6 +151,14 @@ fn urdf_err(py: Python<'_>, e: urdyn::UrdfError) -> PyErr {
         urdyn::UrdfError::Model { position, .. } => *position,
         _ => None,
     };
+    if let urdyn::UrdfError::Io { path, source } = &e {
+        // OSError(errno, strerror, filename) is the matching subclass (FileNotFoundError,
+        // PermissionError, IsADirectoryError, …), as `open(path)` would raise.
+        return match source.raw_os_error() {
+            Some(code) => PyOSError::new_err((code, source.to_string(), path.clone())),
+            None => PyOSError::new_err(e.to_string()),
+        };
+    }
     let err = UrdfError::new_err(e.to_string());
     let value = err.value(py);
     let _ = value.setattr("line", position.map(|p| p.line));
@@ -216,33 +245,6 @@ fn vector<'py>(name: &str, x: &Bound<'py, PyAny>, len: usize) -> PyResult<Vector
     Ok(v)
 }
 
-/// A 2-D `(N, len)` batch argument, C-contiguous float64 (converted if need be).
-fn batch<'py>(
-    py: Python<'py>,
-    name: &str,
-    x: &Bound<'py, PyAny>,
-    len: usize,
-) -> PyResult<PyReadonlyArray2<'py, f64>> {
-    refuse_non_real(name, x)?;
-    let np = py.import("numpy")?;
-    let a = np
-        .call_method1("ascontiguousarray", (x, "float64"))
-        .map_err(|_| {
-            PyValueError::new_err(format!("{name} must be an (N, {len}) array of numbers"))
-        })?;
-    let a = a
-        .cast_into::<PyArray2<f64>>()
-        .map_err(|_| PyValueError::new_err(format!("{name} must be a 2-D (N, {len}) array")))?;
-    let shape = a.shape();
-    if shape[1] != len {
-        return Err(PyValueError::new_err(format!(
-            "{name} has shape ({}, {}), expected (N, {len})",
-            shape[0], shape[1]
-        )));
-    }
-    Ok(a.readonly())
-}
-
 fn matrix<'py>(
     py: Python<'py>,
     rows: usize,
@@ -258,10 +260,6 @@ fn matrix<'py>(
         }
     }
     out
-}
-
-fn dmatrix<'py>(py: Python<'py>, m: &nalgebra::DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
-    matrix(py, m.nrows(), m.ncols(), |r, c| m[(r, c)])
 }
 
 fn mimic_mode(mimic: &str) -> PyResult<MimicMode> {
@@ -293,6 +291,10 @@ fn convention(name: &str) -> PyResult<Option<JacobianConvention>> {
 /// vectors (`qd`, `qdd`, `tau`) length `nv`, in the order of `joint_names`. Floating base:
 /// `q[:7] = [x, y, z, qx, qy, qz, qw]`, velocities in the base frame. Picklable (by its URDF
 /// text and options), so it can be sent to worker processes.
+///
+/// Names are the Rust library's (`gravity_torques`, `coriolis_matrix`, `nonlinear_effects`,
+/// `forward_dynamics`); `gravity_torque`, `coriolis`, `nle` and `aba` are aliases kept for
+/// compatibility (same arguments, same result).
 #[pyclass(module = "urdyn", name = "Model", frozen)]
 struct Model {
     inner: urdyn::Model,
@@ -366,6 +368,88 @@ impl Model {
         self.inner.frame_id(frame).map_err(input_err)
     }
 
+    /// A frame and a spatial convention for the frame-motion methods ("planar" refused).
+    fn frame_convention(
+        &self,
+        what: &str,
+        frame: &str,
+        convention: &str,
+    ) -> PyResult<(usize, JacobianConvention)> {
+        let conv = self::convention(convention)?.ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "{what}: convention must be 'world', 'local' or 'world_aligned' ('planar' is a Jacobian only)"
+            ))
+        })?;
+        Ok((self.frame(frame)?, conv))
+    }
+
+    /// The `K` arrays of a batch, each `(name, value, is_configuration)`: `(N, nq)` for a
+    /// configuration, `(N, nv)` otherwise, all with the same N. Each is **copied** into memory
+    /// of its own (float64, C order), so the batch, which runs without the GIL, reads numbers
+    /// no other Python thread can change meanwhile.
+    fn batch_inputs<const K: usize>(
+        &self,
+        py: Python<'_>,
+        inputs: [(&str, &Bound<'_, PyAny>, bool); K],
+    ) -> PyResult<(usize, [Rows; K])> {
+        let np = py.import("numpy")?;
+        let mut rows: Vec<Rows> = Vec::with_capacity(K);
+        for (name, x, configuration) in inputs {
+            let width = if configuration {
+                self.inner.nq()
+            } else {
+                self.inner.nv()
+            };
+            refuse_non_real(name, x)?;
+            let kwargs = PyDict::new(py);
+            kwargs.set_item("dtype", "float64")?;
+            kwargs.set_item("order", "C")?;
+            kwargs.set_item("copy", true)?;
+            let a = np
+                .call_method("array", (x,), Some(&kwargs))
+                .map_err(|_| {
+                    PyValueError::new_err(format!(
+                        "{name} must be an (N, {width}) array of numbers"
+                    ))
+                })?
+                .cast_into::<PyArray2<f64>>()
+                .map_err(|_| {
+                    PyValueError::new_err(format!("{name} must be a 2-D (N, {width}) array"))
+                })?;
+            let shape = a.shape().to_vec();
+            if shape[1] != width {
+                return Err(PyValueError::new_err(format!(
+                    "{name} has shape ({}, {}), expected (N, {width})",
+                    shape[0], shape[1]
+                )));
+            }
+            if let Some(first) = rows.first()
+                && first.n != shape[0]
+            {
+                return Err(PyValueError::new_err(format!(
+                    "{name} has {} rows, {} has {}",
+                    shape[0],
+                    inputs_name(&rows),
+                    first.n
+                )));
+            }
+            // The copy is ours alone; moving it out of the numpy array costs one more copy of
+            // the input, which keeps Rows free of Python lifetimes.
+            let values = a.readonly().as_slice()?.to_vec();
+            rows.push(Rows {
+                n: shape[0],
+                width,
+                values,
+                name: name.to_string(),
+            });
+        }
+        let n = rows.first().map_or(0, |r| r.n);
+        let rows: [Rows; K] = rows
+            .try_into()
+            .map_err(|_| PyValueError::new_err("batch inputs"))?;
+        Ok((n, rows))
+    }
+
     /// Runs `f(model, data, i, row)` for every row of a batch, in parallel (one `Data` per
     /// thread) with the GIL released, in blocks of [`BATCH_BLOCK`] rows between which
     /// Ctrl-C (any pending signal) is honoured. A row whose result is not finite raises
@@ -424,8 +508,8 @@ const BATCH_BLOCK: usize = 1 << 14;
 enum RowError {
     /// Bad input (ValueError).
     Input(usize, String),
-    /// A singular mass matrix (SingularError).
-    Singular(usize, String),
+    /// A singular mass matrix (SingularError, with the joint and pivot).
+    Singular(usize, DynamicsError),
     /// A result that is not finite (FloatingPointError).
     NonFinite(usize),
 }
@@ -440,7 +524,7 @@ impl RowError {
     fn into_py(self) -> PyErr {
         match self {
             RowError::Input(i, e) => PyValueError::new_err(format!("state {i}: {e}")),
-            RowError::Singular(i, e) => SingularError::new_err(format!("state {i}: {e}")),
+            RowError::Singular(i, e) => singular_err(e, Some(i)),
             RowError::NonFinite(i) => PyFloatingPointError::new_err(format!(
                 "state {i}: the result is not finite (it overflows at this state)"
             )),
@@ -448,10 +532,224 @@ impl RowError {
     }
 }
 
-#[pymethods]
-impl Model {
+/// A library result as what Python receives: new numpy arrays (matrices row-major as numpy
+/// lays them out), floats, tuples of those.
+trait ToNumpy<'py> {
+    type Out;
+    fn to_numpy(self, py: Python<'py>) -> Self::Out;
+}
+
+/// Vectors become 1-D arrays, matrices 2-D arrays.
+macro_rules! to_numpy {
+    (vectors: $($v:ty),*; matrices: $($m:ty),*) => {
+        $(impl<'py> ToNumpy<'py> for &$v {
+            type Out = Vec1<'py>;
+            fn to_numpy(self, py: Python<'py>) -> Vec1<'py> {
+                PyArray1::from_slice(py, self.as_slice())
+            }
+        })*
+        $(impl<'py> ToNumpy<'py> for &$m {
+            type Out = Mat<'py>;
+            fn to_numpy(self, py: Python<'py>) -> Mat<'py> {
+                matrix(py, self.nrows(), self.ncols(), |r, c| self[(r, c)])
+            }
+        })*
+    };
+}
+
+to_numpy!(
+    vectors: nalgebra::DVector<f64>, nalgebra::Vector3<f64>, nalgebra::Vector6<f64>;
+    matrices: nalgebra::DMatrix<f64>, nalgebra::Matrix3xX<f64>, nalgebra::Matrix6xX<f64>
+);
+
+impl<'py> ToNumpy<'py> for urdyn::Motion {
+    type Out = Vec1<'py>;
+    fn to_numpy(self, py: Python<'py>) -> Vec1<'py> {
+        PyArray1::from_slice(py, self.to_vector().as_slice())
+    }
+}
+
+impl<'py> ToNumpy<'py> for f64 {
+    type Out = f64;
+    fn to_numpy(self, _: Python<'py>) -> f64 {
+        self
+    }
+}
+
+impl<'py, A: ToNumpy<'py>, B: ToNumpy<'py>> ToNumpy<'py> for (A, B) {
+    type Out = (A::Out, B::Out);
+    fn to_numpy(self, py: Python<'py>) -> Self::Out {
+        (self.0.to_numpy(py), self.1.to_numpy(py))
+    }
+}
+
+impl<'py, A: ToNumpy<'py>, B: ToNumpy<'py>, C: ToNumpy<'py>> ToNumpy<'py> for (A, B, C) {
+    type Out = (A::Out, B::Out, C::Out);
+    fn to_numpy(self, py: Python<'py>) -> Self::Out {
+        (
+            self.0.to_numpy(py),
+            self.1.to_numpy(py),
+            self.2.to_numpy(py),
+        )
+    }
+}
+
+/// The library's errors as Python exceptions (see the module documentation).
+trait ToPyErr {
+    fn to_py_err(self) -> PyErr;
+}
+
+impl ToPyErr for InputError {
+    fn to_py_err(self) -> PyErr {
+        input_err(self)
+    }
+}
+
+impl ToPyErr for DynamicsError {
+    fn to_py_err(self) -> PyErr {
+        dynamics_err(self)
+    }
+}
+
+/// The `Model` methods of one shape — state vectors in, one library call, numpy out — from one
+/// table: each row `fn name ["python_name"] (arg: q|v, …) -> Type = urdyn::function
+/// [=> projection];` becomes a method that converts and checks its arguments (`q`: length nq,
+/// `v`: length nv; finite), calls the function on the model's buffers, maps its error to a
+/// Python exception and refuses a non-finite result. Rows after `@frame` take a frame name and
+/// a convention ("world", "local", "world_aligned"; default "world_aligned") after the state.
+/// The rest of the class follows the tables verbatim (`#[pymethods]` expands no macro inside the block, hence one macro for all).
+macro_rules! model_methods {
+    (
+        $(
+            $(#[doc = $doc:literal])*
+            fn $name:ident $([$py:literal])? ($($arg:ident : $kind:ident),*) -> $ret:ty
+                = $call:path $(=> $proj:expr)?;
+        )*
+        @frame
+        $(
+            $(#[doc = $fdoc:literal])*
+            fn $fname:ident ($($farg:ident : $fkind:ident),*) -> $fret:ty = $fcall:path;
+        )*
+        @rest
+        $($rest:tt)*
+    ) => {
+        #[pymethods]
+        impl Model {
+            $(
+                $(#[doc = $doc])*
+                $(#[pyo3(name = $py)])?
+                fn $name<'py>(&self, py: Python<'py>, $($arg: &Bound<'py, PyAny>),*) -> PyResult<$ret> {
+                    $(let $arg = self.$kind(stringify!($arg), $arg)?;)*
+                    self.with_data(|m, d| {
+                        $call(m, d, $($arg.slice()),*)
+                            $(.map($proj))?
+                            .map(|x| x.to_numpy(py))
+                    })
+                    .map_err(ToPyErr::to_py_err)
+                    .and_then(|r| r.finite(model_methods!(@pyname $name $($py)?)))
+                }
+            )*
+            $(
+                $(#[doc = $fdoc])*
+                #[pyo3(signature = ($($farg),*, frame, convention="world_aligned"))]
+                fn $fname<'py>(
+                    &self,
+                    py: Python<'py>,
+                    $($farg: &Bound<'py, PyAny>,)*
+                    frame: &str,
+                    convention: &str,
+                ) -> PyResult<$fret> {
+                    let (f, conv) = self.frame_convention(stringify!($fname), frame, convention)?;
+                    $(let $farg = self.$fkind(stringify!($farg), $farg)?;)*
+                    self.with_data(|m, d| {
+                        $fcall(m, d, $($farg.slice(),)* f, conv).map(|x| x.to_numpy(py))
+                    })
+                    .map_err(ToPyErr::to_py_err)
+                    .and_then(|r| r.finite(stringify!($fname)))
+                }
+            )*
+            $($rest)*
+        }
+    };
+    (@pyname $name:ident $py:literal) => { $py };
+    (@pyname $name:ident) => { stringify!($name) };
+}
+
+model_methods! {
+    /// Joint-space mass matrix M(q), (nv, nv), full symmetric (CRBA).
+    fn mass_matrix(q: q) -> Mat<'py> = urdyn::mass_matrix;
+    /// Christoffel Coriolis matrix C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ.
+    fn coriolis_matrix(q: q, qd: v) -> Mat<'py> = urdyn::coriolis_matrix;
+    /// Alias of `coriolis_matrix`.
+    fn coriolis(q: q, qd: v) -> Mat<'py> = urdyn::coriolis_matrix;
+    /// Generalized gravity g(q) = ∂V/∂q, (nv,): the torque that holds the robot still.
+    fn gravity_torques(q: q) -> Vec1<'py> = urdyn::gravity_torques;
+    /// Alias of `gravity_torques`.
+    fn gravity_torque(q: q) -> Vec1<'py> = urdyn::gravity_torques;
+    /// Nonlinear effects h(q, qd) = C qd + g, (nv,).
+    fn nonlinear_effects(q: q, qd: v) -> Vec1<'py> = urdyn::nonlinear_effects;
+    /// Alias of `nonlinear_effects`.
+    fn nle(q: q, qd: v) -> Vec1<'py> = urdyn::nonlinear_effects;
+    /// Inverse dynamics τ = M qdd + C qd + g (RNEA), (nv,).
+    fn rnea(q: q, qd: v, qdd: v) -> Vec1<'py> = urdyn::rnea;
+    /// Forward dynamics qdd = M⁻¹(τ − h), (nv,): the articulated-body algorithm (CRBA and a
+    /// Cholesky factorisation for a model with mimic joints). Raises SingularError when M is
+    /// singular.
+    fn forward_dynamics(q: q, qd: v, tau: v) -> Vec1<'py> = urdyn::forward_dynamics;
+    /// Alias of `forward_dynamics` (the algorithm's name).
+    fn aba(q: q, qd: v, tau: v) -> Vec1<'py> = urdyn::forward_dynamics;
+    /// Kinetic energy ½ qdᵀ M qd, J.
+    fn kinetic_energy(q: q, qd: v) -> f64 = urdyn::kinetic_energy;
+    /// Potential energy −Σ mᵢ gᵀcᵢ, J (zero at the world origin).
+    fn potential_energy(q: q) -> f64 = urdyn::potential_energy;
+    /// (dtau_dq, dtau_dqd): analytical derivatives of τ = RNEA(q, qd, qdd), each (nv, nv);
+    /// d/dq in the tangent space (q ⊕ δq, floating-base δq in the base frame).
+    fn rnea_derivatives(q: q, qd: v, qdd: v) -> (Mat<'py>, Mat<'py>) = urdyn::rnea_derivatives;
+    /// ∂τ/∂q of RNEA(q, qd, qdd), (nv, nv) (the first of `rnea_derivatives`).
+    fn dtau_dq(q: q, qd: v, qdd: v) -> Mat<'py> = urdyn::rnea_derivatives => |(dq, _)| dq;
+    /// ∂τ/∂qd of RNEA(q, qd, qdd), (nv, nv) (the second of `rnea_derivatives`).
+    fn dtau_dqd(q: q, qd: v, qdd: v) -> Mat<'py> = urdyn::rnea_derivatives => |(_, dqd)| dqd;
+    /// ∂g/∂q of the generalized gravity, (nv, nv), in the tangent space.
+    fn gravity_derivatives(q: q) -> Mat<'py> = urdyn::gravity_derivatives;
+    /// (dqdd_dq, dqdd_dqd, Minv): derivatives of qdd = FD(q, qd, tau) (∂qdd/∂tau = Minv), each
+    /// (nv, nv). Raises SingularError when M is singular.
+    fn aba_derivatives(q: q, qd: v, tau: v) -> (Mat<'py>, Mat<'py>, Mat<'py>) = urdyn::aba_derivatives;
+    /// ∂qdd/∂q of FD(q, qd, tau), (nv, nv) (the first of `aba_derivatives`).
+    fn dqdd_dq(q: q, qd: v, tau: v) -> Mat<'py> = urdyn::aba_derivatives => |(dq, _, _)| dq;
+    /// ∂qdd/∂qd of FD(q, qd, tau), (nv, nv) (the second of `aba_derivatives`).
+    fn dqdd_dqd(q: q, qd: v, tau: v) -> Mat<'py> = urdyn::aba_derivatives => |(_, dqd, _)| dqd;
+    /// The inverse mass matrix M⁻¹(q), (nv, nv), by the recursive three-pass algorithm.
+    /// Raises SingularError when M is singular.
+    fn minv ["Minv"] (q: q) -> Mat<'py> = urdyn::mass_matrix_inverse;
+    /// Centre of mass of the moving bodies (those `total_mass` counts), world frame, (3,).
+    fn com(q: q) -> Vec1<'py> = urdyn::center_of_mass;
+    /// Jacobian of the centre of mass, world frame, (3, nv): ċ = J_com qd.
+    fn j_com ["J_com"] (q: q) -> Mat<'py> = urdyn::jacobian_center_of_mass;
+    /// Centroidal momentum h_g = A_g qd, (6,): [linear (kg·m/s); angular about the COM], world
+    /// axes.
+    fn hg(q: q, qd: v) -> Vec1<'py> = urdyn::ccrba => |(_, h)| h;
+
+    @frame
+    /// Spatial velocity [v; ω] of a frame, (6,), in `convention` ("world": of the body point at
+    /// the world origin, world axes; "local": of the frame origin, frame axes; "world_aligned":
+    /// of the frame origin, world axes): J qd.
+    fn frame_velocity(q: q, qd: v) -> Vec1<'py> = urdyn::frame_velocity;
+    /// Spatial acceleration of a frame, (6,), in `convention` (gravity not included):
+    /// J qdd + J̇ qd.
+    fn frame_acceleration(q: q, qd: v, qdd: v) -> Vec1<'py> = urdyn::frame_acceleration;
+    /// Classical acceleration [p̈; α] of a point, (6,): the spatial acceleration plus [ω × v; 0],
+    /// of the frame origin ("local", "world_aligned") or of the body point at the world origin
+    /// ("world"), gravity not included.
+    fn frame_classical_acceleration(q: q, qd: v, qdd: v) -> Vec1<'py> = urdyn::frame_classical_acceleration;
+    /// Time variation J̇(q, qd) of a frame's Jacobian, (6, nv), in `convention`: the frame's
+    /// spatial acceleration is J qdd + J̇ qd.
+    fn frame_jacobian_time_variation(q: q, qd: v) -> Mat<'py> = urdyn::frame_jacobian_time_variation;
+
+    @rest
     /// Loads a URDF file. `mimic` is "follow" (mimic joints have no coordinate) or
-    /// "independent"; `gravity` `[gx, gy, gz]` m/s² (default `[0, 0, -9.81]`).
+    /// "independent"; `gravity` `[gx, gy, gz]` m/s² (default `[0, 0, -9.81]`). A file that
+    /// cannot be read raises OSError (FileNotFoundError, PermissionError, … with `filename`);
+    /// one that is not a valid URDF raises UrdfError.
     #[staticmethod]
     #[pyo3(signature = (path, floating_base=false, mimic="follow", gravity=None))]
     fn from_urdf(
@@ -515,13 +813,31 @@ impl Model {
     }
     /// Gravity in the world frame, m/s², shape (3,).
     #[getter]
-    fn gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+    fn gravity<'py>(&self, py: Python<'py>) -> Vec1<'py> {
         PyArray1::from_slice(py, self.inner.gravity().as_slice())
     }
     /// Whether a 6-DoF floating base `root_joint` was added.
     #[getter]
     fn floating_base(&self) -> bool {
         self.floating_base
+    }
+    /// Mass of the moving bodies, kg: the bodies `com`, `Ag`/`hg` and the energies count.
+    #[getter]
+    fn total_mass(&self) -> f64 {
+        self.inner.total_mass()
+    }
+    /// Mass of the links welded to the world (a fixed base), kg: in no dynamics quantity.
+    #[getter]
+    fn fixed_mass(&self) -> f64 {
+        self.inner.fixed_mass()
+    }
+    /// Lower and upper position limits, each (nq,): a joint's URDF limits, ±inf for an
+    /// unlimited coordinate (continuous joints, the floating base), ±1 for quaternion
+    /// components.
+    #[getter]
+    fn position_limits<'py>(&self, py: Python<'py>) -> (Vec1<'py>, Vec1<'py>) {
+        let (lo, hi) = self.inner.position_limits();
+        (PyArray1::from_vec(py, lo), PyArray1::from_vec(py, hi))
     }
 
     fn __repr__(&self) -> String {
@@ -548,133 +864,22 @@ impl Model {
         ))
     }
 
-    /// The neutral configuration (zeros, identity quaternions), shape (nq,).
-    fn neutral<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+    /// The neutral configuration (zeros, identity quaternions [0, 0, 0, 1]), shape (nq,).
+    fn neutral<'py>(&self, py: Python<'py>) -> Vec1<'py> {
         PyArray1::from_vec(py, self.inner.neutral_configuration())
     }
 
-    /// A random configuration within the joint limits (seeded), shape (nq,).
+    /// A random configuration (seeded, the same on every machine), shape (nq,): each limited
+    /// coordinate uniform within `position_limits`, unlimited angles in [−π, π), unlimited
+    /// translations in [−1, 1) m, quaternions uniform on the unit sphere.
     #[pyo3(signature = (seed=0))]
-    fn random_configuration<'py>(&self, py: Python<'py>, seed: u64) -> Bound<'py, PyArray1<f64>> {
+    fn random_configuration<'py>(&self, py: Python<'py>, seed: u64) -> Vec1<'py> {
         let mut r = urdyn::SplitMix64(seed);
         PyArray1::from_vec(py, self.inner.random_configuration(|| r.next_f64()))
     }
 
-    /// Joint-space mass matrix M(q), (nv, nv), full symmetric (CRBA).
-    fn mass_matrix<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let q = self.q("q", q)?;
-        self.with_data(|m, d| urdyn::mass_matrix(m, d, q.slice()).map(|x| dmatrix(py, x)))
-            .map_err(input_err)
-            .and_then(|r| r.finite("mass_matrix"))
-    }
-
-    /// Christoffel Coriolis matrix C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ.
-    fn coriolis<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
-        self.with_data(|m, d| {
-            urdyn::coriolis_matrix(m, d, q.slice(), qd.slice()).map(|x| dmatrix(py, x))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("coriolis"))
-    }
-
-    /// Generalized gravity g(q) = ∂V/∂q, (nv,): the torque that holds the robot still.
-    fn gravity_torque<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let q = self.q("q", q)?;
-        self.with_data(|m, d| {
-            urdyn::gravity_torques(m, d, q.slice()).map(|x| PyArray1::from_slice(py, x.as_slice()))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("gravity_torque"))
-    }
-
-    /// Nonlinear effects h(q, qd) = C qd + g, (nv,).
-    fn nle<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
-        self.with_data(|m, d| {
-            urdyn::nonlinear_effects(m, d, q.slice(), qd.slice())
-                .map(|x| PyArray1::from_slice(py, x.as_slice()))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("nle"))
-    }
-
-    /// Inverse dynamics τ = M qdd + C qd + g (RNEA), (nv,).
-    fn rnea<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        qdd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
-        self.with_data(|m, d| {
-            urdyn::rnea(m, d, q.slice(), qd.slice(), qdd.slice())
-                .map(|x| PyArray1::from_slice(py, x.as_slice()))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("rnea"))
-    }
-
-    /// Forward dynamics qdd = M⁻¹(τ − h) (ABA; CRBA + Cholesky with mimic joints), (nv,).
-    /// Raises SingularError when M is singular.
-    fn aba<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (q, qd, tau) = (self.q("q", q)?, self.v("qd", qd)?, self.v("tau", tau)?);
-        self.with_data(|m, d| {
-            urdyn::forward_dynamics(m, d, q.slice(), qd.slice(), tau.slice())
-                .map(|x| PyArray1::from_slice(py, x.as_slice()))
-        })
-        .map_err(dynamics_err)
-        .and_then(|r| r.finite("aba"))
-    }
-
-    /// Kinetic energy ½ qdᵀ M qd, J.
-    fn kinetic_energy(&self, q: &Bound<'_, PyAny>, qd: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
-        self.with_data(|m, d| urdyn::kinetic_energy(m, d, q.slice(), qd.slice()))
-            .map_err(input_err)
-            .and_then(|r| r.finite("kinetic_energy"))
-    }
-
-    /// Potential energy −Σ mᵢ gᵀcᵢ, J.
-    fn potential_energy(&self, q: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let q = self.q("q", q)?;
-        self.with_data(|m, d| urdyn::potential_energy(m, d, q.slice()))
-            .map_err(input_err)
-            .and_then(|r| r.finite("potential_energy"))
-    }
-
     /// Placement of a link or joint frame in the world, as a 4×4 homogeneous transform.
-    fn fk<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        frame: &str,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn fk<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>, frame: &str) -> PyResult<Mat<'py>> {
         let q = self.q("q", q)?;
         let f = self.frame(frame)?;
         let x = self
@@ -703,23 +908,21 @@ impl Model {
         q: &Bound<'py, PyAny>,
         frame: &str,
         convention: &str,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    ) -> PyResult<Mat<'py>> {
         let conv = self::convention(convention)?;
         let q = self.q("q", q)?;
         let f = self.frame(frame)?;
         let j = match conv {
             Some(conv) => self
                 .with_data(|m, d| {
-                    urdyn::frame_jacobian(m, d, q.slice(), f, conv)
-                        .map(|j| matrix(py, 6, j.ncols(), |r, c| j[(r, c)]))
+                    urdyn::frame_jacobian(m, d, q.slice(), f, conv).map(|j| j.to_numpy(py))
                 })
                 .map_err(input_err),
             None => {
                 let plane = urdyn::MotionPlane::of(&self.inner)
                     .map_err(|e| PyValueError::new_err(format!("convention 'planar': {e}")))?;
                 self.with_data(|m, d| {
-                    urdyn::planar_jacobian(m, d, &plane, q.slice(), f)
-                        .map(|j| matrix(py, 3, j.ncols(), |r, c| j[(r, c)]))
+                    urdyn::planar_jacobian(m, d, &plane, q.slice(), f).map(|j| j.to_numpy(py))
                 })
                 .map_err(input_err)
             }
@@ -727,281 +930,81 @@ impl Model {
         j?.finite("jacobian")
     }
 
-    /// (dtau_dq, dtau_dqd): analytical derivatives of τ = RNEA(q, qd, qdd), each (nv, nv);
-    /// d/dq in the tangent space (q ⊕ δq, floating-base δq in the base frame).
-    fn rnea_derivatives<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        qdd: &Bound<'py, PyAny>,
-    ) -> PyResult<(Mat<'py>, Mat<'py>)> {
-        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
-        self.with_data(|m, d| {
-            urdyn::rnea_derivatives(m, d, q.slice(), qd.slice(), qdd.slice())
-                .map(|(a, b)| (dmatrix(py, a), dmatrix(py, b)))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("rnea_derivatives"))
-    }
-
-    /// ∂τ/∂q of RNEA(q, qd, qdd), (nv, nv) (see `rnea_derivatives`).
-    fn dtau_dq<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        qdd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(self.rnea_derivatives(py, q, qd, qdd)?.0)
-    }
-
-    /// ∂τ/∂qd of RNEA(q, qd, qdd), (nv, nv).
-    fn dtau_dqd<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        qdd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(self.rnea_derivatives(py, q, qd, qdd)?.1)
-    }
-
-    /// (dqdd_dq, dqdd_dqd, Minv): derivatives of qdd = FD(q, qd, tau) (∂qdd/∂tau = Minv), each
-    /// (nv, nv). Raises SingularError when M is singular.
-    fn aba_derivatives<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-    ) -> PyResult<(Mat<'py>, Mat<'py>, Mat<'py>)> {
-        let (q, qd, tau) = (self.q("q", q)?, self.v("qd", qd)?, self.v("tau", tau)?);
-        self.with_data(|m, d| {
-            urdyn::aba_derivatives(m, d, q.slice(), qd.slice(), tau.slice())
-                .map(|(a, b, c)| (dmatrix(py, a), dmatrix(py, b), dmatrix(py, c)))
-        })
-        .map_err(dynamics_err)
-        .and_then(|r| r.finite("aba_derivatives"))
-    }
-
-    /// ∂qdd/∂q of FD(q, qd, tau), (nv, nv).
-    fn dqdd_dq<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(self.aba_derivatives(py, q, qd, tau)?.0)
-    }
-
-    /// ∂qdd/∂qd of FD(q, qd, tau), (nv, nv).
-    fn dqdd_dqd<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(self.aba_derivatives(py, q, qd, tau)?.1)
-    }
-
-    /// The inverse mass matrix M⁻¹(q), (nv, nv), by the recursive three-pass algorithm.
-    #[pyo3(name = "Minv")]
-    fn minv<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let q = self.q("q", q)?;
-        self.with_data(|m, d| urdyn::mass_matrix_inverse(m, d, q.slice()).map(|x| dmatrix(py, x)))
-            .map_err(dynamics_err)
-            .and_then(|r| r.finite("Minv"))
-    }
-
-    /// Centre of mass of the moving bodies, world frame, (3,).
-    fn com<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let q = self.q("q", q)?;
-        self.with_data(|m, d| {
-            urdyn::center_of_mass(m, d, q.slice()).map(|c| PyArray1::from_slice(py, c.as_slice()))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("com"))
-    }
-
-    /// Jacobian of the centre of mass, world frame, (3, nv): ċ = J_com qd.
-    #[pyo3(name = "J_com")]
-    fn j_com<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let q = self.q("q", q)?;
-        self.with_data(|m, d| {
-            urdyn::jacobian_center_of_mass(m, d, q.slice())
-                .map(|j| matrix(py, 3, j.ncols(), |r, c| j[(r, c)]))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("J_com"))
-    }
-
     /// Centroidal momentum matrix A_g(q), (6, nv): rows [linear; angular about the COM],
     /// world axes; h_g = A_g qd.
     #[pyo3(name = "Ag")]
-    fn ag<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn ag<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Mat<'py>> {
         let q = self.q("q", q)?;
         let zeros = vec![0.0; self.inner.nv()];
-        self.with_data(|m, d| {
-            urdyn::ccrba(m, d, q.slice(), &zeros)
-                .map(|(a, _)| matrix(py, 6, a.ncols(), |r, c| a[(r, c)]))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("Ag"))
+        self.with_data(|m, d| urdyn::ccrba(m, d, q.slice(), &zeros).map(|(a, _)| a.to_numpy(py)))
+            .map_err(input_err)
+            .and_then(|r| r.finite("Ag"))
     }
 
-    /// Centroidal momentum h_g = A_g qd, (6,): [linear (kg·m/s); angular about the COM].
-    fn hg<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
-        self.with_data(|m, d| {
-            urdyn::ccrba(m, d, q.slice(), qd.slice())
-                .map(|(_, h)| PyArray1::from_slice(py, h.as_slice()))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("hg"))
-    }
-
-    /// Spatial velocity [v; ω] of a frame, (6,), in `convention` (see `jacobian`).
-    #[pyo3(signature = (q, qd, frame, convention="world_aligned"))]
-    fn frame_velocity<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        frame: &str,
-        convention: &str,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let conv = self::convention(convention)?
-            .ok_or_else(|| PyValueError::new_err("frame_velocity has no 'planar' convention"))?;
-        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
-        let f = self.frame(frame)?;
-        self.with_data(|m, d| {
-            urdyn::frame_velocity(m, d, q.slice(), qd.slice(), f, conv)
-                .map(|v| PyArray1::from_slice(py, v.to_vector().as_slice()))
-        })
-        .map_err(input_err)
-        .and_then(|r| r.finite("frame_velocity"))
-    }
-
-    /// RNEA over a batch: Q (N, nq), QD and QDD (N, nv) → (N, nv), in parallel with the GIL
-    /// released.
-    #[pyo3(name = "rnea_batch")]
+    /// RNEA over a batch: q (N, nq), qd and qdd (N, nv) → (N, nv), in parallel with the GIL
+    /// released (on copies of the inputs, so other threads may change them meanwhile).
     fn rnea_batch<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (nq, nv) = (self.inner.nq(), self.inner.nv());
-        let (q, qd, qdd) = (
-            batch(py, "Q", q, nq)?,
-            batch(py, "QD", qd, nv)?,
-            batch(py, "QDD", qdd, nv)?,
-        );
-        let n = q.shape()[0];
-        same_rows(n, &[("QD", qd.shape()[0]), ("QDD", qdd.shape()[0])])?;
+    ) -> PyResult<Mat<'py>> {
+        let nv = self.inner.nv();
+        let (n, [qs, vs, as_]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("qdd", qdd, false)])?;
         let out = PyArray2::<f64>::zeros(py, [n, nv], false);
-        let (qs, vs, as_) = (q.as_slice()?, qd.as_slice()?, qdd.as_slice()?);
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
         self.run_batch(py, n, o, nv, |m, d, i, row| {
-            let t = urdyn::rnea(
-                m,
-                d,
-                &qs[i * nq..(i + 1) * nq],
-                &vs[i * nv..(i + 1) * nv],
-                &as_[i * nv..(i + 1) * nv],
-            )
-            .map_err(|e| RowError::Input(i, e.to_string()))?;
+            let t = urdyn::rnea(m, d, qs.row(i), vs.row(i), as_.row(i))
+                .map_err(|e| RowError::Input(i, e.to_string()))?;
             row.copy_from_slice(t.as_slice());
             Ok(())
         })?;
         Ok(out)
     }
 
-    /// Forward dynamics over a batch: Q (N, nq), QD and TAU (N, nv) → (N, nv). A singular M at
-    /// any state raises SingularError naming it.
-    #[pyo3(name = "aba_batch")]
+    /// Forward dynamics over a batch: q (N, nq), qd and tau (N, nv) → (N, nv), in parallel (on
+    /// copies of the inputs). A singular M at any state raises SingularError naming the lowest
+    /// such row.
     fn aba_batch<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (nq, nv) = (self.inner.nq(), self.inner.nv());
-        let (q, qd, tau) = (
-            batch(py, "Q", q, nq)?,
-            batch(py, "QD", qd, nv)?,
-            batch(py, "TAU", tau, nv)?,
-        );
-        let n = q.shape()[0];
-        same_rows(n, &[("QD", qd.shape()[0]), ("TAU", tau.shape()[0])])?;
+    ) -> PyResult<Mat<'py>> {
+        let nv = self.inner.nv();
+        let (n, [qs, vs, ts]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("tau", tau, false)])?;
         let out = PyArray2::<f64>::zeros(py, [n, nv], false);
-        let (qs, vs, ts) = (q.as_slice()?, qd.as_slice()?, tau.as_slice()?);
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
         self.run_batch(py, n, o, nv, |m, d, i, row| {
-            match urdyn::forward_dynamics(
-                m,
-                d,
-                &qs[i * nq..(i + 1) * nq],
-                &vs[i * nv..(i + 1) * nv],
-                &ts[i * nv..(i + 1) * nv],
-            ) {
+            match urdyn::forward_dynamics(m, d, qs.row(i), vs.row(i), ts.row(i)) {
                 Ok(a) => {
                     row.copy_from_slice(a.as_slice());
                     Ok(())
                 }
-                Err(e @ DynamicsError::Singular { .. }) => {
-                    Err(RowError::Singular(i, e.to_string()))
-                }
+                Err(e @ DynamicsError::Singular { .. }) => Err(RowError::Singular(i, e)),
                 Err(e) => Err(RowError::Input(i, e.to_string())),
             }
         })?;
         Ok(out)
     }
 
-    /// Mass matrices over a batch: Q (N, nq) → (N, nv, nv).
-    #[pyo3(name = "mass_matrix_batch")]
+    /// Mass matrices over a batch: q (N, nq) → (N, nv, nv), in parallel (on a copy of q).
     fn mass_matrix_batch<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let (nq, nv) = (self.inner.nq(), self.inner.nv());
-        let q = batch(py, "Q", q, nq)?;
-        let n = q.shape()[0];
+        let nv = self.inner.nv();
+        let (n, [qs]) = self.batch_inputs(py, [("q", q, true)])?;
         let out = PyArray3::<f64>::zeros(py, [n, nv, nv], false);
-        let qs = q.as_slice()?;
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
         self.run_batch(py, n, o, nv * nv, |m, d, i, block| {
-            let mm = urdyn::mass_matrix(m, d, &qs[i * nq..(i + 1) * nq])
+            let mm = urdyn::mass_matrix(m, d, qs.row(i))
                 .map_err(|e| RowError::Input(i, e.to_string()))?;
             for r in 0..nv {
                 for c in 0..nv {
@@ -1014,15 +1017,23 @@ impl Model {
     }
 }
 
-fn same_rows(n: usize, others: &[(&str, usize)]) -> PyResult<()> {
-    for (name, rows) in others {
-        if *rows != n {
-            return Err(PyValueError::new_err(format!(
-                "{name} has {rows} rows, Q has {n}"
-            )));
-        }
+/// One input of a batch: N rows of `width` numbers, row-major, owned.
+struct Rows {
+    n: usize,
+    width: usize,
+    values: Vec<f64>,
+    name: String,
+}
+
+impl Rows {
+    fn row(&self, i: usize) -> &[f64] {
+        &self.values[i * self.width..(i + 1) * self.width]
     }
-    Ok(())
+}
+
+/// The name of a batch's first input (the one the others' row counts are checked against).
+fn inputs_name(rows: &[Rows]) -> &str {
+    rows.first().map_or("", |r| r.name.as_str())
 }
 
 #[pyfunction]

@@ -111,24 +111,32 @@ def test_every_method_against_pinocchio(name, floating):
         M = pin.crba(pm, pd, pq)
         M = np.triu(M) + np.triu(M, 1).T
         close(m.mass_matrix(q), pr.mat(M), "M")
-        close(m.coriolis(q, qd), pr.mat(pin.computeCoriolisMatrix(pm, pd, pq, pv)), "C")
-        close(m.gravity_torque(q), pr.vec(pin.computeGeneralizedGravity(pm, pd, pq)), "g")
-        close(m.nle(q, qd), pr.vec(pin.nonLinearEffects(pm, pd, pq, pv)), "h")
+        close(m.coriolis_matrix(q, qd), pr.mat(pin.computeCoriolisMatrix(pm, pd, pq, pv)), "C")
+        close(m.gravity_torques(q), pr.vec(pin.computeGeneralizedGravity(pm, pd, pq)), "g")
+        close(m.nonlinear_effects(q, qd), pr.vec(pin.nonLinearEffects(pm, pd, pq, pv)), "h")
         close(m.rnea(q, qd, qdd), pr.vec(pin.rnea(pm, pd, pq, pv, pa)), "rnea")
-        close(m.aba(q, qd, tau), pr.vec(pin.aba(pm, pd, pq, pv, pt)), "aba")
+        close(m.forward_dynamics(q, qd, tau), pr.vec(pin.aba(pm, pd, pq, pv, pt)), "forward dynamics")
+        # The aliases are the same methods under the old names.
+        for alias, name, args in (("coriolis", "coriolis_matrix", (q, qd)), ("gravity_torque", "gravity_torques", (q,)),
+                                  ("nle", "nonlinear_effects", (q, qd)), ("aba", "forward_dynamics", (q, qd, tau))):
+            np.testing.assert_array_equal(getattr(m, alias)(*args), getattr(m, name)(*args))
         close(m.kinetic_energy(q, qd), pin.computeKineticEnergy(pm, pd, pq, pv), "T")
         close(m.potential_energy(q), pin.computePotentialEnergy(pm, pd, pq), "V")
         dq, dv, _ = pin.computeRNEADerivatives(pm, pd, pq, pv, pa)
         ud, uv = m.rnea_derivatives(q, qd, qdd)
         close(ud, pr.mat(dq), "dtau_dq")
         close(uv, pr.mat(dv), "dtau_dqd")
-        close(m.dtau_dq(q, qd, qdd), ud, "dtau_dq method")
+        close(m.dtau_dq(q, qd, qdd), pr.mat(dq), "dtau_dq method")
+        close(m.dtau_dqd(q, qd, qdd), pr.mat(dv), "dtau_dqd method")
+        close(m.gravity_derivatives(q), pr.mat(pin.computeGeneralizedGravityDerivatives(pm, pd, pq)), "dg_dq")
         aq, av, minv = pin.computeABADerivatives(pm, pd, pq, pv, pt)
         minv = np.triu(minv) + np.triu(minv, 1).T
         gq, gv, gm = m.aba_derivatives(q, qd, tau)
         close(gq, pr.mat(aq), "dqdd_dq")
         close(gv, pr.mat(av), "dqdd_dqd")
         close(gm, pr.mat(minv), "Minv (aba_derivatives)")
+        close(m.dqdd_dq(q, qd, tau), pr.mat(aq), "dqdd_dq method")
+        close(m.dqdd_dqd(q, qd, tau), pr.mat(av), "dqdd_dqd method")
         close(m.Minv(q), pr.mat(minv), "Minv")
         close(m.com(q), pin.centerOfMass(pm, pd, pq), "com")
         close(m.J_com(q), pr.cols(pin.jacobianCenterOfMass(pm, pd, pq)), "J_com")
@@ -137,6 +145,11 @@ def test_every_method_against_pinocchio(name, floating):
         close(m.hg(q, qd), np.concatenate([pd.hg.linear, pd.hg.angular]), "hg")
         pin.computeJointJacobians(pm, pd, pq)
         pin.updateFramePlacements(pm, pd)
+        # Frame velocity / acceleration at (q, qd, qdd) and J̇ at (q, qd), Pinocchio's getters.
+        pdm = pm.createData()
+        pin.forwardKinematics(pm, pdm, pq, pv, pa)
+        pin.computeJointJacobiansTimeVariation(pm, pdm, pq, pv)
+        pin.updateFramePlacements(pm, pdm)
         for frame in m.frame_names[-3:]:
             if not pm.existFrame(frame):
                 continue
@@ -149,6 +162,36 @@ def test_every_method_against_pinocchio(name, floating):
                 J = m.jacobian(q, frame, convention=conv)
                 close(J, pr.cols(pin.getFrameJacobian(pm, pd, fid, ref)), f"J {conv}")
                 close(m.frame_velocity(q, qd, frame, convention=conv), J @ qd, f"frame velocity {conv}")
+                v6 = pin.getFrameVelocity(pm, pdm, fid, ref)
+                close(m.frame_velocity(q, qd, frame, convention=conv), np.concatenate([v6.linear, v6.angular]), f"v {conv}")
+                a6 = pin.getFrameAcceleration(pm, pdm, fid, ref)
+                close(m.frame_acceleration(q, qd, qdd, frame, convention=conv), np.concatenate([a6.linear, a6.angular]), f"a {conv}")
+                jd = pin.getFrameJacobianTimeVariation(pm, pdm, fid, ref)
+                close(m.frame_jacobian_time_variation(q, qd, frame, convention=conv), pr.cols(jd), f"Jdot {conv}")
+                c6 = pin.getFrameClassicalAcceleration(pm, pdm, fid, ref)
+                close(m.frame_classical_acceleration(q, qd, qdd, frame, convention=conv),
+                      np.concatenate([c6.linear, c6.angular]), f"classical a {conv}")
+
+
+@pytest.mark.parametrize("name,floating", pairs())
+def test_configurations_against_pinocchio(name, floating):
+    """neutral is Pinocchio's neutral; random_configuration has unit quaternions and stays in
+    position_limits, which are Pinocchio's limits for the bounded joints."""
+    pr = Pair(os.path.join(robot_dir(), ROBOTS[name]), floating)
+    pin, pm, m = pr.pin, pr.pm, pr.m
+    np.testing.assert_allclose(pr.pin_q(m.neutral()), pin.neutral(pm), atol=1e-15)
+    lo, hi = m.position_limits
+    for u_q, u_v, bq, bv, p_q, p_v, kind in pr.blocks:
+        if kind == "plain":
+            assert lo[u_q] == pm.lowerPositionLimit[p_q] and hi[u_q] == pm.upperPositionLimit[p_q]
+    for seed in range(50):
+        q = m.random_configuration(seed)
+        assert np.all(q >= lo) and np.all(q <= hi), seed
+        for u_q, u_v, bq, bv, p_q, p_v, kind in pr.blocks:
+            if kind == "free":
+                assert abs(np.linalg.norm(q[u_q + 3:u_q + 7]) - 1.0) < 1e-14
+    assert not np.array_equal(m.random_configuration(1), m.random_configuration(2))
+    np.testing.assert_array_equal(m.random_configuration(3), m.random_configuration(3))
 
 
 def test_batches_equal_loops():
@@ -169,9 +212,13 @@ def test_batches_equal_loops():
     assert MM.shape == (20, m.nv, m.nv)
     for k in range(20):
         np.testing.assert_array_equal(MM[k], m.mass_matrix(Q[k]))
-    # Lists and non-contiguous arrays are accepted.
+    # Lists and non-contiguous arrays are accepted: a strided column, a Fortran-order batch.
     np.testing.assert_array_equal(m.rnea_batch(Q[:3].tolist(), QD[:3].tolist(), QDD[:3].tolist()), T[:3])
-    np.testing.assert_array_equal(m.rnea(list(Q[0]), QD[0][::1], np.asfortranarray(QDD[0])), T[0])
+    strided = np.zeros((m.nv, 2))
+    strided[:, 0] = QD[0]
+    assert not strided[:, 0].flags.c_contiguous
+    np.testing.assert_array_equal(m.rnea(list(Q[0]), strided[:, 0], QDD[0]), T[0])
+    np.testing.assert_array_equal(m.rnea_batch(np.asfortranarray(Q[:5]), QD[:5], QDD[:5]), T[:5])
     empty = m.rnea_batch(np.zeros((0, m.nq)), np.zeros((0, m.nv)), np.zeros((0, m.nv)))
     assert empty.shape == (0, m.nv)
 
@@ -180,16 +227,17 @@ def test_exceptions():
     with pytest.raises(urdyn.UrdfError) as e:
         urdyn.Model.from_urdf_string('<robot name="r">\n  <link name="a"/>\n  <joint name="j" type="revolute"><parent link="a"/><child link="missing"/></joint>\n</robot>')
     assert e.value.line == 3 and e.value.column is not None
-    with pytest.raises(urdyn.UrdfError):
+    with pytest.raises(FileNotFoundError) as missing:
         urdyn.Model.from_urdf("/nonexistent/robot.urdf")
+    assert missing.value.filename == "/nonexistent/robot.urdf"
     m = urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "planar_2r.urdf"))
     with pytest.raises(ValueError, match="q has length 3, expected 2"):
         m.mass_matrix([0.0, 0.0, 0.0])
     with pytest.raises(ValueError, match=r"qd\[1\] is not finite"):
         m.rnea([0, 0], [0, float("nan")], [0, 0])
-    with pytest.raises(ValueError, match="QD has shape"):
+    with pytest.raises(ValueError, match="qd has shape"):
         m.rnea_batch(np.zeros((4, 2)), np.zeros((4, 3)), np.zeros((4, 2)))
-    with pytest.raises(ValueError, match="QDD has 3 rows"):
+    with pytest.raises(ValueError, match="qdd has 3 rows, q has 4"):
         m.rnea_batch(np.zeros((4, 2)), np.zeros((4, 2)), np.zeros((3, 2)))
     with pytest.raises(ValueError, match="unknown frame"):
         m.fk([0, 0], "nope")
@@ -199,10 +247,14 @@ def test_exceptions():
         urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "planar_2r.urdf"), mimic="sometimes")
     massless_leaf = '<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>'
     s = urdyn.Model.from_urdf_string(massless_leaf)
-    with pytest.raises(urdyn.SingularError):
+    with pytest.raises(urdyn.SingularError) as singular:
         s.aba([0.0], [0.0], [1.0])
-    with pytest.raises(urdyn.SingularError):
-        s.aba_batch([[0.0]], [[0.0]], [[1.0]])
+    assert singular.value.joint == "j" and singular.value.pivot == 0.0 and singular.value.row is None
+    with pytest.raises(urdyn.SingularError) as singular:
+        s.aba_batch([[0.0], [0.0], [0.0]], [[0.0]] * 3, [[1.0]] * 3)
+    assert singular.value.joint == "j" and singular.value.row == 0
+    with pytest.raises(ValueError, match="convention"):
+        s.frame_velocity([0.0], [0.0], "b", convention="planar")
     with pytest.raises(ValueError, match="zero total mass"):
         s.com([0.0])
     with pytest.raises(ValueError, match="not planar"):

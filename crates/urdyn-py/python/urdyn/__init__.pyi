@@ -5,7 +5,7 @@ Inputs are numpy float64 arrays or anything numpy converts (lists); outputs are 
 """
 
 from os import PathLike
-from typing import Literal, Optional, Sequence, Tuple, TypedDict, Union
+from typing import Literal, Optional, Sequence, Tuple, TypedDict, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -13,6 +13,7 @@ import numpy.typing as npt
 ArrayLike = Union[npt.ArrayLike, Sequence[float]]
 F64 = npt.NDArray[np.float64]
 Convention = Literal["world", "local", "world_aligned", "planar"]
+SpatialConvention = Literal["world", "local", "world_aligned"]
 
 class UrdfError(Exception):
     """A URDF that cannot be imported; `line`, `column` locate the element (1-based) or are None."""
@@ -21,8 +22,18 @@ class UrdfError(Exception):
     column: Optional[int]
 
 class SingularError(ArithmeticError):
-    """The mass matrix is singular at this state: forward dynamics is undefined."""
+    """The mass matrix is singular at this state: forward dynamics is undefined. `joint` names
+    the joint whose pivot vanished, `pivot` is its value, `row` the batch row (None outside a
+    batch)."""
 
+    joint: str
+    pivot: float
+    row: Optional[int]
+
+__all__ = ["Model", "ClosedForm", "UrdfError", "SingularError", "derive", "compare"]
+__version__: str
+
+@final
 class ClosedForm:
     """Closed form (M, C, g, FK, task Jacobian) of a planar model."""
 
@@ -43,13 +54,18 @@ class Comparison(TypedDict):
     quantities: list[Quantity]
     table: str
 
+@final
 class Model:
     """A robot model from a URDF with its preallocated buffers; picklable.
 
     Every method raises FloatingPointError (naming it; in a batch, the lowest failing row)
     rather than return inf or nan, TypeError for bytes, str or complex input, and MemoryError
     past the size limits (nv x nv matrices for nv <= 5000, derivatives and Minv for
-    nv <= 1024). Long batches honour Ctrl-C."""
+    nv <= 1024). Long batches honour Ctrl-C.
+
+    Names are the Rust library's (`gravity_torques`, `coriolis_matrix`, `nonlinear_effects`,
+    `forward_dynamics`); `gravity_torque`, `coriolis`, `nle` and `aba` are aliases kept for
+    compatibility (same arguments, same result)."""
 
     @staticmethod
     def from_urdf(
@@ -58,7 +74,8 @@ class Model:
         mimic: Literal["follow", "independent"] = "follow",
         gravity: Optional[Sequence[float]] = None,
     ) -> Model:
-        """Loads a URDF file (gravity default [0, 0, -9.81] m/s²). Raises UrdfError."""
+        """Loads a URDF file (gravity default [0, 0, -9.81] m/s²). Raises OSError
+        (FileNotFoundError, …) for a file that cannot be read, UrdfError for an invalid one."""
     @staticmethod
     def from_urdf_string(
         text: str,
@@ -86,22 +103,39 @@ class Model:
         """Gravity in the world frame, m/s², (3,)."""
     @property
     def floating_base(self) -> bool: ...
+    @property
+    def total_mass(self) -> float:
+        """Mass of the moving bodies, kg (the bodies com, Ag/hg and the energies count)."""
+    @property
+    def fixed_mass(self) -> float:
+        """Mass of the links welded to the world, kg (in no dynamics quantity)."""
+    @property
+    def position_limits(self) -> Tuple[F64, F64]:
+        """(lower, upper), each (nq,): URDF limits, ±inf when unlimited, ±1 for quaternions."""
     def neutral(self) -> F64:
-        """Neutral configuration (nq,)."""
+        """Neutral configuration (nq,): zeros, identity quaternions [0, 0, 0, 1]."""
     def random_configuration(self, seed: int = 0) -> F64:
-        """Seeded random configuration within the limits (nq,)."""
+        """Seeded random configuration (nq,) within position_limits, unit quaternions."""
     def mass_matrix(self, q: ArrayLike) -> F64:
         """M(q), (nv, nv), full symmetric (CRBA)."""
-    def coriolis(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def coriolis_matrix(self, q: ArrayLike, qd: ArrayLike) -> F64:
         """Christoffel C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ."""
-    def gravity_torque(self, q: ArrayLike) -> F64:
+    def coriolis(self, q: ArrayLike, qd: ArrayLike) -> F64:
+        """Alias of coriolis_matrix."""
+    def gravity_torques(self, q: ArrayLike) -> F64:
         """g(q) = ∂V/∂q, (nv,)."""
-    def nle(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def gravity_torque(self, q: ArrayLike) -> F64:
+        """Alias of gravity_torques."""
+    def nonlinear_effects(self, q: ArrayLike, qd: ArrayLike) -> F64:
         """h(q, qd) = C qd + g, (nv,)."""
+    def nle(self, q: ArrayLike, qd: ArrayLike) -> F64:
+        """Alias of nonlinear_effects."""
     def rnea(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64:
         """τ = M qdd + C qd + g, (nv,)."""
+    def forward_dynamics(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
+        """qdd = M⁻¹(τ − h), (nv,) (ABA). Raises SingularError."""
     def aba(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
-        """qdd = M⁻¹(τ − h), (nv,). Raises SingularError."""
+        """Alias of forward_dynamics."""
     def kinetic_energy(self, q: ArrayLike, qd: ArrayLike) -> float:
         """½ qdᵀ M qd, J."""
     def potential_energy(self, q: ArrayLike) -> float:
@@ -112,12 +146,25 @@ class Model:
         """(6, nv) Jacobian, rows [v; ω] ("world": body point at the world origin, world axes;
         "local": frame origin, frame axes; "world_aligned": frame origin, world axes);
         "planar": (3, nv) planar task Jacobian of a planar model."""
-    def frame_velocity(self, q: ArrayLike, qd: ArrayLike, frame: str, convention: Convention = "world_aligned") -> F64:
-        """Spatial velocity [v; ω] of a frame, (6,)."""
+    def frame_velocity(self, q: ArrayLike, qd: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned") -> F64:
+        """Spatial velocity [v; ω] of a frame, (6,): J qd."""
+    def frame_acceleration(
+        self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned"
+    ) -> F64:
+        """Spatial acceleration of a frame, (6,), gravity not included: J qdd + J̇ qd."""
+    def frame_classical_acceleration(
+        self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned"
+    ) -> F64:
+        """Classical acceleration [p̈; α], (6,): of the frame origin ("local", "world_aligned") or of
+        the body point at the world origin ("world"), gravity not included."""
+    def frame_jacobian_time_variation(self, q: ArrayLike, qd: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned") -> F64:
+        """J̇(q, qd), (6, nv)."""
     def rnea_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64]:
         """(∂τ/∂q, ∂τ/∂qd), each (nv, nv); ∂/∂q in the tangent space (q ⊕ δq)."""
     def dtau_dq(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64: ...
     def dtau_dqd(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64: ...
+    def gravity_derivatives(self, q: ArrayLike) -> F64:
+        """∂g/∂q, (nv, nv), in the tangent space."""
     def aba_derivatives(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Tuple[F64, F64, F64]:
         """(∂qdd/∂q, ∂qdd/∂qd, M⁻¹), each (nv, nv). Raises SingularError."""
     def dqdd_dq(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64: ...
@@ -132,11 +179,12 @@ class Model:
         """Centroidal momentum matrix (6, nv), [linear; angular about the COM], world axes."""
     def hg(self, q: ArrayLike, qd: ArrayLike) -> F64:
         """Centroidal momentum A_g qd, (6,)."""
-    def rnea_batch(self, Q: ArrayLike, QD: ArrayLike, QDD: ArrayLike) -> F64:
-        """(N, nv) torques of N states, in parallel (GIL released)."""
-    def aba_batch(self, Q: ArrayLike, QD: ArrayLike, TAU: ArrayLike) -> F64:
-        """(N, nv) accelerations of N states, in parallel. Raises SingularError."""
-    def mass_matrix_batch(self, Q: ArrayLike) -> F64:
+    def rnea_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64:
+        """(N, nv) torques of N states (q (N, nq), qd and qdd (N, nv)), in parallel with the GIL
+        released, on copies of the inputs."""
+    def aba_batch(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
+        """(N, nv) accelerations of N states, in parallel. Raises SingularError (lowest row)."""
+    def mass_matrix_batch(self, q: ArrayLike) -> F64:
         """(N, nv, nv) mass matrices of N configurations, in parallel."""
 
 def derive(model: Model, symbolic: bool = False) -> ClosedForm:
