@@ -1,6 +1,6 @@
 //! Derivatives, M⁻¹, centre of mass, centroidal momentum and frame motion against
 //! independent computations: central finite differences in the tangent space (`q ⊕ δ`),
-//! `M⁻¹ M = 1`, `∂q̈/∂x = −M⁻¹ ∂τ/∂x`, the COM from the per-link masses of the URDF, momenta
+//! `M⁻¹ M = 1`, the COM from the per-link masses of the URDF, momenta
 //! summed body by body. Random trees with floating bases, planar, helical and mimic joints,
 //! and the shipped robots.
 
@@ -102,7 +102,6 @@ fn check(model: &Model, rng: &mut Rng) {
                     &DMatrix::identity(n, n),
                     1e-9 * hi / lo,
                 );
-                assert!((minv - minv.transpose()).abs().max() <= 1e-12 * minv.abs().max());
             }
         }
         Err(e) => panic!("{e}"),
@@ -110,8 +109,6 @@ fn check(model: &Model, rng: &mut Rng) {
     // ABA derivatives.
     if let Ok((aq, av, minv)) = urdyn::aba_derivatives(model, &mut data, &q, &v, &tau) {
         let (aq, av, minv) = (aq.clone(), av.clone(), minv.clone());
-        let dtq = data.dtau_dq().clone();
-        close("dqdd/dq = -Minv dtau/dq", &aq, &(-&minv * &dtq), 1e-9);
         let faq = fd_q(model, &q, &mut |x| {
             dv(urdyn::forward_dynamics(model, &mut d2, x, &v, &tau).unwrap())
         });

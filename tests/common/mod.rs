@@ -221,10 +221,18 @@ pub fn check_identities(model: &Model, q: &[f64], qd: &[f64], qdd: &[f64]) {
     let tau = col(urdyn::rnea(model, &mut data, q, qd, qdd).unwrap());
     let rnea_h = col(urdyn::rnea(model, &mut data, q, qd, &zero).unwrap());
     let rnea_g = col(urdyn::rnea(model, &mut data, q, &zero, &zero).unwrap());
-    assert_close("RNEA(q, qd, 0) = h", &rnea_h, &h, exact, 1e-11);
-    assert_close("RNEA(q, 0, 0) = g", &rnea_g, &g, exact, 1e-11);
     let qdd_m = DMatrix::from_column_slice(nv, 1, qdd);
     let qd_m = DMatrix::from_column_slice(nv, 1, qd);
+    // RNEA against the Coriolis matrix and the gravity pass (separate algorithms; `h` itself
+    // is RNEA's own code path, so it is checked against C q̇ + g below, not against RNEA).
+    assert_close(
+        "RNEA(q, qd, 0) = C qd + g",
+        &rnea_h,
+        &(&c * &qd_m + &g),
+        exact,
+        1e-11,
+    );
+    assert_close("RNEA(q, 0, 0) = g", &rnea_g, &g, exact, 1e-11);
     assert_close("M qdd + h = RNEA", &(&m * &qdd_m + &h), &tau, exact, 1e-11);
     assert_close("C qd + g = h", &(&c * &qd_m + &g), &h, exact, 1e-11);
     let fd = col(urdyn::forward_dynamics(model, &mut data, q, qd, tau.as_slice()).unwrap());

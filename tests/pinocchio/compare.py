@@ -7,16 +7,24 @@ the shipped robots/*.urdf are included), this runs
 `urdyn eval` and Pinocchio at seeded random states and compares M, C, g, h, tau = RNEA,
 qdd = ABA, FK of every link and the three frame Jacobians of every link.
 
+Also, without mimic joints: the RNEA and gravity derivatives, the ABA derivatives and M⁻¹, the
+COM, its Jacobian, A_g, h_g, and for every link its spatial velocity, acceleration and J̇ in the
+three conventions and its classical acceleration (Pinocchio's getFrameClassicalAcceleration).
+
 Agreement, entry by entry: |urdyn_ij - pinocchio_ij| <= 1e-9 + 1e-8 * sqrt(r_i c_j) for matrices,
 with r_i, c_j the largest magnitudes of row i and column j of Pinocchio's matrix (so small
 entries of a large matrix do not hide behind its largest one), and <= 1e-9 + 1e-8 * max|ref| for
 vectors. Also compared: kinetic and potential energy, the placement of every joint frame
-(Pinocchio's oMi against urdyn's child link frame). For qdd the direct comparison must hold
-unless M is ill-conditioned (cond(M) > 1e6, computed), where the residual |M qdd + h - tau| is
-checked against the same bound scaled by |M||qdd| + |h| + |tau| instead. On mimic models (where
-Pinocchio 4.1's computeCoriolisMatrix is inconsistent) C is checked entry by entry against the
-Christoffel identity C = 1/2 dh/dv, with h Pinocchio's nonLinearEffects differentiated exactly
-(h is quadratic in v), plus C v = h - g. Variants Pinocchio cannot build are counted as skipped.
+(Pinocchio's oMi against urdyn's child link frame). Where M is ill-conditioned (cond(M) > 1e6,
+computed) qdd, M⁻¹ and dqdd/dx are checked by their identities instead (|M qdd + h - tau|,
+M M⁻¹ = 1, M dqdd/dx + dtau/dx = 0 with Pinocchio's M and derivatives) to the tolerance times
+cond(M). On mimic models (where Pinocchio 4.1's computeCoriolisMatrix is inconsistent) C is
+checked entry by entry against the Christoffel identity C = 1/2 dh/dv, with h Pinocchio's
+nonLinearEffects differentiated exactly (h is quadratic in v), plus C v = h - g; the derivatives
+against differences of Pinocchio's RNEA and forward dynamics (exact in v, central in q with
+step FD_STEP to FD_RTOL) and M⁻¹ against the inverse of its M. What is not compared (a singular
+M, a massless robot, mimic COM/centroidal/frame motion) is listed with its count of states,
+apart from the worst-error table. Variants Pinocchio cannot build are counted as skipped.
 
 Usage: python3 tests/pinocchio/compare.py [--urdyn target/release/urdyn] [--states 4] [--venv DIR]
 The script creates a venv (default .venv-pinocchio) and installs `pin` and
@@ -35,6 +43,16 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pinenv import DEFAULT_VENV, ROOT, ensure_venv, robot_dir  # noqa: E402
 
 ATOL, RTOL = 1e-9, 1e-8
+# Central differences of Pinocchio's own functions (mimic models, where its derivative
+# algorithms do not apply): step and tolerance of the comparison. The step balances the
+# truncation error (~step²) against rounding, which forward dynamics amplifies by cond(M): at
+# 1e-6 robots/branched.urdf's ∂q̈/∂q differed by 1.8× the tolerance, at 1e-4 by 0.03×.
+FD_STEP, FD_RTOL = 1e-4, 1e-5
+# What eval is asked for: its default set plus the opt-in frame-motion quantities.
+CONVENTIONS = (("world", "WORLD"), ("local", "LOCAL"), ("world_aligned", "LOCAL_WORLD_ALIGNED"))
+QUANTITIES = ["M", "C", "g", "h", "tau", "qdd_fd", "kinetic_energy", "potential_energy", "fk", "J_world", "J_local",
+              "J_world_aligned", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "com", "J_com", "Ag", "hg", "dg_dq"] + \
+    [f"{k}_{c}" for c, _ in CONVENTIONS for k in ("v", "a", "a_classical", "Jdot")]
 
 
 def main():
@@ -56,6 +74,7 @@ def main():
     if args.only:
         files = [f for f in files if args.only in f]
     worst = {}
+    skips = {}  # what was not compared, and on how many states
     counts = {"compared": 0, "pinocchio_rejects": 0, "urdyn_rejects": 0, "mismatch": 0, "skipped": 0}
     failures = []
     rng = np.random.default_rng(20261212)
@@ -79,7 +98,7 @@ def main():
                 counts["skipped"] += 1
                 print(f"skip  {label}: Pinocchio cannot build this variant ({str(e).splitlines()[0][:100]})")
                 continue
-            res = compare_one(path, pm, floating, mimic, args, rng, np, pin)
+            res = compare_one(path, pm, floating, mimic, args, rng, np, pin, skips)
             if res[0] == "reject":
                 counts["urdyn_rejects"] += 1
                 failures.append(f"{label}: urdyn rejects a file Pinocchio loads: {res[1]}")
@@ -100,7 +119,10 @@ def main():
     print("\nworst error per quantity (max over entries of |diff| / tolerance, must be <= 1):")
     for k in sorted(worst):
         v, where = worst[k]
-        print(f"  {k:16s} {v:9.3e}   ({where})")
+        print(f"  {k:24s} {v:9.3e}   ({where})")
+    print("\nnot compared (count of states):" + ("" if skips else " nothing"))
+    for k in sorted(skips):
+        print(f"  {k}: {skips[k]}")
     print(f"\nPinocchio {pin.__version__}; files: {len(files)}; model variants compared: {counts['compared']}; "
           f"variants skipped (Pinocchio cannot build them): {counts['skipped']}; Pinocchio rejects: {counts['pinocchio_rejects']}; "
           f"urdyn rejects: {counts['urdyn_rejects']}; mismatching: {counts['mismatch']}")
@@ -116,7 +138,7 @@ def amax(x):
     return float(np.max(np.abs(x))) if x.size else 0.0
 
 
-def compare_one(path, pm, floating, mimic, args, rng, np, pin):
+def compare_one(path, pm, floating, mimic, args, rng, np, pin, skips):
     pd = pm.createData()
     # Model order of urdyn (inspect through eval with no states).
     # Pinocchio computes with whatever inertias a file has (romeo's LHipPitch_link is not
@@ -184,7 +206,7 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
                     q[u_q] = rng.uniform(-np.pi, np.pi)
         states.append({"q": q.tolist(), "qd": rng.normal(size=nv).tolist(), "qdd": rng.normal(size=nv).tolist(), "tau": rng.normal(size=nv).tolist()})
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
-        json.dump({"states": states}, f)
+        json.dump({"quantities": QUANTITIES, "states": states}, f)
         inp = f.name
     run = subprocess.run(cmd[:4] + [inp] + cmd[5:], capture_output=True, text=True)
     os.unlink(inp)
@@ -194,7 +216,9 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
 
     errs, bad = {}, set()
 
-    def check(name, got, ref):
+    def check(name, got, ref, rtol=RTOL, scale=None):
+        """|got - ref| <= tolerance entry by entry (module doc); `scale` replaces the tolerance
+        (a residual's, whose reference is 0)."""
         got, ref = np.asarray(got, dtype=float), np.asarray(ref, dtype=float)
         if got.size == 0 and ref.size == 0:  # a 0x0 matrix is [] in JSON
             return
@@ -202,12 +226,14 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
             errs[name] = float("inf")
             bad.add(f"{name} shape {got.shape} vs {ref.shape}")
             return
-        if ref.ndim == 2 and ref.size:
+        if scale is not None:
+            pass
+        elif ref.ndim == 2 and ref.size:
             rows = np.max(np.abs(ref), axis=1)
             cols = np.max(np.abs(ref), axis=0)
-            scale = ATOL + RTOL * np.sqrt(np.outer(rows, cols))
+            scale = ATOL + rtol * np.sqrt(np.outer(rows, cols))
         else:
-            scale = ATOL + RTOL * amax(ref)
+            scale = ATOL + rtol * amax(ref)
         e = float(np.max(np.abs(got - ref) / scale)) if ref.size else 0.0
         errs[name] = max(errs.get(name, 0.0), e)
         if not e <= 1.0:
@@ -262,7 +288,7 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
             ev = np.linalg.eigvalsh(backm(M))
             singular = (not np.all(np.isfinite(qdd_ref))) or ev[0] <= 1e-12 * max(ev[-1], 1e-300)
             if singular:
-                errs["qdd(singular, both)"] = 0.0
+                skips["qdd (M singular on both sides)"] = skips.get("qdd (M singular on both sides)", 0) + 1
             else:
                 bad.add(f"qdd: urdyn says singular ({s.get('qdd_fd_error')}) but M is regular (eig {ev[0]:.2e}..{ev[-1]:.2e})")
         else:
@@ -293,12 +319,20 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
             check("kinetic_energy", [s["kinetic_energy"]], [pin.computeKineticEnergy(pm, pd, pq, pv)])
             check("potential_energy", [s["potential_energy"]], [pin.computePotentialEnergy(pm, pd, pq)])
         if not mimic:
+            derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, skips, np, pin)
+        else:
             # Pinocchio 4.1's derivative, inverse-inertia and centroidal algorithms assume no
-            # mimic joints (urdyn's reduced-coordinate ones are checked in cargo test against
-            # finite differences and the unreduced tree).
-            derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, errs, np, pin)
+            # mimic joints: central differences of its mimic model's RNEA and forward dynamics
+            # (its CRBA and h) instead, in urdyn's reduced coordinates.
+            mimic_derivative_checks(s, pm, pd, blocks, to_pin_q, P, M, back, backm, check, skips, np, pin)
         pin.computeJointJacobians(pm, pd, pq)
         pin.updateFramePlacements(pm, pd)
+        if not mimic and pm.nv:
+            # Frame velocity and acceleration at (q, qd, qdd), J̇ at (q, qd): Pinocchio's getters.
+            pdm = pm.createData()
+            pin.forwardKinematics(pm, pdm, pq, pv, pa)
+            pin.computeJointJacobiansTimeVariation(pm, pdm, pq, pv)
+            pin.updateFramePlacements(pm, pdm)
         # Joint frames: Pinocchio's oMi of every joint is the frame of its child link in urdyn.
         for jid in range(1, pm.njoints):
             child = next((f.name for f in pm.frames if f.parentJoint == jid and f.type == pin.BODY and f.placement.isIdentity()), None)
@@ -315,31 +349,62 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin):
             for key, ref in (("J_world", pin.WORLD), ("J_local", pin.LOCAL), ("J_world_aligned", pin.LOCAL_WORLD_ALIGNED)):
                 J = pin.getFrameJacobian(pm, pd, fid, ref)
                 check(key, s[key][link], np.asarray(J)[:, P])
+            if mimic:
+                skips["frame motion (mimic model)"] = skips.get("frame motion (mimic model)", 0) + 1
+                continue
+            for conv, ref in CONVENTIONS:
+                rf = getattr(pin, ref)
+                m6 = pin.getFrameVelocity(pm, pdm, fid, rf)
+                check(f"v_{conv}", s[f"v_{conv}"][link], np.concatenate([m6.linear, m6.angular]))
+                m6 = pin.getFrameAcceleration(pm, pdm, fid, rf)
+                check(f"a_{conv}", s[f"a_{conv}"][link], np.concatenate([m6.linear, m6.angular]))
+                check(f"Jdot_{conv}", s[f"Jdot_{conv}"][link], np.asarray(pin.getFrameJacobianTimeVariation(pm, pdm, fid, rf))[:, P])
+                m6 = pin.getFrameClassicalAcceleration(pm, pdm, fid, rf)
+                check(f"a_classical_{conv}", s[f"a_classical_{conv}"][link], np.concatenate([m6.linear, m6.angular]))
     return ("ok", errs, sorted(bad))
 
 
-def derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, errs, np, pin):
-    """computeRNEADerivatives, computeABADerivatives, computeMinverse, centerOfMass,
-    jacobianCenterOfMass and ccrba against urdyn eval's dtau_dq, dtau_dqd, dqdd_dq, dqdd_dqd,
-    Minv, com, J_com, Ag and hg (tangent-space q derivatives on both sides)."""
+def derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, skips, np, pin):
+    """computeRNEADerivatives, computeGeneralizedGravityDerivatives, computeABADerivatives,
+    computeMinverse, centerOfMass, jacobianCenterOfMass and ccrba against urdyn eval's dtau_dq,
+    dtau_dqd, dg_dq, dqdd_dq, dqdd_dqd, Minv, com, J_com, Ag and hg (tangent-space q
+    derivatives on both sides). Where M is ill-conditioned (cond > 1e6) M⁻¹ and ∂q̈/∂x are
+    checked by their defining identities with Pinocchio's M and RNEA derivatives instead:
+    M·M⁻¹ = 1 and M ∂q̈/∂x + ∂τ/∂x (at urdyn's q̈) = 0, to the tolerance scaled by cond(M)."""
     nv = pm.nv
     if nv == 0:
         return
     dq, dv, _ = pin.computeRNEADerivatives(pm, pd, pq, pv, pa)
     check("dtau_dq", s["dtau_dq"], backm(dq))
     check("dtau_dqd", s["dtau_dqd"], backm(dv))
-    cond = np.linalg.cond(backm(M))
-    if s.get("Minv") is None or cond > 1e6:
-        errs["Minv/dqdd (skipped: singular or cond(M) > 1e6)"] = 0.0
-    else:
+    check("dg_dq", s["dg_dq"], backm(pin.computeGeneralizedGravityDerivatives(pm, pd, pq)))
+    Mr = backm(M)
+    cond = np.linalg.cond(Mr)
+    if s.get("Minv") is None:
+        skips["Minv, dqdd_* (M singular)"] = skips.get("Minv, dqdd_* (M singular)", 0) + 1
+    elif cond <= 1e6:
         minv = np.asarray(pin.computeMinverse(pm, pd, pq))
         minv = np.triu(minv) + np.triu(minv, 1).T
         check("Minv", s["Minv"], backm(minv))
         aq, av, _ = pin.computeABADerivatives(pm, pd, pq, pv, ptau)
         check("dqdd_dq", s["dqdd_dq"], backm(aq))
         check("dqdd_dqd", s["dqdd_dqd"], backm(av))
+    else:
+        rtol = RTOL * cond
+        Mi = np.array(s["Minv"])
+        check("Minv(cond>1e6: M Minv = 1)", Mr @ Mi, np.eye(nv), scale=ATOL + rtol * amax(Mr) * amax(Mi))
+        # RNEA derivatives at urdyn's own qdd = FD(q, qd, tau), in Pinocchio's order.
+        P = perm_inverse(back, nv, np)
+        pqdd = np.zeros(nv)
+        pqdd[P] = s["qdd_fd"]
+        rq, rv, _ = pin.computeRNEADerivatives(pm, pd, pq, pv, pqdd)
+        for key, d in (("dqdd_dq", rq), ("dqdd_dqd", rv)):
+            dqdd = np.array(s[key])
+            resid = Mr @ dqdd + backm(d)
+            check(f"{key}(cond>1e6: M dqdd + dtau = 0)", resid, np.zeros((nv, nv)),
+                  scale=ATOL + rtol * (amax(Mr) * amax(dqdd) + amax(d)))
     if s.get("com") is None:
-        errs["com (skipped: massless)"] = 0.0
+        skips["com, J_com, Ag, hg (massless)"] = skips.get("com, J_com, Ag, hg (massless)", 0) + 1
         return
     check("com", s["com"], pin.centerOfMass(pm, pd, pq))
     Jc = pin.jacobianCenterOfMass(pm, pd, pq)
@@ -347,6 +412,53 @@ def derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, errs, 
     Ag = pin.ccrba(pm, pd, pq, pv)
     check("Ag", s["Ag"], np.asarray(Ag)[:, perm_inverse(back, nv, np)])
     check("hg", s["hg"], np.concatenate([pd.hg.linear, pd.hg.angular]))
+
+
+def mimic_derivative_checks(s, pm, pd, blocks, to_pin_q, P, M, back, backm, check, skips, np, pin):
+    """On a mimic model (Pinocchio mimic=True, urdyn --mimic follow: the same reduced
+    coordinates), urdyn's derivatives and M⁻¹ against central differences of Pinocchio's RNEA
+    and of its forward dynamics M⁻¹(τ − h), and M⁻¹ against the inverse of its M. RNEA and the
+    forward dynamics are quadratic in q̇, so their q̇ differences (unit step) are exact; the q
+    differences (step FD_STEP) are compared to FD_RTOL."""
+    nv = pm.nv
+    if nv == 0:
+        return
+    if any(kind not in ("plain", "unbounded") for (_, _, _, _, _, _, kind, _) in blocks):
+        skips["mimic derivatives (a multi-DoF joint)"] = skips.get("mimic derivatives (a multi-DoF joint)", 0) + 1
+        return
+    q, v, a, tau = (np.array(s[k]) for k in ("q", "qd", "qdd", "tau_in"))
+
+    def pin_v(x):
+        out = np.zeros(nv)
+        out[P] = x
+        return out
+
+    def tau_at(qq, vv):
+        return back(pin.rnea(pm, pd, to_pin_q(qq), pin_v(vv), pin_v(a)))
+
+    def qdd_at(qq, vv):
+        pq = to_pin_q(qq)
+        Mq = pin.crba(pm, pd, pq)
+        Mq = np.triu(Mq) + np.triu(Mq, 1).T
+        return np.linalg.solve(backm(Mq), tau - back(pin.nonLinearEffects(pm, pd, pq, pin_v(vv))))
+
+    def central(f, x, step, other):
+        cols = []
+        for k in range(nv):
+            e = np.zeros(nv)
+            e[k] = step
+            cols.append((f(x + e, other) - f(x - e, other)) / (2 * step))
+        return np.column_stack(cols)
+
+    check("dtau_dqd(mimic)", s["dtau_dqd"], central(lambda vv, qq: tau_at(qq, vv), v, 1.0, q))
+    check("dtau_dq(mimic, fd)", s["dtau_dq"], central(tau_at, q, FD_STEP, v), FD_RTOL)
+    Mr = backm(M)
+    if s.get("Minv") is None or np.linalg.cond(Mr) > 1e6:
+        skips["mimic Minv, dqdd_* (M singular or cond > 1e6)"] = skips.get("mimic Minv, dqdd_* (M singular or cond > 1e6)", 0) + 1
+        return
+    check("Minv(mimic)", s["Minv"], np.linalg.inv(Mr))
+    check("dqdd_dqd(mimic)", s["dqdd_dqd"], central(lambda vv, qq: qdd_at(qq, vv), v, 1.0, q))
+    check("dqdd_dq(mimic, fd)", s["dqdd_dq"], central(qdd_at, q, FD_STEP, v), FD_RTOL)
 
 
 def perm_inverse(back, nv, np):

@@ -4,7 +4,8 @@
 //! output `{"robot", "nq", "nv", "joint_names", "gravity", "states": [{"q", "qd", "qdd", "tau_in", "M", "C",
 //! "g", "h", "tau", "qdd_fd", "kinetic_energy", "potential_energy", "fk", "J_world", "J_local",
 //! "J_world_aligned", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "com", "J_com", "Ag",
-//! "hg"}]}`, all in model order (matrices row-major; `dqdd_*` and `Minv` at the state's
+//! "hg"}]}` (and, only when "quantities" lists them, "dg_dq", "v_*", "a_*", "a_classical_*",
+//! "Jdot_*" of every frame asked for, `*` a convention), all in model order (matrices row-major; `dqdd_*` and `Minv` at the state's
 //! `tau`; derivatives with respect to q in the tangent space). Gravity: `--gravity` beats the file's, which beats
 //! the default.
 
@@ -55,7 +56,8 @@ struct StateIn {
     tau: Option<Vec<f64>>,
 }
 
-const QUANTITIES: [&str; 21] = [
+/// Every quantity eval knows: the default set, then [`OPT_IN`].
+const QUANTITIES: [&str; 34] = [
     "M",
     "C",
     "g",
@@ -77,6 +79,38 @@ const QUANTITIES: [&str; 21] = [
     "J_com",
     "Ag",
     "hg",
+    // Opt-in (only when listed in "quantities"): the gravity derivative and the motion of
+    // every frame asked for.
+    "dg_dq",
+    "v_world",
+    "v_local",
+    "v_world_aligned",
+    "a_world",
+    "a_local",
+    "a_world_aligned",
+    "a_classical_world",
+    "a_classical_local",
+    "a_classical_world_aligned",
+    "Jdot_world",
+    "Jdot_local",
+    "Jdot_world_aligned",
+];
+
+/// The quantities computed only when "quantities" lists them.
+const OPT_IN: [&str; 13] = [
+    "dg_dq",
+    "v_world",
+    "v_local",
+    "v_world_aligned",
+    "a_world",
+    "a_local",
+    "a_world_aligned",
+    "a_classical_world",
+    "a_classical_local",
+    "a_classical_world_aligned",
+    "Jdot_world",
+    "Jdot_local",
+    "Jdot_world_aligned",
 ];
 
 /// Maps user order to model order: for each given joint, its (q range, v range) in the model.
@@ -222,9 +256,16 @@ const CHUNK_NUMBERS: usize = 4 << 20;
 fn numbers_per_state(model: &Model, want: &dyn Fn(&str) -> bool, frames: usize) -> usize {
     let (nq, nv) = (model.nq(), model.nv());
     let square = [
-        "M", "C", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv",
+        "M", "C", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "dg_dq",
     ];
-    let jacobians = ["J_world", "J_local", "J_world_aligned"];
+    let jacobians = [
+        "J_world",
+        "J_local",
+        "J_world_aligned",
+        "Jdot_world",
+        "Jdot_local",
+        "Jdot_world_aligned",
+    ];
     // The inputs (q, and qd, qdd, tau_in of nv each), the vectors of nv (g, h, tau, qdd_fd),
     // J_com (3 nv), Ag (6 nv) and some slack (an over-estimate only shortens chunks), scalars.
     let mut n = nq + 3 * nv + 17 * nv + 16;
@@ -233,6 +274,13 @@ fn numbers_per_state(model: &Model, want: &dyn Fn(&str) -> bool, frames: usize) 
     if want("fk") {
         n += 12 * frames;
     }
+    n += OPT_IN
+        .iter()
+        .filter(|k| k.starts_with("v_") || k.starts_with("a_"))
+        .filter(|k| want(k))
+        .count()
+        * 6
+        * frames;
     n
 }
 
@@ -520,7 +568,63 @@ fn eval_state(
         }
     }
     derivative_quantities(model, data, q, qd, qdd, tau_in, want, index, &mut o)?;
+    frame_motion_quantities(model, data, (q, qd, qdd), frames, want, index, &mut o)?;
     Ok(o.finish())
+}
+
+/// The opt-in frame-motion quantities of one state, per frame asked for: spatial velocity and
+/// acceleration (gravity-free, at the state's qdd) in the three conventions, the classical
+/// acceleration of the frame origin (local, world-aligned) and J̇; and ∂g/∂q.
+fn frame_motion_quantities(
+    model: &Model,
+    data: &mut Data,
+    (q, qd, qdd): (&[f64], &[f64], &[f64]),
+    frames: &[usize],
+    want: &dyn Fn(&str) -> bool,
+    index: usize,
+    o: &mut Obj,
+) -> Result<(), CliError> {
+    let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
+    if want("dg_dq") {
+        let dg = urdyn::gravity_derivatives(model, data, q).map_err(ctx)?;
+        finite(index, "dg_dq", dg.as_slice())?;
+        o.insert("dg_dq", rows(dg));
+    }
+    let conventions = [
+        ("world", JacobianConvention::World),
+        ("local", JacobianConvention::Local),
+        ("world_aligned", JacobianConvention::WorldAligned),
+    ];
+    for (name, conv) in conventions {
+        for kind in ["v", "a", "a_classical", "Jdot"] {
+            let key = format!("{kind}_{name}");
+            if !want(&key) {
+                continue;
+            }
+            let mut m = Obj::new();
+            for &f in frames {
+                let link = &model.frames()[f].name;
+                if kind == "Jdot" {
+                    let j = urdyn::frame_jacobian_time_variation(model, data, q, qd, f, conv)
+                        .map_err(ctx)?;
+                    finite(index, &key, j.as_slice())?;
+                    m.insert(link, rows6(j));
+                    continue;
+                }
+                let motion = match kind {
+                    "v" => urdyn::frame_velocity(model, data, q, qd, f, conv),
+                    "a" => urdyn::frame_acceleration(model, data, q, qd, qdd, f, conv),
+                    _ => urdyn::frame_classical_acceleration(model, data, q, qd, qdd, f, conv),
+                }
+                .map_err(ctx)?
+                .to_vector();
+                finite(index, &key, motion.as_slice())?;
+                m.insert(link, motion.as_slice());
+            }
+            o.insert_obj(&key, m);
+        }
+    }
+    Ok(())
 }
 
 /// The derivative, inverse-inertia and centroidal quantities of one state. Quantities that
@@ -730,10 +834,9 @@ pub fn evaluate(
         }
     }
     let quantities = header.quantities.clone();
-    let want = move |k: &str| {
-        quantities
-            .as_ref()
-            .is_none_or(|qs| qs.iter().any(|q| q == k))
+    let want = move |k: &str| match quantities.as_ref() {
+        None => !OPT_IN.contains(&k),
+        Some(qs) => qs.iter().any(|q| q == k),
     };
     let frames: Vec<usize> = match &header.frames {
         Some(names) => {
@@ -801,9 +904,11 @@ pub fn evaluate(
     let per_state = numbers_per_state(&model, &want, frames.len());
     let chunk_len = (CHUNK_NUMBERS / per_state.max(1)).clamp(1, CHUNK);
     // Only the derivatives and M⁻¹ need the derivative matrices (three quarters of Data::new).
-    let derivatives = ["dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv"]
-        .iter()
-        .any(|k| want(k));
+    let derivatives = [
+        "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "dg_dq",
+    ]
+    .iter()
+    .any(|k| want(k));
     let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(chunk_len);
     let mut first = 0usize;
     let flush = |chunk: &mut Vec<[Vec<f64>; 4]>,
