@@ -20,8 +20,10 @@ urdyn = { path = "$repo" }
 # built for \`cargo test\` are reused from its target directory instead of rebuilt.
 [profile.dev]
 opt-level = 1
+debug = "line-tables-only"
 [profile.dev.package."*"]
 opt-level = 2
+debug = false
 TOML
 # The first rust block under "### Library".
 awk '/^### Library/{lib=1} lib&&/^```rust/{on=1;next} on&&/^```/{exit} on{print}' "$repo/README.md" \

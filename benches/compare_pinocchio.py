@@ -37,9 +37,16 @@ ROBOTS = {
     "solo12": "solo_description/robots/solo12.urdf",
     "talos_full_v2": "talos_data/robots/talos_full_v2.urdf",
 }
-CORE_KEYS = ["fk", "jacobian", "rnea", "crba", "gravity", "nle", "coriolis", "aba"]
+CORE_KEYS = ["fk", "jacobian", "jacobian_alternating", "rnea", "crba", "gravity", "nle", "coriolis", "aba"]
 SIZES = ",".join(f"{shape}:{n}" for shape in ("chain", "tree") for n in (6, 12, 25, 50, 100, 200))
-DERIVATIVE_KEYS = ["rnea_derivatives", "aba_derivatives", "minv", "com", "jacobian_com", "ccrba"]
+DERIVATIVE_KEYS = ["rnea_derivatives", "rnea_derivatives_full", "aba_derivatives", "minv", "com", "jacobian_com", "ccrba"]
+
+
+def jacobian_frames(urdyn, path, floating_base):
+    """The two link frames urdyn's `jacobian` / `jacobian_alternating` use, for the C++ side."""
+    out = subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--keys", "fk",
+                                   "--batches", "1", "--batch-ms", "0.1"] + (["--floating-base"] if floating_base else []))
+    return json.loads(out)["frames"]
 
 
 def build_pinocchio_bench():
@@ -92,10 +99,12 @@ def main():
     for name in (SIZES if args.robots == "sizes" else args.robots).split(","):
         path = robot_path(name)
         best_u, best_p = {}, {}
+        frames = jacobian_frames(urdyn, path, args.floating_base)
         for _ in range(args.rounds):  # alternate the two, keep each one's best median
             floating = ["--floating-base"] if args.floating_base else []
             u = json.loads(subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--batches", str(args.batches)] + floating))
-            p = json.loads(subprocess.check_output([pin_bench, path, str(args.batches), "10", "floating" if args.floating_base else "fixed"]))
+            p = json.loads(subprocess.check_output([pin_bench, path, str(args.batches), "10", "floating" if args.floating_base else "fixed",
+                                                    "all", "-1", *frames]))
             for k in KEYS:
                 best_u[k] = min(best_u.get(k, float("inf")), u["results"][k]["median_ns"])
                 best_p[k] = min(best_p.get(k, float("inf")), p["results"][k]["median_ns"])

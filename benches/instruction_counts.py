@@ -68,11 +68,12 @@ def main():
     rows = []
     for name in (cp.SIZES if args.robots == "sizes" else args.robots).split(","):
         path = cp.robot_path(name)
+        frames = cp.jacobian_frames(urdyn, path, args.floating_base)
         u, p = {}, {}
         for k in keys:
             u[k] = per_call(lambda n: [urdyn, "bench", path, "--mimic", "independent", "--keys", k, "--calls", str(n)]
                             + (["--floating-base"] if args.floating_base else []), args.calls, ("urdyn", path))
-            p[k] = per_call(lambda n: [pin_bench, path, "1", "1", base, k, str(n)], args.calls, ("pin", path))
+            p[k] = per_call(lambda n: [pin_bench, path, "1", "1", base, k, str(n), *frames], args.calls, ("pin", path))
         rows.append((name, u, p))
     if args.markdown:
         print("| robot | " + " | ".join(keys) + " |")

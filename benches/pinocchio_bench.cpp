@@ -4,9 +4,12 @@
 // Eigen), -O3 -DNDEBUG. Prints one JSON object in `urdyn bench --json`'s shape.
 //
 //   pinocchio_bench ROBOT.urdf [batches] [batch_ms] [fixed|floating] [KEY,KEY,...|all] [calls]
+//                   [FRAME OTHER_FRAME]
 //
-// With `calls`, each selected key is called exactly that many times, untimed (for instruction
-// counts under callgrind, as `urdyn bench --calls`).
+// With `calls` >= 0, each selected key is called exactly that many times, untimed (for
+// instruction counts under callgrind, as `urdyn bench --calls`); -1 times them. FRAME and
+// OTHER_FRAME are the link frames of `jacobian` and `jacobian_alternating`, as `urdyn bench
+// --json` reports them in "frames" (default: the child links of the last and the middle joint).
 #include <chrono>
 #include <cstdio>
 #include <algorithm>
@@ -71,10 +74,17 @@ int main(int argc, char** argv) {
     as.push_back(Eigen::VectorXd::Random(model.nv));
     taus.push_back(rnea(model, data, qs.back(), vs.back(), as.back()));
   }
-  // The child link of the last moving joint.
-  FrameIndex frame = 0;
-  for (FrameIndex f = 0; f < (FrameIndex)model.nframes; ++f)
-    if (model.frames[f].type == BODY && model.frames[f].parentJoint == (JointIndex)(model.njoints - 1)) { frame = f; break; }
+  auto child_link = [&](JointIndex j) {
+    for (FrameIndex f = 0; f < (FrameIndex)model.nframes; ++f)
+      if (model.frames[f].type == BODY && model.frames[f].parentJoint == j) return f;
+    return (FrameIndex)0;
+  };
+  FrameIndex frame = argc > 7 ? model.getFrameId(argv[7], BODY) : child_link(model.njoints - 1);
+  FrameIndex other = argc > 8 ? model.getFrameId(argv[8], BODY) : child_link(std::max(1, (int)model.njoints / 2));
+  if (frame >= (FrameIndex)model.nframes || other >= (FrameIndex)model.nframes) {
+    std::fprintf(stderr, "unknown frame %s or %s\n", argc > 7 ? argv[7] : "", argc > 8 ? argv[8] : "");
+    return 2;
+  }
   Data::Matrix6x J(6, model.nv);
   std::vector<std::pair<std::string, std::pair<double, double>>> r;
   auto bench = [&](const char* key, auto&& f) {
@@ -87,7 +97,10 @@ int main(int argc, char** argv) {
     }
   };
   bench("fk", [&](int k) { forwardKinematics(model, data, qs[k]); });
+  // computeFrameJacobian runs FK of the frame's support path and writes its columns; J is
+  // cleared every call (the columns off the path must be zero).
   bench("jacobian", [&](int k) { J.setZero(); computeFrameJacobian(model, data, qs[k], frame, LOCAL_WORLD_ALIGNED, J); });
+  bench("jacobian_alternating", [&](int k) { J.setZero(); computeFrameJacobian(model, data, qs[k], k % 2 == 0 ? frame : other, LOCAL_WORLD_ALIGNED, J); });
   bench("rnea", [&](int k) { rnea(model, data, qs[k], vs[k], as[k]); });
   bench("crba", [&](int k) { crba(model, data, qs[k], Convention::WORLD); data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>(); });
   bench("gravity", [&](int k) { computeGeneralizedGravity(model, data, qs[k]); });
@@ -101,14 +114,19 @@ int main(int argc, char** argv) {
     bench("aba", [&](int k) { aba(model, data, qs[k], vs[k], taus[k], Convention::WORLD); });
     if (local.first < r.back().second.first) r.back().second = local;
   }
+  // One call gives dtau/dq, dtau/dqd, tau and the upper triangle of M: `rnea_derivatives` (urdyn:
+  // the two derivatives) and `rnea_derivatives_full` (urdyn: those, tau and the full M).
   bench("rnea_derivatives", [&](int k) { computeRNEADerivatives(model, data, qs[k], vs[k], as[k]); });
+  bench("rnea_derivatives_full", [&](int k) { computeRNEADerivatives(model, data, qs[k], vs[k], as[k]); });
   bench("aba_derivatives", [&](int k) { computeABADerivatives(model, data, qs[k], vs[k], taus[k]); });
   // Full symmetric M⁻¹ as urdyn returns it (Pinocchio fills the upper triangle).
   bench("minv", [&](int k) { computeMinverse(model, data, qs[k]); data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose().triangularView<Eigen::StrictlyLower>(); });
-  bench("com", [&](int k) { centerOfMass(model, data, qs[k]); });
-  bench("jacobian_com", [&](int k) { jacobianCenterOfMass(model, data, qs[k]); });
+  // computeSubtreeComs = false: the whole robot's COM only, as urdyn's key computes.
+  bench("com", [&](int k) { centerOfMass(model, data, qs[k], false); });
+  bench("jacobian_com", [&](int k) { jacobianCenterOfMass(model, data, qs[k], false); });
   bench("ccrba", [&](int k) { ccrba(model, data, qs[k], vs[k]); });
-  std::printf("{\"robot\": \"%s\", \"nv\": %d, \"results\": {", model.name.c_str(), model.nv);
+  std::printf("{\"robot\": \"%s\", \"nv\": %d, \"frames\": [\"%s\", \"%s\"], \"results\": {", model.name.c_str(), model.nv,
+              model.frames[frame].name.c_str(), model.frames[other].name.c_str());
   for (size_t i = 0; i < r.size(); ++i)
     std::printf("%s\"%s\": {\"median_ns\": %.1f, \"min_ns\": %.1f}", i ? ", " : "", r[i].first.c_str(), r[i].second.first, r[i].second.second);
   std::printf("}}\n");

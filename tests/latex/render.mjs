@@ -3,7 +3,8 @@
 // one `align*` environment. Also renders a copy of the first file whose link names hold every
 // LaTeX special character. Usage: node render.mjs URDYN FILE.urdf...
 // Files whose --symbolic form does not exist (a 3-DoF planar joint) are rendered numerically
-// only; a file urdyn refuses altogether is an error.
+// only; a file urdyn refuses altogether is an error (so CI leaves out acrobot_tilted.urdf, which
+// is not planar on purpose).
 import { execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";

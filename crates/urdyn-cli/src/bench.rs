@@ -15,7 +15,7 @@ use urdyn::{Data, JacobianConvention, Model, SplitMix64};
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last moving\njoint's child link, FK included), rnea, crba (full symmetric M), gravity, nle, coriolis, aba,\nrnea_derivatives (dtau/dq and dtau/dqd together), aba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv,\ncom, jacobian_com, ccrba (A_g and h_g). Models without mass skip the last three; models whose M\nis singular skip aba_derivatives and minv.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g). Models\nwithout mass skip the last three; models whose M is singular skip aba_derivatives and minv.\n--json adds \"frames\": the two Jacobian frames.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -44,9 +44,10 @@ pub struct BenchArgs {
 }
 
 /// Every key `urdyn bench` knows, in output order.
-pub const KEYS: [&str; 14] = [
+pub const KEYS: [&str; 16] = [
     "fk",
     "jacobian",
+    "jacobian_alternating",
     "rnea",
     "crba",
     "gravity",
@@ -54,6 +55,7 @@ pub const KEYS: [&str; 14] = [
     "coriolis",
     "aba",
     "rnea_derivatives",
+    "rnea_derivatives_full",
     "aba_derivatives",
     "minv",
     "com",
@@ -145,9 +147,21 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     crate::load::dense_data(&model)?;
     // Every algorithm, the derivatives included.
     let mut data = urdyn::Data::new(&model);
+    // `jacobian`: the last body's link frame, every call (urdyn then reuses the zero columns
+    // off its support path). `jacobian_alternating`: that frame and the middle body's in
+    // turn, so every call clears and fills other columns.
+    let frame_body = model.nbodies() - 1;
+    let other_body = (model.nbodies() / 2).max(1).min(frame_body);
     let frame = model
-        .link_frame_id(&model.body_names()[model.nbodies() - 1])
+        .link_frame_id(&model.body_names()[frame_body])
         .unwrap_or(0);
+    let other = model
+        .link_frame_id(&model.body_names()[other_body])
+        .unwrap_or(0);
+    let frame_names = [
+        model.frames()[frame].name.clone(),
+        model.frames()[other].name.clone(),
+    ];
     let tau: Vec<Vec<f64>> = (0..64)
         .map(|k| {
             urdyn::rnea(&model, &mut data, &st.q[k], &st.v[k], &st.a[k])
@@ -205,6 +219,13 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         )
         .unwrap()
     });
+    bench!("jacobian_alternating", |d, k| {
+        let f = if k % 2 == 0 { frame } else { other };
+        black_box(
+            urdyn::frame_jacobian(m, d, &st.q[k], f, JacobianConvention::WorldAligned).map(|_| ()),
+        )
+        .unwrap()
+    });
     bench!("rnea", |d, k| {
         black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
     });
@@ -228,6 +249,12 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     }
     bench!("rnea_derivatives", |d, k| {
         black_box(urdyn::rnea_derivatives(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap()
+    });
+    // What Pinocchio's computeRNEADerivatives outputs: the two derivatives, τ and M = ∂τ/∂q̈.
+    bench!("rnea_derivatives_full", |d, k| {
+        black_box(urdyn::rnea_derivatives(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap();
+        black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap();
+        black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap()
     });
     if model.nv() > 0 && urdyn::mass_matrix_inverse(m, d, &st.q[0]).is_ok() {
         bench!("aba_derivatives", |d, k| {
@@ -273,7 +300,8 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         outln!(
             "{}",
             serde_json::to_string_pretty(
-                &json!({"robot": model.name(), "nq": model.nq(), "nv": model.nv(), "results": r})
+                &json!({"robot": model.name(), "nq": model.nq(), "nv": model.nv(),
+                    "frames": frame_names, "results": r})
             )?
         );
     } else {

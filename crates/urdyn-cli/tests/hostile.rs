@@ -1057,7 +1057,7 @@ fn names_cannot_inject_csv_cells_formulas_or_terminal_lines() {
     assert!(
         header
             .iter()
-            .any(|f| f == "q_j,=HYPERLINK(\"http://x\"),\n9"),
+            .any(|f| f == "q_j,=HYPERLINK(\"http://x\"),\n9 [rad]"),
         "{header:?}"
     );
     assert!(
