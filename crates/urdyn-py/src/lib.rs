@@ -384,9 +384,11 @@ impl Model {
     }
 
     /// The `K` arrays of a batch, each `(name, value, is_configuration)`: `(N, nq)` for a
-    /// configuration, `(N, nv)` otherwise, all with the same N. Each is **copied** into memory
-    /// of its own (float64, C order), so the batch, which runs without the GIL, reads numbers
-    /// no other Python thread can change meanwhile.
+    /// configuration, `(N, nv)` otherwise, all with the same N. Each is **copied** (under the
+    /// GIL) into memory of its own, so the batch, which runs without the GIL, never reads memory
+    /// another thread may be writing (the caller's arrays are not read after the copy). The
+    /// copy is as consistent as any numpy read: a numpy operation of another thread that
+    /// writes the array with the GIL released can be seen half done.
     fn batch_inputs<const K: usize>(
         &self,
         py: Python<'_>,

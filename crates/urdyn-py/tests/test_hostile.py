@@ -196,3 +196,4 @@ def test_a_mobile_base_far_out_has_the_dynamics_it_has_at_the_origin():
             np.testing.assert_array_equal(a, b)
         for a, b in zip(m.rnea_derivatives(at(y), qd, tau), m.rnea_derivatives(at(0.0), qd, tau)):
             np.testing.assert_array_equal(a, b)
+

@@ -10,10 +10,50 @@
 //! * [`SpatialInertia`] is stored as mass `m`, first moment `h = m c` and rotational inertia `Ī`
 //!   about the **frame origin** (not the centre of mass); composite inertias are plain sums.
 
-/// `+`, `+=`, `−`, unary `−` and `· f64` of a spatial vector type with fields `linear` and
-/// `angular` (motions and forces are a vector space each; they are never added to each other).
-macro_rules! linear_ops {
-    ($t:ident) => {
+/// The constructors, the 6-vector conversions and `+`, `+=`, `−`, unary `−`, `· f64` of a
+/// spatial vector type with fields `linear` and `angular` (motions and forces are a vector space
+/// each; they are never added to each other).
+macro_rules! spatial_vector {
+    ($t:ident, $what:literal, $parts:literal) => {
+        impl $t {
+            #[doc = concat!("The zero ", $what, ".")]
+            #[inline]
+            pub fn zero() -> Self {
+                Self {
+                    linear: Vector3::zeros(),
+                    angular: Vector3::zeros(),
+                }
+            }
+
+            #[doc = concat!("Builds a ", $what, " from its linear and angular parts.")]
+            #[inline]
+            pub fn new(linear: Vector3<f64>, angular: Vector3<f64>) -> Self {
+                Self { linear, angular }
+            }
+
+            #[doc = concat!("Builds a ", $what, " from a 6-vector `", $parts, "`.")]
+            #[inline]
+            pub fn from_vector(v: &Vector6<f64>) -> Self {
+                Self {
+                    linear: Vector3::new(v[0], v[1], v[2]),
+                    angular: Vector3::new(v[3], v[4], v[5]),
+                }
+            }
+
+            #[doc = concat!("The 6-vector `", $parts, "`.")]
+            #[inline]
+            pub fn to_vector(&self) -> Vector6<f64> {
+                Vector6::new(
+                    self.linear.x,
+                    self.linear.y,
+                    self.linear.z,
+                    self.angular.x,
+                    self.angular.y,
+                    self.angular.z,
+                )
+            }
+        }
+
         impl std::ops::Add for $t {
             type Output = $t;
             #[inline]
@@ -67,7 +107,7 @@ macro_rules! linear_ops {
         }
     };
 }
-pub(crate) use linear_ops;
+pub(crate) use spatial_vector;
 
 mod body_coriolis;
 mod force;

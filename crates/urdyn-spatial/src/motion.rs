@@ -14,43 +14,6 @@ pub struct Motion {
 }
 
 impl Motion {
-    /// The zero motion.
-    #[inline]
-    pub fn zero() -> Self {
-        Self {
-            linear: Vector3::zeros(),
-            angular: Vector3::zeros(),
-        }
-    }
-
-    /// Builds a motion from its linear and angular parts.
-    #[inline]
-    pub fn new(linear: Vector3<f64>, angular: Vector3<f64>) -> Self {
-        Self { linear, angular }
-    }
-
-    /// Builds a motion from a 6-vector `[v; ω]`.
-    #[inline]
-    pub fn from_vector(v: &Vector6<f64>) -> Self {
-        Self {
-            linear: Vector3::new(v[0], v[1], v[2]),
-            angular: Vector3::new(v[3], v[4], v[5]),
-        }
-    }
-
-    /// The 6-vector `[v; ω]`.
-    #[inline]
-    pub fn to_vector(&self) -> Vector6<f64> {
-        Vector6::new(
-            self.linear.x,
-            self.linear.y,
-            self.linear.z,
-            self.angular.x,
-            self.angular.y,
-            self.angular.z,
-        )
-    }
-
     /// Motion cross product `self ×ₘ m = [ω×v₂ + v×ω₂; ω×ω₂]` (the spatial Lie bracket).
     #[inline]
     pub fn cross(&self, m: &Motion) -> Motion {
@@ -98,7 +61,7 @@ impl Motion {
     }
 }
 
-crate::linear_ops!(Motion);
+crate::spatial_vector!(Motion, "motion", "[v; ω]");
 
 /// The power pairing [`Motion::dot`] of a motion and a force stored as `[linear; angular]`
 /// 6-slices (the column storage of the algorithms' workspaces), summed in pairs. Reads the
