@@ -56,8 +56,8 @@ struct StateIn {
     tau: Option<Vec<f64>>,
 }
 
-/// Every quantity eval knows: the default set, then [`OPT_IN`].
-const QUANTITIES: [&str; 34] = [
+/// The quantities eval computes when "quantities" is not given.
+const DEFAULT_QUANTITIES: [&str; 21] = [
     "M",
     "C",
     "g",
@@ -79,24 +79,9 @@ const QUANTITIES: [&str; 34] = [
     "J_com",
     "Ag",
     "hg",
-    // Opt-in (only when listed in "quantities"): the gravity derivative and the motion of
-    // every frame asked for.
-    "dg_dq",
-    "v_world",
-    "v_local",
-    "v_world_aligned",
-    "a_world",
-    "a_local",
-    "a_world_aligned",
-    "a_classical_world",
-    "a_classical_local",
-    "a_classical_world_aligned",
-    "Jdot_world",
-    "Jdot_local",
-    "Jdot_world_aligned",
 ];
-
-/// The quantities computed only when "quantities" lists them.
+/// The quantities computed only when "quantities" lists them: the gravity derivative and the
+/// motion of every frame asked for.
 const OPT_IN: [&str; 13] = [
     "dg_dq",
     "v_world",
@@ -820,10 +805,12 @@ pub fn evaluate(
             .map_err(|e| CliError::new(format!("--gravity: {e}")))?;
     }
     if let Some(qs) = &header.quantities {
-        if let Some(bad) = qs.iter().find(|q| !QUANTITIES.contains(&q.as_str())) {
+        let known = |q: &str| DEFAULT_QUANTITIES.contains(&q) || OPT_IN.contains(&q);
+        if let Some(bad) = qs.iter().find(|q| !known(q)) {
+            let all: Vec<&str> = DEFAULT_QUANTITIES.iter().chain(&OPT_IN).copied().collect();
             return Err(
                 CliError::new(format!("quantities: unknown quantity '{bad}'"))
-                    .hint(format!("known: {}", QUANTITIES.join(", "))),
+                    .hint(format!("known: {}", all.join(", "))),
             );
         }
         if let Some(dup) = qs.iter().enumerate().find(|(i, q)| qs[..*i].contains(q)) {
