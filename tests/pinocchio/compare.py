@@ -226,13 +226,11 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin, skips):
             errs[name] = float("inf")
             bad.add(f"{name} shape {got.shape} vs {ref.shape}")
             return
-        if scale is not None:
-            pass
-        elif ref.ndim == 2 and ref.size:
+        if scale is None and ref.ndim == 2 and ref.size:
             rows = np.max(np.abs(ref), axis=1)
             cols = np.max(np.abs(ref), axis=0)
             scale = ATOL + rtol * np.sqrt(np.outer(rows, cols))
-        else:
+        elif scale is None:
             scale = ATOL + rtol * amax(ref)
         e = float(np.max(np.abs(got - ref) / scale)) if ref.size else 0.0
         errs[name] = max(errs.get(name, 0.0), e)

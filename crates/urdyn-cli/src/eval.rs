@@ -445,6 +445,11 @@ fn stream_pass(
     Ok(())
 }
 
+/// An input error of state `index`, as the error naming that state.
+fn at_state(index: usize) -> impl Fn(urdyn::InputError) -> CliError + Copy {
+    move |e| CliError::new(format!("state {index}: {e}"))
+}
+
 /// The first non-finite number of a result, as an error naming the state and quantity.
 fn finite(index: usize, key: &str, values: &[f64]) -> Result<(), CliError> {
     crate::dynamics::ensure_finite(&format!("state {index}: '{key}'"), values)
@@ -462,7 +467,7 @@ fn eval_state(
     frames: &[usize],
     index: usize,
 ) -> Result<Vec<u8>, CliError> {
-    let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
+    let ctx = at_state(index);
     let mut o = Obj::new();
     o.insert("q", json!(q));
     o.insert("qd", json!(qd));
@@ -569,7 +574,7 @@ fn frame_motion_quantities(
     index: usize,
     o: &mut Obj,
 ) -> Result<(), CliError> {
-    let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
+    let ctx = at_state(index);
     if want("dg_dq") {
         let dg = urdyn::gravity_derivatives(model, data, q).map_err(ctx)?;
         finite(index, "dg_dq", dg.as_slice())?;
@@ -627,7 +632,7 @@ fn derivative_quantities(
     index: usize,
     o: &mut Obj,
 ) -> Result<(), CliError> {
-    let ctx = |e: urdyn::InputError| CliError::new(format!("state {index}: {e}"));
+    let ctx = at_state(index);
     let undefined = |o: &mut Obj, keys: &[&str], e: &dyn std::fmt::Display| {
         for k in keys {
             if want(k) {

@@ -12,7 +12,8 @@
 //! Nothing panics across the boundary, and no call waits on another for the model's buffers.
 
 use numpy::{
-    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods,
+    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{
     PyArithmeticError, PyException, PyFloatingPointError, PyMemoryError, PyOSError, PyTypeError,
@@ -389,13 +390,14 @@ impl Model {
     /// another thread may be writing (the caller's arrays are not read after the copy). The
     /// copy is as consistent as any numpy read: a numpy operation of another thread that
     /// writes the array with the GIL released can be seen half done.
-    fn batch_inputs<const K: usize>(
+    fn batch_inputs<'py, const K: usize>(
         &self,
-        py: Python<'_>,
-        inputs: [(&str, &Bound<'_, PyAny>, bool); K],
-    ) -> PyResult<(usize, [Rows; K])> {
+        py: Python<'py>,
+        inputs: [(&str, &Bound<'py, PyAny>, bool); K],
+    ) -> PyResult<(usize, [PyReadonlyArray2<'py, f64>; K])> {
         let np = py.import("numpy")?;
-        let mut rows: Vec<Rows> = Vec::with_capacity(K);
+        let mut first: Option<(&str, usize)> = None;
+        let mut arrays = Vec::with_capacity(K);
         for (name, x, configuration) in inputs {
             let width = if configuration {
                 self.inner.nq()
@@ -418,38 +420,30 @@ impl Model {
                 .map_err(|_| {
                     PyValueError::new_err(format!("{name} must be a 2-D (N, {width}) array"))
                 })?;
-            let shape = a.shape().to_vec();
-            if shape[1] != width {
+            let (rows, cols) = (a.shape()[0], a.shape()[1]);
+            if cols != width {
                 return Err(PyValueError::new_err(format!(
-                    "{name} has shape ({}, {}), expected (N, {width})",
-                    shape[0], shape[1]
+                    "{name} has shape ({rows}, {cols}), expected (N, {width})"
                 )));
             }
-            if let Some(first) = rows.first()
-                && first.n != shape[0]
-            {
-                return Err(PyValueError::new_err(format!(
-                    "{name} has {} rows, {} has {}",
-                    shape[0],
-                    inputs_name(&rows),
-                    first.n
-                )));
+            match first {
+                None => first = Some((name, rows)),
+                Some((first_name, n)) if n != rows => {
+                    return Err(PyValueError::new_err(format!(
+                        "{name} has {rows} rows, {first_name} has {n}"
+                    )));
+                }
+                Some(_) => {}
             }
-            // The copy is ours alone; moving it out of the numpy array costs one more copy of
-            // the input, which keeps Rows free of Python lifetimes.
-            let values = a.readonly().as_slice()?.to_vec();
-            rows.push(Rows {
-                n: shape[0],
-                width,
-                values,
-                name: name.to_string(),
-            });
+            // The copy is referenced from nowhere else, so nothing writes it while the batch
+            // reads it without the GIL.
+            arrays.push(a.readonly());
         }
-        let n = rows.first().map_or(0, |r| r.n);
-        let rows: [Rows; K] = rows
+        let n = first.map_or(0, |(_, n)| n);
+        let arrays: [PyReadonlyArray2<'py, f64>; K] = arrays
             .try_into()
             .map_err(|_| PyValueError::new_err("batch inputs"))?;
-        Ok((n, rows))
+        Ok((n, arrays))
     }
 
     /// Runs `f(model, data, i, row)` for every row of a batch, in parallel (one `Data` per
@@ -953,7 +947,8 @@ model_methods! {
         qdd: &Bound<'py, PyAny>,
     ) -> PyResult<Mat<'py>> {
         let nv = self.inner.nv();
-        let (n, [qs, vs, as_]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("qdd", qdd, false)])?;
+        let (n, [q, qd, qdd]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("qdd", qdd, false)])?;
+        let (qs, vs, as_) = (Rows::of(&q)?, Rows::of(&qd)?, Rows::of(&qdd)?);
         let out = PyArray2::<f64>::zeros(py, [n, nv], false);
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
@@ -977,7 +972,8 @@ model_methods! {
         tau: &Bound<'py, PyAny>,
     ) -> PyResult<Mat<'py>> {
         let nv = self.inner.nv();
-        let (n, [qs, vs, ts]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("tau", tau, false)])?;
+        let (n, [q, qd, tau]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("tau", tau, false)])?;
+        let (qs, vs, ts) = (Rows::of(&q)?, Rows::of(&qd)?, Rows::of(&tau)?);
         let out = PyArray2::<f64>::zeros(py, [n, nv], false);
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
@@ -1001,7 +997,8 @@ model_methods! {
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let nv = self.inner.nv();
-        let (n, [qs]) = self.batch_inputs(py, [("q", q, true)])?;
+        let (n, [q]) = self.batch_inputs(py, [("q", q, true)])?;
+        let qs = Rows::of(&q)?;
         let out = PyArray3::<f64>::zeros(py, [n, nv, nv], false);
         // SAFETY: a new array, not shared until returned.
         let o = unsafe { out.as_slice_mut() }?;
@@ -1019,23 +1016,23 @@ model_methods! {
     }
 }
 
-/// One input of a batch: N rows of `width` numbers, row-major, owned.
-struct Rows {
-    n: usize,
+/// One input of a batch as rows of `width` numbers (a view of its private C-order copy).
+struct Rows<'a> {
+    values: &'a [f64],
     width: usize,
-    values: Vec<f64>,
-    name: String,
 }
 
-impl Rows {
+impl<'a> Rows<'a> {
+    fn of(a: &'a PyReadonlyArray2<'_, f64>) -> PyResult<Rows<'a>> {
+        Ok(Rows {
+            values: a.as_slice()?,
+            width: a.shape()[1],
+        })
+    }
+
     fn row(&self, i: usize) -> &[f64] {
         &self.values[i * self.width..(i + 1) * self.width]
     }
-}
-
-/// The name of a batch's first input (the one the others' row counts are checked against).
-fn inputs_name(rows: &[Rows]) -> &str {
-    rows.first().map_or("", |r| r.name.as_str())
 }
 
 #[pyfunction]

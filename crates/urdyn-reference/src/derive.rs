@@ -414,16 +414,15 @@ impl ClosedForm {
             }
         }
         if latex {
+            let text_row = |t: &str| format!("&\\text{{{}}}", latex_text(t));
             let body: Vec<String> = title
                 .iter()
-                .map(|t| format!("&\\text{{{}}}", latex_text(t)))
-                .chain(lines.into_iter().map(|(h, t)| {
-                    if h {
-                        format!("&\\text{{{}}}", latex_text(&t))
-                    } else {
-                        t
-                    }
-                }))
+                .map(|t| text_row(t))
+                .chain(
+                    lines
+                        .into_iter()
+                        .map(|(h, t)| if h { text_row(&t) } else { t }),
+                )
                 .collect();
             format!(
                 "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
