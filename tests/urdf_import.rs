@@ -101,3 +101,92 @@ fn urdf_1_2_allows_revolute_without_limit() {
         .model;
     assert_eq!(m.nv(), 1);
 }
+
+/// A planar joint whose axis is not z moves in the plane normal to its axis: the same robot
+/// written with axis z, the joint origin turned by the smallest rotation taking z onto the
+/// axis, and the child link's contents expressed in that turned frame, has the same frame
+/// poses and mass matrix at every configuration.
+#[test]
+fn planar_joints_move_in_the_plane_normal_to_any_axis() {
+    use urdyn::{Data, algorithms};
+    // For axis a = (0, 1, 0): the smallest rotation taking z onto y is −90° about x, so the
+    // turned joint frame is origin · Rx(−π/2) (rpy (0.2 − π/2, 0.1, 0)) and the link sits in it at Rx(+π/2): a point
+    // (x, y, z) of the link is (x, −z, y) in the turned frame, and the link's inertia
+    // ixx iyy izz = (a, b, c) becomes (a, c, b).
+    let tilted = r#"<robot name="r">
+      <link name="base"/>
+      <joint name="p" type="planar"><parent link="base"/><child link="body"/>
+        <origin xyz="0.1 0.2 0.3" rpy="0.2 0.1 0"/><axis xyz="0 2 0"/></joint>
+      <link name="body"><inertial><origin xyz="0.3 0.1 -0.2"/><mass value="2"/>
+        <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.3"/></inertial></link>
+      <joint name="r" type="revolute"><parent link="body"/><child link="arm"/>
+        <origin xyz="0.5 0.4 0.2"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <link name="arm"><inertial><origin xyz="0 0 0.4"/><mass value="1"/>
+        <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.05" iyz="0" izz="0.01"/></inertial></link>
+    </robot>"#;
+    let written_with_z = r#"<robot name="r">
+      <link name="base"/>
+      <joint name="p" type="planar"><parent link="base"/><child link="turned"/>
+        <origin xyz="0.1 0.2 0.3" rpy="-1.3707963267948966 0.1 0"/><axis xyz="0 0 1"/></joint>
+      <link name="turned"/>
+      <joint name="back" type="fixed"><parent link="turned"/><child link="body"/>
+        <origin rpy="1.5707963267948966 0 0"/></joint>
+      <link name="body"/>
+      <joint name="mass" type="fixed"><parent link="turned"/><child link="body_mass"/>
+        <origin xyz="0.3 0.2 0.1"/></joint>
+      <link name="body_mass"><inertial><mass value="2"/>
+        <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.3" iyz="0" izz="0.2"/></inertial></link>
+      <joint name="r" type="revolute"><parent link="turned"/><child link="arm"/>
+        <origin xyz="0.5 -0.2 0.4" rpy="1.5707963267948966 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <link name="arm"><inertial><origin xyz="0 0 0.4"/><mass value="1"/>
+        <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.05" iyz="0" izz="0.01"/></inertial></link>
+    </robot>"#;
+    let a = urdyn::model_from_str(tilted, &BuildOptions::default())
+        .unwrap()
+        .model;
+    let b = urdyn::model_from_str(written_with_z, &BuildOptions::default())
+        .unwrap()
+        .model;
+    assert_eq!((a.nq(), b.nq()), (4, 4));
+    let (mut da, mut db) = (Data::new(&a), Data::new(&b));
+    let mut rng = urdyn::SplitMix64(3);
+    for _ in 0..20 {
+        let q = a.random_configuration(|| rng.next_f64());
+        algorithms::forward_kinematics(&a, &mut da, &q).unwrap();
+        algorithms::forward_kinematics(&b, &mut db, &q).unwrap();
+        // A URDF joint frame is its child link's frame.
+        for (name, name_b) in [
+            ("body", "body"),
+            ("arm", "arm"),
+            ("p", "body"),
+            ("r", "arm"),
+        ] {
+            let (fa, fb) = (a.frame_id(name).unwrap(), b.frame_id(name_b).unwrap());
+            let (xa, xb) = (da.world_x_frame()[fa], db.world_x_frame()[fb]);
+            assert!(
+                (xa.rotation - xb.rotation).norm() < 1e-12,
+                "{name} at {q:?}"
+            );
+            assert!(
+                (xa.translation - xb.translation).norm() < 1e-12,
+                "{name} at {q:?}"
+            );
+        }
+        let ma = algorithms::mass_matrix(&a, &mut da, &q).unwrap().clone();
+        let mb = algorithms::mass_matrix(&b, &mut db, &q).unwrap().clone();
+        assert!((ma - mb).norm() < 1e-12);
+    }
+    // The plane is normal to the axis: moving the joint leaves the link's height along the
+    // axis (the joint frame's y) unchanged.
+    let joint_frame = |q: &[f64], d: &mut Data| {
+        algorithms::forward_kinematics(&a, d, q).unwrap();
+        (
+            d.world_x_frame()[a.frame_id("p").unwrap()],
+            d.world_x_frame()[a.frame_id("body").unwrap()],
+        )
+    };
+    let (origin, _) = joint_frame(&[0.0; 4], &mut da);
+    let (_, moved) = joint_frame(&[0.7, -0.3, 1.1, 0.0], &mut da);
+    let d = origin.rotation.transpose() * (moved.translation - origin.translation);
+    assert!(d.y.abs() < 1e-12 && d.x.abs() > 0.1, "{d:?}");
+}

@@ -11,6 +11,7 @@ DEFAULT_VENV = os.path.join(ROOT, ".venv-pinocchio")
 PIN = "pin==4.1.0"
 ROBOTS = "example-robot-data==6.0.0"
 PYBULLET = "pybullet==3.2.7"
+SYMPY = "sympy==1.14.0"
 
 
 def ensure_venv(venv, extra=()):

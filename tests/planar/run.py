@@ -4,8 +4,12 @@ example-robot-data and pybullet_data ship (both installed from PyPI into the tes
 the project's planar fixtures.
 
 Each file ends in one of:
-  planar      compare exits 0 ("agree") and derive exits 0 (and derive --symbolic exits 0
-              or refuses with "no symbolic form");
+  planar      compare exits 0 ("agree"), derive and derive --symbolic exit 0, and the printed
+              equations (read by the independent parser of equations.py) and the
+              `--emit python` modules (numeric and symbolic) agree with Pinocchio, or with
+              `urdyn eval` where Pinocchio reads the file differently (mimic joints, planar
+              joints whose axis is not z) — closed_form_check.py; for the project's own files
+              the `--emit sympy` module too;
   not planar  compare and derive both exit 2 with "the model is not planar" (same reason);
   no load     the file does not load (the corpus run checks loading);
 and anything else (compare exit 1, a panic, a signal, a time-out, derive and compare
@@ -21,7 +25,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pinocchio"))
-from pinenv import DEFAULT_VENV, PYBULLET, ROOT, ensure_venv, robot_dir  # noqa: E402
+from pinenv import DEFAULT_VENV, PYBULLET, ROOT, SYMPY, ensure_venv, robot_dir  # noqa: E402
 
 # Planar robots users have: they must pass.
 EXPECTED_PLANAR = [
@@ -35,6 +39,9 @@ EXPECTED_PLANAR = [
     "own:robots/planar_3r.urdf",
     "own:robots/planar_3r_points.urdf",
     "own:tests/fixtures/planar/acrobot.urdf",
+    "own:tests/fixtures/planar/biped5.urdf",
+    "own:tests/fixtures/planar/cart_pendulums.urdf",
+    "own:tests/fixtures/planar/gripper2.urdf",
     "own:tests/fixtures/planar/cartpole.urdf",
     "own:tests/fixtures/planar/hopper.urdf",
     "own:tests/fixtures/planar/hopper_planar_joint.urdf",
@@ -57,8 +64,19 @@ def main():
     ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--states", type=int, default=20)
     args = ap.parse_args()
-    ensure_venv(args.venv, extra=[("pybullet_data", PYBULLET)])
+    ensure_venv(args.venv, extra=[("pybullet_data", PYBULLET), ("sympy", SYMPY)])
+    import numpy as np
+    import pinocchio as pin
     import pybullet_data
+    import sympy
+
+    import closed_form_check
+
+    # The check can fail: a dropped term of M11 in the text and in the emitted Python is seen.
+    _, fails = closed_form_check.check(args.urdyn, os.path.join(ROOT, "robots", "planar_2r.urdf"), np, pin,
+                                       mutate=closed_form_check.drop_last_term_of_m11)
+    if len([f for f in fails if ": M differs" in f]) != 4:
+        sys.exit(f"self-test: a dropped term of M went unnoticed: {fails}")
 
     files = []
     for p in sorted(glob.glob(os.path.join(robot_dir(), "**", "*.urdf"), recursive=True)):
@@ -73,17 +91,23 @@ def main():
     failures = []
     for name, path in files:
         code, out, err = run([args.urdyn, "compare", path, "--states", str(args.states)], 120)
-        if code == 0 and out.rstrip().endswith("agree") and "q = []" in run([args.urdyn, "derive", path], 120)[1].splitlines()[0]:
+        if code == 0 and out.rstrip().endswith("agree") and "\ncoordinates" not in run([args.urdyn, "derive", path], 120)[1]:
             outcome[name] = "planar, no moving joint"
         elif code == 0 and out.rstrip().endswith("agree"):
             dcode, _, derr = run([args.urdyn, "derive", path], 120)
             scode, _, serr = run([args.urdyn, "derive", "--symbolic", path], 120)
             if dcode != 0:
                 failures.append(f"{name}: compare agrees but derive exits {dcode}: {derr.strip()[:300]}")
-            elif scode != 0 and "no symbolic form" not in serr:
+            elif scode != 0:
                 failures.append(f"{name}: derive --symbolic exits {scode}: {serr.strip()[:300]}")
             else:
-                outcome[name] = "planar" + ("" if scode == 0 else " (numeric form only)")
+                try:
+                    via, fails = closed_form_check.check(args.urdyn, path, np, pin,
+                                                         sympy if name.startswith("own:") else None)
+                except Exception as e:  # a parse error, an emitted module that does not run
+                    via, fails = "-", [f"{type(e).__name__}: {e}"]
+                failures += [f"{name}: {f}" for f in fails]
+                outcome[name] = f"planar (equations checked against {via})"
         elif code == 2 and "the model is not planar" in err:
             dcode, _, derr = run([args.urdyn, "derive", path], 120)
             if dcode != 2 or "the model is not planar" not in derr:

@@ -3,28 +3,48 @@
 use crate::error::CliError;
 use crate::load::ModelArgs;
 use clap::Args;
-use urdyn_reference::{NotPlanar, PlanarSystem, Style, compare, derive};
+use urdyn_reference::{
+    EmitOptions, Language, NotPlanar, PlanarSystem, RenderOptions, Style, compare, derive, emit,
+};
 
-const PLANAR_HELP: &str = "A model is planar when every moving joint keeps the bodies in one plane: revolute and\ncontinuous axes parallel to one world direction n (either sign), prismatic axes perpendicular\nto n, URDF planar joints with normal n; fixed mounts and frames of any orientation, trees and\nmimic joints (follow mode) allowed; within 1e-9 rad. Equations are in the plane frame P: the\nworld axes when the plane is a world coordinate plane ((x, z) for a vertical arm about y),\nangles about n = e1 x e2. Gravity: the URDF default (0, 0, -9.81) unless --gravity; its\ncomponent along n does no work. A model that is not planar is refused (exit 2) naming the\nfirst joint that leaves the plane. Limit: at most 24 coordinates (the equations grow like\nn^5: 2.6 MB of text at n = 12).";
+const PLANAR_HELP: &str = "A model is planar when every moving joint keeps the bodies in one plane: revolute and\ncontinuous axes parallel to one world direction n (either sign), prismatic axes perpendicular\nto n, URDF planar joints with their axis along n (a planar joint moves in the plane normal to\nits axis); fixed mounts and frames of any orientation, trees and mimic joints (follow mode,\ninteger multipliers for revolute ones) allowed; within 1e-9 rad. Equations are in the plane frame P: the\nworld axes when the plane is a world coordinate plane ((x, z) for a vertical arm about y),\nangles about n = e1 x e2. Gravity: the URDF default (0, 0, -9.81) unless --gravity; its\ncomponent along n does no work. A model that is not planar is refused (exit 2) naming the\nfirst joint that leaves the plane. Limit: at most 24 coordinates (the equations grow like\nn^5: 2.6 MB of text at n = 12).";
 
 /// Most coordinates `derive` and `compare` accept.
 const MAX_CLOSED_FORM_DOF: usize = 24;
 
-/// Print the closed-form equations of a planar model.
+/// Print the closed-form equations of a planar model, or write them as code.
 #[derive(Args, Debug)]
 #[command(
-    after_help = format!("{PLANAR_HELP}\n\nExamples:\n  urdyn derive robots/planar_2r.urdf --symbolic\n  urdyn derive robots/planar_3r.urdf --symbolic --latex\n  urdyn derive my_planar_arm.urdf            # numeric coefficients from the URDF")
+    after_help = format!("{PLANAR_HELP}\n\n{EMIT_HELP}\n\nExamples:\n  urdyn derive robots/planar_2r.urdf --symbolic\n  urdyn derive robots/planar_3r.urdf --symbolic --latex\n  urdyn derive my_planar_arm.urdf            # numeric coefficients from the URDF\n  urdyn derive robots/planar_3r.urdf --symbolic --emit python -o planar_3r_dynamics.py\n  urdyn derive robots/planar_2r.urdf --emit c -o planar_2r.c   # also writes planar_2r.h")
 )]
 pub struct DeriveArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     /// Render LaTeX (one align* environment) instead of plain text.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "emit")]
     pub latex: bool,
-    /// Use symbols (mᵢ, Lᵢ, rᵢ, Iᵢ, g) instead of numbers (serial chains).
+    /// Use symbols (mᵢ masses, Lᵢ lengths, dᵢ joint offsets on branching bodies, rᵢ centres of
+    /// mass, Iᵢ inertias, g) instead of numbers; subscripts are body numbers.
     #[arg(long)]
     pub symbolic: bool,
+    /// Significant digits of numeric coefficients and values in the text and LaTeX output, 1 to
+    /// 17 [default: every digit, the shortest decimal that reads back as the same f64].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=17), conflicts_with = "emit")]
+    pub digits: Option<u32>,
+    /// The link frame whose pose and task Jacobian are derived [default: `tool`, else the last
+    /// link frame].
+    #[arg(long, value_name = "LINK")]
+    pub frame: Option<String>,
+    /// Write the equations as code instead of text.
+    #[arg(long, value_name = "LANG", value_parser = ["python", "rust", "c", "sympy", "json"])]
+    pub emit: Option<String>,
+    /// Write to FILE instead of standard output (for `--emit c`: FILE and, next to it, the
+    /// header FILE with the extension .h).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<std::path::PathBuf>,
 }
+
+const EMIT_HELP: &str = "--emit writes functions mass_matrix(q), coriolis(q, qd), gravity(q), nle(q, qd),\nkinetic_energy(q, qd), potential_energy(q), fk(q) and jacobian(q) (the --frame's pose (a, b, φ)\nin the plane frame and its 3 x n task Jacobian): python (numpy arrays, nested lists without\nnumpy), rust (a dependency-free module on [f64; N]), c (C99 header + source on double\narrays, row-major; prefix = the robot name; without -o one file with both), sympy (a module\nbuilding the sympy matrices) or json (expression trees; grammar in docs/planar.md). With\n--symbolic the parameters are arguments with the URDF's values as defaults. The equations\nare in the coordinates and their rates (for a planar joint: the rates of its x, y, θ).";
 
 /// Compare the closed form with the recursive algorithms at seeded random states.
 #[derive(Args, Debug)]
@@ -88,6 +108,22 @@ fn deviation_note(s: &PlanarSystem) -> Option<String> {
 }
 
 pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
+    let urdf = args.model.urdf.as_path();
+    // Where the result goes, checked before any work: never onto the URDF.
+    let outputs: Vec<std::path::PathBuf> = match &args.output {
+        None => Vec::new(),
+        Some(o) if args.emit.as_deref() == Some("c") => vec![o.clone(), o.with_extension("h")],
+        Some(o) => vec![o.clone()],
+    };
+    if outputs.len() == 2 && outputs[0] == outputs[1] {
+        return Err(CliError::new(format!(
+            "--output {}: the C source needs a name other than its header's (.h)",
+            outputs[0].display()
+        )));
+    }
+    for o in &outputs {
+        crate::output::check_not_input("--output", &o.to_string_lossy(), &[("the URDF", urdf)])?;
+    }
     let model = args.model.load_dynamics()?.model;
     let system = system(&model, args.symbolic)?;
     let cf = derive(&system, !args.symbolic);
@@ -98,23 +134,97 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
         ))
         .hint("the model's lengths or masses are too large for f64; --symbolic prints the equations with the parameters as symbols"));
     }
-    let g = model.gravity();
-    let mut title = vec![format!(
-        "closed form of '{}' (gravity [{} {} {}] m/s², q = [{}])",
-        urdyn_urdf::one_line(model.name()),
-        g.x,
-        g.y,
-        g.z,
-        urdyn_urdf::one_line(&model.coordinate_names().join(", "))
-    )];
-    title.extend(deviation_note(&system));
-    let style = if args.latex {
-        Style::Latex
-    } else {
-        Style::Text
+    if let Some(f) = &args.frame
+        && cf.frame(Some(f)).is_none()
+    {
+        return Err(CliError::new(format!(
+            "--frame: '{}' is not a link frame of '{}'",
+            urdyn_urdf::one_line(f),
+            urdyn_urdf::one_line(model.name())
+        ))
+        .hint("`urdyn inspect` lists the links"));
+    }
+    let source = urdf.display().to_string();
+    let files: Vec<(std::path::PathBuf, String)> = match args.emit.as_deref() {
+        Some(lang) => {
+            let lang: Language = lang.parse().map_err(CliError::new)?;
+            let e = emit(
+                &cf,
+                lang,
+                &EmitOptions {
+                    frame: args.frame.as_deref(),
+                    robot: model.name(),
+                    source: &source,
+                },
+            )
+            .map_err(|e| CliError::new(format!("--emit {}: {e}", lang.name())))?;
+            match (&args.output, &e.header) {
+                (Some(o), Some(h)) => {
+                    let header_name = o
+                        .with_extension("h")
+                        .file_name()
+                        .map(|n| n.to_string_lossy().into_owned())
+                        .unwrap_or_default();
+                    let include =
+                        format!("#include \"{}\"", e.header_name.clone().unwrap_or_default());
+                    vec![
+                        (
+                            o.clone(),
+                            e.main
+                                .replacen(&include, &format!("#include \"{header_name}\""), 1),
+                        ),
+                        (o.with_extension("h"), h.clone()),
+                    ]
+                }
+                (o, _) => vec![(o.clone().unwrap_or_else(|| "-".into()), e.single_file())],
+            }
+        }
+        None => {
+            let g = model.gravity();
+            let style = if args.latex {
+                Style::Latex
+            } else {
+                Style::Text
+            };
+            let num = |x: f64| urdyn_reference::render::format_number(x, Style::Text, args.digits);
+            let mut title = vec![format!(
+                "closed form of '{}' (gravity [{} {} {}] m/s²{})",
+                urdyn_urdf::one_line(model.name()),
+                num(g.x),
+                num(g.y),
+                num(g.z),
+                match args.digits {
+                    Some(d) => format!("; numbers to {d} significant digits"),
+                    None => String::new(),
+                }
+            )];
+            title.extend(deviation_note(&system));
+            let out = cf.render_with(&RenderOptions {
+                style,
+                digits: args.digits,
+                frame: args.frame.as_deref(),
+                title: &title,
+            });
+            vec![(args.output.clone().unwrap_or_else(|| "-".into()), out)]
+        }
     };
-    let out = cf.render_titled(style, &title);
-    crate::format::print(&out)
+    if args.output.is_none() {
+        return crate::format::print(&files[0].1);
+    }
+    let mut opened = Vec::with_capacity(files.len());
+    for (path, text) in &files {
+        let mut out = crate::output::Output::open(
+            "--output",
+            &path.to_string_lossy(),
+            &[("the URDF", urdf)],
+        )?;
+        out.put(text.as_bytes())?;
+        opened.push(out);
+    }
+    for out in opened {
+        out.commit()?;
+    }
+    Ok(())
 }
 
 pub fn run_compare(args: &CompareArgs) -> Result<(), CliError> {

@@ -389,20 +389,143 @@ fn planar_urdfs_in_any_plane() {
     );
     assert_eq!(code, 0, "{err}");
     insta::assert_snapshot!("derive_rrbot_symbolic", out);
-    // The hopper's planar joint: numeric only, with a clear reason for --symbolic.
-    let (code, _, err) = urdyn(
-        &[
-            "derive",
-            "--symbolic",
-            &planar_fixture("hopper_planar_joint.urdf"),
-        ],
+    // Trees, planar roots (the hopper on a planar joint, the biped whose planar joint's axis
+    // is the world y) and mimics have the symbolic form too, and it agrees.
+    for f in [
+        "hopper_planar_joint.urdf",
+        "biped5.urdf",
+        "gripper2.urdf",
+        "cart_pendulums.urdf",
+    ] {
+        let (code, out, err) = urdyn(
+            &[
+                "compare",
+                "--symbolic",
+                &planar_fixture(f),
+                "--states",
+                "20",
+            ],
+            None,
+        );
+        assert_eq!(code, 0, "{f}: {out}{err}");
+        assert!(out.trim_end().ends_with("\nagree"), "{f}: {out}");
+    }
+    let (code, out, err) = urdyn(
+        &["derive", "--symbolic", &planar_fixture("biped5.urdf")],
         None,
     );
-    assert_eq!(code, 2);
+    assert_eq!(code, 0, "{err}");
+    insta::assert_snapshot!("derive_biped5_symbolic", out);
+}
+
+/// `derive --digits N` rounds the numeric coefficients and says so; the default prints every
+/// digit (the shortest decimal that reads back as the same f64).
+#[test]
+fn derive_prints_every_digit_or_the_digits_asked() {
+    let f = planar_fixture("hopper_planar_joint.urdf");
+    let (code, full, err) = urdyn(&["derive", &f], None);
+    assert_eq!(code, 0, "{err}");
+    let (code, short, err) = urdyn(&["derive", &f, "--digits", "3"], None);
+    assert_eq!(code, 0, "{err}");
     assert!(
-        err.contains("no symbolic form") && err.contains("torso_joint"),
-        "{err}"
+        short
+            .lines()
+            .next()
+            .unwrap()
+            .contains("numbers to 3 significant digits"),
+        "{short}"
     );
+    assert!(
+        !full.contains(" - ") && !full.contains("(-"),
+        "one minus sign: {full}"
+    );
+    // Every coefficient of the default output reads back as the f64 that was derived: the
+    // longest decimal there has more than 12 significant digits.
+    let longest = full
+        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .map(|t| t.trim_matches('.').len())
+        .max()
+        .unwrap();
+    assert!(longest > 12, "{full}");
+    let longest = short
+        .lines()
+        .skip(1)
+        .flat_map(|l| {
+            l.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+                .map(|t| t.trim_matches('.').trim_start_matches("0.").len())
+                .collect::<Vec<_>>()
+        })
+        .max()
+        .unwrap();
+    assert!(longest <= 4, "{short}");
+    let (code, _, err) = urdyn(&["derive", &f, "--digits", "0"], None);
+    assert_eq!(code, 2, "{err}");
+}
+
+/// `derive --emit`: bad input gets one clear error, exit 2, and nothing is written.
+#[test]
+fn derive_emit_refuses_bad_input_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.py");
+    let out_s = out.to_str().unwrap();
+    let urdf = dir.path().join("arm.urdf");
+    std::fs::copy(robot("planar_2r.urdf"), &urdf).unwrap();
+    let urdf_s = urdf.to_str().unwrap();
+    let branched = robot("branched.urdf");
+    let header = urdf_s.replace(".urdf", ".h");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["derive", &branched, "--emit", "python", "-o", out_s],
+            "not planar",
+        ),
+        (
+            vec!["derive", urdf_s, "--emit", "fortran", "-o", out_s],
+            "fortran",
+        ),
+        (
+            vec!["derive", urdf_s, "--emit", "python", "-o", urdf_s],
+            "same file",
+        ),
+        (
+            vec![
+                "derive", urdf_s, "--emit", "python", "--frame", "nowhere", "-o", out_s,
+            ],
+            "nowhere",
+        ),
+        (
+            vec!["derive", urdf_s, "--emit", "c", "-o", &header],
+            "header",
+        ),
+    ];
+    let before = std::fs::read(&urdf).unwrap();
+    for (args, what) in cases {
+        let (code, stdout, err) = urdyn(&args, None);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(what), "{args:?}: {err}");
+        assert_eq!(
+            err.matches("error").count(),
+            1,
+            "{args:?}: one error: {err}"
+        );
+        assert!(stdout.is_empty(), "{args:?}: {stdout}");
+        assert!(!out.exists(), "{args:?} wrote {out_s}");
+    }
+    assert_eq!(std::fs::read(&urdf).unwrap(), before);
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    // A C source and its header, next to each other; the source includes the header by name.
+    let c = dir.path().join("arm_dynamics.c");
+    let (code, _, err) = urdyn(
+        &["derive", urdf_s, "--emit", "c", "-o", c.to_str().unwrap()],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let src = std::fs::read_to_string(&c).unwrap();
+    assert!(src.contains("#include \"arm_dynamics.h\""), "{src}");
+    assert!(dir.path().join("arm_dynamics.h").exists());
 }
 
 /// Models that leave every plane are refused by every planar command, naming the joint.

@@ -4,7 +4,7 @@ use crate::error::Owner;
 use crate::joint::{Axis, Coupling, Joint, JointKind, JointLimits, JointModel, MimicOf};
 use crate::model::{BuildOptions, Frame, FrameKind, MimicMode, Model, next_model_id};
 use crate::{MimicMap, ModelError};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use std::collections::HashMap;
 use urdyn_spatial::{SpatialInertia, Transform};
 
@@ -41,7 +41,7 @@ pub enum JointType {
         /// Limits.
         limits: JointLimits,
     },
-    /// Planar motion; the plane normal `axis` must be ±z of the joint frame.
+    /// Planar motion in the plane normal to `axis` (see [`planar_joint_frame`]).
     Planar {
         /// Plane normal in the joint frame.
         axis: Vector3<f64>,
@@ -153,6 +153,28 @@ struct Moving {
     kind: JointKind,
     limits: JointLimits,
     source_type: &'static str,
+    /// For a planar joint whose axis is not ±z: the rotation from the joint frame to the
+    /// frame the joint moves in (see [`planar_joint_frame`]).
+    joint_frame: Option<Matrix3<f64>>,
+}
+
+/// The frame a URDF planar joint moves in, as a rotation `R` from the joint frame: the joint
+/// moves in the xy-plane of `R` (`q = [x, y, θ]` along `R`'s x and y axes, θ about `R`'s z).
+///
+/// * axis `±z` (within 1e-12): `None`, the joint frame itself — its xy-plane, θ about +z, as
+///   Pinocchio and the ROS tools read a planar joint (they ignore the axis);
+/// * any other axis `a`: the smallest rotation taking z onto `a` (about `z × a`), so the plane
+///   is the one normal to `a` and θ turns about `+a`.
+///
+/// The child link keeps its URDF frame: the body frame of the joint is the link frame turned
+/// by `R`, and the link frame sits in it at `Rᵀ`, so at `q = 0` the link is where the URDF
+/// puts it.
+pub fn planar_joint_frame(axis: &Vector3<f64>) -> Option<Matrix3<f64>> {
+    let a = axis.normalize();
+    if (a.z.abs() - 1.0).abs() <= 1e-12 {
+        return None;
+    }
+    nalgebra::Rotation3::rotation_between(&Vector3::z(), &a).map(|r| r.into_inner())
 }
 
 /// Stage 3: the bodies (fixed joints merged), their inertias and all frames.
@@ -310,6 +332,7 @@ impl ModelBuilder {
                     kind,
                     limits,
                     source_type,
+                    joint_frame: None,
                 })
             };
             let axis = |a: &Vector3<f64>| unit_axis(&j.name, a).map(Axis::from_unit);
@@ -341,16 +364,12 @@ impl ModelBuilder {
                 }
                 JointType::Planar { axis: a } => {
                     let a = unit_axis(&j.name, a)?;
-                    if (a.z.abs() - 1.0).abs() > 1e-12 {
-                        return Err(ModelError::Unsupported {
-                            joint: j.name.clone(),
-                            reason: format!(
-                                "planar joints must have their plane normal along the joint frame's z axis (axis is [{} {} {}]); rotate the joint <origin> instead",
-                                a.x, a.y, a.z
-                            ),
-                        });
-                    }
-                    moving(JointKind::PLANAR, JointLimits::UNBOUNDED, "planar")
+                    Some(Moving {
+                        kind: JointKind::PLANAR,
+                        limits: JointLimits::UNBOUNDED,
+                        source_type: "planar",
+                        joint_frame: planar_joint_frame(&a),
+                    })
                 }
                 JointType::Floating => {
                     moving(JointKind::FLOATING, JointLimits::UNBOUNDED, "floating")
@@ -515,6 +534,11 @@ impl ModelBuilder {
                 Some(m) => {
                     let body = b.parents.len();
                     b.parents.push(pb);
+                    let turn = |r: Matrix3<f64>| Transform::new(r, Vector3::zeros());
+                    let (placement, link) = match m.joint_frame {
+                        None => (placement, Transform::identity()),
+                        Some(r) => (placement * turn(r), turn(r.transpose())),
+                    };
                     b.joints.push(Joint::new(
                         &j.name,
                         m.kind,
@@ -524,7 +548,7 @@ impl ModelBuilder {
                     ));
                     b.inertias.push(SpatialInertia::zero());
                     b.body_names.push(j.child.clone());
-                    link_body[c] = (body, Transform::identity());
+                    link_body[c] = (body, link);
                     b.joint_body[ji] = Some(body);
                 }
             }

@@ -23,7 +23,7 @@ pub mod joint;
 mod mimic;
 mod model;
 
-pub use builder::{JointSpec, JointType, LinkSpec, MimicSpec, ModelBuilder};
+pub use builder::{JointSpec, JointType, LinkSpec, MimicSpec, ModelBuilder, planar_joint_frame};
 pub use error::{DynamicsError, InputError, ModelError, Owner};
 pub use joint::{
     Axis, Coupling, Joint, JointKind, JointLimits, JointModel, MimicOf, MotionGeometry,

@@ -16,8 +16,8 @@ use numpy::{
     PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{
-    PyArithmeticError, PyException, PyFloatingPointError, PyMemoryError, PyOSError, PyTypeError,
-    PyValueError,
+    PyArithmeticError, PyException, PyFloatingPointError, PyImportError, PyKeyError, PyMemoryError,
+    PyOSError, PyTypeError, PyValueError,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -1047,15 +1047,37 @@ fn _model_from_state(
     Model::build(py, urdf, floating_base, mimic, gravity)
 }
 
-/// The closed form of a planar model: M, C, g, FK and the task Jacobian.
+/// The closed form of a planar model: M, C, g, FK and the task Jacobian, as text, LaTeX,
+/// code (`emit`) or sympy matrices (`to_sympy`).
 #[pyclass(module = "urdyn", name = "ClosedForm", frozen)]
 struct ClosedForm {
-    /// The equations as text.
+    /// The equations as text (every digit).
     #[pyo3(get)]
     text: String,
     /// The equations as LaTeX (one `align*`).
     #[pyo3(get)]
     latex: String,
+    /// Whether the parameters are symbols.
+    #[pyo3(get)]
+    symbolic: bool,
+    inner: urdyn::closed_form::ClosedForm,
+    robot: String,
+}
+
+const LANGUAGES: &str = "python, rust, c, sympy, json";
+
+impl ClosedForm {
+    fn frame_arg<'a>(&self, frame: Option<&'a str>) -> PyResult<Option<&'a str>> {
+        if let Some(f) = frame
+            && self.inner.frame(Some(f)).is_none()
+        {
+            return Err(PyKeyError::new_err(format!(
+                "frame: '{}' is not a link frame of the closed form",
+                f.escape_debug()
+            )));
+        }
+        Ok(frame)
+    }
 }
 
 #[pymethods]
@@ -1065,6 +1087,61 @@ impl ClosedForm {
     }
     fn __repr__(&self) -> String {
         format!("ClosedForm(<{} lines>)", self.text.lines().count())
+    }
+    /// The equations as text (or LaTeX), `digits` significant digits (1–17; None: every
+    /// digit), the pose and Jacobian of `frame` (None: the tip). KeyError for an unknown frame.
+    #[pyo3(signature = (latex=false, digits=None, frame=None))]
+    fn render(&self, latex: bool, digits: Option<u32>, frame: Option<&str>) -> PyResult<String> {
+        if digits.is_some_and(|d| !(1..=17).contains(&d)) {
+            return Err(PyValueError::new_err("digits must be between 1 and 17"));
+        }
+        Ok(self.inner.render_with(&urdyn::closed_form::RenderOptions {
+            style: if latex {
+                urdyn::closed_form::Style::Latex
+            } else {
+                urdyn::closed_form::Style::Text
+            },
+            digits,
+            frame: self.frame_arg(frame)?,
+            title: &[],
+        }))
+    }
+    /// The equations as code: `language` one of python, rust, c, sympy, json (the C header
+    /// and source as one translation unit); fk and jacobian of `frame` (None: the tip).
+    /// ValueError for an unknown language, KeyError for an unknown frame.
+    #[pyo3(signature = (language, frame=None))]
+    fn emit(&self, language: &str, frame: Option<&str>) -> PyResult<String> {
+        let lang: urdyn::closed_form::Language = language
+            .parse()
+            .map_err(|e: String| PyValueError::new_err(format!("{e}; languages: {LANGUAGES}")))?;
+        let e = urdyn::closed_form::emit(
+            &self.inner,
+            lang,
+            &urdyn::closed_form::EmitOptions {
+                frame: self.frame_arg(frame)?,
+                robot: &self.robot,
+                source: "urdyn.derive",
+            },
+        )
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Ok(e.single_file())
+    }
+    /// The sympy objects of the closed form: a dict with mass_matrix, coriolis, gravity, nle
+    /// (sympy Matrices), kinetic_energy, potential_energy, fk, jacobian, the symbols q and qd,
+    /// and parameters (symbol -> value; symbols only when derived with symbolic=True).
+    /// ImportError when sympy is not installed (`pip install sympy`).
+    #[pyo3(signature = (frame=None))]
+    fn to_sympy<'py>(&self, py: Python<'py>, frame: Option<&str>) -> PyResult<Bound<'py, PyAny>> {
+        if py.import("sympy").is_err() {
+            return Err(PyImportError::new_err(
+                "ClosedForm.to_sympy needs sympy, an optional dependency: pip install sympy",
+            ));
+        }
+        let code = self.emit("sympy", frame)?;
+        let code = std::ffi::CString::new(code)
+            .map_err(|_| PyValueError::new_err("the sympy module holds a NUL byte"))?;
+        let module = PyModule::from_code(py, &code, c"urdyn_closed_form.py", c"urdyn_closed_form")?;
+        module.getattr("matrices")?.call0()
     }
 }
 
@@ -1088,7 +1165,8 @@ fn planar_system(
 }
 
 /// Derives the closed form of a planar model from its Lagrangian (`symbolic=True` names the
-/// parameters mᵢ, Lᵢ, …). Raises ValueError for a model that is not planar.
+/// parameters mᵢ, Lᵢ, dᵢ, rᵢ, Iᵢ, g; subscripts are body numbers). Raises ValueError for a
+/// model that is not planar or has more than 24 coordinates.
 #[pyfunction]
 #[pyo3(signature = (model, symbolic=false))]
 fn derive(model: &Model, symbolic: bool) -> PyResult<ClosedForm> {
@@ -1102,6 +1180,9 @@ fn derive(model: &Model, symbolic: bool) -> PyResult<ClosedForm> {
     Ok(ClosedForm {
         text: cf.render(urdyn::closed_form::Style::Text),
         latex: cf.render(urdyn::closed_form::Style::Latex),
+        symbolic,
+        inner: cf,
+        robot: model.inner.name().to_string(),
     })
 }
 

@@ -286,6 +286,57 @@ def test_closed_forms_and_repr():
     assert "(nv, nv)" in urdyn.Model.mass_matrix.__doc__
 
 
+def test_closed_form_as_code_and_sympy_against_the_recursive_algorithms():
+    """urdyn.derive(model).emit("python") and .to_sympy() give the cart-pendulums' M, C, g of
+    the recursive algorithms (checked here against Pinocchio's crba/Coriolis/gravity)."""
+    import importlib.util
+    import tempfile
+
+    import pinocchio as pin
+
+    path = os.path.join(ROOT, "tests", "fixtures", "planar", "cart_pendulums.urdf")
+    m = urdyn.Model.from_urdf(path)
+    pm = pin.buildModelFromUrdf(path)
+    pd = pm.createData()
+    rng = np.random.default_rng(4)
+    for symbolic in (False, True):
+        cf = urdyn.derive(m, symbolic=symbolic)
+        assert cf.symbolic == symbolic
+        with tempfile.TemporaryDirectory() as d:
+            f = os.path.join(d, "cf.py")
+            with open(f, "w") as out:
+                out.write(cf.emit("python"))
+            spec = importlib.util.spec_from_file_location("cf", f)
+            mod = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(mod)
+        for _ in range(5):
+            q = rng.uniform(-np.pi, np.pi, 3)
+            v = rng.uniform(-2, 2, 3)
+            qp = np.array([q[0], np.cos(q[1]), np.sin(q[1]), np.cos(q[2]), np.sin(q[2])])
+            M = pin.crba(pm, pd, qp)
+            M = np.triu(M) + np.triu(M, 1).T
+            np.testing.assert_allclose(mod.mass_matrix(q), M, rtol=1e-12, atol=1e-14)
+            np.testing.assert_allclose(mod.coriolis(q, v), pin.computeCoriolisMatrix(pm, pd, qp, v), rtol=1e-12, atol=1e-14)
+            np.testing.assert_allclose(mod.gravity(q), pin.computeGeneralizedGravity(pm, pd, qp), rtol=1e-12, atol=1e-14)
+    for lang in ("rust", "c", "json"):
+        assert "mass_matrix" in cf.emit(lang)
+    with pytest.raises(ValueError, match="fortran"):
+        cf.emit("fortran")
+    with pytest.raises(KeyError, match="nowhere"):
+        cf.emit("python", frame="nowhere")
+    assert "front_tip" in cf.emit("python", frame="front_tip")
+    assert cf.render(latex=True).startswith("\\begin{align*}")
+    with pytest.raises(ValueError, match="digits"):
+        cf.render(digits=0)
+    sympy = pytest.importorskip("sympy")
+    d = cf.to_sympy()
+    Ms = sympy.lambdify(list(d["q"]), d["mass_matrix"].subs(d["parameters"]), "numpy")
+    q = [0.3, -0.7, 1.1]
+    qp = np.array([q[0], np.cos(q[1]), np.sin(q[1]), np.cos(q[2]), np.sin(q[2])])
+    M = pin.crba(pm, pd, qp)
+    np.testing.assert_allclose(np.array(Ms(*q), dtype=float), np.triu(M) + np.triu(M, 1).T, rtol=1e-12)
+
+
 def test_dask_example_runs_on_a_local_cluster():
     pytest.importorskip("dask.distributed")
     script = os.path.join(ROOT, "examples", "python", "dask_batch.py")

@@ -82,7 +82,7 @@ impl Acc {
 /// The map from urdyn's velocity `v` to the closed form's coordinate rates `q̇ = S(q) v`, and
 /// its time derivative `Ṡ` along `v`, from each joint's rate matrix: identity (and zero) but
 /// for URDF planar joints, whose `v` is in the child frame (`[q̇ₓ, q̇_y] = Rot(q_θ) [vₓ, v_y]`).
-fn velocity_map(model: &Model, q: &[f64], v: &[f64]) -> (DMatrix<f64>, DMatrix<f64>) {
+pub fn velocity_map(model: &Model, q: &[f64], v: &[f64]) -> (DMatrix<f64>, DMatrix<f64>) {
     let (nq, nv) = (model.nq(), model.nv());
     let (mut s, mut sdot) = (DMatrix::zeros(nq, nv), DMatrix::zeros(nq, nv));
     for &b in model.coordinate_bodies() {

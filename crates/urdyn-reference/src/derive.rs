@@ -3,7 +3,8 @@
 //! * body kinematics: `θ_b = θ_λ + ψ_b + sᵢqᵢ` (revolute), origin `o_b = o_λ + R(θ_λ) t_b`
 //!   (`+ R(θ_λ + ψ_b) d qᵢ` for a prismatic joint), centre of mass `c_b = o_b + R(θ_b) r_b`;
 //! * `T = Σ_b ½ m_b |ċ_b|² + ½ I_b θ̇_b²`, `M_jk = ∂²T/∂q̇_j∂q̇_k`;
-//! * `V = −Σ_b m_b gᵀ c_b`, `g(q) = ∂V/∂q`;
+//! * `V = −Σ_b m_b gᵀ c_b` (world positions: the in-plane part plus the constant height `h_b` of
+//!   each centre of mass along `n` times gravity's normal component), `g(q) = ∂V/∂q`;
 //! * Christoffel `C_ij = Σ_k ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, `h = C q̇ + g`;
 //! * frame poses `(a, b, φ)` and the task Jacobian `J = ∂(a, b, φ)/∂q` (eq. (10) of the paper).
 
@@ -148,6 +149,8 @@ pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
         t = t + (&b.mass * &speed2).scale(0.5) + (&b.inertia * &(&omega * &omega)).scale(0.5);
         let gc = &(&system.gravity[0] * &com[0]) + &(&system.gravity[1] * &com[1]);
         v = v - &b.mass * &gc;
+        // Gravity along the normal: a constant, so that V is the model's potential energy.
+        v = v - b.mass.scale(system.gravity_normal * b.normal_offset);
         state.push((origin, angle, joint_offset));
     }
     // T and V are not pruned as wholes: a term is round-off only next to the terms of the same
@@ -215,6 +218,31 @@ pub fn derive(system: &PlanarSystem, prune: bool) -> ClosedForm {
     }
 }
 
+/// How [`ClosedForm::render_with`] writes the equations.
+#[derive(Clone, Copy, Debug)]
+pub struct RenderOptions<'a> {
+    /// Plain text or LaTeX.
+    pub style: crate::Style,
+    /// Significant digits of numeric coefficients and values (`None`: every digit, the
+    /// shortest decimal that reads back as the same `f64`).
+    pub digits: Option<u32>,
+    /// The frame whose pose and task Jacobian are shown (`None`: [`ClosedForm::tip`]).
+    pub frame: Option<&'a str>,
+    /// Lines shown first (plain words, as the headings).
+    pub title: &'a [String],
+}
+
+impl Default for RenderOptions<'_> {
+    fn default() -> Self {
+        Self {
+            style: crate::Style::Text,
+            digits: None,
+            frame: None,
+            title: &[],
+        }
+    }
+}
+
 impl ClosedForm {
     /// The frame shown by default: the last link frame (the `tool` of the paper's arms).
     pub fn tip(&self) -> Option<&FramePose> {
@@ -224,19 +252,34 @@ impl ClosedForm {
             .or(self.frames.last())
     }
 
-    /// Renders the equations: the plane and gravity, pose and task Jacobian of the tip frame,
-    /// then M, C, g and the parameter values, in `style`. Plain text is one equation per
-    /// line under section headings; LaTeX is one complete `align*` environment with the
-    /// headings as `\text{…}` lines.
-    pub fn render(&self, style: crate::Style) -> String {
-        self.render_titled(style, &[])
+    /// The pose and Jacobian of frame `name` (`None`: [`tip`](Self::tip)); `None` when there
+    /// is no such link frame.
+    pub fn frame(&self, name: Option<&str>) -> Option<&FramePose> {
+        match name {
+            None => self.tip(),
+            Some(n) => self.frames.iter().find(|f| f.name == n),
+        }
     }
 
-    /// [`render`](Self::render) with `title` lines first (plain words, as the headings): in
-    /// LaTeX they are `\text{…}` rows inside the same `align*`, so the output is one valid
-    /// LaTeX fragment.
-    pub fn render_titled(&self, style: crate::Style, title: &[String]) -> String {
-        use crate::render::{format_value, render};
+    /// Renders the equations in `style` with every digit (see [`render_with`](Self::render_with)).
+    pub fn render(&self, style: crate::Style) -> String {
+        self.render_with(&RenderOptions {
+            style,
+            ..RenderOptions::default()
+        })
+    }
+
+    /// Renders the equations: the plane and gravity, what every coordinate is, pose and task
+    /// Jacobian of the chosen frame, then M, C, g and the parameter values. Plain text is one
+    /// equation per line under section headings (ending in `:`); LaTeX is one complete
+    /// `align*` environment with the title and headings as `\text{…}` rows.
+    pub fn render_with(&self, opts: &RenderOptions<'_>) -> String {
+        use crate::render::{format_number, render_digits};
+        let style = opts.style;
+        let digits = opts.digits;
+        let title = opts.title;
+        let render = |e: &Expr, sy: &crate::Symbols, style| render_digits(e, sy, style, digits);
+        let format_value = |v: f64| format_number(v, style, digits);
         let latex = style == crate::Style::Latex;
         let sy = &self.system.symbols;
         let plane = &self.system.plane;
@@ -283,24 +326,36 @@ impl ClosedForm {
                 }
             ),
         );
-        for b in &self.system.bodies {
-            if let PlanarJoint::Planar { coords, .. } = &b.joint {
-                head(
-                    &mut lines,
-                    format!(
-                        "the planar joint of '{}': q{}, q{}, q{} are its x, y, θ and the equations are in their rates; urdyn's velocity for it is the child-frame [vx, vy, ω] with [q̇{}, q̇{}] = Rot(q{}) [vx, vy]",
-                        urdyn_model::one_line(&b.name),
-                        sub(coords[0], None).trim_start_matches('_'),
-                        sub(coords[1], None).trim_start_matches('_'),
-                        sub(coords[2], None).trim_start_matches('_'),
-                        sub(coords[0], None).trim_start_matches('_'),
-                        sub(coords[1], None).trim_start_matches('_'),
-                        sub(coords[2], None).trim_start_matches('_'),
-                    ),
-                );
+        if n > 0 {
+            head(
+                &mut lines,
+                if self
+                    .system
+                    .bodies
+                    .iter()
+                    .any(|b| matches!(b.joint, PlanarJoint::Planar { .. }))
+                {
+                    "coordinates (the equations are in their rates q̇; for a planar joint urdyn's velocity is the child-frame [vx, vy, ω], with [q̇x, q̇y] = Rot(qθ) [vx, vy] and q̇θ = ω)".to_string()
+                } else {
+                    "coordinates".to_string()
+                },
+            );
+            for (i, c) in self.system.coordinates.iter().enumerate() {
+                lines.push((
+                    false,
+                    if latex {
+                        format!("q{} &: \\text{{{}}}", sub(i, None), latex_text(&c.meaning))
+                    } else {
+                        format!(
+                            "  q{}: {}",
+                            crate::render::subscript(&(i + 1).to_string()),
+                            c.meaning
+                        )
+                    },
+                ));
             }
         }
-        if let Some(tip) = self.tip() {
+        if let Some(tip) = self.frame(opts.frame) {
             let [a, b] = plane.axis_names;
             let phi = if latex { "\\phi" } else { "φ" };
             head(
@@ -378,7 +433,7 @@ impl ClosedForm {
         // Parameters that appear in what is shown (a cart's moment of inertia does not).
         let mut used = vec![false; sy.text.len()];
         let shown = self
-            .tip()
+            .frame(opts.frame)
             .into_iter()
             .flat_map(|t| t.pose.iter().chain(t.jacobian.iter().flatten()))
             .chain(self.mass_matrix.iter().flatten())

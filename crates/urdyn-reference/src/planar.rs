@@ -75,6 +75,19 @@ pub enum PlanarJoint {
     },
 }
 
+/// One coordinate `qᵢ` of a planar system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coordinate {
+    /// The joint it belongs to.
+    pub joint: String,
+    /// Which of the joint's coordinates: `angle`, `position`, or `x`, `y`, `θ` of a planar joint.
+    pub label: &'static str,
+    /// Its unit, `rad` or `m`.
+    pub unit: &'static str,
+    /// One line for a reader: what it is and, for a translation, its direction in the plane.
+    pub meaning: String,
+}
+
 /// One moving body of a planar system; lengths in m, masses in kg, inertias in kg·m².
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanarBody {
@@ -95,6 +108,9 @@ pub struct PlanarBody {
     pub mass: Expr,
     /// Moment of inertia about the centre of mass, about `n`.
     pub inertia: Expr,
+    /// Height of the centre of mass along `n` (m), the same at every configuration: with
+    /// gravity's normal component it adds a constant to the potential energy.
+    pub normal_offset: f64,
 }
 
 /// A frame attached to a body (or to the base).
@@ -115,8 +131,8 @@ pub struct PlanarFrame {
 pub struct PlanarSystem {
     /// Number of joint coordinates.
     pub n: usize,
-    /// Names of the coordinates.
-    pub joint_names: Vec<String>,
+    /// What each coordinate `qᵢ` is.
+    pub coordinates: Vec<Coordinate>,
     /// Moving bodies, parents first.
     pub bodies: Vec<PlanarBody>,
     /// Link frames.
@@ -148,6 +164,7 @@ struct BodyGeometry {
     com: [f64; 2],
     mass: f64,
     inertia: f64,
+    normal_offset: f64,
 }
 
 struct FrameGeometry {
@@ -228,6 +245,7 @@ fn geometry(model: &Model) -> Result<Geometry, NotPlanar> {
             translation: p2(&(x0[b].translation - x0[parent].translation)),
             com: p2(&(r * com)),
             mass: inertia.mass,
+            normal_offset: plane.normal.dot(&(x0[b].translation + r * com)),
             inertia: if i_n.abs() <= 1e-15 * inertia.mass.max(1.0) {
                 0.0
             } else {
@@ -257,12 +275,93 @@ fn geometry(model: &Model) -> Result<Geometry, NotPlanar> {
     })
 }
 
-fn coordinate_names(model: &Model) -> Vec<String> {
-    model
-        .coordinate_names()
-        .iter()
-        .map(|s| s.to_string())
-        .collect()
+/// What each coordinate is, from the bodies' planar joints (directions in the plane frame of
+/// the joint's parent: `P` itself for a joint on the base).
+fn coordinates(model: &Model, geo: &Geometry) -> Vec<Coordinate> {
+    let [e1, e2] = geo.plane.axis_names;
+    let num = |x: f64| crate::render::format_value(x);
+    let mut out: Vec<(usize, Coordinate)> = Vec::with_capacity(model.nv());
+    for b in &geo.bodies {
+        let j = &model.joints()[b.body];
+        if j.mimic().is_some() {
+            continue;
+        }
+        let name = urdyn_model::one_line(j.name());
+        let frame = match b.parent {
+            None => format!("({e1}, {e2})"),
+            Some(p) => format!(
+                "the plane frame of '{}'",
+                urdyn_model::one_line(&model.body_names()[geo.bodies[p].body])
+            ),
+        };
+        let along = |d: [f64; 2]| format!("along ({}, {}) in {frame}", num(d[0]), num(d[1]));
+        let turns = |k: i32| {
+            let (from, to) = if k < 0 { (e2, e1) } else { (e1, e2) };
+            match k.abs() {
+                1 => format!("positive turns the body from {from} towards {to}"),
+                k => format!("positive turns the body by {k}× it from {from} towards {to}"),
+            }
+        };
+        match &b.joint {
+            PlanarJoint::Revolute { coefficient, coord } => out.push((
+                *coord,
+                Coordinate {
+                    joint: j.name().to_string(),
+                    label: "angle",
+                    unit: "rad",
+                    meaning: format!("angle of '{name}' (rad; {})", turns(*coefficient)),
+                },
+            )),
+            PlanarJoint::Prismatic { dir, coord } => out.push((
+                *coord,
+                Coordinate {
+                    joint: j.name().to_string(),
+                    label: "position",
+                    unit: "m",
+                    meaning: format!("position of '{name}' (m, {})", along(*dir)),
+                },
+            )),
+            PlanarJoint::Planar {
+                dir_x,
+                dir_y,
+                sign,
+                coords,
+            } => {
+                for (k, (label, unit, meaning)) in [
+                    (
+                        "x",
+                        "m",
+                        format!("x of planar joint '{name}' (m, {})", along(*dir_x)),
+                    ),
+                    (
+                        "y",
+                        "m",
+                        format!("y of planar joint '{name}' (m, {})", along(*dir_y)),
+                    ),
+                    (
+                        "θ",
+                        "rad",
+                        format!("θ of planar joint '{name}' (rad; {})", turns(*sign)),
+                    ),
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    out.push((
+                        coords[k],
+                        Coordinate {
+                            joint: j.name().to_string(),
+                            label,
+                            unit,
+                            meaning,
+                        },
+                    ));
+                }
+            }
+        }
+    }
+    out.sort_by_key(|(i, _)| *i);
+    out.into_iter().map(|(_, c)| c).collect()
 }
 
 /// `|a − b| ≤ tol · max(|a|, |b|)`.
@@ -290,6 +389,15 @@ fn unit(v: [f64; 2]) -> [f64; 2] {
     [snap(u[0]), snap(u[1])]
 }
 
+/// The unit direction of `v` when it lies along a plane axis (`(±1, 0)` or `(0, ±1)` within
+/// 1e-12): a symbol times it squares to exactly the symbol squared. Other directions would
+/// put `cos²α + sin²α` rounded to `1.0000000000000002` into the equations, so such vectors
+/// stay numbers in the symbolic form.
+fn axis_unit(v: [f64; 2]) -> Option<[f64; 2]> {
+    let u = unit(v);
+    (u[0] == 0.0 || u[1] == 0.0).then_some(u)
+}
+
 impl PlanarSystem {
     /// The planar system of `model` with numeric parameters from the URDF (trees, any
     /// plane, revolute, prismatic, planar and mimic joints).
@@ -310,6 +418,7 @@ impl PlanarSystem {
                 com: c2(b.com),
                 mass: c(b.mass),
                 inertia: c(b.inertia),
+                normal_offset: b.normal_offset,
             })
             .collect();
         let frames = g
@@ -324,7 +433,7 @@ impl PlanarSystem {
             .collect();
         Ok(PlanarSystem {
             n,
-            joint_names: coordinate_names(model),
+            coordinates: coordinates(model, &g),
             bodies,
             frames,
             gravity: c2(g.gravity),
@@ -334,43 +443,31 @@ impl PlanarSystem {
         })
     }
 
-    /// The planar system of a **serial** planar `model` in symbols, for the arms people write
-    /// (the paper's 2R/3R, RRBot, acrobot, double pendulum, cart-pole), in any plane, with
-    /// links along any in-plane direction:
+    /// The planar system of any planar `model` in symbols — chains and trees, in any plane,
+    /// with revolute, prismatic, URDF planar and (integer) mimic joints, links along any
+    /// in-plane direction. Subscripts are body numbers (1 = the first moving body in the
+    /// model's order, `bodies[i − 1].name`):
     /// * `mᵢ`: mass of body i (omitted when 0);
-    /// * `Lᵢ`: length of link i, the distance from joint i to joint i+1 (for the last link: to
-    ///   its farthest link frame, e.g. a `tool`); the direction is kept as a number (exact
-    ///   when it is along a plane axis);
+    /// * `Lᵢ`: length of body i when it leads to one joint (the distance from its joint to
+    ///   that child's joint) or, with no child, to its farthest link frame (a `tool`, a pole
+    ///   tip); the direction is kept as a number (exact when it is along a plane axis);
+    /// * `dᵢ`: where body i's joint sits on a parent that branches: the distance from the
+    ///   parent's joint;
     /// * centre of mass: `Lᵢ` with no inertia when it is a point mass at the link end,
     ///   `Lᵢ/2` with `mᵢLᵢ²/12` for a uniform slender rod, else a distance `rᵢ` along its
     ///   direction and a moment of inertia `Iᵢ` about `n` (omitted when 0);
     /// * `g`: the magnitude of gravity's in-plane part.
     ///
-    /// Joint origins of the first joint and frames not at a link end stay numeric. Planar
-    /// (3-DoF) joints, mimic joints and branching trees have the numeric form only.
+    /// Joint origins of the bodies on the base (the first joint, a planar root), the axes of
+    /// prismatic and planar joints, and frames not at a link end stay numeric.
     pub fn symbolic(model: &Model) -> Result<PlanarSystem, NotPlanar> {
         let n = model.nv();
         let geo = geometry(model)?;
         let s = &geo.bodies;
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); s.len()];
         for (k, b) in s.iter().enumerate() {
-            let j = &model.joints()[b.body];
-            if b.parent != k.checked_sub(1) {
-                return Err(NotPlanar::Symbolic(format!(
-                    "the symbolic form needs a serial chain; body '{}' branches",
-                    model.body_names()[b.body]
-                )));
-            }
-            if j.mimic().is_some() {
-                return Err(NotPlanar::Symbolic(format!(
-                    "joint '{}' is a mimic joint",
-                    j.name()
-                )));
-            }
-            if matches!(b.joint, PlanarJoint::Planar { .. }) {
-                return Err(NotPlanar::Symbolic(format!(
-                    "joint '{}' is a 3-DoF planar joint",
-                    j.name()
-                )));
+            if let Some(p) = b.parent {
+                children[p].push(k);
             }
         }
         let tiny = |v: [f64; 2], scale: f64| norm2(v) <= 1e-12 * scale.max(1e-300);
@@ -411,36 +508,66 @@ impl PlanarSystem {
                 })
             })
             .collect();
-        // Link vectors: to the next joint, or to the farthest link frame of the last body.
-        let link: Vec<Option<[f64; 2]>> = (0..s.len())
+        let link_name = |k: usize| urdyn_model::one_line(&model.body_names()[s[k].body]);
+        // Link vectors: to the one child's joint, or to the farthest link frame of a body with
+        // no child; a body that branches has none (its children get offsets dᵢ).
+        let link: Vec<Option<([f64; 2], String)>> = (0..s.len())
             .map(|k| {
-                let v = if k + 1 < s.len() {
-                    Some(s[k + 1].translation)
-                } else {
-                    geo.frames
+                let v = match children[k].as_slice() {
+                    [c] => Some((
+                        s[*c].translation,
+                        format!("to the joint of '{}'", link_name(*c)),
+                    )),
+                    [] => geo
+                        .frames
                         .iter()
                         .filter(|f| f.body == Some(k) && f.kind == FrameKind::Link)
-                        .map(|f| f.position)
-                        .max_by(|a, b| norm2(*a).total_cmp(&norm2(*b)))
+                        .max_by(|a, b| norm2(a.position).total_cmp(&norm2(b.position)))
+                        .map(|f| {
+                            (
+                                f.position,
+                                format!("to its frame '{}'", urdyn_model::one_line(&f.name)),
+                            )
+                        }),
+                    _ => None,
                 };
-                v.filter(|v| !tiny(*v, scale))
+                v.filter(|(v, _)| !tiny(*v, scale) && axis_unit(*v).is_some())
             })
             .collect();
         let lens: Vec<Option<(usize, [f64; 2])>> = link
             .iter()
             .enumerate()
             .map(|(k, v)| {
-                v.map(|v| {
-                    let i = symbols.add("L", Some(k + 1), norm2(v));
+                v.as_ref().map(|(v, to)| {
+                    let i = symbols.add("L", Some(k + 1), norm2(*v));
                     symbols.describe(
                         i,
-                        &format!(
-                            "length of '{}' (m)",
-                            urdyn_model::one_line(&model.body_names()[s[k].body])
-                        ),
+                        &format!("length of '{}' from its joint {to} (m)", link_name(k)),
                     );
-                    (i, unit(v))
+                    (i, unit(*v))
                 })
+            })
+            .collect();
+        // Offsets of the joints on a branching parent.
+        let offsets: Vec<Option<(usize, [f64; 2])>> = (0..s.len())
+            .map(|k| {
+                let p = s[k].parent?;
+                if children[p].len() < 2
+                    || tiny(s[k].translation, scale)
+                    || axis_unit(s[k].translation).is_none()
+                {
+                    return None;
+                }
+                let i = symbols.add("d", Some(k + 1), norm2(s[k].translation));
+                symbols.describe(
+                    i,
+                    &format!(
+                        "distance of the joint of '{}' from the joint of '{}' (m)",
+                        link_name(k),
+                        link_name(p)
+                    ),
+                );
+                Some((i, unit(s[k].translation)))
             })
             .collect();
         let along = |li: usize, u: [f64; 2], scale: f64| {
@@ -449,37 +576,41 @@ impl PlanarSystem {
         let mut bodies = Vec::with_capacity(s.len());
         for (k, b) in s.iter().enumerate() {
             let name = &model.body_names()[b.body];
-            let translation = match k.checked_sub(1).and_then(|i| lens[i]) {
-                Some((li, u)) if !tiny(b.translation, scale) => along(li, u, 1.0),
+            let translation = match (b.parent.and_then(|p| lens[p]), offsets[k]) {
+                (_, Some((di, u))) => along(di, u, 1.0),
+                (Some((li, u)), None) if !tiny(b.translation, scale) => along(li, u, 1.0),
                 _ => [c(b.translation[0]), c(b.translation[1])],
             };
             let zero_inertia = b.inertia.abs() <= 1e-15 * b.mass.max(1.0);
             let (com, inertia) = match masses[k] {
                 None => ([Expr::zero(n), Expr::zero(n)], Expr::zero(n)),
                 Some(mi) => {
-                    let w = (!tiny(b.com, scale)).then(|| unit(b.com));
+                    let w = (!tiny(b.com, scale)).then(|| axis_unit(b.com));
                     let r = norm2(b.com);
                     let same_dir =
                         |u: [f64; 2], w: [f64; 2]| norm2([u[0] - w[0], u[1] - w[1]]) <= 1e-9;
                     match (w, lens[k]) {
-                        (None, _) => (
-                            [Expr::zero(n), Expr::zero(n)],
+                        (None | Some(None), _) => (
+                            match w {
+                                None => [Expr::zero(n), Expr::zero(n)],
+                                Some(_) => [c(b.com[0]), c(b.com[1])],
+                            },
                             if zero_inertia {
                                 Expr::zero(n)
                             } else {
                                 let ii = symbols.add("I", Some(k + 1), b.inertia);
-                                symbols.describe(ii, &format!("moment of inertia of '{}' about its centre of mass (kg·m²)", urdyn_model::one_line(name)));
+                                symbols.describe(ii, &format!("moment of inertia of '{}' about its centre of mass (kg·m²)", link_name(k)));
                                 p(ii)
                             },
                         ),
-                        (Some(w), Some((li, u)))
+                        (Some(Some(w)), Some((li, u)))
                             if same_dir(u, w)
                                 && close(r, symbols.values[li], 1e-12)
                                 && zero_inertia =>
                         {
                             (along(li, u, 1.0), Expr::zero(n))
                         }
-                        (Some(w), Some((li, u)))
+                        (Some(Some(w)), Some((li, u)))
                             if same_dir(u, w)
                                 && close(r, symbols.values[li] / 2.0, 1e-12)
                                 && close(
@@ -493,19 +624,20 @@ impl PlanarSystem {
                                 &(&p(mi) * &p(li)) * &p(li).scale(1.0 / 12.0),
                             )
                         }
-                        (Some(w), _) => {
+                        (Some(Some(w)), _) => {
                             let ri = symbols.add("r", Some(k + 1), r);
                             symbols.describe(
                                 ri,
                                 &format!(
-                                    "distance of the centre of mass of '{name}' from its joint (m)"
+                                    "distance of the centre of mass of '{}' from its joint (m)",
+                                    link_name(k)
                                 ),
                             );
                             let ie = if zero_inertia {
                                 Expr::zero(n)
                             } else {
                                 let ii = symbols.add("I", Some(k + 1), b.inertia);
-                                symbols.describe(ii, &format!("moment of inertia of '{name}' about its centre of mass (kg·m²)"));
+                                symbols.describe(ii, &format!("moment of inertia of '{}' about its centre of mass (kg·m²)", link_name(k)));
                                 p(ii)
                             };
                             (along(ri, w, 1.0), ie)
@@ -522,6 +654,7 @@ impl PlanarSystem {
                 com,
                 mass: masses[k].map_or(Expr::zero(n), p),
                 inertia,
+                normal_offset: b.normal_offset,
             });
         }
         let frames = geo
@@ -550,7 +683,7 @@ impl PlanarSystem {
             .collect();
         Ok(PlanarSystem {
             n,
-            joint_names: coordinate_names(model),
+            coordinates: coordinates(model, &geo),
             bodies,
             frames,
             gravity,

@@ -44,17 +44,50 @@ impl Symbols {
     }
 }
 
-/// A parameter value as a reader wants it: at most 12 significant digits, shortest form
-/// (`0.083`, not `0.08300000000000002`).
-pub fn format_value(v: f64) -> String {
+/// `v` to `digits` significant digits, or unchanged (`None`: every digit, the shortest
+/// decimal that reads back as the same `f64`).
+fn rounded(v: f64, digits: Option<u32>) -> f64 {
+    match digits {
+        Some(d) if v.is_finite() => format!("{v:.*e}", d.saturating_sub(1) as usize)
+            .parse()
+            .unwrap_or(v),
+        _ => v,
+    }
+}
+
+/// A number as text: the shortest decimal that reads back as the same `f64` (or `digits`
+/// significant digits), plain for magnitudes in [1e-3, 1e6), else `6.0123·10⁻⁵` (LaTeX
+/// `6.0123 \cdot 10^{-5}`); negative numbers with `−` (U+2212) in text, `-` in LaTeX.
+pub fn format_number(v: f64, style: Style, digits: Option<u32>) -> String {
+    let minus = if style == Style::Latex { "-" } else { "−" };
     if v == 0.0 {
         return "0".into();
     }
     if !v.is_finite() {
-        return format!("{v}");
+        return format!("{v}").replace('-', minus);
     }
-    let r: f64 = format!("{v:.11e}").parse().unwrap_or(v);
-    format!("{r}")
+    let r = rounded(v.abs(), digits);
+    let sci = format!("{r:e}");
+    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exp: i64 = exp.parse().unwrap_or(0);
+    let body = if (-3..6).contains(&exp) {
+        format!("{r}")
+    } else {
+        match style {
+            Style::Text => format!("{mantissa}·10{}", superscript(exp)),
+            Style::Latex => format!("{mantissa} \\cdot 10^{{{exp}}}"),
+        }
+    };
+    if v < 0.0 {
+        format!("{minus}{body}")
+    } else {
+        body
+    }
+}
+
+/// A parameter value: every digit (see [`format_number`]), as plain text.
+pub fn format_value(v: f64) -> String {
+    format_number(v, Style::Text, None)
 }
 
 /// Output flavour.
@@ -66,7 +99,7 @@ pub enum Style {
     Latex,
 }
 
-fn subscript(s: &str) -> String {
+pub(crate) fn subscript(s: &str) -> String {
     s.chars()
         .map(|c| match c {
             '0'..='9' => char::from_u32('₀' as u32 + c.to_digit(10).unwrap()).unwrap(),
@@ -89,13 +122,24 @@ fn superscript(p: i64) -> String {
         .collect()
 }
 
-/// A coefficient as a small fraction when it is one (`1/12`), else with 6 significant
-/// digits: plain for magnitudes in [1e-3, 1e6), else as `6.0123·10⁻⁵` (`6.0123 \cdot 10^{-5}`).
-fn coefficient(c: f64, style: Style) -> String {
-    for den in 1..=48u32 {
-        let num = c * den as f64;
-        if (num - num.round()).abs() < 1e-9 * num.abs().max(1.0) && num.round().abs() < 1e6 {
-            let p = num.round() as i64;
+/// A (positive) coefficient as a fraction `p/q` when it is exactly one in f64 (to `digits`
+/// when given) with `q ≤ 48` a product of 2s and 3s (the halves, thirds and twelfths of
+/// mechanics; `0.12` stays a decimal, not `3/25`), else as [`format_number`].
+fn coefficient(c: f64, style: Style, digits: Option<u32>) -> String {
+    let target = rounded(c, digits);
+    let smooth = |mut d: u32| {
+        while d.is_multiple_of(2) {
+            d /= 2;
+        }
+        while d.is_multiple_of(3) {
+            d /= 3;
+        }
+        d == 1
+    };
+    for den in (1..=48u32).filter(|d| smooth(*d)) {
+        let num = (c * den as f64).round();
+        if num.abs() < 1e6 && num != 0.0 && rounded(num / den as f64, digits) == target {
+            let p = num as i64;
             return match (den, style) {
                 (1, _) => p.to_string(),
                 (_, Style::Text) => format!("{p}/{den}"),
@@ -103,22 +147,13 @@ fn coefficient(c: f64, style: Style) -> String {
             };
         }
     }
-    let sci = format!("{:.5e}", c);
-    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
-    let exp: i64 = exp.parse().unwrap_or(0);
-    if (-3..6).contains(&exp) {
-        let v: f64 = sci.parse().unwrap_or(c);
-        return format!("{v}");
-    }
-    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
-    match style {
-        Style::Text => format!("{mantissa}·10{}", superscript(exp)),
-        Style::Latex => format!("{mantissa} \\cdot 10^{{{exp}}}"),
-    }
+    format_number(c, style, digits)
 }
 
-fn joint_list(idx: &[usize], style: Style) -> String {
-    let sep = if idx.iter().any(|i| *i >= 9) { "," } else { "" };
+/// Subscripts of a trigonometric shorthand (`c₁₂` = cos(q₁ + q₂)); with 10 or more
+/// coordinates separated by commas (`c₁,₁₀`), so `c₁₂` there is cos(q₁₂).
+fn joint_list(idx: &[usize], n: usize, style: Style) -> String {
+    let sep = if n >= 10 { "," } else { "" };
     let s: Vec<String> = idx.iter().map(|i| (i + 1).to_string()).collect();
     match style {
         Style::Text => subscript(&s.join(sep)),
@@ -136,6 +171,7 @@ fn q_name(i: usize, dot: bool, style: Style) -> String {
 }
 
 fn trig(t: &Trig, style: Style) -> String {
+    let n = t.angle.len();
     let nz: Vec<(usize, i32)> = t
         .angle
         .iter()
@@ -146,16 +182,16 @@ fn trig(t: &Trig, style: Style) -> String {
     if nz.iter().all(|(_, k)| *k == 1) {
         let idx: Vec<usize> = nz.iter().map(|(i, _)| *i).collect();
         let f = if t.sin { "s" } else { "c" };
-        return format!("{f}{}", joint_list(&idx, style));
+        return format!("{f}{}", joint_list(&idx, n, style));
     }
     let mut arg = String::new();
     for (n, (i, k)) in nz.iter().enumerate() {
-        let sign = if *k < 0 {
-            if n == 0 { "-" } else { " - " }
-        } else if n == 0 {
-            ""
-        } else {
-            " + "
+        let minus = if style == Style::Latex { "-" } else { "−" };
+        let sign = match (*k < 0, n) {
+            (true, 0) => minus.to_string(),
+            (true, _) => format!(" {minus} "),
+            (false, 0) => String::new(),
+            (false, _) => " + ".to_string(),
         };
         let mag = if k.abs() == 1 {
             String::new()
@@ -203,8 +239,15 @@ fn factors(m: &Monomial, symbols: &Symbols, style: Style) -> Vec<String> {
     f
 }
 
-/// Renders `e` (terms without a trigonometric factor first, then by angle).
+/// Renders `e` (terms without a trigonometric factor first, then by angle) with every digit
+/// of its coefficients.
 pub fn render(e: &Expr, symbols: &Symbols, style: Style) -> String {
+    render_digits(e, symbols, style, None)
+}
+
+/// [`render`] with coefficients to `digits` significant digits (`None`: every digit, the
+/// shortest decimal that reads back as the same `f64`).
+pub fn render_digits(e: &Expr, symbols: &Symbols, style: Style, digits: Option<u32>) -> String {
     if e.is_zero() {
         return "0".into();
     }
@@ -231,7 +274,7 @@ pub fn render(e: &Expr, symbols: &Symbols, style: Style) -> String {
         let neg = *c < 0.0;
         let mag = c.abs();
         let f = factors(m, symbols, style);
-        let coef = coefficient(mag, style);
+        let coef = coefficient(mag, style, digits);
         let body = match (f.is_empty(), coef.as_str()) {
             (true, _) => coef,
             (false, "1") => f.join(if style == Style::Latex { " " } else { "" }),

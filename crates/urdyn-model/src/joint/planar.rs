@@ -3,6 +3,9 @@
 //! `v = [vx, vy, ω]` in the **child** frame, so `[ẋ, ẏ] = Rot(θ) [vx, vy]` and `θ̇ = ω`
 //! (Pinocchio's `JointModelPlanar`). nq = nv = 3; `S` = columns `eₓ`, `e_y` (linear) and `e_z`
 //! (angular). The configuration space is SE(2): integrate and difference use its exponential.
+//! A URDF planar joint whose axis is not ±z moves in the plane normal to its axis: the builder
+//! turns its joint frame so that this plane is the frame's xy-plane
+//! ([`planar_joint_frame`](crate::planar_joint_frame)).
 
 use super::lie::{cosc, sinc, sinc3};
 use super::{JointLimits, JointModel, MotionGeometry, RateMatrix};

@@ -5,7 +5,7 @@ Inputs are numpy float64 arrays or anything numpy converts (lists); outputs are 
 """
 
 from os import PathLike
-from typing import Literal, Optional, Sequence, Tuple, TypedDict, Union, final
+from typing import Any, Literal, Optional, Sequence, Tuple, TypedDict, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -37,8 +37,19 @@ __version__: str
 class ClosedForm:
     """Closed form (M, C, g, FK, task Jacobian) of a planar model."""
 
-    text: str
-    latex: str
+    @property
+    def text(self) -> str: ...
+    @property
+    def latex(self) -> str: ...
+    @property
+    def symbolic(self) -> bool: ...
+    def render(self, latex: bool = False, digits: Optional[int] = None, frame: Optional[str] = None) -> str:
+        """The equations as text or LaTeX; digits 1-17 (None: every digit); KeyError for an unknown frame."""
+    def emit(self, language: str, frame: Optional[str] = None) -> str:
+        """The equations as code: python, rust, c, sympy or json. ValueError for another language."""
+    def to_sympy(self, frame: Optional[str] = None) -> dict[str, Any]:
+        """sympy Matrices mass_matrix, coriolis, gravity, nle, fk, jacobian, expressions
+        kinetic_energy, potential_energy, symbols q, qd, and parameters. ImportError without sympy."""
 
 class Quantity(TypedDict):
     name: str
