@@ -13,7 +13,11 @@ All timed the same way: 64 seeded random states cycled, a warm-up, batches of ~1
 ns per call. C is compiled with `cc -O3`, the emitted Rust with `rustc -C opt-level=3
 -C codegen-units=1` (generic x86-64 on both, as urdyn's and Pinocchio's builds).
 
-Usage: python3 benches/closed_form.py [--rounds 3] [--markdown]
+With `--sweep`, planar chains of n = 2, 4, …, 12 uniform rods (joints about z, links along x,
+written into target/closed-form-bench/) instead: where the closed form stops beating the
+recursive algorithms as the model grows.
+
+Usage: python3 benches/closed_form.py [--rounds 3] [--markdown] [--sweep]
 """
 import argparse
 import json
@@ -33,8 +37,10 @@ KEYS = ["crba", "coriolis", "gravity"]
 FUNCS = {"crba": "mass_matrix", "coriolis": "coriolis", "gravity": "gravity"}
 
 C_DRIVER = r"""
+#define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include <math.h>
 #include "%(h)s"
@@ -59,6 +65,13 @@ int main(int argc, char **argv) {
     int batches = argc > 1 ? atoi(argv[1]) : 20; double batch_ms = argc > 2 ? atof(argv[2]) : 10.0; int first = 1;
     if (batches > 64) batches = 64;
     for (int j = 0; j < STATES; j++) for (int i = 0; i < N; i++) { q[j][i] = 6.283185307179586 * rnd() - 3.141592653589793; qd[j][i] = 4.0 * rnd() - 2.0; }
+    if (argc > 4) { /* instruction counts: KEY CALLS, no timing */
+        long calls = atol(argv[4]); char k = strcmp(argv[3], "crba") == 0 ? 'm' : strcmp(argv[3], "coriolis") == 0 ? 'c' : 'g';
+        for (long i = 0; i < calls; i++) { int j = i & (STATES - 1);
+            if (k == 'm') %(p)s_mass_matrix(q[j], out); else if (k == 'c') %(p)s_coriolis(q[j], qd[j], out); else %(p)s_gravity(q[j], out);
+            sink += out[0]; }
+        printf("%%g\n", sink); return 0;
+    }
     printf("{\"results\": {");
     BENCH("crba", %(p)s_mass_matrix(q[j], out));
     BENCH("coriolis", %(p)s_coriolis(q[j], qd[j], out));
@@ -101,14 +114,45 @@ fn main() {
     let mut q = [[0.0; closed::N]; STATES];
     let mut qd = [[0.0; closed::N]; STATES];
     for j in 0..STATES { for i in 0..closed::N { q[j][i] = 6.283185307179586 * rnd() - 3.141592653589793; qd[j][i] = 4.0 * rnd() - 2.0; } }
+    if a.len() > 4 {
+        // Instruction counts: KEY CALLS, no timing.
+        let calls: usize = a[4].parse().unwrap();
+        let mut sink = 0.0;
+        for i in 0..calls {
+            let j = i & (STATES - 1);
+            sink += match a[3].as_str() {
+                "crba" => black_box(closed::mass_matrix(black_box(&q[j])))[0][0],
+                "coriolis" => black_box(closed::coriolis(black_box(&q[j]), black_box(&qd[j])))[0][0],
+                _ => black_box(closed::gravity(black_box(&q[j])))[0],
+            };
+        }
+        println!("{sink}");
+        return;
+    }
     let mut first = true;
     print!("{{\"results\": {{");
-    bench("crba", &mut first, batches, batch_ms, |j| closed::mass_matrix(black_box(&q[j]))[0][0]);
-    bench("coriolis", &mut first, batches, batch_ms, |j| closed::coriolis(black_box(&q[j]), black_box(&qd[j]))[0][0]);
-    bench("gravity", &mut first, batches, batch_ms, |j| closed::gravity(black_box(&q[j]))[0]);
+    bench("crba", &mut first, batches, batch_ms, |j| black_box(closed::mass_matrix(black_box(&q[j])))[0][0]);
+    bench("coriolis", &mut first, batches, batch_ms, |j| black_box(closed::coriolis(black_box(&q[j]), black_box(&qd[j])))[0][0]);
+    bench("gravity", &mut first, batches, batch_ms, |j| black_box(closed::gravity(black_box(&q[j])))[0]);
     println!("}}}}");
 }
 """
+
+
+def planar_chain(n):
+    """A planar chain of n uniform 0.5 m rods of 1 kg about z, in the (x, y)-plane; gravity
+    along -y is the URDF default's in-plane part only when the plane is vertical, so the
+    chain stands in the (x, z)-plane: joints about y."""
+    links = ['<link name="base"/>']
+    for i in range(1, n + 1):
+        parent = "base" if i == 1 else f"l{i - 1}"
+        x = 0.0 if i == 1 else 0.5
+        links.append(f'<joint name="j{i}" type="revolute"><parent link="{parent}"/><child link="l{i}"/>'
+                     f'<origin xyz="{x} 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>')
+        links.append(f'<link name="l{i}"><inertial><origin xyz="0.25 0 0"/><mass value="1"/>'
+                     f'<inertia ixx="0.001" ixy="0" ixz="0" iyy="0.020833333333333332" iyz="0" izz="0.020833333333333332"/></inertial></link>')
+    links.append(f'<joint name="tool_joint" type="fixed"><parent link="l{n}"/><child link="tool"/><origin xyz="0.5 0 0"/></joint><link name="tool"/>')
+    return f'<robot name="chain{n}">' + "".join(links) + "</robot>\n"
 
 
 def cpu_name():
@@ -151,6 +195,9 @@ def main():
     ap.add_argument("--batches", type=int, default=20)
     ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--sweep", action="store_true", help="planar chains of 2 to 12 links")
+    ap.add_argument("--callgrind", type=int, metavar="CALLS", default=0,
+                    help="instructions per call (valgrind --tool=callgrind, CALLS calls minus none) instead of time")
     args = ap.parse_args()
     ensure_venv(args.venv, extra=[("pybullet_data", PYBULLET)])
     import pybullet_data
@@ -166,11 +213,32 @@ def main():
         ("biped5", os.path.join(ROOT, "tests", "fixtures", "planar", "biped5.urdf")),
     ]
     out_dir = os.path.join(ROOT, "target", "closed-form-bench")
+    if args.sweep:
+        models = []
+        os.makedirs(out_dir, exist_ok=True)
+        for n in (2, 4, 6, 8, 10, 12):
+            path = os.path.join(out_dir, f"chain{n}.urdf")
+            with open(path, "w") as f:
+                f.write(planar_chain(n))
+            models.append((f"chain{n}", path))
     rows = []
     for name, path in models:
         c_exe, rs_exe, n = build(urdyn, name, path, out_dir)
         frames = jacobian_frames(urdyn, path, False)
         best = {side: {} for side in ("C", "Rust", "urdyn", "Pinocchio")}
+        if args.callgrind:
+            import instruction_counts as ic
+            calls = args.callgrind
+            for k in KEYS:
+                for side, make in {
+                    "C": lambda c: [c_exe, "1", "1", k, str(c)],
+                    "Rust": lambda c: [rs_exe, "1", "1", k, str(c)],
+                    "urdyn": lambda c: [urdyn, "bench", path, "--mimic", "independent", "--keys", k, "--calls", str(c)],
+                    "Pinocchio": lambda c: [pin_bench, path, "1", "1", "fixed", k, str(c), *frames],
+                }.items():
+                    best[side][k] = ic.per_call(make, calls, (side, path))
+            rows.append((name, n, best))
+            continue
         for _ in range(args.rounds):
             runs = {
                 "C": [c_exe, str(args.batches), "10"],
@@ -184,7 +252,10 @@ def main():
                     best[side][k] = min(best[side].get(k, float("inf")), res[k]["median_ns"])
         rows.append((name, n, best))
     sides = ["C", "Rust", "urdyn", "Pinocchio"]
-    print(f"CPU: {cpu_name()}; median ns per call, best of {args.rounds} alternating rounds\n")
+    if args.callgrind:
+        print(f"instructions per call (callgrind, {args.callgrind} calls minus none; CPU-independent)\n")
+    else:
+        print(f"CPU: {cpu_name()}; median ns per call, best of {args.rounds} alternating rounds\n")
     if args.markdown:
         print("| model (n) | quantity | closed C | closed Rust | urdyn recursive | Pinocchio | closed C / urdyn | closed Rust / urdyn |")
         print("|---|---|---|---|---|---|---|---|")

@@ -22,7 +22,6 @@ function derive(file, symbolic) {
   try {
     return execFileSync(urdyn, args, { encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
   } catch (e) {
-    if (symbolic && /no symbolic form/.test(e.stderr)) return null;
     throw new Error(`${urdyn} ${args.join(" ")} failed: ${e.stderr}`);
   }
 }
@@ -54,7 +53,6 @@ try {
   for (const file of [...files, special]) {
     for (const symbolic of [false, true]) {
       const tex = derive(file, symbolic);
-      if (tex === null) continue;
       check(`${file}${symbolic ? " --symbolic" : ""}`, tex);
       rendered += 1;
     }

@@ -82,7 +82,6 @@ fn system(model: &urdyn::Model, symbolic: bool) -> Result<PlanarSystem, CliError
             NotPlanar::Structure(_) => {
                 "use --mimic independent to give the mimic joint its own coordinate"
             }
-            NotPlanar::Symbolic(_) => "drop --symbolic for the numeric closed form",
         };
         CliError::new(e.to_string()).hint(hint)
     })

@@ -30,7 +30,7 @@ enum Command {
     Jacobian(dynamics::JacobianArgs),
     /// Evaluate many states from a JSON file: M, C, g, h, τ, q̈, energies, FK, Jacobians.
     Eval(eval::EvalArgs),
-    /// Print the closed-form equations (FK, J, M, C, g) of a planar model.
+    /// Print the closed-form equations (FK, J, M, C, g) of a planar model, or write them as code.
     Derive(closed_form::DeriveArgs),
     /// Compare the closed form with the recursive algorithms at random states.
     Compare(closed_form::CompareArgs),

@@ -304,6 +304,10 @@ impl Syntax {
     }
     fn q(&self, i: usize, rate: bool) -> String {
         match (self.lang, rate) {
+            // C reads the arguments into locals first: `out` may alias `q` for all the
+            // compiler knows, so every store would force the loads again.
+            (Language::C, false) => format!("q_{i}"),
+            (Language::C, true) => format!("qd_{i}"),
             (Language::Sympy, false) => format!("q[{i}]"),
             (Language::Sympy, true) => format!("qd[{i}]"),
             (_, false) => format!("q[{i}]"),
@@ -356,6 +360,40 @@ impl Syntax {
         }
         s
     }
+}
+
+/// The coordinates and rates that `entries` read.
+fn used_coordinates(entries: &[Expr]) -> (Vec<usize>, Vec<usize>) {
+    let (mut q, mut qd) = (
+        std::collections::BTreeSet::new(),
+        std::collections::BTreeSet::new(),
+    );
+    for e in entries {
+        for (m, _) in e.terms() {
+            q.extend(
+                m.q.iter()
+                    .enumerate()
+                    .filter(|(_, k)| **k > 0)
+                    .map(|(i, _)| i),
+            );
+            qd.extend(
+                m.qd.iter()
+                    .enumerate()
+                    .filter(|(_, k)| **k > 0)
+                    .map(|(i, _)| i),
+            );
+            if let Some(t) = &m.trig {
+                q.extend(
+                    t.angle
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, k)| **k != 0)
+                        .map(|(i, _)| i),
+                );
+            }
+        }
+    }
+    (q.into_iter().collect(), qd.into_iter().collect())
 }
 
 /// `c = p/q` exactly in f64 with `q ≤ 48` and `|p| < 10⁶`.
@@ -685,7 +723,7 @@ fn rust(
 ) -> String {
     let mut s = header.with("//! ");
     s += "//!\n//! Functions on `[f64; N]` arrays; no dependencies. Include it as a module\n//! (`mod closed_form;`) or with `include!`.\n\n";
-    s += "#![allow(clippy::all, non_snake_case, unused_variables, unused_parens)]\n\n";
+    s += "#![allow(clippy::all, dead_code, non_snake_case, unused_variables, unused_parens)]\n\n";
     writeln!(s, "/// Number of coordinates.\npub const N: usize = {n};\n").unwrap();
     let p_arg = if used.is_empty() {
         ""
@@ -839,6 +877,13 @@ fn c(
         }
         if !used.is_empty() {
             s += "    (void)p;\n";
+        }
+        let (uq, uqd) = used_coordinates(&f.entries);
+        for i in uq {
+            writeln!(s, "    const double q_{i} = q[{i}];").unwrap();
+        }
+        for i in uqd {
+            writeln!(s, "    const double qd_{i} = qd[{i}];").unwrap();
         }
         let (pre, codes) = body(f, syn, "const double ", ";");
         s += &pre;

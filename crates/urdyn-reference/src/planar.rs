@@ -34,9 +34,6 @@ pub enum NotPlanar {
     /// with a non-integer multiplier).
     #[error("no planar closed form: {0}")]
     Structure(String),
-    /// The numeric form exists but the symbolic one does not.
-    #[error("no symbolic form: {0} (the numeric form, without --symbolic, exists)")]
-    Symbolic(String),
 }
 
 /// How a body moves relative to its parent's plane frame.

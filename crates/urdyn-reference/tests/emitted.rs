@@ -58,6 +58,19 @@ fn fixture_models() -> Vec<(String, Model)> {
         }
     }
     assert!(out.len() >= 12, "{} planar files", out.len());
+    // Names that try to end a comment, a docstring or a string literal in every language.
+    let text = std::fs::read_to_string(root.join("robots/planar_2r.urdf")).unwrap();
+    let hostile = r#"x&#10;*/ &quot;&quot;&quot; \&quot; '' `\n"#;
+    let text = ["link1", "link2", "joint1", "joint2", "tool", "planar_2r"]
+        .iter()
+        .fold(text, |t, n| {
+            t.replace(&format!("\"{n}\""), &format!("\"{n}{hostile}\""))
+        });
+    let model = urdyn_urdf::model_from_str(&text, &BuildOptions::default())
+        .unwrap()
+        .model;
+    assert!(model.name().contains("*/"));
+    out.push(("planar_2r with hostile names".into(), model));
     out
 }
 
@@ -384,6 +397,75 @@ fn python_program(cases: &[Case], dir: &Path, mutate: &dyn Fn(&str) -> String) -
         &run(Command::new("python3").arg(&src).arg(dir), "python3"),
         cases,
     )
+}
+
+/// The Python interpreter for the sympy check: `URDYN_TEST_PYTHON` (CI sets it to the venv
+/// that has sympy, and then sympy must be there), else `python3` when it has sympy.
+fn sympy_python() -> Option<String> {
+    let has_sympy = |py: &str| {
+        Command::new(py)
+            .args(["-c", "import sympy, numpy"])
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    match std::env::var("URDYN_TEST_PYTHON") {
+        Ok(py) => {
+            assert!(
+                has_sympy(&py),
+                "URDYN_TEST_PYTHON={py} cannot import sympy and numpy"
+            );
+            Some(py)
+        }
+        Err(_) => has_sympy("python3").then(|| "python3".to_string()),
+    }
+}
+
+fn sympy_program(cases: &[Case], dir: &Path, py: &str) -> Printed {
+    let mut main = String::from(
+        "import sys\nimport numpy as np\nimport sympy\nsys.path.insert(0, sys.argv[1])\n\n",
+    );
+    for c in cases {
+        let e = emitted(c, Language::Sympy);
+        std::fs::write(dir.join(format!("{}.py", c.id)), &e.main).unwrap();
+        let id = &c.id;
+        let qs: Vec<String> = c
+            .states
+            .iter()
+            .map(|s| format!("([{}], [{}])", list(&s.0), list(&s.1)))
+            .collect();
+        writeln!(main, "import {id}\nd = {id}.matrices()").unwrap();
+        main += "parts = [d[k] for k in ('mass_matrix', 'coriolis', 'gravity', 'nle', 'kinetic_energy', 'potential_energy', 'fk', 'jacobian')]\n";
+        main += "f = sympy.lambdify(list(d['q']) + list(d['qd']), [sympy.sympify(x).subs(d['parameters']) for x in parts], 'numpy')\n";
+        writeln!(main, "out = []\nfor x, xd in [{}]:", qs.join(", ")).unwrap();
+        main += "    for v in f(*x, *xd):\n        out.extend(repr(float(t)) for t in np.ravel(np.array(v, dtype=float)))\nprint(' '.join(out))\n";
+    }
+    let src = dir.join("driver_sympy.py");
+    std::fs::write(&src, main).unwrap();
+    parse(
+        &run(Command::new(py).arg(&src).arg(dir), "the sympy modules"),
+        cases,
+    )
+}
+
+/// The emitted sympy modules, evaluated by sympy (`lambdify`), against the recursive
+/// algorithms on the same models and states. Needs a Python with sympy (see [`sympy_python`]);
+/// `.ci/run` runs it with the venv's.
+#[test]
+fn emitted_sympy_equals_the_recursive_algorithms() {
+    let Some(py) = sympy_python() else {
+        eprintln!("skipped: no Python with sympy (set URDYN_TEST_PYTHON)");
+        return;
+    };
+    let cases = cases();
+    let dir = tempfile::tempdir().unwrap();
+    let printed = sympy_program(&cases, dir.path(), &py);
+    let fails = failures(&cases, &printed, "sympy");
+    assert!(
+        fails.is_empty(),
+        "{} failures:\n{}",
+        fails.len(),
+        fails.join("\n")
+    );
 }
 
 /// Worst relative difference per quantity of the printed values against the recursive
