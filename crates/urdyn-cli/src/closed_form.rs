@@ -38,8 +38,9 @@ pub struct DeriveArgs {
     /// Write the equations as code instead of text.
     #[arg(long, value_name = "LANG", value_parser = ["python", "rust", "c", "sympy", "json"])]
     pub emit: Option<String>,
-    /// Write to FILE instead of standard output (for `--emit c`: FILE and, next to it, the
-    /// header FILE with the extension .h).
+    /// Write to FILE instead of standard output (`-`); for `--emit c` FILE and, next to it,
+    /// the header FILE with the extension .h. Nothing is written when anything fails; never
+    /// onto the URDF.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<std::path::PathBuf>,
 }
@@ -108,8 +109,10 @@ fn deviation_note(s: &PlanarSystem) -> Option<String> {
 
 pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
     let urdf = args.model.urdf.as_path();
+    // `-o -` is standard output, as no -o.
+    let output = args.output.as_ref().filter(|o| o.as_os_str() != "-");
     // Where the result goes, checked before any work: never onto the URDF.
-    let outputs: Vec<std::path::PathBuf> = match &args.output {
+    let outputs: Vec<std::path::PathBuf> = match output {
         None => Vec::new(),
         Some(o) if args.emit.as_deref() == Some("c") => vec![o.clone(), o.with_extension("h")],
         Some(o) => vec![o.clone()],
@@ -157,7 +160,7 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
                 },
             )
             .map_err(|e| CliError::new(format!("--emit {}: {e}", lang.name())))?;
-            match (&args.output, &e.header) {
+            match (output, &e.header) {
                 (Some(o), Some(h)) => {
                     let header_name = o
                         .with_extension("h")
@@ -175,7 +178,7 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
                         (o.with_extension("h"), h.clone()),
                     ]
                 }
-                (o, _) => vec![(o.clone().unwrap_or_else(|| "-".into()), e.single_file())],
+                (o, _) => vec![(o.cloned().unwrap_or_else(|| "-".into()), e.single_file())],
             }
         }
         None => {
@@ -204,10 +207,10 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
                 frame: args.frame.as_deref(),
                 title: &title,
             });
-            vec![(args.output.clone().unwrap_or_else(|| "-".into()), out)]
+            vec![(output.cloned().unwrap_or_else(|| "-".into()), out)]
         }
     };
-    if args.output.is_none() {
+    if output.is_none() {
         return crate::format::print(&files[0].1);
     }
     let mut opened = Vec::with_capacity(files.len());

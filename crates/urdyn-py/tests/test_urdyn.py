@@ -328,6 +328,17 @@ def test_closed_form_as_code_and_sympy_against_the_recursive_algorithms():
     assert cf.render(latex=True).startswith("\\begin{align*}")
     with pytest.raises(ValueError, match="digits"):
         cf.render(digits=0)
+    # sympy is optional: without it, a clear ImportError.
+    saved = sys.modules.get("sympy")
+    sys.modules["sympy"] = None
+    try:
+        with pytest.raises(ImportError, match="pip install sympy"):
+            cf.to_sympy()
+    finally:
+        if saved is None:
+            del sys.modules["sympy"]
+        else:
+            sys.modules["sympy"] = saved
     sympy = pytest.importorskip("sympy")
     d = cf.to_sympy()
     Ms = sympy.lambdify(list(d["q"]), d["mass_matrix"].subs(d["parameters"]), "numpy")
