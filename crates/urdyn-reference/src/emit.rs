@@ -722,7 +722,7 @@ fn rust(
     n: usize,
 ) -> String {
     let mut s = header.with("//! ");
-    s += "//!\n//! Functions on `[f64; N]` arrays; no dependencies. Include it as a module\n//! (`mod closed_form;`) or with `include!`.\n\n";
+    s += "//!\n//! Functions on `[f64; N]` arrays; no dependencies. Add it to a crate as a module file\n//! (`mod closed_form;` for `closed_form.rs`).\n\n";
     s += "#![allow(clippy::all, dead_code, non_snake_case, unused_variables, unused_parens)]\n\n";
     writeln!(s, "/// Number of coordinates.\npub const N: usize = {n};\n").unwrap();
     let p_arg = if used.is_empty() {
