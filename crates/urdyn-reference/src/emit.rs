@@ -17,7 +17,9 @@
 //! | `jacobian(q)` | `∂(a, b, φ)/∂q`, 3 × n |
 //!
 //! Shared subexpressions: each function computes the sine and cosine of every angle sum it
-//! uses once, and the upper triangle of the symmetric `M` once. With symbolic parameters the
+//! uses once, the upper triangle of the symmetric `M` once, and writes `C`, `h` and `T` as
+//! `Σ_μ P_μ(q) μ` over the monomials μ of `q̇` with each distinct `P_μ` (up to sign) computed
+//! once — for `C` these are the Christoffel symbols, `Γ_ijk = Γ_ikj` shared by `C_ij` and `C_ik`. With symbolic parameters the
 //! parameters that appear are arguments with the URDF's values as defaults (Python keyword
 //! arguments, a Rust `Params` struct with `Default`, a C `struct` with a `const` default, a
 //! sympy dictionary); a parameter that appears nowhere is dropped.
@@ -467,9 +469,35 @@ fn monomial_factors(m: &Monomial, syn: &Syntax, trig: &dyn Fn(&Trig) -> String) 
 }
 
 /// The statements computing a function's sines and cosines (`let`, `const double`, plain
-/// assignment) and the code of each entry.
+/// assignment) and the code of each entry. A function of the velocities (C, h, T) is written
+/// as `Σ_μ P_μ(q) μ` over the monomials μ of `q̇`, each distinct `P_μ` computed once as a local
+/// `k…`: the Christoffel symbols `Γ_ijk = Γ_ikj` are shared between `C_ij` and `C_ik`.
 fn body(f: &Function, syn: &Syntax, declare: &str, end: &str) -> (String, Vec<String>) {
-    let table = trig_table(&f.entries);
+    // (monomial in q̇, index of its coefficient) per entry, and the distinct coefficients.
+    // A coefficient equal to minus one already there is that one, negated.
+    let mut shared: Vec<Expr> = Vec::new();
+    let mut grouped: Vec<Vec<(Vec<u32>, usize, bool)>> = Vec::new();
+    if f.velocities {
+        for e in &f.entries {
+            let mut parts = Vec::new();
+            for (rates, p) in e.by_rate_monomial() {
+                let neg = -&p;
+                let (i, negated) = match shared.iter().position(|x| *x == p) {
+                    Some(i) => (i, false),
+                    None => match shared.iter().position(|x| *x == neg) {
+                        Some(i) => (i, true),
+                        None => {
+                            shared.push(p);
+                            (shared.len() - 1, false)
+                        }
+                    },
+                };
+                parts.push((rates, i, negated));
+            }
+            grouped.push(parts);
+        }
+    }
+    let table = trig_table(if f.velocities { &shared } else { &f.entries });
     let mut names = BTreeMap::new();
     let mut pre = String::new();
     for (i, (angle, (sin, cos))) in table.iter().enumerate() {
@@ -483,10 +511,45 @@ fn body(f: &Function, syn: &Syntax, declare: &str, end: &str) -> (String, Vec<St
         }
     }
     let name = |t: &Trig| format!("{}{}", if t.sin { "s" } else { "c" }, names[&t.angle]);
-    let codes = f
-        .entries
+    if !f.velocities {
+        let codes = f
+            .entries
+            .iter()
+            .map(|e| entry_code(e, syn, &name))
+            .collect();
+        return (pre, codes);
+    }
+    for (i, p) in shared.iter().enumerate() {
+        writeln!(
+            pre,
+            "    {declare}k{i} = {}{end}",
+            entry_code(p, syn, &name)
+        )
+        .unwrap();
+    }
+    let codes = grouped
         .iter()
-        .map(|e| entry_code(e, syn, &name))
+        .map(|parts| {
+            if parts.is_empty() {
+                return syn.number(0.0);
+            }
+            let mut code = String::new();
+            for (n, (rates, i, negated)) in parts.iter().enumerate() {
+                let mut f = vec![format!("k{i}")];
+                for (j, &k) in rates.iter().enumerate().filter(|(_, k)| **k > 0) {
+                    f.push(syn.power(syn.q(j, true), k));
+                }
+                let sign = match (n, negated) {
+                    (0, false) => "",
+                    (0, true) => "-",
+                    (_, false) => " + ",
+                    (_, true) => " - ",
+                };
+                code += sign;
+                code += &f.join(" * ");
+            }
+            code
+        })
         .collect();
     (pre, codes)
 }

@@ -266,6 +266,20 @@ impl Expr {
         d
     }
 
+    /// The expression grouped by its monomials in the velocities, `Σ_μ P_μ(q) μ`: each
+    /// `(powers of q̇, P_μ)` with `P_μ` free of velocities, in canonical order.
+    pub fn by_rate_monomial(&self) -> Vec<(Vec<u32>, Expr)> {
+        let mut out: BTreeMap<Vec<u32>, Expr> = BTreeMap::new();
+        for (m, c) in &self.terms {
+            let mut rest = m.clone();
+            let rates = std::mem::replace(&mut rest.qd, vec![0; self.n]);
+            out.entry(rates)
+                .or_insert_with(|| Expr::zero(self.n))
+                .add_term(rest, *c);
+        }
+        out.into_iter().collect()
+    }
+
     /// Whether every coefficient is finite (a numeric closed form of a model with 1e160 m
     /// links overflows).
     pub fn is_finite(&self) -> bool {

@@ -3,8 +3,9 @@
 //! every planar fixture and shipped planar arm and on 64 random planar models (trees, planar
 //! roots with any axis, prismatic and mimic joints, welded links, any plane and gravity), in
 //! numbers and in symbols. At 50 random states per model each language's M, C, g, h, T, V,
-//! FK and task Jacobian equal urdyn's recursive algorithms to 1e-12 relative. A mutation
-//! test drops one term of M and expects the check to fail.
+//! FK and task Jacobian equal urdyn's recursive algorithms to 1e-12 relative. Mutation tests
+//! drop one term of M, and halve one shared Christoffel symbol of C, and expect the check to
+//! fail.
 
 mod support;
 
@@ -634,6 +635,15 @@ fn drop_a_term(src: &str) -> String {
     format!("{}{}{tail}{}", &src[..start], &line[..cut], &src[end..])
 }
 
+/// Halves the first shared velocity coefficient (`k0`: a Christoffel symbol of C).
+fn halve_a_christoffel_symbol(src: &str) -> String {
+    let start = src.find("k0 = ").expect("a shared coefficient") + "k0 = ".len();
+    let end = start + src[start..].find('\n').unwrap();
+    let rhs = &src[start..end];
+    let (rhs, tail) = rhs.strip_suffix(';').map_or((rhs, ""), |r| (r, ";"));
+    format!("{}0.5 * ({rhs}){tail}{}", &src[..start], &src[end..])
+}
+
 #[test]
 fn a_dropped_term_fails_the_check() {
     let cases: Vec<Case> = cases()
@@ -658,6 +668,17 @@ fn a_dropped_term_fails_the_check() {
             assert!(
                 bad.iter().any(|(q, _)| *q == "M"),
                 "{lang}: {}: dropping a term of M went unnoticed ({bad:?})",
+                c.label
+            );
+        }
+        let sub = dir.path().join(format!("{lang}_christoffel"));
+        std::fs::create_dir(&sub).unwrap();
+        let printed = f(&cases, &sub, &halve_a_christoffel_symbol);
+        for (c, p) in cases.iter().zip(&printed) {
+            let bad = check(c, p);
+            assert!(
+                bad.iter().any(|(q, _)| *q == "C"),
+                "{lang}: {}: halving a Christoffel symbol went unnoticed ({bad:?})",
                 c.label
             );
         }
