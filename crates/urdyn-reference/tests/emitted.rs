@@ -85,9 +85,11 @@ fn cases() -> Vec<Case> {
         let n = 1 + (r.next_f64() * 4.0) as usize;
         let branch = r.next_f64() < 0.6;
         let mimic = r.next_f64() < 0.4;
+        // Every third model stands on a planar root (a hopper, a biped).
+        let root = k % 3 == 0;
         models.push((
-            format!("random {k} (seed {seed}, {n} links, branch {branch}, mimic {mimic})"),
-            support::random_embedded_planar(seed, n, branch, mimic),
+            format!("random {k} (seed {seed}, {n} links, branch {branch}, mimic {mimic}, planar root {root})"),
+            support::random_embedded_planar_on(seed, n, branch, mimic, root),
         ));
     }
     let mut cases = Vec::new();

@@ -5,7 +5,7 @@
 mod support;
 
 use proptest::prelude::*;
-use support::{random_embedded_planar, random_planar};
+use support::{random_embedded_planar_on, random_planar};
 use urdyn_model::BuildOptions;
 use urdyn_reference::{PlanarSystem, compare, derive};
 
@@ -28,11 +28,11 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 64, rng_seed: proptest::test_runner::RngSeed::Fixed(20261215), ..ProptestConfig::default() })]
 
     /// Planar models in any plane, with mounts, welded links, axes along arbitrary local axes,
-    /// planar and mimic joints and gravity in any direction: the numeric and the symbolic
+    /// planar and mimic joints, planar roots and gravity in any direction: the numeric and the symbolic
     /// closed form equal the recursive algorithms.
     #[test]
-    fn embedded_planar_models_agree(seed in any::<u64>(), n in 1usize..=6, branch in any::<bool>(), mimic in any::<bool>()) {
-        let model = random_embedded_planar(seed, n, branch, mimic);
+    fn embedded_planar_models_agree(seed in any::<u64>(), n in 1usize..=6, branch in any::<bool>(), mimic in any::<bool>(), root in any::<bool>()) {
+        let model = random_embedded_planar_on(seed, n, branch, mimic, root);
         let cf = derive(&PlanarSystem::numeric(&model).unwrap(), true);
         let c = compare(&model, &cf, 4, seed).unwrap();
         prop_assert!(c.passed(1e-12) && c.complete(), "numeric: {:?}", c.quantities);

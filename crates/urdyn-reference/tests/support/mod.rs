@@ -122,6 +122,18 @@ pub fn random_embedded_planar(
     branch: bool,
     mimic: bool,
 ) -> urdyn_model::Model {
+    random_embedded_planar_on(seed, n, branch, mimic, false)
+}
+
+/// [`random_embedded_planar`], with `planar_root` the first joint a URDF planar joint (a
+/// hopper or a biped on a planar root).
+pub fn random_embedded_planar_on(
+    seed: u64,
+    n: usize,
+    branch: bool,
+    mimic: bool,
+    planar_root: bool,
+) -> urdyn_model::Model {
     let mut r = SplitMix64(seed ^ 0x9e37_79b9_7f4a_7c15);
     let mut b = ModelBuilder::new("random_embedded_planar");
     let world_r = random_rotation(&mut r);
@@ -195,7 +207,9 @@ pub fn random_embedded_planar(
             qp = qf;
         }
         let u = r.next_f64();
-        let kind = if u < 0.2 {
+        let kind = if planar_root && i == 1 {
+            2 // planar
+        } else if u < 0.2 {
             1 // prismatic
         } else if u < 0.3 && !mimic {
             2 // planar
