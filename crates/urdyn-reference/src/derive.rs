@@ -355,6 +355,23 @@ impl ClosedForm {
                 ));
             }
         }
+        // With symbols, which body each subscript is (the parameter list says it again).
+        if !sy.text.is_empty() && !self.system.bodies.is_empty() {
+            let list: Vec<String> = self
+                .system
+                .bodies
+                .iter()
+                .enumerate()
+                .map(|(i, b)| format!("{} '{}'", i + 1, urdyn_model::one_line(&b.name)))
+                .collect();
+            head(
+                &mut lines,
+                format!(
+                    "bodies (the subscripts of the parameters): {}",
+                    list.join(", ")
+                ),
+            );
+        }
         if let Some(tip) = self.frame(opts.frame) {
             let [a, b] = plane.axis_names;
             let phi = if latex { "\\phi" } else { "φ" };
