@@ -150,6 +150,12 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
     let files: Vec<(std::path::PathBuf, String)> = match args.emit.as_deref() {
         Some(lang) => {
             let lang: Language = lang.parse().map_err(CliError::new)?;
+            // The C source includes its header by the name it is written under.
+            let c_header = output.and_then(|o| {
+                o.with_extension("h")
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+            });
             let e = emit(
                 &cf,
                 lang,
@@ -157,27 +163,12 @@ pub fn run_derive(args: &DeriveArgs) -> Result<(), CliError> {
                     frame: args.frame.as_deref(),
                     robot: model.name(),
                     source: &source,
+                    c_header: c_header.as_deref(),
                 },
             )
             .map_err(|e| CliError::new(format!("--emit {}: {e}", lang.name())))?;
             match (output, &e.header) {
-                (Some(o), Some(h)) => {
-                    let header_name = o
-                        .with_extension("h")
-                        .file_name()
-                        .map(|n| n.to_string_lossy().into_owned())
-                        .unwrap_or_default();
-                    let include =
-                        format!("#include \"{}\"", e.header_name.clone().unwrap_or_default());
-                    vec![
-                        (
-                            o.clone(),
-                            e.main
-                                .replacen(&include, &format!("#include \"{header_name}\""), 1),
-                        ),
-                        (o.with_extension("h"), h.clone()),
-                    ]
-                }
+                (Some(o), Some(h)) => vec![(o.clone(), e.main), (o.with_extension("h"), h.clone())],
                 (o, _) => vec![(o.cloned().unwrap_or_else(|| "-".into()), e.single_file())],
             }
         }

@@ -1121,6 +1121,7 @@ impl ClosedForm {
                 frame: self.frame_arg(frame)?,
                 robot: &self.robot,
                 source: "urdyn.derive",
+                c_header: None,
             },
         )
         .map_err(|e| PyValueError::new_err(e.to_string()))?;

@@ -92,6 +92,9 @@ pub struct EmitOptions<'a> {
     pub robot: &'a str,
     /// Where the model came from (the URDF path), for the header comment.
     pub source: &'a str,
+    /// C only: the file name the source includes its header by (`None`: `ROBOT.h`, the
+    /// robot's name as the C prefix).
+    pub c_header: Option<&'a str>,
 }
 
 /// The emitted code: one file, or for C a header and a source.
@@ -310,8 +313,6 @@ impl Syntax {
             // compiler knows, so every store would force the loads again.
             (Language::C, false) => format!("q_{i}"),
             (Language::C, true) => format!("qd_{i}"),
-            (Language::Sympy, false) => format!("q[{i}]"),
-            (Language::Sympy, true) => format!("qd[{i}]"),
             (_, false) => format!("q[{i}]"),
             (_, true) => format!("qd[{i}]"),
         }
@@ -579,11 +580,11 @@ pub fn emit(cf: &ClosedForm, lang: Language, opts: &EmitOptions<'_>) -> Result<E
     };
     let header = Header::new(cf, frame, opts, &used, &syn);
     let main = match lang {
-        Language::Python => python(&fns, &syn, &header, &used, sy),
+        Language::Python => python(&fns, &syn, &header, &used, sy, n),
         Language::Rust => rust(&fns, &syn, &header, &used, sy, n),
         Language::Sympy => sympy(&fns, &syn, &header, &used, sy, n),
         Language::Json => json(cf, frame, &fns, &used, &syn, opts),
-        Language::C => return Ok(c(&fns, &syn, &header, &used, sy, n, opts.robot)),
+        Language::C => return Ok(c(&fns, &syn, &header, &used, sy, n, opts)),
     };
     Ok(Emitted {
         main,
@@ -673,20 +674,21 @@ fn python(
     header: &Header,
     used: &[usize],
     sy: &crate::Symbols,
+    n: usize,
 ) -> String {
     let mut s = String::new();
     s += "\"\"\"\n";
     s += &header.with("");
     s += "\nEach function takes q (and qd) as sequences of floats and returns numpy arrays\n(nested lists when numpy is not installed).\n\"\"\"\n\n";
     s += "import math\n\ntry:\n    import numpy as _np\nexcept ImportError:  # pragma: no cover - plain lists without numpy\n    _np = None\n\n";
-    writeln!(s, "N = {}", fns[0].shape_n()).unwrap();
-    s += "PARAMETERS = {";
-    s += &used
-        .iter()
-        .map(|&p| format!("\"{}\": {:?}", syn.params[p], sy.values[p]))
-        .collect::<Vec<_>>()
-        .join(", ");
-    s += "}\n\n\ndef _out(x):\n    return x if _np is None else _np.array(x, dtype=float)\n";
+    writeln!(s, "N = {n}").unwrap();
+    writeln!(
+        s,
+        "PARAMETERS = {{{}}}",
+        parameter_items(used, syn, sy, "\"")
+    )
+    .unwrap();
+    s += "\n\ndef _out(x):\n    return x if _np is None else _np.array(x, dtype=float)\n";
     let kwargs: String = used
         .iter()
         .map(|&p| format!(", {}={:?}", syn.params[p], sy.values[p]))
@@ -702,45 +704,39 @@ fn python(
         writeln!(s, "    \"\"\"{}.\"\"\"", f.doc).unwrap();
         let (pre, codes) = body(f, syn, "", "");
         s += &pre;
+        // A scalar is a plain float.
         s += &value(
             f,
             &codes,
-            "    ",
             |e| e.to_string(),
-            ("[", "]"),
-            "return _out(",
-            ")",
+            ("return _out(", "return float(", ")"),
         );
     }
     s
 }
 
-impl Function {
-    fn shape_n(&self) -> usize {
-        match self.shape {
-            Shape::Matrix(n, _) | Shape::Vector(n) => n,
-            Shape::Scalar => 1,
-        }
-    }
+/// `name: value` pairs of the parameters in `used`, for a Python dict literal: the names as
+/// strings (`quote` `"`) or as the sympy symbols of that name (`quote` empty).
+fn parameter_items(used: &[usize], syn: &Syntax, sy: &crate::Symbols, quote: &str) -> String {
+    used.iter()
+        .map(|&p| format!("{quote}{}{quote}: {:?}", syn.params[p], sy.values[p]))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The statements assigning a function's value: locals for the upper triangle of a symmetric
-/// matrix, then `open … close` around the nested literal (`[`/`]` lists or arrays).
+/// matrix, then `open … close` around the nested `[…]` literal (Python lists, Rust arrays), or
+/// `scalar_open … close` around a scalar.
 fn value(
     f: &Function,
     codes: &[String],
-    indent: &str,
     local: impl Fn(&str) -> String,
-    brackets: (&str, &str),
-    open: &str,
-    close: &str,
+    (open, scalar_open, close): (&str, &str, &str),
 ) -> String {
     let mut s = String::new();
-    let (lb, rb) = brackets;
+    let (indent, lb, rb) = ("    ", "[", "]");
     match f.shape {
         Shape::Scalar => {
-            // Python returns a plain float for a scalar.
-            let scalar_open = open.replace("_out(", "float(");
             writeln!(s, "{indent}{scalar_open}{}{close}", codes[0]).unwrap();
         }
         Shape::Vector(_) => {
@@ -827,15 +823,7 @@ fn rust(
         .unwrap();
         let (pre, codes) = body(f, syn, "let ", ";");
         s += &pre;
-        s += &value(
-            f,
-            &codes,
-            "    ",
-            |e| format!("let {e};"),
-            ("[", "]"),
-            "",
-            "",
-        );
+        s += &value(f, &codes, |e| format!("let {e};"), ("", "", ""));
         s += "}\n";
     }
     s
@@ -865,8 +853,9 @@ fn c(
     used: &[usize],
     sy: &crate::Symbols,
     n: usize,
-    robot: &str,
+    opts: &EmitOptions<'_>,
 ) -> Emitted {
+    let robot = opts.robot;
     let px = c_prefix(robot);
     let guard = format!("URDYN_{}_H", px.to_ascii_uppercase());
     let mut h = String::from("/*\n");
@@ -918,7 +907,9 @@ fn c(
         writeln!(h, "/* {}.{size} */\n{};", f.doc, signature(f)).unwrap();
     }
     h += "\n#endif\n";
-    let header_name = format!("{px}.h");
+    let header_name = opts
+        .c_header
+        .map_or_else(|| format!("{px}.h"), |h| h.to_string());
     let mut s = format!(
         "/* Closed-form dynamics of '{}', written by urdyn {}; see {header_name}. */\n#include \"{header_name}\"\n#include <math.h>\n",
         ascii_line(robot),
@@ -1007,13 +998,7 @@ its value; matrices() returns all of them in a dict.\n\"\"\"\n\nimport sympy\n\n
         )
         .unwrap();
     }
-    s += "PARAMETERS = {";
-    s += &used
-        .iter()
-        .map(|&p| format!("{}: {:?}", syn.params[p], sy.values[p]))
-        .collect::<Vec<_>>()
-        .join(", ");
-    s += "}\n";
+    writeln!(s, "PARAMETERS = {{{}}}", parameter_items(used, syn, sy, "")).unwrap();
     for f in fns {
         writeln!(s, "\n# {}.", f.doc).unwrap();
         let codes: Vec<String> = f

@@ -299,63 +299,57 @@ fn coordinates(model: &Model, geo: &Geometry) -> Vec<Coordinate> {
                 k => format!("positive turns the body by {k}× it from {from} towards {to}"),
             }
         };
-        match &b.joint {
-            PlanarJoint::Revolute { coefficient, coord } => out.push((
+        // (coordinate index, label, unit, meaning) of each of the joint's coordinates.
+        let of_joint: Vec<(usize, &'static str, &'static str, String)> = match &b.joint {
+            PlanarJoint::Revolute { coefficient, coord } => vec![(
                 *coord,
-                Coordinate {
-                    joint: j.name().to_string(),
-                    label: "angle",
-                    unit: "rad",
-                    meaning: format!("angle of '{name}' (rad; {})", turns(*coefficient)),
-                },
-            )),
-            PlanarJoint::Prismatic { dir, coord } => out.push((
+                "angle",
+                "rad",
+                format!("angle of '{name}' (rad; {})", turns(*coefficient)),
+            )],
+            PlanarJoint::Prismatic { dir, coord } => vec![(
                 *coord,
-                Coordinate {
-                    joint: j.name().to_string(),
-                    label: "position",
-                    unit: "m",
-                    meaning: format!("position of '{name}' (m, {})", along(*dir)),
-                },
-            )),
+                "position",
+                "m",
+                format!("position of '{name}' (m, {})", along(*dir)),
+            )],
             PlanarJoint::Planar {
                 dir_x,
                 dir_y,
                 sign,
                 coords,
-            } => {
-                for (k, (label, unit, meaning)) in [
-                    (
-                        "x",
-                        "m",
-                        format!("x of planar joint '{name}' (m, {})", along(*dir_x)),
-                    ),
-                    (
-                        "y",
-                        "m",
-                        format!("y of planar joint '{name}' (m, {})", along(*dir_y)),
-                    ),
-                    (
-                        "θ",
-                        "rad",
-                        format!("θ of planar joint '{name}' (rad; {})", turns(*sign)),
-                    ),
-                ]
-                .into_iter()
-                .enumerate()
-                {
-                    out.push((
-                        coords[k],
-                        Coordinate {
-                            joint: j.name().to_string(),
-                            label,
-                            unit,
-                            meaning,
-                        },
-                    ));
-                }
-            }
-        }
+            } => vec![
+                (
+                    coords[0],
+                    "x",
+                    "m",
+                    format!("x of planar joint '{name}' (m, {})", along(*dir_x)),
+                ),
+                (
+                    coords[1],
+                    "y",
+                    "m",
+                    format!("y of planar joint '{name}' (m, {})", along(*dir_y)),
+                ),
+                (
+                    coords[2],
+                    "θ",
+                    "rad",
+                    format!("θ of planar joint '{name}' (rad; {})", turns(*sign)),
+                ),
+            ],
+        };
+        out.extend(of_joint.into_iter().map(|(i, label, unit, meaning)| {
+            (
+                i,
+                Coordinate {
+                    joint: j.name().to_string(),
+                    label,
+                    unit,
+                    meaning,
+                },
+            )
+        }));
     }
     out.sort_by_key(|(i, _)| *i);
     out.into_iter().map(|(_, c)| c).collect()

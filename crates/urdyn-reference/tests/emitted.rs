@@ -146,6 +146,7 @@ fn emitted(case: &Case, lang: Language) -> urdyn_reference::Emitted {
             frame: Some(&case.frame),
             robot: &case.id,
             source: &case.label,
+            c_header: None,
         },
     )
     .unwrap()
