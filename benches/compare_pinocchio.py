@@ -50,8 +50,13 @@ def jacobian_frames(urdyn, path, floating_base):
 
 
 def build_pinocchio_bench():
-    out = os.path.join(ROOT, "target", "pinocchio_bench")
-    src = os.path.join(ROOT, "benches", "pinocchio_bench.cpp")
+    return build_against_pinocchio(os.path.join(ROOT, "benches", "pinocchio_bench.cpp"),
+                                   os.path.join(ROOT, "target", "pinocchio_bench"))
+
+
+def build_against_pinocchio(src, out):
+    """Compiles the C++ program `src` against the venv's Pinocchio headers and libraries into
+    `out` (g++ -O3 -DNDEBUG), unless `out` is newer than `src`."""
     if os.path.exists(out) and os.path.getmtime(out) > os.path.getmtime(src):
         return out
     if not os.path.exists("/usr/include/eigen3/Eigen") or not os.path.exists("/usr/include/urdf_model/model.h"):
@@ -61,7 +66,7 @@ def build_pinocchio_bench():
             "-DBOOST_FUSION_INVOKE_MAX_ARITY=12", "-DPINOCCHIO_WITH_URDFDOM", "-DPINOCCHIO_URDFDOM_HEADERS_MAJOR_VERSION=3",
             "-DPINOCCHIO_URDFDOM_HEADERS_MINOR_VERSION=0", "-DPINOCCHIO_URDFDOM_HEADERS_PATCH_VERSION=0"]
     os.makedirs(os.path.dirname(out), exist_ok=True)
-    print("compiling benches/pinocchio_bench.cpp (g++ -O3 -DNDEBUG) ...", file=sys.stderr)
+    print(f"compiling {os.path.relpath(src, ROOT)} (g++ -O3 -DNDEBUG) ...", file=sys.stderr)
     subprocess.check_call([shutil.which("g++") or "g++", "-O3", "-DNDEBUG", "-std=c++17", *defs, f"-I{p}/include", "-I/usr/include/eigen3",
                            src, "-o", out, f"-L{p}/lib", "-lpinocchio_default", "-lpinocchio_parsers", "-lurdfdom_model", f"-Wl,-rpath,{p}/lib"])
     return out

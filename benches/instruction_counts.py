@@ -13,6 +13,11 @@ in less time); benches/README.md reports both.
 
 Usage: python3 benches/instruction_counts.py [--robots ur5,panda,solo12,talos_full_v2|sizes]
        [--keys core|derivatives|KEY,...] [--floating-base] [--calls 200] [--markdown]
+       [--against REV] [--urdyn BIN]
+
+`--against REV` compares urdyn with urdyn at the git revision REV instead of Pinocchio (built
+in a worktree under target/against/, `dist` profile; or REV is the path of such a binary): the
+ratio is this checkout's count over REV's, so a refactoring can be shown to keep the counts.
 """
 import argparse
 import os
@@ -58,12 +63,18 @@ def main():
     ap.add_argument("--calls", type=int, default=200)
     ap.add_argument("--venv", default=DEFAULT_VENV)
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--against", metavar="REV", help="compare with urdyn at this git revision")
+    ap.add_argument("--urdyn", metavar="BIN", help="this urdyn binary instead of building target/dist/urdyn")
     args = ap.parse_args()
     keys = {"core": cp.CORE_KEYS, "derivatives": cp.DERIVATIVE_KEYS}.get(args.keys) or args.keys.split(",")
     ensure_venv(args.venv)
-    pin_bench = cp.build_pinocchio_bench()
-    subprocess.check_call(["cargo", "build", "--profile", "dist", "-q", "-p", "urdyn-cli"], cwd=ROOT)
-    urdyn = os.path.join(ROOT, "target", "dist", "urdyn")
+    if args.urdyn:
+        urdyn = os.path.abspath(args.urdyn)
+    else:
+        subprocess.check_call(["cargo", "build", "--profile", "dist", "-q", "-p", "urdyn-cli"], cwd=ROOT)
+        urdyn = os.path.join(ROOT, "target", "dist", "urdyn")
+    other = against(args.against) if args.against else None
+    pin_bench = None if other else cp.build_pinocchio_bench()
     base = "floating" if args.floating_base else "fixed"
     rows = []
     for name in (cp.SIZES if args.robots == "sizes" else args.robots).split(","):
@@ -73,19 +84,39 @@ def main():
         for k in keys:
             u[k] = per_call(lambda n: [urdyn, "bench", path, "--mimic", "independent", "--keys", k, "--calls", str(n)]
                             + (["--floating-base"] if args.floating_base else []), args.calls, ("urdyn", path))
-            p[k] = per_call(lambda n: [pin_bench, path, "1", "1", base, k, str(n), *frames], args.calls, ("pin", path))
+            if other:
+                p[k] = per_call(lambda n: [other, "bench", path, "--mimic", "independent", "--keys", k, "--calls", str(n)]
+                                + (["--floating-base"] if args.floating_base else []), args.calls, ("other", path))
+            else:
+                p[k] = per_call(lambda n: [pin_bench, path, "1", "1", base, k, str(n), *frames], args.calls, ("pin", path))
         rows.append((name, u, p))
     if args.markdown:
         print("| robot | " + " | ".join(keys) + " |")
         print("|---|" + "---|" * len(keys))
         for name, u, p in rows:
             print(f"| {name} | " + " | ".join(f"{u[k] / p[k]:.2f} ({u[k]:.0f}/{p[k]:.0f})" for k in keys) + " |")
-        print("\nratio = urdyn / Pinocchio instructions per call (urdyn / Pinocchio in brackets)")
+        ref = f"urdyn at {args.against}" if other else "Pinocchio"
+        print(f"\nratio = urdyn / {ref} instructions per call (urdyn / {ref} in brackets)")
     else:
-        print(f"{'robot':<16}{'algorithm':<18}{'urdyn instr':>13}{'pin instr':>13}{'ratio':>8}")
+        ref = "REV instr" if other else "pin instr"
+        print(f"{'robot':<16}{'algorithm':<18}{'urdyn instr':>13}{ref:>13}{'ratio':>8}")
         for name, u, p in rows:
             for k in keys:
                 print(f"{name:<16}{k:<18}{u[k]:>13.0f}{p[k]:>13.0f}{u[k] / p[k]:>8.2f}")
+
+
+def against(rev):
+    """The `dist` CLI of urdyn at git revision `rev`, built in a worktree (kept for reuse);
+    `rev` may also be the path of an urdyn binary already built."""
+    if os.path.isfile(rev):
+        return os.path.abspath(rev)
+    sha = subprocess.check_output(["git", "rev-parse", "--short", rev], cwd=ROOT, text=True).strip()
+    tree = os.path.join(ROOT, "target", "against", sha)
+    if not os.path.isdir(tree):
+        subprocess.check_call(["git", "worktree", "add", "--detach", "-f", tree, sha], cwd=ROOT)
+    subprocess.check_call(["cargo", "build", "--profile", "dist", "-q", "-p", "urdyn-cli"], cwd=tree,
+                          env={**os.environ, "CARGO_TARGET_DIR": os.path.join(tree, "target")})
+    return os.path.join(tree, "target", "dist", "urdyn")
 
 
 if __name__ == "__main__":

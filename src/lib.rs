@@ -34,17 +34,20 @@ pub use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Matrix6xX, Vector3, Vec
 
 /// One module per algorithm: the equation, the frame of every quantity, the cost.
 pub use urdyn_algorithms as algorithms;
-/// Many states at once, split over the cores (rayon), one [`Data`] per worker.
-pub use urdyn_algorithms::batch;
 pub use urdyn_algorithms::{
     AbaDerivatives, DERIVATIVES_NV_LIMIT, Data, JacobianConvention, MotionPlane, NotPlanarError,
     PLANARITY_TOLERANCE, aba, aba_derivatives, body_placements, ccrba, center_of_mass,
     center_of_mass_velocity, compute_joint_jacobians, coriolis_matrix, forward_dynamics,
     forward_kinematics, frame_acceleration, frame_classical_acceleration, frame_jacobian,
     frame_jacobian_from_joint_jacobians, frame_jacobian_time_variation, frame_placement,
-    frame_velocity, gravity_derivatives, gravity_torques, jacobian_center_of_mass, kinetic_energy,
-    mass_matrix, mass_matrix_inverse, nonlinear_effects, planar_jacobian, potential_energy, rnea,
-    rnea_derivatives, update_frame_placements,
+    frame_velocity, gravity_derivatives, gravity_torques, jacobian_center_of_mass,
+    joint_torque_regressor, kinetic_energy, kinetic_energy_regressor, mass_matrix,
+    mass_matrix_inverse, nonlinear_effects, planar_jacobian, potential_energy,
+    potential_energy_regressor, rnea, rnea_derivatives, update_frame_placements,
+};
+/// Many states at once, split over the cores (rayon), one [`Data`] per worker.
+pub use urdyn_algorithms::{
+    RneaSecondOrder, SECOND_ORDER_NV_LIMIT, autodiff, batch, regressor, second_order,
 };
 pub use urdyn_model::{
     Axis, BuildOptions, Coupling, DynamicsError, Frame, FrameKind, InputError, Joint, JointKind,
@@ -56,7 +59,7 @@ pub use urdyn_model::{
 pub use urdyn_reference as closed_form;
 pub mod robots;
 pub use urdyn_spatial as spatial;
-pub use urdyn_spatial::{Force, Motion, SpatialInertia, Transform};
+pub use urdyn_spatial::{Dual, Force, Motion, Real, SpatialInertia, Transform};
 pub use urdyn_urdf::{
     Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,
     model_from_str, read_urdf_text,

@@ -52,7 +52,10 @@ FD_STEP, FD_RTOL = 1e-4, 1e-5
 CONVENTIONS = (("world", "WORLD"), ("local", "LOCAL"), ("world_aligned", "LOCAL_WORLD_ALIGNED"))
 QUANTITIES = ["M", "C", "g", "h", "tau", "qdd_fd", "kinetic_energy", "potential_energy", "fk", "J_world", "J_local",
               "J_world_aligned", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "com", "J_com", "Ag", "hg", "dg_dq"] + \
-    [f"{k}_{c}" for c, _ in CONVENTIONS for k in ("v", "a", "a_classical", "Jdot")]
+    [f"{k}_{c}" for c, _ in CONVENTIONS for k in ("v", "a", "a_classical", "Jdot")] + ["Y"]
+# The second-order derivatives (against Pinocchio's C++ ComputeRNEASecondOrderDerivatives,
+# tests/pinocchio/second_order.cpp), on the first state of every model without mimic joints.
+SECOND_ORDER = ["d2tau_dq2", "d2tau_dqd2", "d2tau_dqdqd", "dM_dq"]
 
 
 def main():
@@ -318,6 +321,11 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin, skips):
             check("potential_energy", [s["potential_energy"]], [pin.computePotentialEnergy(pm, pd, pq)])
         if not mimic:
             derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, skips, np, pin)
+            # The regressor: urdyn's column blocks are its bodies, in coordinate order here.
+            if nv:
+                cols = np.concatenate([np.arange(10 * (pin_joint[n] - 1), 10 * pin_joint[n]) for n in names])
+                Y = np.asarray(pin.computeJointTorqueRegressor(pm, pd, pq, pv, pa))
+                check("Y", s["Y"], Y[np.ix_(P, cols)])
         else:
             # Pinocchio 4.1's derivative, inverse-inertia and centroidal algorithms assume no
             # mimic joints: central differences of its mimic model's RNEA and forward dynamics
@@ -359,7 +367,55 @@ def compare_one(path, pm, floating, mimic, args, rng, np, pin, skips):
                 check(f"Jdot_{conv}", s[f"Jdot_{conv}"][link], np.asarray(pin.getFrameJacobianTimeVariation(pm, pdm, fid, rf))[:, P])
                 m6 = pin.getFrameClassicalAcceleration(pm, pdm, fid, rf)
                 check(f"a_classical_{conv}", s[f"a_classical_{conv}"][link], np.concatenate([m6.linear, m6.angular]))
+    if not mimic and nv and out["states"]:
+        second_order_checks(cmd, out["states"][0], to_pin_q, P, nv, floating, path, check, skips, np)
     return ("ok", errs, sorted(bad))
+
+
+def second_order_checks(cmd, s, to_pin_q, P, nv, floating, path, check, skips, np):
+    """urdyn eval's d2tau_dq2, d2tau_dqd2, d2tau_dqdqd, dM_dq at one state against Pinocchio's
+    ComputeRNEASecondOrderDerivatives (d2tau_dqdq, d2tau_dvdv, dtau_dqdv, dtau_dadq), all
+    indexed [i][j][k] (tensor T(i, j, k)); tangent-space q derivatives on both sides."""
+    if nv > 64:
+        skips["second order (nv > 64)"] = skips.get("second order (nv > 64)", 0) + 1
+        return
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump({"quantities": SECOND_ORDER, "states": [{k: s[k] for k in ("q", "qd", "qdd")}]}, f)
+        inp = f.name
+    run = subprocess.run(cmd[:4] + [inp] + cmd[5:], capture_output=True, text=True)
+    os.unlink(inp)
+    if run.returncode != 0:
+        check("second order (eval failed)", [1.0], [0.0])
+        return
+    got = json.loads(run.stdout)["states"][0]
+    q, v, a = (np.array(s[k]) for k in ("q", "qd", "qdd"))
+    pv, pa = np.zeros(nv), np.zeros(nv)
+    pv[P], pa[P] = v, a
+    line = " ".join(repr(float(x)) for x in np.concatenate([to_pin_q(q), pv, pa]))
+    ref = subprocess.run([second_order_program(), path, "floating" if floating else "fixed"],
+                         input=line + "\n", capture_output=True, text=True)
+    if ref.returncode != 0:
+        skips["second order (Pinocchio failed)"] = skips.get("second order (Pinocchio failed)", 0) + 1
+        return
+    tensors = np.array(ref.stdout.split(), dtype=float).reshape(4, nv, nv, nv)
+    for key, t in zip(SECOND_ORDER, tensors):
+        ref_t = t[np.ix_(P, P, P)]
+        # Tolerance per entry from the scale of the tensor (its entries span many magnitudes).
+        check(key, got[key], ref_t, scale=ATOL + RTOL * amax(ref_t))
+
+
+_second_order = None
+
+
+def second_order_program():
+    """tests/pinocchio/second_order.cpp, compiled once against the venv's Pinocchio."""
+    global _second_order
+    if _second_order is None:
+        sys.path.insert(0, os.path.join(ROOT, "benches"))
+        import compare_pinocchio as cp
+        _second_order = cp.build_against_pinocchio(os.path.join(ROOT, "tests", "pinocchio", "second_order.cpp"),
+                                                   os.path.join(ROOT, "target", "pinocchio_second_order"))
+    return _second_order
 
 
 def derivative_checks(s, pm, pd, pq, pv, pa, ptau, M, back, backm, check, skips, np, pin):

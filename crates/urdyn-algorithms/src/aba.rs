@@ -16,11 +16,10 @@ use crate::Data;
 use crate::crba::{crba, require_dense};
 use crate::kinematics::{move_body, place_body_in_parent};
 use crate::rnea::{Generalized, rnea_core};
-use faer::dyn_stack::MemStack;
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 use urdyn_model::internals::regular;
 use urdyn_model::{DynamicsError, JointModel, Model};
-use urdyn_spatial::{Force, Motion, Transform};
+use urdyn_spatial::{Force, Motion, Real, Transform};
 
 pub use urdyn_model::joint::PIVOT_TOLERANCE;
 
@@ -38,13 +37,13 @@ pub use urdyn_model::joint::PIVOT_TOLERANCE;
 /// let qdd = urdyn_algorithms::forward_dynamics(&model, &mut data, &[0.0], &[0.0], &[0.0]).unwrap();
 /// assert!((qdd[0] - 9.81).abs() < 1e-12);
 /// ```
-pub fn forward_dynamics<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
-) -> Result<&'d DVector<f64>, DynamicsError> {
+pub fn forward_dynamics<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> Result<&'d DVector<S>, DynamicsError> {
     if model.mimic().is_identity() {
         return aba(model, data, q, qd, tau);
     }
@@ -66,15 +65,9 @@ pub fn forward_dynamics<'d>(
         for r in 0..nv {
             cholesky.factor[(r, c)] = mass_matrix[(r, c)];
         }
-        cholesky.rhs[(c, 0)] = tau[c] - nle[c];
+        cholesky.rhs[c] = tau[c] - nle[c];
     }
-    let res = faer::linalg::cholesky::llt::factor::cholesky_in_place(
-        cholesky.factor.as_mut(),
-        Default::default(),
-        faer::Par::Seq,
-        MemStack::new(&mut cholesky.stack),
-        Default::default(),
-    );
+    let res = crate::dense::cholesky_in_place(&mut cholesky.factor, &mut cholesky.stack);
     let joint_of = |index: usize| {
         model
             .coordinate_bodies()
@@ -84,10 +77,10 @@ pub fn forward_dynamics<'d>(
             .map_or_else(|| format!("#{index}"), |j| j.name().to_string())
     };
     // The pivot at column k: M_kk minus the squares of the factor's row k so far.
-    let pivot_at = |factor: &faer::Mat<f64>, k: usize| {
-        mass_matrix[(k, k)] - (0..k).map(|j| factor[(k, j)] * factor[(k, j)]).sum::<f64>()
+    let pivot_at = |factor: &DMatrix<S>, k: usize| {
+        (mass_matrix[(k, k)] - (0..k).map(|j| factor[(k, j)] * factor[(k, j)]).sum::<S>()).re()
     };
-    if let Err(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index }) = res {
+    if let Err(index) = res {
         return Err(DynamicsError::Singular {
             joint: joint_of(index),
             pivot: pivot_at(&cholesky.factor, index),
@@ -95,31 +88,31 @@ pub fn forward_dynamics<'d>(
     }
     for k in 0..nv {
         let lkk = cholesky.factor[(k, k)];
-        if !regular(lkk * lkk, mass_matrix[(k, k)]) {
+        if !regular(lkk * lkk, mass_matrix[(k, k)].re()) {
             return Err(DynamicsError::Singular {
                 joint: joint_of(k),
-                pivot: lkk * lkk,
+                pivot: (lkk * lkk).re(),
             });
         }
     }
-    faer::linalg::cholesky::llt::solve::solve_in_place(
-        cholesky.factor.as_ref(),
-        cholesky.rhs.as_mut(),
-        faer::Par::Seq,
-        MemStack::new(&mut cholesky.stack),
+    crate::dense::cholesky_solve_in_place(
+        &cholesky.factor,
+        cholesky.rhs.as_mut_slice(),
+        1,
+        &mut cholesky.stack,
     );
     for r in 0..nv {
-        qdd[r] = cholesky.rhs[(r, 0)];
+        qdd[r] = cholesky.rhs[r];
     }
     Ok(&data.qdd)
 }
 
-fn check(
-    model: &Model,
-    data: &Data,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
+fn check<S: Real>(
+    model: &Model<S>,
+    data: &Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
 ) -> Result<(), DynamicsError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
@@ -132,13 +125,13 @@ fn check(
 /// Fails with [`DynamicsError::Singular`] when a joint sees no inertia (e.g. a massless leaf
 /// link). For models with mimic joints in reduced coordinates, which ABA's recursion cannot
 /// absorb, it hands over to [`forward_dynamics`] (CRBA + Cholesky).
-pub fn aba<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
-) -> Result<&'d DVector<f64>, DynamicsError> {
+pub fn aba<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> Result<&'d DVector<S>, DynamicsError> {
     check(model, data, q, qd, tau)?;
     if !model.mimic().is_identity() {
         return forward_dynamics(model, data, q, qd, tau);

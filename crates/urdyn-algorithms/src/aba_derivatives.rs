@@ -10,9 +10,10 @@ use crate::minverse::{minv_core, require_minv};
 use crate::rnea_derivatives::derivatives_forward;
 use nalgebra::DMatrix;
 use urdyn_model::{DynamicsError, Model};
+use urdyn_spatial::Real;
 
 /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)`, borrowed from `Data`.
-pub type AbaDerivatives<'d> = (&'d DMatrix<f64>, &'d DMatrix<f64>, &'d DMatrix<f64>);
+pub type AbaDerivatives<'d, S = f64> = (&'d DMatrix<S>, &'d DMatrix<S>, &'d DMatrix<S>);
 
 /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)` at `(q, q̇, τ)` (each nv × nv), written to and returned as
 /// `data.dqdd_dq()`, `data.dqdd_dqd()`, `data.minv()`; also fills `data.qdd()`, `data.nle()` and the RNEA
@@ -30,13 +31,13 @@ pub type AbaDerivatives<'d> = (&'d DMatrix<f64>, &'d DMatrix<f64>, &'d DMatrix<f
 /// assert!((dq[(0, 0)] + 9.81 * 0.5f64.sin()).abs() < 1e-12);
 /// assert!((minv[(0, 0)] - 0.5).abs() < 1e-15);
 /// ```
-pub fn aba_derivatives<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-    tau: &[f64],
-) -> Result<AbaDerivatives<'d>, DynamicsError> {
+pub fn aba_derivatives<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> Result<AbaDerivatives<'d, S>, DynamicsError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
@@ -50,7 +51,7 @@ pub fn aba_derivatives<'d>(
         let nv = model.nv();
         let Data { minv, nle, qdd, .. } = data;
         for r in 0..nv {
-            qdd[r] = 0.0;
+            qdd[r] = S::zero();
         }
         for c in 0..nv {
             let x = tau[c] - nle[c];
@@ -73,7 +74,6 @@ pub fn aba_derivatives<'d>(
     );
     data.qdd = qdd;
     crate::rnea_derivatives::derivatives_backward(model, data, true);
-    let nv = model.nv();
     let Data {
         minv,
         dtau_dq,
@@ -82,18 +82,7 @@ pub fn aba_derivatives<'d>(
         dqdd_dv,
         ..
     } = data;
-    let minv_view = faer::MatRef::from_column_major_slice(minv.as_slice(), nv, nv);
-    for (dst, src) in [(dqdd_dq, &*dtau_dq), (dqdd_dv, &*dtau_dv)] {
-        let out = faer::MatMut::from_column_major_slice_mut(dst.as_mut_slice(), nv, nv);
-        let rhs = faer::MatRef::from_column_major_slice(src.as_slice(), nv, nv);
-        faer::linalg::matmul::matmul(
-            out,
-            faer::Accum::Replace,
-            minv_view,
-            rhs,
-            -1.0,
-            faer::Par::Seq,
-        );
-    }
+    crate::dense::matmul_scaled(dqdd_dq, minv, dtau_dq, -1.0);
+    crate::dense::matmul_scaled(dqdd_dv, minv, dtau_dv, -1.0);
     Ok((&data.dqdd_dq, &data.dqdd_dv, &data.minv))
 }

@@ -4,6 +4,7 @@
 use crate::Data;
 use rayon::prelude::*;
 use urdyn_model::Model;
+use urdyn_spatial::Real;
 
 /// Evaluates `f(&mut data, i)` for every state index `i` in `0..count` on rayon's current
 /// thread pool and returns the results in index order. The indices are cut into one
@@ -22,21 +23,32 @@ use urdyn_model::Model;
 /// });
 /// assert_eq!(g.len(), 1000);
 /// ```
-pub fn map_states<T, F>(model: &Model, count: usize, f: F) -> Vec<T>
+pub fn map_states<T, F, S: Real>(model: &Model<S>, count: usize, f: F) -> Vec<T>
 where
     T: Send,
-    F: Fn(&mut Data, usize) -> T + Sync,
+    F: Fn(&mut Data<S>, usize) -> T + Sync,
 {
     map_states_with(model, count, Data::new, f)
 }
 
 /// [`map_states`] with each thread's `Data` made by `make` (e.g. `Data::dynamics` when no
 /// derivative is asked for, a quarter of the memory of `Data::new`).
-pub fn map_states_with<T, F, D>(model: &Model, count: usize, make: D, f: F) -> Vec<T>
+pub fn map_states_with<T, F, D, S: Real>(model: &Model<S>, count: usize, make: D, f: F) -> Vec<T>
 where
     T: Send,
-    F: Fn(&mut Data, usize) -> T + Sync,
-    D: Fn(&Model) -> Data + Sync,
+    F: Fn(&mut Data<S>, usize) -> T + Sync,
+    D: Fn(&Model<S>) -> Data<S> + Sync,
+{
+    map_states_init(count, || make(model), f)
+}
+
+/// [`map_states_with`] for any per-thread workspace `W` (a `Data` with more beside it): `init`
+/// makes one per thread.
+pub fn map_states_init<T, W, F, I>(count: usize, init: I, f: F) -> Vec<T>
+where
+    T: Send,
+    F: Fn(&mut W, usize) -> T + Sync,
+    I: Fn() -> W + Sync,
 {
     let blocks = rayon::current_num_threads().clamp(1, count.max(1));
     let per = count.div_ceil(blocks);
@@ -47,8 +59,8 @@ where
             if range.is_empty() {
                 return Vec::new();
             }
-            let mut data = make(model);
-            range.map(|i| f(&mut data, i)).collect()
+            let mut work = init();
+            range.map(|i| f(&mut work, i)).collect()
         })
         .collect();
     let mut out = Vec::with_capacity(count);

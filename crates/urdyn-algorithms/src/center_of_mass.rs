@@ -9,11 +9,11 @@ use crate::Data;
 use crate::kinematics::{move_body, place_body};
 use nalgebra::{Matrix3xX, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
-fn total_moving_mass(model: &Model) -> Result<f64, InputError> {
-    let m: f64 = model.inertias()[1..].iter().map(|i| i.mass).sum();
-    if m > 0.0 {
+fn total_moving_mass<S: Real>(model: &Model<S>) -> Result<S, InputError> {
+    let m: S = model.inertias()[1..].iter().map(|i| i.mass).sum();
+    if m.re() > 0.0 {
         Ok(m)
     } else {
         Err(InputError::Massless)
@@ -32,11 +32,11 @@ fn total_moving_mass(model: &Model) -> Result<f64, InputError> {
 /// let c = urdyn_algorithms::center_of_mass(&model, &mut data, &[std::f64::consts::FRAC_PI_2]).unwrap();
 /// assert!((c.y - 1.0).abs() < 1e-15 && c.x.abs() < 1e-15);
 /// ```
-pub fn center_of_mass<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-) -> Result<&'d Vector3<f64>, InputError> {
+pub fn center_of_mass<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d Vector3<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     let m = total_moving_mass(model)?;
@@ -55,12 +55,12 @@ pub fn center_of_mass<'d>(
 
 /// `(c, ċ)`: the centre of mass and its velocity (world frame, m and m/s), written to and
 /// returned as `data.com()`, `data.com_velocity()`.
-pub fn center_of_mass_velocity<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-) -> Result<(&'d Vector3<f64>, &'d Vector3<f64>), InputError> {
+pub fn center_of_mass_velocity<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+) -> Result<(&'d Vector3<S>, &'d Vector3<S>), InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
@@ -97,11 +97,11 @@ pub fn center_of_mass_velocity<'d>(
 /// let j = urdyn_algorithms::jacobian_center_of_mass(&model, &mut data, &[0.0]).unwrap();
 /// assert_eq!((j[(0, 0)], j[(1, 0)]), (0.0, 1.0)); // the COM at (1, 0, 0) moves along +y
 /// ```
-pub fn jacobian_center_of_mass<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-) -> Result<&'d Matrix3xX<f64>, InputError> {
+pub fn jacobian_center_of_mass<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d Matrix3xX<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     let m = total_moving_mass(model)?;
@@ -119,7 +119,7 @@ pub fn jacobian_center_of_mass<'d>(
 }
 
 /// Tree coordinates: subtree masses and first moments (centred frame), then the columns.
-fn com_jacobian_core(model: &Model, data: &mut Data, q: &[f64], m: f64) {
+fn com_jacobian_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], m: S) {
     // World axes about each body's own origin, moved between bodies by the offsets of their
     // origins (see `place_body_with_offset`): the columns do not depend on where the robot is.
     data.world_x_body[0] = Transform::identity();

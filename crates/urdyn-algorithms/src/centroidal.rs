@@ -10,7 +10,7 @@ use crate::Data;
 use crate::crba::crba_forward;
 use nalgebra::{Matrix6xX, Vector3, Vector6};
 use urdyn_model::{InputError, Model};
-use urdyn_spatial::{Motion, SpatialInertia};
+use urdyn_spatial::{Motion, Real, SpatialInertia};
 
 /// `(A_g, h_g)` at `(q, q̇)`, written to and returned as `data.centroidal_matrix()` and
 /// `data.centroidal_momentum()` (`[p; L_c]`: kg·m/s, kg·m²/s); also writes `data.com()`.
@@ -25,16 +25,16 @@ use urdyn_spatial::{Motion, SpatialInertia};
 /// assert_eq!(ag[(1, 0)], 2.0); // p = m J_c q̇: 2 kg moving along +y
 /// assert_eq!(hg[5], 0.0); // a point mass has no angular momentum about itself
 /// ```
-pub fn ccrba<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-) -> Result<(&'d Matrix6xX<f64>, &'d Vector6<f64>), InputError> {
+pub fn ccrba<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+) -> Result<(&'d Matrix6xX<S>, &'d Vector6<S>), InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
-    if model.inertias()[1..].iter().map(|i| i.mass).sum::<f64>() <= 0.0 {
+    if model.inertias()[1..].iter().map(|i| i.mass).sum::<S>().re() <= 0.0 {
         return Err(InputError::Massless);
     }
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {

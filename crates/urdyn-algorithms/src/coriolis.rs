@@ -22,7 +22,7 @@ use crate::Data;
 use crate::kinematics::{move_forces, place_body_with_offset, shifted};
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model, NO_COLUMN};
-use urdyn_spatial::{BodyCoriolis, Motion, Transform, dot6};
+use urdyn_spatial::{BodyCoriolis, Motion, Real, Transform, dot6};
 
 /// The Coriolis matrix `C(q, q̇)` (nv × nv, N·m·s per rad for revolute joints), written to and
 /// returned as `data.coriolis()`. Also fills the world placements (`data.world_x_body()`).
@@ -39,12 +39,12 @@ use urdyn_spatial::{BodyCoriolis, Motion, Transform, dot6};
 /// let c = urdyn_algorithms::coriolis_matrix(&model, &mut data, &[0.3], &[2.0]).unwrap();
 /// assert!(c[(0, 0)].abs() < 1e-12); // a single joint has no velocity-product torque
 /// ```
-pub fn coriolis_matrix<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-) -> Result<&'d DMatrix<f64>, InputError> {
+pub fn coriolis_matrix<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+) -> Result<&'d DMatrix<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
@@ -72,7 +72,7 @@ pub fn coriolis_matrix<'d>(
 /// Placements, velocities `vᵢ = T(dᵢ) v_λ + Σₖ Sₖ q̇ₖ` (world axes about each body's origin:
 /// `T(d)` adds `ω × d` to the linear part), subspaces and their rates `[Sₖ; Ṡₖ]`, inertias and
 /// body Coriolis matrices (tree coordinates).
-fn coriolis_forward(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
+fn coriolis_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[S]) {
     data.world_x_body[0] = Transform::identity();
     let joints = model.joints();
     data.coriolis_ws.velocities[0] = Motion::zero();
@@ -110,7 +110,11 @@ fn coriolis_forward(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
 /// (which for two columns of one joint is the same `Sᵢ · (Iᶜ Ṡⱼ + Bᶜ Sⱼ)`). Every entry on a
 /// support path is assigned exactly once; the others are structural zeros, zero since
 /// `Data::new` and never written (the matrix is private to `Data`).
-fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: &mut [f64]) {
+fn coriolis_backward<S: Real>(
+    model: &Model<S>,
+    ws: &mut crate::data::CoriolisWorkspace<S>,
+    c: &mut [S],
+) {
     let n = model.nv_tree();
     let joints = model.joints();
     let parent_columns = model.parent_columns();
@@ -135,9 +139,9 @@ fn coriolis_backward(model: &Model, ws: &mut crate::data::CoriolisWorkspace, c: 
                 Vector3::new(sc[6], sc[7], sc[8]),
                 Vector3::new(sc[9], sc[10], sc[11]),
             );
-            let mut f1: [f64; 6] = (ic.apply(&sd) + bc.apply(&s)).to_vector().into();
-            let mut f2: [f64; 6] = ic.apply(&s).to_vector().into();
-            let mut f3: [f64; 6] = bc.apply_transpose(&s).to_vector().into();
+            let mut f1: [S; 6] = (ic.apply(&sd) + bc.apply(&s)).to_vector().into();
+            let mut f2: [S; 6] = ic.apply(&s).to_vector().into();
+            let mut f3: [S; 6] = bc.apply_transpose(&s).to_vector().into();
             c[col * n + col] = dot6(&sc[..6], &f1);
             // Up the support path; the forces move to each ancestor body's origin as the walk
             // leaves a body.

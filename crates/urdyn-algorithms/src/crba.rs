@@ -14,7 +14,7 @@ use crate::Data;
 use crate::kinematics::place_body_with_offset;
 use nalgebra::{DMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform, dot6};
+use urdyn_spatial::{Motion, Real, Transform, dot6};
 
 /// The full symmetric mass matrix `M(q)` (nv × nv), written to and returned as
 /// `data.mass_matrix()`. Also fills the world body placements (`data.world_x_body()`).
@@ -31,11 +31,11 @@ use urdyn_spatial::{Motion, Transform, dot6};
 /// let m = urdyn_algorithms::mass_matrix(&model, &mut data, &[0.3]).unwrap();
 /// assert!((m[(0, 0)] - 2.0).abs() < 1e-12); // m L²
 /// ```
-pub fn mass_matrix<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-) -> Result<&'d DMatrix<f64>, InputError> {
+pub fn mass_matrix<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DMatrix<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     require_dense(data)?;
@@ -44,7 +44,7 @@ pub fn mass_matrix<'d>(
 }
 
 /// Fails unless `data` holds the dense `nv × nv` matrices (see `Data::kinematic`).
-pub(crate) fn require_dense(data: &Data) -> Result<(), InputError> {
+pub(crate) fn require_dense<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     if data.has_dense() {
         Ok(())
     } else {
@@ -56,7 +56,7 @@ pub(crate) fn require_dense(data: &Data) -> Result<(), InputError> {
 }
 
 /// Fails unless `data` holds the derivative matrices and M⁻¹ (see `Data::new`).
-pub(crate) fn require_derivatives(data: &Data) -> Result<(), InputError> {
+pub(crate) fn require_derivatives<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     require_dense(data)?;
     if data.has_derivatives() {
         Ok(())
@@ -68,7 +68,7 @@ pub(crate) fn require_derivatives(data: &Data) -> Result<(), InputError> {
 }
 
 /// CRBA on the model's coordinates (inputs checked).
-pub(crate) fn crba(model: &Model, data: &mut Data, q: &[f64]) {
+pub(crate) fn crba<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
         crba_forward(model, data, q)
     });
@@ -90,7 +90,7 @@ pub(crate) fn crba(model: &Model, data: &mut Data, q: &[f64]) {
 
 /// Forward pass on tree coordinates: world placements, and each body's subspace, inertia
 /// (world axes, about its origin) and offset from its parent.
-pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
+pub(crate) fn crba_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     let joints = model.joints();
     for i in 1..model.nbodies() {
@@ -112,7 +112,7 @@ pub(crate) fn crba_forward(model: &Model, data: &mut Data, q: &[f64]) {
 /// kept per column and moved, with the whole subtree's, to the parent's origin once body `i`
 /// is done, so each row is a run of 6-vector dot products over consecutive memory (Pinocchio's
 /// row-wise scheme) rather than a walk up the support path.
-fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f64]) {
+fn crba_backward<S: Real>(model: &Model<S>, ws: &mut crate::data::CrbaWorkspace<S>, ms: &mut [S]) {
     let nv = model.nv_tree();
     let crate::data::CrbaWorkspace {
         composite,
@@ -147,13 +147,7 @@ fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f
             let s = &s_all[6 * row..6 * row + 6];
             // A half of S that is exactly zero (a prismatic axis; a free-flyer's columns, since
             // the base is the frame origin here) contributes nothing: 3-term dot products.
-            let half = if s[3] == 0.0 && s[4] == 0.0 && s[5] == 0.0 {
-                Some(0)
-            } else if s[0] == 0.0 && s[1] == 0.0 && s[2] == 0.0 {
-                Some(3)
-            } else {
-                None
-            };
+            let half = zero_half(s);
             match half {
                 Some(o) => {
                     let s = &s[o..o + 3];
@@ -181,5 +175,44 @@ fn crba_backward(model: &Model, ws: &mut crate::data::CrbaWorkspace, ms: &mut [f
             let ci = composite[i].translated(&d);
             composite[p] += ci;
         }
+    }
+}
+
+/// `Some(0)` when the angular half of the 6-column `s` is exactly zero, `Some(3)` when the
+/// linear half is, else `None`. "Exactly zero" is the whole number (`==` on every part of a
+/// derivative type): a zero value with a non-zero derivative is not skipped.
+#[inline(always)]
+fn zero_half<S: Real>(s: &[S]) -> Option<usize> {
+    let zero = |h: &[S]| h.iter().all(|x| *x == S::zero());
+    if zero(&s[3..6]) {
+        Some(0)
+    } else if zero(&s[0..3]) {
+        Some(3)
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use urdyn_spatial::Dual;
+
+    /// A half whose value is zero but whose derivative is not must be kept.
+    #[test]
+    fn a_zero_value_with_a_derivative_is_not_a_zero_half() {
+        type D = Dual<f64, 1>;
+        let z = D::constant(0.0);
+        let mut s = [
+            D::constant(1.0),
+            D::constant(2.0),
+            D::constant(3.0),
+            z,
+            z,
+            z,
+        ];
+        assert_eq!(super::zero_half(&s), Some(0));
+        s[4] = D::new(0.0, [1.0]);
+        assert_eq!(super::zero_half(&s), None);
+        assert_eq!(super::zero_half(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0]), Some(3));
     }
 }

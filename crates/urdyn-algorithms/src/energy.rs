@@ -4,7 +4,7 @@
 use crate::Data;
 use crate::kinematics::{move_body, place_body_in_parent, place_body_in_world};
 use urdyn_model::{InputError, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
 /// Kinetic energy (J) at `(q, q̇)`; also fills `data.parent_x_body()` and body velocities `data.v()`.
 ///
@@ -18,19 +18,19 @@ use urdyn_spatial::{Motion, Transform};
 /// let t = urdyn_algorithms::kinetic_energy(&model, &mut data, &[0.0], &[3.0]).unwrap();
 /// assert!((t - 9.0).abs() < 1e-12);
 /// ```
-pub fn kinetic_energy(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
-) -> Result<f64, InputError> {
+pub fn kinetic_energy<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
+) -> Result<S, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
     let t = crate::tree::on_tree(model, data, q, Some(qd), None, |data, q, qd, _| {
         data.world_x_body[0] = Transform::identity();
         data.v[0] = Motion::zero();
-        let mut t = 0.0;
+        let mut t = S::zero();
         for i in 1..model.nbodies() {
             let x = place_body_in_parent(model, data, i, q);
             let (v, _) = move_body(model, data, i, &x, qd);
@@ -56,12 +56,16 @@ pub fn kinetic_energy(
 /// let v = urdyn_algorithms::potential_energy(&model, &mut data, &[-std::f64::consts::FRAC_PI_2]).unwrap();
 /// assert!((v - 2.0 * 9.81).abs() < 1e-12);
 /// ```
-pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> Result<f64, InputError> {
+pub fn potential_energy<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+) -> Result<S, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     let v = crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
         data.world_x_body[0] = Transform::identity();
-        let mut v = 0.0;
+        let mut v = S::zero();
         for i in 1..model.nbodies() {
             let x = place_body_in_world(model, data, i, q);
             let inertia = &model.inertias()[i];

@@ -11,12 +11,19 @@ use crate::jacobian::JacobianConvention;
 use crate::kinematics::place_body;
 use nalgebra::Matrix6xX;
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
 /// Forward pass on tree coordinates: placements (`world_x_body`), body velocities and
 /// gravity-free accelerations (empty `qdd`: zero; into `data.frame_motion`) of the bodies
 /// supporting `body`, root first.
-fn support_motion(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64], body: usize) {
+fn support_motion<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+    body: usize,
+) {
     data.body_scratch.clear();
     let mut b = body;
     while b != 0 {
@@ -47,13 +54,13 @@ fn support_motion(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[
 }
 
 /// A body-frame motion `m` of body `b` expressed for frame `frame` in `convention`.
-fn express(
-    model: &Model,
-    data: &Data,
+fn express<S: Real>(
+    model: &Model<S>,
+    data: &Data<S>,
     frame: usize,
-    m: &Motion,
+    m: &Motion<S>,
     convention: JacobianConvention,
-) -> Motion {
+) -> Motion<S> {
     let fr = &model.frames()[frame];
     let oxb = &data.world_x_body[fr.body];
     let local = fr.placement.inv_act_motion(m);
@@ -67,7 +74,7 @@ fn express(
     }
 }
 
-fn check_frame(model: &Model, frame: usize) -> Result<(), InputError> {
+fn check_frame<S: Real>(model: &Model<S>, frame: usize) -> Result<(), InputError> {
     if frame >= model.frames().len() {
         return Err(InputError::FrameIndex(frame));
     }
@@ -76,14 +83,14 @@ fn check_frame(model: &Model, frame: usize) -> Result<(), InputError> {
 
 /// The spatial velocity of frame `frame` at `(q, q̇)` in `convention` (`[v; ω]`, m/s and rad/s);
 /// equals `J(q) q̇`. Places and moves only the bodies supporting the frame.
-pub fn frame_velocity(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
+pub fn frame_velocity<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
     frame: usize,
     convention: JacobianConvention,
-) -> Result<Motion, InputError> {
+) -> Result<Motion<S>, InputError> {
     data.check_model(model)?;
     check_frame(model, frame)?;
     model.check_configuration(q)?;
@@ -103,15 +110,15 @@ pub fn frame_velocity(
 
 /// The spatial acceleration of frame `frame` at `(q, q̇, q̈)` in `convention` (gravity not
 /// included): `J q̈ + J̇ q̇` for `World` and `Local`.
-pub fn frame_acceleration(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+pub fn frame_acceleration<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
     frame: usize,
     convention: JacobianConvention,
-) -> Result<Motion, InputError> {
+) -> Result<Motion<S>, InputError> {
     data.check_model(model)?;
     check_frame(model, frame)?;
     model.check_configuration(q)?;
@@ -134,15 +141,15 @@ pub fn frame_acceleration(
 /// `convention`: `Local`, `WorldAligned`: the second derivative of the frame origin's position,
 /// in frame or world axes; `World`: that of the body point passing through the world origin
 /// (Pinocchio's `getFrameClassicalAcceleration` with `WORLD`).
-pub fn frame_classical_acceleration(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+pub fn frame_classical_acceleration<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
     frame: usize,
     convention: JacobianConvention,
-) -> Result<Motion, InputError> {
+) -> Result<Motion<S>, InputError> {
     let a = frame_acceleration(model, data, q, qd, qdd, frame, convention)?;
     let body = model.frames()[frame].body;
     let v = express(model, data, frame, &data.frame_motion.v[body], convention);
@@ -155,14 +162,14 @@ pub fn frame_classical_acceleration(
 /// `J̇(q, q̇)` of frame `frame` in `convention` (6 × nv), written to and returned as
 /// `data.jacobian_dot()`: the frame's acceleration is `J q̈ + J̇ q̇` (spatial, `World`/`Local`;
 /// classical origin acceleration minus `[ω × v; 0]` for `WorldAligned`).
-pub fn frame_jacobian_time_variation<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
+pub fn frame_jacobian_time_variation<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
     frame: usize,
     convention: JacobianConvention,
-) -> Result<&'d Matrix6xX<f64>, InputError> {
+) -> Result<&'d Matrix6xX<S>, InputError> {
     data.check_model(model)?;
     check_frame(model, frame)?;
     model.check_configuration(q)?;
@@ -182,7 +189,12 @@ pub fn frame_jacobian_time_variation<'d>(
     Ok(&data.jacobian_dot)
 }
 
-fn jacobian_dot_core(model: &Model, data: &mut Data, frame: usize, convention: JacobianConvention) {
+fn jacobian_dot_core<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    frame: usize,
+    convention: JacobianConvention,
+) {
     let fr = &model.frames()[frame];
     let oxf = data.world_x_body[fr.body] * fr.placement;
     let ov_frame_body = data.world_x_body[fr.body].act_motion(&data.frame_motion.v[fr.body]);
@@ -204,7 +216,7 @@ fn jacobian_dot_core(model: &Model, data: &mut Data, frame: usize, convention: J
     } else {
         &mut tree_out.jacobian
     };
-    out.as_mut_slice().fill(0.0);
+    out.as_mut_slice().fill(S::zero());
     for &b in body_scratch.iter() {
         let joint = &model.joints()[b];
         let ov = world_x_body[b].act_motion(&v[b]);

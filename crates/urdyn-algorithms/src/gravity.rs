@@ -8,7 +8,7 @@ use crate::kinematics::place_body_in_parent;
 use crate::rnea::{Generalized, project_forces};
 use nalgebra::DVector;
 use urdyn_model::{InputError, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
 /// The generalized gravity vector `g(q)` (N·m or N, length nv), written to and returned as
 /// `data.gravity()`. With it, the torque that holds the robot still at `q` is `τ = g(q)`.
@@ -23,11 +23,11 @@ use urdyn_spatial::{Motion, Transform};
 /// let g = urdyn_algorithms::gravity_torques(&model, &mut data, &[0.0]).unwrap();
 /// assert!((g[0] + 2.0 * 9.81).abs() < 1e-12);
 /// ```
-pub fn gravity_torques<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-) -> Result<&'d DVector<f64>, InputError> {
+pub fn gravity_torques<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DVector<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {

@@ -15,7 +15,7 @@ use crate::kinematics::{frame_placements_core, place_body_in_world, world_placem
 use crate::plane::MotionPlane;
 use nalgebra::{Matrix3xX, Matrix6xX};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
 /// The frame in which a Jacobian is expressed (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,7 +33,11 @@ impl JacobianConvention {
     /// Re-expresses a world-convention column (spatial velocity at the world origin, world
     /// axes) for the frame placed at `world_x_frame`, in this convention.
     #[inline]
-    pub fn express(&self, world_column: &Motion, world_x_frame: &Transform) -> Motion {
+    pub fn express<S: Real>(
+        &self,
+        world_column: &Motion<S>,
+        world_x_frame: &Transform<S>,
+    ) -> Motion<S> {
         match self {
             JacobianConvention::World => *world_column,
             JacobianConvention::Local => world_x_frame.inv_act_motion(world_column),
@@ -48,7 +52,7 @@ impl JacobianConvention {
 /// Writes `m` (as `[v; ω]`) to column `col` of a zeroed 6-row Jacobian (added to the zeros,
 /// so that an exact zero is always `+0`).
 #[inline(always)]
-fn set_column(j: &mut Matrix6xX<f64>, col: usize, m: &Motion) {
+fn set_column<S: Real>(j: &mut Matrix6xX<S>, col: usize, m: &Motion<S>) {
     let c = &mut j.as_mut_slice()[6 * col..6 * col + 6];
     c[0] += m.linear.x;
     c[1] += m.linear.y;
@@ -60,22 +64,22 @@ fn set_column(j: &mut Matrix6xX<f64>, col: usize, m: &Motion) {
 
 /// The Jacobian a tree-coordinate pass writes into: `data.jacobian()` itself, or for mimic
 /// models the tree Jacobian reduced afterwards by [`finish_jacobian`].
-fn tree_jacobian<'a>(
-    model: &Model,
-    jacobian: &'a mut Matrix6xX<f64>,
-    tree: &'a mut Matrix6xX<f64>,
-) -> &'a mut Matrix6xX<f64> {
+fn tree_jacobian<'a, S: Real>(
+    model: &Model<S>,
+    jacobian: &'a mut Matrix6xX<S>,
+    tree: &'a mut Matrix6xX<S>,
+) -> &'a mut Matrix6xX<S> {
     let out = if model.mimic().is_identity() {
         jacobian
     } else {
         tree
     };
-    out.as_mut_slice().fill(0.0);
+    out.as_mut_slice().fill(S::zero());
     out
 }
 
 /// `J = J_tree G` for mimic models.
-fn finish_jacobian(model: &Model, data: &mut Data) {
+fn finish_jacobian<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     if !model.mimic().is_identity() {
         model.mimic().reduce_columns(
             6,
@@ -103,10 +107,10 @@ fn finish_jacobian(model: &Model, data: &mut Data) {
 /// let j = frame_jacobian_from_joint_jacobians(&model, &mut data, f, JacobianConvention::Local).unwrap();
 /// assert_eq!(j[(4, 0)], 1.0); // ω_y
 /// ```
-pub fn compute_joint_jacobians(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
+pub fn compute_joint_jacobians<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
 ) -> Result<(), InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
@@ -130,12 +134,12 @@ pub fn compute_joint_jacobians(
 /// The Jacobian of frame `frame` in `convention`, from the joint Jacobians and frame
 /// placements already in `data` (call [`compute_joint_jacobians`] first). Writes and returns
 /// `data.jacobian()` (6 × nv). Mimic joints enter through the map `J = J_tree G`.
-pub fn frame_jacobian_from_joint_jacobians<'d>(
-    model: &Model,
-    data: &'d mut Data,
+pub fn frame_jacobian_from_joint_jacobians<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
     frame: usize,
     convention: JacobianConvention,
-) -> Result<&'d Matrix6xX<f64>, InputError> {
+) -> Result<&'d Matrix6xX<S>, InputError> {
     data.check_model(model)?;
     let fr = model
         .frames()
@@ -189,13 +193,13 @@ pub fn frame_jacobian_from_joint_jacobians<'d>(
 /// assert_eq!(j[(1, 0)], -1.0);
 /// assert_eq!(j[(5, 0)], 1.0);
 /// ```
-pub fn frame_jacobian<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
+pub fn frame_jacobian<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
     frame: usize,
     convention: JacobianConvention,
-) -> Result<&'d Matrix6xX<f64>, InputError> {
+) -> Result<&'d Matrix6xX<S>, InputError> {
     data.check_model(model)?;
     if frame >= model.frames().len() {
         return Err(InputError::FrameIndex(frame));
@@ -214,10 +218,10 @@ pub fn frame_jacobian<'d>(
 
 /// [`frame_jacobian`] on tree coordinates, into the tree Jacobian.
 #[inline(always)]
-fn support_jacobian(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
+fn support_jacobian<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
     frame: usize,
     convention: JacobianConvention,
 ) {
@@ -260,7 +264,7 @@ fn support_jacobian(
                 body_scratch,
             );
         } else {
-            jacobian.as_mut_slice().fill(0.0);
+            jacobian.as_mut_slice().fill(S::zero());
         }
         // This path becomes the recorded support (a swap: no copy); it is read from there.
         std::mem::swap(jacobian_support, body_scratch);
@@ -316,14 +320,14 @@ fn support_jacobian(
 
 /// Zeroes the columns of the bodies of `old` that are not in `new` (both support paths, listed
 /// from a body up, so in decreasing order): one merge pass.
-fn clear_columns_off_path(model: &Model, cols: &mut [f64], old: &[usize], new: &[usize]) {
+fn clear_columns_off_path<S: Real>(model: &Model<S>, cols: &mut [S], old: &[usize], new: &[usize]) {
     let mut new = new.iter().peekable();
     for &b in old {
         while new.next_if(|&&n| n > b).is_some() {}
         if new.next_if(|&&n| n == b).is_none() {
             let joint = &model.joints()[b];
             let c0 = joint.idx_v_tree();
-            cols[6 * c0..6 * (c0 + joint.nv())].fill(0.0);
+            cols[6 * c0..6 * (c0 + joint.nv())].fill(S::zero());
         }
     }
 }
@@ -331,14 +335,14 @@ fn clear_columns_off_path(model: &Model, cols: &mut [f64], old: &[usize], new: &
 /// Writes `m` as `[v; ω]` to column `col` of a 6-row column-major Jacobian, overwriting it
 /// (`+ 0.0` turns a `−0` into `+0`, as adding to a zeroed column would).
 #[inline(always)]
-fn write_column(cols: &mut [f64], col: usize, m: &Motion) {
+fn write_column<S: Real>(cols: &mut [S], col: usize, m: &Motion<S>) {
     let c = &mut cols[6 * col..6 * col + 6];
-    c[0] = m.linear.x + 0.0;
-    c[1] = m.linear.y + 0.0;
-    c[2] = m.linear.z + 0.0;
-    c[3] = m.angular.x + 0.0;
-    c[4] = m.angular.y + 0.0;
-    c[5] = m.angular.z + 0.0;
+    c[0] = m.linear.x + S::zero();
+    c[1] = m.linear.y + S::zero();
+    c[2] = m.linear.z + S::zero();
+    c[3] = m.angular.x + S::zero();
+    c[4] = m.angular.y + S::zero();
+    c[5] = m.angular.z + S::zero();
 }
 
 /// The planar task Jacobian `[ȧ, ḃ, φ̇] = J q̇` of frame `frame` for a planar model moving in
@@ -360,13 +364,13 @@ fn write_column(cols: &mut [f64], col: usize, m: &Motion) {
 /// let j = urdyn_algorithms::planar_jacobian(&model, &mut data, &plane, &[0.0], tip).unwrap();
 /// assert_eq!((j[(0, 0)], j[(1, 0)], j[(2, 0)]), (0.0, 1.0, 1.0)); // [ẋ, ẏ, φ̇] per q̇
 /// ```
-pub fn planar_jacobian<'d>(
-    model: &Model,
-    data: &'d mut Data,
+pub fn planar_jacobian<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
     plane: &MotionPlane,
-    q: &[f64],
+    q: &[S],
     frame: usize,
-) -> Result<&'d Matrix3xX<f64>, InputError> {
+) -> Result<&'d Matrix3xX<S>, InputError> {
     data.check_model(model)?;
     if frame >= model.frames().len() {
         return Err(InputError::FrameIndex(frame));
@@ -380,7 +384,11 @@ pub fn planar_jacobian<'d>(
     frame_jacobian_from_joint_jacobians(model, data, frame, JacobianConvention::WorldAligned)?;
     let j = &data.jacobian;
     let [e1, e2] = &plane.axes;
-    let n = &plane.normal;
+    let (e1, e2, n) = (
+        urdyn_spatial::cast_vector3::<S>(e1),
+        urdyn_spatial::cast_vector3::<S>(e2),
+        urdyn_spatial::cast_vector3::<S>(&plane.normal),
+    );
     let out = &mut data.planar_jacobian;
     for c in 0..model.nv() {
         out[(0, c)] = e1.x * j[(0, c)] + e1.y * j[(1, c)] + e1.z * j[(2, c)];

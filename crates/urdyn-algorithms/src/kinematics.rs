@@ -3,19 +3,19 @@
 use crate::Data;
 use nalgebra::Vector3;
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
 /// Places body `i` in its parent and in the world (`parent_x_body[i]`, `world_x_body[i]`)
 /// and returns `(ᵖX_i, ⁰X_i)`; the parent must be placed. Callers use the returned values
 /// rather than reading them back from `data`: a reload of a transform just stored, at other
 /// offsets than it was written, stalls on store-to-load forwarding.
 #[inline(always)]
-pub(crate) fn place_body(
-    model: &Model,
-    data: &mut Data,
+pub(crate) fn place_body<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
     i: usize,
-    q: &[f64],
-) -> (Transform, Transform) {
+    q: &[S],
+) -> (Transform<S>, Transform<S>) {
     let joint = &model.joints()[i];
     let qi = joint.q_of(q);
     let p = model.parents()[i];
@@ -34,12 +34,12 @@ pub(crate) fn place_body(
 /// `⁰X_i` of body `i` from its joint's own configuration `qi` and its parent's world placement;
 /// the children of body 0 (the world) take `ᵖX_i` as it is, without the identity product.
 #[inline(always)]
-pub(crate) fn world_placement(
-    model: &Model,
+pub(crate) fn world_placement<S: Real>(
+    model: &Model<S>,
     i: usize,
-    qi: &[f64],
-    world_x_parent: &Transform,
-) -> Transform {
+    qi: &[S],
+    world_x_parent: &Transform<S>,
+) -> Transform<S> {
     let joint = &model.joints()[i];
     if model.parents()[i] == 0 {
         joint.place_in_world_root(qi)
@@ -51,12 +51,12 @@ pub(crate) fn world_placement(
 /// Places body `i` in the world only (`world_x_body[i]`) and returns `⁰X_i`: what the
 /// world-frame algorithms (FK, Jacobians, CRBA) need. The parent must be placed.
 #[inline(always)]
-pub(crate) fn place_body_in_world(
-    model: &Model,
-    data: &mut Data,
+pub(crate) fn place_body_in_world<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
     i: usize,
-    q: &[f64],
-) -> Transform {
+    q: &[S],
+) -> Transform<S> {
     let qi = model.joints()[i].q_of(q);
     let world = world_placement(model, i, qi, &data.world_x_body[model.parents()[i]]);
     data.world_x_body[i] = world;
@@ -66,12 +66,12 @@ pub(crate) fn place_body_in_world(
 /// Places body `i` in its parent only (`parent_x_body[i]`) and returns `ᵖX_i`: what the
 /// body-frame recursions (RNEA, g, ABA) need.
 #[inline(always)]
-pub(crate) fn place_body_in_parent(
-    model: &Model,
-    data: &mut Data,
+pub(crate) fn place_body_in_parent<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
     i: usize,
-    q: &[f64],
-) -> Transform {
+    q: &[S],
+) -> Transform<S> {
     let joint = &model.joints()[i];
     let local = joint.place_in_parent(joint.q_of(q));
     data.parent_x_body[i] = local;
@@ -81,13 +81,13 @@ pub(crate) fn place_body_in_parent(
 /// Sets body `i`'s velocity `vᵢ = ⁱX_λ v_λ + Sᵢ q̇ᵢ` (body frame) in `data.v` from its placement
 /// `parent_x_body` (`ᵖX_i`) and returns `(vᵢ, Sᵢ q̇ᵢ)`. The parent's velocity must be set.
 #[inline(always)]
-pub(crate) fn move_body(
-    model: &Model,
-    data: &mut Data,
+pub(crate) fn move_body<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
     i: usize,
-    parent_x_body: &Transform,
-    qd: &[f64],
-) -> (Motion, Motion) {
+    parent_x_body: &Transform<S>,
+    qd: &[S],
+) -> (Motion<S>, Motion<S>) {
     let joint = &model.joints()[i];
     let vj = joint.kind().motion(joint.v_of(qd));
     let v = parent_x_body.inv_act_motion(&data.v[model.parents()[i]]) + vj;
@@ -104,12 +104,12 @@ pub(crate) fn move_body(
 /// robot is, and the lever arms they form are the robot's own (a link 1e8 m long costs no
 /// digits of the inertia of the body at its end). The parent must be placed.
 #[inline(always)]
-pub(crate) fn place_body_with_offset(
-    model: &Model,
-    data: &mut Data,
+pub(crate) fn place_body_with_offset<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
     i: usize,
-    q: &[f64],
-) -> (Transform, Vector3<f64>) {
+    q: &[S],
+) -> (Transform<S>, Vector3<S>) {
     let joint = &model.joints()[i];
     let qi = joint.q_of(q);
     let p = model.parents()[i];
@@ -134,25 +134,28 @@ pub(crate) fn place_body_with_offset(
 
 /// A force-from-motion matrix (`[f; n] = B [v; ω]`) given about a point `B` taken about
 /// `A = B − d`: `Xᵀ B X` with `X = [[1, −[d]], [0, 1]]` the motion transform from `A` to `B`.
-pub(crate) fn moved_matrix(b: &nalgebra::Matrix6<f64>, d: &Vector3<f64>) -> nalgebra::Matrix6<f64> {
+pub(crate) fn moved_matrix<S: Real>(
+    b: &nalgebra::Matrix6<S>,
+    d: &Vector3<S>,
+) -> nalgebra::Matrix6<S> {
     // With B = [[A, P], [Q, D]]: Xᵀ B X = [[A, E], [[d]A + Q, D − Q[d] + [d]E]], E = P − A[d];
     // M[d] has rows mᵣ × d, [d]M has columns d × m_c (72 multiplications against 432).
     use nalgebra::Matrix3;
-    let times_skew = |m: &Matrix3<f64>| {
+    let times_skew = |m: &Matrix3<S>| {
         let r = |k: usize| m.row(k).transpose().cross(d).transpose();
         Matrix3::from_rows(&[r(0), r(1), r(2)])
     };
-    let skew_times = |m: &Matrix3<f64>| {
+    let skew_times = |m: &Matrix3<S>| {
         Matrix3::from_columns(&[
             d.cross(&m.column(0).into_owned()),
             d.cross(&m.column(1).into_owned()),
             d.cross(&m.column(2).into_owned()),
         ])
     };
-    let a: Matrix3<f64> = b.fixed_view::<3, 3>(0, 0).into_owned();
-    let p: Matrix3<f64> = b.fixed_view::<3, 3>(0, 3).into_owned();
-    let q: Matrix3<f64> = b.fixed_view::<3, 3>(3, 0).into_owned();
-    let dd: Matrix3<f64> = b.fixed_view::<3, 3>(3, 3).into_owned();
+    let a: Matrix3<S> = b.fixed_view::<3, 3>(0, 0).into_owned();
+    let p: Matrix3<S> = b.fixed_view::<3, 3>(0, 3).into_owned();
+    let q: Matrix3<S> = b.fixed_view::<3, 3>(3, 0).into_owned();
+    let dd: Matrix3<S> = b.fixed_view::<3, 3>(3, 3).into_owned();
     let e = p - times_skew(&a);
     let mut out = nalgebra::Matrix6::zeros();
     out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
@@ -167,7 +170,7 @@ pub(crate) fn moved_matrix(b: &nalgebra::Matrix6<f64>, d: &Vector3<f64>) -> nalg
 /// Force columns `[f; n]` (6 numbers each, one after another) given about a point `B` taken
 /// about `B − d`: `n += d × f`.
 #[inline(always)]
-pub(crate) fn move_forces(columns: &mut [f64], d: &Vector3<f64>) {
+pub(crate) fn move_forces<S: Real>(columns: &mut [S], d: &Vector3<S>) {
     for f in columns.chunks_exact_mut(6) {
         let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
         f[3] += n.x;
@@ -178,13 +181,13 @@ pub(crate) fn move_forces(columns: &mut [f64], d: &Vector3<f64>) {
 
 /// A spatial motion about a point `A` taken about `A + d` (same axes): `[v + ω × d; ω]`.
 #[inline(always)]
-pub(crate) fn shifted(m: &Motion, d: &Vector3<f64>) -> Motion {
+pub(crate) fn shifted<S: Real>(m: &Motion<S>, d: &Vector3<S>) -> Motion<S> {
     Motion::new(m.linear + m.angular.cross(d), m.angular)
 }
 
 /// [`shifted`] on a motion stored as 6 numbers `[v; ω]`.
 #[inline(always)]
-pub(crate) fn shifted_motion(m: &[f64], d: &Vector3<f64>) -> [f64; 6] {
+pub(crate) fn shifted_motion<S: Real>(m: &[S], d: &Vector3<S>) -> [S; 6] {
     let w = Vector3::new(m[3], m[4], m[5]);
     let l = Vector3::new(m[0], m[1], m[2]) + w.cross(d);
     [l.x, l.y, l.z, m[3], m[4], m[5]]
@@ -204,7 +207,11 @@ pub(crate) fn shifted_motion(m: &[f64], d: &Vector3<f64>) -> [f64; 6] {
 /// let f = model.frame_id("b").unwrap();
 /// assert_eq!(data.world_x_frame()[f].translation.x, 1.0);
 /// ```
-pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
+pub fn forward_kinematics<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+) -> Result<(), InputError> {
     body_placements(model, data, q)?;
     frame_placements_core(model, data);
     Ok(())
@@ -212,7 +219,11 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) -> Result<(
 
 /// Places every body only (`data.world_x_body`), not the frames: the cheaper part of
 /// [`forward_kinematics`] for inner loops.
-pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), InputError> {
+pub fn body_placements<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+) -> Result<(), InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
@@ -222,7 +233,7 @@ pub fn body_placements(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), 
 }
 
 /// [`body_placements`] on tree coordinates.
-pub(crate) fn placements_core(model: &Model, data: &mut Data, q: &[f64]) {
+pub(crate) fn placements_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     // Along a chain (parent = previous body) the parent's placement is taken from registers
     // rather than reloaded from the store just made.
@@ -243,20 +254,27 @@ pub(crate) fn placements_core(model: &Model, data: &mut Data, q: &[f64]) {
 }
 
 /// `⁰X_f = ⁰X_b · ᵇX_f` for every frame, from the body placements already in `data`.
-pub fn update_frame_placements(model: &Model, data: &mut Data) -> Result<(), InputError> {
+pub fn update_frame_placements<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+) -> Result<(), InputError> {
     data.check_model(model)?;
     frame_placements_core(model, data);
     Ok(())
 }
 
-pub(crate) fn frame_placements_core(model: &Model, data: &mut Data) {
+pub(crate) fn frame_placements_core<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     for (f, frame) in model.frames().iter().enumerate() {
         data.world_x_frame[f] = data.world_x_body[frame.body] * frame.placement;
     }
 }
 
 /// Placement of frame `frame` in the world from the body placements already in `data`.
-pub fn frame_placement(model: &Model, data: &Data, frame: usize) -> Result<Transform, InputError> {
+pub fn frame_placement<S: Real>(
+    model: &Model<S>,
+    data: &Data<S>,
+    frame: usize,
+) -> Result<Transform<S>, InputError> {
     data.check_model(model)?;
     let fr = model
         .frames()

@@ -19,22 +19,27 @@
 //! | [`energy`] | kinetic and potential energy |
 //! | [`rnea_derivatives`](mod@rnea_derivatives) | `∂τ/∂q`, `∂τ/∂q̇`, `∂g/∂q` |
 //! | [`aba_derivatives`](mod@aba_derivatives) | `∂q̈/∂q`, `∂q̈/∂q̇`, `∂q̈/∂τ = M⁻¹` |
+//! | [`autodiff`] | the Jacobian of any algorithm's output by dual numbers |
+//! | [`second_order`] | `∂²τ/∂q²`, `∂²τ/∂q̇²`, `∂²τ/∂q∂q̇`, `∂M/∂q` |
 //! | [`minverse`] | `M⁻¹(q)` by the recursive three-pass algorithm |
 //! | [`center_of_mass`](mod@center_of_mass) | centre of mass, its velocity and Jacobian |
 //! | [`centroidal`] | centroidal momentum matrix `A_g` and momentum `h_g` |
 //! | [`frame_motion`] | frame velocity, acceleration, `J̇` |
 //! | [`plane`] | whether a model is planar, its plane and plane frame |
+//! | [`regressor`] | `τ = Y π`, `T = Y_T π`, `V = Y_V π`, linear in the inertial parameters |
 //!
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
 
 pub mod aba;
 pub mod aba_derivatives;
+pub mod autodiff;
 pub mod batch;
 pub mod center_of_mass;
 pub mod centroidal;
 pub mod coriolis;
 pub mod crba;
 mod data;
+mod dense;
 pub mod energy;
 pub mod frame_motion;
 pub mod gravity;
@@ -42,8 +47,10 @@ pub mod jacobian;
 pub mod kinematics;
 pub mod minverse;
 pub mod plane;
+pub mod regressor;
 pub mod rnea;
 pub mod rnea_derivatives;
+pub mod second_order;
 mod tree;
 
 pub use aba::{aba, forward_dynamics};
@@ -67,6 +74,8 @@ pub use kinematics::{
 };
 pub use minverse::mass_matrix_inverse;
 pub use plane::{MotionPlane, NotPlanarError, PLANARITY_TOLERANCE};
+pub use regressor::{joint_torque_regressor, kinetic_energy_regressor, potential_energy_regressor};
 pub use rnea::{nonlinear_effects, rnea};
 pub use rnea_derivatives::{gravity_derivatives, rnea_derivatives};
+pub use second_order::{RneaSecondOrder, SECOND_ORDER_NV_LIMIT};
 pub use urdyn_model::{DynamicsError, InputError, Model};

@@ -15,11 +15,10 @@
 use crate::Data;
 use crate::crba::{crba, require_derivatives};
 use crate::kinematics::{move_forces, moved_matrix, place_body_with_offset, shifted_motion};
-use faer::dyn_stack::MemStack;
 use nalgebra::{DMatrix, Matrix6};
 use urdyn_model::internals::{cholesky_tested, pivot_scale, regular, spd_inverse_from_factor};
 use urdyn_model::{DynamicsError, InputError, JointModel, Model};
-use urdyn_spatial::{Transform, dot6};
+use urdyn_spatial::{Real, Transform, dot6};
 
 /// `M⁻¹(q)` (nv × nv, full and symmetric), written to and returned as `data.minv()`.
 /// Fails with [`DynamicsError::Singular`] when a joint sees no inertia.
@@ -33,11 +32,11 @@ use urdyn_spatial::{Transform, dot6};
 /// let minv = urdyn_algorithms::mass_matrix_inverse(&model, &mut data, &[0.3]).unwrap();
 /// assert!((minv[(0, 0)] - 0.5).abs() < 1e-15); // 1 / (m L²)
 /// ```
-pub fn mass_matrix_inverse<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-) -> Result<&'d DMatrix<f64>, DynamicsError> {
+pub fn mass_matrix_inverse<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DMatrix<S>, DynamicsError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     require_derivatives(data)?;
@@ -48,7 +47,7 @@ pub fn mass_matrix_inverse<'d>(
 
 /// Fails unless `data` has the workspace of M⁻¹ and the derivatives (see
 /// [`DERIVATIVES_NV_LIMIT`](crate::DERIVATIVES_NV_LIMIT)).
-pub(crate) fn require_minv(data: &Data) -> Result<(), InputError> {
+pub(crate) fn require_minv<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     if data.minv_ws.available {
         Ok(())
     } else {
@@ -61,7 +60,11 @@ pub(crate) fn require_minv(data: &Data) -> Result<(), InputError> {
 }
 
 /// `M⁻¹` into `data.minv` (inputs checked).
-pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), DynamicsError> {
+pub(crate) fn minv_core<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+) -> Result<(), DynamicsError> {
     if !model.mimic().is_identity() {
         return minv_by_cholesky(model, data, q);
     }
@@ -87,10 +90,10 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         minv, minv_ws: ws, ..
     } = data;
     let m = minv.as_mut_slice(); // column-major: (r, c) at c·nv + r
-    m.fill(0.0);
+    m.fill(S::zero());
     let (f_pass2, f_bodies) = ws.f.split_at_mut(1);
     let f0 = f_pass2[0].as_mut_slice();
-    f0.fill(0.0);
+    f0.fill(S::zero());
     let joints = model.joints();
     for i in (1..nb).rev() {
         let joint = &joints[i];
@@ -108,10 +111,10 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             if !regular(d, pivot_scale(ia, &s)) {
                 return Err(DynamicsError::Singular {
                     joint: joint.name().to_string(),
-                    pivot: d,
+                    pivot: d.re(),
                 });
             }
-            let dinv = 1.0 / d;
+            let dinv = S::one() / d;
             m[c0 * nv + c0] = dinv;
             let sd = s * dinv;
             for c in c0 + 1..end {
@@ -123,7 +126,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
                     let fc = &mut f0[6 * c..6 * c + 6];
                     let x = m[c * nv + c0];
                     for r in 0..6 {
-                        fc[r] = if leaf { 0.0 } else { fc[r] } + u[r] * x;
+                        fc[r] = if leaf { S::zero() } else { fc[r] } + u[r] * x;
                     }
                 }
             }
@@ -140,7 +143,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             continue;
         }
         // U = Iᴬ S and D = Sᵀ U, column by column (n ≤ 6).
-        let mut u = [[0.0; 6]; 6];
+        let mut u = [[S::zero(); 6]; 6];
         let mut d = Matrix6::zeros();
         let mut scale = [0.0; 6];
         for k in 0..n {
@@ -165,11 +168,12 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         if end > c0 + n {
             // M⁻¹ᵢ,children = −(Sᵢ Dᵢ⁻¹)ᵀ F_children.
             for a in 0..n {
-                let mut sd = [0.0; 6];
+                let mut sd = [S::zero(); 6];
                 for b in 0..n {
                     let sb = &js[6 * (c0 + b)..6 * (c0 + b) + 6];
                     for r in 0..6 {
-                        sd[r] += sb[r] * dinv[(b, a)];
+                        let t = sb[r] * dinv[(b, a)];
+                        sd[r] += t;
                     }
                 }
                 for c in c0 + n..end {
@@ -183,12 +187,13 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             for c in c0..end {
                 let fc = &mut f0[6 * c..6 * c + 6];
                 if leaf {
-                    fc.fill(0.0);
+                    fc.fill(S::zero());
                 }
                 for a in 0..n {
                     let x = m[c * nv + c0 + a];
                     for r in 0..6 {
-                        fc[r] += u[a][r] * x;
+                        let t = u[a][r] * x;
+                        fc[r] += t;
                     }
                 }
             }
@@ -198,7 +203,8 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         for a in 0..n {
             for b in 0..n {
                 for r in 0..6 {
-                    udinv[(r, a)] += u[b][r] * dinv[(b, a)];
+                    let t = u[b][r] * dinv[(b, a)];
+                    udinv[(r, a)] += t;
                 }
             }
         }
@@ -211,7 +217,8 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
                 for cc in 0..6 {
                     let ua = u[a][cc];
                     for r in 0..6 {
-                        child[cc * 6 + r] -= udinv[(r, a)] * ua;
+                        let t = udinv[(r, a)] * ua;
+                        child[cc * 6 + r] -= t;
                     }
                 }
             }
@@ -239,7 +246,7 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
         let udinv = &ws.udinv[i];
         let off = ws.offsets[i];
         if n == 1 {
-            let ud: [f64; 6] = udinv.column(0).into_owned().into();
+            let ud: [S; 6] = udinv.column(0).into_owned().into();
             let s = &js[6 * c0..6 * c0 + 6];
             for c in c0..nv {
                 let out = &mut fi[6 * c..6 * c + 6];
@@ -267,14 +274,14 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
             let fc = fp.map(|fp| shifted_motion(&fp[6 * c..6 * c + 6], &off));
             if let Some(fc) = &fc {
                 for a in 0..n {
-                    let s: f64 = (0..6).map(|r| udinv[(r, a)] * fc[r]).sum();
+                    let s: S = (0..6).map(|r| udinv[(r, a)] * fc[r]).sum();
                     m[c * nv + c0 + a] -= s;
                 }
             }
             let out = &mut fi[6 * c..6 * c + 6];
             match &fc {
                 Some(fc) => out.copy_from_slice(fc),
-                None => out.fill(0.0),
+                None => out.fill(S::zero()),
             }
             for a in 0..n {
                 let x = m[c * nv + c0 + a];
@@ -295,7 +302,11 @@ pub(crate) fn minv_core(model: &Model, data: &mut Data, q: &[f64]) -> Result<(),
 }
 
 /// Mimic models: `M⁻¹` from the Cholesky factor of the CRBA `M`.
-fn minv_by_cholesky(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), DynamicsError> {
+fn minv_by_cholesky<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+) -> Result<(), DynamicsError> {
     crba(model, data, q);
     let nv = model.nv();
     let Data {
@@ -309,13 +320,7 @@ fn minv_by_cholesky(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), Dyn
             cholesky.factor[(r, c)] = mass_matrix[(r, c)];
         }
     }
-    let res = faer::linalg::cholesky::llt::factor::cholesky_in_place(
-        cholesky.factor.as_mut(),
-        Default::default(),
-        faer::Par::Seq,
-        MemStack::new(&mut cholesky.stack),
-        Default::default(),
-    );
+    let res = crate::dense::cholesky_in_place(&mut cholesky.factor, &mut cholesky.stack);
     let singular = |k: usize, pivot: f64| DynamicsError::Singular {
         joint: model
             .coordinate_bodies()
@@ -325,23 +330,22 @@ fn minv_by_cholesky(model: &Model, data: &mut Data, q: &[f64]) -> Result<(), Dyn
             .map_or_else(|| format!("#{k}"), |j| j.name().to_string()),
         pivot,
     };
-    if let Err(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index }) = res {
+    if let Err(index) = res {
         return Err(singular(index, f64::NAN));
     }
     for k in 0..nv {
         let lkk = cholesky.factor[(k, k)];
-        if !regular(lkk * lkk, mass_matrix[(k, k)]) {
-            return Err(singular(k, lkk * lkk));
+        if !regular(lkk * lkk, mass_matrix[(k, k)].re()) {
+            return Err(singular(k, (lkk * lkk).re()));
         }
     }
-    minv.fill(0.0);
-    minv.fill_diagonal(1.0);
-    let mut view = faer::MatMut::from_column_major_slice_mut(minv.as_mut_slice(), nv, nv);
-    faer::linalg::cholesky::llt::solve::solve_in_place(
-        cholesky.factor.as_ref(),
-        view.as_mut(),
-        faer::Par::Seq,
-        MemStack::new(&mut cholesky.stack),
+    minv.fill(S::zero());
+    minv.fill_diagonal(S::one());
+    crate::dense::cholesky_solve_in_place(
+        &cholesky.factor,
+        minv.as_mut_slice(),
+        nv,
+        &mut cholesky.stack,
     );
     Ok(())
 }

@@ -11,7 +11,7 @@ use crate::Data;
 use crate::kinematics::place_body_in_parent;
 use nalgebra::DVector;
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Transform};
+use urdyn_spatial::{Motion, Real, Transform};
 
 /// Which result a generalized-force pass writes.
 #[derive(Clone, Copy)]
@@ -25,12 +25,12 @@ pub(crate) enum Generalized {
 }
 
 /// Shared RNEA core on tree coordinates; an empty `qdd` means q̈ = 0.
-pub(crate) fn rnea_core(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+pub(crate) fn rnea_core<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
     out: Generalized,
 ) {
     data.world_x_body[0] = Transform::identity();
@@ -63,7 +63,7 @@ pub(crate) fn rnea_core(
 
 /// Backward pass: `τ = Sᵀ f` (tree coordinates, then `Gᵀ`) into `out`, accumulating forces
 /// towards the root.
-pub(crate) fn project_forces(model: &Model, data: &mut Data, out: Generalized) {
+pub(crate) fn project_forces<S: Real>(model: &Model<S>, data: &mut Data<S>, out: Generalized) {
     let Data {
         f,
         parent_x_body,
@@ -80,7 +80,7 @@ pub(crate) fn project_forces(model: &Model, data: &mut Data, out: Generalized) {
     };
     let identity = model.mimic().is_identity();
     // Every tree coordinate belongs to exactly one joint: each entry is assigned once.
-    let buf: &mut [f64] = if identity {
+    let buf: &mut [S] = if identity {
         target.as_mut_slice()
     } else {
         &mut tree_out.tau
@@ -121,13 +121,13 @@ pub(crate) fn project_forces(model: &Model, data: &mut Data, out: Generalized) {
 /// let tau = urdyn_algorithms::rnea(&model, &mut data, &[0.0], &[0.0], &[0.0]).unwrap();
 /// assert!((tau[0] + 2.0 * 9.81).abs() < 1e-12);
 /// ```
-pub fn rnea<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-) -> Result<&'d DVector<f64>, InputError> {
+pub fn rnea<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+) -> Result<&'d DVector<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
@@ -151,12 +151,12 @@ pub fn rnea<'d>(
 /// let h = urdyn_algorithms::nonlinear_effects(&model, &mut data, &[0.3], &[2.0]).unwrap();
 /// assert!((h[0] + 2.0 * 9.81 * 0.3f64.cos()).abs() < 1e-12);
 /// ```
-pub fn nonlinear_effects<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-) -> Result<&'d DVector<f64>, InputError> {
+pub fn nonlinear_effects<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+) -> Result<&'d DVector<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;

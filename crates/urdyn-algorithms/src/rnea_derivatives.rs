@@ -18,7 +18,7 @@ use crate::crba::require_derivatives;
 use crate::kinematics::{move_body, move_forces, place_body, shifted};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{BodyCoriolis, Motion, Transform};
+use urdyn_spatial::{BodyCoriolis, Motion, Real, Transform};
 
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` (each nv × nv, row = torque, column = coordinate),
 /// written to and returned as `data.dtau_dq()`, `data.dtau_dqd()`.
@@ -33,13 +33,13 @@ use urdyn_spatial::{BodyCoriolis, Motion, Transform};
 /// let (dq, _) = urdyn_algorithms::rnea_derivatives(&model, &mut data, &[0.5], &[0.0], &[0.0]).unwrap();
 /// assert!((dq[(0, 0)] - 2.0 * 9.81 * 0.5f64.sin()).abs() < 1e-12);
 /// ```
-pub fn rnea_derivatives<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-) -> Result<(&'d DMatrix<f64>, &'d DMatrix<f64>), InputError> {
+pub fn rnea_derivatives<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+) -> Result<(&'d DMatrix<S>, &'d DMatrix<S>), InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
@@ -54,11 +54,11 @@ pub fn rnea_derivatives<'d>(
 
 /// `∂g/∂q` of the generalized gravity `g(q)` (nv × nv), written to and returned as
 /// `data.dg_dq()` — the static-torque derivative (RNEA derivatives at q̇ = q̈ = 0).
-pub fn gravity_derivatives<'d>(
-    model: &Model,
-    data: &'d mut Data,
-    q: &[f64],
-) -> Result<&'d DMatrix<f64>, InputError> {
+pub fn gravity_derivatives<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DMatrix<S>, InputError> {
     data.check_model(model)?;
     model.check_configuration(q)?;
     require_derivatives(data)?;
@@ -70,12 +70,12 @@ pub fn gravity_derivatives<'d>(
 }
 
 /// The forward pass on tree coordinates (empty `qd`/`qdd` mean zero).
-pub(crate) fn derivatives_forward(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
+pub(crate) fn derivatives_forward<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
 ) {
     data.world_x_body[0] = Transform::identity();
     data.v[0] = Motion::zero();
@@ -121,7 +121,7 @@ pub(crate) fn derivatives_forward(
         let oh = oy.apply(&ov);
         ws.of[i] = oy.apply(&oa) + ov.cross_force(&oh);
         ws.oy[i] = oy;
-        ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * 2.0;
+        ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * S::from_f64(2.0);
         for k in 0..joint.nv() {
             let c = joint.idx_v_tree() + k;
             let s = kind.column_in(k, &oxi);
@@ -137,18 +137,22 @@ pub(crate) fn derivatives_forward(
 }
 
 #[inline(always)]
-fn set(m: &mut nalgebra::Matrix6xX<f64>, c: usize, v: &Vector6<f64>) {
+fn set<S: Real>(m: &mut nalgebra::Matrix6xX<S>, c: usize, v: &Vector6<S>) {
     m.as_mut_slice()[6 * c..6 * c + 6].copy_from_slice(v.as_slice());
 }
 
 #[inline(always)]
-fn col(m: &nalgebra::Matrix6xX<f64>, c: usize) -> Vector6<f64> {
+fn col<S: Real>(m: &nalgebra::Matrix6xX<S>, c: usize) -> Vector6<S> {
     Vector6::from_column_slice(&m.as_slice()[6 * c..6 * c + 6])
 }
 
 /// The backward pass into `dtau_dq`, `dtau_dv` (`with_velocity`) or `dg_dq` (not), then the
 /// mimic reduction.
-pub(crate) fn derivatives_backward(model: &Model, data: &mut Data, with_velocity: bool) {
+pub(crate) fn derivatives_backward<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    with_velocity: bool,
+) {
     let mimic = !model.mimic().is_identity();
     let Data {
         deriv,
@@ -158,7 +162,7 @@ pub(crate) fn derivatives_backward(model: &Model, data: &mut Data, with_velocity
         tree_out,
         ..
     } = data;
-    let (dq, dv): (&mut DMatrix<f64>, &mut DMatrix<f64>) = match (mimic, with_velocity) {
+    let (dq, dv): (&mut DMatrix<S>, &mut DMatrix<S>) = match (mimic, with_velocity) {
         (false, true) => (dtau_dq, dtau_dv),
         (false, false) => (dg_dq, &mut tree_out.dv),
         (true, _) => (&mut tree_out.dq, &mut tree_out.dv),

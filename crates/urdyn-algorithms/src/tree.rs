@@ -5,18 +5,19 @@
 
 use crate::Data;
 use urdyn_model::Model;
+use urdyn_spatial::Real;
 
 /// Runs `f(data, q_tree, v_tree, a_tree)` on the tree coordinates of `q` and the optional
 /// velocity-space vectors `v`, `a` (empty slices where `None`). Allocates nothing: the tree
 /// buffers of `data` are moved out for the call and back after it.
 #[inline(always)]
-pub(crate) fn on_tree<R>(
-    model: &Model,
-    data: &mut Data,
-    q: &[f64],
-    v: Option<&[f64]>,
-    a: Option<&[f64]>,
-    f: impl FnOnce(&mut Data, &[f64], &[f64], &[f64]) -> R,
+pub(crate) fn on_tree<R, S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+    v: Option<&[S]>,
+    a: Option<&[S]>,
+    f: impl FnOnce(&mut Data<S>, &[S], &[S], &[S]) -> R,
 ) -> R {
     let map = model.mimic();
     if map.is_identity() {

@@ -5,7 +5,8 @@
 //! "g", "h", "tau", "qdd_fd", "kinetic_energy", "potential_energy", "fk", "J_world", "J_local",
 //! "J_world_aligned", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "com", "J_com", "Ag",
 //! "hg"}]}` (and, only when "quantities" lists them, "dg_dq", "v_*", "a_*", "a_classical_*",
-//! "Jdot_*" of every frame asked for, `*` a convention), all in model order (matrices row-major; `dqdd_*` and `Minv` at the state's
+//! "Jdot_*" of every frame asked for, `*` a convention, "Y", "d2tau_dq2", "d2tau_dqd2",
+//! "d2tau_dqdqd", "dM_dq"), all in model order (matrices row-major; `dqdd_*` and `Minv` at the state's
 //! `tau`; derivatives with respect to q in the tangent space). Gravity: `--gravity` beats the file's, which beats
 //! the default.
 
@@ -20,7 +21,7 @@ use urdyn::{Data, JacobianConvention, Model};
 /// Evaluate many states from a JSON file.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Examples:\n  urdyn eval robots/planar_2r.urdf --input states.json --output out.json\n  echo '{\"states\":[{\"q\":[0.1,0.2]}]}' | urdyn eval robots/planar_2r.urdf --input -\n\nInput:  {\"joint_names\": [...]?, \"gravity\": [gx,gy,gz]?, \"frames\": [...]?, \"quantities\": [...]?,\n         \"states\": [{\"q\": [...], \"qd\": [...]?, \"qdd\": [...]?, \"tau\": [...]?}]}\nQuantities: M C g h tau qdd_fd kinetic_energy potential_energy fk J_world J_local J_world_aligned\n            dtau_dq dtau_dqd dqdd_dq dqdd_dqd Minv com J_com Ag hg (default: all)\n  dtau_*, dqdd_*: derivatives of tau = ID(q, qd, qdd) and qdd = FD(q, qd, tau), d/dq in the tangent\n  space (q (+) dq, floating-base dq in the base frame); Minv = inverse mass matrix; com, J_com: centre\n  of mass of the moving bodies and its Jacobian (world); Ag, hg: centroidal momentum matrix and\n  momentum [linear; angular about the COM], world axes. Undefined ones are null with <key>_error."
+    after_help = "Examples:\n  urdyn eval robots/planar_2r.urdf --input states.json --output out.json\n  echo '{\"states\":[{\"q\":[0.1,0.2]}]}' | urdyn eval robots/planar_2r.urdf --input -\n\nInput:  {\"joint_names\": [...]?, \"gravity\": [gx,gy,gz]?, \"frames\": [...]?, \"quantities\": [...]?,\n         \"states\": [{\"q\": [...], \"qd\": [...]?, \"qdd\": [...]?, \"tau\": [...]?}]}\nQuantities: M C g h tau qdd_fd kinetic_energy potential_energy fk J_world J_local J_world_aligned\n            dtau_dq dtau_dqd dqdd_dq dqdd_dqd Minv com J_com Ag hg (default: all)\n  dtau_*, dqdd_*: derivatives of tau = ID(q, qd, qdd) and qdd = FD(q, qd, tau), d/dq in the tangent\n  space (q (+) dq, floating-base dq in the base frame); Minv = inverse mass matrix; com, J_com: centre\n  of mass of the moving bodies and its Jacobian (world); Ag, hg: centroidal momentum matrix and\n  momentum [linear; angular about the COM], world axes. Undefined ones are null with <key>_error.\nOnly when listed: dg_dq; v_<conv> a_<conv> a_classical_<conv> Jdot_<conv> (conv world, local,\n  world_aligned); Y (torque regressor, nv x 10(nb-1): tau = Y pi, pi per moving body\n  [m, m c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] about its frame origin); d2tau_dq2 d2tau_dqd2 d2tau_dqdqd\n  dM_dq (nv x nv x nv, [i][j][k] = d2tau_i/dq_j dq_k, .../dqd_j dqd_k, .../dq_j dqd_k, dM_ij/dq_k;\n  nv <= 128)."
 )]
 pub struct EvalArgs {
     #[command(flatten)]
@@ -80,10 +81,15 @@ const DEFAULT_QUANTITIES: [&str; 21] = [
     "Ag",
     "hg",
 ];
-/// The quantities computed only when "quantities" lists them: the gravity derivative and the
-/// motion of every frame asked for.
-const OPT_IN: [&str; 13] = [
+/// The quantities computed only when "quantities" lists them: the gravity derivative, the
+/// torque regressor, the second-order derivatives and the motion of every frame asked for.
+const OPT_IN: [&str; 18] = [
     "dg_dq",
+    "Y",
+    "d2tau_dq2",
+    "d2tau_dqd2",
+    "d2tau_dqdqd",
+    "dM_dq",
     "v_world",
     "v_local",
     "v_world_aligned",
@@ -256,6 +262,10 @@ fn numbers_per_state(model: &Model, want: &dyn Fn(&str) -> bool, frames: usize) 
     let mut n = nq + 3 * nv + 17 * nv + 16;
     n += square.iter().filter(|k| want(k)).count() * nv * nv;
     n += jacobians.iter().filter(|k| want(k)).count() * 6 * nv * frames;
+    if want("Y") {
+        n += nv * 10 * (model.nbodies() - 1);
+    }
+    n += SECOND_ORDER.iter().filter(|k| want(k)).count() * nv * nv * nv;
     if want("fk") {
         n += 12 * frames;
     }
@@ -458,7 +468,7 @@ fn finite(index: usize, key: &str, values: &[f64]) -> Result<(), CliError> {
 /// Evaluates one state into its JSON object.
 fn eval_state(
     model: &Model,
-    data: &mut Data,
+    work: &mut Work,
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
@@ -468,6 +478,7 @@ fn eval_state(
     index: usize,
 ) -> Result<Vec<u8>, CliError> {
     let ctx = at_state(index);
+    let data = &mut work.data;
     let mut o = Obj::new();
     o.insert("q", json!(q));
     o.insert("qd", json!(qd));
@@ -559,6 +570,7 @@ fn eval_state(
     }
     derivative_quantities(model, data, q, qd, qdd, tau_in, want, index, &mut o)?;
     frame_motion_quantities(model, data, (q, qd, qdd), frames, want, index, &mut o)?;
+    parameter_and_second_order_quantities(model, work, q, qd, qdd, want, index, &mut o)?;
     Ok(o.finish())
 }
 
@@ -621,6 +633,73 @@ fn frame_motion_quantities(
 /// are undefined at a state (a singular M for `dqdd_*` and `Minv`, massless moving bodies for
 /// `com`, `J_com`, `Ag`, `hg`) are `null` with a `<key>_error` message, as `qdd_fd`.
 #[allow(clippy::too_many_arguments)]
+/// The second-order quantities (nv × nv × nv each, from one `RneaSecondOrder`).
+const SECOND_ORDER: [&str; 4] = ["d2tau_dq2", "d2tau_dqd2", "d2tau_dqdqd", "dM_dq"];
+
+/// What each worker thread evaluates with: a `Data`, and the second-order workspace when one
+/// of those quantities is asked for.
+struct Work {
+    data: Data,
+    second: Option<urdyn::RneaSecondOrder>,
+}
+
+/// A tensor `t[(i nv + j) nv + k]` as nested rows `[[[…]]]` (index i outermost).
+fn tensor(t: &[f64], nv: usize) -> impl serde::Serialize + '_ {
+    struct Plane<'a>(&'a [f64], usize);
+    impl serde::Serialize for Plane<'_> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let n = self.1;
+            s.collect_seq((0..n).map(|j| &self.0[j * n..(j + 1) * n]))
+        }
+    }
+    struct Cube<'a>(&'a [f64], usize);
+    impl serde::Serialize for Cube<'_> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let n = self.1;
+            s.collect_seq((0..n).map(|i| Plane(&self.0[i * n * n..(i + 1) * n * n], n)))
+        }
+    }
+    Cube(t, nv)
+}
+
+/// The regressor and the second-order derivatives of one state.
+#[allow(clippy::too_many_arguments)]
+fn parameter_and_second_order_quantities(
+    model: &Model,
+    work: &mut Work,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    want: &dyn Fn(&str) -> bool,
+    index: usize,
+    o: &mut Obj,
+) -> Result<(), CliError> {
+    let ctx = at_state(index);
+    if want("Y") {
+        let y = urdyn::joint_torque_regressor(model, &mut work.data, q, qd, qdd).map_err(ctx)?;
+        finite(index, "Y", y.as_slice())?;
+        o.insert("Y", rows(y));
+    }
+    if let Some(second) = work.second.as_mut() {
+        second
+            .compute(model, q, qd, qdd)
+            .map_err(|e| CliError::new(format!("state {index}: {e}")))?;
+        let nv = model.nv();
+        for (key, t) in [
+            ("d2tau_dq2", second.d2tau_dq2()),
+            ("d2tau_dqd2", second.d2tau_dqd2()),
+            ("d2tau_dqdqd", second.d2tau_dqdqd()),
+            ("dM_dq", second.dm_dq()),
+        ] {
+            if want(key) {
+                finite(index, key, t)?;
+                o.insert(key, tensor(t, nv));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn derivative_quantities(
     model: &Model,
     data: &mut Data,
@@ -897,28 +976,39 @@ pub fn evaluate(
     let chunk_len = (CHUNK_NUMBERS / per_state.max(1)).clamp(1, CHUNK);
     // Only the derivatives and M⁻¹ need the derivative matrices (three quarters of Data::new).
     let derivatives = [
-        "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "dg_dq",
+        "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv", "dg_dq", "Y",
     ]
     .iter()
     .any(|k| want(k));
+    let second_order = SECOND_ORDER.iter().any(|k| want(k));
+    if second_order && model.nv() > urdyn::SECOND_ORDER_NV_LIMIT {
+        return Err(CliError::new(format!(
+            "quantities: {} need nv ≤ {} (nv³ numbers per tensor and state); this model has nv = {}",
+            SECOND_ORDER.join(", "),
+            urdyn::SECOND_ORDER_NV_LIMIT,
+            model.nv()
+        )));
+    }
     let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(chunk_len);
     let mut first = 0usize;
     let flush = |chunk: &mut Vec<[Vec<f64>; 4]>,
                  first: &mut usize,
                  put: &mut dyn FnMut(&[u8]) -> Result<(), CliError>|
      -> Result<(), CliError> {
-        let make = |m: &Model| {
-            if derivatives {
-                Data::new(m)
+        let make = || Work {
+            data: if derivatives {
+                Data::new(&model)
             } else {
-                Data::dynamics(m)
-            }
+                Data::dynamics(&model)
+            },
+            second: second_order
+                .then(|| urdyn::RneaSecondOrder::new(&model).expect("nv checked above")),
         };
         // Each state is serialised where it is computed: a chunk holds text, not JSON trees.
         let run = || {
-            urdyn::batch::map_states_with(&model, chunk.len(), make, |data, k| {
+            urdyn::batch::map_states_init(chunk.len(), make, |work, k| {
                 let [q, qd, qdd, tau] = &chunk[k];
-                eval_state(&model, data, q, qd, qdd, tau, &want, &frames, *first + k)
+                eval_state(&model, work, q, qd, qdd, tau, &want, &frames, *first + k)
             })
         };
         let results = match pool {

@@ -5,8 +5,9 @@
 use crate::joint::JointModel;
 use crate::model::check_vector;
 use crate::{InputError, Model};
+use urdyn_spatial::Real;
 
-impl Model {
+impl<S: Real> Model<S> {
     /// The neutral configuration: all joint values 0, identity quaternions `[0, 0, 0, 1]`.
     pub fn neutral_configuration(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.nq];
@@ -21,17 +22,12 @@ impl Model {
     /// exactly on each joint's manifold (`X_J(q ⊕ v dt) = X_J(q) exp(v dt)`; revolute and
     /// prismatic: `q + v dt`; planar and floating joints: the SE(2)/SE(3) exponential of the
     /// child-frame twist, quaternion kept unit). Writes into `out` (length nq).
-    pub fn integrate(
-        &self,
-        q: &[f64],
-        v: &[f64],
-        dt: f64,
-        out: &mut [f64],
-    ) -> Result<(), InputError> {
+    pub fn integrate(&self, q: &[S], v: &[S], dt: f64, out: &mut [S]) -> Result<(), InputError> {
         self.check_configuration(q)?;
         check_vector("v", v, self.nv)?;
         check_out(out, self.nq)?;
-        let mut step = [0.0; 6];
+        let mut step = [S::zero(); 6];
+        let dt = S::from_f64(dt);
         for &b in &self.coordinate_bodies {
             let j = &self.joints[b];
             let (iq, iv, nq, nv) = (j.idx_q(), j.idx_v(), j.nq(), j.nv());
@@ -47,7 +43,7 @@ impl Model {
     /// `q₁ ⊖ q₀`: the velocity-space vector `v` (length nv) with `q₀ ⊕ v = q₁`, joint by joint
     /// (angles of revolute joints are not wrapped; planar and floating joints take the
     /// shortest rotation). Writes into `out`.
-    pub fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) -> Result<(), InputError> {
+    pub fn difference(&self, q0: &[S], q1: &[S], out: &mut [S]) -> Result<(), InputError> {
         self.check_configuration(q0)?;
         self.check_configuration(q1)?;
         check_out(out, self.nv)?;
@@ -102,7 +98,7 @@ impl Model {
     }
 }
 
-fn check_out(out: &[f64], expected: usize) -> Result<(), InputError> {
+fn check_out<S>(out: &[S], expected: usize) -> Result<(), InputError> {
     if out.len() != expected {
         return Err(InputError::Length {
             name: "out",

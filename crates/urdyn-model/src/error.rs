@@ -51,6 +51,14 @@ pub enum ModelError {
         /// Which quantity.
         what: &'static str,
     },
+    /// A parameter vector of the wrong length.
+    #[error("expected {expected} dynamic parameters (10 per moving body), got {got}")]
+    ParameterCount {
+        /// 10 (nb − 1).
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
     /// A negative mass.
     #[error("link '{link}' has negative mass {mass} kg")]
     NegativeMass {

@@ -9,6 +9,8 @@
 //! `τ = Gᵀ τ_tree`, `M = Gᵀ M_tree G`, `C = Gᵀ C_tree G`, `J = J_tree G`. Without mimic joints
 //! `G = 1` and the algorithms skip the map.
 
+use urdyn_spatial::Real;
+
 /// `G` and `q₀` (see the module documentation).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MimicMap {
@@ -62,52 +64,56 @@ impl MimicMap {
     }
 
     /// `q_tree = G q + q₀` (`q` length nq, `out` length nq_tree).
-    pub fn expand_configuration(&self, q: &[f64], out: &mut [f64]) {
+    pub fn expand_configuration<S: Real>(&self, q: &[S], out: &mut [S]) {
         debug_assert_eq!(q.len(), self.nq);
         for (o, &(i, k, b)) in out.iter_mut().zip(&self.q_source) {
             *o = if k == 1.0 && b == 0.0 {
                 q[i]
             } else {
-                k * q[i] + b
+                S::from_f64(k) * q[i] + S::from_f64(b)
             };
         }
     }
 
     /// `v_tree = G v` for any velocity-space vector (q̇, q̈; `out` length nv_tree).
-    pub fn expand_velocity(&self, v: &[f64], out: &mut [f64]) {
+    pub fn expand_velocity<S: Real>(&self, v: &[S], out: &mut [S]) {
         debug_assert_eq!(v.len(), self.nv);
         for (o, &(i, k)) in out.iter_mut().zip(&self.v_source) {
-            *o = if k == 1.0 { v[i] } else { k * v[i] };
+            *o = if k == 1.0 {
+                v[i]
+            } else {
+                S::from_f64(k) * v[i]
+            };
         }
     }
 
     /// `out = Gᵀ f_tree` for a generalized force (`out` length nv).
-    pub fn reduce_force(&self, f_tree: &[f64], out: &mut [f64]) {
-        out.fill(0.0);
+    pub fn reduce_force<S: Real>(&self, f_tree: &[S], out: &mut [S]) {
+        out.fill(S::zero());
         for (&f, &(i, k)) in f_tree.iter().zip(&self.v_source) {
-            out[i] += k * f;
+            out[i] += S::from_f64(k) * f;
         }
     }
 
     /// `out = A_tree G` for a column-major `rows × nv_tree` matrix `a_tree` (`out`: rows × nv).
-    pub fn reduce_columns(&self, rows: usize, a_tree: &[f64], out: &mut [f64]) {
-        out.fill(0.0);
+    pub fn reduce_columns<S: Real>(&self, rows: usize, a_tree: &[S], out: &mut [S]) {
+        out.fill(S::zero());
         for (t, &(i, k)) in self.v_source.iter().enumerate() {
             let src = &a_tree[t * rows..(t + 1) * rows];
             let dst = &mut out[i * rows..(i + 1) * rows];
             for (d, s) in dst.iter_mut().zip(src) {
-                *d += k * s;
+                *d += S::from_f64(k) * *s;
             }
         }
     }
 
     /// `out = Gᵀ A_tree G` for a column-major `nv_tree × nv_tree` matrix (`out`: nv × nv).
-    pub fn reduce_matrix(&self, a_tree: &[f64], out: &mut [f64]) {
+    pub fn reduce_matrix<S: Real>(&self, a_tree: &[S], out: &mut [S]) {
         let (nt, n) = (self.v_source.len(), self.nv);
-        out.fill(0.0);
+        out.fill(S::zero());
         for (c, &(jc, kc)) in self.v_source.iter().enumerate() {
             for (r, &(jr, kr)) in self.v_source.iter().enumerate() {
-                out[jc * n + jr] += kr * kc * a_tree[c * nt + r];
+                out[jc * n + jr] += S::from_f64(kr * kc) * a_tree[c * nt + r];
             }
         }
     }

@@ -5,7 +5,7 @@ use crate::error::Owner;
 use crate::joint::Joint;
 use crate::{MimicMap, ModelError};
 use nalgebra::Vector3;
-use urdyn_spatial::{SpatialInertia, Transform};
+use urdyn_spatial::{Real, SpatialInertia, Transform};
 
 /// What a [`Frame`] marks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,7 +19,7 @@ pub enum FrameKind {
 /// A named frame rigidly attached to a body. Every URDF link and joint has one, including
 /// links merged into their parent through fixed joints.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Frame {
+pub struct Frame<S: Real = f64> {
     /// Link or joint name.
     pub name: String,
     /// Link or joint frame.
@@ -27,10 +27,10 @@ pub struct Frame {
     /// Index of the body it is attached to (0 = the world/root body of a fixed base).
     pub body: usize,
     /// Placement of the frame in the body frame.
-    pub placement: Transform,
+    pub placement: Transform<S>,
     /// For a link: its own inertia, in the link frame, **before** merging (`None` when the
     /// URDF has no `<inertial>`; then the link counts as massless). For joints: `None`.
-    pub inertia: Option<SpatialInertia>,
+    pub inertia: Option<SpatialInertia<S>>,
 }
 
 /// How `<mimic>` joints are treated.
@@ -81,19 +81,19 @@ impl Default for BuildOptions {
 ///   sorted by joint name (Pinocchio's order). Mimic joints in [`MimicMode::Follow`] have none
 ///   of their own; [`Model::mimic`] maps `q` to the tree coordinates the algorithms use.
 #[derive(Clone, Debug)]
-pub struct Model {
+pub struct Model<S: Real = f64> {
     pub(crate) id: u64,
     pub(crate) name: String,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) nq_tree: usize,
     pub(crate) nv_tree: usize,
-    pub(crate) gravity: Vector3<f64>,
+    pub(crate) gravity: Vector3<S>,
     pub(crate) parents: Vec<usize>,
-    pub(crate) joints: Vec<Joint>,
+    pub(crate) joints: Vec<Joint<S>>,
     pub(crate) body_names: Vec<String>,
-    pub(crate) inertias: Vec<SpatialInertia>,
-    pub(crate) frames: Vec<Frame>,
+    pub(crate) inertias: Vec<SpatialInertia<S>>,
+    pub(crate) frames: Vec<Frame<S>>,
     pub(crate) coordinate_bodies: Vec<usize>,
     pub(crate) floating_base: bool,
     pub(crate) root_link: String,
@@ -102,6 +102,50 @@ pub struct Model {
     pub(crate) nv_subtree: Vec<usize>,
     pub(crate) parent_columns: Vec<usize>,
     pub(crate) mimic: MimicMap,
+}
+
+impl Frame<f64> {
+    /// This frame with its placement and inertia in the scalar `T`.
+    pub fn cast<T: Real>(&self) -> Frame<T> {
+        Frame {
+            name: self.name.clone(),
+            kind: self.kind,
+            body: self.body,
+            placement: self.placement.cast(),
+            inertia: self.inertia.map(|i| i.cast()),
+        }
+    }
+}
+
+impl Model<f64> {
+    /// The same model computing in the scalar `T` (Pinocchio's `model.cast<T>()`): every
+    /// placement, inertia and gravity entry converted by [`Real::from_f64`], the structure
+    /// shared. A `Data<T>` made for the result runs every algorithm in `T` — `f32`, or
+    /// [`Dual`](urdyn_spatial::Dual) numbers for derivatives of any output. The cast model
+    /// keeps this model's [`id`](Model::id) (same structure).
+    pub fn cast<T: Real>(&self) -> Model<T> {
+        Model {
+            id: self.id,
+            name: self.name.clone(),
+            nq: self.nq,
+            nv: self.nv,
+            nq_tree: self.nq_tree,
+            nv_tree: self.nv_tree,
+            gravity: self.gravity.map(T::from_f64),
+            parents: self.parents.clone(),
+            joints: self.joints.iter().map(Joint::cast).collect(),
+            body_names: self.body_names.clone(),
+            inertias: self.inertias.iter().map(SpatialInertia::cast).collect(),
+            frames: self.frames.iter().map(Frame::cast).collect(),
+            coordinate_bodies: self.coordinate_bodies.clone(),
+            floating_base: self.floating_base,
+            root_link: self.root_link.clone(),
+            quaternions: self.quaternions.clone(),
+            nv_subtree: self.nv_subtree.clone(),
+            parent_columns: self.parent_columns.clone(),
+            mimic: self.mimic.clone(),
+        }
+    }
 }
 
 /// In [`Model::parent_columns`]: no column before this one on its support path.
@@ -114,7 +158,7 @@ pub(crate) fn next_model_id() -> u64 {
     NEXT.fetch_add(1, Ordering::Relaxed)
 }
 
-impl Model {
+impl<S: Real> Model<S> {
     /// An identity shared by this model and its clones, distinct from every other model
     /// built in this process: a `Data` records the one it was made for.
     #[inline(always)]
@@ -147,7 +191,7 @@ impl Model {
     }
     /// Gravity in the world frame, m/s² (default `(0, 0, −9.81)`).
     #[inline(always)]
-    pub fn gravity(&self) -> &Vector3<f64> {
+    pub fn gravity(&self) -> &Vector3<S> {
         &self.gravity
     }
     /// Parent body of each body (`parents()[0] = 0`).
@@ -157,7 +201,7 @@ impl Model {
     }
     /// Joint of each body (`joints()[0]` is a placeholder).
     #[inline(always)]
-    pub fn joints(&self) -> &[Joint] {
+    pub fn joints(&self) -> &[Joint<S>] {
         &self.joints
     }
     /// Name of the link that defines each body (`body_names()[0]` is the root link for a
@@ -167,12 +211,12 @@ impl Model {
     }
     /// Inertia of each body in its own frame, including links welded to it by fixed joints.
     #[inline(always)]
-    pub fn inertias(&self) -> &[SpatialInertia] {
+    pub fn inertias(&self) -> &[SpatialInertia<S>] {
         &self.inertias
     }
     /// All link and joint frames.
     #[inline(always)]
-    pub fn frames(&self) -> &[Frame] {
+    pub fn frames(&self) -> &[Frame<S>] {
         &self.frames
     }
     /// Bodies whose joints own coordinates, in coordinate order.
@@ -219,7 +263,7 @@ impl Model {
     pub fn set_joint_placement(
         &mut self,
         body: usize,
-        placement: Transform,
+        placement: Transform<S>,
     ) -> Result<(), ModelError> {
         self.check_body(body, 1)?;
         let owner = || Owner::Joint(self.joints[body].name().to_string());
@@ -228,13 +272,13 @@ impl Model {
             .iter()
             .chain(placement.translation.iter())
             .all(|x| x.is_finite());
+        let r = placement.rotation.map(|x| x.re());
         if !finite {
             return Err(ModelError::NonFinite {
                 owner: owner(),
                 what: "placement",
             });
         }
-        let r = &placement.rotation;
         let defect = (r.transpose() * r - nalgebra::Matrix3::identity())
             .abs()
             .max();
@@ -254,9 +298,16 @@ impl Model {
     pub fn set_body_inertia(
         &mut self,
         body: usize,
-        inertia: SpatialInertia,
+        inertia: SpatialInertia<S>,
     ) -> Result<(), ModelError> {
         self.check_body(body, 0)?;
+        self.check_inertia(body, &inertia)?;
+        self.inertias[body] = inertia;
+        Ok(())
+    }
+
+    /// The checks of [`set_body_inertia`](Self::set_body_inertia) for body `body`.
+    fn check_inertia(&self, body: usize, inertia: &SpatialInertia<S>) -> Result<(), ModelError> {
         let owner = Owner::Link(self.body_names[body].clone());
         let finite = inertia.mass.is_finite()
             && inertia.first_moment.iter().all(|x| x.is_finite())
@@ -267,18 +318,54 @@ impl Model {
                 what: "inertia",
             });
         }
-        if inertia.mass < 0.0 {
+        if inertia.mass.re() < 0.0 {
             return Err(ModelError::NegativeMass {
                 link: self.body_names[body].clone(),
-                mass: inertia.mass,
+                mass: inertia.mass.re(),
             });
         }
-        self.inertias[body] = inertia;
+        Ok(())
+    }
+
+    /// The inertial parameters of bodies `1 … nb−1`, ten per body (`10 (nb − 1)` in all):
+    /// `[m, m cₓ, m c_y, m c_z, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]`, the first moment and the
+    /// rotational inertia about the body frame's origin in body axes (Pinocchio's
+    /// `model.inertias[i].toDynamicParameters()`). Body 0 (the world with what is welded to
+    /// it) is not included: it takes part in no dynamics.
+    pub fn dynamic_parameters(&self) -> Vec<S> {
+        self.inertias[1..]
+            .iter()
+            .flat_map(|i| i.to_dynamic_parameters())
+            .collect()
+    }
+
+    /// Sets the inertial parameters of bodies `1 … nb−1` from `10 (nb − 1)` numbers in the
+    /// layout of [`dynamic_parameters`](Self::dynamic_parameters). Validates everything
+    /// first (length, finiteness, mass ≥ 0, as [`set_body_inertia`](Self::set_body_inertia)
+    /// per body) and changes nothing on an error.
+    pub fn set_dynamic_parameters(&mut self, parameters: &[S]) -> Result<(), ModelError> {
+        let n = 10 * (self.nbodies() - 1);
+        if parameters.len() != n {
+            return Err(ModelError::ParameterCount {
+                expected: n,
+                got: parameters.len(),
+            });
+        }
+        let inertias: Vec<SpatialInertia<S>> = parameters
+            .chunks_exact(10)
+            .map(|p| SpatialInertia::from_dynamic_parameters(p.try_into().expect("chunks of 10")))
+            .collect();
+        for (k, inertia) in inertias.iter().enumerate() {
+            self.check_inertia(k + 1, inertia)?;
+        }
+        for (k, inertia) in inertias.into_iter().enumerate() {
+            self.inertias[k + 1] = inertia;
+        }
         Ok(())
     }
 
     /// Changes gravity (world frame, m/s²); every entry must be finite.
-    pub fn set_gravity(&mut self, gravity: Vector3<f64>) -> Result<(), ModelError> {
+    pub fn set_gravity(&mut self, gravity: Vector3<S>) -> Result<(), ModelError> {
         if !gravity.iter().all(|x| x.is_finite()) {
             return Err(ModelError::NonFinite {
                 owner: Owner::Options,
@@ -307,15 +394,15 @@ impl Model {
 
     /// The tree configuration `G q + q₀` of a model configuration (allocates; the algorithms
     /// use buffers of their `Data`).
-    pub fn tree_configuration(&self, q: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; self.nq_tree];
+    pub fn tree_configuration(&self, q: &[S]) -> Vec<S> {
+        let mut out = vec![S::zero(); self.nq_tree];
         self.mimic.expand_configuration(q, &mut out);
         out
     }
 
     /// The tree velocity `G v` of a model velocity (allocates).
-    pub fn tree_velocity(&self, v: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; self.nv_tree];
+    pub fn tree_velocity(&self, v: &[S]) -> Vec<S> {
+        let mut out = vec![S::zero(); self.nv_tree];
         self.mimic.expand_velocity(v, &mut out);
         out
     }
@@ -341,7 +428,7 @@ impl Model {
     }
 
     /// The joint (with its body index) that owns the coordinates named `name`.
-    pub fn coordinate_joint(&self, name: &str) -> Option<(usize, &Joint)> {
+    pub fn coordinate_joint(&self, name: &str) -> Option<(usize, &Joint<S>)> {
         self.coordinate_bodies
             .iter()
             .map(|&b| (b, &self.joints[b]))
@@ -372,7 +459,7 @@ impl Model {
     }
 
     /// Link frames in model order.
-    pub fn link_frames(&self) -> impl Iterator<Item = (usize, &Frame)> {
+    pub fn link_frames(&self) -> impl Iterator<Item = (usize, &Frame<S>)> {
         self.frames
             .iter()
             .enumerate()
@@ -382,13 +469,13 @@ impl Model {
     /// Total mass of the moving bodies, kg: the bodies the centre of mass, the centroidal
     /// momentum and the energies count (as Pinocchio's `computeTotalMass`). The links welded to
     /// the world (a fixed base) are [`fixed_mass`](Self::fixed_mass).
-    pub fn total_mass(&self) -> f64 {
+    pub fn total_mass(&self) -> S {
         self.inertias[1..].iter().map(|i| i.mass).sum()
     }
 
     /// Mass of the links welded to the world (the fixed root and what is fixed to it), kg: in
     /// no dynamics quantity. 0 with a floating base (the root link then moves).
-    pub fn fixed_mass(&self) -> f64 {
+    pub fn fixed_mass(&self) -> S {
         self.inertias[0].mass
     }
 
@@ -403,11 +490,11 @@ impl Model {
 
     /// Checks that `q` has length `nq`, is finite, and that floating-base quaternions have
     /// a norm within 1e-3 of 1 (they are normalised where used).
-    pub fn check_configuration(&self, q: &[f64]) -> Result<(), InputError> {
+    pub fn check_configuration(&self, q: &[S]) -> Result<(), InputError> {
         check_vector("q", q, self.nq)?;
         for &(iq, body) in &self.quaternions {
             // |q| within 1e-3 of 1, tested on |q|² (no square root unless it fails).
-            let norm2 = q[iq..iq + 4].iter().map(|x| x * x).sum::<f64>();
+            let norm2 = q[iq..iq + 4].iter().map(|x| x.re() * x.re()).sum::<f64>();
             if !((1.0 - 1e-3) * (1.0 - 1e-3)..=(1.0 + 1e-3) * (1.0 + 1e-3)).contains(&norm2) {
                 let norm = norm2.sqrt();
                 return Err(InputError::Quaternion {
@@ -420,13 +507,17 @@ impl Model {
     }
 
     /// Checks that a velocity-space vector (`qd`, `qdd`, `tau`) has length `nv` and is finite.
-    pub fn check_velocity(&self, name: &'static str, v: &[f64]) -> Result<(), InputError> {
+    pub fn check_velocity(&self, name: &'static str, v: &[S]) -> Result<(), InputError> {
         check_vector(name, v, self.nv)
     }
 }
 
 /// Checks a vector's length and finiteness.
-pub fn check_vector(name: &'static str, v: &[f64], expected: usize) -> Result<(), InputError> {
+pub fn check_vector<S: Real>(
+    name: &'static str,
+    v: &[S],
+    expected: usize,
+) -> Result<(), InputError> {
     if v.len() != expected {
         return Err(InputError::Length {
             name,
@@ -436,12 +527,15 @@ pub fn check_vector(name: &'static str, v: &[f64], expected: usize) -> Result<()
     }
     // Branch-free pass first (`|x| ≤ MAX` is false exactly for ±∞ and NaN; LLVM vectorizes
     // the fold), the index is only searched for when something is wrong.
-    let all_finite = v.iter().fold(true, |ok, x| ok & (x.abs() <= f64::MAX));
-    if all_finite {
+    if S::all_finite(v) {
         return Ok(());
     }
     match v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        Some((index, &value)) => Err(InputError::NonFinite { name, index, value }),
+        Some((index, &value)) => Err(InputError::NonFinite {
+            name,
+            index,
+            value: value.re(),
+        }),
         None => Ok(()),
     }
 }

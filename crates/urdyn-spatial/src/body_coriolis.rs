@@ -1,6 +1,6 @@
 //! The body Coriolis matrix of a moving rigid body, in structured form.
 
-use crate::{Force, Motion, SpatialInertia, skew};
+use crate::{Force, Motion, Real, SpatialInertia, skew};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::AddAssign;
 
@@ -18,22 +18,22 @@ use std::ops::AddAssign;
 /// a subtree (a plain sum in one frame) and the products `B m`, `Bᵀ m` cost a fraction of
 /// the 6×6 forms.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BodyCoriolis {
+pub struct BodyCoriolis<S: Real = f64> {
     /// `b₁₂`: the top-right block is `[b₁₂]`.
-    pub b12: Vector3<f64>,
+    pub b12: Vector3<S>,
     /// `b₂₁`: the bottom-left block is `[b₂₁]`.
-    pub b21: Vector3<f64>,
+    pub b21: Vector3<S>,
     /// The bottom-right block.
-    pub b22: Matrix3<f64>,
+    pub b22: Matrix3<S>,
 }
 
-impl Default for BodyCoriolis {
+impl<S: Real> Default for BodyCoriolis<S> {
     fn default() -> Self {
         Self::zero()
     }
 }
 
-impl BodyCoriolis {
+impl<S: Real> BodyCoriolis<S> {
     /// The zero matrix (a body at rest, or no body).
     #[inline]
     pub fn zero() -> Self {
@@ -46,7 +46,7 @@ impl BodyCoriolis {
 
     /// `B` of inertia `inertia` moving with `v` (both in the same frame).
     #[inline(always)]
-    pub fn new(inertia: &SpatialInertia, v: &Motion) -> Self {
+    pub fn new(inertia: &SpatialInertia<S>, v: &Motion<S>) -> Self {
         let (w, vl) = (&v.angular, &v.linear);
         let h = &inertia.first_moment;
         let m = inertia.mass;
@@ -60,21 +60,17 @@ impl BodyCoriolis {
         let a = skew(w) * inertia.rotational;
         let d = vl.dot(h);
         let sym = |i: usize, j: usize| a[(i, j)] + a[(j, i)] - (h[i] * vl[j] + vl[i] * h[j]);
-        let (xx, yy, zz) = (
-            sym(0, 0) + 2.0 * d,
-            sym(1, 1) + 2.0 * d,
-            sym(2, 2) + 2.0 * d,
-        );
+        let (xx, yy, zz) = (sym(0, 0) + d + d, sym(1, 1) + d + d, sym(2, 2) + d + d);
         let (xy, xz, yz) = (sym(0, 1), sym(0, 2), sym(1, 2));
         #[rustfmt::skip]
         let b22 = Matrix3::new(
             xx,        xy + n.z,  xz - n.y,
             xy - n.z,  yy,        yz + n.x,
             xz + n.y,  yz - n.x,  zz,
-        ) * 0.5;
+        ) * S::from_f64(0.5);
         Self {
-            b12: (wh_mv + f) * -0.5,
-            b21: (wh_mv - f) * 0.5,
+            b12: (wh_mv + f) * S::from_f64(-0.5),
+            b21: (wh_mv - f) * S::from_f64(0.5),
             b22,
         }
     }
@@ -84,7 +80,7 @@ impl BodyCoriolis {
     /// `b₁₂`, `b₂₁` and gives `B₂₂' = B₂₂ + [d][b₁₂] − [b₂₁][d]`
     /// `= B₂₂ + b₁₂ dᵀ − d b₂₁ᵀ + (b₂₁·d − b₁₂·d) 1`.
     #[inline(always)]
-    pub fn translated(&self, d: &Vector3<f64>) -> BodyCoriolis {
+    pub fn translated(&self, d: &Vector3<S>) -> BodyCoriolis<S> {
         let mut b22 = self.b22 + self.b12 * d.transpose() - d * self.b21.transpose();
         let diag = self.b21.dot(d) - self.b12.dot(d);
         b22[(0, 0)] += diag;
@@ -99,7 +95,7 @@ impl BodyCoriolis {
 
     /// `B m` (a force in the frame of `B`).
     #[inline(always)]
-    pub fn apply(&self, m: &Motion) -> Force {
+    pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: self.b12.cross(&m.angular),
             angular: self.b21.cross(&m.linear) + self.b22 * m.angular,
@@ -108,7 +104,7 @@ impl BodyCoriolis {
 
     /// `Bᵀ m` (a force in the frame of `B`).
     #[inline(always)]
-    pub fn apply_transpose(&self, m: &Motion) -> Force {
+    pub fn apply_transpose(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: m.angular.cross(&self.b21),
             angular: m.linear.cross(&self.b12) + self.b22.tr_mul(&m.angular),
@@ -116,7 +112,7 @@ impl BodyCoriolis {
     }
 
     /// The 6×6 matrix acting on `[v; ω]`.
-    pub fn matrix(&self) -> Matrix6<f64> {
+    pub fn matrix(&self) -> Matrix6<S> {
         let mut b = Matrix6::zeros();
         b.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(&self.b12));
         b.fixed_view_mut::<3, 3>(3, 0).copy_from(&skew(&self.b21));
@@ -125,9 +121,9 @@ impl BodyCoriolis {
     }
 }
 
-impl AddAssign for BodyCoriolis {
+impl<S: Real> AddAssign for BodyCoriolis<S> {
     #[inline(always)]
-    fn add_assign(&mut self, o: BodyCoriolis) {
+    fn add_assign(&mut self, o: BodyCoriolis<S>) {
         self.b12 += o.b12;
         self.b21 += o.b21;
         self.b22 += o.b22;

@@ -1,6 +1,6 @@
 //! Spatial inertia of a rigid body.
 
-use crate::{Force, Motion, Transform, skew};
+use crate::{Force, Motion, Real, Transform, skew};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::{Add, AddAssign};
 
@@ -11,27 +11,27 @@ use std::ops::{Add, AddAssign};
 /// inertia of several bodies expressed in one frame is the plain sum of their inertias.
 /// As a 6×6 matrix acting on `[v; ω]`: `[[m 1, −[h]], [[h], Ī]]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpatialInertia {
+pub struct SpatialInertia<S: Real = f64> {
     /// Mass `m`, kg.
-    pub mass: f64,
+    pub mass: S,
     /// First moment of mass `h = m c`, kg·m.
-    pub first_moment: Vector3<f64>,
+    pub first_moment: Vector3<S>,
     /// Rotational inertia about the frame origin, `Ī = I_c − m [c]²`, kg·m².
-    pub rotational: Matrix3<f64>,
+    pub rotational: Matrix3<S>,
 }
 
-impl Default for SpatialInertia {
+impl<S: Real> Default for SpatialInertia<S> {
     fn default() -> Self {
         Self::zero()
     }
 }
 
-impl SpatialInertia {
+impl<S: Real> SpatialInertia<S> {
     /// The inertia of nothing (zero mass).
     #[inline]
     pub fn zero() -> Self {
         Self {
-            mass: 0.0,
+            mass: S::zero(),
             first_moment: Vector3::zeros(),
             rotational: Matrix3::zeros(),
         }
@@ -39,7 +39,7 @@ impl SpatialInertia {
 
     /// From mass (kg), centre of mass `c` (m, in `A`) and rotational inertia `I_c` about the
     /// centre of mass (kg·m², in `A`'s axes).
-    pub fn from_mass_com_inertia(mass: f64, com: Vector3<f64>, inertia_com: Matrix3<f64>) -> Self {
+    pub fn from_mass_com_inertia(mass: S, com: Vector3<S>, inertia_com: Matrix3<S>) -> Self {
         let sc = skew(&com);
         Self {
             mass,
@@ -48,14 +48,43 @@ impl SpatialInertia {
         }
     }
 
+    /// The ten dynamic parameters `[m, hₓ, h_y, h_z, Īxx, Īxy, Īyy, Īxz, Īyz, Īzz]` (mass,
+    /// first moment `h = m c`, rotational inertia about the frame origin; Pinocchio's
+    /// `toDynamicParameters` order), in which inverse dynamics is linear.
+    pub fn to_dynamic_parameters(&self) -> [S; 10] {
+        let (h, i) = (&self.first_moment, &self.rotational);
+        [
+            self.mass,
+            h.x,
+            h.y,
+            h.z,
+            i[(0, 0)],
+            i[(0, 1)],
+            i[(1, 1)],
+            i[(0, 2)],
+            i[(1, 2)],
+            i[(2, 2)],
+        ]
+    }
+
+    /// The inertia of ten dynamic parameters (the inverse of
+    /// [`to_dynamic_parameters`](Self::to_dynamic_parameters)).
+    pub fn from_dynamic_parameters(p: &[S; 10]) -> Self {
+        Self {
+            mass: p[0],
+            first_moment: Vector3::new(p[1], p[2], p[3]),
+            rotational: Matrix3::new(p[4], p[5], p[7], p[5], p[6], p[8], p[7], p[8], p[9]),
+        }
+    }
+
     /// Centre of mass in `A` (m); `None` for a massless body.
-    pub fn com(&self) -> Option<Vector3<f64>> {
-        (self.mass > 0.0).then(|| self.first_moment / self.mass)
+    pub fn com(&self) -> Option<Vector3<S>> {
+        (self.mass.re() > 0.0).then(|| self.first_moment / self.mass)
     }
 
     /// Rotational inertia about the centre of mass, `I_c = Ī + m [c]²` (kg·m²); the zero matrix
     /// for a massless body.
-    pub fn inertia_about_com(&self) -> Matrix3<f64> {
+    pub fn inertia_about_com(&self) -> Matrix3<S> {
         match self.com() {
             Some(c) => {
                 let sc = skew(&c);
@@ -67,7 +96,7 @@ impl SpatialInertia {
 
     /// Momentum `I·m = [m v − h × ω; Ī ω + h × v]` of a body moving with `m` (both in `A`).
     #[inline]
-    pub fn apply(&self, m: &Motion) -> Force {
+    pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: m.linear * self.mass - self.first_moment.cross(&m.angular),
             angular: self.rotational * m.angular + self.first_moment.cross(&m.linear),
@@ -76,8 +105,8 @@ impl SpatialInertia {
 
     /// Kinetic energy `½ mᵀ I m`, J.
     #[inline]
-    pub fn kinetic_energy(&self, m: &Motion) -> f64 {
-        0.5 * m.dot(&self.apply(m))
+    pub fn kinetic_energy(&self, m: &Motion<S>) -> S {
+        S::from_f64(0.5) * m.dot(&self.apply(m))
     }
 
     /// This inertia (given about a point `B`) taken about `A`, where `d = B − A` and the axes
@@ -85,11 +114,12 @@ impl SpatialInertia {
     /// with `w = h + ½ m d` (the parallel-axis theorem; [`SpatialInertia::transformed`] by a
     /// pure translation `d`, without the rotation's products).
     #[inline(always)]
-    pub fn translated(&self, d: &Vector3<f64>) -> SpatialInertia {
+    pub fn translated(&self, d: &Vector3<S>) -> SpatialInertia<S> {
         let m = self.mass;
         let u = self.first_moment;
-        let w = u + d * (0.5 * m);
-        let diag = 2.0 * u.dot(d) + m * d.dot(d);
+        let w = u + d * (S::from_f64(0.5) * m);
+        let two = S::from_f64(2.0);
+        let diag = two * u.dot(d) + m * d.dot(d);
         let mut r = self.rotational - (d * w.transpose() + w * d.transpose());
         r[(0, 0)] += diag;
         r[(1, 1)] += diag;
@@ -113,12 +143,13 @@ impl SpatialInertia {
     /// terms join `G` as `− p wᵀ`: 61 multiplications in all, against 76 for `R Ī` then the
     /// six distinct entries of `(R Ī) Rᵀ`.
     #[inline(always)]
-    pub fn transformed(&self, a_x_b: &Transform) -> SpatialInertia {
+    pub fn transformed(&self, a_x_b: &Transform<S>) -> SpatialInertia<S> {
         let r = &a_x_b.rotation;
         let p = &a_x_b.translation;
         let m = self.mass;
         let u = r * self.first_moment;
-        let w = u + p * (0.5 * m);
+        let half = S::from_f64(0.5);
+        let w = u + p * (half * m);
         let i = &self.rotational;
         let s22 = i[(2, 2)];
         let (a, b, c, d, e) = (
@@ -129,14 +160,15 @@ impl SpatialInertia {
             i[(1, 2)],
         );
         let (r0, r1, r2) = (r.column(0), r.column(1), r.column(2));
-        let v0 = r0 * (0.5 * a) + r1 * b + r2 * d;
-        let v1 = r1 * (0.5 * c) + r2 * e;
+        let v0 = r0 * (half * a) + r1 * b + r2 * d;
+        let v1 = r1 * (half * c) + r2 * e;
         let g = |i: usize, j: usize| r0[i] * v0[j] + r1[i] * v1[j] - p[i] * w[j];
-        let diag = s22 + 2.0 * u.dot(p) + m * p.dot(p);
+        let two = S::from_f64(2.0);
+        let diag = s22 + two * u.dot(p) + m * p.dot(p);
         let (xx, yy, zz) = (
-            2.0 * g(0, 0) + diag,
-            2.0 * g(1, 1) + diag,
-            2.0 * g(2, 2) + diag,
+            two * g(0, 0) + diag,
+            two * g(1, 1) + diag,
+            two * g(2, 2) + diag,
         );
         let (xy, xz, yz) = (g(0, 1) + g(1, 0), g(0, 2) + g(2, 0), g(1, 2) + g(2, 1));
         SpatialInertia {
@@ -147,7 +179,7 @@ impl SpatialInertia {
     }
 
     /// The 6×6 matrix `[[m 1, −[h]], [[h], Ī]]` acting on `[v; ω]`.
-    pub fn matrix(&self) -> Matrix6<f64> {
+    pub fn matrix(&self) -> Matrix6<S> {
         let sh = skew(&self.first_moment);
         let mut m = Matrix6::zeros();
         m.fixed_view_mut::<3, 3>(0, 0)
@@ -159,10 +191,21 @@ impl SpatialInertia {
     }
 }
 
-impl Add for SpatialInertia {
-    type Output = SpatialInertia;
+impl SpatialInertia<f64> {
+    /// This inertia in the scalar `T` (every entry by [`Real::from_f64`]).
+    pub fn cast<T: Real>(&self) -> SpatialInertia<T> {
+        SpatialInertia {
+            mass: T::from_f64(self.mass),
+            first_moment: self.first_moment.map(T::from_f64),
+            rotational: self.rotational.map(T::from_f64),
+        }
+    }
+}
+
+impl<S: Real> Add for SpatialInertia<S> {
+    type Output = SpatialInertia<S>;
     #[inline]
-    fn add(self, o: SpatialInertia) -> SpatialInertia {
+    fn add(self, o: SpatialInertia<S>) -> SpatialInertia<S> {
         SpatialInertia {
             mass: self.mass + o.mass,
             first_moment: self.first_moment + o.first_moment,
@@ -171,9 +214,9 @@ impl Add for SpatialInertia {
     }
 }
 
-impl AddAssign for SpatialInertia {
+impl<S: Real> AddAssign for SpatialInertia<S> {
     #[inline]
-    fn add_assign(&mut self, o: SpatialInertia) {
+    fn add_assign(&mut self, o: SpatialInertia<S>) {
         self.mass += o.mass;
         self.first_moment += o.first_moment;
         self.rotational += o.rotational;

@@ -9,41 +9,43 @@
 //!   translation `p = ᴬp_B` (origin of `B` in `A` coordinates), so a point maps as `x_A = R x_B + p`.
 //! * [`SpatialInertia`] is stored as mass `m`, first moment `h = m c` and rotational inertia `Ī`
 //!   about the **frame origin** (not the centre of mass); composite inertias are plain sums.
+//! * Every type is generic over the number type `S:` [`Real`] (default `f64`): `f32`,
+//!   [`Dual`] numbers for derivatives, or any type implementing [`Real`].
 
-/// The constructors, the 6-vector conversions and `+`, `+=`, `−`, unary `−`, `· f64` of a
+/// The constructors, the 6-vector conversions and `Default` (zero), `+`, `+=`, `−`, unary `−`, `· S` of a
 /// spatial vector type with fields `linear` and `angular` (motions and forces are a vector space
 /// each; they are never added to each other).
 macro_rules! spatial_vector {
     ($t:ident, $what:literal, $parts:literal) => {
-        impl $t {
+        impl<S: $crate::Real> $t<S> {
             #[doc = concat!("The zero ", $what, ".")]
             #[inline]
             pub fn zero() -> Self {
                 Self {
-                    linear: Vector3::zeros(),
-                    angular: Vector3::zeros(),
+                    linear: nalgebra::Vector3::zeros(),
+                    angular: nalgebra::Vector3::zeros(),
                 }
             }
 
             #[doc = concat!("Builds a ", $what, " from its linear and angular parts.")]
             #[inline]
-            pub fn new(linear: Vector3<f64>, angular: Vector3<f64>) -> Self {
+            pub fn new(linear: nalgebra::Vector3<S>, angular: nalgebra::Vector3<S>) -> Self {
                 Self { linear, angular }
             }
 
             #[doc = concat!("Builds a ", $what, " from a 6-vector `", $parts, "`.")]
             #[inline]
-            pub fn from_vector(v: &Vector6<f64>) -> Self {
+            pub fn from_vector(v: &nalgebra::Vector6<S>) -> Self {
                 Self {
-                    linear: Vector3::new(v[0], v[1], v[2]),
-                    angular: Vector3::new(v[3], v[4], v[5]),
+                    linear: nalgebra::Vector3::new(v[0], v[1], v[2]),
+                    angular: nalgebra::Vector3::new(v[3], v[4], v[5]),
                 }
             }
 
             #[doc = concat!("The 6-vector `", $parts, "`.")]
             #[inline]
-            pub fn to_vector(&self) -> Vector6<f64> {
-                Vector6::new(
+            pub fn to_vector(&self) -> nalgebra::Vector6<S> {
+                nalgebra::Vector6::new(
                     self.linear.x,
                     self.linear.y,
                     self.linear.z,
@@ -54,10 +56,17 @@ macro_rules! spatial_vector {
             }
         }
 
-        impl std::ops::Add for $t {
-            type Output = $t;
+        impl<S: $crate::Real> Default for $t<S> {
             #[inline]
-            fn add(self, o: $t) -> $t {
+            fn default() -> Self {
+                Self::zero()
+            }
+        }
+
+        impl<S: $crate::Real> std::ops::Add for $t<S> {
+            type Output = $t<S>;
+            #[inline]
+            fn add(self, o: $t<S>) -> $t<S> {
                 $t {
                     linear: self.linear + o.linear,
                     angular: self.angular + o.angular,
@@ -65,18 +74,18 @@ macro_rules! spatial_vector {
             }
         }
 
-        impl std::ops::AddAssign for $t {
+        impl<S: $crate::Real> std::ops::AddAssign for $t<S> {
             #[inline]
-            fn add_assign(&mut self, o: $t) {
+            fn add_assign(&mut self, o: $t<S>) {
                 self.linear += o.linear;
                 self.angular += o.angular;
             }
         }
 
-        impl std::ops::Sub for $t {
-            type Output = $t;
+        impl<S: $crate::Real> std::ops::Sub for $t<S> {
+            type Output = $t<S>;
             #[inline]
-            fn sub(self, o: $t) -> $t {
+            fn sub(self, o: $t<S>) -> $t<S> {
                 $t {
                     linear: self.linear - o.linear,
                     angular: self.angular - o.angular,
@@ -84,10 +93,10 @@ macro_rules! spatial_vector {
             }
         }
 
-        impl std::ops::Neg for $t {
-            type Output = $t;
+        impl<S: $crate::Real> std::ops::Neg for $t<S> {
+            type Output = $t<S>;
             #[inline]
-            fn neg(self) -> $t {
+            fn neg(self) -> $t<S> {
                 $t {
                     linear: -self.linear,
                     angular: -self.angular,
@@ -95,10 +104,10 @@ macro_rules! spatial_vector {
             }
         }
 
-        impl std::ops::Mul<f64> for $t {
-            type Output = $t;
+        impl<S: $crate::Real> std::ops::Mul<S> for $t<S> {
+            type Output = $t<S>;
             #[inline]
-            fn mul(self, s: f64) -> $t {
+            fn mul(self, s: S) -> $t<S> {
                 $t {
                     linear: self.linear * s,
                     angular: self.angular * s,
@@ -110,16 +119,22 @@ macro_rules! spatial_vector {
 pub(crate) use spatial_vector;
 
 mod body_coriolis;
+mod dual;
 mod force;
 mod inertia;
+mod inverse;
 mod motion;
+mod scalar;
 mod transform;
 
 pub use body_coriolis::BodyCoriolis;
+pub use dual::Dual;
 pub use force::Force;
 pub use inertia::SpatialInertia;
+pub use inverse::{inverse3, inverse6};
 pub use motion::{Motion, dot6};
 pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+pub use scalar::{Real, cast_vector3, real_parts};
 pub use transform::{
     Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation, rotation_about_axis,
     rpy_to_matrix, sin_cos, skew,

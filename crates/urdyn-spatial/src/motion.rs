@@ -1,22 +1,23 @@
 //! Spatial motion vectors (twists, spatial accelerations).
 
 use crate::Force;
-use nalgebra::{Matrix6, Vector3, Vector6};
+use crate::Real;
+use nalgebra::{Matrix6, Vector3};
 
 /// A spatial motion vector `[v; ω]` (linear m/s first, angular rad/s second), expressed in a
 /// frame chosen by the caller (see the crate conventions).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct Motion {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion<S: Real = f64> {
     /// Linear part `v` (velocity of the point at the frame origin), m/s or m/s².
-    pub linear: Vector3<f64>,
+    pub linear: Vector3<S>,
     /// Angular part `ω`, rad/s or rad/s².
-    pub angular: Vector3<f64>,
+    pub angular: Vector3<S>,
 }
 
-impl Motion {
+impl<S: Real> Motion<S> {
     /// Motion cross product `self ×ₘ m = [ω×v₂ + v×ω₂; ω×ω₂]` (the spatial Lie bracket).
     #[inline]
-    pub fn cross(&self, m: &Motion) -> Motion {
+    pub fn cross(&self, m: &Motion<S>) -> Motion<S> {
         Motion {
             linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
             angular: self.angular.cross(&m.angular),
@@ -25,7 +26,7 @@ impl Motion {
 
     /// Force cross product `self ×* f = [ω×f; ω×n + v×f]`, the dual of [`Motion::cross`].
     #[inline]
-    pub fn cross_force(&self, f: &Force) -> Force {
+    pub fn cross_force(&self, f: &Force<S>) -> Force<S> {
         Force {
             linear: self.angular.cross(&f.linear),
             angular: self.angular.cross(&f.angular) + self.linear.cross(&f.linear),
@@ -34,12 +35,12 @@ impl Motion {
 
     /// Power pairing `⟨m, f⟩ = v·f + ω·n` (W when `m` is a velocity and `f` a force).
     #[inline]
-    pub fn dot(&self, f: &Force) -> f64 {
+    pub fn dot(&self, f: &Force<S>) -> S {
         self.linear.dot(&f.linear) + self.angular.dot(&f.angular)
     }
 
     /// The 6×6 matrix of `self ×ₘ ·` acting on `[v; ω]` motion vectors.
-    pub fn cross_matrix(&self) -> Matrix6<f64> {
+    pub fn cross_matrix(&self) -> Matrix6<S> {
         let w = crate::skew(&self.angular);
         let v = crate::skew(&self.linear);
         let mut m = Matrix6::zeros();
@@ -50,7 +51,7 @@ impl Motion {
     }
 
     /// The 6×6 matrix of `self ×* ·` acting on `[f; n]` force vectors; equals `-cross_matrix()ᵀ`.
-    pub fn cross_force_matrix(&self) -> Matrix6<f64> {
+    pub fn cross_force_matrix(&self) -> Matrix6<S> {
         let w = crate::skew(&self.angular);
         let v = crate::skew(&self.linear);
         let mut m = Matrix6::zeros();
@@ -67,7 +68,7 @@ crate::spatial_vector!(Motion, "motion", "[v; ω]");
 /// 6-slices (the column storage of the algorithms' workspaces), summed in pairs. Reads the
 /// first six entries of each.
 #[inline(always)]
-pub fn dot6(a: &[f64], b: &[f64]) -> f64 {
+pub fn dot6<S: Real>(a: &[S], b: &[S]) -> S {
     let (a, b) = (&a[..6], &b[..6]);
     (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])
 }

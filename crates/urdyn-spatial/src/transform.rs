@@ -1,29 +1,30 @@
 //! Rigid transforms (elements of SE(3)) and how they act on points, motions, forces and inertias.
 
-use crate::{Force, Motion};
+use crate::{Force, Motion, Real};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::Mul;
 
 /// Skew-symmetric matrix `[a]` with `[a] b = a × b`.
 #[inline]
-pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+pub fn skew<S: Real>(a: &Vector3<S>) -> Matrix3<S> {
+    let o = S::zero();
+    Matrix3::new(o, -a.z, a.y, a.z, o, -a.x, -a.y, a.x, o)
 }
 
-/// `(sin x, cos x)` of an angle in rad, both to within 1 ulp.
+/// `(sin x, cos x)` of an angle in rad ([`Real::sin_cos`]; for `f64` within 1 ulp).
 ///
-/// The hot paths evaluate one per revolute joint per call; this is the FreeBSD/musl kernel
-/// (the `libm` crate), about 25 % cheaper here than the platform `sin` + `cos`.
+/// The hot paths evaluate one per revolute joint per call; for `f64` this is the FreeBSD/musl
+/// kernel (the `libm` crate), about 25 % cheaper here than the platform `sin` + `cos`.
 #[inline]
-pub fn sin_cos(x: f64) -> (f64, f64) {
-    libm::sincos(x)
+pub fn sin_cos<S: Real>(x: S) -> (S, S) {
+    x.sin_cos()
 }
 
 /// `r · Rot_k(θ)` for the rotation by `θ` about principal axis `k` (0 = x, 1 = y, 2 = z),
 /// given `s = sin θ` and `c = cos θ`: only the two columns of `r` orthogonal to axis `k` mix
 /// (12 multiplications instead of 27).
 #[inline]
-pub fn mul_principal_rotation(r: &Matrix3<f64>, k: usize, s: f64, c: f64) -> Matrix3<f64> {
+pub fn mul_principal_rotation<S: Real>(r: &Matrix3<S>, k: usize, s: S, c: S) -> Matrix3<S> {
     let (c0, c1, c2) = (
         r.column(0).into_owned(),
         r.column(1).into_owned(),
@@ -42,7 +43,7 @@ pub fn mul_principal_rotation(r: &Matrix3<f64>, k: usize, s: f64, c: f64) -> Mat
 /// orthogonal to `k` enters, so two columns of `r` mix (12 multiplications instead of 27).
 /// The result equals the full product up to rounding of the terms that are exact zeros.
 #[inline(always)]
-pub fn mul_axis_rotation(r: &Matrix3<f64>, k: usize, p: &Matrix3<f64>) -> Matrix3<f64> {
+pub fn mul_axis_rotation<S: Real>(r: &Matrix3<S>, k: usize, p: &Matrix3<S>) -> Matrix3<S> {
     let c0 = Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]);
     let c1 = Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]);
     let c2 = Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]);
@@ -68,18 +69,19 @@ pub fn mul_axis_rotation(r: &Matrix3<f64>, k: usize, p: &Matrix3<f64>) -> Matrix
 
 /// `Rot_k(θ)` about principal axis `k` (0 = x, 1 = y, 2 = z) from `s = sin θ`, `c = cos θ`.
 #[inline]
-pub fn principal_rotation(k: usize, s: f64, c: f64) -> Matrix3<f64> {
+pub fn principal_rotation<S: Real>(k: usize, s: S, c: S) -> Matrix3<S> {
+    let (o, l) = (S::zero(), S::one());
     match k {
-        0 => Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
-        1 => Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
-        _ => Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+        0 => Matrix3::new(l, o, o, o, c, -s, o, s, c),
+        1 => Matrix3::new(c, o, s, o, l, o, -s, o, c),
+        _ => Matrix3::new(c, -s, o, s, c, o, o, o, l),
     }
 }
 
 /// `R M Rᵀ` for a **symmetric** `M`: `R M` in full, then the six distinct entries of the
 /// symmetric result (45 multiplications instead of 54).
 #[inline(always)]
-pub fn rotate_symmetric(r: &Matrix3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
+pub fn rotate_symmetric<S: Real>(r: &Matrix3<S>, m: &Matrix3<S>) -> Matrix3<S> {
     let t = r * m;
     let e =
         |i: usize, j: usize| t[(i, 0)] * r[(j, 0)] + t[(i, 1)] * r[(j, 1)] + t[(i, 2)] * r[(j, 2)];
@@ -89,10 +91,10 @@ pub fn rotate_symmetric(r: &Matrix3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
 
 /// Rotation matrix for a rotation of `angle` rad about the **unit** vector `axis` (Rodrigues).
 #[inline]
-pub fn rotation_about_axis(axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+pub fn rotation_about_axis<S: Real>(axis: &Vector3<S>, angle: S) -> Matrix3<S> {
     let (s, c) = sin_cos(angle);
     let k = skew(axis);
-    Matrix3::identity() + k * s + k * k * (1.0 - c)
+    Matrix3::identity() + k * s + k * k * (S::one() - c)
 }
 
 /// URDF roll-pitch-yaw to a rotation matrix: `R = Rz(yaw) · Ry(pitch) · Rx(roll)` (fixed axes
@@ -118,20 +120,20 @@ pub fn rpy_to_matrix(roll: f64, pitch: f64, yaw: f64) -> Matrix3<f64> {
 ///
 /// Composition reads left to right like the math: `a_x_b * b_x_c = a_x_c`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Transform {
+pub struct Transform<S: Real = f64> {
     /// `ᴬR_B`: columns are `B`'s axes in `A` coordinates.
-    pub rotation: Matrix3<f64>,
+    pub rotation: Matrix3<S>,
     /// `ᴬp_B`: origin of `B` in `A` coordinates, m.
-    pub translation: Vector3<f64>,
+    pub translation: Vector3<S>,
 }
 
-impl Default for Transform {
+impl<S: Real> Default for Transform<S> {
     fn default() -> Self {
         Self::identity()
     }
 }
 
-impl Transform {
+impl<S: Real> Transform<S> {
     /// The identity placement.
     #[inline]
     pub fn identity() -> Self {
@@ -143,7 +145,7 @@ impl Transform {
 
     /// Builds a placement from `ᴬR_B` and `ᴬp_B`.
     #[inline]
-    pub fn new(rotation: Matrix3<f64>, translation: Vector3<f64>) -> Self {
+    pub fn new(rotation: Matrix3<S>, translation: Vector3<S>) -> Self {
         Self {
             rotation,
             translation,
@@ -162,7 +164,7 @@ impl Transform {
 
     /// `self⁻¹ · other` without forming the inverse: from `ᴬX_B` and `ᴬX_C`, returns `ᴮX_C`.
     #[inline]
-    pub fn inverse_times(&self, other: &Transform) -> Transform {
+    pub fn inverse_times(&self, other: &Transform<S>) -> Transform<S> {
         let rt = self.rotation.transpose();
         Transform {
             rotation: rt * other.rotation,
@@ -172,20 +174,20 @@ impl Transform {
 
     /// Maps a point from `B` to `A` coordinates.
     #[inline]
-    pub fn act_point(&self, x: &Vector3<f64>) -> Vector3<f64> {
+    pub fn act_point(&self, x: &Vector3<S>) -> Vector3<S> {
         self.rotation * x + self.translation
     }
 
     /// Maps a point from `A` to `B` coordinates.
     #[inline]
-    pub fn inv_act_point(&self, x: &Vector3<f64>) -> Vector3<f64> {
+    pub fn inv_act_point(&self, x: &Vector3<S>) -> Vector3<S> {
         self.rotation.transpose() * (x - self.translation)
     }
 
     /// Motion expressed in `B` → the same motion expressed in `A`:
     /// `ω_A = R ω_B`, `v_A = R v_B + p × ω_A`.
     #[inline]
-    pub fn act_motion(&self, m: &Motion) -> Motion {
+    pub fn act_motion(&self, m: &Motion<S>) -> Motion<S> {
         let w = self.rotation * m.angular;
         Motion {
             linear: self.rotation * m.linear + self.translation.cross(&w),
@@ -196,7 +198,7 @@ impl Transform {
     /// Motion expressed in `A` → the same motion expressed in `B`:
     /// `ω_B = Rᵀ ω_A`, `v_B = Rᵀ (v_A − p × ω_A)`.
     #[inline]
-    pub fn inv_act_motion(&self, m: &Motion) -> Motion {
+    pub fn inv_act_motion(&self, m: &Motion<S>) -> Motion<S> {
         let rt = self.rotation.transpose();
         Motion {
             linear: rt * (m.linear - self.translation.cross(&m.angular)),
@@ -207,7 +209,7 @@ impl Transform {
     /// Force expressed in `B` → the same force expressed in `A`:
     /// `f_A = R f_B`, `n_A = R n_B + p × f_A`.
     #[inline]
-    pub fn act_force(&self, f: &Force) -> Force {
+    pub fn act_force(&self, f: &Force<S>) -> Force<S> {
         let lin = self.rotation * f.linear;
         Force {
             linear: lin,
@@ -218,7 +220,7 @@ impl Transform {
     /// Force expressed in `A` → the same force expressed in `B`:
     /// `f_B = Rᵀ f_A`, `n_B = Rᵀ (n_A − p × f_A)`.
     #[inline]
-    pub fn inv_act_force(&self, f: &Force) -> Force {
+    pub fn inv_act_force(&self, f: &Force<S>) -> Force<S> {
         let rt = self.rotation.transpose();
         Force {
             linear: rt * f.linear,
@@ -227,7 +229,7 @@ impl Transform {
     }
 
     /// The 6×6 motion transform `ᴬX_B` acting on `[v; ω]`: `[[R, [p]R], [0, R]]`.
-    pub fn motion_matrix(&self) -> Matrix6<f64> {
+    pub fn motion_matrix(&self) -> Matrix6<S> {
         let r = self.rotation;
         let pr = crate::skew(&self.translation) * r;
         let mut x = Matrix6::zeros();
@@ -241,12 +243,12 @@ impl Transform {
     /// inertia) given in `B`, by 3×3 blocks: with `I_B = [[A, B], [Bᵀ, C]]`, `A' = R A Rᵀ`,
     /// `B' = R B Rᵀ`, `C' = R C Rᵀ`, the result is `[[A', B' − A'[p]], [·, C' + [p]B' − B'ᵀ[p] − [p]A'[p]]]`.
     /// Same value as [`Transform::act_inertia_matrix`] at a fraction of the cost.
-    pub fn act_symmetric_inertia_matrix(&self, i_b: &Matrix6<f64>) -> Matrix6<f64> {
+    pub fn act_symmetric_inertia_matrix(&self, i_b: &Matrix6<S>) -> Matrix6<S> {
         let r = &self.rotation;
         let p = &self.translation;
-        let a: Matrix3<f64> = i_b.fixed_view::<3, 3>(0, 0).into_owned();
-        let b: Matrix3<f64> = i_b.fixed_view::<3, 3>(0, 3).into_owned();
-        let c: Matrix3<f64> = i_b.fixed_view::<3, 3>(3, 3).into_owned();
+        let a: Matrix3<S> = i_b.fixed_view::<3, 3>(0, 0).into_owned();
+        let b: Matrix3<S> = i_b.fixed_view::<3, 3>(0, 3).into_owned();
+        let c: Matrix3<S> = i_b.fixed_view::<3, 3>(3, 3).into_owned();
         let a1 = rotate_symmetric(r, &a);
         let b1 = r * b * r.transpose();
         let c1 = rotate_symmetric(r, &c);
@@ -278,18 +280,28 @@ impl Transform {
 
     /// Expresses in `A` a 6×6 force-from-motion operator (e.g. an articulated-body inertia)
     /// given in `B`: `I_A = ᴬX*_B · I_B · ᴮX_A`, with `ᴬX*_B = (ᴮX_A)ᵀ`.
-    pub fn act_inertia_matrix(&self, i_b: &Matrix6<f64>) -> Matrix6<f64> {
+    pub fn act_inertia_matrix(&self, i_b: &Matrix6<S>) -> Matrix6<S> {
         // ᴮX_A = inverse().motion_matrix(); ᴬX*_B = its transpose.
         let x_ba = self.inverse().motion_matrix();
         x_ba.transpose() * i_b * x_ba
     }
 }
 
-impl Mul for Transform {
-    type Output = Transform;
+impl Transform<f64> {
+    /// This placement in the scalar `T` (every entry by [`Real::from_f64`]).
+    pub fn cast<T: Real>(&self) -> Transform<T> {
+        Transform {
+            rotation: self.rotation.map(T::from_f64),
+            translation: self.translation.map(T::from_f64),
+        }
+    }
+}
+
+impl<S: Real> Mul for Transform<S> {
+    type Output = Transform<S>;
     /// `a_x_b * b_x_c = a_x_c`.
     #[inline]
-    fn mul(self, o: Transform) -> Transform {
+    fn mul(self, o: Transform<S>) -> Transform<S> {
         Transform {
             rotation: self.rotation * o.rotation,
             translation: self.rotation * o.translation + self.translation,
@@ -297,10 +309,10 @@ impl Mul for Transform {
     }
 }
 
-impl Mul<&Transform> for &Transform {
-    type Output = Transform;
+impl<S: Real> Mul<&Transform<S>> for &Transform<S> {
+    type Output = Transform<S>;
     #[inline]
-    fn mul(self, o: &Transform) -> Transform {
+    fn mul(self, o: &Transform<S>) -> Transform<S> {
         *self * *o
     }
 }

@@ -178,7 +178,7 @@ fn locate(scan: &Scan, text: &str, e: &ModelError) -> Option<Position> {
             Owner::Link(name) => link(name),
             Owner::Options => None,
         },
-        ModelError::BodyIndex { .. } => None,
+        ModelError::BodyIndex { .. } | ModelError::ParameterCount { .. } => None,
         ModelError::MultipleRoots(roots) => roots.get(1).and_then(|r| link(r)),
         ModelError::Empty => None,
     }

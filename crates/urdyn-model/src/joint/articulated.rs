@@ -8,7 +8,7 @@
 
 use super::JointModel;
 use nalgebra::{Matrix6, Vector6};
-use urdyn_spatial::{Force, Motion};
+use urdyn_spatial::{Force, Motion, Real};
 
 /// Relative pivot below which a joint is considered to see no inertia.
 ///
@@ -22,73 +22,66 @@ pub const PIVOT_TOLERANCE: f64 = 1e-12;
 
 /// Whether a pivot passes the test of [`PIVOT_TOLERANCE`] against its scale (false for NaN).
 #[inline]
-pub fn regular(pivot: f64, scale: f64) -> bool {
-    pivot > PIVOT_TOLERANCE * scale
+pub fn regular<S: Real>(pivot: S, scale: f64) -> bool {
+    pivot.re() > PIVOT_TOLERANCE * scale
 }
 
 /// `σ = Σⱼ sⱼ² Iᴬⱼⱼ` for a motion-subspace column `s`.
 #[inline]
-pub fn pivot_scale(ia: &Matrix6<f64>, s: &Vector6<f64>) -> f64 {
-    (0..6).map(|j| s[j] * s[j] * ia[(j, j)]).sum()
+pub fn pivot_scale<S: Real>(ia: &Matrix6<S>, s: &Vector6<S>) -> f64 {
+    (0..6).map(|j| s[j] * s[j] * ia[(j, j)]).sum::<S>().re()
 }
 
 /// What the backward pass leaves for the forward pass of one joint.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ArticulatedStep {
+pub struct ArticulatedStep<S: Real = f64> {
     /// `U = Iᴬ S` (child frame; columns `0..nv`).
-    pub u: Matrix6<f64>,
+    pub u: Matrix6<S>,
     /// `D⁻¹ = (Sᵀ Iᴬ S)⁻¹` (top-left `nv × nv`).
-    pub d_inv: Matrix6<f64>,
+    pub d_inv: Matrix6<S>,
     /// `u = τ − Sᵀ pᴬ` (first `nv` entries).
-    pub u_vec: Vector6<f64>,
+    pub u_vec: Vector6<S>,
     /// `D⁻¹u`, for the kinds whose forward step needs only that (the free joint: `S = 1`, so
     /// `U = D = Iᴬ` and `q̈ = D⁻¹u − a′`; it leaves `u` and `d_inv` unset).
-    pub d_inv_u: Vector6<f64>,
+    pub d_inv_u: Vector6<S>,
 }
 
-impl ArticulatedStep {
-    /// All zeros.
-    pub const ZERO: ArticulatedStep = ArticulatedStep {
-        u: Matrix6::new(
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-            0.0, 0.0,
-        ),
-        d_inv: Matrix6::new(
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-            0.0, 0.0,
-        ),
-        u_vec: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        d_inv_u: Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    };
+impl<S: Real> ArticulatedStep<S> {
+    /// All zeros (the initial workspace).
+    pub fn zero() -> ArticulatedStep<S> {
+        ArticulatedStep {
+            u: Matrix6::zeros(),
+            d_inv: Matrix6::zeros(),
+            u_vec: Vector6::zeros(),
+            d_inv_u: Vector6::zeros(),
+        }
+    }
 }
 
-/// The inertia and bias force a body passes to its parent: `(Iᵃ, pᵃ)` in its own frame.
-pub type ToParent = Option<(Matrix6<f64>, Vector6<f64>)>;
+pub type ToParent<S = f64> = Option<(Matrix6<S>, Vector6<S>)>;
 
 /// Backward step of a 1-DoF joint: `s` its column of `S`, `u = Iᴬ s`, `scale` the pivot scale
 /// `σ`, `s_pa = sᵀ pᴬ`. `Err(pivot)` when the joint sees no inertia.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub fn backward_one(
-    s: &Vector6<f64>,
-    u: Vector6<f64>,
+pub fn backward_one<S: Real>(
+    s: &Vector6<S>,
+    u: Vector6<S>,
     scale: f64,
-    s_pa: f64,
-    ia: &Matrix6<f64>,
-    pa: &Force,
-    c: &Motion,
-    tau: f64,
-    step: &mut ArticulatedStep,
+    s_pa: S,
+    ia: &Matrix6<S>,
+    pa: &Force<S>,
+    c: &Motion<S>,
+    tau: S,
+    step: &mut ArticulatedStep<S>,
     to_parent: bool,
-) -> Result<ToParent, f64> {
+) -> Result<ToParent<S>, f64> {
     let d = s.dot(&u);
     if !regular(d, scale) {
-        return Err(d);
+        return Err(d.re());
     }
     let uu = tau - s_pa;
-    let d_inv = 1.0 / d; // one division, then products
+    let d_inv = S::one() / d; // one division, then products
     step.u.set_column(0, &u);
     step.d_inv[(0, 0)] = d_inv;
     step.u_vec[0] = uu;
@@ -103,15 +96,15 @@ pub fn backward_one(
 
 /// Backward step of any joint from its columns `Sₖ` and projections `(Sᵀf)ₖ`.
 #[inline]
-pub fn backward_general<J: JointModel + ?Sized>(
+pub fn backward_general<S: Real, J: JointModel + ?Sized>(
     joint: &J,
-    ia: &Matrix6<f64>,
-    pa: &Force,
-    c: &Motion,
-    tau: &[f64],
-    step: &mut ArticulatedStep,
+    ia: &Matrix6<S>,
+    pa: &Force<S>,
+    c: &Motion<S>,
+    tau: &[S],
+    step: &mut ArticulatedStep<S>,
     to_parent: bool,
-) -> Result<ToParent, f64> {
+) -> Result<ToParent<S>, f64> {
     let nv = joint.nv();
     if nv == 1 {
         let s = joint.column(0).to_vector();
@@ -152,18 +145,18 @@ pub fn backward_general<J: JointModel + ?Sized>(
 /// `D⁻¹` by a tested Cholesky factorization, then `(Iᵃ, pᵃ)`.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub fn backward_factor(
-    u: Matrix6<f64>,
-    d: &Matrix6<f64>,
-    uvec: Vector6<f64>,
+pub fn backward_factor<S: Real>(
+    u: Matrix6<S>,
+    d: &Matrix6<S>,
+    uvec: Vector6<S>,
     scale: &[f64; 6],
     nv: usize,
-    ia: &Matrix6<f64>,
-    pa: &Force,
-    c: &Motion,
-    step: &mut ArticulatedStep,
+    ia: &Matrix6<S>,
+    pa: &Force<S>,
+    c: &Motion<S>,
+    step: &mut ArticulatedStep<S>,
     to_parent: bool,
-) -> Result<ToParent, f64> {
+) -> Result<ToParent<S>, f64> {
     let l = cholesky_tested(d, nv, scale).map_err(|(_, pivot)| pivot)?;
     let dinv = spd_inverse_from_factor(&l, nv);
     step.u = u;
@@ -180,7 +173,12 @@ pub fn backward_factor(
 
 /// Forward step of a 1-DoF joint with column `s`: writes `q̈` to `qdd[0]`, returns `a′ + s q̈`.
 #[inline(always)]
-pub fn forward_one(s: Motion, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+pub fn forward_one<S: Real>(
+    s: Motion<S>,
+    step: &ArticulatedStep<S>,
+    a: &Motion<S>,
+    qdd: &mut [S],
+) -> Motion<S> {
     let av = a.to_vector();
     let x = step.d_inv[(0, 0)] * (step.u_vec[0] - step.u.column(0).dot(&av));
     qdd[0] = x;
@@ -189,12 +187,12 @@ pub fn forward_one(s: Motion, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64
 
 /// Forward step of any joint: `q̈ = D⁻¹(u − Uᵀa′)` into `qdd` (length nv), returns `a′ + Sq̈`.
 #[inline]
-pub fn forward_general<J: JointModel + ?Sized>(
+pub fn forward_general<S: Real, J: JointModel + ?Sized>(
     joint: &J,
-    step: &ArticulatedStep,
-    a: &Motion,
-    qdd: &mut [f64],
-) -> Motion {
+    step: &ArticulatedStep<S>,
+    a: &Motion<S>,
+    qdd: &mut [S],
+) -> Motion<S> {
     let nv = joint.nv();
     if nv == 1 {
         return forward_one(joint.column(0), step, a, qdd);
@@ -211,21 +209,21 @@ pub fn forward_general<J: JointModel + ?Sized>(
 
 /// Cholesky factor of the leading `n × n` block of `d` with the pivot test of
 /// [`PIVOT_TOLERANCE`] against `scale`; `Err((k, pivot))` at the first singular pivot.
-pub fn cholesky_tested(
-    d: &Matrix6<f64>,
+pub fn cholesky_tested<S: Real>(
+    d: &Matrix6<S>,
     n: usize,
     scale: &[f64; 6],
-) -> Result<Matrix6<f64>, (usize, f64)> {
+) -> Result<Matrix6<S>, (usize, f64)> {
     let mut l = Matrix6::zeros();
     for k in 0..n {
-        let pivot = d[(k, k)] - (0..k).map(|j| l[(k, j)] * l[(k, j)]).sum::<f64>();
+        let pivot = d[(k, k)] - (0..k).map(|j| l[(k, j)] * l[(k, j)]).sum::<S>();
         if !regular(pivot, scale[k]) {
-            return Err((k, pivot));
+            return Err((k, pivot.re()));
         }
         let lkk = pivot.sqrt();
         l[(k, k)] = lkk;
         for i in k + 1..n {
-            let v = d[(i, k)] - (0..k).map(|j| l[(i, j)] * l[(k, j)]).sum::<f64>();
+            let v = d[(i, k)] - (0..k).map(|j| l[(i, j)] * l[(k, j)]).sum::<S>();
             l[(i, k)] = v / lkk;
         }
     }
@@ -236,24 +234,24 @@ pub fn cholesky_tested(
 /// inverse), testing each pivot `dₖ` against `scale[k]` with the rule of [`PIVOT_TOLERANCE`]
 /// (the pivots are those of the Cholesky factorization, `dₖ = lₖₖ²`). `Err((k, dₖ))` at the
 /// first singular pivot.
-pub fn ldlt_solve_tested(
-    a: &Matrix6<f64>,
-    b: &Vector6<f64>,
+pub fn ldlt_solve_tested<S: Real>(
+    a: &Matrix6<S>,
+    b: &Vector6<S>,
     scale: &[f64; 6],
-) -> Result<Vector6<f64>, (usize, f64)> {
-    let mut l = Matrix6::<f64>::zeros(); // unit lower triangle (strictly lower part stored)
-    let mut d = [0.0; 6];
-    let mut d_inv = [0.0; 6];
+) -> Result<Vector6<S>, (usize, f64)> {
+    let mut l = Matrix6::<S>::zeros(); // unit lower triangle (strictly lower part stored)
+    let mut d = [S::zero(); 6];
+    let mut d_inv = [S::zero(); 6];
     for k in 0..6 {
         let mut pivot = a[(k, k)];
         for j in 0..k {
             pivot -= l[(k, j)] * l[(k, j)] * d[j];
         }
         if !regular(pivot, scale[k]) {
-            return Err((k, pivot));
+            return Err((k, pivot.re()));
         }
         d[k] = pivot;
-        d_inv[k] = 1.0 / pivot;
+        d_inv[k] = S::one() / pivot;
         for i in k + 1..6 {
             let mut v = a[(i, k)];
             for j in 0..k {
@@ -265,7 +263,8 @@ pub fn ldlt_solve_tested(
     let mut x = *b;
     for i in 0..6 {
         for j in 0..i {
-            x[i] -= l[(i, j)] * x[j];
+            let t = l[(i, j)] * x[j];
+            x[i] -= t;
         }
     }
     for i in 0..6 {
@@ -273,7 +272,8 @@ pub fn ldlt_solve_tested(
     }
     for i in (0..6).rev() {
         for j in i + 1..6 {
-            x[i] -= l[(j, i)] * x[j];
+            let t = l[(j, i)] * x[j];
+            x[i] -= t;
         }
     }
     Ok(x)
@@ -283,23 +283,23 @@ pub fn ldlt_solve_tested(
 /// block of `l`) of an SPD matrix: `L⁻¹` by substitution with one division per row, then the
 /// symmetric product. nalgebra's `Cholesky::inverse` solves against the identity with a
 /// division per entry, which perf showed dominating a free-flyer's ABA step.
-pub fn spd_inverse_from_factor(l: &Matrix6<f64>, n: usize) -> Matrix6<f64> {
-    let mut inv_diag = [0.0; 6];
+pub fn spd_inverse_from_factor<S: Real>(l: &Matrix6<S>, n: usize) -> Matrix6<S> {
+    let mut inv_diag = [S::zero(); 6];
     for i in 0..n {
-        inv_diag[i] = 1.0 / l[(i, i)];
+        inv_diag[i] = S::one() / l[(i, i)];
     }
     let mut m = Matrix6::zeros(); // L⁻¹, lower triangular
     for j in 0..n {
         m[(j, j)] = inv_diag[j];
         for i in j + 1..n {
-            let s: f64 = (j..i).map(|k| l[(i, k)] * m[(k, j)]).sum();
+            let s: S = (j..i).map(|k| l[(i, k)] * m[(k, j)]).sum();
             m[(i, j)] = -s * inv_diag[i];
         }
     }
     let mut out = Matrix6::zeros();
     for i in 0..n {
         for j in 0..=i {
-            let s: f64 = (i..n).map(|k| m[(k, i)] * m[(k, j)]).sum();
+            let s: S = (i..n).map(|k| m[(k, i)] * m[(k, j)]).sum();
             out[(i, j)] = s;
             out[(j, i)] = s;
         }

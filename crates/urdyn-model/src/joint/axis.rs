@@ -1,7 +1,7 @@
 //! Joint axes, kept specialised when they are a signed principal axis of the joint frame.
 
 use nalgebra::{Matrix3, Vector3};
-use urdyn_spatial::{principal_rotation, rotation_about_axis, sin_cos};
+use urdyn_spatial::{Real, cast_vector3, principal_rotation, rotation_about_axis, sin_cos};
 
 /// A joint axis (unit vector in joint-frame coordinates), kept specialised when it is a
 /// (signed) principal axis of the joint frame, which is the case for most joints of real
@@ -47,34 +47,41 @@ impl Axis {
         }
     }
 
+    /// The unit axis in the scalar `S`.
+    #[inline(always)]
+    pub fn vector_in<S: Real>(&self) -> Vector3<S> {
+        let v = self.vector();
+        Vector3::new(S::from_f64(v.x), S::from_f64(v.y), S::from_f64(v.z))
+    }
+
     /// Rotation by `angle` (rad) about this axis.
     #[inline]
-    pub fn rotation(&self, angle: f64) -> Matrix3<f64> {
+    pub fn rotation<S: Real>(&self, angle: S) -> Matrix3<S> {
         match *self {
             Axis::Principal { index, sign } => {
-                let (s, c) = sin_cos(sign * angle);
+                let (s, c) = sin_cos(S::from_f64(sign) * angle);
                 principal_rotation(index, s, c)
             }
-            Axis::General(a) => rotation_about_axis(&a, angle),
+            Axis::General(a) => rotation_about_axis(&cast_vector3(&a), angle),
         }
     }
 
     /// `a · x` for a vector `x` in joint-frame coordinates.
     #[inline]
-    pub fn dot(&self, x: &Vector3<f64>) -> f64 {
+    pub fn dot<S: Real>(&self, x: &Vector3<S>) -> S {
         match *self {
-            Axis::Principal { index, sign } => sign * x[index],
-            Axis::General(a) => a.dot(x),
+            Axis::Principal { index, sign } => S::from_f64(sign) * x[index],
+            Axis::General(a) => cast_vector3::<S>(&a).dot(x),
         }
     }
 
     /// `R a`: the axis in the frame of which `r` holds the joint frame's axes (`ᴬR_J`); for a
     /// principal axis a signed column of `r`, read without a product.
     #[inline(always)]
-    pub fn rotated(&self, r: &Matrix3<f64>) -> Vector3<f64> {
+    pub fn rotated<S: Real>(&self, r: &Matrix3<S>) -> Vector3<S> {
         match *self {
-            Axis::Principal { index, sign } => principal_column(r, index) * sign,
-            Axis::General(a) => r * a,
+            Axis::Principal { index, sign } => principal_column(r, index) * S::from_f64(sign),
+            Axis::General(a) => r * cast_vector3::<S>(&a),
         }
     }
 
@@ -94,7 +101,7 @@ impl Axis {
 /// Column `k` of `r`, read element by element for a constant `k` in each arm: an indexed
 /// 16-byte load of a matrix just written to the stack misses store-to-load forwarding.
 #[inline(always)]
-pub(crate) fn principal_column(r: &Matrix3<f64>, k: usize) -> Vector3<f64> {
+pub(crate) fn principal_column<S: Real>(r: &Matrix3<S>, k: usize) -> Vector3<S> {
     match k {
         0 => Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]),
         1 => Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]),

@@ -5,80 +5,125 @@
 //! exponential, `X(q ⊕ v) = X(q) exp(v)`.
 
 use super::axis::principal_column;
-use super::lie::{coeff4, coeff5, cosc, sinc3};
+use super::lie::{coeff4, coeff5, cos_of_square, cosc, sinc, sinc3};
 use super::{
     ArticulatedStep, JointLimits, JointModel, MotionGeometry, RateMatrix, ToParent,
     ldlt_solve_tested,
 };
-use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6};
-use urdyn_spatial::{Force, Motion, Transform, skew};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector4, Vector6};
+use urdyn_spatial::{Force, Motion, Real, Transform, inverse3, inverse6, skew};
 
 /// Free motion (see the module documentation).
+/// A free-flyer joint (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Floating;
 
-fn rotation_of(q: &[f64]) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
+/// The quaternion `[x, y, z, w]` of `q[3..7]` normalised (any non-zero norm).
+fn unit_quaternion_of<S: Real>(q: &[S]) -> Vector4<S> {
+    let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
+    let inv = S::one() / (x * x + y * y + z * z + w * w).sqrt();
+    Vector4::new(x * inv, y * inv, z * inv, w * inv)
 }
 
-/// The rotation matrix of the quaternion `q[3..7]` (x, y, z, w) normalised, as
-/// `R = 1 + s(w[u] + [u]²)` with `u = (x, y, z)`, `s = 2/|q|²` (the normalisation costs one
-/// division, no square root).
+/// Hamilton product `a ⊗ b` of quaternions stored `[x, y, z, w]`.
+fn quaternion_product<S: Real>(a: &Vector4<S>, b: &Vector4<S>) -> Vector4<S> {
+    let (av, bv) = (
+        Vector3::new(a[0], a[1], a[2]),
+        Vector3::new(b[0], b[1], b[2]),
+    );
+    let v = bv * a[3] + av * b[3] + av.cross(&bv);
+    Vector4::new(v.x, v.y, v.z, a[3] * b[3] - av.dot(&bv))
+}
+
+/// The unit quaternion of the rotation vector `φ` (angle `|φ|` about `φ/|φ|`):
+/// `[sin(θ/2) φ/θ, cos(θ/2)]`, from `θ²/4` so that it stays exact for derivative types at 0.
+fn quaternion_exp<S: Real>(phi: &Vector3<S>) -> Vector4<S> {
+    let h2 = phi.dot(phi) * S::from_f64(0.25); // (θ/2)²
+    let v = phi * (sinc(h2) * S::from_f64(0.5)); // sin(θ/2)/θ = ½ sinc(θ/2)
+    Vector4::new(v.x, v.y, v.z, cos_of_square(h2))
+}
+
+/// The rotation vector of a unit quaternion `[v, w]` (the shortest: `w ≥ 0`):
+/// `φ = 2 atan2(|v|, w) v/|v|`, by its series in `|v|²/w²` near the identity.
+fn quaternion_log<S: Real>(q: &Vector4<S>) -> Vector3<S> {
+    let q = if q[3].re() < 0.0 { -q } else { *q };
+    let (v, w) = (Vector3::new(q[0], q[1], q[2]), q[3]);
+    let s2 = v.dot(&v);
+    let x = s2 / (w * w);
+    // atan(s/w)/s = (1/w) Σ (−x)ᵏ/(2k + 1) for x = s²/w² < 0.01 (20 terms: below 1e-40).
+    let scale = if w.re() > 0.0 && x.re() < 0.01 {
+        let (mut sum, mut power) = (S::zero(), S::one());
+        for k in 0..20 {
+            let term = power / S::from_f64(f64::from(2 * k + 1));
+            sum += if k % 2 == 0 { term } else { -term };
+            power *= x;
+        }
+        sum / w
+    } else {
+        let s = s2.sqrt();
+        s.atan2(w) / s
+    };
+    v * (scale + scale)
+}
+
+/// The rotation matrix of the quaternion in `q[3..7]` (normalised on the way).
 #[inline(always)]
-fn rotation_matrix_of(q: &[f64]) -> Matrix3<f64> {
+fn rotation_matrix_of<S: Real>(q: &[S]) -> Matrix3<S> {
     let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
-    let s = 2.0 / (x * x + y * y + z * z + w * w);
+    let s = S::from_f64(2.0) / (x * x + y * y + z * z + w * w);
     let (xs, ys, zs) = (x * s, y * s, z * s);
     let (wx, wy, wz) = (w * xs, w * ys, w * zs);
     let (xx, xy, xz) = (x * xs, x * ys, x * zs);
     let (yy, yz, zz) = (y * ys, y * zs, z * zs);
+    let l = S::one();
     #[rustfmt::skip]
     let r = Matrix3::new(
-        1.0 - (yy + zz), xy - wz,         xz + wy,
-        xy + wz,         1.0 - (xx + zz), yz - wx,
-        xz - wy,         yz + wx,         1.0 - (xx + yy),
+        l - (yy + zz), xy - wz,       xz + wy,
+        xy + wz,       l - (xx + zz), yz - wx,
+        xz - wy,       yz + wx,       l - (xx + yy),
     );
     r
 }
 
+/// The rotation matrix of the rotation vector `φ` (Rodrigues, from `θ²`).
+fn rotation_exp<S: Real>(phi: &Vector3<S>) -> Matrix3<S> {
+    let t2 = phi.dot(phi);
+    let k = skew(phi);
+    Matrix3::identity() + k * sinc(t2) + k * k * cosc(t2)
+}
+
 impl Floating {
-    /// `X_J(q)`: translation `q[0..3]`, rotation of the quaternion `q[3..7]`.
+    /// `X_J(q)`.
     #[inline(always)]
-    pub(crate) fn motion_transform(q: &[f64]) -> Transform {
+    pub(crate) fn motion_transform<S: Real>(q: &[S]) -> Transform<S> {
         Transform::new(rotation_matrix_of(q), Vector3::new(q[0], q[1], q[2]))
     }
 }
 
-/// `V(φ) = I + (1 − cos θ)/θ² [φ] + (θ − sin θ)/θ³ [φ]²`, the left Jacobian of SO(3).
-fn left_so3(phi: &Vector3<f64>) -> Matrix3<f64> {
-    let t = phi.norm();
+/// The left Jacobian of SO(3), `J_l(φ) = 1 + cosc(θ)[φ] + sinc3(θ)[φ]²`.
+fn left_so3<S: Real>(phi: &Vector3<S>) -> Matrix3<S> {
+    let t2 = phi.dot(phi);
     let k = skew(phi);
-    Matrix3::identity() + k * cosc(t) + k * k * sinc3(t)
+    Matrix3::identity() + k * cosc(t2) + k * k * sinc3(t2)
 }
 
-/// `exp([ρ; φ])` as a transform: `(exp(φ), V(φ) ρ)`.
-fn exp6(v: &[f64]) -> Transform {
+/// `exp(v)` of a twist `v = [ρ; φ]` (child frame): `(exp[φ], J_l(φ) ρ)`.
+fn exp6<S: Real>(v: &[S]) -> Transform<S> {
     let rho = Vector3::new(v[0], v[1], v[2]);
     let phi = Vector3::new(v[3], v[4], v[5]);
-    Transform::new(
-        UnitQuaternion::from_scaled_axis(phi)
-            .to_rotation_matrix()
-            .into_inner(),
-        left_so3(&phi) * rho,
-    )
+    Transform::new(rotation_exp(&phi), left_so3(&phi) * rho)
 }
 
-/// The left Jacobian of SE(3) at `[ρ; φ]` (linear first): `[[J(φ), Q(ρ, φ)], [0, J(φ)]]`
-/// (Barfoot's form); the right Jacobian is `J_l(−ξ)`.
-fn left_se3(v: &[f64; 6]) -> Matrix6<f64> {
+/// The left Jacobian of SE(3) at `v = [ρ; φ]` (Barfoot's `Q(ρ, φ)` in the top-right block).
+fn left_se3<S: Real>(v: &[S; 6]) -> Matrix6<S> {
     let rho = Vector3::new(v[0], v[1], v[2]);
     let phi = Vector3::new(v[3], v[4], v[5]);
-    let t = phi.norm();
+    let t2 = phi.dot(&phi);
     let (p, r) = (skew(&phi), skew(&rho));
-    let q = r * 0.5
-        + (p * r + r * p + p * r * p) * sinc3(t)
-        + (p * p * r + r * p * p - p * r * p * 3.0) * coeff4(t)
-        + (p * r * p * p + p * p * r * p) * coeff5(t);
+    let q = r * S::from_f64(0.5)
+        + (p * r + r * p + p * r * p) * sinc3(t2)
+        + (p * p * r + r * p * p - p * r * p * S::from_f64(3.0)) * coeff4(t2)
+        + (p * r * p * p + p * p * r * p) * coeff5(t2);
     let j = left_so3(&phi);
     let mut out = Matrix6::zeros();
     out.fixed_view_mut::<3, 3>(0, 0).copy_from(&j);
@@ -87,7 +132,8 @@ fn left_se3(v: &[f64; 6]) -> Matrix6<f64> {
     out
 }
 
-fn right_se3(v: &[f64]) -> Matrix6<f64> {
+/// The right Jacobian of SE(3), `J_r(v) = J_l(−v)`.
+fn right_se3<S: Real>(v: &[S]) -> Matrix6<S> {
     left_se3(&[-v[0], -v[1], -v[2], -v[3], -v[4], -v[5]])
 }
 
@@ -125,28 +171,28 @@ impl JointModel for Floating {
     // `Joint::place_in_world_root`, which inlines `Floating::motion_transform` (a floating
     // joint is a child of the world in every model the importer builds).
     #[inline(never)]
-    fn transform(&self, q: &[f64]) -> Transform {
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         Floating::motion_transform(q)
     }
     #[inline]
-    fn motion(&self, v: &[f64]) -> Motion {
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
         Motion::new(
             Vector3::new(v[0], v[1], v[2]),
             Vector3::new(v[3], v[4], v[5]),
         )
     }
     #[inline]
-    fn column(&self, k: usize) -> Motion {
+    fn column<S: Real>(&self, k: usize) -> Motion<S> {
         let mut m = Motion::zero();
         if k < 3 {
-            m.linear[k] = 1.0;
+            m.linear[k] = S::one();
         } else {
-            m.angular[k - 3] = 1.0;
+            m.angular[k - 3] = S::one();
         }
         m
     }
     #[inline(always)]
-    fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
+    fn column_in<S: Real>(&self, k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         // Columns of S = 1₆: the child's axes as translations, then as rotations.
         if k < 3 {
             Motion::new(principal_column(&a_x_child.rotation, k), Vector3::zeros())
@@ -156,23 +202,25 @@ impl JointModel for Floating {
         }
     }
     #[inline(always)]
-    fn columns_in(&self, a_x_child: &Transform, out: &mut [f64]) {
+    fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         // Column k < 3: [r_k; 0]; column 3 + k: [p × r_k; r_k], r_k the k-th column of R.
         let (r, p) = (&a_x_child.rotation, &a_x_child.translation);
         let out = &mut out[..36];
         for k in 0..3 {
             let w = principal_column(r, k);
             let pw = p.cross(&w);
-            out[6 * k..6 * k + 6].copy_from_slice(&[w.x, w.y, w.z, 0.0, 0.0, 0.0]);
+            let o = S::zero();
+            out[6 * k..6 * k + 6].copy_from_slice(&[w.x, w.y, w.z, o, o, o]);
             out[18 + 6 * k..24 + 6 * k].copy_from_slice(&[pw.x, pw.y, pw.z, w.x, w.y, w.z]);
         }
     }
     #[inline]
-    fn project(&self, f: &Force, k: usize) -> f64 {
+    fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S {
         if k < 3 { f.linear[k] } else { f.angular[k - 3] }
     }
-    fn neutral(&self, q: &mut [f64]) {
-        q[..7].copy_from_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    fn neutral<S: Real>(&self, q: &mut [S]) {
+        q[..6].fill(S::zero());
+        q[6] = S::one();
     }
     fn random(&self, _limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
         for k in 0..3 {
@@ -187,55 +235,56 @@ impl JointModel for Floating {
         q[5] = b * (tau * u3).sin();
         q[6] = b * (tau * u3).cos();
     }
-    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
-        let rot = rotation_of(q);
+    fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
+        let rot = unit_quaternion_of(q);
         let e = exp6(v);
-        let dp = rot * e.translation;
-        let new_rot = rot * UnitQuaternion::from_scaled_axis(Vector3::new(v[3], v[4], v[5]));
+        let dp = rotation_matrix_of(q) * e.translation;
+        let new_rot = quaternion_product(&rot, &quaternion_exp(&Vector3::new(v[3], v[4], v[5])));
         for k in 0..3 {
             out[k] = q[k] + dp[k];
         }
-        out[3..7].copy_from_slice(new_rot.coords.as_slice());
+        out[3..7].copy_from_slice(new_rot.as_slice());
     }
-    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
-        let (r0, r1) = (rotation_of(q0), rotation_of(q1));
-        let rel = r0.inverse() * r1;
-        let phi = rel.scaled_axis();
-        let t =
-            r0.inverse() * (Vector3::new(q1[0], q1[1], q1[2]) - Vector3::new(q0[0], q0[1], q0[2]));
-        let rho = left_so3(&phi).try_inverse().map_or(t, |vi| vi * t);
+    fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
+        let (r0, r1) = (unit_quaternion_of(q0), unit_quaternion_of(q1));
+        let r0_inv = Vector4::new(-r0[0], -r0[1], -r0[2], r0[3]);
+        let phi = quaternion_log(&quaternion_product(&r0_inv, &r1));
+        let t = rotation_matrix_of(q0).transpose()
+            * (Vector3::new(q1[0], q1[1], q1[2]) - Vector3::new(q0[0], q0[1], q0[2]));
+        let rho = inverse3(&left_so3(&phi)).map_or(t, |vi| vi * t);
         out[..3].copy_from_slice(rho.as_slice());
         out[3..6].copy_from_slice(phi.as_slice());
     }
-    fn integrate_jacobians(&self, _q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    fn integrate_jacobians<S: Real>(&self, _q: &[S], v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         // X(q ⊕ v) = X(q) exp(v): ∂/∂q = Ad(exp(v))⁻¹, ∂/∂v = J_r(v).
         (exp6(v).inverse().motion_matrix(), right_se3(v))
     }
-    fn difference_jacobians(&self, q0: &[f64], q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         // d = log(X₀⁻¹X₁): ∂d/∂q₁ = J_r(d)⁻¹, ∂d/∂q₀ = −J_l(d)⁻¹ = −J_r(−d)⁻¹.
-        let mut d = [0.0; 6];
+        let mut d = [S::zero(); 6];
         self.difference(q0, q1, &mut d);
-        let inv = |m: Matrix6<f64>| m.try_inverse().unwrap_or_else(Matrix6::zeros);
+        let inv = |m: Matrix6<S>| inverse6(&m).unwrap_or_else(Matrix6::zeros);
         (-inv(left_se3(&d)), inv(right_se3(&d)))
     }
     fn unit_quaternion(&self) -> Option<usize> {
         Some(3)
     }
-    fn rate_matrix(&self, q: &[f64]) -> RateMatrix {
+    fn rate_matrix<S: Real>(&self, q: &[S]) -> RateMatrix<S> {
         // ṗ = R v, and with the quaternion as [x, y, z, w]: q̇ = ½ q ⊗ (ω, 0).
-        let r = rotation_of(q).to_rotation_matrix().into_inner();
+        let r = rotation_matrix_of(q);
         let mut m = RateMatrix::zeros();
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
         m.fixed_view_mut::<4, 3>(3, 3)
             .copy_from(&quaternion_rate(q));
         m
     }
-    fn rate_matrix_dot(&self, q: &[f64], v: &[f64]) -> RateMatrix {
+    fn rate_matrix_dot<S: Real>(&self, q: &[S], v: &[S]) -> RateMatrix<S> {
         // d/dt R = R [ω]; d/dt of the quaternion block is the same block at q̇_quat.
-        let r = rotation_of(q).to_rotation_matrix().into_inner();
+        let r = rotation_matrix_of(q);
         let w = Vector3::new(v[3], v[4], v[5]);
         let qd = quaternion_rate(q) * w;
-        let dq = [0.0, 0.0, 0.0, qd[0], qd[1], qd[2], qd[3]];
+        let o = S::zero();
+        let dq = [o, o, o, qd[0], qd[1], qd[2], qd[3]];
         let mut m = RateMatrix::zeros();
         m.fixed_view_mut::<3, 3>(0, 0).copy_from(&(r * skew(&w)));
         m.fixed_view_mut::<4, 3>(3, 3)
@@ -243,15 +292,15 @@ impl JointModel for Floating {
         m
     }
     #[inline(always)]
-    fn aba_backward(
+    fn aba_backward<S: Real>(
         &self,
-        ia: &Matrix6<f64>,
-        pa: &Force,
-        _c: &Motion,
-        tau: &[f64],
-        step: &mut ArticulatedStep,
+        ia: &Matrix6<S>,
+        pa: &Force<S>,
+        _c: &Motion<S>,
+        tau: &[S],
+        step: &mut ArticulatedStep<S>,
         to_parent: bool,
-    ) -> Result<ToParent, f64> {
+    ) -> Result<ToParent<S>, f64> {
         // S = 1₆ (child frame): U = D = Iᴬ and u = τ − pᴬ. The forward step needs only
         // D⁻¹u (q̈ = D⁻¹(u − Uᵀa′) = D⁻¹u − a′), solved here without forming D⁻¹, and the
         // parent receives Iᵃ = Iᴬ − Iᴬ D⁻¹ Iᴬ = 0 and pᵃ = pᴬ + Iᵃc + U D⁻¹ u = τ exactly.
@@ -259,14 +308,19 @@ impl JointModel for Floating {
         let uvec = tau - pa.to_vector();
         let mut scale = [0.0; 6];
         for k in 0..6 {
-            scale[k] = ia[(k, k)];
+            scale[k] = ia[(k, k)].re();
         }
         step.d_inv_u = ldlt_solve_tested(ia, &uvec, &scale).map_err(|(_, pivot)| pivot)?;
         step.u_vec = uvec;
         Ok(to_parent.then(|| (Matrix6::zeros(), tau)))
     }
     #[inline(always)]
-    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+    fn aba_forward<S: Real>(
+        &self,
+        step: &ArticulatedStep<S>,
+        a: &Motion<S>,
+        qdd: &mut [S],
+    ) -> Motion<S> {
         // q̈ = D⁻¹u − a′ and a = a′ + S q̈ = D⁻¹u.
         let y = step.d_inv_u;
         let av = a.to_vector();
@@ -279,14 +333,14 @@ impl JointModel for Floating {
 
 /// `∂q̇_quat/∂ω` (4 × 3) for the quaternion `[x, y, z, w]` at `q[3..7]`:
 /// `q̇ = ½ q ⊗ (ω, 0)`.
-fn quaternion_rate(q: &[f64]) -> nalgebra::Matrix4x3<f64> {
+fn quaternion_rate<S: Real>(q: &[S]) -> nalgebra::Matrix4x3<S> {
     let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
     nalgebra::Matrix4x3::new(
         w, -z, y, //
         z, w, -x, //
         -y, x, w, //
         -x, -y, -z,
-    ) * 0.5
+    ) * S::from_f64(0.5)
 }
 
 #[cfg(test)]
@@ -301,7 +355,11 @@ mod quaternion_tests {
         for _ in 0..200 {
             let scale = r.uniform(0.5, 2.0);
             let q: Vec<f64> = (0..7).map(|_| r.uniform(-1.0, 1.0) * scale).collect();
-            let expected = rotation_of(&q).to_rotation_matrix().into_inner();
+            let expected = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+                q[6], q[3], q[4], q[5],
+            ))
+            .to_rotation_matrix()
+            .into_inner();
             assert!(
                 (rotation_matrix_of(&q) - expected).abs().max() < 1e-14,
                 "{q:?}"

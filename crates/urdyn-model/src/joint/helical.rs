@@ -6,7 +6,7 @@
 
 use super::{Axis, JointLimits, JointModel, MotionGeometry, RateMatrix, scalar};
 use nalgebra::Matrix6;
-use urdyn_spatial::{Force, Motion, Transform};
+use urdyn_spatial::{Force, Motion, Real, Transform};
 
 /// Screw motion about `axis` with `pitch` m/rad (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,23 +50,26 @@ impl JointModel for Helical {
     }
     // Out of line: the placements compose it (see `Joint::place_in_world`).
     #[inline(never)]
-    fn transform(&self, q: &[f64]) -> Transform {
-        let a = self.axis.vector();
-        Transform::new(self.axis.rotation(q[0]), a * (self.pitch * q[0]))
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
+        let a = self.axis.vector_in::<S>();
+        Transform::new(
+            self.axis.rotation(q[0]),
+            a * (S::from_f64(self.pitch) * q[0]),
+        )
     }
     #[inline]
-    fn motion(&self, v: &[f64]) -> Motion {
-        let a = self.axis.vector();
-        Motion::new(a * (self.pitch * v[0]), a * v[0])
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
+        let a = self.axis.vector_in::<S>();
+        Motion::new(a * (S::from_f64(self.pitch) * v[0]), a * v[0])
     }
     #[inline]
-    fn column(&self, _k: usize) -> Motion {
-        let a = self.axis.vector();
-        Motion::new(a * self.pitch, a)
+    fn column<S: Real>(&self, _k: usize) -> Motion<S> {
+        let a = self.axis.vector_in::<S>();
+        Motion::new(a * S::from_f64(self.pitch), a)
     }
     #[inline]
-    fn project(&self, f: &Force, _k: usize) -> f64 {
-        self.pitch * self.axis.dot(&f.linear) + self.axis.dot(&f.angular)
+    fn project<S: Real>(&self, f: &Force<S>, _k: usize) -> S {
+        S::from_f64(self.pitch) * self.axis.dot(&f.linear) + self.axis.dot(&f.angular)
     }
     super::scalar_configuration!(std::f64::consts::PI);
 }

@@ -39,11 +39,11 @@ pub use prismatic::Prismatic;
 pub use revolute::Revolute;
 
 use nalgebra::{Matrix6, SMatrix, Vector3};
-use urdyn_spatial::{Force, Motion, Transform};
+use urdyn_spatial::{Force, Motion, Real, Transform};
 
 /// `q̇ = R(q) v`: the map from a joint's velocity coordinates to the rates of its
 /// configuration coordinates (top-left `nq × nv` used).
-pub type RateMatrix = SMatrix<f64, 7, 6>;
+pub type RateMatrix<S = f64> = SMatrix<S, 7, 6>;
 
 /// What motion a joint allows, in its joint frame: the geometric facts planarity analysis,
 /// closed forms and drawings need, without knowing the joint's type.
@@ -108,40 +108,40 @@ pub trait JointModel {
     }
 
     /// Joint motion `X_J(q)` (child frame in the joint frame).
-    fn transform(&self, q: &[f64]) -> Transform;
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S>;
 
     /// `ᵖX_i = ᵖX_J · X_J(q)`; the default skips the rotation product for an identity
     /// placement rotation.
     #[inline(always)]
-    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+    fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         general_place_in_parent(self, placement, q)
     }
 
     /// `⁰X_i = ⁰X_λ · ᵖX_J · X_J(q)` from the parent's world placement.
     #[inline(always)]
-    fn place_in_world(
+    fn place_in_world<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> Transform {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> Transform<S> {
         world_x_parent * &self.place_in_parent(placement, q)
     }
 
     /// `(ᵖX_i, ⁰X_i)` together.
     #[inline(always)]
-    fn place(
+    fn place<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> (Transform, Transform) {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Transform<S>) {
         let x = self.place_in_parent(placement, q);
         (x, world_x_parent * &x)
     }
 
     /// `S v` for the joint velocity `v`.
-    fn motion(&self, v: &[f64]) -> Motion;
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S>;
     /// Whether the bias `cⱼ = Ṡ q̇` can be non-zero (false for every kind with constant `S`).
     #[inline(always)]
     fn has_bias(&self) -> bool {
@@ -149,69 +149,74 @@ pub trait JointModel {
     }
     /// The joint bias acceleration `cⱼ = Ṡ q̇` (child frame).
     #[inline(always)]
-    fn bias(&self, _q: &[f64], _v: &[f64]) -> Motion {
+    fn bias<S: Real>(&self, _q: &[S], _v: &[S]) -> Motion<S> {
         Motion::zero()
     }
     /// Column `k` of `S`.
-    fn column(&self, k: usize) -> Motion;
+    fn column<S: Real>(&self, k: usize) -> Motion<S>;
     /// `ᴬX_i Sₖ`: column `k` of `S` expressed in frame `A` through `a_x_child` (`ᴬX_i`).
     #[inline(always)]
-    fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
+    fn column_in<S: Real>(&self, k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         a_x_child.act_motion(&self.column(k))
     }
     /// `ᴬX_i S`, all columns: column `k` as `[linear; angular]` at `out[6k .. 6k + 6]`
     /// (`out` holds `6 nv` numbers).
     #[inline(always)]
-    fn columns_in(&self, a_x_child: &Transform, out: &mut [f64]) {
+    fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         for (k, o) in out.chunks_exact_mut(6).take(self.nv()).enumerate() {
             o.copy_from_slice(self.column_in(k, a_x_child).to_vector().as_slice());
         }
     }
     /// `(Sᵀ f)ₖ` for a force in the child frame.
-    fn project(&self, f: &Force, k: usize) -> f64;
+    fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S;
 
     /// Writes the neutral configuration (zero motion) to `q`.
-    fn neutral(&self, q: &mut [f64]);
+    fn neutral<S: Real>(&self, q: &mut [S]);
     /// Writes a random configuration drawn from `sample() ∈ [0, 1)`, within `limits` where
     /// they are finite (1-coordinate joints).
     fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]);
     /// `q ⊕ v`: moves `q` along the tangent vector `v` (a velocity times a duration) on the
     /// joint's manifold, `X_J(q ⊕ v) = X_J(q) exp(v)` (child-frame twist). Writes `out`.
-    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]);
+    fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]);
     /// `q₁ ⊖ q₀`: the tangent vector `v` with `q₀ ⊕ v = q₁` (the shortest one). Writes `out`.
-    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]);
+    fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]);
     /// `(∂(q ⊕ v)/∂q, ∂(q ⊕ v)/∂v)` in tangent coordinates (`q ⊕ δ` perturbs `q`), each
     /// `nv × nv` in the top-left block.
-    fn integrate_jacobians(&self, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>);
+    fn integrate_jacobians<S: Real>(&self, q: &[S], v: &[S]) -> (Matrix6<S>, Matrix6<S>);
     /// `(∂(q₁ ⊖ q₀)/∂q₀, ∂(q₁ ⊖ q₀)/∂q₁)` in tangent coordinates, each `nv × nv`.
-    fn difference_jacobians(&self, q0: &[f64], q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>);
+    fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>);
     /// Offset in `q` of a unit quaternion `[qx, qy, qz, qw]` the configuration must keep.
     fn unit_quaternion(&self) -> Option<usize> {
         None
     }
     /// `q̇ = R(q) v` (top-left `nq × nv`).
-    fn rate_matrix(&self, q: &[f64]) -> RateMatrix;
+    fn rate_matrix<S: Real>(&self, q: &[S]) -> RateMatrix<S>;
     /// `Ṙ = d R(q(t))/dt` along `q̇ = R(q) v`.
-    fn rate_matrix_dot(&self, q: &[f64], v: &[f64]) -> RateMatrix;
+    fn rate_matrix_dot<S: Real>(&self, q: &[S], v: &[S]) -> RateMatrix<S>;
 
     /// The articulated-body backward step (see [`ArticulatedStep`]): `ia`, `pa`, `c` of the
     /// joint's body (child frame), `tau` the joint's generalized force. `Err(pivot)` when the
     /// joint sees no inertia ([`PIVOT_TOLERANCE`]).
     #[inline(always)]
-    fn aba_backward(
+    fn aba_backward<S: Real>(
         &self,
-        ia: &Matrix6<f64>,
-        pa: &Force,
-        c: &Motion,
-        tau: &[f64],
-        step: &mut ArticulatedStep,
+        ia: &Matrix6<S>,
+        pa: &Force<S>,
+        c: &Motion<S>,
+        tau: &[S],
+        step: &mut ArticulatedStep<S>,
         to_parent: bool,
-    ) -> Result<ToParent, f64> {
+    ) -> Result<ToParent<S>, f64> {
         backward_general(self, ia, pa, c, tau, step, to_parent)
     }
     /// The articulated-body forward step: `q̈` into `qdd`, returns `a′ + S q̈`.
     #[inline(always)]
-    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+    fn aba_forward<S: Real>(
+        &self,
+        step: &ArticulatedStep<S>,
+        a: &Motion<S>,
+        qdd: &mut [S],
+    ) -> Motion<S> {
         forward_general(self, step, a, qdd)
     }
 }
@@ -219,11 +224,11 @@ pub trait JointModel {
 /// `ᵖX_J · X_J(q)` from the joint motion alone, skipping the rotation product for an identity
 /// placement rotation (the default of [`JointModel::place_in_parent`]).
 #[inline(always)]
-pub fn general_place_in_parent<J: JointModel + ?Sized>(
+pub fn general_place_in_parent<S: Real, J: JointModel + ?Sized>(
     joint: &J,
-    placement: &Placement,
-    q: &[f64],
-) -> Transform {
+    placement: &Placement<S>,
+    q: &[S],
+) -> Transform<S> {
     let p = placement.transform();
     match placement.rotation_class() {
         PlacementRotation::Identity => {
@@ -239,7 +244,7 @@ pub fn general_place_in_parent<J: JointModel + ?Sized>(
 /// the same match out with the out-of-line `X_J(q)` called inside its arms: routing that
 /// through this helper measured 5 % slower on a free-flyer's FK.
 #[inline(always)]
-fn compose_placement(placement: &Placement, x: Transform) -> Transform {
+fn compose_placement<S: Real>(placement: &Placement<S>, x: Transform<S>) -> Transform<S> {
     let p = placement.transform();
     match placement.rotation_class() {
         PlacementRotation::Identity => Transform::new(x.rotation, p.translation + x.translation),
@@ -327,33 +332,33 @@ impl JointModel for JointKind {
         dispatch!(self, j => j.is_scalar())
     }
     #[inline(always)]
-    fn transform(&self, q: &[f64]) -> Transform {
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         dispatch!(self, j => j.transform(q))
     }
     #[inline(always)]
-    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+    fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         dispatch!(self, j => j.place_in_parent(placement, q))
     }
     #[inline(always)]
-    fn place_in_world(
+    fn place_in_world<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> Transform {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> Transform<S> {
         dispatch!(self, j => j.place_in_world(placement, q, world_x_parent))
     }
     #[inline(always)]
-    fn place(
+    fn place<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> (Transform, Transform) {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Transform<S>) {
         dispatch!(self, j => j.place(placement, q, world_x_parent))
     }
     #[inline(always)]
-    fn motion(&self, v: &[f64]) -> Motion {
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
         dispatch!(self, j => j.motion(v))
     }
     #[inline(always)]
@@ -361,66 +366,71 @@ impl JointModel for JointKind {
         dispatch!(self, j => j.has_bias())
     }
     #[inline(always)]
-    fn bias(&self, q: &[f64], v: &[f64]) -> Motion {
+    fn bias<S: Real>(&self, q: &[S], v: &[S]) -> Motion<S> {
         dispatch!(self, j => j.bias(q, v))
     }
     #[inline(always)]
-    fn column(&self, k: usize) -> Motion {
+    fn column<S: Real>(&self, k: usize) -> Motion<S> {
         dispatch!(self, j => j.column(k))
     }
     #[inline(always)]
-    fn column_in(&self, k: usize, a_x_child: &Transform) -> Motion {
+    fn column_in<S: Real>(&self, k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         dispatch!(self, j => j.column_in(k, a_x_child))
     }
     #[inline(always)]
-    fn columns_in(&self, a_x_child: &Transform, out: &mut [f64]) {
+    fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         dispatch!(self, j => j.columns_in(a_x_child, out))
     }
     #[inline(always)]
-    fn project(&self, f: &Force, k: usize) -> f64 {
+    fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S {
         dispatch!(self, j => j.project(f, k))
     }
-    fn neutral(&self, q: &mut [f64]) {
+    fn neutral<S: Real>(&self, q: &mut [S]) {
         dispatch!(self, j => j.neutral(q))
     }
     fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
         dispatch!(self, j => j.random(limits, sample, q))
     }
-    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+    fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
         dispatch!(self, j => j.integrate(q, v, out))
     }
-    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+    fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
         dispatch!(self, j => j.difference(q0, q1, out))
     }
-    fn integrate_jacobians(&self, q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    fn integrate_jacobians<S: Real>(&self, q: &[S], v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         dispatch!(self, j => j.integrate_jacobians(q, v))
     }
-    fn difference_jacobians(&self, q0: &[f64], q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         dispatch!(self, j => j.difference_jacobians(q0, q1))
     }
     fn unit_quaternion(&self) -> Option<usize> {
         dispatch!(self, j => j.unit_quaternion())
     }
-    fn rate_matrix(&self, q: &[f64]) -> RateMatrix {
+    fn rate_matrix<S: Real>(&self, q: &[S]) -> RateMatrix<S> {
         dispatch!(self, j => j.rate_matrix(q))
     }
-    fn rate_matrix_dot(&self, q: &[f64], v: &[f64]) -> RateMatrix {
+    fn rate_matrix_dot<S: Real>(&self, q: &[S], v: &[S]) -> RateMatrix<S> {
         dispatch!(self, j => j.rate_matrix_dot(q, v))
     }
     #[inline(always)]
-    fn aba_backward(
+    fn aba_backward<S: Real>(
         &self,
-        ia: &Matrix6<f64>,
-        pa: &Force,
-        c: &Motion,
-        tau: &[f64],
-        step: &mut ArticulatedStep,
+        ia: &Matrix6<S>,
+        pa: &Force<S>,
+        c: &Motion<S>,
+        tau: &[S],
+        step: &mut ArticulatedStep<S>,
         to_parent: bool,
-    ) -> Result<ToParent, f64> {
+    ) -> Result<ToParent<S>, f64> {
         dispatch!(self, j => j.aba_backward(ia, pa, c, tau, step, to_parent))
     }
     #[inline(always)]
-    fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+    fn aba_forward<S: Real>(
+        &self,
+        step: &ArticulatedStep<S>,
+        a: &Motion<S>,
+        qdd: &mut [S],
+    ) -> Motion<S> {
         dispatch!(self, j => j.aba_forward(step, a, qdd))
     }
 }
@@ -453,20 +463,20 @@ macro_rules! axis_joint_members {
             &[$rate]
         }
         #[inline(always)]
-        fn aba_backward(
+        fn aba_backward<S: Real>(
             &self,
-            ia: &Matrix6<f64>,
-            pa: &Force,
-            c: &Motion,
-            tau: &[f64],
-            step: &mut ArticulatedStep,
+            ia: &Matrix6<S>,
+            pa: &Force<S>,
+            c: &Motion<S>,
+            tau: &[S],
+            step: &mut ArticulatedStep<S>,
             to_parent: bool,
-        ) -> Result<ToParent, f64> {
+        ) -> Result<ToParent<S>, f64> {
             let s = self.column(0).to_vector();
             let (u, scale) = match self.axis {
                 Axis::Principal { index, sign } => (
-                    ia.column(index + $offset) * sign,
-                    ia[(index + $offset, index + $offset)],
+                    ia.column(index + $offset) * S::from_f64(sign),
+                    ia[(index + $offset, index + $offset)].re(),
                 ),
                 Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
             };
@@ -484,7 +494,12 @@ macro_rules! axis_joint_members {
             )
         }
         #[inline(always)]
-        fn aba_forward(&self, step: &ArticulatedStep, a: &Motion, qdd: &mut [f64]) -> Motion {
+        fn aba_forward<S: Real>(
+            &self,
+            step: &ArticulatedStep<S>,
+            a: &Motion<S>,
+            qdd: &mut [S],
+        ) -> Motion<S> {
             forward_one(self.column(0), step, a, qdd)
         }
     };
@@ -495,28 +510,28 @@ pub(crate) use axis_joint_members;
 /// unlimited coordinates are drawn in `[-half, half)`.
 macro_rules! scalar_configuration {
     ($half:expr) => {
-        fn neutral(&self, q: &mut [f64]) {
-            q[0] = 0.0;
+        fn neutral<S: Real>(&self, q: &mut [S]) {
+            q[0] = S::zero();
         }
         fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
             q[0] = scalar::random(limits, $half, sample);
         }
-        fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+        fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
             scalar::integrate(q, v, out)
         }
-        fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+        fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
             scalar::difference(q0, q1, out)
         }
-        fn integrate_jacobians(&self, _q: &[f64], _v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        fn integrate_jacobians<S: Real>(&self, _q: &[S], _v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
             scalar::unit_jacobians()
         }
-        fn difference_jacobians(&self, _q0: &[f64], _q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+        fn difference_jacobians<S: Real>(&self, _q0: &[S], _q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
             scalar::difference_jacobians()
         }
-        fn rate_matrix(&self, _q: &[f64]) -> RateMatrix {
+        fn rate_matrix<S: Real>(&self, _q: &[S]) -> RateMatrix<S> {
             scalar::rate()
         }
-        fn rate_matrix_dot(&self, _q: &[f64], _v: &[f64]) -> RateMatrix {
+        fn rate_matrix_dot<S: Real>(&self, _q: &[S], _v: &[S]) -> RateMatrix<S> {
             RateMatrix::zeros()
         }
     };
@@ -528,26 +543,27 @@ pub(crate) use scalar_configuration;
 pub(crate) mod scalar {
     use super::{JointLimits, RateMatrix};
     use nalgebra::Matrix6;
+    use urdyn_spatial::Real;
 
-    pub fn integrate(q: &[f64], v: &[f64], out: &mut [f64]) {
+    pub fn integrate<S: Real>(q: &[S], v: &[S], out: &mut [S]) {
         out[0] = q[0] + v[0];
     }
-    pub fn difference(q0: &[f64], q1: &[f64], out: &mut [f64]) {
+    pub fn difference<S: Real>(q0: &[S], q1: &[S], out: &mut [S]) {
         out[0] = q1[0] - q0[0];
     }
-    pub fn unit_jacobians() -> (Matrix6<f64>, Matrix6<f64>) {
+    pub fn unit_jacobians<S: Real>() -> (Matrix6<S>, Matrix6<S>) {
         let mut a = Matrix6::zeros();
-        a[(0, 0)] = 1.0;
+        a[(0, 0)] = S::one();
         (a, a)
     }
-    pub fn difference_jacobians() -> (Matrix6<f64>, Matrix6<f64>) {
+    pub fn difference_jacobians<S: Real>() -> (Matrix6<S>, Matrix6<S>) {
         let (mut a, b) = unit_jacobians();
-        a[(0, 0)] = -1.0;
+        a[(0, 0)] = -S::one();
         (a, b)
     }
-    pub fn rate() -> RateMatrix {
+    pub fn rate<S: Real>() -> RateMatrix<S> {
         let mut r = RateMatrix::zeros();
-        r[(0, 0)] = 1.0;
+        r[(0, 0)] = S::one();
         r
     }
     /// Uniform within the limits when they are finite and at most [`MAX_RANDOM_SPAN`] apart;
@@ -629,13 +645,13 @@ pub struct MimicOf {
 /// mimic joints included, has its own (`idx_q_tree`, `idx_v_tree`; the algorithms' space,
 /// mapped to the model's by [`MimicMap`](crate::MimicMap)). Without mimic joints they agree.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Joint {
+pub struct Joint<S: Real = f64> {
     name: String,
     kind: JointKind,
     /// `kind.nq()`, `kind.nv()` cached: read in every step of every recursion.
     nq: usize,
     nv: usize,
-    placement: Placement,
+    placement: Placement<S>,
     idx_q: usize,
     idx_v: usize,
     idx_q_tree: usize,
@@ -645,15 +661,35 @@ pub struct Joint {
     source_type: &'static str,
 }
 
-impl Joint {
+impl Joint<f64> {
+    /// This joint with its placement in the scalar `T`.
+    pub fn cast<T: Real>(&self) -> Joint<T> {
+        Joint {
+            name: self.name.clone(),
+            kind: self.kind,
+            nq: self.nq,
+            nv: self.nv,
+            placement: self.placement.cast(),
+            idx_q: self.idx_q,
+            idx_v: self.idx_v,
+            idx_q_tree: self.idx_q_tree,
+            idx_v_tree: self.idx_v_tree,
+            mimic: self.mimic.clone(),
+            limits: self.limits,
+            source_type: self.source_type,
+        }
+    }
+}
+
+impl<S: Real> Joint<S> {
     /// An independent joint; indices are set by the builder.
     pub(crate) fn new(
         name: &str,
         kind: JointKind,
-        placement: Transform,
+        placement: Transform<S>,
         limits: JointLimits,
         source_type: &'static str,
-    ) -> Joint {
+    ) -> Joint<S> {
         Joint {
             name: name.to_string(),
             kind,
@@ -684,7 +720,7 @@ impl Joint {
         self.mimic = Some(mimic);
     }
 
-    pub(crate) fn set_placement(&mut self, placement: Transform) {
+    pub(crate) fn set_placement(&mut self, placement: Transform<S>) {
         self.placement = Placement::new(placement);
     }
 
@@ -700,12 +736,12 @@ impl Joint {
     }
     /// `ᵖX_J`: joint frame in the parent **body** frame (fixed joints above already folded in).
     #[inline(always)]
-    pub fn placement(&self) -> &Transform {
+    pub fn placement(&self) -> &Transform<S> {
         self.placement.transform()
     }
     /// `ᵖX_J` with the class of its rotation.
     #[inline(always)]
-    pub fn placement_with_class(&self) -> &Placement {
+    pub fn placement_with_class(&self) -> &Placement<S> {
         &self.placement
     }
     /// Index of the first configuration coordinate in the model's `q` (the master's, for a
@@ -765,12 +801,12 @@ impl Joint {
 
     /// This joint's own configuration within a **tree** configuration.
     #[inline(always)]
-    pub fn q_of<'a>(&self, q_tree: &'a [f64]) -> &'a [f64] {
+    pub fn q_of<'a, T>(&self, q_tree: &'a [T]) -> &'a [T] {
         &q_tree[self.idx_q_tree..self.idx_q_tree + self.nq]
     }
     /// This joint's own velocity-space slice within a **tree** velocity-space vector.
     #[inline(always)]
-    pub fn v_of<'a>(&self, v_tree: &'a [f64]) -> &'a [f64] {
+    pub fn v_of<'a, T>(&self, v_tree: &'a [T]) -> &'a [T] {
         &v_tree[self.idx_v_tree..self.idx_v_tree + self.nv]
     }
 
@@ -781,7 +817,7 @@ impl Joint {
 
     /// `ᵖX_i = ᵖX_J · X_J(q)` from the joint's own configuration.
     #[inline(always)]
-    pub fn place_in_parent(&self, q: &[f64]) -> Transform {
+    pub fn place_in_parent(&self, q: &[S]) -> Transform<S> {
         match &self.kind {
             JointKind::Revolute(r) => r.place_in_parent(&self.placement, q),
             JointKind::Prismatic(p) => p.place_in_parent(&self.placement, q),
@@ -792,7 +828,7 @@ impl Joint {
     /// joint of a floating base sits: that kind is inlined here too (the world-frame passes
     /// use this; inlining it in `place_in_parent` measured 3–7 % slower on RNEA).
     #[inline(always)]
-    pub fn place_in_world_root(&self, q: &[f64]) -> Transform {
+    pub fn place_in_world_root(&self, q: &[S]) -> Transform<S> {
         match &self.kind {
             JointKind::Floating(_) => {
                 compose_placement(&self.placement, Floating::motion_transform(q))
@@ -802,7 +838,7 @@ impl Joint {
     }
     /// `⁰X_i` from the joint's own configuration and the parent's world placement.
     #[inline(always)]
-    pub fn place_in_world(&self, q: &[f64], world_x_parent: &Transform) -> Transform {
+    pub fn place_in_world(&self, q: &[S], world_x_parent: &Transform<S>) -> Transform<S> {
         match &self.kind {
             JointKind::Revolute(r) => r.place_in_world(&self.placement, q, world_x_parent),
             JointKind::Prismatic(p) => p.place_in_world(&self.placement, q, world_x_parent),
@@ -811,7 +847,7 @@ impl Joint {
     }
     /// `(ᵖX_i, ⁰X_i)` together.
     #[inline(always)]
-    pub fn place(&self, q: &[f64], world_x_parent: &Transform) -> (Transform, Transform) {
+    pub fn place(&self, q: &[S], world_x_parent: &Transform<S>) -> (Transform<S>, Transform<S>) {
         match &self.kind {
             JointKind::Revolute(r) => r.place(&self.placement, q, world_x_parent),
             JointKind::Prismatic(p) => p.place(&self.placement, q, world_x_parent),

@@ -2,7 +2,7 @@
 //! cached for the fast paths of the joint kinds.
 
 use nalgebra::Matrix3;
-use urdyn_spatial::Transform;
+use urdyn_spatial::{Real, Transform};
 
 /// The structure of a joint placement's rotation `ᵖR_J`, decided from its exact entries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -18,12 +18,13 @@ pub enum PlacementRotation {
 
 impl PlacementRotation {
     /// Classifies a rotation matrix by its exact entries.
-    pub fn classify(r: &Matrix3<f64>) -> PlacementRotation {
+    pub fn classify<S: Real>(r: &Matrix3<S>) -> PlacementRotation {
+        let unit = |m: usize, k: usize| if m == k { S::one() } else { S::zero() };
         if *r == Matrix3::identity() {
             return PlacementRotation::Identity;
         }
         for k in 0..3 {
-            if (0..3).all(|m| r[(k, m)] == f64::from(m == k) && r[(m, k)] == f64::from(m == k)) {
+            if (0..3).all(|m| r[(k, m)] == unit(m, k) && r[(m, k)] == unit(m, k)) {
                 return PlacementRotation::AboutAxis(k);
             }
         }
@@ -34,14 +35,24 @@ impl PlacementRotation {
 /// `ᵖX_J` (joint frame in the parent body frame) and the class of its rotation. The two
 /// cannot go out of step: the only way to make or change one is [`Placement::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Placement {
-    transform: Transform,
+pub struct Placement<S: Real = f64> {
+    transform: Transform<S>,
     rotation: PlacementRotation,
 }
 
-impl Placement {
+impl Placement<f64> {
+    /// This placement in the scalar `T` (the rotation class kept: casting keeps exact 0 and 1).
+    pub fn cast<T: Real>(&self) -> Placement<T> {
+        Placement {
+            transform: self.transform.cast(),
+            rotation: self.rotation,
+        }
+    }
+}
+
+impl<S: Real> Placement<S> {
     /// Wraps a placement and classifies its rotation.
-    pub fn new(transform: Transform) -> Placement {
+    pub fn new(transform: Transform<S>) -> Placement<S> {
         Placement {
             transform,
             rotation: PlacementRotation::classify(&transform.rotation),
@@ -50,7 +61,7 @@ impl Placement {
 
     /// `ᵖX_J`.
     #[inline(always)]
-    pub fn transform(&self) -> &Transform {
+    pub fn transform(&self) -> &Transform<S> {
         &self.transform
     }
 

@@ -10,26 +10,28 @@
 use super::lie::{cosc, sinc, sinc3};
 use super::{JointLimits, JointModel, MotionGeometry, RateMatrix};
 use nalgebra::{Matrix2, Matrix3, Matrix6, Vector2, Vector3};
-use urdyn_spatial::{Force, Motion, Transform, sin_cos};
+use urdyn_spatial::{Force, Motion, Real, Transform, inverse3, sin_cos};
 
 /// Planar motion (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Planar;
 
 /// `(R(θ), p)` of an SE(2) element.
-fn pose(q: &[f64]) -> (Matrix2<f64>, Vector2<f64>) {
-    let (s, c) = q[2].sin_cos();
+fn pose<S: Real>(q: &[S]) -> (Matrix2<S>, Vector2<S>) {
+    let (s, c) = (q[2].sin(), q[2].cos());
     (Matrix2::new(c, -s, s, c), Vector2::new(q[0], q[1]))
 }
 
 /// `V(w)` with `exp([ρ, w]) = (R(w), V(w) ρ)`.
-fn v_matrix(w: f64) -> Matrix2<f64> {
-    let (a, b) = (sinc(w), w * cosc(w));
+fn v_matrix<S: Real>(w: S) -> Matrix2<S> {
+    let w2 = w * w;
+    let (a, b) = (sinc(w2), w * cosc(w2));
     Matrix2::new(a, -b, b, a)
 }
 
 /// `Ad(T)` of `T = (R, t)` on twists `[ρ; w]`: `(R ρ + w (t_y, −t_x), w)`.
-fn adjoint(r: &Matrix2<f64>, t: &Vector2<f64>) -> Matrix3<f64> {
+fn adjoint<S: Real>(r: &Matrix2<S>, t: &Vector2<S>) -> Matrix3<S> {
+    let (o, l) = (S::zero(), S::one());
     Matrix3::new(
         r[(0, 0)],
         r[(0, 1)],
@@ -37,16 +39,18 @@ fn adjoint(r: &Matrix2<f64>, t: &Vector2<f64>) -> Matrix3<f64> {
         r[(1, 0)],
         r[(1, 1)],
         -t.x,
-        0.0,
-        0.0,
-        1.0,
+        o,
+        o,
+        l,
     )
 }
 
 /// The right Jacobian of the SE(2) exponential at `[ρ₁, ρ₂, w]`.
-fn right_jacobian(v: &[f64]) -> Matrix3<f64> {
+fn right_jacobian<S: Real>(v: &[S]) -> Matrix3<S> {
     let w = v[2];
-    let (a, b, c, d) = (sinc(w), w * cosc(w), cosc(w), w * sinc3(w));
+    let w2 = w * w;
+    let (a, b, c, d) = (sinc(w2), w * cosc(w2), cosc(w2), w * sinc3(w2));
+    let (o, l) = (S::zero(), S::one());
     Matrix3::new(
         a,
         b,
@@ -54,13 +58,13 @@ fn right_jacobian(v: &[f64]) -> Matrix3<f64> {
         -b,
         a,
         v[0] * c + v[1] * d,
-        0.0,
-        0.0,
-        1.0,
+        o,
+        o,
+        l,
     )
 }
 
-fn embed(m: &Matrix3<f64>) -> Matrix6<f64> {
+fn embed<S: Real>(m: &Matrix3<S>) -> Matrix6<S> {
     let mut out = Matrix6::zeros();
     out.fixed_view_mut::<3, 3>(0, 0).copy_from(m);
     out
@@ -101,51 +105,53 @@ impl JointModel for Planar {
     }
     // Out of line: the placements compose it (see `Joint::place_in_world`).
     #[inline(never)]
-    fn transform(&self, q: &[f64]) -> Transform {
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         let (s, c) = sin_cos(q[2]);
+        let (o, l) = (S::zero(), S::one());
         Transform::new(
-            Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
-            Vector3::new(q[0], q[1], 0.0),
+            Matrix3::new(c, -s, o, s, c, o, o, o, l),
+            Vector3::new(q[0], q[1], o),
         )
     }
     #[inline]
-    fn motion(&self, v: &[f64]) -> Motion {
-        Motion::new(Vector3::new(v[0], v[1], 0.0), Vector3::new(0.0, 0.0, v[2]))
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
+        let o = S::zero();
+        Motion::new(Vector3::new(v[0], v[1], o), Vector3::new(o, o, v[2]))
     }
     #[inline]
-    fn column(&self, k: usize) -> Motion {
+    fn column<S: Real>(&self, k: usize) -> Motion<S> {
         let mut m = Motion::zero();
         match k {
-            0 => m.linear.x = 1.0,
-            1 => m.linear.y = 1.0,
-            _ => m.angular.z = 1.0,
+            0 => m.linear.x = S::one(),
+            1 => m.linear.y = S::one(),
+            _ => m.angular.z = S::one(),
         }
         m
     }
     #[inline]
-    fn project(&self, f: &Force, k: usize) -> f64 {
+    fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S {
         match k {
             0 => f.linear.x,
             1 => f.linear.y,
             _ => f.angular.z,
         }
     }
-    fn neutral(&self, q: &mut [f64]) {
-        q[..3].fill(0.0);
+    fn neutral<S: Real>(&self, q: &mut [S]) {
+        q[..3].fill(S::zero());
     }
     fn random(&self, _limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
         q[0] = 2.0 * sample() - 1.0;
         q[1] = 2.0 * sample() - 1.0;
         q[2] = std::f64::consts::PI * (2.0 * sample() - 1.0);
     }
-    fn integrate(&self, q: &[f64], v: &[f64], out: &mut [f64]) {
+    fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
         let (r, p) = pose(q);
         let d = r * (v_matrix(v[2]) * Vector2::new(v[0], v[1]));
         out[0] = p.x + d.x;
         out[1] = p.y + d.y;
         out[2] = q[2] + v[2];
     }
-    fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+    fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
         let (r0, p0) = pose(q0);
         let dth = q1[2] - q0[2];
         let w = dth.sin().atan2(dth.cos());
@@ -158,11 +164,11 @@ impl JointModel for Planar {
         out[1] = rho.y;
         out[2] = w;
     }
-    fn integrate_jacobians(&self, _q: &[f64], v: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    fn integrate_jacobians<S: Real>(&self, _q: &[S], v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         // X(q ⊕ v) = X(q) exp(v): ∂/∂q = Ad(exp(v))⁻¹, ∂/∂v = J_r(v).
         let e = {
-            let mut out = [0.0; 3];
-            self.integrate(&[0.0, 0.0, 0.0], v, &mut out);
+            let mut out = [S::zero(); 3];
+            self.integrate(&[S::zero(); 3], v, &mut out);
             out
         };
         let (r, t) = pose(&e);
@@ -172,29 +178,29 @@ impl JointModel for Planar {
             embed(&right_jacobian(v)),
         )
     }
-    fn difference_jacobians(&self, q0: &[f64], q1: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         // d = log(X₀⁻¹X₁): ∂d/∂q₁ = J_r(d)⁻¹, ∂d/∂q₀ = −J_r(−d)⁻¹.
-        let mut d = [0.0; 3];
+        let mut d = [S::zero(); 3];
         self.difference(q0, q1, &mut d);
         let neg = [-d[0], -d[1], -d[2]];
-        let inv = |m: Matrix3<f64>| m.try_inverse().unwrap_or_else(Matrix3::zeros);
+        let inv = |m: Matrix3<S>| inverse3(&m).unwrap_or_else(Matrix3::zeros);
         (
             embed(&(-inv(right_jacobian(&neg)))),
             embed(&inv(right_jacobian(&d))),
         )
     }
-    fn rate_matrix(&self, q: &[f64]) -> RateMatrix {
-        let (s, c) = q[2].sin_cos();
+    fn rate_matrix<S: Real>(&self, q: &[S]) -> RateMatrix<S> {
+        let (s, c) = (q[2].sin(), q[2].cos());
         let mut m = RateMatrix::zeros();
         m[(0, 0)] = c;
         m[(0, 1)] = -s;
         m[(1, 0)] = s;
         m[(1, 1)] = c;
-        m[(2, 2)] = 1.0;
+        m[(2, 2)] = S::one();
         m
     }
-    fn rate_matrix_dot(&self, q: &[f64], v: &[f64]) -> RateMatrix {
-        let (s, c) = q[2].sin_cos();
+    fn rate_matrix_dot<S: Real>(&self, q: &[S], v: &[S]) -> RateMatrix<S> {
+        let (s, c) = (q[2].sin(), q[2].cos());
         let w = v[2];
         let mut m = RateMatrix::zeros();
         m[(0, 0)] = -s * w;

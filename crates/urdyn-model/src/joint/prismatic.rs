@@ -6,7 +6,7 @@ use super::{
     RateMatrix, ToParent, backward_one, forward_one, pivot_scale, scalar,
 };
 use nalgebra::{Matrix3, Matrix6, Vector3};
-use urdyn_spatial::{Force, Motion, Transform, mul_axis_rotation};
+use urdyn_spatial::{Force, Motion, Real, Transform, mul_axis_rotation};
 
 /// Translation along `axis` (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,11 +21,11 @@ impl JointModel for Prismatic {
         MotionGeometry::Translation(self.axis.vector())
     }
     #[inline(always)]
-    fn transform(&self, q: &[f64]) -> Transform {
-        Transform::new(Matrix3::identity(), self.axis.vector() * q[0])
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
+        Transform::new(Matrix3::identity(), self.axis.vector_in() * q[0])
     }
     #[inline(always)]
-    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+    fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         // ᵖX_J · (1, q a) = (ᵖR_J, t + q ᵖR_J a): no rotation product at all.
         let p = placement.transform();
         Transform::new(
@@ -34,12 +34,12 @@ impl JointModel for Prismatic {
         )
     }
     #[inline(always)]
-    fn place_in_world(
+    fn place_in_world<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> Transform {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> Transform<S> {
         // ⁰X_λ · (ᵖR_J, t + q ᵖR_J a) = (⁰R_λ ᵖR_J, ⁰R_λ t + q ⁰R_λ ᵖR_J a + ⁰p_λ), with the
         // rotation product specialised on the placement's class.
         let p = placement.transform();
@@ -55,31 +55,31 @@ impl JointModel for Prismatic {
         )
     }
     #[inline(always)]
-    fn place(
+    fn place<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> (Transform, Transform) {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Transform<S>) {
         (
             self.place_in_parent(placement, q),
             self.place_in_world(placement, q, world_x_parent),
         )
     }
     #[inline(always)]
-    fn motion(&self, v: &[f64]) -> Motion {
-        Motion::new(self.axis.vector() * v[0], Vector3::zeros())
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
+        Motion::new(self.axis.vector_in() * v[0], Vector3::zeros())
     }
     #[inline(always)]
-    fn column(&self, _k: usize) -> Motion {
-        Motion::new(self.axis.vector(), Vector3::zeros())
+    fn column<S: Real>(&self, _k: usize) -> Motion<S> {
+        Motion::new(self.axis.vector_in(), Vector3::zeros())
     }
     #[inline(always)]
-    fn column_in(&self, _k: usize, a_x_child: &Transform) -> Motion {
+    fn column_in<S: Real>(&self, _k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         Motion::new(self.axis.rotated(&a_x_child.rotation), Vector3::zeros())
     }
     #[inline(always)]
-    fn project(&self, f: &Force, _k: usize) -> f64 {
+    fn project<S: Real>(&self, f: &Force<S>, _k: usize) -> S {
         self.axis.dot(&f.linear)
     }
     super::scalar_configuration!(1.0);

@@ -7,7 +7,7 @@ use super::{
 };
 use nalgebra::{Matrix6, Vector3};
 use urdyn_spatial::{
-    Force, Motion, Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation,
+    Force, Motion, Real, Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation,
     sin_cos,
 };
 
@@ -23,13 +23,13 @@ impl Revolute {
     /// `⁰R_λ · ᵖR_J · Rot_k(q)` as column mixes — 12 multiplications when `ᵖR_J = 1`, 24 when
     /// it is a rotation about one principal axis, 39 in general.
     #[inline(always)]
-    fn principal_in_world(
-        placement: &Placement,
+    fn principal_in_world<S: Real>(
+        placement: &Placement<S>,
         index: usize,
-        s: f64,
-        c: f64,
-        world_x_parent: &Transform,
-    ) -> Transform {
+        s: S,
+        c: S,
+        world_x_parent: &Transform<S>,
+    ) -> Transform<S> {
         let wr = &world_x_parent.rotation;
         let p = placement.transform();
         let r = match placement.rotation_class() {
@@ -50,19 +50,19 @@ impl JointModel for Revolute {
         MotionGeometry::Rotation(self.axis.vector())
     }
     #[inline(always)]
-    fn transform(&self, q: &[f64]) -> Transform {
+    fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         Transform::new(self.axis.rotation(q[0]), Vector3::zeros())
     }
     #[inline(always)]
-    fn place_in_parent(&self, placement: &Placement, q: &[f64]) -> Transform {
+    fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         let p = placement.transform();
         match (self.axis, placement.rotation_class()) {
             (Axis::Principal { index, sign }, PlacementRotation::Identity) => {
-                let (s, c) = sin_cos(sign * q[0]);
+                let (s, c) = sin_cos(S::from_f64(sign) * q[0]);
                 Transform::new(principal_rotation(index, s, c), p.translation)
             }
             (Axis::Principal { index, sign }, _) => {
-                let (s, c) = sin_cos(sign * q[0]);
+                let (s, c) = sin_cos(S::from_f64(sign) * q[0]);
                 Transform::new(
                     mul_principal_rotation(&p.rotation, index, s, c),
                     p.translation,
@@ -75,30 +75,30 @@ impl JointModel for Revolute {
         }
     }
     #[inline(always)]
-    fn place_in_world(
+    fn place_in_world<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> Transform {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> Transform<S> {
         match self.axis {
             Axis::Principal { index, sign } => {
-                let (s, c) = sin_cos(sign * q[0]);
+                let (s, c) = sin_cos(S::from_f64(sign) * q[0]);
                 Self::principal_in_world(placement, index, s, c, world_x_parent)
             }
             Axis::General(_) => world_x_parent * &self.place_in_parent(placement, q),
         }
     }
     #[inline(always)]
-    fn place(
+    fn place<S: Real>(
         &self,
-        placement: &Placement,
-        q: &[f64],
-        world_x_parent: &Transform,
-    ) -> (Transform, Transform) {
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Transform<S>) {
         match self.axis {
             Axis::Principal { index, sign } => {
-                let (s, c) = sin_cos(sign * q[0]);
+                let (s, c) = sin_cos(S::from_f64(sign) * q[0]);
                 let p = placement.transform();
                 let local = match placement.rotation_class() {
                     PlacementRotation::Identity => principal_rotation(index, s, c),
@@ -116,20 +116,20 @@ impl JointModel for Revolute {
         }
     }
     #[inline(always)]
-    fn motion(&self, v: &[f64]) -> Motion {
-        Motion::new(Vector3::zeros(), self.axis.vector() * v[0])
+    fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
+        Motion::new(Vector3::zeros(), self.axis.vector_in() * v[0])
     }
     #[inline(always)]
-    fn column(&self, _k: usize) -> Motion {
-        Motion::new(Vector3::zeros(), self.axis.vector())
+    fn column<S: Real>(&self, _k: usize) -> Motion<S> {
+        Motion::new(Vector3::zeros(), self.axis.vector_in())
     }
     #[inline(always)]
-    fn column_in(&self, _k: usize, a_x_child: &Transform) -> Motion {
+    fn column_in<S: Real>(&self, _k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         let w = self.axis.rotated(&a_x_child.rotation);
         Motion::new(a_x_child.translation.cross(&w), w)
     }
     #[inline(always)]
-    fn project(&self, f: &Force, _k: usize) -> f64 {
+    fn project<S: Real>(&self, f: &Force<S>, _k: usize) -> S {
         self.axis.dot(&f.angular)
     }
     super::scalar_configuration!(std::f64::consts::PI);

@@ -249,7 +249,7 @@ fn aba_steps_match_the_dense_formulas() {
         let pam = DMatrix::from_column_slice(6, 1, pa.to_vector().as_slice())
             + &iam * DMatrix::from_column_slice(6, 1, c.to_vector().as_slice())
             + &u * &dinv * &uvec;
-        let mut step = ArticulatedStep::ZERO;
+        let mut step = ArticulatedStep::<f64>::zero();
         let (gi, gp) = kind
             .aba_backward(&ia, &pa, &c, &tau, &mut step, true)
             .unwrap()

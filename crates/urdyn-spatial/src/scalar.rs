@@ -1,0 +1,160 @@
+//! The number type every quantity of urdyn is computed in.
+//!
+//! [`Real`] is the one trait the spatial types, the joints, `Model`, `Data` and every
+//! algorithm are generic over. It asks for what rigid-body algorithms use and nothing more:
+//! field arithmetic (`+ − × ÷`, negation, the assigning forms, `Σ`), conversion from `f64`
+//! (model constants, literals), `sin`/`cos`, `sqrt`, `atan2`, `abs`, and the **real part**
+//! ([`Real::re`]) that value-dependent branches test (a pivot against its tolerance, a
+//! series switch near zero, a finiteness check). Branching on the real part keeps every
+//! derivative part exact: on each side of a branch the algorithm computes one analytic
+//! expression, and a derivative type differentiates that expression.
+//!
+//! Implemented for `f64` (the default everywhere), `f32`, and [`Dual`](crate::Dual) (forward-mode
+//! derivatives, nestable). A new number type (an interval, a SIMD lane, a tracing type for
+//! code generation) implements the std operator traits, `num_traits::{Zero, One}` and this trait.
+
+use std::fmt::Debug;
+use std::iter::Sum;
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A real number type the algorithms compute in (see the module documentation).
+///
+/// The supertraits are what `nalgebra` needs for `Vector3<S>`/`Matrix3<S>` arithmetic
+/// (`Scalar = Clone + PartialEq + Debug + 'static`, `Zero`, `One`, the closed operators).
+pub trait Real:
+    nalgebra::Scalar
+    + Copy
+    + Debug
+    + Send
+    + Sync
+    + num_traits::Zero
+    + num_traits::One
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+    + Sum
+{
+    /// The nearest value to `x` (model constants, literals).
+    fn from_f64(x: f64) -> Self;
+    /// The real part as `f64` (the value itself for `f64` and `f32`): what value-dependent
+    /// branches test. Never use it to compute a result.
+    fn re(self) -> f64;
+    /// `(sin x, cos x)`.
+    fn sin_cos(self) -> (Self, Self);
+    /// `√x` (`x ≥ 0`).
+    fn sqrt(self) -> Self;
+    /// The angle of `(x, self)`, `atan2(self, x)` ∈ (−π, π].
+    fn atan2(self, x: Self) -> Self;
+    /// `|x|`, with the derivative of `sign(re)·x`.
+    fn abs(self) -> Self {
+        if self.re() < 0.0 { -self } else { self }
+    }
+    /// Whether every part of the number is finite (real and derivative parts).
+    fn is_finite(self) -> bool;
+    /// Whether every entry of `x` [`is_finite`](Real::is_finite) (the input checks).
+    #[inline]
+    fn all_finite(x: &[Self]) -> bool {
+        x.iter().fold(true, |ok, v| ok & v.is_finite())
+    }
+    /// `sin x`.
+    #[inline(always)]
+    fn sin(self) -> Self {
+        self.sin_cos().0
+    }
+    /// `cos x`.
+    #[inline(always)]
+    fn cos(self) -> Self {
+        self.sin_cos().1
+    }
+    /// `x²`.
+    #[inline(always)]
+    fn squared(self) -> Self {
+        self * self
+    }
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn re(self) -> f64 {
+        self
+    }
+    /// The FreeBSD/musl kernel (`libm`), within 1 ulp, about 25 % cheaper here than the
+    /// platform `sin` + `cos`.
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        libm::sincos(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn atan2(self, x: Self) -> Self {
+        f64::atan2(self, x)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
+    /// Branch-free (`|x| ≤ MAX` is false exactly for ±∞ and NaN; LLVM vectorizes the fold).
+    #[inline]
+    fn all_finite(x: &[Self]) -> bool {
+        x.iter().fold(true, |ok, v| ok & (v.abs() <= f64::MAX))
+    }
+}
+
+impl Real for f32 {
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        x as f32
+    }
+    #[inline(always)]
+    fn re(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        libm::sincosf(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn atan2(self, x: Self) -> Self {
+        f32::atan2(self, x)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
+}
+
+/// `v` with every entry converted by [`Real::from_f64`] (a model constant into the scalar).
+#[inline(always)]
+pub fn cast_vector3<S: Real>(v: &nalgebra::Vector3<f64>) -> nalgebra::Vector3<S> {
+    nalgebra::Vector3::new(S::from_f64(v.x), S::from_f64(v.y), S::from_f64(v.z))
+}
+
+/// The real parts of a slice, as `f64` (for checks and error messages).
+pub fn real_parts<S: Real>(x: &[S]) -> Vec<f64> {
+    x.iter().map(|v| v.re()).collect()
+}
