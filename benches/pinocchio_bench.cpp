@@ -21,6 +21,8 @@
 #include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/centroidal.hpp>
 #include <pinocchio/algorithm/rnea-derivatives.hpp>
+#include <pinocchio/algorithm/rnea-second-order-derivatives.hpp>
+#include <pinocchio/algorithm/regressor.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/frames.hpp>
@@ -125,6 +127,16 @@ int main(int argc, char** argv) {
   bench("com", [&](int k) { centerOfMass(model, data, qs[k], false); });
   bench("jacobian_com", [&](int k) { jacobianCenterOfMass(model, data, qs[k], false); });
   bench("ccrba", [&](int k) { ccrba(model, data, qs[k], vs[k]); });
+  // The joint-torque regressor Y (data.jointTorqueRegressor), as urdyn's `regressor`.
+  bench("regressor", [&](int k) { computeJointTorqueRegressor(model, data, qs[k], vs[k], as[k]); });
+  // The four nv³ tensors (d2tau/dq2, d2tau/dv2, d2tau/dqdv, dtau/dadq), as urdyn's
+  // `rnea_second_order`.
+  Eigen::Tensor<double, 3> t1(model.nv, model.nv, model.nv), t2(model.nv, model.nv, model.nv),
+      t3(model.nv, model.nv, model.nv), t4(model.nv, model.nv, model.nv);
+  bench("rnea_second_order", [&](int k) {
+    t1.setZero(); t2.setZero(); t3.setZero(); t4.setZero();
+    ComputeRNEASecondOrderDerivatives(model, data, qs[k], vs[k], as[k], t1, t2, t3, t4);
+  });
   std::printf("{\"robot\": \"%s\", \"nv\": %d, \"frames\": [\"%s\", \"%s\"], \"results\": {", model.name.c_str(), model.nv,
               model.frames[frame].name.c_str(), model.frames[other].name.c_str());
   for (size_t i = 0; i < r.size(); ++i)

@@ -1,7 +1,7 @@
 //! Preallocated results and workspaces of the algorithms, one `Data` per model.
 
 use faer::dyn_stack::{MemBuffer, StackReq};
-use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6, Matrix6xX, SMatrix, Vector3, Vector6};
 use urdyn_model::joint::ArticulatedStep;
 use urdyn_model::{InputError, Model};
 use urdyn_spatial::{BodyCoriolis, Force, Motion, Real, SpatialInertia, Transform};
@@ -63,6 +63,7 @@ pub struct Data<S: Real = f64> {
     pub(crate) hg: Vector6<S>,
     pub(crate) jacobian_dot: Matrix6xX<S>,
     pub(crate) regressor: DMatrix<S>,
+    pub(crate) regressor_ws: RegressorWorkspace<S>,
     pub(crate) kinetic_regressor: DVector<S>,
     pub(crate) potential_regressor: DVector<S>,
     pub(crate) deriv: DerivativesWorkspace<S>,
@@ -171,6 +172,15 @@ pub(crate) struct ComWorkspace<S: Real> {
 
 /// A model's coordinates mapped to the tree's (`q_tree = G q + q₀`, `v_tree = G v`) for
 /// models with mimic joints; empty otherwise.
+/// The torque regressor's scratch: each body's 6 × 10 block (world axes about its origin), the
+/// origin offsets, the world rotations and the world-axis `S` columns.
+pub(crate) struct RegressorWorkspace<S: Real> {
+    pub(crate) blocks: Vec<SMatrix<S, 6, 10>>,
+    pub(crate) offsets: Vec<Vector3<S>>,
+    pub(crate) rotations: Vec<nalgebra::Matrix3<S>>,
+    pub(crate) axes: Matrix6xX<S>,
+}
+
 pub(crate) struct TreeInputs<S: Real> {
     pub(crate) q: Vec<S>,
     pub(crate) v: Vec<S>,
@@ -350,6 +360,12 @@ impl<S: Real> Data<S> {
             hg: Vector6::zeros(),
             jacobian_dot: Matrix6xX::zeros(nv),
             regressor: DMatrix::zeros(nder, nparam_der),
+            regressor_ws: RegressorWorkspace {
+                blocks: vec![SMatrix::zeros(); if nder > 0 { nb } else { 0 }],
+                offsets: vec![Vector3::zeros(); if nder > 0 { nb } else { 0 }],
+                rotations: vec![nalgebra::Matrix3::identity(); if nder > 0 { nb } else { 0 }],
+                axes: Matrix6xX::zeros(if nder > 0 { nt } else { 0 }),
+            },
             kinetic_regressor: DVector::zeros(nparam),
             potential_regressor: DVector::zeros(nparam),
             deriv: DerivativesWorkspace {

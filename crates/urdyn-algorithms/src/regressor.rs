@@ -19,31 +19,43 @@ use crate::crba::require_derivatives;
 use crate::kinematics::{place_body_in_parent, place_body_in_world};
 use nalgebra::{DMatrix, DVector, SMatrix, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Force, Motion, Real, Transform, skew};
+use urdyn_spatial::{Motion, Real, Transform, dot6};
 
-/// The 6 × 10 body regressor `A` with `I a + v ×* I v = A π`.
+/// The 6 × 10 body regressor `A` with `I a + v ×* I v = A π`, column by column (see the
+/// module documentation).
+#[inline(always)]
 fn body_regressor<S: Real>(v: &Motion<S>, a: &Motion<S>) -> SMatrix<S, 6, 10> {
     let (vl, w) = (&v.linear, &v.angular);
     let (al, alpha) = (&a.linear, &a.angular);
     let at = al + w.cross(vl);
-    let sw = skew(w);
-    let top_h = skew(alpha) + sw * sw;
-    let bottom_h = -skew(&at);
-    // L(u): the 3 × 6 map of (xx, xy, yy, xz, yz, zz) to Ī u.
-    let l = |u: &Vector3<S>| {
-        let o = S::zero();
-        SMatrix::<S, 3, 6>::from_row_slice(&[
-            u.x, u.y, o, u.z, o, o, //
-            o, u.x, u.y, o, u.z, o, //
-            o, o, o, u.x, u.y, u.z,
-        ])
-    };
-    let inertial = l(alpha) + sw * l(w);
+    let o = S::zero();
     let mut out = SMatrix::<S, 6, 10>::zeros();
-    out.fixed_view_mut::<3, 1>(0, 0).copy_from(&at);
-    out.fixed_view_mut::<3, 3>(0, 1).copy_from(&top_h);
-    out.fixed_view_mut::<3, 3>(3, 1).copy_from(&bottom_h);
-    out.fixed_view_mut::<3, 6>(3, 4).copy_from(&inertial);
+    let mut set = |c: usize, top: Vector3<S>, bottom: Vector3<S>| {
+        out.column_mut(c)
+            .copy_from_slice(&[top.x, top.y, top.z, bottom.x, bottom.y, bottom.z]);
+    };
+    set(0, at, Vector3::zeros());
+    // First moment: top ([α] + [ω]²) h = α × h + ω × (ω × h), bottom −[ã] h = h × ã.
+    for (k, e) in [Vector3::x(), Vector3::y(), Vector3::z()]
+        .iter()
+        .enumerate()
+    {
+        let e: Vector3<S> = e.map(S::from_f64);
+        set(1 + k, alpha.cross(&e) + w.cross(&w.cross(&e)), e.cross(&at));
+    }
+    // Rotational inertia, parameters (xx, xy, yy, xz, yz, zz): Ī α + ω × (Ī ω) is
+    // L(α) + [ω] L(ω), with column k of L(u) the derivative of Ī u by parameter k.
+    let l = |u: &Vector3<S>, k: usize| match k {
+        0 => Vector3::new(u.x, o, o),
+        1 => Vector3::new(u.y, u.x, o),
+        2 => Vector3::new(o, u.y, o),
+        3 => Vector3::new(u.z, o, u.x),
+        4 => Vector3::new(o, u.z, u.y),
+        _ => Vector3::new(o, o, u.z),
+    };
+    for k in 0..6 {
+        set(4 + k, Vector3::zeros(), l(alpha, k) + w.cross(&l(w, k)));
+    }
     out
 }
 
@@ -82,33 +94,65 @@ pub fn joint_torque_regressor<'d, S: Real>(
     Ok(&data.regressor)
 }
 
-/// Tree coordinates: the forward pass of RNEA, then each body's `A` carried to the root.
+/// Tree coordinates: the forward pass of RNEA (body frames), each body's `A` turned to world
+/// axes about its own origin, then carried to the root by the origin offsets only
+/// (`n += d × f`, the body-centred scheme of the world-axis recursions) and projected on
+/// each joint's `S` in the same axes.
 fn regressor_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[S], qdd: &[S]) {
     let nb = model.nbodies();
     let joints = model.joints();
     data.v[0] = Motion::zero();
     data.a[0] = Motion::new(-model.gravity(), Vector3::zeros());
+    let ws = &mut data.regressor_ws;
+    if nb < 2 {
+        return; // no moving body: Y is 0 × 0
+    }
+    ws.rotations[0] = nalgebra::Matrix3::identity();
     for i in 1..nb {
-        let x = place_body_in_parent(model, data, i, q);
         let joint = &joints[i];
         let kind = joint.kind();
         let p = model.parents()[i];
+        let qi = joint.q_of(q);
+        let x = joint.place_in_parent(qi);
+        data.parent_x_body[i] = x;
+        let parent_rotation = ws.rotations[p];
+        let rotation = parent_rotation * x.rotation;
+        ws.rotations[i] = rotation;
+        ws.offsets[i] = parent_rotation * x.translation;
         let vj = kind.motion(joint.v_of(qd));
         let v = x.inv_act_motion(&data.v[p]) + vj;
         let mut a = x.inv_act_motion(&data.a[p]) + v.cross(&vj) + kind.motion(joint.v_of(qdd));
         if kind.has_bias() {
-            a += kind.bias(joint.q_of(q), joint.v_of(qd));
+            a += kind.bias(qi, joint.v_of(qd));
         }
         data.v[i] = v;
         data.a[i] = a;
+        let body = body_regressor(&v, &a);
+        let mut world = SMatrix::<S, 6, 10>::zeros();
+        for c in 0..10 {
+            let col = body.column(c);
+            let f = rotation * Vector3::new(col[0], col[1], col[2]);
+            let n = rotation * Vector3::new(col[3], col[4], col[5]);
+            world
+                .column_mut(c)
+                .copy_from_slice(&[f.x, f.y, f.z, n.x, n.y, n.z]);
+        }
+        ws.blocks[i] = world;
+        let axes = Transform {
+            rotation,
+            translation: Vector3::zeros(),
+        };
+        let c0 = joint.idx_v_tree();
+        kind.columns_in(
+            &axes,
+            &mut ws.axes.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
+        );
     }
     let identity = model.mimic().is_identity();
     let Data {
-        v,
-        a,
-        parent_x_body,
         regressor,
         tree_out,
+        regressor_ws: ws,
         ..
     } = data;
     let y = if identity {
@@ -116,26 +160,32 @@ fn regressor_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[
     } else {
         &mut tree_out.regressor
     };
-    y.fill(S::zero());
+    // Entries (j, block i) with j not on body i's support path are structural zeros: zero
+    // from allocation, never written (by this or any other algorithm).
+    let axes = ws.axes.as_slice();
     for i in 1..nb {
-        let mut block = body_regressor(&v[i], &a[i]);
+        let mut block = ws.blocks[i];
         let mut j = i;
         loop {
             let joint = &joints[j];
-            for c in 0..10 {
-                let f = Force::from_vector(&block.column(c).into_owned());
-                for k in 0..joint.nv() {
-                    y[(joint.idx_v_tree() + k, 10 * (i - 1) + c)] = joint.kind().project(&f, k);
+            for k in 0..joint.nv() {
+                let row = joint.idx_v_tree() + k;
+                let s = &axes[6 * row..6 * row + 6];
+                for c in 0..10 {
+                    y[(row, 10 * (i - 1) + c)] = dot6(s, block.column(c).as_slice());
                 }
             }
             let p = model.parents()[j];
             if p == 0 {
                 break;
             }
-            let x = &parent_x_body[j];
+            let d = ws.offsets[j];
             for c in 0..10 {
-                let f = x.act_force(&Force::from_vector(&block.column(c).into_owned()));
-                block.set_column(c, &f.to_vector());
+                let mut col = block.column_mut(c);
+                let n = d.cross(&Vector3::new(col[0], col[1], col[2]));
+                col[3] += n.x;
+                col[4] += n.y;
+                col[5] += n.z;
             }
             j = p;
         }

@@ -10,12 +10,12 @@ use clap::Args;
 use serde_json::json;
 use std::hint::black_box;
 use std::time::Instant;
-use urdyn::{Data, JacobianConvention, Model, SplitMix64};
+use urdyn::{Data, JacobianConvention, Model, Real, SplitMix64};
 
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g). Models\nwithout mass skip the last three; models whose M is singular skip aba_derivatives and minv.\n--json adds \"frames\": the two Jacobian frames.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; the last two need nv <= 128 and --scalar f64 (skipped\notherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -41,10 +41,32 @@ pub struct BenchArgs {
     /// divided by N is the count per call (at most 10000000).
     #[arg(long, value_parser = clap::value_parser!(u64).range(0..=10_000_000))]
     pub calls: Option<u64>,
+    /// The number type every algorithm computes in: f64, or f32 (the model and the states
+    /// cast from f64; the keys rnea_derivatives_ad and rnea_second_order are f64 only).
+    #[arg(long, value_enum, default_value_t = Scalar::F64)]
+    pub scalar: Scalar,
+}
+
+/// The number types `urdyn bench --scalar` times.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scalar {
+    /// 64-bit floats (every key).
+    F64,
+    /// 32-bit floats.
+    F32,
+}
+
+impl Scalar {
+    fn name(self) -> &'static str {
+        match self {
+            Scalar::F64 => "f64",
+            Scalar::F32 => "f32",
+        }
+    }
 }
 
 /// Every key `urdyn bench` knows, in output order.
-pub const KEYS: [&str; 16] = [
+pub const KEYS: [&str; 19] = [
     "fk",
     "jacobian",
     "jacobian_alternating",
@@ -61,7 +83,13 @@ pub const KEYS: [&str; 16] = [
     "com",
     "jacobian_com",
     "ccrba",
+    "regressor",
+    "rnea_second_order",
+    "rnea_derivatives_ad",
 ];
+
+/// The keys `--scalar f32` cannot time (they start from the f64 model).
+const F64_ONLY: [&str; 2] = ["rnea_second_order", "rnea_derivatives_ad"];
 
 /// How each selected key is measured.
 #[derive(Clone, Copy)]
@@ -75,13 +103,28 @@ enum Mode {
 /// How many random states every key cycles through.
 const STATES: usize = 64;
 
-struct States {
-    q: Vec<Vec<f64>>,
-    v: Vec<Vec<f64>>,
-    a: Vec<Vec<f64>>,
+struct States<S> {
+    q: Vec<Vec<S>>,
+    v: Vec<Vec<S>>,
+    a: Vec<Vec<S>>,
 }
 
-fn states(model: &Model, seed: u64) -> States {
+impl States<f64> {
+    fn cast<S: Real>(&self) -> States<S> {
+        let c = |x: &Vec<Vec<f64>>| -> Vec<Vec<S>> {
+            x.iter()
+                .map(|v| v.iter().map(|&y| S::from_f64(y)).collect())
+                .collect()
+        };
+        States {
+            q: c(&self.q),
+            v: c(&self.v),
+            a: c(&self.a),
+        }
+    }
+}
+
+fn states(model: &Model, seed: u64) -> States<f64> {
     let mut r = SplitMix64(seed);
     let mut s = States {
         q: vec![],
@@ -99,7 +142,11 @@ fn states(model: &Model, seed: u64) -> States {
 /// Median and minimum ns per call of `f(data, state index)`. After every call `data` goes
 /// through `black_box`, so the results written there count as used (the C++ harness does the
 /// same with a memory clobber).
-fn time(mode: Mode, data: &mut Data, mut f: impl FnMut(&mut Data, usize)) -> (f64, f64) {
+fn time<S: Real>(
+    mode: Mode,
+    data: &mut Data<S>,
+    mut f: impl FnMut(&mut Data<S>, usize),
+) -> (f64, f64) {
     let mut f = |k: usize| {
         f(data, k);
         black_box(&*data);
@@ -142,11 +189,34 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             KEYS.join(", ")
         )));
     }
+    if args.scalar != Scalar::F64
+        && let Some(k) = args.keys.iter().find(|k| F64_ONLY.contains(&k.as_str()))
+    {
+        return Err(CliError::new(format!(
+            "--keys: '{k}' is timed in f64 only (it differentiates the f64 model); drop --scalar {}",
+            args.scalar.name()
+        )));
+    }
     let model = args.model.load_dynamics()?.model;
     let st = states(&model, args.seed);
     crate::load::dense_data(&model)?;
+    match args.scalar {
+        Scalar::F64 => run_in(args, &model, &model, st),
+        Scalar::F32 => run_in(args, &model, &model.cast::<f32>(), st.cast()),
+    }
+}
+
+/// Times every selected key on `model` (the f64 `original` cast to `S`, or itself).
+fn run_in<S: Real>(
+    args: &BenchArgs,
+    original: &Model,
+    model: &Model<S>,
+    st: States<S>,
+) -> Result<(), CliError> {
+    let f64_model =
+        (std::any::TypeId::of::<S>() == std::any::TypeId::of::<f64>()).then_some(original);
     // Every algorithm, the derivatives included.
-    let mut data = urdyn::Data::new(&model);
+    let mut data = urdyn::Data::new(model);
     // `jacobian`: the last body's link frame, every call (urdyn then reuses the zero columns
     // off its support path). `jacobian_alternating`: that frame and the middle body's in
     // turn, so every call clears and fills other columns.
@@ -162,9 +232,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         model.frames()[frame].name.clone(),
         model.frames()[other].name.clone(),
     ];
-    let tau: Vec<Vec<f64>> = (0..64)
+    let tau: Vec<Vec<S>> = (0..64)
         .map(|k| {
-            urdyn::rnea(&model, &mut data, &st.q[k], &st.v[k], &st.a[k])
+            urdyn::rnea(model, &mut data, &st.q[k], &st.v[k], &st.a[k])
                 .map(|t| t.as_slice().to_vec())
         })
         .collect::<Result<_, _>>()?;
@@ -172,7 +242,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         // Every timed state must have a forward dynamics (a singular M at any of them is an
         // error here, not a panic while timing).
         for k in 0..tau.len() {
-            urdyn::forward_dynamics(&model, &mut data, &st.q[k], &st.v[k], &tau[k]).map_err(
+            urdyn::forward_dynamics(model, &mut data, &st.q[k], &st.v[k], &tau[k]).map_err(
                 |e| {
                     CliError::new(format!(
                         "cannot time forward dynamics (random state {k}): {e}"
@@ -182,7 +252,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         }
     }
     let d = &mut data;
-    let m = &model;
+    let m = model;
     if !(args.batch_ms > 0.0 && args.batch_ms <= 10_000.0) {
         return Err(CliError::new(format!(
             "--batch-ms {}: must be more than 0 and at most 10000",
@@ -276,13 +346,60 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             black_box(urdyn::ccrba(m, d, &st.q[k], &st.v[k]).map(|_| ())).unwrap()
         });
     }
+    bench!("regressor", |d, k| {
+        black_box(urdyn::joint_torque_regressor(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ()))
+            .unwrap()
+    });
+    if let Some(m64) = f64_model {
+        // The f64 states (S is f64 here).
+        let st64 = states(m64, args.seed);
+        // Pinocchio's ComputeRNEASecondOrderDerivatives outputs: the four nv³ tensors.
+        let large = m64.nv() > urdyn::SECOND_ORDER_NV_LIMIT;
+        let asked = |k: &str| args.keys.iter().any(|x| x == k);
+        if large && (asked("rnea_second_order") || asked("rnea_derivatives_ad")) {
+            return Err(CliError::new(format!(
+                "rnea_second_order, rnea_derivatives_ad: nv = {} is above {}",
+                m64.nv(),
+                urdyn::SECOND_ORDER_NV_LIMIT
+            )));
+        }
+        if wanted("rnea_second_order") && !large {
+            let mut so =
+                urdyn::RneaSecondOrder::new(m64).map_err(|e| CliError::new(e.to_string()))?;
+            results.push((
+                "rnea_second_order",
+                time(mode, d, |_, k| {
+                    black_box(so.compute(m64, &st64.q[k], &st64.v[k], &st64.a[k])).unwrap()
+                }),
+            ));
+        }
+        // ∂τ/∂q and ∂τ/∂q̇ (what rnea_derivatives computes) by dual numbers through RNEA,
+        // 8 directions per pass.
+        if wanted("rnea_derivatives_ad") && !large {
+            let mut ad = urdyn::autodiff::ForwardDiff::<8>::new(m64);
+            let rnea =
+                |m: &Model<urdyn::Dual<f64, 8>>,
+                 d: &mut Data<urdyn::Dual<f64, 8>>,
+                 q: &[_],
+                 v: &[_],
+                 a: &[_]| { Ok(urdyn::rnea(m, d, q, v, a)?.as_slice().to_vec()) };
+            results.push((
+                "rnea_derivatives_ad",
+                time(mode, d, |_, k| {
+                    let (q, v, a) = (&st64.q[k], &st64.v[k], &st64.a[k]);
+                    black_box(ad.jacobian(urdyn::autodiff::Wrt::Q, q, v, a, rnea)).unwrap();
+                    black_box(ad.jacobian(urdyn::autodiff::Wrt::V, q, v, a, rnea)).unwrap();
+                }),
+            ));
+        }
+    }
     if let Mode::Count { calls } = mode {
         let keys: Vec<&str> = results.iter().map(|(k, _)| *k).collect();
         if args.json {
             outln!(
                 "{}",
                 serde_json::to_string_pretty(&json!({"robot": model.name(), "nq": model.nq(),
-                    "nv": model.nv(), "calls": calls, "keys": keys}))?
+                    "nv": model.nv(), "scalar": args.scalar.name(), "calls": calls, "keys": keys}))?
             );
         } else {
             outln!(
@@ -301,21 +418,22 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             "{}",
             serde_json::to_string_pretty(
                 &json!({"robot": model.name(), "nq": model.nq(), "nv": model.nv(),
-                    "frames": frame_names, "results": r})
+                    "scalar": args.scalar.name(), "frames": frame_names, "results": r})
             )?
         );
     } else {
         outln!(
-            "urdyn bench '{}' (nq = {}, nv = {}), {} batches of ~{} ms, 64 random states",
+            "urdyn bench '{}' (nq = {}, nv = {}, {}), {} batches of ~{} ms, 64 random states",
             urdyn_urdf::one_line(model.name()),
             model.nq(),
             model.nv(),
+            args.scalar.name(),
             args.batches,
             args.batch_ms
         );
-        outln!("  {:<16} {:>12} {:>12}", "algorithm", "median ns", "min ns");
+        outln!("  {:<20} {:>12} {:>12}", "algorithm", "median ns", "min ns");
         for (k, (med, min)) in &results {
-            outln!("  {:<16} {:>12.1} {:>12.1}", k, med, min);
+            outln!("  {:<20} {:>12.1} {:>12.1}", k, med, min);
         }
     }
     Ok(())
