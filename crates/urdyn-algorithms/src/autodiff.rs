@@ -151,3 +151,34 @@ impl<const N: usize> ForwardDiff<N> {
         Ok(out.unwrap_or_else(|| DMatrix::zeros(0, n)))
     }
 }
+
+impl<const N: usize> ForwardDiff<N> {
+    /// The kinematic Hessian of a frame's Jacobian `J` (6 × nv, `convention`) at `q`: the
+    /// derivative of column `j` along the tangent direction `k` (`q ⊕ δ`), returned as 6 nv²
+    /// numbers with `∂J_rj/∂q_k` at `(r nv + j) nv + k` (Pinocchio's
+    /// `getJointKinematicHessian(…)(r, j, k)` for a joint's frame).
+    pub fn frame_jacobian_hessian(
+        &mut self,
+        q: &[f64],
+        frame: usize,
+        convention: crate::JacobianConvention,
+    ) -> Result<Vec<f64>, DynamicsError> {
+        let nv = self.model.nv();
+        let zero = vec![0.0; nv];
+        let d = self.jacobian(Wrt::Q, q, &zero, &zero, |m, data, q, _, _| {
+            Ok(crate::frame_jacobian(m, data, q, frame, convention)?
+                .as_slice()
+                .to_vec())
+        })?;
+        // Row r + 6 j of `d` (column-major J) is ∂J_rj/∂q.
+        let mut out = vec![0.0; 6 * nv * nv];
+        for r in 0..6 {
+            for j in 0..nv {
+                for k in 0..nv {
+                    out[(r * nv + j) * nv + k] = d[(r + 6 * j, k)];
+                }
+            }
+        }
+        Ok(out)
+    }
+}

@@ -29,6 +29,8 @@ use urdyn::{BuildOptions, Data, DynamicsError, InputError, JacobianConvention, M
 type Mat<'py> = Bound<'py, PyArray2<f64>>;
 /// A numpy vector result.
 type Vec1<'py> = Bound<'py, PyArray1<f64>>;
+/// A (nv, nv, nv) float64 array (second-order derivatives, kinematic Hessians).
+type Cube<'py> = Bound<'py, numpy::PyArray3<f64>>;
 /// What `Model.__reduce__` returns: the rebuilding function and its arguments.
 type Reduced<'py> = (Bound<'py, PyAny>, (String, bool, String, Option<Vec<f64>>));
 
@@ -67,7 +69,7 @@ const MAX_CLOSED_FORM_DOF: usize = 24;
 
 /// The `Data` a model gets: everything up to `DERIVATIVES_NV_LIMIT`, then M and C without the
 /// derivatives up to [`MAX_DENSE_NV`], then the algorithms linear in the model size only.
-fn new_data(model: &urdyn::Model) -> Data {
+fn new_data<S: urdyn::Real>(model: &urdyn::Model<S>) -> Data<S> {
     let nv = model.nv();
     if nv <= urdyn::DERIVATIVES_NV_LIMIT {
         Data::new(model)
@@ -100,10 +102,28 @@ impl Finite for f64 {
     }
 }
 
+impl Finite for f32 {
+    fn all_finite(&self) -> bool {
+        self.is_finite()
+    }
+}
+
 impl<D: numpy::ndarray::Dimension> Finite for Bound<'_, numpy::PyArray<f64, D>> {
     fn all_finite(&self) -> bool {
         self.readonly().as_array().iter().all(|x| x.is_finite())
     }
+}
+
+impl<D: numpy::ndarray::Dimension> Finite for Bound<'_, numpy::PyArray<f32, D>> {
+    fn all_finite(&self) -> bool {
+        self.readonly().as_array().iter().all(|x| x.is_finite())
+    }
+}
+
+/// Whether every argument is a 1-D float32 numpy array: the table methods then compute in f32
+/// and return float32.
+fn all_float32(args: &[&Bound<'_, PyAny>]) -> bool {
+    args.iter().all(|a| a.cast::<PyArray1<f32>>().is_ok())
 }
 
 impl<A: Finite, B: Finite> Finite for (A, B) {
@@ -293,6 +313,11 @@ fn convention(name: &str) -> PyResult<Option<JacobianConvention>> {
 /// `q[:7] = [x, y, z, qx, qy, qz, qw]`, velocities in the base frame. Picklable (by its URDF
 /// text and options), so it can be sent to worker processes.
 ///
+/// The state methods of one shape (`mass_matrix`, `rnea`, `forward_dynamics`, the derivatives,
+/// the regressors, …; not `fk`, `jacobian`, the `frame_*` methods or the batches) compute in
+/// float32 and return float32 arrays when every argument is a 1-D float32 numpy array (the
+/// model cast to f32 once, on first use); any other input computes in float64.
+///
 /// Names are the Rust library's (`gravity_torques`, `coriolis_matrix`, `nonlinear_effects`,
 /// `forward_dynamics`); `gravity_torque`, `coriolis`, `nle` and `aba` are aliases kept for
 /// compatibility (same arguments, same result).
@@ -300,6 +325,10 @@ fn convention(name: &str) -> PyResult<Option<JacobianConvention>> {
 struct Model {
     inner: urdyn::Model,
     data: Mutex<Data>,
+    /// The model and buffers in f32, made on the first float32 call.
+    single: std::sync::OnceLock<(urdyn::Model<f32>, Mutex<Data<f32>>)>,
+    /// The second-order workspace, made on the first `rnea_second_derivatives`.
+    second: Mutex<Option<urdyn::RneaSecondOrder>>,
     urdf: String,
     floating_base: bool,
     mimic: String,
@@ -338,6 +367,8 @@ impl Model {
         Ok(Model {
             inner: model,
             data,
+            single: std::sync::OnceLock::new(),
+            second: Mutex::new(None),
             urdf,
             floating_base,
             mimic: mimic.to_string(),
@@ -355,6 +386,43 @@ impl Model {
             Err(std::sync::TryLockError::Poisoned(p)) => f(&self.inner, &mut p.into_inner()),
             Err(std::sync::TryLockError::WouldBlock) => f(&self.inner, &mut new_data(&self.inner)),
         }
+    }
+
+    /// [`Model::with_data`] in f32 (the model cast on first use).
+    fn with_data32<R>(&self, f: impl FnOnce(&urdyn::Model<f32>, &mut Data<f32>) -> R) -> R {
+        let (m, data) = self.single.get_or_init(|| {
+            let m = self.inner.cast::<f32>();
+            let d = Mutex::new(new_data(&m));
+            (m, d)
+        });
+        match data.try_lock() {
+            Ok(mut d) => f(m, &mut d),
+            Err(std::sync::TryLockError::Poisoned(p)) => f(m, &mut p.into_inner()),
+            Err(std::sync::TryLockError::WouldBlock) => f(m, &mut new_data(m)),
+        }
+    }
+
+    /// A float32 argument of a table method: `kind` "q" (length nq) or "v" (length nv).
+    fn vector32(&self, kind: &str, name: &str, x: &Bound<'_, PyAny>) -> PyResult<Vec<f32>> {
+        let len = if kind == "q" {
+            self.inner.nq()
+        } else {
+            self.inner.nv()
+        };
+        let a = x.cast::<PyArray1<f32>>()?.readonly();
+        let v = a.as_array().to_vec();
+        if v.len() != len {
+            return Err(PyValueError::new_err(format!(
+                "{name} has length {}, expected {len}",
+                v.len()
+            )));
+        }
+        if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(PyValueError::new_err(format!(
+                "{name}[{i}] is not finite ({x})"
+            )));
+        }
+        Ok(v)
     }
 
     fn q<'py>(&self, name: &str, x: &Bound<'py, PyAny>) -> PyResult<Vector<'py>> {
@@ -565,6 +633,45 @@ impl<'py> ToNumpy<'py> for urdyn::Motion {
     }
 }
 
+impl<'py> ToNumpy<'py> for urdyn::Motion<f32> {
+    type Out = Bound<'py, PyArray1<f32>>;
+    fn to_numpy(self, py: Python<'py>) -> Self::Out {
+        PyArray1::from_slice(py, self.to_vector().as_slice())
+    }
+}
+
+impl<'py> ToNumpy<'py> for f32 {
+    type Out = f32;
+    fn to_numpy(self, _: Python<'py>) -> f32 {
+        self
+    }
+}
+
+macro_rules! to_numpy32 {
+    (vectors: $($v:ty),*; matrices: $($m:ty),*) => {
+        $(impl<'py> ToNumpy<'py> for &$v {
+            type Out = Bound<'py, PyArray1<f32>>;
+            fn to_numpy(self, py: Python<'py>) -> Self::Out {
+                PyArray1::from_slice(py, self.as_slice())
+            }
+        })*
+        $(impl<'py> ToNumpy<'py> for &$m {
+            type Out = Bound<'py, numpy::PyArray2<f32>>;
+            fn to_numpy(self, py: Python<'py>) -> Self::Out {
+                let rows: Vec<Vec<f32>> = (0..self.nrows())
+                    .map(|r| (0..self.ncols()).map(|c| self[(r, c)]).collect())
+                    .collect();
+                numpy::PyArray2::from_vec2(py, &rows).expect("rows of equal length")
+            }
+        })*
+    };
+}
+
+to_numpy32!(
+    vectors: nalgebra::DVector<f32>, nalgebra::Vector3<f32>, nalgebra::Vector6<f32>;
+    matrices: nalgebra::DMatrix<f32>, nalgebra::Matrix3xX<f32>, nalgebra::Matrix6xX<f32>
+);
+
 impl<'py> ToNumpy<'py> for f64 {
     type Out = f64;
     fn to_numpy(self, _: Python<'py>) -> f64 {
@@ -634,15 +741,28 @@ macro_rules! model_methods {
             $(
                 $(#[doc = $doc])*
                 $(#[pyo3(name = $py)])?
-                fn $name<'py>(&self, py: Python<'py>, $($arg: &Bound<'py, PyAny>),*) -> PyResult<$ret> {
+                fn $name<'py>(&self, py: Python<'py>, $($arg: &Bound<'py, PyAny>),*) -> PyResult<Bound<'py, PyAny>> {
+                    let what = model_methods!(@pyname $name $($py)?);
+                    if all_float32(&[$($arg),*]) {
+                        $(let $arg = self.vector32(stringify!($kind), stringify!($arg), $arg)?;)*
+                        let r = self.with_data32(|m, d| {
+                            $call(m, d, $($arg.as_slice()),*)
+                                $(.map($proj))?
+                                .map(|x| x.to_numpy(py))
+                        })
+                        .map_err(ToPyErr::to_py_err)
+                        .and_then(|r| r.finite(what))?;
+                        return Ok(r.into_pyobject(py)?.into_any());
+                    }
                     $(let $arg = self.$kind(stringify!($arg), $arg)?;)*
-                    self.with_data(|m, d| {
+                    let r: $ret = self.with_data(|m, d| {
                         $call(m, d, $($arg.slice()),*)
                             $(.map($proj))?
                             .map(|x| x.to_numpy(py))
                     })
                     .map_err(ToPyErr::to_py_err)
-                    .and_then(|r| r.finite(model_methods!(@pyname $name $($py)?)))
+                    .and_then(|r| r.finite(what))?;
+                    Ok(r.into_pyobject(py)?.into_any())
                 }
             )*
             $(
@@ -724,6 +844,14 @@ model_methods! {
     /// Centroidal momentum h_g = A_g qd, (6,): [linear (kg·m/s); angular about the COM], world
     /// axes.
     fn hg(q: q, qd: v) -> Vec1<'py> = urdyn::ccrba => |(_, h)| h;
+    /// The inverse-dynamics regressor Y(q, qd, qdd), (nv, 10·(nb−1)): τ = Y @ π with
+    /// π = `dynamic_parameters()` (ten per moving body: [m, m·c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]
+    /// about the body frame's origin; Pinocchio's `computeJointTorqueRegressor`).
+    fn torque_regressor(q: q, qd: v, qdd: v) -> Mat<'py> = urdyn::joint_torque_regressor;
+    /// The kinetic-energy regressor, (10·(nb−1),): T = Y_T @ π.
+    fn kinetic_energy_regressor(q: q, qd: v) -> Vec1<'py> = urdyn::kinetic_energy_regressor;
+    /// The potential-energy regressor, (10·(nb−1),): V = Y_V @ π.
+    fn potential_energy_regressor(q: q) -> Vec1<'py> = urdyn::potential_energy_regressor;
 
     @frame
     /// Spatial velocity [v; ω] of a frame, (6,), in `convention` ("world": of the body point at
@@ -742,6 +870,70 @@ model_methods! {
     fn frame_jacobian_time_variation(q: q, qd: v) -> Mat<'py> = urdyn::frame_jacobian_time_variation;
 
     @rest
+    /// The inertial parameters of the moving bodies, (10·(nb−1),): for each body in model
+    /// order [m, m·cx, m·cy, m·cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz], the first moment and the
+    /// rotational inertia about the body frame's origin (Pinocchio's `toDynamicParameters`).
+    fn dynamic_parameters<'py>(&self, py: Python<'py>) -> Vec1<'py> {
+        PyArray1::from_vec(py, self.inner.dynamic_parameters())
+    }
+
+    /// (d2tau_dq2, d2tau_dqd2, d2tau_dqdqd, dM_dq): second-order derivatives of
+    /// τ = RNEA(q, qd, qdd), each (nv, nv, nv) with `[i, j, k]` = ∂²τᵢ/∂qⱼ∂qₖ, ∂²τᵢ/∂qdⱼ∂qdₖ,
+    /// ∂²τᵢ/∂qⱼ∂qdₖ and ∂Mᵢⱼ/∂qₖ (Pinocchio's `ComputeRNEASecondOrderDerivatives` indices),
+    /// d/dq in the tangent space. Models with nv ≤ 128 (ValueError otherwise).
+    #[allow(clippy::type_complexity)]
+    fn rnea_second_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<(Cube<'py>, Cube<'py>, Cube<'py>, Cube<'py>)> {
+        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
+        let mut guard = self.second.lock().unwrap_or_else(|p| p.into_inner());
+        if guard.is_none() {
+            *guard = Some(urdyn::RneaSecondOrder::new(&self.inner).map_err(input_err)?);
+        }
+        let so = guard.as_mut().expect("made above");
+        so.compute(&self.inner, q.slice(), qd.slice(), qdd.slice())
+            .map_err(dynamics_err)?;
+        let nv = self.inner.nv();
+        let cube = |t: &[f64]| -> PyResult<Cube<'py>> {
+            let a = PyArray1::from_slice(py, t).reshape([nv, nv, nv])?;
+            a.finite("rnea_second_derivatives")
+        };
+        Ok((
+            cube(so.d2tau_dq2())?,
+            cube(so.d2tau_dqd2())?,
+            cube(so.d2tau_dqdqd())?,
+            cube(so.dm_dq())?,
+        ))
+    }
+
+    /// The kinematic Hessian of a frame's Jacobian, (6, nv, nv): `[r, j, k]` = ∂J[r, j]/∂qₖ
+    /// (tangent space) in `convention` ("world", "local", "world_aligned"); for a joint's
+    /// frame, Pinocchio's `getJointKinematicHessian`. By forward-mode dual numbers through the
+    /// Jacobian.
+    #[pyo3(signature = (q, frame, convention="world_aligned"))]
+    fn kinematic_hessian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        convention: &str,
+    ) -> PyResult<Cube<'py>> {
+        let (f, conv) = self.frame_convention("kinematic_hessian", frame, convention)?;
+        let q = self.q("q", q)?;
+        let mut ad = urdyn::autodiff::ForwardDiff::<8>::new(&self.inner);
+        let h = ad
+            .frame_jacobian_hessian(q.slice(), f, conv)
+            .map_err(dynamics_err)?;
+        let nv = self.inner.nv();
+        PyArray1::from_vec(py, h)
+            .reshape([6, nv, nv])?
+            .finite("kinematic_hessian")
+    }
+
     /// Loads a URDF file. `mimic` is "follow" (mimic joints have no coordinate) or
     /// "independent"; `gravity` `[gx, gy, gz]` m/s² (default `[0, 0, -9.81]`). A file that
     /// cannot be read raises OSError (FileNotFoundError, PermissionError, … with `filename`);

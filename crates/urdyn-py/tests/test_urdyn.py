@@ -76,6 +76,19 @@ class Pair:
                 out[p_q:p_q + bq] = q[u_q:u_q + bq]
         return out
 
+    def urdyn_q(self, pq):
+        out = np.zeros(self.m.nq)
+        for u_q, u_v, bq, bv, p_q, p_v, kind in self.blocks:
+            if kind == "unbounded":
+                out[u_q] = np.arctan2(pq[p_q + 1], pq[p_q])
+            else:
+                out[u_q:u_q + bq] = pq[p_q:p_q + bq]
+        return out
+
+    def integrate(self, q, dv):
+        """q ⊕ dv (urdyn's coordinates) through Pinocchio's integrate."""
+        return self.urdyn_q(self.pin.integrate(self.pm, self.pin_q(q), self.pin_v(dv)))
+
     def pin_v(self, v):
         out = np.zeros(self.pm.nv)
         out[self.P] = v
@@ -171,6 +184,73 @@ def test_every_method_against_pinocchio(name, floating):
                 c6 = pin.getFrameClassicalAcceleration(pm, pdm, fid, ref)
                 close(m.frame_classical_acceleration(q, qd, qdd, frame, convention=conv),
                       np.concatenate([c6.linear, c6.angular]), f"classical a {conv}")
+
+
+@pytest.mark.parametrize("name,floating", pairs())
+def test_regressor_hessians_and_second_order_against_pinocchio(name, floating):
+    pr = Pair(os.path.join(robot_dir(), ROBOTS[name]), floating)
+    pin, pm, pd, m = pr.pin, pr.pm, pr.pd, pr.m
+    rng = np.random.default_rng(11)
+    # urdyn's parameter blocks are its bodies, in coordinate order here (one joint each).
+    ids = {pm.names[i]: i for i in range(1, pm.njoints)}
+    cols = np.concatenate([np.arange(10 * (ids[n] - 1), 10 * ids[n]) for n in m.joint_names])
+    pi = m.dynamic_parameters()
+    ref_pi = np.concatenate([pm.inertias[i].toDynamicParameters() for i in range(1, pm.njoints)])
+    close(pi, ref_pi[cols], "dynamic parameters")
+    q = m.random_configuration(3)
+    qd, qdd = rng.normal(size=(2, m.nv))
+    pq, pv, pa = pr.pin_q(q), pr.pin_v(qd), pr.pin_v(qdd)
+    Y = m.torque_regressor(q, qd, qdd)
+    close(Y, np.asarray(pin.computeJointTorqueRegressor(pm, pd, pq, pv, pa))[np.ix_(pr.P, cols)], "Y")
+    close(Y @ pi, m.rnea(q, qd, qdd), "Y pi = tau")
+    close(m.kinetic_energy_regressor(q, qd) @ pi, m.kinetic_energy(q, qd), "Y_T pi = T")
+    close(m.potential_energy_regressor(q) @ pi, m.potential_energy(q), "Y_V pi = V")
+    # Kinematic Hessians of joint frames (a joint's frame is its child link's in urdyn).
+    pin.computeJointKinematicHessians(pm, pd, pq)
+    for jid in (pm.njoints - 1, max(1, pm.njoints // 2)):
+        child = next(f.name for f in pm.frames if f.parentJoint == jid and f.type == pin.BODY and f.placement.isIdentity())
+        for conv, ref in (("world", pin.WORLD), ("local", pin.LOCAL), ("world_aligned", pin.LOCAL_WORLD_ALIGNED)):
+            # Pinocchio 4.1's binding hands the memory of its column-major Eigen::Tensor
+            # H(r, j, k) to numpy as if it were row-major (with the right shape): read it back
+            # in column-major order (checked against finite differences of getJointJacobian).
+            H = np.asarray(pin.getJointKinematicHessian(pm, pd, jid, ref))
+            H = H.flatten(order="C").reshape(H.shape, order="F")
+            close(m.kinematic_hessian(q, child, convention=conv), H[:, pr.P][:, :, pr.P], f"kinematic Hessian {conv}")
+    # Second order against finite differences of the analytical first derivatives.
+    d2q, d2v, dqv, dmq = m.rnea_second_derivatives(q, qd, qdd)
+    assert d2q.shape == (m.nv, m.nv, m.nv)
+    h = 1e-6
+    for k in range(m.nv):
+        e = np.zeros(m.nv)
+        e[k] = h
+        qp, qm = pr.integrate(q, e), pr.integrate(q, -e)
+        dp, vp = m.rnea_derivatives(qp, qd, qdd)
+        dm_, vm_ = m.rnea_derivatives(qm, qd, qdd)
+        close(d2q[:, :, k], (dp - dm_) / (2 * h), f"d2tau_dq2[:, :, {k}]")
+        close(dqv[:, k, :], (vp - vm_) / (2 * h), f"d2tau_dqdqd[:, {k}, :]")
+        close(dmq[:, :, k], (m.mass_matrix(qp) - m.mass_matrix(qm)) / (2 * h), f"dM_dq[:, :, {k}]")
+        _, vp = m.rnea_derivatives(q, qd + e, qdd)
+        _, vm_ = m.rnea_derivatives(q, qd - e, qdd)
+        close(d2v[:, :, k], (vp - vm_) / (2 * h), f"d2tau_dqd2[:, :, {k}]")
+
+
+def test_float32_inputs_compute_in_float32():
+    m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]))
+    q = m.random_configuration(1)
+    rng = np.random.default_rng(2)
+    qd, qdd = rng.normal(size=(2, m.nv))
+    c = lambda x: np.asarray(x, dtype=np.float32)  # noqa: E731
+    for name, args in (("rnea", (q, qd, qdd)), ("mass_matrix", (q,)), ("gravity_torques", (q,)),
+                       ("forward_dynamics", (q, qd, qdd)), ("coriolis_matrix", (q, qd))):
+        got = getattr(m, name)(*map(c, args))
+        ref = getattr(m, name)(*args)
+        assert got.dtype == np.float32, name
+        assert np.max(np.abs(got - ref)) <= 1e-3 * (1 + np.max(np.abs(ref))), name
+    assert isinstance(m.kinetic_energy(c(q), c(qd)), float)
+    # Mixed dtypes compute in float64.
+    assert m.rnea(c(q), qd, qdd).dtype == np.float64
+    with pytest.raises(ValueError):
+        m.rnea(c(q[:-1]), c(qd), c(qdd))
 
 
 @pytest.mark.parametrize("name,floating", pairs())

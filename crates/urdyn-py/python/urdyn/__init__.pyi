@@ -2,6 +2,9 @@
 
 Shapes: q (nq,), velocity-space vectors qd, qdd, tau (nv,); batches (N, nq) / (N, nv).
 Inputs are numpy float64 arrays or anything numpy converts (lists); outputs are new arrays.
+The state methods (mass_matrix … potential_energy_regressor, not fk/jacobian/frame_* nor the
+batches) compute in float32 and return float32 when every argument is a 1-D float32 array
+(the model cast to f32); any other input computes in float64.
 """
 
 from os import PathLike
@@ -12,6 +15,8 @@ import numpy.typing as npt
 
 ArrayLike = Union[npt.ArrayLike, Sequence[float]]
 F64 = npt.NDArray[np.float64]
+# float64, or float32 when every argument of a state method is a float32 array.
+Real = Union[npt.NDArray[np.float64], npt.NDArray[np.float32]]
 Convention = Literal["world", "local", "world_aligned", "planar"]
 SpatialConvention = Literal["world", "local", "world_aligned"]
 
@@ -127,25 +132,25 @@ class Model:
         """Neutral configuration (nq,): zeros, identity quaternions [0, 0, 0, 1]."""
     def random_configuration(self, seed: int = 0) -> F64:
         """Seeded random configuration (nq,) within position_limits, unit quaternions."""
-    def mass_matrix(self, q: ArrayLike) -> F64:
+    def mass_matrix(self, q: ArrayLike) -> Real:
         """M(q), (nv, nv), full symmetric (CRBA)."""
-    def coriolis_matrix(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def coriolis_matrix(self, q: ArrayLike, qd: ArrayLike) -> Real:
         """Christoffel C(q, qd), (nv, nv): C qd + g = h, Mdot = C + Cᵀ."""
-    def coriolis(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def coriolis(self, q: ArrayLike, qd: ArrayLike) -> Real:
         """Alias of coriolis_matrix."""
-    def gravity_torques(self, q: ArrayLike) -> F64:
+    def gravity_torques(self, q: ArrayLike) -> Real:
         """g(q) = ∂V/∂q, (nv,)."""
-    def gravity_torque(self, q: ArrayLike) -> F64:
+    def gravity_torque(self, q: ArrayLike) -> Real:
         """Alias of gravity_torques."""
-    def nonlinear_effects(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def nonlinear_effects(self, q: ArrayLike, qd: ArrayLike) -> Real:
         """h(q, qd) = C qd + g, (nv,)."""
-    def nle(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def nle(self, q: ArrayLike, qd: ArrayLike) -> Real:
         """Alias of nonlinear_effects."""
-    def rnea(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64:
+    def rnea(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Real:
         """τ = M qdd + C qd + g, (nv,)."""
-    def forward_dynamics(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
+    def forward_dynamics(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Real:
         """qdd = M⁻¹(τ − h), (nv,) (ABA). Raises SingularError."""
-    def aba(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
+    def aba(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Real:
         """Alias of forward_dynamics."""
     def kinetic_energy(self, q: ArrayLike, qd: ArrayLike) -> float:
         """½ qdᵀ M qd, J."""
@@ -170,26 +175,39 @@ class Model:
         the body point at the world origin ("world"), gravity not included."""
     def frame_jacobian_time_variation(self, q: ArrayLike, qd: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned") -> F64:
         """J̇(q, qd), (6, nv)."""
-    def rnea_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64]:
+    def rnea_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[Real, Real]:
         """(∂τ/∂q, ∂τ/∂qd), each (nv, nv); ∂/∂q in the tangent space (q ⊕ δq)."""
-    def dtau_dq(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64: ...
-    def dtau_dqd(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64: ...
-    def gravity_derivatives(self, q: ArrayLike) -> F64:
+    def dtau_dq(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Real: ...
+    def dtau_dqd(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Real: ...
+    def gravity_derivatives(self, q: ArrayLike) -> Real:
         """∂g/∂q, (nv, nv), in the tangent space."""
-    def aba_derivatives(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Tuple[F64, F64, F64]:
+    def aba_derivatives(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Tuple[Real, Real, Real]:
         """(∂qdd/∂q, ∂qdd/∂qd, M⁻¹), each (nv, nv). Raises SingularError."""
-    def dqdd_dq(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64: ...
-    def dqdd_dqd(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64: ...
-    def Minv(self, q: ArrayLike) -> F64:
+    def dqdd_dq(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Real: ...
+    def dqdd_dqd(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> Real: ...
+    def Minv(self, q: ArrayLike) -> Real:
         """M⁻¹(q), (nv, nv) (recursive, not by inverting M). Raises SingularError."""
-    def com(self, q: ArrayLike) -> F64:
+    def com(self, q: ArrayLike) -> Real:
         """Centre of mass of the moving bodies, world frame, (3,)."""
-    def J_com(self, q: ArrayLike) -> F64:
+    def J_com(self, q: ArrayLike) -> Real:
         """COM Jacobian (3, nv), world frame."""
     def Ag(self, q: ArrayLike) -> F64:
         """Centroidal momentum matrix (6, nv), [linear; angular about the COM], world axes."""
-    def hg(self, q: ArrayLike, qd: ArrayLike) -> F64:
+    def hg(self, q: ArrayLike, qd: ArrayLike) -> Real:
         """Centroidal momentum A_g qd, (6,)."""
+    def torque_regressor(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Real:
+        """Y(q, qd, qdd), (nv, 10·(nb−1)): τ = Y @ dynamic_parameters()."""
+    def kinetic_energy_regressor(self, q: ArrayLike, qd: ArrayLike) -> Real:
+        """(10·(nb−1),): T = Y_T @ dynamic_parameters()."""
+    def potential_energy_regressor(self, q: ArrayLike) -> Real:
+        """(10·(nb−1),): V = Y_V @ dynamic_parameters()."""
+    def dynamic_parameters(self) -> F64:
+        """(10·(nb−1),): per moving body [m, m·c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] about its frame origin."""
+    def rnea_second_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64, F64, F64]:
+        """(d2tau_dq2, d2tau_dqd2, d2tau_dqdqd, dM_dq), each (nv, nv, nv), [i, j, k] = ∂²τᵢ/∂qⱼ∂qₖ,
+        ∂²τᵢ/∂qdⱼ∂qdₖ, ∂²τᵢ/∂qⱼ∂qdₖ, ∂Mᵢⱼ/∂qₖ; nv ≤ 128."""
+    def kinematic_hessian(self, q: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned") -> F64:
+        """(6, nv, nv): [r, j, k] = ∂J[r, j]/∂qₖ (tangent space)."""
     def rnea_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64:
         """(N, nv) torques of N states (q (N, nq), qd and qdd (N, nv)), in parallel with the GIL
         released, on copies of the inputs."""
