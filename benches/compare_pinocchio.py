@@ -107,25 +107,32 @@ def main():
         frames = jacobian_frames(urdyn, path, args.floating_base)
         for _ in range(args.rounds):  # alternate the two, keep each one's best median
             floating = ["--floating-base"] if args.floating_base else []
-            u = json.loads(subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--batches", str(args.batches)] + floating))
+            u = json.loads(subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--batches", str(args.batches),
+                                                    "--keys", ",".join(KEYS)] + floating))
             p = json.loads(subprocess.check_output([pin_bench, path, str(args.batches), "10", "floating" if args.floating_base else "fixed",
                                                     "all", "-1", *frames]))
             for k in KEYS:
                 best_u[k] = min(best_u.get(k, float("inf")), u["results"][k]["median_ns"])
-                best_p[k] = min(best_p.get(k, float("inf")), p["results"][k]["median_ns"])
+                # Keys of urdyn's own (rnea_derivatives_ad) have no Pinocchio counterpart.
+                if k in p["results"]:
+                    best_p[k] = min(best_p.get(k, float("inf")), p["results"][k]["median_ns"])
         rows.append((name, u["nv"], best_u, best_p))
     if args.markdown:
         print("| robot (nv) | " + " | ".join(KEYS) + " |")
         print("|---|" + "---|" * len(KEYS))
         for name, nv, bu, bp in rows:
-            print(f"| {name} ({nv}) | " + " | ".join(f"{bu[k] / bp[k]:.2f} ({bu[k]:.0f}/{bp[k]:.0f})" for k in KEYS) + " |")
-        print("\nratio = urdyn / Pinocchio median ns per call (urdyn ns / Pinocchio ns in brackets)")
+            print(f"| {name} ({nv}) | " + " | ".join(f"{bu[k] / bp[k]:.2f} ({bu[k]:.0f}/{bp[k]:.0f})" if k in bp else f"— ({bu[k]:.0f}/—)"
+                                                   for k in KEYS) + " |")
+        print("\nratio = urdyn / Pinocchio median ns per call (urdyn ns / Pinocchio ns in brackets; — where Pinocchio has no such call)")
     else:
         print(f"{'robot':<16}{'algorithm':<18}{'urdyn ns':>10}{'pin ns':>10}{'ratio':>8}")
         for name, nv, bu, bp in rows:
             for k in KEYS:
-                print(f"{name + f' ({nv})':<16}{k:<18}{bu[k]:>10.0f}{bp[k]:>10.0f}{bu[k] / bp[k]:>8.2f}")
-    worst = max(bu[k] / bp[k] for _, _, bu, bp in rows for k in KEYS)
+                if k in bp:
+                    print(f"{name + f' ({nv})':<16}{k:<18}{bu[k]:>10.0f}{bp[k]:>10.0f}{bu[k] / bp[k]:>8.2f}")
+                else:
+                    print(f"{name + f' ({nv})':<16}{k:<18}{bu[k]:>10.0f}{'—':>10}{'—':>8}")
+    worst = max((bu[k] / bp[k] for _, _, bu, bp in rows for k in KEYS if k in bp), default=float("nan"))
     print(f"\nworst ratio {worst:.2f}")
 
 

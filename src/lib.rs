@@ -69,3 +69,8 @@ pub use urdyn_urdf::{
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+
+/// docs/scalars.md's code blocks, compiled as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/scalars.md")]
+pub struct ScalarsDoctests;

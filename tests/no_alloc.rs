@@ -68,6 +68,7 @@ fn algorithms_do_not_allocate() {
             "{file}: a frame deep in the tree"
         );
         let plane = urdyn::MotionPlane::of(&model).ok();
+        let mut second = urdyn::RneaSecondOrder::new(&model).unwrap();
         let before = ALLOCATIONS.load(Ordering::SeqCst);
         MEASURING.with(|m| m.set(true));
         for _ in 0..3 {
@@ -117,6 +118,10 @@ fn algorithms_do_not_allocate() {
                 urdyn::frame_jacobian_time_variation(&model, &mut data, &q, &qd, frame, conv)
                     .unwrap();
             }
+            urdyn::joint_torque_regressor(&model, &mut data, &q, &qd, &qdd).unwrap();
+            urdyn::kinetic_energy_regressor(&model, &mut data, &q, &qd).unwrap();
+            urdyn::potential_energy_regressor(&model, &mut data, &q).unwrap();
+            second.compute(&model, &q, &qd, &qdd).unwrap();
             model.integrate(&q, &qd, 1e-3, &mut q_next).unwrap();
         }
         MEASURING.with(|m| m.set(false));
