@@ -26,7 +26,10 @@
 //! has its three columns on one root-to-leaf path; for each ordered triple `a ≤ b ≤ c` on a
 //! path, the forces of the pairs `(c, a)`, `(c, b)`, `(b, a)` (computed once per pair,
 //! `O(nv·depth)` of them) give all entries of the triple in `O(1)` dot products each:
-//! `O(nv·depth²)` in all.
+//! `O(nv·depth²)` in all. The first joint of every path hangs from the world, so `ψ̇ = 0` on
+//! its columns (a free-flyer's six): the terms built from it are skipped rather than
+//! multiplied by zero, which is most of the work of a floating-base robot. Entries off the
+//! paths are never written (they keep the zeros of [`RneaSecondOrder::new`]).
 //!
 //! Mimic joints in follow mode: the tensors of the tree, reduced in each index by `G`.
 //!
@@ -63,11 +66,12 @@ struct PairForces<S: Real> {
     u1: Force<S>,
     /// `sₗ ×* Ḃᶜᵀsᵢ + Ḃ(Iᶜᵢ, ψ̇ₗ)ᵀsᵢ`.
     u2: Force<S>,
-    /// `Ḃ(Iᶜᵢ, sₗ)ᵀsᵢ`.
-    beta: Force<S>,
-    /// `Iᶜ(sₗ × sᵢ)`.
-    x: Force<S>,
-    /// `Ḃ(Iᶜ, sₗ)sᵢ`.
+    /// `Ḃ(Iᶜᵢ, sₗ)ᵀsᵢ − c sₗ ×* uᵢ` for the factors `c` = 1 (`t1`) and 2 (`t2`) of
+    /// `∂(φ̇ₖ + ψ̇ₖ)/∂q̇ₗ = c sₗ × sₖ` (1 when `L = K`, 2 when `L ≺ K`).
+    t1: Force<S>,
+    t2: Force<S>,
+    /// `c Iᶜ(sₗ × sᵢ) + Ḃ(Iᶜ, sₗ)sᵢ`, `c` = 1, 2.
+    x1: Force<S>,
     x2: Force<S>,
     /// `sₗ ×* zᵢ + y` (`zᵢ = Iᶜ(φ̇ᵢ + ψ̇ᵢ) + Ḃᶜsᵢ`).
     v5: Force<S>,
@@ -92,8 +96,9 @@ impl<S: Real> Default for PairForces<S> {
             y: z,
             u1: z,
             u2: z,
-            beta: z,
-            x: z,
+            t1: z,
+            t2: z,
+            x1: z,
             x2: z,
             v5: z,
             r: z,
@@ -113,6 +118,8 @@ pub struct RneaSecondOrder<S: Real = f64> {
     data: Data<S>,
     /// Per tree column: its body, and the start of its path in `path`.
     body_of: Vec<usize>,
+    /// Per tree column: the first column of its joint.
+    first_col: Vec<usize>,
     path_start: Vec<usize>,
     /// Per tree column `c`: the columns of the bodies from the root to `c`'s body (that body's
     /// columns all included), ascending.
@@ -152,11 +159,12 @@ impl<S: Real> RneaSecondOrder<S> {
             )));
         }
         let (nv, nvt, nb) = (model.nv(), model.nv_tree(), model.nbodies());
-        let mut body_of = vec![0; nvt];
+        let (mut body_of, mut first_col) = (vec![0; nvt], vec![0; nvt]);
         for i in 1..nb {
             let j = &model.joints()[i];
             for k in 0..j.nv() {
                 body_of[j.idx_v_tree() + k] = i;
+                first_col[j.idx_v_tree() + k] = j.idx_v_tree();
             }
         }
         let (mut path_start, mut path) = (Vec::with_capacity(nvt + 1), Vec::new());
@@ -181,6 +189,7 @@ impl<S: Real> RneaSecondOrder<S> {
             nvt,
             data: Data::new(model),
             body_of,
+            first_col,
             path_start,
             path,
             ov: vec![Motion::zero(); nb],
@@ -206,7 +215,7 @@ impl<S: Real> RneaSecondOrder<S> {
     }
 
     /// Computes the four tensors at `(q, q̇, q̈)` (read them with the accessors). The same
-    /// input checks as [`rnea_derivatives`](crate::rnea_derivatives).
+    /// input checks as [`rnea_derivatives`](crate::rnea_derivatives()).
     pub fn compute(
         &mut self,
         model: &Model<S>,
@@ -257,7 +266,6 @@ impl<S: Real> RneaSecondOrder<S> {
     }
 
     /// Bodies and columns, in the frame centred at body 1 (tree coordinates).
-    #[inline(never)]
     fn forward(&mut self, model: &Model<S>, q: &[S], qd: &[S], qdd: &[S]) {
         let data = &mut self.data;
         data.world_x_body[0] = Transform::identity();
@@ -306,7 +314,6 @@ impl<S: Real> RneaSecondOrder<S> {
     }
 
     /// Composites, and the per-column forces of each body once its subtree is complete.
-    #[inline(never)]
     fn backward(&mut self, model: &Model<S>) {
         let two = S::from_f64(2.0);
         for i in (1..model.nbodies()).rev() {
@@ -331,7 +338,6 @@ impl<S: Real> RneaSecondOrder<S> {
     }
 
     /// The forces of every pair `(i, l)`, `L ⪯ I`.
-    #[inline(never)]
     fn pair_forces(&mut self) {
         let two = S::from_f64(2.0);
         let n = self.nvt;
@@ -339,44 +345,105 @@ impl<S: Real> RneaSecondOrder<S> {
             let body = self.body_of[i];
             let (ic, bc) = (self.ic[body], self.bc[body]);
             let (si, ui, bcsi, zi, hi) = (self.s[i], self.u[i], self.bcs[i], self.z[i], self.h[i]);
-            // Ḃ(Iᶜ, ψ̇ᵢ) for N₂ᵢ.
-            let bpsi = BodyCoriolis::new(&ic, &self.psid[i]);
-            let n1 = |y: &Motion<S>| si.cross_force(&ic.apply(y)) - ic.apply(&si.cross(y));
-            let n2 = |y: &Motion<S>| {
-                (si.cross_force(&bc.apply(y)) - bc.apply(&si.cross(y)) + bpsi.apply(y)) * two
+            let psid_i = self.psid[i];
+            let e_i = ic.apply(&psid_i);
+            // N₁ᵢ = sᵢ×* Iᶜ − Iᶜ sᵢ× and N₂ᵢ = 2(sᵢ×* B − B sᵢ×) + Ḃ(Iᶜ, ψ̇ᵢ) as 6 × 6 matrices
+            // (force ← motion), where Ḃ(I, x) = x×* I − I x× + (Ix)×̄*; only for a body below
+            // another (the pairs with L ≺ I use them).
+            let range = self.path_start[i]..self.path_start[i + 1];
+            let strict = self.path[range.clone()]
+                .first()
+                .is_some_and(|&l| self.body_of[l] != body);
+            let (n1, n2) = if strict {
+                let (icm, bcm) = (ic.matrix(), bc.matrix() * two);
+                let (sx, sxf) = (si.cross_matrix(), si.cross_force_matrix());
+                let n1 = sxf * icm - icm * sx;
+                let mut n2 = sxf * bcm - bcm * sx + psid_i.cross_force_matrix() * icm
+                    - icm * psid_i.cross_matrix();
+                // y ↦ y ×* e for y = [v; ω], e = [f; n]: [[0, −[f]], [−[f], −[n]]].
+                let (fx, nx) = (
+                    urdyn_spatial::skew(&e_i.linear),
+                    urdyn_spatial::skew(&e_i.angular),
+                );
+                for r in 0..3 {
+                    for c in 0..3 {
+                        n2[(r, 3 + c)] -= fx[(r, c)];
+                        n2[(3 + r, c)] -= fx[(r, c)];
+                        n2[(3 + r, 3 + c)] -= nx[(r, c)];
+                    }
+                }
+                (n1, n2)
+            } else {
+                (nalgebra::Matrix6::zeros(), nalgebra::Matrix6::zeros())
             };
-            for &l in &self.path[self.path_start[i]..self.path_start[i + 1]] {
-                let (sl, psid_l, psidd_l, wl) = (self.s[l], self.psid[l], self.psidd[l], self.w[l]);
-                let b_psid = BodyCoriolis::new(&ic, &psid_l);
-                let b_s = BodyCoriolis::new(&ic, &sl);
-                let alpha = b_psid.apply_transpose(&si) * two;
-                let y = (ic.apply(&psid_l.cross(&si)) + b_psid.apply(&si)) * two;
+            let apply2 = |x: &Motion<S>, y: &Motion<S>| {
+                Force::from_vector(&(n1 * x.to_vector() + n2 * y.to_vector()))
+            };
+            let path = &self.path[range.clone()];
+            // The path's first joint hangs from the world: ψ̇ₗ = 0 on its columns, and every
+            // term built from it vanishes (skipped there).
+            let root_len = first_joint_columns(self, path);
+            for (pos, &l) in path.iter().enumerate() {
+                let root = pos < root_len;
+                let (sl, psid_l, psidd_l) = (self.s[l], self.psid[l], self.psidd[l]);
+                // Ḃ(Iᶜ, ψ̇ₗ)ᵀsᵢ = −g + pu − se and 2Iᶜ(ψ̇ₗ × sᵢ) + Ḃ(Iᶜ, ψ̇ₗ)sᵢ = g + pu + se;
+                // likewise with sₗ for ψ̇ₗ.
+                let (alpha, y, pu, e) = if root {
+                    let z = Force::zero();
+                    (z, z, z, z)
+                } else {
+                    let g = ic.apply(&psid_l.cross(&si));
+                    let e = ic.apply(&psid_l);
+                    let pu = psid_l.cross_force(&ui);
+                    let se = si.cross_force(&e);
+                    (pu - g - se, g + pu + se, pu, e)
+                };
+                let x = ic.apply(&sl.cross(&si));
+                let k_l = ic.apply(&sl);
                 let u1 = sl.cross_force(&ui);
+                let sk = si.cross_force(&k_l);
                 let mut f = PairForces {
-                    p: -(psidd_l.cross_force(&ui) + psid_l.cross_force(&bcsi)),
-                    q: alpha - psid_l.cross_force(&ui) * two,
+                    p: if root {
+                        -psidd_l.cross_force(&ui)
+                    } else {
+                        -(psidd_l.cross_force(&ui) + psid_l.cross_force(&bcsi))
+                    },
+                    q: alpha - pu * two,
                     y,
                     u1,
                     u2: sl.cross_force(&bcsi) + alpha,
-                    beta: b_s.apply_transpose(&si) * two,
-                    x: ic.apply(&sl.cross(&si)),
-                    x2: b_s.apply(&si) * two,
+                    // Ḃ(Iᶜ, sₗ)ᵀsᵢ = u1 − x − sk, Ḃ(Iᶜ, sₗ)sᵢ = u1 − x + sk.
+                    t1: -x - sk,
+                    t2: -x - sk - u1,
+                    x1: u1 + sk,
+                    x2: u1 + sk + x,
                     v5: sl.cross_force(&zi) + y,
                     ..Default::default()
                 };
-                if self.body_of[l] == body {
+                if self.body_of[l] == body && root {
+                    // As below with ψ̇ₗ = ψ̇ᵢ = 0.
+                    f.r = sl.cross_force(&hi)
+                        + si.cross_force(&ic.apply(&psidd_l))
+                        + ic.apply(&psidd_l.cross(&si));
+                } else if self.body_of[l] == body {
                     // ∂hᵢ/∂qₗ within one joint, the turn of the subtree left out.
-                    let psid_i = self.psid[i];
+                    let doy_psid_psid_i = psid_l.cross_force(&e_i)
+                        - ic.apply(&psid_l.cross(&psid_i))
+                        + psid_i.cross_force(&e);
                     f.r = sl.cross_force(&hi)
                         + si.cross_force(&(ic.apply(&psidd_l) + bc.apply(&psid_l) * two))
                         + ic.apply(&(psidd_l.cross(&si) + psid_l.cross(&psid_i) * two))
                         + bc.apply(&psid_l.cross(&si)) * two
-                        + b_psid.apply(&psid_i) * two;
+                        + doy_psid_psid_i;
                 } else {
-                    f.r = n1(&psidd_l) + n2(&psid_l);
-                    f.r2 = n1(&wl) + n2(&sl);
+                    f.r = if root {
+                        Force::from_vector(&(n1 * psidd_l.to_vector()))
+                    } else {
+                        apply2(&psidd_l, &psid_l)
+                    };
+                    f.r2 = apply2(&self.w[l], &sl);
                     f.w = sl.cross_force(&hi) + f.r;
-                    f.k = n1(&sl);
+                    f.k = sk + x;
                 }
                 self.pairs[i * n + l] = f;
             }
@@ -384,138 +451,191 @@ impl<S: Real> RneaSecondOrder<S> {
     }
 
     /// Every entry from the triples of columns on a path (see the module documentation).
-    #[inline(never)]
     fn triples(&self, t: &mut [Vec<S>; 4]) {
         let n = self.nvt;
         // No fill: the entries written are the same every call (they depend on the tree
         // only), so the others keep the zeros of `new`.
-        let [d2q, d2v, dqv, dm] = t;
-        let at = |i: usize, j: usize, k: usize| (i * n + j) * n + k;
-        let pair = |i: usize, l: usize| &self.pairs[i * n + l];
-        let (one, two) = (S::one(), S::from_f64(2.0));
         for c in 0..n {
             let path = &self.path[self.path_start[c]..self.path_start[c + 1]];
             let body_c = self.body_of[c];
-            let (sc, psid_c) = (self.s[c], self.psid[c]);
+            // The first joint of every path hangs from the world (ψ̇ = 0 on its columns).
+            let root_len = first_joint_columns(self, path);
             for (bi, &b) in path.iter().enumerate() {
                 if b > c {
                     break;
                 }
-                let body_b = self.body_of[b];
-                let bc_same = body_b == body_c;
-                let (sb, psid_b) = (self.s[b], self.psid[b]);
-                let (cb, bcp) = (pair(c, b), pair(b, c));
-                for &a in &path[..=bi] {
-                    let ab_same = self.body_of[a] == body_b;
-                    let (sa, wa) = (self.s[a], self.w[a]);
-                    let (ca, ba, ab) = (pair(c, a), pair(b, a), pair(a, b));
-                    // ∂²τᵢ/∂qⱼ∂qₖ at [i][j][k] = ∂(∂τᵢ/∂qⱼ)/∂qₖ: symmetric in j, k except for two
-                    // columns of one joint whose directions do not commute (a free-flyer's
-                    // rotations), where both orders are computed.
-                    let ac_same = ab_same && bc_same;
-                    let psid_a = self.psid[a];
-                    let c_b_a = sb.dot(&ca.p) + psid_b.dot(&ca.q);
-                    let c_a_b = if ab_same {
-                        sa.dot(&cb.p) + psid_a.dot(&cb.q)
-                    } else {
-                        c_b_a
-                    };
-                    let (b_c_a, b_a_c) = if bc_same {
-                        let v = sc.dot(&ba.p) + psid_c.dot(&ba.q);
-                        let w = if ac_same {
-                            sa.dot(&bcp.p) + psid_a.dot(&bcp.q)
+                // path[split..=bi]: the columns of b's joint up to b; before: bodies above.
+                let split = bi - (b - self.first_col[b]);
+                let (above, same) = path[..=bi].split_at(split);
+                // The columns of the path's first joint (a child of the world) come first.
+                let root = root_len.min(above.len());
+                let (above_root, above) = above.split_at(root);
+                let same_root = split < root_len;
+                if self.body_of[b] == body_c {
+                    for &a in above_root {
+                        self.triple::<false, true, true>(t, a, b, c);
+                    }
+                    for &a in above {
+                        self.triple::<false, true, false>(t, a, b, c);
+                    }
+                    for &a in same {
+                        if same_root {
+                            self.triple::<true, true, true>(t, a, b, c);
                         } else {
-                            v
-                        };
-                        (v, w)
-                    } else {
-                        let v = sb.dot(&ca.r);
-                        (v, v)
-                    };
-                    let (a_c_b, a_b_c) = match (ab_same, bc_same) {
-                        (true, true) => {
-                            let ac = pair(a, c);
-                            (
-                                sc.dot(&ab.p) + psid_c.dot(&ab.q),
-                                sb.dot(&ac.p) + psid_b.dot(&ac.q),
-                            )
+                            self.triple::<true, true, false>(t, a, b, c);
                         }
-                        (false, true) => (sa.dot(&cb.r), sa.dot(&bcp.r)),
-                        (true, false) => {
-                            let v = sa.dot(&cb.r);
-                            (v, v)
+                    }
+                } else {
+                    for &a in above_root {
+                        self.triple::<false, false, true>(t, a, b, c);
+                    }
+                    for &a in above {
+                        self.triple::<false, false, false>(t, a, b, c);
+                    }
+                    for &a in same {
+                        if same_root {
+                            self.triple::<true, false, true>(t, a, b, c);
+                        } else {
+                            self.triple::<true, false, false>(t, a, b, c);
                         }
-                        (false, false) => {
-                            let v = sa.dot(&cb.w);
-                            (v, v)
-                        }
-                    };
-                    for (i, j, k, v) in [
-                        (c, b, a, c_b_a),
-                        (c, a, b, c_a_b),
-                        (b, c, a, b_c_a),
-                        (b, a, c, b_a_c),
-                        (a, c, b, a_c_b),
-                        (a, b, c, a_b_c),
-                    ] {
-                        d2q[at(i, j, k)] = v;
-                    }
-                    // ∂²τ/∂q̇²: the factor of ∂(φ̇ₖ + ψ̇ₖ)/∂q̇ₗ = c (sₗ × sₖ), L ⪯ K.
-                    let fac = |same: bool| if same { one } else { two };
-                    let dc = sb.dot(&(ca.u1 * -fac(ab_same) + ca.beta));
-                    let db = sb.dot(&(ca.x * fac(ac_same) + ca.x2));
-                    let da = sa.dot(&(cb.x * fac(bc_same) + cb.x2));
-                    for (i, j, k, v) in [(c, a, b, dc), (b, a, c, db), (a, b, c, da)] {
-                        d2v[at(i, j, k)] = v;
-                        d2v[at(i, k, j)] = v;
-                    }
-                    // ∂²τᵢ/∂qₗ∂q̇ₖ at [i][l][k].
-                    let m_cab = sb.dot(&ca.q);
-                    let m_cba = if ab_same {
-                        sa.dot(&cb.q)
-                    } else {
-                        wa.dot(&cb.u1) + sa.dot(&cb.u2)
-                    };
-                    let m_bac = sb.dot(&ca.y);
-                    let m_bca = match (ab_same, bc_same) {
-                        (true, true) => sb.dot(&pair(a, c).y),
-                        (false, true) => wa.dot(&bcp.u1) + sa.dot(&bcp.u2),
-                        (_, false) => sb.dot(&ca.r2),
-                    };
-                    let m_abc = if ab_same {
-                        sa.dot(&cb.y)
-                    } else {
-                        sa.dot(&cb.v5)
-                    };
-                    let m_acb = match (ab_same, bc_same) {
-                        (_, false) => sa.dot(&cb.r2),
-                        (true, true) => sa.dot(&bcp.y),
-                        (false, true) => sa.dot(&bcp.v5),
-                    };
-                    for (i, l, k, v) in [
-                        (c, a, b, m_cab),
-                        (c, b, a, m_cba),
-                        (b, a, c, m_bac),
-                        (b, c, a, m_bca),
-                        (a, b, c, m_abc),
-                        (a, c, b, m_acb),
-                    ] {
-                        dqv[at(i, l, k)] = v;
-                    }
-                    // ∂Mᵢⱼ/∂qₖ at [i][j][k]; ∂M_bc/∂q_a = 0.
-                    let m_ac_b = if ab_same { S::zero() } else { sa.dot(&cb.u1) };
-                    let m_ab_c = match (ab_same, bc_same) {
-                        (_, false) => sa.dot(&cb.k),
-                        (true, true) => S::zero(),
-                        (false, true) => sa.dot(&bcp.u1),
-                    };
-                    for (i, j, k, v) in [(b, c, a, S::zero()), (a, c, b, m_ac_b), (a, b, c, m_ab_c)]
-                    {
-                        dm[at(i, j, k)] = v;
-                        dm[at(j, i, k)] = v;
                     }
                 }
             }
+        }
+    }
+
+    /// The entries of the triple `a ≤ b ≤ c` on one path; `AB`: `a` and `b` on one body,
+    /// `BC`: `b` and `c`; `ROOT`: `a`'s joint hangs from the world, so `ψ̇ₐ = 0` and the
+    /// forces of the pairs `(·, a)` built from it vanish (`q`, `y`), as do those of `b` and
+    /// `c` on the same joint — terms skipped, not multiplied by zero.
+    #[inline(always)]
+    fn triple<const AB: bool, const BC: bool, const ROOT: bool>(
+        &self,
+        t: &mut [Vec<S>; 4],
+        a: usize,
+        b: usize,
+        c: usize,
+    ) {
+        let n = self.nvt;
+        let (ab_same, bc_same) = (AB, BC);
+        let [d2q, d2v, dqv, dm] = t;
+        let at = |i: usize, j: usize, k: usize| (i * n + j) * n + k;
+        let pair = |i: usize, l: usize| &self.pairs[i * n + l];
+        let (sc, psid_c) = (self.s[c], self.psid[c]);
+        let (sb, psid_b) = (self.s[b], self.psid[b]);
+        let (cb, bcp) = (pair(c, b), pair(b, c));
+        let (sa, wa) = (self.s[a], self.w[a]);
+        let ca = pair(c, a);
+        // ∂²τᵢ/∂qⱼ∂qₖ at [i][j][k] = ∂(∂τᵢ/∂qⱼ)/∂qₖ: symmetric in j, k except for two
+        // columns of one joint whose directions do not commute (a free-flyer's
+        // rotations), where both orders are computed.
+        let ac_same = ab_same && bc_same;
+        let psid_a = self.psid[a];
+        // x + (a term that is zero when `ROOT`).
+        let plus = |x: S, y: &dyn Fn() -> S| if ROOT { x } else { x + y() };
+        let c_b_a = plus(pdot(&sb, &ca.p), &|| pdot(&psid_b, &ca.q));
+        let c_a_b = if ab_same {
+            plus(pdot(&sa, &cb.p), &|| pdot(&psid_a, &cb.q))
+        } else {
+            c_b_a
+        };
+        let (b_c_a, b_a_c) = if bc_same {
+            let ba = pair(b, a);
+            let v = plus(pdot(&sc, &ba.p), &|| pdot(&psid_c, &ba.q));
+            let w = if ac_same {
+                plus(pdot(&sa, &bcp.p), &|| pdot(&psid_a, &bcp.q))
+            } else {
+                v
+            };
+            (v, w)
+        } else {
+            let v = pdot(&sb, &ca.r);
+            (v, v)
+        };
+        let (a_c_b, a_b_c) = match (ab_same, bc_same) {
+            (true, true) => {
+                let (ab, ac) = (pair(a, b), pair(a, c));
+                (
+                    plus(pdot(&sc, &ab.p), &|| pdot(&psid_c, &ab.q)),
+                    plus(pdot(&sb, &ac.p), &|| pdot(&psid_b, &ac.q)),
+                )
+            }
+            (false, true) => (pdot(&sa, &cb.r), pdot(&sa, &bcp.r)),
+            (true, false) => {
+                let v = pdot(&sa, &cb.r);
+                (v, v)
+            }
+            (false, false) => {
+                let v = pdot(&sa, &cb.w);
+                (v, v)
+            }
+        };
+        for (i, j, k, v) in [
+            (c, b, a, c_b_a),
+            (c, a, b, c_a_b),
+            (b, c, a, b_c_a),
+            (b, a, c, b_a_c),
+            (a, c, b, a_c_b),
+            (a, b, c, a_b_c),
+        ] {
+            d2q[at(i, j, k)] = v;
+        }
+        // ∂²τ/∂q̇²: the factor of ∂(φ̇ₖ + ψ̇ₖ)/∂q̇ₗ = c (sₗ × sₖ), L ⪯ K.
+        let dc = pdot(&sb, if ab_same { &ca.t1 } else { &ca.t2 });
+        let db = pdot(&sb, if ac_same { &ca.x1 } else { &ca.x2 });
+        let da = pdot(&sa, if bc_same { &cb.x1 } else { &cb.x2 });
+        for (i, j, k, v) in [(c, a, b, dc), (b, a, c, db), (a, b, c, da)] {
+            d2v[at(i, j, k)] = v;
+            d2v[at(i, k, j)] = v;
+        }
+        // ∂²τᵢ/∂qₗ∂q̇ₖ at [i][l][k].
+        let zero_if_root = |y: &dyn Fn() -> S| if ROOT { S::zero() } else { y() };
+        let m_cab = zero_if_root(&|| pdot(&sb, &ca.q));
+        let m_cba = if ab_same {
+            zero_if_root(&|| pdot(&sa, &cb.q))
+        } else {
+            pdot(&wa, &cb.u1) + pdot(&sa, &cb.u2)
+        };
+        let m_bac = zero_if_root(&|| pdot(&sb, &ca.y));
+        let m_bca = match (ab_same, bc_same) {
+            (true, true) => zero_if_root(&|| pdot(&sb, &pair(a, c).y)),
+            (false, true) => pdot(&wa, &bcp.u1) + pdot(&sa, &bcp.u2),
+            (_, false) => pdot(&sb, &ca.r2),
+        };
+        let m_abc = if ab_same {
+            zero_if_root(&|| pdot(&sa, &cb.y))
+        } else {
+            pdot(&sa, &cb.v5)
+        };
+        let m_acb = match (ab_same, bc_same) {
+            (_, false) => pdot(&sa, &cb.r2),
+            (true, true) => zero_if_root(&|| pdot(&sa, &bcp.y)),
+            (false, true) => pdot(&sa, &bcp.v5),
+        };
+        for (i, l, k, v) in [
+            (c, a, b, m_cab),
+            (c, b, a, m_cba),
+            (b, a, c, m_bac),
+            (b, c, a, m_bca),
+            (a, b, c, m_abc),
+            (a, c, b, m_acb),
+        ] {
+            dqv[at(i, l, k)] = v;
+        }
+        // ∂Mᵢⱼ/∂qₖ at [i][j][k]; ∂M_bc/∂q_a = 0.
+        let m_ac_b = if ab_same {
+            S::zero()
+        } else {
+            pdot(&sa, &cb.u1)
+        };
+        let m_ab_c = match (ab_same, bc_same) {
+            (_, false) => pdot(&sa, &cb.k),
+            (true, true) => S::zero(),
+            (false, true) => pdot(&sa, &bcp.u1),
+        };
+        for (i, j, k, v) in [(b, c, a, S::zero()), (a, c, b, m_ac_b), (a, b, c, m_ab_c)] {
+            dm[at(i, j, k)] = v;
+            dm[at(j, i, k)] = v;
         }
     }
 
@@ -539,6 +659,24 @@ impl<S: Real> RneaSecondOrder<S> {
     pub fn dm_dq(&self) -> &[S] {
         &self.out[3]
     }
+}
+
+/// The number of columns of the first joint on `path`.
+#[inline(always)]
+fn first_joint_columns<S: Real>(so: &RneaSecondOrder<S>, path: &[usize]) -> usize {
+    let first = path[0];
+    path.iter()
+        .take_while(|&&x| so.body_of[x] == so.body_of[first])
+        .count()
+}
+
+/// The pairing `⟨m, f⟩` summed as `(m₀f₀ + m₂f₂ + m₄f₄) + (m₁f₁ + m₃f₃ + m₅f₅)` over the
+/// `[linear; angular]` entries, so that the two halves are two lanes of one packed product.
+#[inline(always)]
+fn pdot<S: Real>(m: &Motion<S>, f: &Force<S>) -> S {
+    let (ml, ma, fl, fa) = (&m.linear, &m.angular, &f.linear, &f.angular);
+    (ml[0] * fl[0] + ml[2] * fl[2] + ma[1] * fa[1])
+        + (ml[1] * fl[1] + ma[0] * fa[0] + ma[2] * fa[2])
 }
 
 /// `T[a][b][c] = Σ G_ia G_jb G_kc T_tree[i][j][k]` for each tensor (`G` maps each tree
