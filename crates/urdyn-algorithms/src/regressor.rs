@@ -18,7 +18,7 @@ use crate::Data;
 use crate::crba::require_derivatives;
 use crate::kinematics::{place_body_in_parent, place_body_in_world};
 use nalgebra::{DMatrix, DVector, SMatrix, Vector3};
-use urdyn_model::{InputError, JointModel, Model};
+use urdyn_model::{InputError, JointKind, JointModel, Model};
 use urdyn_spatial::{Motion, Real, Transform, dot6};
 
 /// The 6 × 10 body regressor `A` with `I a + v ×* I v = A π`, column by column (see the
@@ -31,8 +31,13 @@ fn body_regressor<S: Real>(v: &Motion<S>, a: &Motion<S>) -> SMatrix<S, 6, 10> {
     let o = S::zero();
     let mut out = SMatrix::<S, 6, 10>::zeros();
     let mut set = |c: usize, top: Vector3<S>, bottom: Vector3<S>| {
-        out.column_mut(c)
-            .copy_from_slice(&[top.x, top.y, top.z, bottom.x, bottom.y, bottom.z]);
+        let mut col = out.column_mut(c);
+        col[0] = top.x;
+        col[1] = top.y;
+        col[2] = top.z;
+        col[3] = bottom.x;
+        col[4] = bottom.y;
+        col[5] = bottom.z;
     };
     set(0, at, Vector3::zeros());
     // First moment: top ([α] + [ω]²) h = α × h + ω × (ω × h), bottom −[ã] h = h × ã.
@@ -128,16 +133,19 @@ fn regressor_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[
         data.v[i] = v;
         data.a[i] = a;
         let body = body_regressor(&v, &a);
-        let mut world = SMatrix::<S, 6, 10>::zeros();
+        let world = &mut ws.blocks[i];
         for c in 0..10 {
             let col = body.column(c);
             let f = rotation * Vector3::new(col[0], col[1], col[2]);
             let n = rotation * Vector3::new(col[3], col[4], col[5]);
-            world
-                .column_mut(c)
-                .copy_from_slice(&[f.x, f.y, f.z, n.x, n.y, n.z]);
+            let mut out = world.column_mut(c);
+            out[0] = f.x;
+            out[1] = f.y;
+            out[2] = f.z;
+            out[3] = n.x;
+            out[4] = n.y;
+            out[5] = n.z;
         }
-        ws.blocks[i] = world;
         let axes = Transform {
             rotation,
             translation: Vector3::zeros(),
@@ -168,11 +176,28 @@ fn regressor_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[
         let mut j = i;
         loop {
             let joint = &joints[j];
-            for k in 0..joint.nv() {
-                let row = joint.idx_v_tree() + k;
-                let s = &axes[6 * row..6 * row + 6];
-                for c in 0..10 {
-                    y[(row, 10 * (i - 1) + c)] = dot6(s, block.column(c).as_slice());
+            let c0 = joint.idx_v_tree();
+            if matches!(joint.kind(), JointKind::Floating(_)) {
+                // A free-flyer's S in world axes is blockdiag(R, R): each column is exactly
+                // zero on one half, so each row is a 3-term product (summed as dot6 would).
+                for (k, half) in [(0, 0), (1, 0), (2, 0), (3, 3), (4, 3), (5, 3)] {
+                    let s = &axes[6 * (c0 + k) + half..6 * (c0 + k) + half + 3];
+                    for c in 0..10 {
+                        let f = &block.as_slice()[6 * c + half..6 * c + half + 3];
+                        y[(c0 + k, 10 * (i - 1) + c)] = if half == 0 {
+                            (s[0] * f[0] + s[1] * f[1]) + s[2] * f[2]
+                        } else {
+                            s[0] * f[0] + (s[1] * f[1] + s[2] * f[2])
+                        };
+                    }
+                }
+            } else {
+                for k in 0..joint.nv() {
+                    let row = c0 + k;
+                    let s = &axes[6 * row..6 * row + 6];
+                    for c in 0..10 {
+                        y[(row, 10 * (i - 1) + c)] = dot6(s, block.column(c).as_slice());
+                    }
                 }
             }
             let p = model.parents()[j];
