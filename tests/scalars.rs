@@ -201,8 +201,9 @@ fn dynamic_parameters_round_trip_and_are_validated() {
     );
 }
 
-/// Every algorithm in `f32` on the shipped robots: within 1e-3 relative of `f64` for M, τ
-/// and q̈ at moderate states (the figures docs/scalars.md quotes come from the bench).
+/// RNEA, CRBA and ABA in `f32` on the shipped robots: within 1e-3 relative of `f64` for M and
+/// τ, 1e-2 for q̈ (docs/scalars.md's table of example robots comes from
+/// `examples/f32_accuracy.rs`).
 #[test]
 fn f32_follows_f64() {
     let mut rng = Rng(17);

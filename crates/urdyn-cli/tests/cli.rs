@@ -225,6 +225,56 @@ fn inspect_json_matches_the_model() {
     assert_eq!(v["report"]["summary"].as_str().unwrap().is_empty(), false);
 }
 
+/// `eval`'s regressor and second-order tensors: shapes, and ∂²τ/∂q̇² against differences of
+/// `dtau_dqd` (linear in q̇, so a difference of two evaluations is exact up to rounding).
+#[test]
+fn eval_regressor_and_second_order() {
+    let input = r#"{"quantities": ["Y", "d2tau_dqd2", "dtau_dqd"], "states": [
+        {"q": [0.3, -0.7], "qd": [0.4, 0.9], "qdd": [0.1, -0.2]},
+        {"q": [0.3, -0.7], "qd": [1.4, 0.9], "qdd": [0.1, -0.2]},
+        {"q": [0.3, -0.7], "qd": [0.4, 1.9], "qdd": [0.1, -0.2]}]}"#;
+    let (code, out, err) = urdyn(
+        &["eval", &robot("planar_2r.urdf"), "--input", "-"],
+        Some(input),
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let s = &v["states"];
+    let y = s[0]["Y"].as_array().unwrap();
+    assert_eq!((y.len(), y[0].as_array().unwrap().len()), (2, 20));
+    let num = |x: &serde_json::Value| x.as_f64().unwrap();
+    for k in 0..2 {
+        for i in 0..2 {
+            for j in 0..2 {
+                let diff = num(&s[k + 1]["dtau_dqd"][i][j]) - num(&s[0]["dtau_dqd"][i][j]);
+                let got = num(&s[0]["d2tau_dqd2"][i][j][k]);
+                assert!(
+                    (got - diff).abs() < 1e-12,
+                    "[{i}][{j}][{k}]: {got} vs {diff}"
+                );
+            }
+        }
+    }
+    // --scalar f32 runs the generic keys in f32 and says so.
+    let (code, out, err) = urdyn(
+        &[
+            "bench",
+            &robot("planar_3r.urdf"),
+            "--json",
+            "--scalar",
+            "f32",
+            "--keys",
+            "rnea,crba",
+            "--calls",
+            "3",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["scalar"], "f32");
+}
+
 #[test]
 fn eval_quantities_subset_and_errors() {
     let (code, out, _) = urdyn(
@@ -786,7 +836,10 @@ fn simulate_draw_bench() {
             "minv",
             "com",
             "jacobian_com",
-            "ccrba"
+            "ccrba",
+            "regressor",
+            "rnea_second_order",
+            "rnea_derivatives_ad"
         ]
     );
     assert!(v["results"]["rnea"]["median_ns"].as_f64().unwrap() > 0.0);
