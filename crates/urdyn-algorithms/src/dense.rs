@@ -36,14 +36,37 @@ pub(crate) fn matmul_scaled<S: Real>(
         as_f64(a.as_slice()),
         as_f64(b.as_slice()),
     ) {
-        faer::linalg::matmul::matmul(
+        // In blocks of at most 16 × 16 × 16, which faer multiplies with its register kernels
+        // (nano-gemm). A larger product goes to its packing GEMM, whose first call on a thread
+        // reserves a buffer of twice the L3 cache's size (960 MB on a 480 MiB-L3 machine):
+        // an out-of-memory abort under a memory limit, for products of 40 × 40 matrices.
+        let (mut o, x, y) = (
             faer::MatMut::from_column_major_slice_mut(o, n, n),
-            faer::Accum::Replace,
             faer::MatRef::from_column_major_slice(x, n, n),
             faer::MatRef::from_column_major_slice(y, n, n),
-            alpha,
-            faer::Par::Seq,
         );
+        const B: usize = 16;
+        for c in (0..n).step_by(B) {
+            let w = B.min(n - c);
+            for r in (0..n).step_by(B) {
+                let h = B.min(n - r);
+                for k in (0..n).step_by(B) {
+                    let d = B.min(n - k);
+                    faer::linalg::matmul::matmul(
+                        o.as_mut().submatrix_mut(r, c, h, w),
+                        if k == 0 {
+                            faer::Accum::Replace
+                        } else {
+                            faer::Accum::Add
+                        },
+                        x.submatrix(r, k, h, d),
+                        y.submatrix(k, c, d, w),
+                        alpha,
+                        faer::Par::Seq,
+                    );
+                }
+            }
+        }
         return;
     }
     let alpha = S::from_f64(alpha);
