@@ -32,7 +32,10 @@ type Vec1<'py> = Bound<'py, PyArray1<f64>>;
 /// A (nv, nv, nv) float64 array (second-order derivatives, kinematic Hessians).
 type Cube<'py> = Bound<'py, numpy::PyArray3<f64>>;
 /// What `Model.__reduce__` returns: the rebuilding function and its arguments.
-type Reduced<'py> = (Bound<'py, PyAny>, (String, bool, String, Option<Vec<f64>>));
+type Reduced<'py> = (
+    Bound<'py, PyAny>,
+    (String, bool, String, Option<Vec<f64>>, Option<Vec<f64>>),
+);
 
 pyo3::create_exception!(
     urdyn,
@@ -333,6 +336,9 @@ struct Model {
     floating_base: bool,
     mimic: String,
     gravity: Option<[f64; 3]>,
+    /// Inertial parameters set by `with_dynamic_parameters` (None: the URDF's), kept for
+    /// pickling.
+    parameters: Option<Vec<f64>>,
 }
 
 impl Model {
@@ -373,6 +379,27 @@ impl Model {
             floating_base,
             mimic: mimic.to_string(),
             gravity: g,
+            parameters: None,
+        })
+    }
+
+    /// This model with the inertial parameters `parameters` (validated first).
+    fn with_parameters(&self, parameters: &[f64]) -> PyResult<Model> {
+        let mut inner = self.inner.clone();
+        inner
+            .set_dynamic_parameters(parameters)
+            .map_err(|e| PyValueError::new_err(format!("parameters: {e}")))?;
+        let data = Mutex::new(new_data(&inner));
+        Ok(Model {
+            inner,
+            data,
+            single: std::sync::OnceLock::new(),
+            second: Mutex::new(None),
+            urdf: self.urdf.clone(),
+            floating_base: self.floating_base,
+            mimic: self.mimic.clone(),
+            gravity: self.gravity,
+            parameters: Some(parameters.to_vec()),
         })
     }
 
@@ -877,6 +904,17 @@ model_methods! {
         PyArray1::from_vec(py, self.inner.dynamic_parameters())
     }
 
+    /// A new Model, this one with the inertial parameters `parameters` (10·(nb−1), the layout
+    /// of `dynamic_parameters`), e.g. identified by least squares with `torque_regressor`.
+    /// ValueError when the length is wrong, a number is not finite or a mass is negative
+    /// (nothing else is required: identified parameters need not be physically consistent,
+    /// and M may then be indefinite). The new model pickles with its parameters.
+    fn with_dynamic_parameters(&self, parameters: &Bound<'_, PyAny>) -> PyResult<Model> {
+        let n = self.inner.dynamic_parameters().len();
+        let p = vector("parameters", parameters, n)?;
+        self.with_parameters(p.slice())
+    }
+
     /// (d2tau_dq2, d2tau_dqd2, d2tau_dqdqd, dM_dq): second-order derivatives of
     /// τ = RNEA(q, qd, qdd), each (nv, nv, nv) with `[i, j, k]` = ∂²τᵢ/∂qⱼ∂qₖ, ∂²τᵢ/∂qdⱼ∂qdₖ,
     /// ∂²τᵢ/∂qⱼ∂qdₖ and ∂Mᵢⱼ/∂qₖ (Pinocchio's `ComputeRNEASecondOrderDerivatives` indices),
@@ -1048,6 +1086,7 @@ model_methods! {
                 self.floating_base,
                 self.mimic.clone(),
                 self.gravity.map(|g| g.to_vec()),
+                self.parameters.clone(),
             ),
         ))
     }
@@ -1228,15 +1267,20 @@ impl<'a> Rows<'a> {
 }
 
 #[pyfunction]
-#[pyo3(signature = (urdf, floating_base, mimic, gravity))]
+#[pyo3(signature = (urdf, floating_base, mimic, gravity, parameters=None))]
 fn _model_from_state(
     py: Python<'_>,
     urdf: String,
     floating_base: bool,
     mimic: &str,
     gravity: Option<Vec<f64>>,
+    parameters: Option<Vec<f64>>,
 ) -> PyResult<Model> {
-    Model::build(py, urdf, floating_base, mimic, gravity)
+    let model = Model::build(py, urdf, floating_base, mimic, gravity)?;
+    match parameters {
+        Some(p) => model.with_parameters(&p),
+        None => Ok(model),
+    }
 }
 
 /// The closed form of a planar model: M, C, g, FK and the task Jacobian, as text, LaTeX,

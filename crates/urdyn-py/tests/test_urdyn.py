@@ -234,6 +234,33 @@ def test_regressor_hessians_and_second_order_against_pinocchio(name, floating):
         close(d2v[:, :, k], (vp - vm_) / (2 * h), f"d2tau_dqd2[:, :, {k}]")
 
 
+@pytest.mark.parametrize("floating", [False, True])
+def test_with_dynamic_parameters_changes_the_dynamics_and_pickles(floating):
+    # branched.urdf has a mimic joint; τ = Y(q, qd, qdd) π with Y of the original model.
+    m = urdyn.Model.from_urdf(os.path.join(ROOT, "robots", "branched.urdf"), floating_base=floating)
+    rng = np.random.default_rng(5)
+    q = m.random_configuration(3)
+    qd, qdd = rng.uniform(-1, 1, m.nv), rng.uniform(-1, 1, m.nv)
+    pi = m.dynamic_parameters()
+    pi2 = pi * rng.uniform(0.5, 2.0, pi.size)
+    m2 = m.with_dynamic_parameters(pi2)
+    tau2 = m2.rnea(q, qd, qdd)
+    close(tau2, m.torque_regressor(q, qd, qdd) @ pi2, "rnea with the new parameters")
+    assert np.array_equal(m2.dynamic_parameters(), pi2)
+    close(m.rnea(q, qd, qdd), m.torque_regressor(q, qd, qdd) @ pi, "the original is unchanged")
+    assert not np.allclose(tau2, m.rnea(q, qd, qdd))
+    back = pickle.loads(pickle.dumps(m2))
+    assert np.array_equal(back.rnea(q, qd, qdd), tau2)
+    with pytest.raises(ValueError, match="length"):
+        m.with_dynamic_parameters(pi[:-1])
+    with pytest.raises(ValueError):
+        m.with_dynamic_parameters(np.where(np.arange(pi.size) == 3, np.nan, pi))
+    bad = pi.copy()
+    bad[10] = -1.0  # the second body's mass
+    with pytest.raises(ValueError, match="mass"):
+        m.with_dynamic_parameters(bad)
+
+
 def test_float32_inputs_compute_in_float32():
     m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]))
     q = m.random_configuration(1)

@@ -203,6 +203,8 @@ class Model:
         """(10·(nb−1),): V = Y_V @ dynamic_parameters()."""
     def dynamic_parameters(self) -> F64:
         """(10·(nb−1),): per moving body [m, m·c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] about its frame origin."""
+    def with_dynamic_parameters(self, parameters: ArrayLike) -> "Model":
+        """A new Model with these inertial parameters (layout of dynamic_parameters); ValueError on a wrong length, a non-finite number or a negative mass."""
     def rnea_second_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64, F64, F64]:
         """(d2tau_dq2, d2tau_dqd2, d2tau_dqdqd, dM_dq), each (nv, nv, nv), [i, j, k] = ∂²τᵢ/∂qⱼ∂qₖ,
         ∂²τᵢ/∂qdⱼ∂qdₖ, ∂²τᵢ/∂qⱼ∂qdₖ, ∂Mᵢⱼ/∂qₖ; nv ≤ 128."""
