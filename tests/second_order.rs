@@ -256,3 +256,51 @@ fn the_workspace_belongs_to_its_model() {
     let z = vec![0.0; other.nv()];
     assert!(so.compute(other, &q, &z, &z).is_err());
 }
+
+/// The same recursion in `f32` (it is generic over the scalar): within 1e-3 of the tensors'
+/// scale from `f64` on the shipped robots.
+#[test]
+fn the_recursion_in_f32_follows_f64() {
+    let mut rng = Rng(3);
+    for (name, text) in urdyn::robots::ALL {
+        let model = urdyn::model_from_str(text, &Default::default())
+            .unwrap()
+            .model;
+        let single = model.cast::<f32>();
+        let q = model.random_configuration(|| rng.next_f64());
+        let (qd, qdd) = (rng.vector(model.nv(), 1.5), rng.vector(model.nv(), 1.5));
+        let c = |x: &[f64]| x.iter().map(|&v| v as f32).collect::<Vec<f32>>();
+        let (q32, qd32, qdd32) = (c(&q), c(&qd), c(&qdd));
+        let back = |x: &[f32]| x.iter().map(|&v| f64::from(v)).collect::<Vec<f64>>();
+        let q: Vec<f64> = back(&q32);
+        let (qd, qdd) = (back(&qd32), back(&qdd32));
+        let mut s64 = RneaSecondOrder::new(&model).unwrap();
+        let mut s32 = RneaSecondOrder::new(&single).unwrap();
+        s64.compute(&model, &q, &qd, &qdd).unwrap();
+        s32.compute(&single, &q32, &qd32, &qdd32).unwrap();
+        close(
+            &format!("{name}: f32 d2tau_dq2"),
+            &back(s32.d2tau_dq2()),
+            s64.d2tau_dq2(),
+            1e-3,
+        );
+        close(
+            &format!("{name}: f32 d2tau_dqd2"),
+            &back(s32.d2tau_dqd2()),
+            s64.d2tau_dqd2(),
+            1e-3,
+        );
+        close(
+            &format!("{name}: f32 d2tau_dqdqd"),
+            &back(s32.d2tau_dqdqd()),
+            s64.d2tau_dqdqd(),
+            1e-3,
+        );
+        close(
+            &format!("{name}: f32 dm_dq"),
+            &back(s32.dm_dq()),
+            s64.dm_dq(),
+            1e-3,
+        );
+    }
+}

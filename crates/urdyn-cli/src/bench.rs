@@ -15,7 +15,7 @@ use urdyn::{Data, JacobianConvention, Model, Real, SplitMix64};
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; the last two need nv <= 128 and --scalar f64 (skipped\notherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; rnea_second_order and rnea_derivatives_ad need nv <= 128,\nrnea_derivatives_ad also --scalar f64 (skipped otherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -42,7 +42,7 @@ pub struct BenchArgs {
     #[arg(long, value_parser = clap::value_parser!(u64).range(0..=10_000_000))]
     pub calls: Option<u64>,
     /// The number type every algorithm computes in: f64, or f32 (the model and the states
-    /// cast from f64; the keys rnea_derivatives_ad and rnea_second_order are f64 only).
+    /// cast from f64; the key rnea_derivatives_ad is f64 only).
     #[arg(long, value_enum, default_value_t = Scalar::F64)]
     pub scalar: Scalar,
 }
@@ -89,7 +89,7 @@ pub const KEYS: [&str; 19] = [
 ];
 
 /// The keys `--scalar f32` cannot time (they start from the f64 model).
-const F64_ONLY: [&str; 2] = ["rnea_second_order", "rnea_derivatives_ad"];
+const F64_ONLY: [&str; 1] = ["rnea_derivatives_ad"];
 
 /// How each selected key is measured.
 #[derive(Clone, Copy)]
@@ -350,29 +350,28 @@ fn run_in<S: Real>(
         black_box(urdyn::joint_torque_regressor(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ()))
             .unwrap()
     });
+    // Pinocchio's ComputeRNEASecondOrderDerivatives outputs: the four nv³ tensors.
+    let large = m.nv() > urdyn::SECOND_ORDER_NV_LIMIT;
+    let asked = |k: &str| args.keys.iter().any(|x| x == k);
+    if large && (asked("rnea_second_order") || asked("rnea_derivatives_ad")) {
+        return Err(CliError::new(format!(
+            "rnea_second_order, rnea_derivatives_ad: nv = {} is above {}",
+            m.nv(),
+            urdyn::SECOND_ORDER_NV_LIMIT
+        )));
+    }
+    if wanted("rnea_second_order") && !large {
+        let mut so = urdyn::RneaSecondOrder::new(m).map_err(|e| CliError::new(e.to_string()))?;
+        results.push((
+            "rnea_second_order",
+            time(mode, d, |_, k| {
+                black_box(so.compute(m, &st.q[k], &st.v[k], &st.a[k])).unwrap()
+            }),
+        ));
+    }
     if let Some(m64) = f64_model {
         // The f64 states (S is f64 here).
         let st64 = states(m64, args.seed);
-        // Pinocchio's ComputeRNEASecondOrderDerivatives outputs: the four nv³ tensors.
-        let large = m64.nv() > urdyn::SECOND_ORDER_NV_LIMIT;
-        let asked = |k: &str| args.keys.iter().any(|x| x == k);
-        if large && (asked("rnea_second_order") || asked("rnea_derivatives_ad")) {
-            return Err(CliError::new(format!(
-                "rnea_second_order, rnea_derivatives_ad: nv = {} is above {}",
-                m64.nv(),
-                urdyn::SECOND_ORDER_NV_LIMIT
-            )));
-        }
-        if wanted("rnea_second_order") && !large {
-            let mut so =
-                urdyn::RneaSecondOrder::new(m64).map_err(|e| CliError::new(e.to_string()))?;
-            results.push((
-                "rnea_second_order",
-                time(mode, d, |_, k| {
-                    black_box(so.compute(m64, &st64.q[k], &st64.v[k], &st64.a[k])).unwrap()
-                }),
-            ));
-        }
         // ∂τ/∂q and ∂τ/∂q̇ (what rnea_derivatives computes) by dual numbers through RNEA,
         // 8 directions per pass.
         if wanted("rnea_derivatives_ad") && !large {
