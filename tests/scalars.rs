@@ -6,10 +6,10 @@
 
 mod common;
 
-use common::{Rng, options, random_tree};
+use common::{Rng, options, random_tree, shipped_models};
 use nalgebra::DMatrix;
 use urdyn::autodiff::{ForwardDiff, Wrt};
-use urdyn::{Data, Dual, MimicMode, Model, Real};
+use urdyn::{Data, Dual, Model, Real};
 
 fn close(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>, rtol: f64) {
     assert_eq!(got.shape(), want.shape(), "{what}: shapes");
@@ -31,17 +31,7 @@ fn models() -> Vec<Model> {
         let b = random_tree(&mut rng, n, k % 3 == 0, k % 5 == 0);
         out.push(b.build(&options(k % 4 == 0)).unwrap());
     }
-    for (name, text) in urdyn::robots::ALL {
-        for floating in [false, true] {
-            let o = urdyn::BuildOptions {
-                floating_base: floating,
-                mimic: MimicMode::Follow,
-                ..Default::default()
-            };
-            let import = urdyn::model_from_str(text, &o).unwrap_or_else(|e| panic!("{name}: {e}"));
-            out.push(import.model);
-        }
-    }
+    out.extend(shipped_models());
     out
 }
 

@@ -7,12 +7,10 @@
 
 mod common;
 
-use common::{Rng, options, random_inertia, random_tree};
+use common::{Rng, options, random_inertia, random_tree, shipped_models};
 use nalgebra::Vector3;
 use urdyn::spatial::{Transform, rpy_to_matrix};
-use urdyn::{
-    Data, Dual, JointLimits, JointSpec, JointType, MimicMode, Model, ModelBuilder, RneaSecondOrder,
-};
+use urdyn::{Data, Dual, JointLimits, JointSpec, JointType, Model, ModelBuilder, RneaSecondOrder};
 
 const W: usize = 4;
 type D = Dual<f64, W>;
@@ -89,20 +87,7 @@ fn models() -> Vec<Model> {
         let b = random_tree(&mut rng, n, k % 3 == 0, k % 4 == 1);
         out.push(b.build(&options(k % 4 == 0)).unwrap());
     }
-    for (name, text) in urdyn::robots::ALL {
-        for floating in [false, true] {
-            let o = urdyn::BuildOptions {
-                floating_base: floating,
-                mimic: MimicMode::Follow,
-                ..Default::default()
-            };
-            out.push(
-                urdyn::model_from_str(text, &o)
-                    .unwrap_or_else(|e| panic!("{name}: {e}"))
-                    .model,
-            );
-        }
-    }
+    out.extend(shipped_models());
     out
 }
 

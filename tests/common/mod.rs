@@ -384,6 +384,23 @@ pub fn check_model(model: &Model, rng: &mut Rng, states: usize) {
     }
 }
 
+/// Every shipped robot, with a fixed base and with a floating one (mimic joints followed).
+pub fn shipped_models() -> Vec<Model> {
+    let mut out = Vec::new();
+    for (name, text) in urdyn::robots::ALL {
+        for floating in [false, true] {
+            let o = BuildOptions {
+                floating_base: floating,
+                mimic: urdyn::MimicMode::Follow,
+                ..Default::default()
+            };
+            let import = urdyn::model_from_str(text, &o).unwrap_or_else(|e| panic!("{name}: {e}"));
+            out.push(import.model);
+        }
+    }
+    out
+}
+
 pub fn options(floating: bool) -> BuildOptions {
     BuildOptions {
         floating_base: floating,

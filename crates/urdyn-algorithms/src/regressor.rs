@@ -16,7 +16,7 @@
 
 use crate::Data;
 use crate::crba::require_derivatives;
-use crate::kinematics::{place_body_in_parent, place_body_in_world};
+use crate::kinematics::{move_body, place_body_in_parent, place_body_in_world};
 use nalgebra::{DMatrix, DVector, SMatrix, Vector3};
 use urdyn_model::{InputError, JointKind, JointModel, Model};
 use urdyn_spatial::{Motion, Real, Transform, dot6};
@@ -108,30 +108,26 @@ fn regressor_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[
     let joints = model.joints();
     data.v[0] = Motion::zero();
     data.a[0] = Motion::new(-model.gravity(), Vector3::zeros());
-    let ws = &mut data.regressor_ws;
     if nb < 2 {
         return; // no moving body: Y is 0 × 0
     }
-    ws.rotations[0] = nalgebra::Matrix3::identity();
+    data.regressor_ws.rotations[0] = nalgebra::Matrix3::identity();
     for i in 1..nb {
         let joint = &joints[i];
         let kind = joint.kind();
         let p = model.parents()[i];
-        let qi = joint.q_of(q);
-        let x = joint.place_in_parent(qi);
-        data.parent_x_body[i] = x;
+        let x = place_body_in_parent(model, data, i, q);
+        let (v, vj) = move_body(model, data, i, &x, qd);
+        let mut a = x.inv_act_motion(&data.a[p]) + v.cross(&vj) + kind.motion(joint.v_of(qdd));
+        if kind.has_bias() {
+            a += kind.bias(joint.q_of(q), joint.v_of(qd));
+        }
+        data.a[i] = a;
+        let ws = &mut data.regressor_ws;
         let parent_rotation = ws.rotations[p];
         let rotation = parent_rotation * x.rotation;
         ws.rotations[i] = rotation;
         ws.offsets[i] = parent_rotation * x.translation;
-        let vj = kind.motion(joint.v_of(qd));
-        let v = x.inv_act_motion(&data.v[p]) + vj;
-        let mut a = x.inv_act_motion(&data.a[p]) + v.cross(&vj) + kind.motion(joint.v_of(qdd));
-        if kind.has_bias() {
-            a += kind.bias(qi, joint.v_of(qd));
-        }
-        data.v[i] = v;
-        data.a[i] = a;
         let body = body_regressor(&v, &a);
         let world = &mut ws.blocks[i];
         for c in 0..10 {

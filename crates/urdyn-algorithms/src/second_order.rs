@@ -121,6 +121,9 @@ pub struct RneaSecondOrder<S: Real = f64> {
     /// Per tree column: the first column of its joint.
     first_col: Vec<usize>,
     path_start: Vec<usize>,
+    /// Per tree column: the number of columns of the first joint on its path (a child of the
+    /// world, so `ψ̇ = 0` on them).
+    root_len: Vec<usize>,
     /// Per tree column `c`: the columns of the bodies from the root to `c`'s body (that body's
     /// columns all included), ascending.
     path: Vec<usize>,
@@ -180,6 +183,9 @@ impl<S: Real> RneaSecondOrder<S> {
             path[start..].reverse();
         }
         path_start.push(path.len());
+        let root_len = (0..nvt)
+            .map(|c| model.joints()[body_of[path[path_start[c]]]].nv())
+            .collect();
         let mimic = !model.mimic().is_identity();
         let cube = nv * nv * nv;
         let tree_cube = if mimic { nvt * nvt * nvt } else { 0 };
@@ -191,6 +197,7 @@ impl<S: Real> RneaSecondOrder<S> {
             body_of,
             first_col,
             path_start,
+            root_len,
             path,
             ov: vec![Motion::zero(); nb],
             oa: vec![Motion::zero(); nb],
@@ -382,7 +389,7 @@ impl<S: Real> RneaSecondOrder<S> {
             let path = &self.path[range.clone()];
             // The path's first joint hangs from the world: ψ̇ₗ = 0 on its columns, and every
             // term built from it vanishes (skipped there).
-            let root_len = first_joint_columns(self, path);
+            let root_len = self.root_len[i];
             for (pos, &l) in path.iter().enumerate() {
                 let root = pos < root_len;
                 let (sl, psid_l, psidd_l) = (self.s[l], self.psid[l], self.psidd[l]);
@@ -459,7 +466,7 @@ impl<S: Real> RneaSecondOrder<S> {
             let path = &self.path[self.path_start[c]..self.path_start[c + 1]];
             let body_c = self.body_of[c];
             // The first joint of every path hangs from the world (ψ̇ = 0 on its columns).
-            let root_len = first_joint_columns(self, path);
+            let root_len = self.root_len[c];
             for (bi, &b) in path.iter().enumerate() {
                 if b > c {
                     break;
@@ -531,19 +538,17 @@ impl<S: Real> RneaSecondOrder<S> {
         // rotations), where both orders are computed.
         let ac_same = ab_same && bc_same;
         let psid_a = self.psid[a];
-        // x + (a term that is zero when `ROOT`).
-        let plus = |x: S, y: &dyn Fn() -> S| if ROOT { x } else { x + y() };
-        let c_b_a = plus(pdot(&sb, &ca.p), &|| pdot(&psid_b, &ca.q));
+        let c_b_a = plus::<S, ROOT>(pdot(&sb, &ca.p), || pdot(&psid_b, &ca.q));
         let c_a_b = if ab_same {
-            plus(pdot(&sa, &cb.p), &|| pdot(&psid_a, &cb.q))
+            plus::<S, ROOT>(pdot(&sa, &cb.p), || pdot(&psid_a, &cb.q))
         } else {
             c_b_a
         };
         let (b_c_a, b_a_c) = if bc_same {
             let ba = pair(b, a);
-            let v = plus(pdot(&sc, &ba.p), &|| pdot(&psid_c, &ba.q));
+            let v = plus::<S, ROOT>(pdot(&sc, &ba.p), || pdot(&psid_c, &ba.q));
             let w = if ac_same {
-                plus(pdot(&sa, &bcp.p), &|| pdot(&psid_a, &bcp.q))
+                plus::<S, ROOT>(pdot(&sa, &bcp.p), || pdot(&psid_a, &bcp.q))
             } else {
                 v
             };
@@ -556,8 +561,8 @@ impl<S: Real> RneaSecondOrder<S> {
             (true, true) => {
                 let (ab, ac) = (pair(a, b), pair(a, c));
                 (
-                    plus(pdot(&sc, &ab.p), &|| pdot(&psid_c, &ab.q)),
-                    plus(pdot(&sb, &ac.p), &|| pdot(&psid_b, &ac.q)),
+                    plus::<S, ROOT>(pdot(&sc, &ab.p), || pdot(&psid_c, &ab.q)),
+                    plus::<S, ROOT>(pdot(&sb, &ac.p), || pdot(&psid_b, &ac.q)),
                 )
             }
             (false, true) => (pdot(&sa, &cb.r), pdot(&sa, &bcp.r)),
@@ -589,27 +594,26 @@ impl<S: Real> RneaSecondOrder<S> {
             d2v[at(i, k, j)] = v;
         }
         // ∂²τᵢ/∂qₗ∂q̇ₖ at [i][l][k].
-        let zero_if_root = |y: &dyn Fn() -> S| if ROOT { S::zero() } else { y() };
-        let m_cab = zero_if_root(&|| pdot(&sb, &ca.q));
+        let m_cab = zero_if_root::<S, ROOT>(|| pdot(&sb, &ca.q));
         let m_cba = if ab_same {
-            zero_if_root(&|| pdot(&sa, &cb.q))
+            zero_if_root::<S, ROOT>(|| pdot(&sa, &cb.q))
         } else {
             pdot(&wa, &cb.u1) + pdot(&sa, &cb.u2)
         };
-        let m_bac = zero_if_root(&|| pdot(&sb, &ca.y));
+        let m_bac = zero_if_root::<S, ROOT>(|| pdot(&sb, &ca.y));
         let m_bca = match (ab_same, bc_same) {
-            (true, true) => zero_if_root(&|| pdot(&sb, &pair(a, c).y)),
+            (true, true) => zero_if_root::<S, ROOT>(|| pdot(&sb, &pair(a, c).y)),
             (false, true) => pdot(&wa, &bcp.u1) + pdot(&sa, &bcp.u2),
             (_, false) => pdot(&sb, &ca.r2),
         };
         let m_abc = if ab_same {
-            zero_if_root(&|| pdot(&sa, &cb.y))
+            zero_if_root::<S, ROOT>(|| pdot(&sa, &cb.y))
         } else {
             pdot(&sa, &cb.v5)
         };
         let m_acb = match (ab_same, bc_same) {
             (_, false) => pdot(&sa, &cb.r2),
-            (true, true) => zero_if_root(&|| pdot(&sa, &bcp.y)),
+            (true, true) => zero_if_root::<S, ROOT>(|| pdot(&sa, &bcp.y)),
             (false, true) => pdot(&sa, &bcp.v5),
         };
         for (i, l, k, v) in [
@@ -661,13 +665,16 @@ impl<S: Real> RneaSecondOrder<S> {
     }
 }
 
-/// The number of columns of the first joint on `path`.
+/// `x + y()`, or `x` when `ROOT` (`y()` is then a term that vanishes: not computed).
 #[inline(always)]
-fn first_joint_columns<S: Real>(so: &RneaSecondOrder<S>, path: &[usize]) -> usize {
-    let first = path[0];
-    path.iter()
-        .take_while(|&&x| so.body_of[x] == so.body_of[first])
-        .count()
+fn plus<S: Real, const ROOT: bool>(x: S, y: impl FnOnce() -> S) -> S {
+    if ROOT { x } else { x + y() }
+}
+
+/// `y()`, or zero when `ROOT` (`y()` then vanishes: not computed).
+#[inline(always)]
+fn zero_if_root<S: Real, const ROOT: bool>(y: impl FnOnce() -> S) -> S {
+    if ROOT { S::zero() } else { y() }
 }
 
 /// The pairing `⟨m, f⟩` summed as `(m₀f₀ + m₂f₂ + m₄f₄) + (m₁f₁ + m₃f₃ + m₅f₅)` over the
