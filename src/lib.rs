@@ -45,6 +45,12 @@ pub use urdyn_algorithms::{
     mass_matrix_inverse, nonlinear_effects, planar_jacobian, potential_energy,
     potential_energy_regressor, rnea, rnea_derivatives, update_frame_placements,
 };
+/// Constraints (contacts, loop closures) and constrained, impulse and contact dynamics.
+pub use urdyn_algorithms::{
+    ConstrainedDynamics, ConstrainedDynamicsDerivatives, Constraint, ConstraintError,
+    ConstraintKind, ConstraintKinematics, ConstraintSet, ConstraintSpec, ProximalSettings,
+    constrained_dynamics, constrained_dynamics_derivatives, constraint, impulse_dynamics,
+};
 /// Many states at once, split over the cores (rayon), one [`Data`] per worker.
 pub use urdyn_algorithms::{
     RneaSecondOrder, SECOND_ORDER_NV_LIMIT, autodiff, batch, regressor, second_order,

@@ -16,7 +16,7 @@ fuzz_target!(|data: &[u8]| {
             .map_err(|e| urdyn_cli::error::CliError::new(e.to_string()))
     };
     let mut out = Vec::new();
-    let res = urdyn_cli::eval::evaluate(&load, None, &source, "fuzz", None, &mut |b| {
+    let res = urdyn_cli::eval::evaluate(&load, None, None, &source, "fuzz", None, &mut |b| {
         out.extend_from_slice(b);
         Ok(())
     });

@@ -26,6 +26,10 @@
 //! | [`centroidal`] | centroidal momentum matrix `A_g` and momentum `h_g` |
 //! | [`frame_motion`] | frame velocity, acceleration, `J̇` |
 //! | [`plane`] | whether a model is planar, its plane and plane frame |
+//! | [`constraint`] | point, frame and loop constraints: `J_c`, drift `γ`, Baumgarte target |
+//! | [`constrained_dynamics`] | `q̈`, `λ` of `M q̈ + h = τ + J_cᵀλ`, `J_c q̈ + γ = a*` |
+//! | [`constrained_dynamics_derivatives`] | `∂q̈/∂(q, q̇, τ)`, `∂λ/∂(q, q̇, τ)` of constrained dynamics |
+//! | [`impulse_dynamics`] | `q̇⁺`, impulses of `M Δq̇ = J_cᵀΛ`, `J_c q̇⁺ = −e J_c q̇⁻` |
 //! | [`regressor`] | `τ = Y π`, `T = Y_T π`, `V = Y_V π`, linear in the inertial parameters |
 //!
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
@@ -36,6 +40,9 @@ pub mod autodiff;
 pub mod batch;
 pub mod center_of_mass;
 pub mod centroidal;
+pub mod constrained_dynamics;
+pub mod constrained_dynamics_derivatives;
+pub mod constraint;
 pub mod coriolis;
 pub mod crba;
 mod data;
@@ -43,6 +50,7 @@ mod dense;
 pub mod energy;
 pub mod frame_motion;
 pub mod gravity;
+pub mod impulse_dynamics;
 pub mod jacobian;
 pub mod kinematics;
 pub mod minverse;
@@ -57,6 +65,12 @@ pub use aba::{aba, forward_dynamics};
 pub use aba_derivatives::{AbaDerivatives, aba_derivatives};
 pub use center_of_mass::{center_of_mass, center_of_mass_velocity, jacobian_center_of_mass};
 pub use centroidal::ccrba;
+pub use constrained_dynamics::{ConstrainedDynamics, ProximalSettings, REDUNDANCY_TOLERANCE};
+pub use constrained_dynamics_derivatives::ConstrainedDynamicsDerivatives;
+pub use constraint::{
+    Constraint, ConstraintError, ConstraintKind, ConstraintKinematics, ConstraintSet,
+    ConstraintSpec,
+};
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;
 pub use data::{DERIVATIVES_NV_LIMIT, Data};

@@ -36,12 +36,19 @@ pub struct EvalArgs {
     /// Worker threads for the states [default: all cores].
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Constraints file (contacts and loop closures, JSON; see below); an alternative to
+    /// the input's "contacts".
+    #[arg(long)]
+    pub constraints: Option<std::path::PathBuf>,
 }
 
 /// Everything of the input but the states (read by a first streaming pass).
 #[derive(Default)]
 struct Header {
     joint_names: Option<Vec<String>>,
+    contacts: Option<Vec<crate::constraints::ConstraintIn>>,
+    proximal: Option<crate::constraints::ProximalIn>,
+    restitution: Option<f64>,
     gravity: Option<Vec<f64>>,
     frames: Option<Vec<String>>,
     quantities: Option<Vec<String>>,
@@ -83,8 +90,20 @@ const DEFAULT_QUANTITIES: [&str; 21] = [
 ];
 /// The quantities computed only when "quantities" lists them: the gravity derivative, the
 /// torque regressor, the second-order derivatives and the motion of every frame asked for.
-const OPT_IN: [&str; 18] = [
+const OPT_IN: [&str; 30] = [
     "dg_dq",
+    "J_c",
+    "gamma",
+    "qd_after",
+    "impulse",
+    "dqdd_c_dq",
+    "dqdd_c_dqd",
+    "dqdd_c_dtau",
+    "dlambda_dq",
+    "dlambda_dqd",
+    "dlambda_dtau",
+    "qdd_c",
+    "lambda",
     "Y",
     "d2tau_dq2",
     "d2tau_dqd2",
@@ -407,6 +426,9 @@ fn stream_pass(
                 }
                 match key.as_str() {
                     "joint_names" => self.header.joint_names = map.next_value()?,
+                    "contacts" => self.header.contacts = map.next_value()?,
+                    "proximal" => self.header.proximal = map.next_value()?,
+                    "restitution" => self.header.restitution = map.next_value()?,
                     "gravity" => self.header.gravity = map.next_value()?,
                     "frames" => self.header.frames = map.next_value()?,
                     "quantities" => self.header.quantities = map.next_value()?,
@@ -419,7 +441,7 @@ fn stream_pass(
                     }
                     other => {
                         return Err(A::Error::custom(format!(
-                            "unknown field `{other}`, expected one of `joint_names`, `gravity`, `frames`, `quantities`, `states`"
+                            "unknown field `{other}`, expected one of `joint_names`, `gravity`, `frames`, `quantities`, `contacts`, `proximal`, `restitution`, `states`"
                         )));
                     }
                 }
@@ -475,6 +497,7 @@ fn eval_state(
     tau_in: &[f64],
     want: &dyn Fn(&str) -> bool,
     frames: &[usize],
+    constraints: Option<&Constraints>,
     index: usize,
 ) -> Result<Vec<u8>, CliError> {
     let ctx = at_state(index);
@@ -571,6 +594,9 @@ fn eval_state(
     derivative_quantities(model, data, q, qd, qdd, tau_in, want, index, &mut o)?;
     frame_motion_quantities(model, data, (q, qd, qdd), frames, want, index, &mut o)?;
     parameter_and_second_order_quantities(model, work, q, qd, qdd, want, index, &mut o)?;
+    if let Some(c) = constraints {
+        constraint_quantities(model, work, c, q, qd, tau_in, want, index, &mut o)?;
+    }
     Ok(o.finish())
 }
 
@@ -641,6 +667,112 @@ const SECOND_ORDER: [&str; 4] = ["d2tau_dq2", "d2tau_dqd2", "d2tau_dqdqd", "dM_d
 struct Work {
     data: Data,
     second: Option<urdyn::RneaSecondOrder>,
+    constrained: Option<urdyn::ConstrainedDynamics>,
+    constrained_derivatives: Option<urdyn::ConstrainedDynamicsDerivatives>,
+}
+
+/// The constraints of a run: the set, the proximal settings, the restitution of `impulse`.
+struct Constraints {
+    set: urdyn::ConstraintSet,
+    settings: urdyn::ProximalSettings,
+    restitution: f64,
+}
+
+/// The constrained quantities: derivatives of constrained forward dynamics.
+const CONSTRAINED_DERIVATIVES: [&str; 6] = [
+    "dqdd_c_dq",
+    "dqdd_c_dqd",
+    "dqdd_c_dtau",
+    "dlambda_dq",
+    "dlambda_dqd",
+    "dlambda_dtau",
+];
+/// Every quantity that needs constraints.
+const CONSTRAINED: [&str; 12] = [
+    "qdd_c",
+    "lambda",
+    "J_c",
+    "gamma",
+    "qd_after",
+    "impulse",
+    "dqdd_c_dq",
+    "dqdd_c_dqd",
+    "dqdd_c_dtau",
+    "dlambda_dq",
+    "dlambda_dqd",
+    "dlambda_dtau",
+];
+
+/// The constrained quantities of one state: `qdd_c`, `lambda` (at the state's tau), `J_c`,
+/// `gamma`, the impulse response `qd_after`, `impulse` (at the state's qd), the derivatives.
+#[allow(clippy::too_many_arguments)]
+fn constraint_quantities(
+    model: &Model,
+    work: &mut Work,
+    c: &Constraints,
+    q: &[f64],
+    qd: &[f64],
+    tau_in: &[f64],
+    want: &dyn Fn(&str) -> bool,
+    index: usize,
+    o: &mut Obj,
+) -> Result<(), CliError> {
+    let Some(cd) = work.constrained.as_mut() else {
+        return Ok(());
+    };
+    let err = |e: urdyn::ConstraintError| CliError::new(format!("state {index}: {e}"));
+    let data = &mut work.data;
+    if want("qd_after") || want("impulse") {
+        let v = cd
+            .impulse(model, data, &c.set, q, qd, c.restitution, &c.settings)
+            .map_err(err)?;
+        if want("qd_after") {
+            finite(index, "qd_after", v.as_slice())?;
+            o.insert("qd_after", json!(v.as_slice()));
+        }
+        if want("impulse") {
+            finite(index, "impulse", cd.lambda().as_slice())?;
+            o.insert("impulse", json!(cd.lambda().as_slice()));
+        }
+    }
+    let derivatives = CONSTRAINED_DERIVATIVES.iter().any(|k| want(k));
+    if want("qdd_c") || want("lambda") || want("J_c") || want("gamma") || derivatives {
+        cd.forward(model, data, &c.set, q, qd, tau_in, &c.settings)
+            .map_err(err)?;
+        for (key, v) in [("qdd_c", cd.qdd()), ("lambda", cd.lambda())] {
+            if want(key) {
+                finite(index, key, v.as_slice())?;
+                o.insert(key, json!(v.as_slice()));
+            }
+        }
+        if want("J_c") {
+            let j = cd.kinematics().jacobian();
+            finite(index, "J_c", j.as_slice())?;
+            o.insert("J_c", rows(j));
+        }
+        if want("gamma") {
+            let g = cd.kinematics().drift();
+            finite(index, "gamma", g.as_slice())?;
+            o.insert("gamma", json!(g.as_slice()));
+        }
+    }
+    if derivatives && let Some(d) = work.constrained_derivatives.as_mut() {
+        d.compute(model, cd, &c.set, q, qd).map_err(err)?;
+        for (key, m) in [
+            ("dqdd_c_dq", d.dqdd_dq()),
+            ("dqdd_c_dqd", d.dqdd_dqd()),
+            ("dqdd_c_dtau", d.dqdd_dtau()),
+            ("dlambda_dq", d.dlambda_dq()),
+            ("dlambda_dqd", d.dlambda_dqd()),
+            ("dlambda_dtau", d.dlambda_dtau()),
+        ] {
+            if want(key) {
+                finite(index, key, m.as_slice())?;
+                o.insert(key, rows(m));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A tensor `t[(i nv + j) nv + k]` as nested rows `[[[…]]]` (index i outermost).
@@ -830,6 +962,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     let count = evaluate(
         &|| Ok(args.model.load_dynamics()?.model),
         gravity,
+        args.constraints.as_deref(),
         &source,
         &label,
         pool.as_ref(),
@@ -866,6 +999,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
 pub fn evaluate(
     load: &dyn Fn() -> Result<Model, CliError>,
     gravity: Option<[f64; 3]>,
+    constraints_file: Option<&std::path::Path>,
     source: &dyn Fn() -> Result<Box<dyn std::io::Read>, CliError>,
     label: &str,
     pool: Option<&rayon::ThreadPool>,
@@ -904,9 +1038,71 @@ pub fn evaluate(
             )));
         }
     }
+    // The constraints: the input's "contacts" or a --constraints file (one of them).
+    let constraints = match (&header.contacts, constraints_file) {
+        (Some(_), Some(f)) => {
+            return Err(CliError::new(format!(
+                "both the input's 'contacts' and --constraints {} are given",
+                f.display()
+            ))
+            .hint("declare the constraints in one of them"));
+        }
+        (Some(entries), None) => {
+            let specs = crate::constraints::specs("contacts", entries)?;
+            Some((
+                crate::constraints::set("contacts", &model, &specs)?,
+                header
+                    .proximal
+                    .clone()
+                    .unwrap_or_default()
+                    .settings("proximal")?,
+            ))
+        }
+        (None, Some(f)) => {
+            let (specs, mut settings) = crate::constraints::read_file(f)?;
+            if let Some(p) = &header.proximal {
+                settings = p.settings("proximal")?;
+            }
+            Some((
+                crate::constraints::set(&f.display().to_string(), &model, &specs)?,
+                settings,
+            ))
+        }
+        (None, None) => {
+            if header.proximal.is_some() {
+                return Err(CliError::new("'proximal' is given without constraints")
+                    .hint("add \"contacts\" to the input or pass --constraints FILE"));
+            }
+            None
+        }
+    };
+    let restitution = header.restitution.unwrap_or(0.0);
+    if !(restitution.is_finite() && (0.0..=1.0).contains(&restitution)) {
+        return Err(CliError::new(format!(
+            "restitution {restitution} is not in [0, 1]"
+        )));
+    }
+    let constraints = constraints.map(|(set, settings)| Constraints {
+        set,
+        settings,
+        restitution,
+    });
+    let has_constraints = constraints.is_some();
+    if !has_constraints
+        && let Some(k) = header
+            .quantities
+            .iter()
+            .flatten()
+            .find(|k| CONSTRAINED.contains(&k.as_str()))
+    {
+        return Err(
+            CliError::new(format!("quantities: '{k}' needs constraints"))
+                .hint("add \"contacts\" to the input or pass --constraints FILE"),
+        );
+    }
     let quantities = header.quantities.clone();
     let want = move |k: &str| match quantities.as_ref() {
-        None => !OPT_IN.contains(&k),
+        None => !OPT_IN.contains(&k) || (has_constraints && (k == "qdd_c" || k == "lambda")),
         Some(qs) => qs.iter().any(|q| q == k),
     };
     let frames: Vec<usize> = match &header.frames {
@@ -1003,12 +1199,30 @@ pub fn evaluate(
             },
             second: second_order
                 .then(|| urdyn::RneaSecondOrder::new(&model).expect("nv checked above")),
+            constrained: constraints
+                .as_ref()
+                .map(|c| urdyn::ConstrainedDynamics::new(&model, &c.set)),
+            constrained_derivatives: constraints
+                .as_ref()
+                .filter(|_| CONSTRAINED_DERIVATIVES.iter().any(|k| want(k)))
+                .map(|c| urdyn::ConstrainedDynamicsDerivatives::new(&model, &c.set)),
         };
         // Each state is serialised where it is computed: a chunk holds text, not JSON trees.
         let run = || {
             urdyn::batch::map_states_init(chunk.len(), make, |work, k| {
                 let [q, qd, qdd, tau] = &chunk[k];
-                eval_state(&model, work, q, qd, qdd, tau, &want, &frames, *first + k)
+                eval_state(
+                    &model,
+                    work,
+                    q,
+                    qd,
+                    qdd,
+                    tau,
+                    &want,
+                    &frames,
+                    constraints.as_ref(),
+                    *first + k,
+                )
             })
         };
         let results = match pool {

@@ -7,6 +7,7 @@ pub mod format;
 pub mod bench;
 pub mod check;
 pub mod closed_form;
+pub mod constraints;
 pub mod draw;
 pub mod dynamics;
 pub mod error;

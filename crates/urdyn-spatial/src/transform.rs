@@ -239,6 +239,46 @@ impl<S: Real> Transform<S> {
         x
     }
 
+    /// The twist `ξ = log₆(X)` with `exp₆(ξ) = X` (`[v; ω]`, the placement reached after unit
+    /// time at constant body twist ξ): `ω = log₃(R)` (|ω| < π), `v = V(ω)⁻¹ p` with
+    /// `V⁻¹ = I − ½[ω] + (1/θ²)(1 − θ sin θ / (2(1 − cos θ)))[ω]²`. Series below 1e-4 rad²
+    /// (where the closed forms cancel), and no square root at θ = 0, so derivative types stay
+    /// exact at the identity.
+    pub fn log6(&self) -> Motion<S> {
+        let r = &self.rotation;
+        let half = S::from_f64(0.5);
+        // sin θ · u and cos θ.
+        let w = Vector3::new(
+            r[(2, 1)] - r[(1, 2)],
+            r[(0, 2)] - r[(2, 0)],
+            r[(1, 0)] - r[(0, 1)],
+        ) * half;
+        let c = (r[(0, 0)] + r[(1, 1)] + r[(2, 2)] - S::one()) * half;
+        let s2 = w.dot(&w);
+        let omega = if s2.re() < 1e-8 && c.re() > 0.0 {
+            // θ / sin θ = 1 + θ²/6 + 7θ⁴/360, θ² ≈ s² (error O(s⁶)).
+            w * (S::one() + s2 / S::from_f64(6.0) + s2 * s2 * S::from_f64(7.0 / 360.0))
+        } else {
+            let s = s2.sqrt();
+            w * (s.atan2(c) / s)
+        };
+        let t2 = omega.dot(&omega);
+        let k = if t2.re() < 1e-4 {
+            S::from_f64(1.0 / 12.0) + t2 / S::from_f64(720.0) + t2 * t2 / S::from_f64(30240.0)
+        } else {
+            let t = t2.sqrt();
+            let (sn, cs) = (t.sin(), t.cos());
+            (S::one() - t * sn / (S::from_f64(2.0) * (S::one() - cs))) / t2
+        };
+        let p = &self.translation;
+        let wp = omega.cross(p);
+        let v = p - wp * half + omega.cross(&wp) * k;
+        Motion {
+            linear: v,
+            angular: omega,
+        }
+    }
+
     /// Expresses in `A` a **symmetric** 6×6 force-from-motion operator (an articulated-body
     /// inertia) given in `B`, by 3×3 blocks: with `I_B = [[A, B], [Bᵀ, C]]`, `A' = R A Rᵀ`,
     /// `B' = R B Rᵀ`, `C' = R C Rᵀ`, the result is `[[A', B' − A'[p]], [·, C' + [p]B' − B'ᵀ[p] − [p]A'[p]]]`.
