@@ -202,7 +202,7 @@ impl<S: Real> ConstrainedDynamics<S> {
         self.kin.compute(model, data, set, q, Some(qd))?;
         crate::mass_matrix(model, data, q)?;
         crate::nonlinear_effects(model, data, q, qd)?;
-        self.factor_mass(model, data)?;
+        self.factor_mass(model, data, None)?;
         let nv = self.nv;
         for r in 0..nv {
             self.free[r] = tau[r] - data.nle[r];
@@ -227,8 +227,14 @@ impl<S: Real> ConstrainedDynamics<S> {
         &mut self,
         model: &Model<S>,
         data: &Data<S>,
+        extra_diagonal: Option<&DVector<S>>,
     ) -> Result<(), ConstraintError> {
         self.factor.copy_from(&data.mass_matrix);
+        if let Some(d) = extra_diagonal {
+            for k in 0..self.nv {
+                self.factor[(k, k)] += d[k];
+            }
+        }
         if let Err(k) = cholesky_in_place(&mut self.factor, &mut self.stack) {
             let joint = model
                 .coordinate_bodies()

@@ -463,6 +463,8 @@ pub struct ConstraintKinematics<S: Real = f64> {
     pub(crate) target: DVector<S>,
     /// Velocity error `e_v` stacked (the rows of `J_c q̇`).
     pub(crate) velocity: DVector<S>,
+    /// Position error `e_p` stacked (zero rows for contacts without an anchor).
+    pub(crate) position_error: DVector<S>,
     pub(crate) ov: Vec<Motion<S>>,
     pub(crate) oa: Vec<Motion<S>>,
 }
@@ -481,6 +483,7 @@ impl<S: Real> ConstraintKinematics<S> {
             drift: DVector::zeros(m),
             target: DVector::zeros(m),
             velocity: DVector::zeros(m),
+            position_error: DVector::zeros(m),
             ov: vec![Motion::zero(); nb],
             oa: vec![Motion::zero(); nb],
         }
@@ -501,6 +504,11 @@ impl<S: Real> ConstraintKinematics<S> {
     /// `J_c q̇`, the constraint velocity (m).
     pub fn velocity(&self) -> &DVector<S> {
         &self.velocity
+    }
+    /// The position error `e_p` in the rows' references (m; zero for a contact without an
+    /// anchor).
+    pub fn position_error(&self) -> &DVector<S> {
+        &self.position_error
     }
 
     /// Computes `J_c`, and with `qd` the drift, constraint velocity and Baumgarte target, at
@@ -744,6 +752,7 @@ impl<S: Real> ConstraintKinematics<S> {
             self.drift[r0 + d] = drift[d];
             self.velocity[r0 + d] = vel[d];
             self.target[r0 + d] = -(kp * err_p[d]) - kd * ev[d];
+            self.position_error[r0 + d] = err_p[d];
         }
     }
 }

@@ -45,7 +45,7 @@ impl<S: Real> ConstrainedDynamics<S> {
         }
         self.kin.compute(model, data, set, q, Some(qd_before))?;
         crate::mass_matrix(model, data, q)?;
-        self.factor_mass(model, data)?;
+        self.factor_mass(model, data, None)?;
         let e = S::from_f64(1.0 + restitution);
         for r in 0..self.kin.velocity.len() {
             self.rhs[r] = -(e * self.kin.velocity[r]);

@@ -30,6 +30,7 @@
 //! | [`constrained_dynamics`] | `q̈`, `λ` of `M q̈ + h = τ + J_cᵀλ`, `J_c q̈ + γ = a*` |
 //! | [`constrained_dynamics_derivatives`] | `∂q̈/∂(q, q̇, τ)`, `∂λ/∂(q, q̇, τ)` of constrained dynamics |
 //! | [`impulse_dynamics`] | `q̇⁺`, impulses of `M Δq̇ = J_cᵀΛ`, `J_c q̇⁺ = −e J_c q̇⁻` |
+//! | [`contact_stepping`] | time stepping with frictional ground contacts (projected Gauss–Seidel) |
 //! | [`regressor`] | `τ = Y π`, `T = Y_T π`, `V = Y_V π`, linear in the inertial parameters |
 //!
 //! Sign convention of the equation of motion: `M(q) q̈ + C(q, q̇) q̇ + g(q) = τ`.
@@ -43,6 +44,7 @@ pub mod centroidal;
 pub mod constrained_dynamics;
 pub mod constrained_dynamics_derivatives;
 pub mod constraint;
+pub mod contact_stepping;
 pub mod coriolis;
 pub mod crba;
 mod data;
@@ -70,6 +72,9 @@ pub use constrained_dynamics_derivatives::ConstrainedDynamicsDerivatives;
 pub use constraint::{
     Constraint, ConstraintError, ConstraintKind, ConstraintKinematics, ConstraintSet,
     ConstraintSpec,
+};
+pub use contact_stepping::{
+    ContactPoint, ContactStepper, Ground, PointState, StepReport, SteppingSettings,
 };
 pub use coriolis::coriolis_matrix;
 pub use crba::mass_matrix;

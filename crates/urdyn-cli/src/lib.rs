@@ -16,4 +16,5 @@ pub mod inspect;
 pub mod load;
 pub mod output;
 pub mod simulate;
+pub mod simulate_contacts;
 pub mod state;

@@ -1,4 +1,7 @@
-//! `urdyn simulate`: forward-dynamics (ABA) integration, CSV trajectory, energy drift, plot.
+//! `urdyn simulate`: forward-dynamics (ABA) integration, CSV trajectory, energy drift, plot;
+//! with `--constraints`, constrained forward dynamics (loop closures); with `--contacts` and
+//! `--ground`, velocity-level time stepping with frictional ground contacts
+//! (`urdyn::contact_stepping`).
 
 use crate::error::CliError;
 use crate::load::ModelArgs;
@@ -45,9 +48,28 @@ pub struct SimulateArgs {
     /// Time step, s.
     #[arg(long)]
     pub dt: f64,
-    /// Integrator.
-    #[arg(long, value_enum, default_value_t = Integrator::Rk4)]
-    pub integrator: Integrator,
+    /// Integrator [default: rk4; semi-implicit, the only one, with --contacts].
+    #[arg(long, value_enum)]
+    pub integrator: Option<Integrator>,
+    /// Ground contact points: comma-separated FRAME or FRAME@X:Y:Z (a point at X, Y, Z m in
+    /// the frame), unilateral with Coulomb friction on the --ground plane.
+    #[arg(long, requires = "ground")]
+    pub contacts: Option<String>,
+    /// The ground plane: z=H (horizontal at height H m) or z=H,slope=DEG (through (0, 0, H),
+    /// its normal turned by DEG degrees about the world y axis).
+    #[arg(long, requires = "contacts")]
+    pub ground: Option<String>,
+    /// Coulomb friction coefficient of the ground contacts.
+    #[arg(long, default_value_t = 0.8)]
+    pub friction: f64,
+    /// Bilateral constraints (loop closures, welds): a constraints file as for `urdyn eval`.
+    #[arg(long)]
+    pub constraints: Option<std::path::PathBuf>,
+    /// A PD posture controller KP,KD (N·m/rad, N·m·s/rad; N/m, N·s/m for prismatic joints)
+    /// holding the start configuration: τ += KP (q0 ⊖ q) − KD q̇ on every joint but a
+    /// floating base, added to --tau / --tau-file.
+    #[arg(long, allow_hyphen_values = true)]
+    pub pd: Option<String>,
     /// Trajectory CSV (`-` = standard output) [default: no CSV].
     #[arg(long, short)]
     pub output: Option<String>,
@@ -163,9 +185,17 @@ fn step(
     tau: &[f64],
     h: f64,
     s: &mut Scratch,
+    mut bilateral: Option<&mut crate::simulate_contacts::Bilateral>,
 ) -> Result<(), CliError> {
-    // q̈ = FD(q, v, τ) into `out`.
-    let fd = |data: &mut Data, q: &[f64], v: &[f64], out: &mut [f64]| -> Result<(), CliError> {
+    // q̈ = FD(q, v, τ) into `out` (constrained with bilateral constraints).
+    let mut fd = |data: &mut Data, q: &[f64], v: &[f64], out: &mut [f64]| -> Result<(), CliError> {
+        if let Some(b) = bilateral.as_deref_mut() {
+            b.dynamics
+                .forward(model, data, &b.set, q, v, tau, &b.settings)
+                .map_err(|e| CliError::new(format!("constrained forward dynamics failed: {e}")))?;
+            out.copy_from_slice(b.dynamics.qdd().as_slice());
+            return Ok(());
+        }
         let a = urdyn::forward_dynamics(model, data, q, v, tau)
             .map_err(|e| CliError::new(format!("forward dynamics failed: {e}")))?;
         out.copy_from_slice(a.as_slice());
@@ -280,8 +310,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     let model = args.model.load_dynamics()?.model;
     let mut q = parse_vector(&model, "--q0", args.q0.as_deref(), Space::Configuration)?;
+    let contact = crate::simulate_contacts::Setup::new(&model, args, &mut q)?;
     let mut v = parse_vector(&model, "--qd0", args.qd0.as_deref(), Space::Velocity)?;
-    let passive = args.tau.is_none() && args.tau_file.is_none();
+    let passive = args.tau.is_none() && args.tau_file.is_none() && args.pd.is_none();
     let torque = match &args.tau_file {
         Some(p) => read_tau_file(p, model.nv())?,
         None => Torque::Constant(parse_vector(
@@ -318,6 +349,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             .chain(qn)
             .chain(vn)
             .chain(["kinetic [J]", "potential [J]", "total [J]"].map(String::from))
+            .chain(contact.csv_columns())
             .collect();
         let header = crate::format::csv_record(columns.iter().map(String::as_str));
         w.put(format!("{header}\n").as_bytes())?;
@@ -332,6 +364,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let e0 = t0 + v0;
     let mut max_drift = 0.0f64;
     let mut series: Vec<(f64, Vec<f64>, f64)> = Vec::new();
+    let mut contact = contact;
+    let mut forces: Vec<(f64, Vec<f64>)> = Vec::new();
+    let mut tau_total = vec![0.0; model.nv()];
+    let integrator = args.integrator.unwrap_or(if contact.stepping() {
+        Integrator::SemiImplicit
+    } else {
+        Integrator::Rk4
+    });
     for n in 0..=steps {
         let t = n as f64 * args.dt;
         let (ke, pe) = energy(&model, &mut data, &q, &v)?;
@@ -351,27 +391,38 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
                 for x in q.iter().chain(&v) {
                     write!(csv_buf, ",{x}").unwrap();
                 }
-                writeln!(csv_buf, ",{ke},{pe},{}", ke + pe).unwrap();
+                write!(csv_buf, ",{ke},{pe},{}", ke + pe).unwrap();
+                contact.csv_fields(&mut csv_buf);
+                csv_buf.push('\n');
                 w.put(csv_buf.as_bytes())?;
             }
             if plot_out.is_some() && (n as u64 / args.every) % plot_every == 0 {
                 series.push((t, q.clone(), ke + pe));
+                if contact.stepping() {
+                    forces.push((t, contact.normal_forces()));
+                }
             }
         }
         if n == steps {
             break;
         }
         let tau = torque.at(t);
-        step(
-            &model,
-            &mut data,
-            args.integrator,
-            &q,
-            &v,
-            &tau,
-            args.dt,
-            &mut s,
-        )?;
+        contact.torque(&model, &q, &v, tau, &mut tau_total)?;
+        if contact.stepping() {
+            contact.step(&model, &mut data, &q, &v, &tau_total, &mut s.q, &mut s.v, t)?;
+        } else {
+            step(
+                &model,
+                &mut data,
+                integrator,
+                &q,
+                &v,
+                &tau_total,
+                args.dt,
+                &mut s,
+                contact.bilateral(),
+            )?;
+        }
         q.copy_from_slice(&s.q);
         v.copy_from_slice(&s.v);
         bar.inc(1);
@@ -383,7 +434,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let svg = match &args.plot {
         Some(p) => {
             let mut svg = String::new();
-            plot(&mut svg, &model, &series)
+            plot(&mut svg, &model, &series, &forces, &contact.point_names())
                 .map_err(|e| CliError::new(format!("cannot draw {}: {e}", p.display())))?;
             Some(svg)
         }
@@ -398,9 +449,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         args.duration,
         steps,
         args.dt,
-        args.integrator,
+        integrator,
         ke + pe
     );
+    let contact_summary = contact.summary(e0, ke + pe);
     // A relative drift needs a reference: E(0) = 0 (an arm at rest at the potential's zero)
     // has none, and dividing by its rounding residue would print 1e290.
     let relative = |e0: f64| {
@@ -417,15 +469,27 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         )
     });
     // Keep standard output clean when the CSV goes there.
+    let drift = if contact.stepping() || contact.bilateral_ref().is_some() {
+        // Contacts and constraints do work (and Baumgarte terms too): no drift figure.
+        None
+    } else {
+        drift
+    };
     if args.output.as_deref() == Some("-") {
         errln!("{summary}");
         if let Some(d) = &drift {
             errln!("{d}");
         }
+        for l in &contact_summary {
+            errln!("{l}");
+        }
     } else {
         outln!("{summary}");
         if let Some(d) = &drift {
             outln!("{d}");
+        }
+        for l in &contact_summary {
+            outln!("{l}");
         }
     }
     if let (Some(mut out), Some(svg)) = (plot_out, svg) {
@@ -439,10 +503,14 @@ fn plot(
     svg: &mut String,
     model: &Model,
     series: &[(f64, Vec<f64>, f64)],
+    forces: &[(f64, Vec<f64>)],
+    point_names: &[String],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::with_string(svg, (900, 640)).into_drawing_area();
+    let height = if forces.is_empty() { 640 } else { 900 };
+    let root = SVGBackend::with_string(svg, (900, height)).into_drawing_area();
     root.fill(&WHITE)?;
-    let (top, bottom) = root.split_vertically(400);
+    let (top, rest) = root.split_vertically(400);
+    let (bottom, force_area) = rest.split_vertically(240);
     let t_end = series.last().map_or(1.0, |s| s.0).max(1e-9);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for (_, q, _) in series {
@@ -523,6 +591,41 @@ fn plot(
         series.iter().map(|(t, _, en)| (*t, *en - e0)),
         BLUE.stroke_width(2),
     ))?;
+    if !forces.is_empty() {
+        let fmax = forces
+            .iter()
+            .flat_map(|(_, f)| f.iter().copied())
+            .fold(0.0f64, f64::max);
+        crate::draw::check_plot_range("the contact forces", 0.0, fmax)?;
+        let fmax = if fmax > 0.0 { 1.05 * fmax } else { 1.0 };
+        let mut c = ChartBuilder::on(&force_area)
+            .caption("normal contact forces", ("sans-serif", 18))
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(90)
+            .build_cartesian_2d(0.0..t_end, 0.0..fmax)?;
+        c.configure_mesh()
+            .x_desc("t [s]")
+            .y_desc("f_n [N]")
+            .light_line_style(RGBColor(242, 242, 242))
+            .bold_line_style(RGBColor(215, 215, 215))
+            .draw()?;
+        for (k, name) in point_names.iter().enumerate() {
+            let color = Palette99::pick(k).to_rgba();
+            c.draw_series(LineSeries::new(
+                forces.iter().map(|(t, f)| (*t, f[k])),
+                color.stroke_width(2),
+            ))?
+            .label(name.clone())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+        }
+        c.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+    }
     root.present()?;
     Ok(())
 }
