@@ -47,11 +47,11 @@ pub use urdyn_algorithms::{
 };
 /// Constraints (contacts, loop closures) and constrained, impulse and contact dynamics.
 pub use urdyn_algorithms::{
-    ConstrainedDynamics, ConstrainedDynamicsDerivatives, Constraint, ConstraintError,
-    ConstraintKind, ConstraintKinematics, ConstraintSet, ConstraintSpec, ContactPoint,
-    ContactStepper, Ground, PointState, ProximalSettings, StepReport, SteppingSettings,
-    constrained_dynamics, constrained_dynamics_derivatives, constraint, contact_stepping,
-    impulse_dynamics,
+    CompliantContact, ConstrainedDynamics, ConstrainedDynamicsDerivatives, Constraint,
+    ConstraintError, ConstraintKind, ConstraintKinematics, ConstraintSet, ConstraintSpec,
+    ContactInverseDynamics, ContactPoint, ContactStepper, Ground, PointState, ProximalSettings,
+    StepReport, SteppingSettings, constrained_dynamics, constrained_dynamics_derivatives,
+    constraint, contact_inverse_dynamics, contact_stepping, impulse_dynamics,
 };
 /// Many states at once, split over the cores (rayon), one [`Data`] per worker.
 pub use urdyn_algorithms::{

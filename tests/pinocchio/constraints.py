@@ -94,7 +94,21 @@ def main():
         for b in sorted(bad):
             print(f"       {b}")
         failures += bool(bad)
-    print(f"{len(cases()) - failures}/{len(cases())} constraint cases agree with Pinocchio")
+    for (label, path, floating, frames) in contact_id_cases():
+        errs, bad = contact_id_case(label, path, floating, frames, args, np, pin)
+        worst = max(errs.values()) if errs else 0.0
+        print(f"{'ok' if not bad else 'FAIL':4} {label:45} worst {worst:.2e}  " + " ".join(f"{k}={v:.1e}" for k, v in sorted(errs.items())))
+        for b in sorted(bad):
+            print(f"       {b}")
+        failures += bool(bad)
+    for (label, path, contacts, pd_gains) in stand_cases():
+        bad = stand(label, path, contacts, pd_gains, args, pin)
+        print(f"{'ok' if not bad else 'FAIL':4} {label}")
+        for b in bad:
+            print(f"       {b}")
+        failures += bool(bad)
+    total = len(cases()) + len(contact_id_cases()) + len(stand_cases())
+    print(f"{total - failures}/{total} constraint cases agree with Pinocchio")
     sys.exit(1 if failures else 0)
 
 
@@ -262,6 +276,124 @@ def run_case(label, path, floating, contacts, proximal, args, rng, np, pin):
             if all("frame2" not in c for c in contacts):  # Pinocchio's impulses are for contacts
                 check("qd_after", s["qd_after"], back(vplus))
                 check("impulse", s["impulse"], lam_ref(imp))
+    return errs, bad
+
+
+def stand_cases():
+    """The robots of the README's standing demos: solo12 on its four feet and talos on the four
+    corners of each sole (0.2 x 0.1 m), both from their neutral configuration with the PD
+    posture controller documented in docs/constraints.md."""
+    r = robot_dir()
+    corners = ",".join(f"{s}@{x}:{y}:0" for s in ("left_sole_link", "right_sole_link")
+                       for x in (0.1, -0.1) for y in (0.05, -0.05))
+    return [
+        ("solo12 stands 2 s on its feet (simulate --pd 5,0.2)", os.path.join(r, "solo_description", "robots", "solo12.urdf"),
+         "FL_FOOT,FR_FOOT,HL_FOOT,HR_FOOT", "5,0.2"),
+        ("talos_full_v2 stands 2 s on its soles (simulate --pd 1000,20)", os.path.join(r, "talos_data", "robots", "talos_full_v2.urdf"),
+         corners, "1000,20"),
+    ]
+
+
+def stand(label, path, contacts, pd_gains, args, pin):
+    """The base stays within 1 mm of its start over 2 s; no contact point sinks 1 mm; the weight
+    is carried (the normal forces sum to m g, Pinocchio's total mass, within 1 % at the end)."""
+    import csv
+    import io
+    run = subprocess.run([args.urdyn, "simulate", path, "--floating-base", "--contacts", contacts, "--ground", "z=0",
+                          "--pd", pd_gains, "--duration", "2", "--dt", "1e-3", "--every", "10", "--output", "-"],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        return [f"simulate failed: {run.stderr.strip()}"]
+    rows = list(csv.reader(io.StringIO(run.stdout)))
+    head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
+    base = [head.index(f"q_root_joint.{c} [m]") for c in "xyz"]
+    moved = max(max(abs(r[k] - data[0][k]) for k in base) for r in data)
+    bad = []
+    if not moved < 1e-3:
+        bad.append(f"the base moved {moved:.3e} m")
+    depth = max(-r[k] for r in data for k, h in enumerate(head) if h.startswith("distance_"))
+    if not depth < 1e-3:
+        bad.append(f"a contact point sank {depth:.3e} m")
+    fz = sum(data[-1][k] for k, h in enumerate(head) if h.startswith("fz_"))
+    weight = 9.81 * pin.computeTotalMass(pin.buildModelFromUrdf(path))
+    if not abs(fz - weight) < 0.01 * weight:
+        bad.append(f"the feet carry {fz:.3f} N of the weight {weight:.3f} N")
+    return bad
+
+
+def contact_id_cases():
+    r = robot_dir()
+    return [
+        ("solo12 contact inverse dynamics (4 feet)", os.path.join(r, "solo_description", "robots", "solo12.urdf"), True,
+         ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]),
+        ("talos_full_v2 contact inverse dynamics (soles)", os.path.join(r, "talos_data", "robots", "talos_full_v2.urdf"), True,
+         ["left_sole_link", "right_sole_link"]),
+    ]
+
+
+def contact_id_case(label, path, floating, frames, args, np, pin):
+    """contact_id_tau/lambda against Pinocchio 4.1's contactInverseDynamics (compliant point
+    contacts, Coulomb (ncp) and convex). Pinocchio's PointContactConstraintModel measures the
+    velocity of the world anchor relative to body 1 (J = -R_c^T J_point, with the anchor at the
+    contact point): with the contact frame turned by pi about x, its rows are urdyn's local rows
+    with x negated, and so are its forces."""
+    pm = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if floating else pin.buildModelFromUrdf(path)
+    pd = pm.createData()
+    cmd = [args.urdyn, "eval", path, "--input", "-", "--mimic", "independent"] + (["--floating-base"] if floating else [])
+    meta = json.loads(subprocess.run(cmd, input=json.dumps({"states": []}), capture_output=True, text=True, check=True).stdout)
+    names = meta["joint_names"]
+    if any(pm.joints[pm.getJointId(n)].nq not in (1, 7) for n in names) or \
+            [pm.getJointId(n) for n in names] != sorted(pm.getJointId(n) for n in names):
+        return {}, {f"{label}: joint order differs from Pinocchio's; not mapped"}
+    rng = np.random.default_rng(11)
+    errs, bad = {}, set()
+    dt, mu, r = 1e-3, 0.7, 1e-4
+    flip = pin.SE3(pin.utils.rotate("x", np.pi), np.zeros(3))
+    flipv = np.tile([-1.0, 1.0, 1.0], len(frames))
+    prox = pin.ProximalSettings(1e-12, 1e-12, 1e-6, 2000)
+    forces = {"ncp": 0.0, "ccp": 0.0}
+    for _ in range(args.states * 2):
+        q = pin.randomConfiguration(pm, -np.ones(pm.nq), np.ones(pm.nq))
+        v, a = rng.normal(size=pm.nv), rng.normal(size=pm.nv)
+        pin.forwardKinematics(pm, pd, q)
+        cms = pin.StdVec_PointContactConstraintModel()
+        for f in frames:
+            fr = pm.frames[pm.getFrameId(f)]
+            p1 = fr.placement * flip
+            cm = pin.PointContactConstraintModel(pm, fr.parentJoint, p1, 0, pd.oMi[fr.parentJoint] * p1)
+            cm.setFriction(mu)
+            cm.setCompliance(np.array([r, r, r]))
+            cms.append(cm)
+        cds = pin.StdVec_PointContactConstraintData()
+        for cm in cms:
+            cds.append(cm.createData())
+        for ncp in (True, False):
+            # With no initial guess Pinocchio 4.1 returns zero forces whatever it solved: give one.
+            guess = np.zeros(3 * len(frames))
+            # Pinocchio's constraint Jacobians read data.J: computed here, as its calc assumes.
+            pin.computeJointJacobians(pm, pd, q)
+            for cm, cd in zip(cms, cds):
+                cm.calc(pm, pd, cd)
+            ok, tau, lam = pin.contactInverseDynamics(pm, pd, q, v, a, dt, cms, cds, np.zeros(3 * len(frames)), prox, guess, ncp)
+            tau, lam = np.asarray(tau), np.asarray(lam)
+            inp = {"contacts": [{"frame": f, "type": "3d"} for f in frames],
+                   "compliant": {"dt": dt, "friction": mu, "compliance": r, "ncp": ncp},
+                   "proximal": {"mu": 1e-6, "max_iter": 2000, "tolerance": 1e-12},
+                   "quantities": ["contact_id_tau", "contact_id_lambda"],
+                   "states": [{"q": list(q), "qd": list(v), "qdd": list(a)}]}
+            run = subprocess.run(cmd, input=json.dumps(inp), capture_output=True, text=True)
+            if run.returncode != 0:
+                bad.add(f"urdyn eval failed: {run.stderr.strip()}")
+                continue
+            s = json.loads(run.stdout)["states"][0]
+            key = "ncp" if ncp else "ccp"
+            for name, got, ref in ((f"tau {key}", s["contact_id_tau"], tau), (f"lambda {key}", s["contact_id_lambda"], flipv * lam)):
+                got, ref = np.asarray(got), np.asarray(ref)
+                e = float(np.max(np.abs(got - ref)) / (ATOL + 1e-7 * max(np.max(np.abs(ref)), 1.0)))
+                errs[name] = max(errs.get(name, 0.0), e)
+                if not e <= 1.0:
+                    bad.add(f"{name} off by {e:.2e}")
+            forces[key] = max(forces[key], float(np.max(np.abs(lam))))
     return errs, bad
 
 

@@ -30,6 +30,7 @@
 //! | [`constrained_dynamics`] | `q̈`, `λ` of `M q̈ + h = τ + J_cᵀλ`, `J_c q̈ + γ = a*` |
 //! | [`constrained_dynamics_derivatives`] | `∂q̈/∂(q, q̇, τ)`, `∂λ/∂(q, q̇, τ)` of constrained dynamics |
 //! | [`impulse_dynamics`] | `q̇⁺`, impulses of `M Δq̇ = J_cᵀΛ`, `J_c q̇⁺ = −e J_c q̇⁻` |
+//! | [`contact_inverse_dynamics`] | `τ`, `λ` from `q̈` under compliant frictional point contacts |
 //! | [`contact_stepping`] | time stepping with frictional ground contacts (projected Gauss–Seidel) |
 //! | [`regressor`] | `τ = Y π`, `T = Y_T π`, `V = Y_V π`, linear in the inertial parameters |
 //!
@@ -44,6 +45,7 @@ pub mod centroidal;
 pub mod constrained_dynamics;
 pub mod constrained_dynamics_derivatives;
 pub mod constraint;
+pub mod contact_inverse_dynamics;
 pub mod contact_stepping;
 pub mod coriolis;
 pub mod crba;
@@ -73,6 +75,7 @@ pub use constraint::{
     Constraint, ConstraintError, ConstraintKind, ConstraintKinematics, ConstraintSet,
     ConstraintSpec,
 };
+pub use contact_inverse_dynamics::{CompliantContact, ContactInverseDynamics};
 pub use contact_stepping::{
     ContactPoint, ContactStepper, Ground, PointState, StepReport, SteppingSettings,
 };

@@ -49,10 +49,43 @@ struct Header {
     contacts: Option<Vec<crate::constraints::ConstraintIn>>,
     proximal: Option<crate::constraints::ProximalIn>,
     restitution: Option<f64>,
+    compliant: Option<CompliantIn>,
     gravity: Option<Vec<f64>>,
     frames: Option<Vec<String>>,
     quantities: Option<Vec<String>>,
     has_states: bool,
+}
+
+/// The compliant contact model of `contact_id_*`: time step, friction and compliance (one
+/// number for every contact or one per contact), Coulomb (`ncp`, default) or convex.
+#[derive(Deserialize, Clone, Debug)]
+#[serde(deny_unknown_fields)]
+struct CompliantIn {
+    dt: f64,
+    friction: OneOrMany,
+    compliance: OneOrMany,
+    #[serde(default)]
+    ncp: Option<bool>,
+}
+
+#[derive(Deserialize, Clone, Debug)]
+#[serde(untagged)]
+enum OneOrMany {
+    One(f64),
+    Many(Vec<f64>),
+}
+
+impl OneOrMany {
+    fn expand(&self, n: usize, what: &str) -> Result<Vec<f64>, CliError> {
+        match self {
+            OneOrMany::One(x) => Ok(vec![*x; n]),
+            OneOrMany::Many(v) if v.len() == n => Ok(v.clone()),
+            OneOrMany::Many(v) => Err(CliError::new(format!(
+                "compliant.{what} has {} values for {n} contacts",
+                v.len()
+            ))),
+        }
+    }
 }
 
 #[derive(Deserialize)]
@@ -90,8 +123,10 @@ const DEFAULT_QUANTITIES: [&str; 21] = [
 ];
 /// The quantities computed only when "quantities" lists them: the gravity derivative, the
 /// torque regressor, the second-order derivatives and the motion of every frame asked for.
-const OPT_IN: [&str; 30] = [
+const OPT_IN: [&str; 32] = [
     "dg_dq",
+    "contact_id_tau",
+    "contact_id_lambda",
     "J_c",
     "gamma",
     "qd_after",
@@ -429,6 +464,7 @@ fn stream_pass(
                     "contacts" => self.header.contacts = map.next_value()?,
                     "proximal" => self.header.proximal = map.next_value()?,
                     "restitution" => self.header.restitution = map.next_value()?,
+                    "compliant" => self.header.compliant = map.next_value()?,
                     "gravity" => self.header.gravity = map.next_value()?,
                     "frames" => self.header.frames = map.next_value()?,
                     "quantities" => self.header.quantities = map.next_value()?,
@@ -441,7 +477,7 @@ fn stream_pass(
                     }
                     other => {
                         return Err(A::Error::custom(format!(
-                            "unknown field `{other}`, expected one of `joint_names`, `gravity`, `frames`, `quantities`, `contacts`, `proximal`, `restitution`, `states`"
+                            "unknown field `{other}`, expected one of `joint_names`, `gravity`, `frames`, `quantities`, `contacts`, `proximal`, `restitution`, `compliant`, `states`"
                         )));
                     }
                 }
@@ -595,7 +631,7 @@ fn eval_state(
     frame_motion_quantities(model, data, (q, qd, qdd), frames, want, index, &mut o)?;
     parameter_and_second_order_quantities(model, work, q, qd, qdd, want, index, &mut o)?;
     if let Some(c) = constraints {
-        constraint_quantities(model, work, c, q, qd, tau_in, want, index, &mut o)?;
+        constraint_quantities(model, work, c, q, qd, qdd, tau_in, want, index, &mut o)?;
     }
     Ok(o.finish())
 }
@@ -669,6 +705,7 @@ struct Work {
     second: Option<urdyn::RneaSecondOrder>,
     constrained: Option<urdyn::ConstrainedDynamics>,
     constrained_derivatives: Option<urdyn::ConstrainedDynamicsDerivatives>,
+    contact_id: Option<urdyn::ContactInverseDynamics>,
 }
 
 /// The constraints of a run: the set, the proximal settings, the restitution of `impulse`.
@@ -676,6 +713,8 @@ struct Constraints {
     set: urdyn::ConstraintSet,
     settings: urdyn::ProximalSettings,
     restitution: f64,
+    /// The compliant contacts, time step and model of `contact_id_*`.
+    compliant: Option<(Vec<urdyn::CompliantContact>, f64, bool)>,
 }
 
 /// The constrained quantities: derivatives of constrained forward dynamics.
@@ -688,7 +727,9 @@ const CONSTRAINED_DERIVATIVES: [&str; 6] = [
     "dlambda_dtau",
 ];
 /// Every quantity that needs constraints.
-const CONSTRAINED: [&str; 12] = [
+const CONSTRAINED: [&str; 14] = [
+    "contact_id_tau",
+    "contact_id_lambda",
     "qdd_c",
     "lambda",
     "J_c",
@@ -712,15 +753,43 @@ fn constraint_quantities(
     c: &Constraints,
     q: &[f64],
     qd: &[f64],
+    qdd: &[f64],
     tau_in: &[f64],
     want: &dyn Fn(&str) -> bool,
     index: usize,
     o: &mut Obj,
 ) -> Result<(), CliError> {
+    let err = |e: urdyn::ConstraintError| CliError::new(format!("state {index}: {e}"));
+    if (want("contact_id_tau") || want("contact_id_lambda"))
+        && let (Some(cid), Some((contacts, dt, ncp))) = (work.contact_id.as_mut(), &c.compliant)
+    {
+        cid.compute(
+            model,
+            &mut work.data,
+            &c.set,
+            contacts,
+            q,
+            qd,
+            qdd,
+            *dt,
+            None,
+            &c.settings,
+            *ncp,
+        )
+        .map_err(err)?;
+        for (key, v) in [
+            ("contact_id_tau", cid.tau()),
+            ("contact_id_lambda", cid.lambda()),
+        ] {
+            if want(key) {
+                finite(index, key, v.as_slice())?;
+                o.insert(key, json!(v.as_slice()));
+            }
+        }
+    }
     let Some(cd) = work.constrained.as_mut() else {
         return Ok(());
     };
-    let err = |e: urdyn::ConstraintError| CliError::new(format!("state {index}: {e}"));
     let data = &mut work.data;
     if want("qd_after") || want("impulse") {
         let v = cd
@@ -1082,11 +1151,64 @@ pub fn evaluate(
             "restitution {restitution} is not in [0, 1]"
         )));
     }
-    let constraints = constraints.map(|(set, settings)| Constraints {
-        set,
-        settings,
-        restitution,
-    });
+    let wants_cid = header
+        .quantities
+        .iter()
+        .flatten()
+        .any(|k| k == "contact_id_tau" || k == "contact_id_lambda");
+    let constraints = match constraints {
+        None => None,
+        Some((set, settings)) => {
+            let compliant = match &header.compliant {
+                None if wants_cid => {
+                    return Err(CliError::new(
+                        "quantities: contact_id_tau/contact_id_lambda need the input's \"compliant\": {\"dt\", \"friction\", \"compliance\"}",
+                    ));
+                }
+                None => None,
+                Some(ci) => {
+                    let n = set.constraints().len();
+                    let f = ci.friction.expand(n, "friction")?;
+                    let r = ci.compliance.expand(n, "compliance")?;
+                    let contacts: Vec<urdyn::CompliantContact> = f
+                        .iter()
+                        .zip(&r)
+                        .map(|(&friction, &compliance)| urdyn::CompliantContact {
+                            friction,
+                            compliance,
+                        })
+                        .collect();
+                    // Checked once here (types of constraints, numbers) rather than per state.
+                    urdyn::ContactInverseDynamics::new(&model, &set)
+                        .map_err(|e| CliError::new(format!("compliant: {e}")))?;
+                    if !(ci.dt.is_finite() && ci.dt > 0.0) {
+                        return Err(CliError::new(format!(
+                            "compliant.dt = {} must be > 0",
+                            ci.dt
+                        )));
+                    }
+                    for (k, c) in contacts.iter().enumerate() {
+                        if !(c.friction.is_finite()
+                            && c.friction >= 0.0
+                            && c.compliance.is_finite()
+                            && c.compliance > 0.0)
+                        {
+                            return Err(CliError::new(format!(
+                                "compliant: contact {k}: friction must be finite and >= 0, compliance finite and > 0"
+                            )));
+                        }
+                    }
+                    Some((contacts, ci.dt, ci.ncp.unwrap_or(true)))
+                }
+            };
+            Some(Constraints {
+                set,
+                settings,
+                restitution,
+                compliant,
+            })
+        }
+    };
     let has_constraints = constraints.is_some();
     if !has_constraints
         && let Some(k) = header
@@ -1146,13 +1268,43 @@ pub fn evaluate(
             .map_err(|e| CliError::new(format!("state {i}: {e}")))?;
         Ok([q, v("qd", &s.qd)?, v("qdd", &s.qdd)?, v("tau", &s.tau)?])
     };
-    // Pass 2: validate every state, so bad input fails before anything is written.
+    // Pass 2: validate every state, so bad input fails before anything is written; with
+    // constraints, their solve too (a redundant set or unconverged iterations depend on the
+    // state).
     let mut count = 0usize;
+    let mut check_work = constraints.as_ref().map(|c| Work {
+        data: Data::dynamics(&model),
+        second: None,
+        constrained: Some(urdyn::ConstrainedDynamics::new(&model, &c.set)),
+        constrained_derivatives: CONSTRAINED_DERIVATIVES
+            .iter()
+            .any(|k| want(k))
+            .then(|| urdyn::ConstrainedDynamicsDerivatives::new(&model, &c.set)),
+        contact_id: c
+            .compliant
+            .as_ref()
+            .and_then(|_| urdyn::ContactInverseDynamics::new(&model, &c.set).ok()),
+    });
     stream_pass(source, label, &mut Header::default(), &mut |i, s| {
-        prepare(i, s)?;
+        let [q, qd, qdd, tau] = prepare(i, s)?;
+        if let (Some(work), Some(c)) = (check_work.as_mut(), constraints.as_ref()) {
+            constraint_quantities(
+                &model,
+                work,
+                c,
+                &q,
+                &qd,
+                &qdd,
+                &tau,
+                &want,
+                i,
+                &mut Obj::new(),
+            )?;
+        }
         count = i + 1;
         Ok(())
     })?;
+    drop(check_work);
     // Pass 3: evaluate in chunks, writing each as it is done.
     // The same object (and key order) as a whole-document writer: the states go last.
     let head = json!({
@@ -1206,6 +1358,10 @@ pub fn evaluate(
                 .as_ref()
                 .filter(|_| CONSTRAINED_DERIVATIVES.iter().any(|k| want(k)))
                 .map(|c| urdyn::ConstrainedDynamicsDerivatives::new(&model, &c.set)),
+            contact_id: constraints
+                .as_ref()
+                .filter(|c| c.compliant.is_some())
+                .and_then(|c| urdyn::ContactInverseDynamics::new(&model, &c.set).ok()),
         };
         // Each state is serialised where it is computed: a chunk holds text, not JSON trees.
         let run = || {

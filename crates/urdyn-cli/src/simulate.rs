@@ -59,8 +59,8 @@ pub struct SimulateArgs {
     /// its normal turned by DEG degrees about the world y axis).
     #[arg(long, requires = "contacts")]
     pub ground: Option<String>,
-    /// Coulomb friction coefficient of the ground contacts.
-    #[arg(long, default_value_t = 0.8)]
+    /// Coulomb friction coefficient of the ground contacts (>= 0).
+    #[arg(long, default_value_t = 0.8, allow_hyphen_values = true)]
     pub friction: f64,
     /// Bilateral constraints (loop closures, welds): a constraints file as for `urdyn eval`.
     #[arg(long)]
