@@ -315,7 +315,7 @@ def stand(label, path, contacts, pd_gains, args, pin):
     if not depth < 1e-3:
         bad.append(f"a contact point sank {depth:.3e} m")
     fz = sum(data[-1][k] for k, h in enumerate(head) if h.startswith("fz_"))
-    weight = 9.81 * pin.computeTotalMass(pin.buildModelFromUrdf(path))
+    weight = 9.81 * pin.computeTotalMass(pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()))
     if not abs(fz - weight) < 0.01 * weight:
         bad.append(f"the feet carry {fz:.3f} N of the weight {weight:.3f} N")
     return bad
