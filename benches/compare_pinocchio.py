@@ -43,10 +43,11 @@ DERIVATIVE_KEYS = ["rnea_derivatives", "rnea_derivatives_full", "aba_derivatives
 
 
 def jacobian_frames(urdyn, path, floating_base):
-    """The two link frames urdyn's `jacobian` / `jacobian_alternating` use, for the C++ side."""
-    out = subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--keys", "fk",
-                                   "--batches", "1", "--batch-ms", "0.1"] + (["--floating-base"] if floating_base else []))
-    return json.loads(out)["frames"]
+    """The two link frames urdyn's `jacobian` / `jacobian_alternating` use and the contact frames
+    of `constrained_aba` (comma-separated), for the C++ side."""
+    out = json.loads(subprocess.check_output([urdyn, "bench", path, "--json", "--mimic", "independent", "--keys", "fk,constrained_aba",
+                                              "--batches", "1", "--batch-ms", "0.1"] + (["--floating-base"] if floating_base else [])))
+    return out["frames"] + [",".join(out["contact_frames"])]
 
 
 def build_pinocchio_bench():

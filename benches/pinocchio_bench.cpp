@@ -4,12 +4,14 @@
 // Eigen), -O3 -DNDEBUG. Prints one JSON object in `urdyn bench --json`'s shape.
 //
 //   pinocchio_bench ROBOT.urdf [batches] [batch_ms] [fixed|floating] [KEY,KEY,...|all] [calls]
-//                   [FRAME OTHER_FRAME]
+//                   [FRAME OTHER_FRAME [CONTACT,CONTACT,...]]
 //
 // With `calls` >= 0, each selected key is called exactly that many times, untimed (for
 // instruction counts under callgrind, as `urdyn bench --calls`); -1 times them. FRAME and
 // OTHER_FRAME are the link frames of `jacobian` and `jacobian_alternating`, as `urdyn bench
 // --json` reports them in "frames" (default: the child links of the last and the middle joint).
+// CONTACTS are the link frames of `constrained_aba`'s 3-D LOCAL point contacts, as `urdyn bench
+// --json` reports them in "contact_frames".
 #include <chrono>
 #include <cstdio>
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include <pinocchio/algorithm/rnea-second-order-derivatives.hpp>
 #include <pinocchio/algorithm/regressor.hpp>
 #include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/constrained-dynamics.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -137,6 +140,27 @@ int main(int argc, char** argv) {
     t1.setZero(); t2.setZero(); t3.setZero(); t4.setZero();
     ComputeRNEASecondOrderDerivatives(model, data, qs[k], vs[k], as[k], t1, t2, t3, t4);
   });
+  // Constrained forward dynamics: constraintDynamics with 3-D LOCAL point contacts on the
+  // frames urdyn's `constrained_aba` uses (initConstraintDynamics once, outside the timing).
+  if (argc > 9) {
+    std::vector<RigidConstraintModel> cms;
+    std::string list = argv[9];
+    for (size_t start = 0; start <= list.size();) {
+      size_t end = list.find(',', start);
+      if (end == std::string::npos) end = list.size();
+      std::string name = list.substr(start, end - start);
+      start = end + 1;
+      if (name.empty()) continue;
+      FrameIndex f = model.getFrameId(name, BODY);
+      if (f >= (FrameIndex)model.nframes) { std::fprintf(stderr, "unknown contact frame %s\n", name.c_str()); return 2; }
+      cms.emplace_back(CONTACT_3D, model, model.frames[f].parentJoint, model.frames[f].placement, LOCAL);
+    }
+    std::vector<RigidConstraintData> cds;
+    for (auto& c : cms) cds.emplace_back(c);
+    initConstraintDynamics(model, data, cms, cds);
+    ProximalSettings prox(1e-12, 0.0, 1);
+    bench("constrained_aba", [&](int k) { constraintDynamics(model, data, qs[k], vs[k], taus[k], cms, cds, prox); });
+  }
   std::printf("{\"robot\": \"%s\", \"nv\": %d, \"frames\": [\"%s\", \"%s\"], \"results\": {", model.name.c_str(), model.nv,
               model.frames[frame].name.c_str(), model.frames[other].name.c_str());
   for (size_t i = 0; i < r.size(); ++i)

@@ -78,6 +78,11 @@ pub use urdyn_urdf::{
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
 
+/// docs/constraints.md's Rust code blocks, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/constraints.md")]
+pub struct ConstraintsDoctests;
+
 /// docs/scalars.md's code blocks, compiled as doctests.
 #[cfg(doctest)]
 #[doc = include_str!("../docs/scalars.md")]

@@ -13,13 +13,18 @@ pub const PLANAR_3R_POINTS: &str = include_str!("../robots/planar_3r_points.urdf
 /// A small spatial tree: every joint type, fixed joints with inertia to merge, a mimic pair.
 pub const BRANCHED: &str = include_str!("../robots/branched.urdf");
 
+/// A planar four-bar linkage as an open tree (ground–crank–coupler, ground–rocker); its loop
+/// is closed by `robots/four_bar.constraints.json`.
+pub const FOUR_BAR: &str = include_str!("../robots/four_bar.urdf");
+
 /// Every shipped robot as `(file name without .urdf, URDF text)`.
-pub const ALL: [(&str, &str); 5] = [
+pub const ALL: [(&str, &str); 6] = [
     ("planar_2r", PLANAR_2R),
     ("planar_2r_rods", PLANAR_2R_RODS),
     ("planar_3r", PLANAR_3R),
     ("planar_3r_points", PLANAR_3R_POINTS),
     ("branched", BRANCHED),
+    ("four_bar", FOUR_BAR),
 ];
 
 #[cfg(test)]

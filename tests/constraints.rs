@@ -248,6 +248,17 @@ fn constrained_dynamics_derivatives_match_central_differences() {
         {
             continue;
         }
+        // Central differences of an ill-conditioned solve are rounding noise (λ's noise grows
+        // as cond(D) ε / step): such states are not a test of the derivatives.
+        let sv = cd.delassus().clone().singular_values();
+        let mm = urdyn::mass_matrix(&model, &mut data, &q)
+            .unwrap()
+            .clone()
+            .singular_values();
+        let cond = sv.max() / sv.min() * mm.max() / mm.min();
+        if cond > 1e5 {
+            continue;
+        }
         let mut d = ConstrainedDynamicsDerivatives::new(&model, &set);
         d.compute(&model, &mut cd, &set, &q, &qd).unwrap();
         let (nv, eps) = (model.nv(), 1e-5);

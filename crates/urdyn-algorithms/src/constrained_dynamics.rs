@@ -5,12 +5,15 @@
 //! ```
 //!
 //! (constraints, drift `γ` and Baumgarte target `a*` of [`crate::constraint`]), solved through
-//! the structure: the Cholesky factor of the CRBA mass matrix `M = L Lᵀ` (faer for `f64`), the
-//! free acceleration `q̈₀ = M⁻¹(τ − h)`, `Y = M⁻¹ J_cᵀ`, the Delassus matrix `D = J_c Y`
-//! (m × m) and
+//! the structure: the CRBA mass matrix factored along the tree, `M = Lᵀ L` with `L` as
+//! sparse as `M` (Featherstone's LTL: `O(Σ depth²)` instead of `O(nv³)`, and every solve
+//! `O(Σ depth)`; models with mimic joints, whose reduced `M` is not tree-sparse, use a dense
+//! Cholesky factor, faer for `f64`), the free acceleration `q̈₀ = M⁻¹(τ − h)`, the half solve
+//! `W = L⁻ᵀ J_cᵀ` (each column non-zero on its contact's support path only), the Delassus
+//! matrix `D = Wᵀ W = J_c M⁻¹ J_cᵀ` (m × m) and
 //!
 //! ```text
-//! (D + μ I) λₖ₊₁ = a* − γ − J_c q̈₀ + μ λₖ,      q̈ = q̈₀ + Y λ
+//! (D + μ I) λₖ₊₁ = a* − γ − J_c q̈₀ + μ λₖ,      q̈ = q̈₀ + L⁻¹ (W λ)
 //! ```
 //!
 //! With `μ = 0` (the default) one exact solve; a singular `D` (an over-constrained set:
@@ -26,10 +29,10 @@
 
 use crate::Data;
 use crate::constraint::{ConstraintError, ConstraintKinematics, ConstraintSet};
-use crate::dense::{cholesky_in_place, cholesky_solve_in_place};
+use crate::dense::cholesky_in_place;
 use faer::dyn_stack::MemBuffer;
 use nalgebra::{DMatrix, DVector};
-use urdyn_model::{DynamicsError, Model};
+use urdyn_model::{DynamicsError, Model, NO_COLUMN};
 use urdyn_spatial::Real;
 
 /// A pivot of the Delassus factor below this fraction of its diagonal entry marks its row as
@@ -87,9 +90,16 @@ impl ProximalSettings {
 /// model and constraint set (all buffers allocated here; the calls allocate nothing).
 pub struct ConstrainedDynamics<S: Real = f64> {
     pub(crate) kin: ConstraintKinematics<S>,
+    /// The factor of M: `L` of `M = Lᵀ L` (tree-sparse) or of `M = L Lᵀ` (dense), lower
+    /// triangle.
     pub(crate) factor: DMatrix<S>,
     pub(crate) stack: MemBuffer,
-    /// `M⁻¹ J_cᵀ` (nv × m).
+    /// The support path column by column (`Model::parent_columns`) when `M` is tree-sparse;
+    /// empty for the dense factor.
+    parents: Vec<usize>,
+    /// The half solve of `J_cᵀ` (nv × m): `L⁻ᵀ J_cᵀ` (tree-sparse) or `L⁻¹ J_cᵀ` (dense).
+    pub(crate) w: DMatrix<S>,
+    /// `M⁻¹ J_cᵀ` (nv × m), formed on demand ([`ConstrainedDynamics::minv_jt`]).
     pub(crate) y: DMatrix<S>,
     /// `D + μI` and its factor (m × m).
     pub(crate) delassus: DMatrix<S>,
@@ -126,6 +136,12 @@ impl<S: Real> ConstrainedDynamics<S> {
             kin: ConstraintKinematics::new(model, set),
             factor: DMatrix::zeros(nv, nv),
             stack: MemBuffer::new(req),
+            parents: if model.mimic().is_identity() {
+                model.parent_columns().to_vec()
+            } else {
+                Vec::new()
+            },
+            w: DMatrix::zeros(nv, m),
             y: DMatrix::zeros(nv, m),
             delassus: DMatrix::zeros(m, m),
             dfactor: DMatrix::zeros(m, m),
@@ -156,9 +172,33 @@ impl<S: Real> ConstrainedDynamics<S> {
     pub fn kinematics(&self) -> &ConstraintKinematics<S> {
         &self.kin
     }
-    /// `M⁻¹ J_cᵀ` of the last call (nv × m).
-    pub fn minv_jt(&self) -> &DMatrix<S> {
+    /// `M⁻¹ J_cᵀ` at the state of the last call (nv × m), formed here from the factors.
+    pub fn minv_jt(&mut self) -> &DMatrix<S> {
+        for r in 0..self.rows {
+            for k in 0..self.nv {
+                self.y[(k, r)] = self.w[(k, r)];
+            }
+            let col = &mut self.y.as_mut_slice()[r * self.nv..(r + 1) * self.nv];
+            other_half(&self.factor, &self.parents, col);
+        }
         &self.y
+    }
+
+    /// `b ← M⁻¹ b` with the factor of the last call.
+    pub fn solve_mass(&mut self, b: &mut [S]) {
+        if self.parents.is_empty() && self.nv > 0 {
+            crate::dense::cholesky_solve_in_place(&self.factor, b, 1, &mut self.stack);
+        } else {
+            half(&self.factor, &self.parents, b);
+            other_half(&self.factor, &self.parents, b);
+        }
+    }
+
+    /// `out = M⁻¹ J_cᵀ λ` for a multiplier vector `lambda` (m), with the factor of the last
+    /// call.
+    pub fn minv_jt_times(&self, lambda: &DVector<S>, out: &mut DVector<S>) {
+        self.w.mul_to(lambda, out);
+        other_half(&self.factor, &self.parents, out.as_mut_slice());
     }
     /// The Delassus matrix `J_c M⁻¹ J_cᵀ + μ I` of the last call (m × m).
     pub fn delassus(&self) -> &DMatrix<S> {
@@ -207,22 +247,26 @@ impl<S: Real> ConstrainedDynamics<S> {
         for r in 0..nv {
             self.free[r] = tau[r] - data.nle[r];
         }
-        cholesky_solve_in_place(&self.factor, self.free.as_mut_slice(), 1, &mut self.stack);
+        let mut free = std::mem::take(&mut self.free);
+        self.solve_mass(free.as_mut_slice());
+        self.free = free;
         // b = a* − γ − J q̈₀
         self.kin.jacobian.mul_to(&self.free, &mut self.rhs);
         for r in 0..self.rows {
             self.rhs[r] = self.kin.target[r] - self.kin.drift[r] - self.rhs[r];
         }
         self.solve_multipliers(set, settings)?;
-        self.y.mul_to(&self.lambda, &mut self.qdd);
+        let mut qdd = std::mem::take(&mut self.qdd);
+        self.minv_jt_times(&self.lambda, &mut qdd);
+        self.qdd = qdd;
         for r in 0..nv {
             self.qdd[r] += self.free[r];
         }
         Ok(())
     }
 
-    /// `M = L Lᵀ` into `factor`, `Y = M⁻¹ J_cᵀ`, `D = J_c Y`; `data.mass_matrix` and
-    /// `self.kin.jacobian` must be current.
+    /// Factors `M` (+ `extra_diagonal`) into `factor`, the half solve `W` of `J_cᵀ` and
+    /// `D = Wᵀ W`; `data.mass_matrix` and `self.kin.jacobian` must be current.
     pub(crate) fn factor_mass(
         &mut self,
         model: &Model<S>,
@@ -235,7 +279,12 @@ impl<S: Real> ConstrainedDynamics<S> {
                 self.factor[(k, k)] += d[k];
             }
         }
-        if let Err(k) = cholesky_in_place(&mut self.factor, &mut self.stack) {
+        let res = if self.parents.is_empty() {
+            cholesky_in_place(&mut self.factor, &mut self.stack)
+        } else {
+            ltl_in_place(&mut self.factor, &self.parents)
+        };
+        if let Err(k) = res {
             let joint = model
                 .coordinate_bodies()
                 .iter()
@@ -248,14 +297,24 @@ impl<S: Real> ConstrainedDynamics<S> {
             }
             .into());
         }
-        self.kin.jacobian.transpose_to(&mut self.y);
-        cholesky_solve_in_place(
-            &self.factor,
-            self.y.as_mut_slice(),
-            self.rows,
-            &mut self.stack,
-        );
-        self.kin.jacobian.mul_to(&self.y, &mut self.delassus);
+        let (nv, m) = (self.nv, self.rows);
+        for r in 0..m {
+            for k in 0..nv {
+                self.w[(k, r)] = self.kin.jacobian[(r, k)];
+            }
+            let col = &mut self.w.as_mut_slice()[r * nv..(r + 1) * nv];
+            half(&self.factor, &self.parents, col);
+        }
+        // D = Wᵀ W (symmetric).
+        for c in 0..m {
+            let wc = &self.w.as_slice()[c * nv..(c + 1) * nv];
+            for r in c..m {
+                let wr = &self.w.as_slice()[r * nv..(r + 1) * nv];
+                let d: S = wr.iter().zip(wc).map(|(&a, &b)| a * b).sum();
+                self.delassus[(r, c)] = d;
+                self.delassus[(c, r)] = d;
+            }
+        }
         Ok(())
     }
 
@@ -372,5 +431,91 @@ pub(crate) fn solve_factored<S: Real>(l: &DMatrix<S>, b: &mut [S]) {
             s -= l[(j, i)] * b[j];
         }
         b[i] = s / l[(i, i)];
+    }
+}
+
+/// `M = Lᵀ L` in place along the tree (Featherstone's LTL): `L` lower triangular with the
+/// sparsity of `M` (entry `(k, i)` for `i` on `k`'s support path); `parents` =
+/// `Model::parent_columns`. `Err(k)` at the first pivot that is not positive.
+pub(crate) fn ltl_in_place<S: Real>(h: &mut DMatrix<S>, parents: &[usize]) -> Result<(), usize> {
+    let n = h.nrows();
+    for k in (0..n).rev() {
+        let d = h[(k, k)];
+        if !(d.re() > 0.0) || !d.re().is_finite() {
+            return Err(k);
+        }
+        let l = d.sqrt();
+        h[(k, k)] = l;
+        let mut i = parents[k];
+        while i != NO_COLUMN {
+            h[(k, i)] = h[(k, i)] / l;
+            i = parents[i];
+        }
+        let mut i = parents[k];
+        while i != NO_COLUMN {
+            let lki = h[(k, i)];
+            let mut j = i;
+            while j != NO_COLUMN {
+                let v = h[(i, j)] - lki * h[(k, j)];
+                h[(i, j)] = v;
+                j = parents[j];
+            }
+            i = parents[i];
+        }
+    }
+    Ok(())
+}
+
+/// The first half of `M⁻¹`: `b ← L⁻ᵀ b` (tree-sparse, `M = Lᵀ L`) or `b ← L⁻¹ b` (dense,
+/// `M = L Lᵀ`, `parents` empty).
+#[inline]
+pub(crate) fn half<S: Real>(l: &DMatrix<S>, parents: &[usize], b: &mut [S]) {
+    let n = l.nrows();
+    if parents.is_empty() {
+        for i in 0..n {
+            let mut s = b[i];
+            for j in 0..i {
+                s -= l[(i, j)] * b[j];
+            }
+            b[i] = s / l[(i, i)];
+        }
+        return;
+    }
+    for k in (0..n).rev() {
+        if b[k] == S::zero() {
+            continue;
+        }
+        let y = b[k] / l[(k, k)];
+        b[k] = y;
+        let mut i = parents[k];
+        while i != NO_COLUMN {
+            b[i] -= l[(k, i)] * y;
+            i = parents[i];
+        }
+    }
+}
+
+/// The second half of `M⁻¹`: `b ← L⁻¹ b` (tree-sparse) or `b ← L⁻ᵀ b` (dense).
+#[inline]
+pub(crate) fn other_half<S: Real>(l: &DMatrix<S>, parents: &[usize], b: &mut [S]) {
+    let n = l.nrows();
+    if parents.is_empty() {
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for j in i + 1..n {
+                s -= l[(j, i)] * b[j];
+            }
+            b[i] = s / l[(i, i)];
+        }
+        return;
+    }
+    for k in 0..n {
+        let mut s = b[k];
+        let mut i = parents[k];
+        while i != NO_COLUMN {
+            s -= l[(k, i)] * b[i];
+            i = parents[i];
+        }
+        b[k] = s / l[(k, k)];
     }
 }

@@ -20,7 +20,6 @@ use crate::Data;
 use crate::autodiff::{ForwardDiff, Wrt};
 use crate::constrained_dynamics::{ConstrainedDynamics, factor_checked, solve_factored};
 use crate::constraint::{ConstraintError, ConstraintKinematics, ConstraintSet};
-use crate::dense::cholesky_solve_in_place;
 use nalgebra::DMatrix;
 use urdyn_model::{DynamicsError, InputError, Model};
 use urdyn_spatial::Dual;
@@ -107,6 +106,7 @@ impl ConstrainedDynamicsDerivatives {
         model.check_configuration(q)?;
         model.check_velocity("qd", qd)?;
         // D = J Y without the damping of the forward solve.
+        dynamics.minv_jt();
         dynamics.kin.jacobian.mul_to(&dynamics.y, &mut self.dfactor);
         if let Err((row, pivot)) = factor_checked(&mut self.dfactor) {
             return Err(ConstraintError::Redundant {
@@ -149,12 +149,10 @@ impl ConstrainedDynamicsDerivatives {
         let df_dv = self.ad.jacobian(Wrt::V, q, qd, &qdd, &mut residual)?;
         // M⁻¹.
         self.minv.fill_with_identity();
-        cholesky_solve_in_place(
-            &dynamics.factor,
-            self.minv.as_mut_slice(),
-            nv,
-            &mut dynamics.stack,
-        );
+        for c in 0..nv {
+            let col = &mut self.minv.as_mut_slice()[c * nv..(c + 1) * nv];
+            dynamics.solve_mass(col);
+        }
         let y = &dynamics.y;
         for (df, dqdd, dlambda) in [
             (&df_dq, &mut self.dqdd_dq, &mut self.dlambda_dq),

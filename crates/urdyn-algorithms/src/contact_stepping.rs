@@ -337,7 +337,9 @@ impl ContactStepper {
         for r in 0..nv {
             cd.free[r] = tau[r] - data.nle[r];
         }
-        crate::dense::cholesky_solve_in_place(&cd.factor, cd.free.as_mut_slice(), 1, &mut cd.stack);
+        let mut free = std::mem::take(&mut cd.free);
+        cd.solve_mass(free.as_mut_slice());
+        cd.free = free;
         for r in 0..nv {
             cd.free[r] = qd[r] + dt * cd.free[r];
         }
@@ -475,7 +477,9 @@ impl ContactStepper {
             }
         }
         // q̇⁺ = q̇_free + Y Λ, q⁺ = q ⊕ Δt q̇⁺.
-        cd.y.mul_to(&self.impulses, &mut cd.qdd);
+        let mut dv = std::mem::take(&mut cd.qdd);
+        cd.minv_jt_times(&self.impulses, &mut dv);
+        cd.qdd = dv;
         for r in 0..nv {
             qd_next[r] = cd.free[r] + cd.qdd[r];
         }

@@ -51,7 +51,9 @@ impl<S: Real> ConstrainedDynamics<S> {
             self.rhs[r] = -(e * self.kin.velocity[r]);
         }
         self.solve_multipliers(set, settings)?;
-        self.y.mul_to(&self.lambda, &mut self.qdd);
+        let mut dv = std::mem::take(&mut self.qdd);
+        self.minv_jt_times(&self.lambda, &mut dv);
+        self.qdd = dv;
         for r in 0..self.qdd.len() {
             self.v_after[r] = qd_before[r] + self.qdd[r];
         }

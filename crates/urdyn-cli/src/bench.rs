@@ -66,7 +66,7 @@ impl Scalar {
 }
 
 /// Every key `urdyn bench` knows, in output order.
-pub const KEYS: [&str; 19] = [
+pub const KEYS: [&str; 20] = [
     "fk",
     "jacobian",
     "jacobian_alternating",
@@ -86,10 +86,11 @@ pub const KEYS: [&str; 19] = [
     "regressor",
     "rnea_second_order",
     "rnea_derivatives_ad",
+    "constrained_aba",
 ];
 
 /// The keys `--scalar f32` cannot time (they start from the f64 model).
-const F64_ONLY: [&str; 1] = ["rnea_derivatives_ad"];
+const F64_ONLY: [&str; 2] = ["rnea_derivatives_ad", "constrained_aba"];
 
 /// How each selected key is measured.
 #[derive(Clone, Copy)]
@@ -369,9 +370,60 @@ fn run_in<S: Real>(
             }),
         ));
     }
+    let mut contact_frames: Vec<String> = Vec::new();
     if let Some(m64) = f64_model {
         // The f64 states (S is f64 here).
         let st64 = states(m64, args.seed);
+        // Constrained forward dynamics with solo12-style feet: 3-D local point contacts at the
+        // link frames of up to four independent leaf bodies (`foot_frames`).
+        if wanted("constrained_aba") && m64.nv() > 0 {
+            contact_frames = foot_frames(m64, &st64);
+            let specs: Vec<urdyn::ConstraintSpec> = contact_frames
+                .iter()
+                .map(|f| urdyn::ConstraintSpec::contact(f, urdyn::ConstraintKind::Point))
+                .collect();
+            let set = urdyn::ConstraintSet::new(m64, &specs)
+                .map_err(|e| CliError::new(format!("constrained_aba: {e}")))?;
+            let mut cd = urdyn::ConstrainedDynamics::new(m64, &set);
+            let mut d64 = Data::new(m64);
+            let tau64: Vec<Vec<f64>> = (0..STATES)
+                .map(|k| {
+                    urdyn::rnea(m64, &mut d64, &st64.q[k], &st64.v[k], &st64.a[k])
+                        .map(|t| t.as_slice().to_vec())
+                })
+                .collect::<Result<_, _>>()?;
+            let settings = urdyn::ProximalSettings::default();
+            // A set that is redundant at some state (a 3-D contact on a planar robot) has no
+            // exact constrained dynamics: an error when the key is asked for, skipped in `all`.
+            let mut solvable = Ok(());
+            for k in 0..STATES {
+                if let Err(e) = cd.forward(
+                    m64, &mut d64, &set, &st64.q[k], &st64.v[k], &tau64[k], &settings,
+                ) {
+                    solvable = Err(CliError::new(format!(
+                        "cannot time constrained_aba (random state {k}, contacts {}): {e}",
+                        contact_frames.join(", ")
+                    )));
+                    break;
+                }
+            }
+            if let Err(e) = solvable {
+                if asked("constrained_aba") {
+                    return Err(e);
+                }
+                contact_frames.clear();
+            } else {
+                results.push((
+                    "constrained_aba",
+                    time(mode, &mut d64, |d, k| {
+                        black_box(
+                            cd.forward(m64, d, &set, &st64.q[k], &st64.v[k], &tau64[k], &settings),
+                        )
+                        .unwrap()
+                    }),
+                ));
+            }
+        }
         // ∂τ/∂q and ∂τ/∂q̇ (what rnea_derivatives computes) by dual numbers through RNEA,
         // 8 directions per pass.
         if wanted("rnea_derivatives_ad") && !large {
@@ -417,7 +469,8 @@ fn run_in<S: Real>(
             "{}",
             serde_json::to_string_pretty(
                 &json!({"robot": model.name(), "nq": model.nq(), "nv": model.nv(),
-                    "scalar": args.scalar.name(), "frames": frame_names, "results": r})
+                    "scalar": args.scalar.name(), "frames": frame_names,
+                    "contact_frames": contact_frames, "results": r})
             )?
         );
     } else {
@@ -436,4 +489,61 @@ fn run_in<S: Real>(
         }
     }
     Ok(())
+}
+
+/// The link frames of `constrained_aba`'s contacts: the last link frame of each of up to
+/// four leaf bodies, deepest first
+/// (ties: the later body first), each kept only if the set stays independent (a regular
+/// Delassus matrix) at the first four benchmark states: the feet of a legged robot, the
+/// flange or fingers of an arm, never two fingertips whose contacts repeat each other.
+fn foot_frames(model: &Model, st: &States<f64>) -> Vec<String> {
+    let nb = model.nbodies();
+    let mut leaf = vec![true; nb];
+    for b in 1..nb {
+        leaf[model.parents()[b]] = false;
+    }
+    let depth = |mut b: usize| {
+        let mut d = 0;
+        while b != 0 {
+            b = model.parents()[b];
+            d += 1;
+        }
+        d
+    };
+    let mut leaves: Vec<(usize, usize)> = (1..nb)
+        .filter(|&b| leaf[b])
+        .map(|b| (depth(b), b))
+        .collect();
+    leaves.sort_by(|a, b| b.cmp(a));
+    let mut data = Data::new(model);
+    let mut chosen: Vec<String> = Vec::new();
+    for (_, b) in leaves {
+        if chosen.len() == 4 {
+            break;
+        }
+        // The body's last link frame (a foot link welded below the lower leg, say).
+        let Some((_, frame)) = model.link_frames().filter(|(_, f)| f.body == b).last() else {
+            continue;
+        };
+        let name = frame.name.clone();
+        let mut trial = chosen.clone();
+        trial.push(name);
+        let specs: Vec<urdyn::ConstraintSpec> = trial
+            .iter()
+            .map(|f| urdyn::ConstraintSpec::contact(f, urdyn::ConstraintKind::Point))
+            .collect();
+        let Ok(set) = urdyn::ConstraintSet::new(model, &specs) else {
+            continue;
+        };
+        let mut cd = urdyn::ConstrainedDynamics::new(model, &set);
+        let zero = vec![0.0; model.nv()];
+        let settings = urdyn::ProximalSettings::default();
+        if (0..4).all(|k| {
+            cd.forward(model, &mut data, &set, &st.q[k], &zero, &zero, &settings)
+                .is_ok()
+        }) {
+            chosen = trial;
+        }
+    }
+    chosen
 }

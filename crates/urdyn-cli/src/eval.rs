@@ -21,7 +21,7 @@ use urdyn::{Data, JacobianConvention, Model};
 /// Evaluate many states from a JSON file.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Examples:\n  urdyn eval robots/planar_2r.urdf --input states.json --output out.json\n  echo '{\"states\":[{\"q\":[0.1,0.2]}]}' | urdyn eval robots/planar_2r.urdf --input -\n\nInput:  {\"joint_names\": [...]?, \"gravity\": [gx,gy,gz]?, \"frames\": [...]?, \"quantities\": [...]?,\n         \"states\": [{\"q\": [...], \"qd\": [...]?, \"qdd\": [...]?, \"tau\": [...]?}]}\nQuantities: M C g h tau qdd_fd kinetic_energy potential_energy fk J_world J_local J_world_aligned\n            dtau_dq dtau_dqd dqdd_dq dqdd_dqd Minv com J_com Ag hg (default: all)\n  dtau_*, dqdd_*: derivatives of tau = ID(q, qd, qdd) and qdd = FD(q, qd, tau), d/dq in the tangent\n  space (q (+) dq, floating-base dq in the base frame); Minv = inverse mass matrix; com, J_com: centre\n  of mass of the moving bodies and its Jacobian (world); Ag, hg: centroidal momentum matrix and\n  momentum [linear; angular about the COM], world axes. Undefined ones are null with <key>_error.\nOnly when listed: dg_dq; v_<conv> a_<conv> a_classical_<conv> Jdot_<conv> (conv world, local,\n  world_aligned); Y (torque regressor, nv x 10(nb-1): tau = Y pi, pi per moving body\n  [m, m c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] about its frame origin); d2tau_dq2 d2tau_dqd2 d2tau_dqdqd\n  dM_dq (nv x nv x nv, [i][j][k] = d2tau_i/dq_j dq_k, .../dqd_j dqd_k, .../dq_j dqd_k, dM_ij/dq_k;\n  nv <= 128)."
+    after_help = "Examples:\n  urdyn eval robots/planar_2r.urdf --input states.json --output out.json\n  echo '{\"states\":[{\"q\":[0.1,0.2]}]}' | urdyn eval robots/planar_2r.urdf --input -\n\nInput:  {\"joint_names\": [...]?, \"gravity\": [gx,gy,gz]?, \"frames\": [...]?, \"quantities\": [...]?,\n         \"states\": [{\"q\": [...], \"qd\": [...]?, \"qdd\": [...]?, \"tau\": [...]?}]}\nQuantities: M C g h tau qdd_fd kinetic_energy potential_energy fk J_world J_local J_world_aligned\n            dtau_dq dtau_dqd dqdd_dq dqdd_dqd Minv com J_com Ag hg (default: all)\n  dtau_*, dqdd_*: derivatives of tau = ID(q, qd, qdd) and qdd = FD(q, qd, tau), d/dq in the tangent\n  space (q (+) dq, floating-base dq in the base frame); Minv = inverse mass matrix; com, J_com: centre\n  of mass of the moving bodies and its Jacobian (world); Ag, hg: centroidal momentum matrix and\n  momentum [linear; angular about the COM], world axes. Undefined ones are null with <key>_error.\nOnly when listed: dg_dq; v_<conv> a_<conv> a_classical_<conv> Jdot_<conv> (conv world, local,\n  world_aligned); Y (torque regressor, nv x 10(nb-1): tau = Y pi, pi per moving body\n  [m, m c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] about its frame origin); d2tau_dq2 d2tau_dqd2 d2tau_dqdqd\n  dM_dq (nv x nv x nv, [i][j][k] = d2tau_i/dq_j dq_k, .../dqd_j dqd_k, .../dq_j dqd_k, dM_ij/dq_k;\n  nv <= 128).\n\nConstraints: the input's \"contacts\": [{\"frame\", \"type\": \"3d\"|\"6d\", \"reference\"?: \"local\"|\"world\"|\"local_world_aligned\",\n  \"frame2\"?, \"placement\"?, \"placement2\"?, \"anchor\"?, \"kp\"?, \"kd\"?, \"name\"?}] or --constraints FILE\n  ({\"constraints\": [...], \"proximal\"?: {\"mu\", \"max_iter\", \"tolerance\"}}; docs/constraints.md). Then by default\n  qdd_c, lambda (constrained forward dynamics at tau; lambda stacked in the order of the constraints,\n  each in its reference); on request J_c gamma, qd_after impulse (at qd, input \"restitution\" in [0, 1]),\n  dqdd_c_dq dqdd_c_dqd dqdd_c_dtau dlambda_dq dlambda_dqd dlambda_dtau, contact_id_tau contact_id_lambda\n  (input \"compliant\": {\"dt\", \"friction\", \"compliance\", \"ncp\"?}). Every state is solved before anything is\n  written: a redundant set (without proximal mu > 0) or unconverged iterations exit 2."
 )]
 pub struct EvalArgs {
     #[command(flatten)]
@@ -125,20 +125,6 @@ const DEFAULT_QUANTITIES: [&str; 21] = [
 /// torque regressor, the second-order derivatives and the motion of every frame asked for.
 const OPT_IN: [&str; 32] = [
     "dg_dq",
-    "contact_id_tau",
-    "contact_id_lambda",
-    "J_c",
-    "gamma",
-    "qd_after",
-    "impulse",
-    "dqdd_c_dq",
-    "dqdd_c_dqd",
-    "dqdd_c_dtau",
-    "dlambda_dq",
-    "dlambda_dqd",
-    "dlambda_dtau",
-    "qdd_c",
-    "lambda",
     "Y",
     "d2tau_dq2",
     "d2tau_dqd2",
@@ -156,6 +142,20 @@ const OPT_IN: [&str; 32] = [
     "Jdot_world",
     "Jdot_local",
     "Jdot_world_aligned",
+    "qdd_c",
+    "lambda",
+    "J_c",
+    "gamma",
+    "qd_after",
+    "impulse",
+    "dqdd_c_dq",
+    "dqdd_c_dqd",
+    "dqdd_c_dtau",
+    "dlambda_dq",
+    "dlambda_dqd",
+    "dlambda_dtau",
+    "contact_id_tau",
+    "contact_id_lambda",
 ];
 
 /// Maps user order to model order: for each given joint, its (q range, v range) in the model.

@@ -25,6 +25,9 @@ use rayon::prelude::*;
 use std::sync::Mutex;
 use urdyn::{BuildOptions, Data, DynamicsError, InputError, JacobianConvention, MimicMode};
 
+mod constraints;
+use constraints::{constraint_err, mat as cmat, vec1 as cvec};
+
 /// A numpy matrix result.
 type Mat<'py> = Bound<'py, PyArray2<f64>>;
 /// A numpy vector result.
@@ -461,7 +464,20 @@ impl Model {
     }
 
     fn frame(&self, frame: &str) -> PyResult<usize> {
-        self.inner.frame_id(frame).map_err(input_err)
+        self.inner.frame_id(frame).map_err(|e| {
+            let close = urdyn::constraint::close_frame_names(&self.inner, frame);
+            if close.is_empty() {
+                input_err(e)
+            } else {
+                PyValueError::new_err(format!("{e} (closest: {})", close.join(", ")))
+            }
+        })
+    }
+
+    /// The validated constraint set of a sequence of `Contact`s.
+    fn constraint_set(&self, contacts: &Bound<'_, PyAny>) -> PyResult<urdyn::ConstraintSet> {
+        let specs = constraints::specs(contacts)?;
+        urdyn::ConstraintSet::new(&self.inner, &specs).map_err(constraint_err)
     }
 
     /// A frame and a spatial convention for the frame-motion methods ("planar" refused).
@@ -897,6 +913,166 @@ model_methods! {
     fn frame_jacobian_time_variation(q: q, qd: v) -> Mat<'py> = urdyn::frame_jacobian_time_variation;
 
     @rest
+    /// Constrained forward dynamics: (qdd, lambda) of M qdd + h = tau + J_cᵀ λ with
+    /// J_c qdd + γ = a* (Baumgarte target) for `contacts` (a sequence of `urdyn.Contact`).
+    /// λ stacks each constraint's force (3) or wrench (6) in its reference, in the order of
+    /// `contacts`. `mu` > 0 is a proximal damping for redundant sets (iterations up to
+    /// `max_iter` until the constraint residual is below `tolerance` relative); with `mu = 0`
+    /// one exact solve. ConstraintError for bad contacts, a redundant set without damping or
+    /// iterations that do not converge; SingularError when M is singular.
+    #[pyo3(signature = (q, qd, tau, contacts, mu=0.0, max_iter=100, tolerance=1e-10))]
+    #[allow(clippy::too_many_arguments)]
+    fn constrained_forward_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        contacts: &Bound<'py, PyAny>,
+        mu: f64,
+        max_iter: usize,
+        tolerance: f64,
+    ) -> PyResult<(Vec1<'py>, Vec1<'py>)> {
+        let set = self.constraint_set(contacts)?;
+        let s = constraints::settings(mu, max_iter, tolerance)?;
+        let (q, qd, tau) = (self.q("q", q)?, self.v("qd", qd)?, self.v("tau", tau)?);
+        let mut cd = urdyn::ConstrainedDynamics::new(&self.inner, &set);
+        self.with_data(|m, d| cd.forward(m, d, &set, q.slice(), qd.slice(), tau.slice(), &s))
+            .map_err(constraint_err)?;
+        Ok((cvec(py, cd.qdd(), "qdd")?, cvec(py, cd.lambda(), "lambda")?))
+    }
+
+    /// Impulse dynamics: (qd_after, impulse) of M (qd⁺ − qd⁻) = J_cᵀ Λ, J_c qd⁺ = −e J_c qd⁻
+    /// with restitution `e` in [0, 1]; Λ in N·s (N·m·s), stacked as in
+    /// `constrained_forward_dynamics`. The kinetic energy never increases.
+    #[pyo3(signature = (q, qd_before, contacts, restitution=0.0, mu=0.0, max_iter=100, tolerance=1e-10))]
+    #[allow(clippy::too_many_arguments)]
+    fn impulse_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd_before: &Bound<'py, PyAny>,
+        contacts: &Bound<'py, PyAny>,
+        restitution: f64,
+        mu: f64,
+        max_iter: usize,
+        tolerance: f64,
+    ) -> PyResult<(Vec1<'py>, Vec1<'py>)> {
+        let set = self.constraint_set(contacts)?;
+        let s = constraints::settings(mu, max_iter, tolerance)?;
+        let (q, v) = (self.q("q", q)?, self.v("qd_before", qd_before)?);
+        let mut cd = urdyn::ConstrainedDynamics::new(&self.inner, &set);
+        let after = self
+            .with_data(|m, d| {
+                cd.impulse(m, d, &set, q.slice(), v.slice(), restitution, &s)
+                    .map(|v| v.clone())
+            })
+            .map_err(constraint_err)?;
+        Ok((cvec(py, &after, "qd_after")?, cvec(py, cd.lambda(), "impulse")?))
+    }
+
+    /// (dqdd_dq, dqdd_dqd, dqdd_dtau, dlambda_dq, dlambda_dqd, dlambda_dtau): derivatives of
+    /// `constrained_forward_dynamics` (d/dq in the tangent space), by the implicit function
+    /// theorem through the same factors. Needs independent constraints (ConstraintError
+    /// naming the redundant one otherwise).
+    #[pyo3(signature = (q, qd, tau, contacts, mu=0.0, max_iter=100, tolerance=1e-10))]
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn constrained_dynamics_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        contacts: &Bound<'py, PyAny>,
+        mu: f64,
+        max_iter: usize,
+        tolerance: f64,
+    ) -> PyResult<(Mat<'py>, Mat<'py>, Mat<'py>, Mat<'py>, Mat<'py>, Mat<'py>)> {
+        let set = self.constraint_set(contacts)?;
+        let s = constraints::settings(mu, max_iter, tolerance)?;
+        let (q, qd, tau) = (self.q("q", q)?, self.v("qd", qd)?, self.v("tau", tau)?);
+        let mut cd = urdyn::ConstrainedDynamics::new(&self.inner, &set);
+        let mut dd = urdyn::ConstrainedDynamicsDerivatives::new(&self.inner, &set);
+        self.with_data(|m, d| {
+            cd.forward(m, d, &set, q.slice(), qd.slice(), tau.slice(), &s)?;
+            dd.compute(m, &mut cd, &set, q.slice(), qd.slice())
+        })
+        .map_err(constraint_err)?;
+        Ok((
+            cmat(py, dd.dqdd_dq(), "dqdd_dq")?,
+            cmat(py, dd.dqdd_dqd(), "dqdd_dqd")?,
+            cmat(py, dd.dqdd_dtau(), "dqdd_dtau")?,
+            cmat(py, dd.dlambda_dq(), "dlambda_dq")?,
+            cmat(py, dd.dlambda_dqd(), "dlambda_dqd")?,
+            cmat(py, dd.dlambda_dtau(), "dlambda_dtau")?,
+        ))
+    }
+
+    /// (J_c, gamma): the stacked constraint Jacobian (m, nv) and drift γ = J̇_c qd (m,) of
+    /// `contacts` in their references.
+    fn constraint_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        contacts: &Bound<'py, PyAny>,
+    ) -> PyResult<(Mat<'py>, Vec1<'py>)> {
+        let set = self.constraint_set(contacts)?;
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        let mut kin = urdyn::ConstraintKinematics::new(&self.inner, &set);
+        self.with_data(|m, d| kin.compute(m, d, &set, q.slice(), Some(qd.slice())))
+            .map_err(constraint_err)?;
+        Ok((cmat(py, kin.jacobian(), "J_c")?, cvec(py, kin.drift(), "gamma")?))
+    }
+
+    /// Contact inverse dynamics with compliant frictional point contacts: (tau, lambda) with
+    /// tau = RNEA(q, qd, qdd) − J_cᵀ λ, each contact's λ (3, contact-frame axes, its z axis the
+    /// normal) in the friction cone of `friction` from the velocity `J (qd + dt qdd)` it would
+    /// reach in `dt` and the compliance `compliance` (> 0): Coulomb's law (`ncp=True`) or the
+    /// convex model. `contacts`: 3-D local point contacts with the world; `friction` and
+    /// `compliance` one number or one per contact. MuJoCo's inverse dynamics and Pinocchio's
+    /// `contactInverseDynamics`.
+    #[pyo3(signature = (q, qd, qdd, contacts, dt, friction, compliance, ncp=true, mu=1e-6, max_iter=1000, tolerance=1e-12))]
+    #[allow(clippy::too_many_arguments)]
+    fn contact_inverse_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        contacts: &Bound<'py, PyAny>,
+        dt: f64,
+        friction: &Bound<'py, PyAny>,
+        compliance: &Bound<'py, PyAny>,
+        ncp: bool,
+        mu: f64,
+        max_iter: usize,
+        tolerance: f64,
+    ) -> PyResult<(Vec1<'py>, Vec1<'py>)> {
+        let set = self.constraint_set(contacts)?;
+        let s = constraints::settings(mu, max_iter, tolerance)?;
+        let n = set.constraints().len();
+        let per = |name: &str, x: &Bound<'py, PyAny>| -> PyResult<Vec<f64>> {
+            if let Ok(v) = x.extract::<f64>() {
+                return Ok(vec![v; n]);
+            }
+            Ok(vector(name, x, n)?.slice().to_vec())
+        };
+        let (f, r) = (per("friction", friction)?, per("compliance", compliance)?);
+        let contacts: Vec<urdyn::CompliantContact> = f
+            .iter()
+            .zip(&r)
+            .map(|(&friction, &compliance)| urdyn::CompliantContact { friction, compliance })
+            .collect();
+        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
+        let mut cid = urdyn::ContactInverseDynamics::new(&self.inner, &set).map_err(constraint_err)?;
+        self.with_data(|m, d| {
+            cid.compute(m, d, &set, &contacts, q.slice(), qd.slice(), qdd.slice(), dt, None, &s, ncp)
+        })
+        .map_err(constraint_err)?;
+        Ok((cvec(py, cid.tau(), "tau")?, cvec(py, cid.lambda(), "lambda")?))
+    }
+
     /// The inertial parameters of the moving bodies, (10·(nb−1),): for each body in model
     /// order [m, m·cx, m·cy, m·cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz], the first moment and the
     /// rotational inertia about the body frame's origin (Pinocchio's `toDynamicParameters`).
@@ -1489,6 +1665,11 @@ fn compare<'py>(
 fn _urdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Model>()?;
     m.add_class::<ClosedForm>()?;
+    m.add_class::<constraints::Contact>()?;
+    m.add(
+        "ConstraintError",
+        m.py().get_type::<constraints::ConstraintError_>(),
+    )?;
     m.add_function(wrap_pyfunction!(derive, m)?)?;
     m.add_function(wrap_pyfunction!(compare, m)?)?;
     m.add_function(wrap_pyfunction!(_model_from_state, m)?)?;

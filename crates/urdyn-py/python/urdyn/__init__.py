@@ -14,7 +14,25 @@ Names are the Rust library's: ``gravity_torques``, ``coriolis_matrix``, ``nonlin
 arguments, same result), kept for compatibility.
 """
 
-from ._urdyn import ClosedForm, Model, SingularError, UrdfError, compare, derive
+from ._urdyn import (
+    ClosedForm,
+    ConstraintError,
+    Contact,
+    Model,
+    SingularError,
+    UrdfError,
+    compare,
+    derive,
+)
 
-__all__ = ["Model", "ClosedForm", "UrdfError", "SingularError", "derive", "compare"]
+__all__ = [
+    "Model",
+    "Contact",
+    "ClosedForm",
+    "UrdfError",
+    "SingularError",
+    "ConstraintError",
+    "derive",
+    "compare",
+]
 __version__ = "0.1.0"

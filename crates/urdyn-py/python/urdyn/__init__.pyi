@@ -35,8 +35,44 @@ class SingularError(ArithmeticError):
     pivot: float
     row: Optional[int]
 
-__all__ = ["Model", "ClosedForm", "UrdfError", "SingularError", "derive", "compare"]
+__all__ = ["Model", "Contact", "ClosedForm", "UrdfError", "SingularError", "ConstraintError", "derive", "compare"]
 __version__: str
+
+class ConstraintError(ValueError):
+    """A constraint set that cannot be used (unknown frame, bad gain, a redundant set without
+    damping, unconverged iterations); `constraint` names the constraint, or is None."""
+
+    constraint: Optional[str]
+
+@final
+class Contact:
+    """A point (3d) or frame (6d) contact of `frame` with the world, or with `frame2` a loop
+    closure; `placement`, `placement2`, `anchor` are (4, 4) transforms; `kp`, `kd` Baumgarte gains."""
+
+    def __new__(
+        cls,
+        frame: str,
+        type: Literal["3d", "6d"] = "3d",
+        reference: Literal["local", "world", "local_world_aligned"] = "local",
+        *,
+        frame2: Optional[str] = None,
+        placement: Optional[npt.NDArray[np.float64]] = None,
+        placement2: Optional[npt.NDArray[np.float64]] = None,
+        anchor: Optional[npt.NDArray[np.float64]] = None,
+        kp: float = 0.0,
+        kd: float = 0.0,
+        name: Optional[str] = None,
+    ) -> "Contact": ...
+    @property
+    def frame(self) -> str: ...
+    @property
+    def type(self) -> str: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def reference(self) -> str: ...
+    @property
+    def frame2(self) -> Optional[str]: ...
 
 @final
 class ClosedForm:
@@ -201,6 +237,29 @@ class Model:
         """(10·(nb−1),): T = Y_T @ dynamic_parameters()."""
     def potential_energy_regressor(self, q: ArrayLike) -> Real:
         """(10·(nb−1),): V = Y_V @ dynamic_parameters()."""
+    def constrained_forward_dynamics(
+        self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, contacts: Sequence[Contact],
+        mu: float = 0.0, max_iter: int = 100, tolerance: float = 1e-10,
+    ) -> Tuple[F64, F64]:
+        """(qdd, lambda) of M qdd + h = tau + J_cᵀ λ, J_c qdd + γ = a*; λ stacked in the order of contacts."""
+    def impulse_dynamics(
+        self, q: ArrayLike, qd_before: ArrayLike, contacts: Sequence[Contact], restitution: float = 0.0,
+        mu: float = 0.0, max_iter: int = 100, tolerance: float = 1e-10,
+    ) -> Tuple[F64, F64]:
+        """(qd_after, impulse): M Δqd = J_cᵀ Λ, J_c qd⁺ = −e J_c qd⁻."""
+    def constrained_dynamics_derivatives(
+        self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, contacts: Sequence[Contact],
+        mu: float = 0.0, max_iter: int = 100, tolerance: float = 1e-10,
+    ) -> Tuple[F64, F64, F64, F64, F64, F64]:
+        """(dqdd_dq, dqdd_dqd, dqdd_dtau, dlambda_dq, dlambda_dqd, dlambda_dtau)."""
+    def constraint_jacobian(self, q: ArrayLike, qd: ArrayLike, contacts: Sequence[Contact]) -> Tuple[F64, F64]:
+        """(J_c (m, nv), gamma (m,)) in the contacts' references."""
+    def contact_inverse_dynamics(
+        self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, contacts: Sequence[Contact], dt: float,
+        friction: Union[float, ArrayLike], compliance: Union[float, ArrayLike], ncp: bool = True,
+        mu: float = 1e-6, max_iter: int = 1000, tolerance: float = 1e-12,
+    ) -> Tuple[F64, F64]:
+        """(tau, lambda): tau = RNEA − J_cᵀ λ with compliant frictional point contacts."""
     def dynamic_parameters(self) -> F64:
         """(10·(nb−1),): per moving body [m, m·c, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] about its frame origin."""
     def with_dynamic_parameters(self, parameters: ArrayLike) -> "Model":
