@@ -69,6 +69,35 @@ fn algorithms_do_not_allocate() {
         );
         let plane = urdyn::MotionPlane::of(&model).ok();
         let mut second = urdyn::RneaSecondOrder::new(&model).unwrap();
+        // A contact of the deepest frame and, on the floating models, a weld of the root.
+        let mut specs = vec![urdyn::ConstraintSpec::contact(
+            &model.frames()[frame].name,
+            urdyn::ConstraintKind::Point,
+        )];
+        if floating {
+            specs.push(urdyn::ConstraintSpec::contact(
+                model.root_link(),
+                urdyn::ConstraintKind::Frame,
+            ));
+        }
+        let set = urdyn::ConstraintSet::new(&model, &specs).unwrap();
+        let mut cd = urdyn::ConstrainedDynamics::new(&model, &set);
+        let damped = urdyn::ProximalSettings {
+            mu: 1e-6,
+            ..Default::default()
+        };
+        let mut v_next = vec![0.0; model.nv()];
+        let mut stepper = urdyn::ContactStepper::new(
+            &model,
+            &[urdyn::ContactPoint {
+                frame: model.frames()[frame].name.clone(),
+                offset: urdyn::Vector3::zeros(),
+            }],
+            urdyn::Ground::horizontal(10.0),
+            &[],
+            urdyn::SteppingSettings::default(),
+        )
+        .unwrap();
         let before = ALLOCATIONS.load(Ordering::SeqCst);
         MEASURING.with(|m| m.set(true));
         for _ in 0..3 {
@@ -123,6 +152,12 @@ fn algorithms_do_not_allocate() {
             urdyn::potential_energy_regressor(&model, &mut data, &q).unwrap();
             second.compute(&model, &q, &qd, &qdd).unwrap();
             model.integrate(&q, &qd, 1e-3, &mut q_next).unwrap();
+            // Damped: a planar model's 3-D contact has a redundant row.
+            cd.forward(&model, &mut data, &set, &q, &qd, &qdd, &damped).unwrap();
+            cd.impulse(&model, &mut data, &set, &q, &qd, 0.5, &damped).unwrap();
+            stepper
+                .step(&model, &mut data, &q, &qd, &qdd, &mut q_next, &mut v_next)
+                .unwrap();
         }
         MEASURING.with(|m| m.set(false));
         let after = ALLOCATIONS.load(Ordering::SeqCst);
