@@ -27,7 +27,7 @@ fn two_frames(model: &Model) -> Option<(String, String)> {
         .filter(|(_, f)| f.body != 0)
         .map(|(_, f)| (f.body, f.name.as_str()))
         .collect();
-    frames.sort_by(|a, b| b.0.cmp(&a.0));
+    frames.sort_by_key(|f| std::cmp::Reverse(f.0));
     let (b1, f1) = *frames.first()?;
     let (_, f2) = *frames.iter().find(|(b, _)| *b != b1)?;
     Some((f1.to_string(), f2.to_string()))

@@ -153,8 +153,10 @@ fn algorithms_do_not_allocate() {
             second.compute(&model, &q, &qd, &qdd).unwrap();
             model.integrate(&q, &qd, 1e-3, &mut q_next).unwrap();
             // Damped: a planar model's 3-D contact has a redundant row.
-            cd.forward(&model, &mut data, &set, &q, &qd, &qdd, &damped).unwrap();
-            cd.impulse(&model, &mut data, &set, &q, &qd, 0.5, &damped).unwrap();
+            cd.forward(&model, &mut data, &set, &q, &qd, &qdd, &damped)
+                .unwrap();
+            cd.impulse(&model, &mut data, &set, &q, &qd, 0.5, &damped)
+                .unwrap();
             stepper
                 .step(&model, &mut data, &q, &qd, &qdd, &mut q_next, &mut v_next)
                 .unwrap();

@@ -399,7 +399,9 @@ pub(crate) fn factor_checked<S: Real>(a: &mut DMatrix<S>) -> Result<(), (usize, 
             d -= a[(j, k)] * a[(j, k)];
         }
         let rel = if diag > 0.0 { d.re() / diag } else { d.re() };
-        if !(rel > REDUNDANCY_TOLERANCE) || !d.re().is_finite() {
+        if rel.partial_cmp(&REDUNDANCY_TOLERANCE) != Some(std::cmp::Ordering::Greater)
+            || !d.re().is_finite()
+        {
             return Err((j, rel));
         }
         let l = d.sqrt();
@@ -441,14 +443,14 @@ pub(crate) fn ltl_in_place<S: Real>(h: &mut DMatrix<S>, parents: &[usize]) -> Re
     let n = h.nrows();
     for k in (0..n).rev() {
         let d = h[(k, k)];
-        if !(d.re() > 0.0) || !d.re().is_finite() {
+        if d.re().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) || !d.re().is_finite() {
             return Err(k);
         }
         let l = d.sqrt();
         h[(k, k)] = l;
         let mut i = parents[k];
         while i != NO_COLUMN {
-            h[(k, i)] = h[(k, i)] / l;
+            h[(k, i)] /= l;
             i = parents[i];
         }
         let mut i = parents[k];

@@ -67,11 +67,11 @@ pub struct ConstraintSpec {
     pub kind: ConstraintKind,
     /// The frame `c₁` is attached to (any frame of the model: link or joint).
     pub frame1: String,
-    /// `c₁` in `frame1` [identity].
+    /// `c₁` in `frame1` (default: the identity).
     pub placement1: Transform,
     /// The frame `c₂` is attached to; `None`: `c₂` is fixed in the world (a contact).
     pub frame2: Option<String>,
-    /// With `frame2`: `c₂` in `frame2` [identity]. Without: `c₂` in the world (the anchor of
+    /// With `frame2`: `c₂` in `frame2` (default: the identity). Without: `c₂` in the world (the anchor of
     /// the Baumgarte position error); `None` means no position error.
     pub placement2: Option<Transform>,
     /// The frame the rows and `λ` are expressed in.

@@ -34,7 +34,10 @@ pub fn constraint_err(e: ConstraintError) -> PyErr {
     err
 }
 
-fn parse_placement(what: &str, x: Option<PyReadonlyArray2<'_, f64>>) -> PyResult<Option<Transform>> {
+fn parse_placement(
+    what: &str,
+    x: Option<PyReadonlyArray2<'_, f64>>,
+) -> PyResult<Option<Transform>> {
     let Some(x) = x else { return Ok(None) };
     if x.shape() != [4, 4] {
         return Err(PyValueError::new_err(format!(
@@ -233,4 +236,3 @@ pub fn mat<'py>(py: Python<'py>, m: &nalgebra::DMatrix<f64>, what: &str) -> PyRe
     let a = PyArray1::from_vec(py, m.transpose().as_slice().to_vec());
     a.reshape([m.nrows(), m.ncols()])
 }
-

@@ -965,7 +965,7 @@ model_methods! {
         let after = self
             .with_data(|m, d| {
                 cd.impulse(m, d, &set, q.slice(), v.slice(), restitution, &s)
-                    .map(|v| v.clone())
+                    .cloned()
             })
             .map_err(constraint_err)?;
         Ok((cvec(py, &after, "qd_after")?, cvec(py, cd.lambda(), "impulse")?))
