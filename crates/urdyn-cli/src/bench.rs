@@ -85,8 +85,8 @@ pub const KEYS: [&str; 20] = [
     "ccrba",
     "regressor",
     "rnea_second_order",
-    "rnea_derivatives_ad",
     "constrained_aba",
+    "rnea_derivatives_ad",
 ];
 
 /// The keys `--scalar f32` cannot time (they start from the f64 model).
@@ -378,6 +378,11 @@ fn run_in<S: Real>(
         // link frames of up to four independent leaf bodies (`foot_frames`).
         if wanted("constrained_aba") && m64.nv() > 0 {
             contact_frames = foot_frames(m64, &st64);
+            if contact_frames.is_empty() && asked("constrained_aba") {
+                return Err(CliError::new(
+                    "constrained_aba: no leaf link takes an independent 3-D contact (a planar model's contacts are redundant out of its plane)",
+                ));
+            }
             let specs: Vec<urdyn::ConstraintSpec> = contact_frames
                 .iter()
                 .map(|f| urdyn::ConstraintSpec::contact(f, urdyn::ConstraintKind::Point))
@@ -395,7 +400,11 @@ fn run_in<S: Real>(
             let settings = urdyn::ProximalSettings::default();
             // A set that is redundant at some state (a 3-D contact on a planar robot) has no
             // exact constrained dynamics: an error when the key is asked for, skipped in `all`.
-            let mut solvable = Ok(());
+            let mut solvable = if contact_frames.is_empty() {
+                Err(CliError::new("constrained_aba: no contacts"))
+            } else {
+                Ok(())
+            };
             for k in 0..STATES {
                 if let Err(e) = cd.forward(
                     m64, &mut d64, &set, &st64.q[k], &st64.v[k], &tau64[k], &settings,
