@@ -67,6 +67,13 @@ def cases():
          [{"frame": f, "type": "6d", "reference": "local_world_aligned", "kp": 10.0, "kd": 2.0,
            "anchor": {"xyz": [0.0, 0.1 * (2 * k - 1), 0.0], "rpy": [0.0, 0.0, 0.2]}}
           for k, f in enumerate(soles)], None),
+        # A 6-D loop closure between the two soles (the relative twist's derivative has the
+        # e × w term a contact lacks).
+        ("talos_full_v2 6d sole-to-sole loop local", talos, True,
+         [{"frame": "left_sole_link", "frame2": "right_sole_link", "type": "6d",
+           "placement2": {"xyz": [0.0, 0.2, 0.0]}, "kp": 5.0, "kd": 1.0}], None),
+        ("talos_full_v2 6d sole-to-sole loop local_world_aligned", talos, True,
+         [{"frame": "left_sole_link", "frame2": "right_sole_link", "type": "6d", "reference": "local_world_aligned"}], None),
         ("panda hand weld 6d local", panda, False, [{"frame": "panda_hand", "type": "6d"}], None),
         ("panda hand weld 6d world", panda, False,
          [{"frame": "panda_hand", "type": "6d", "reference": "world"}], None),
