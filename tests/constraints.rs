@@ -576,3 +576,74 @@ fn bad_constraints_are_refused_with_the_constraint_named() {
         Err(ConstraintError::Mismatch(_))
     ));
 }
+
+/// The time stepper with a bilateral loop and no ground: the four-bar released from its
+/// closed configuration keeps the loop closed (velocity-level stabilisation) and loses no more
+/// energy than the step's dissipation; with a ground point under the crank as well (loops
+/// and contacts mixed), the point never sinks and the loop still holds.
+#[test]
+fn the_stepper_keeps_a_loop_closed_alone_and_with_a_contact() {
+    let (model, _) = four_bar();
+    let closure = ConstraintSpec::closure("coupler_tip", "rocker_tip", ConstraintKind::Point);
+    for with_ground in [false, true] {
+        let points = if with_ground {
+            vec![urdyn::ContactPoint {
+                frame: "crank".into(),
+                offset: nalgebra::Vector3::new(0.2, 0.0, 0.0),
+            }]
+        } else {
+            vec![]
+        };
+        // The crank's tip starts at z = 0.2: a floor at 0.15 stops it on its way down.
+        let ground = urdyn::Ground::horizontal(0.15);
+        let mut stepper = urdyn::ContactStepper::new(
+            &model,
+            &points,
+            ground,
+            std::slice::from_ref(&closure),
+            urdyn::SteppingSettings::default(),
+        )
+        .unwrap();
+        let mut data = Data::new(&model);
+        let (mut q, mut v) = (vec![0.0; 3], vec![0.0; 3]);
+        let (mut qn, mut vn) = (vec![0.0; 3], vec![0.0; 3]);
+        let e0 = urdyn::kinetic_energy(&model, &mut data, &q, &v).unwrap()
+            + urdyn::potential_energy(&model, &mut data, &q).unwrap();
+        let (mut worst_gap, mut lowest) = (0.0f64, f64::INFINITY);
+        for _ in 0..2000 {
+            stepper
+                .step(&model, &mut data, &q, &v, &[0.0; 3], &mut qn, &mut vn)
+                .unwrap();
+            q.copy_from_slice(&qn);
+            v.copy_from_slice(&vn);
+            urdyn::body_placements(&model, &mut data, &q).unwrap();
+            urdyn::update_frame_placements(&model, &mut data).unwrap();
+            let p = |n: &str| data.world_x_frame()[model.frame_id(n).unwrap()].translation;
+            worst_gap = worst_gap.max((p("coupler_tip") - p("rocker_tip")).norm());
+            if let Some(s) = stepper.points().first() {
+                lowest = lowest.min(s.distance);
+            }
+        }
+        let e1 = urdyn::kinetic_energy(&model, &mut data, &q, &v).unwrap()
+            + urdyn::potential_energy(&model, &mut data, &q).unwrap();
+        // Velocity-level stabilisation at Δt = 1 ms: the position drift of one step is O(Δt² a),
+        // removed at β = 0.2 a step; measured 0.12 mm over 2 s.
+        assert!(
+            worst_gap < 1e-3,
+            "ground {with_ground}: the loop opened by {worst_gap} m"
+        );
+        assert!(e1 <= e0 + 1e-9, "ground {with_ground}: energy {e0} -> {e1}");
+        if with_ground {
+            assert!(
+                lowest > -1e-3,
+                "the crank tip sank {lowest} m into the floor"
+            );
+            assert!(
+                lowest < 1e-3,
+                "the crank never reached the floor ({lowest} m)"
+            );
+        } else {
+            assert!(q[0].abs() > 0.1, "the linkage did not move");
+        }
+    }
+}

@@ -23,7 +23,8 @@
 //! J M⁻¹ Jᵀ`: per point, the normal impulse is updated (step `1/D_nn`) and clamped at 0,
 //! then the tangential one is stepped by `1/λ_max(D_tt)` and projected on the disc of radius
 //! `μ Λ_n` (a scalar step keeps the fixed points those of maximal dissipation); per bilateral
-//! constraint, its block is solved exactly. The iterations start from the previous step's
+//! constraint, its block (regularised by [`BILATERAL_REGULARIZATION`] of its diagonal) is
+//! solved exactly. The iterations start from the previous step's
 //! impulses (warm start) and stop when no impulse changes by more than `tolerance · max(1,
 //! max|Λ|)` or after `max_iter`; the last residual is reported (an unconverged step keeps the
 //! iterate, a non-finite one is an error).
@@ -35,6 +36,11 @@ use crate::jacobian::JacobianConvention;
 use nalgebra::{DMatrix, DVector, Matrix3, Vector2, Vector3};
 use urdyn_model::Model;
 use urdyn_spatial::Transform;
+
+/// Relative regularisation of each bilateral constraint's Delassus block in the Gauss–Seidel
+/// sweeps (constraint-force mixing), so that redundant rows get no impulse instead of a
+/// singular block.
+pub const BILATERAL_REGULARIZATION: f64 = 1e-9;
 
 /// A point is in the contact problem when its distance to the plane is at most this, m.
 pub const ACTIVE_DISTANCE: f64 = 1e-3;
@@ -369,10 +375,14 @@ impl ContactStepper {
         for (b, c) in self.set.constraints()[self.points..].iter().enumerate() {
             let (r0, d) = (c.row(), c.dim());
             let f = &mut self.bilateral_factors[b];
+            let scale = (0..d).fold(0.0f64, |a, i| a.max(cd.delassus[(r0 + i, r0 + i)]));
             for i in 0..d {
                 for j in 0..d {
                     f[(i, j)] = cd.delassus[(r0 + i, r0 + j)];
                 }
+                // Constraint-force mixing: a row that cannot move (a planar loop's
+                // out-of-plane row) gets a regular pivot and a zero impulse.
+                f[(i, i)] += BILATERAL_REGULARIZATION * scale.max(f64::MIN_POSITIVE);
             }
             if let Err((row, pivot)) = factor_checked(f) {
                 return Err(ConstraintError::Redundant {
