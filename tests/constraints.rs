@@ -531,6 +531,17 @@ fn bad_constraints_are_refused_with_the_constraint_named() {
         ConstraintSet::new(&model, &[bad]),
         Err(ConstraintError::BadValue { .. })
     ));
+    // Too many rows for the m × m Delassus matrix: refused before anything is allocated.
+    let many: Vec<ConstraintSpec> = (0..urdyn::constraint::MAX_CONSTRAINT_ROWS / 6 + 1)
+        .map(|k| ConstraintSpec {
+            name: Some(format!("c{k}")),
+            ..ConstraintSpec::contact("crank", ConstraintKind::Frame)
+        })
+        .collect();
+    assert!(matches!(
+        ConstraintSet::new(&model, &many),
+        Err(ConstraintError::TooManyRows { .. })
+    ));
     // Settings.
     let set = ConstraintSet::new(
         &model,

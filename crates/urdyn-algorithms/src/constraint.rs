@@ -39,6 +39,10 @@ use nalgebra::{DMatrix, DVector, Vector3};
 use urdyn_model::{InputError, JointModel, Model};
 use urdyn_spatial::{Motion, Real, Transform};
 
+/// Most stacked constraint rows of one set: the Delassus matrix and its factor are m × m (16 MB
+/// at this limit).
+pub const MAX_CONSTRAINT_ROWS: usize = 1024;
+
 /// The dimension of a constraint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintKind {
@@ -146,6 +150,14 @@ pub enum ConstraintError {
         value: f64,
         /// What it must be.
         expected: &'static str,
+    },
+    /// More rows than [`MAX_CONSTRAINT_ROWS`].
+    #[error("{rows} constraint rows, more than the limit of {limit}")]
+    TooManyRows {
+        /// Rows asked for.
+        rows: usize,
+        /// The limit.
+        limit: usize,
     },
     /// Two constraints of one name.
     #[error("two constraints are named '{0}'")]
@@ -312,11 +324,18 @@ impl ConstraintSet {
     /// Validates `specs` against `model`: frames exist (unknown names come with the closest
     /// ones), placements are rigid transforms, gains are finite and ≥ 0, names are unique,
     /// no constraint is vacuous (both frames on one body, or a contact of a frame fixed to
-    /// the world). The model must not have mimic joints.
+    /// the world), at most [`MAX_CONSTRAINT_ROWS`] rows. Mimic joints are allowed.
     pub fn new<S: Real>(
         model: &Model<S>,
         specs: &[ConstraintSpec],
     ) -> Result<Self, ConstraintError> {
+        let rows: usize = specs.iter().map(|s| s.kind.dim()).sum();
+        if rows > MAX_CONSTRAINT_ROWS {
+            return Err(ConstraintError::TooManyRows {
+                rows,
+                limit: MAX_CONSTRAINT_ROWS,
+            });
+        }
         let mut constraints = Vec::with_capacity(specs.len());
         let mut row = 0;
         for spec in specs {

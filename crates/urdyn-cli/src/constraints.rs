@@ -24,8 +24,8 @@ use urdyn::{
 
 /// Largest constraints file read, bytes.
 pub const MAX_CONSTRAINTS_FILE_BYTES: u64 = 16 << 20;
-/// Most constraints in one set.
-pub const MAX_CONSTRAINTS: usize = 4096;
+/// Most constraints in one set (and at most `urdyn::constraint::MAX_CONSTRAINT_ROWS` rows).
+pub const MAX_CONSTRAINTS: usize = 1024;
 
 #[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]

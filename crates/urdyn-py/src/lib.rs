@@ -919,7 +919,8 @@ model_methods! {
     /// `contacts`. `mu` > 0 is a proximal damping for redundant sets (iterations up to
     /// `max_iter` until the constraint residual is below `tolerance` relative); with `mu = 0`
     /// one exact solve. ConstraintError for bad contacts, a redundant set without damping or
-    /// iterations that do not converge; SingularError when M is singular.
+    /// iterations that do not converge; SingularError when M is singular. At most 1024 stacked
+    /// rows (3 per "3d", 6 per "6d" contact), as on the command line.
     #[pyo3(signature = (q, qd, tau, contacts, mu=0.0, max_iter=100, tolerance=1e-10))]
     #[allow(clippy::too_many_arguments)]
     fn constrained_forward_dynamics<'py>(
