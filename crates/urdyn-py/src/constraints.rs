@@ -175,6 +175,49 @@ impl Contact {
     fn frame2(&self) -> Option<String> {
         self.spec.frame2.clone()
     }
+    /// Pickling (protocol 2+): the constructor's arguments, placements as 4×4 arrays.
+    #[allow(clippy::type_complexity)]
+    fn __getnewargs_ex__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(
+        (String, &'static str, &'static str),
+        Bound<'py, pyo3::types::PyDict>,
+    )> {
+        let kw = pyo3::types::PyDict::new(py);
+        let m4 = |x: &Transform| -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+            let mut v = vec![0.0; 16];
+            for r in 0..3 {
+                for c in 0..3 {
+                    v[4 * r + c] = x.rotation[(r, c)];
+                }
+                v[4 * r + 3] = x.translation[r];
+            }
+            v[15] = 1.0;
+            PyArray1::from_vec(py, v).reshape([4, 4])
+        };
+        kw.set_item("frame2", self.spec.frame2.clone())?;
+        kw.set_item("placement", m4(&self.spec.placement1)?)?;
+        match (&self.spec.frame2, &self.spec.placement2) {
+            (Some(_), Some(p)) => kw.set_item("placement2", m4(p)?)?,
+            (None, Some(p)) => kw.set_item("anchor", m4(p)?)?,
+            _ => {}
+        }
+        kw.set_item("kp", self.spec.kp)?;
+        kw.set_item("kd", self.spec.kd)?;
+        kw.set_item("name", self.spec.name.clone())?;
+        Ok((
+            (self.spec.frame1.clone(), self.r#type(), self.reference()),
+            kw,
+        ))
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Contact>()
+            .is_ok_and(|o| o.get().spec == self.spec)
+    }
+
     fn __repr__(&self) -> String {
         match &self.spec.frame2 {
             Some(f2) => format!(

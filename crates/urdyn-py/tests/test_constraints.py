@@ -107,3 +107,22 @@ def test_errors_name_the_constraint(solo):
         m.constrained_forward_dynamics(q, z, z, ["FL_FOOT"])
     with pytest.raises(ValueError, match="closest"):
         m.fk(q, "FL_FOT")
+
+
+def test_contacts_pickle(solo):
+    import pickle
+
+    m, _, _ = solo
+    place = np.eye(4)
+    place[:3, 3] = [0.01, 0.0, -0.02]
+    anchor = np.eye(4)
+    anchor[2, 3] = 0.1
+    c = urdyn.Contact("FL_FOOT", "3d", "local_world_aligned", placement=place, anchor=anchor, kp=3.0, kd=1.0, name="fl")
+    back = pickle.loads(pickle.dumps(c))
+    assert back == c and back.reference == "local_world_aligned" and back.frame == "FL_FOOT"
+    loop = urdyn.Contact("FL_FOOT", "6d", frame2="FR_FOOT", placement2=place)
+    assert pickle.loads(pickle.dumps(loop)) == loop
+    q, z = m.neutral(), np.zeros(m.nv)
+    a = m.constrained_forward_dynamics(q, z, z, [c])
+    b = m.constrained_forward_dynamics(q, z, z, [back])
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
