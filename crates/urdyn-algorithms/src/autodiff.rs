@@ -60,6 +60,11 @@ impl<const N: usize> ForwardDiff<N> {
         }
     }
 
+    /// The dual copy of the model.
+    pub fn model(&self) -> &Model<Dual<f64, N>> {
+        &self.model
+    }
+
     /// The Jacobian `∂f/∂x` (rows: the outputs of `f`, columns: the inputs `wrt`) at
     /// `(q, v, a)`, by `⌈n/N⌉` passes of `f` on dual numbers, each seeding `N` directions.
     /// `f(model, data, q, v, a)` runs any algorithm and returns the outputs to differentiate

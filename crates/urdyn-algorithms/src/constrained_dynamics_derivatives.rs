@@ -46,7 +46,7 @@ impl ConstrainedDynamicsDerivatives {
     pub fn new(model: &Model, set: &ConstraintSet) -> Self {
         let (nv, m) = (model.nv(), set.rows());
         let ad = ForwardDiff::new(model);
-        let kin = ConstraintKinematics::new(&model.cast::<Dual<f64, LANES>>(), set);
+        let kin = ConstraintKinematics::new(ad.model(), set);
         Self {
             ad,
             kin,

@@ -647,7 +647,7 @@ impl<S: Real> ConstraintKinematics<S> {
         };
         // Columns of body 1's support with sign +1, body 2's with −1 (a common ancestor's
         // columns appear in both and cancel: they are visited twice).
-        let visit = |body: usize, sign: S, jac: &mut DMatrix<S>| {
+        let visit = |body: usize, sign: S, point: &Vector3<S>, jac: &mut DMatrix<S>| {
             let mut b = body;
             while b != 0 {
                 let joint = &model.joints()[b];
@@ -656,11 +656,11 @@ impl<S: Real> ConstraintKinematics<S> {
                     let s = column(joint.idx_v_tree() + k);
                     let row: [S; 6] = match (c.kind, c.reference) {
                         (ConstraintKind::Point, JacobianConvention::Local) => {
-                            let v = r1t * (s.linear + s.angular.cross(&p1_or_p2(sign, &p1, &p2)));
+                            let v = r1t * (s.linear + s.angular.cross(point));
                             [v.x, v.y, v.z, S::zero(), S::zero(), S::zero()]
                         }
                         (ConstraintKind::Point, _) => {
-                            let v = s.linear + s.angular.cross(&p1_or_p2(sign, &p1, &p2));
+                            let v = s.linear + s.angular.cross(point);
                             [v.x, v.y, v.z, S::zero(), S::zero(), S::zero()]
                         }
                         (ConstraintKind::Frame, JacobianConvention::Local) => {
@@ -678,9 +678,11 @@ impl<S: Real> ConstraintKinematics<S> {
                 b = model.parents()[b];
             }
         };
-        visit(c.body1, S::one(), jacobian);
+        // A point constraint moves each body's point (its own origin), a frame constraint
+        // measures both twists at c₁ (`point` is read by the point rows only).
+        visit(c.body1, S::one(), &p1, jacobian);
         if c.body2 != 0 {
-            visit(c.body2, -S::one(), jacobian);
+            visit(c.body2, -S::one(), &p2, jacobian);
         }
         if !with_velocity {
             return;
@@ -692,7 +694,8 @@ impl<S: Real> ConstraintKinematics<S> {
             self.oa[c.body2],
         );
         let (kp, kd) = (S::from_f64(c.kp), S::from_f64(c.kd));
-        let (drift, vel, err_p): ([S; 6], [S; 6], [S; 6]) = match c.kind {
+        // (drift, J q̇, e_p, e_v) in the reference.
+        let (drift, vel, err_p, ev): ([S; 6], [S; 6], [S; 6], [S; 6]) = match c.kind {
             ConstraintKind::Point => {
                 let pd1 = ov1.linear + ov1.angular.cross(&p1);
                 let pd2 = ov2.linear + ov2.angular.cross(&p2);
@@ -708,11 +711,8 @@ impl<S: Real> ConstraintKinematics<S> {
                     e = r1t * e;
                 }
                 let z = S::zero();
-                (
-                    [g.x, g.y, g.z, z, z, z],
-                    [v.x, v.y, v.z, z, z, z],
-                    [e.x, e.y, e.z, z, z, z],
-                )
+                let vel = [v.x, v.y, v.z, z, z, z];
+                ([g.x, g.y, g.z, z, z, z], vel, [e.x, e.y, e.z, z, z, z], vel)
             }
             ConstraintKind::Frame => {
                 let rel_v = ov1 - ov2;
@@ -747,25 +747,14 @@ impl<S: Real> ConstraintKinematics<S> {
                     }
                     JacobianConvention::World => (rel_a, rel_v),
                 };
-                (arr(&g), arr(&v), arr(&express(&ep_local)))
+                // e_v is the relative twist in c₁ mapped like e_p.
+                (
+                    arr(&g),
+                    arr(&v),
+                    arr(&express(&ep_local)),
+                    arr(&express(&ev_local)),
+                )
             }
-        };
-        let ev: [S; 6] = match c.kind {
-            ConstraintKind::Point => vel,
-            ConstraintKind::Frame => match c.reference {
-                // The velocity error of the target is e_v in c₁ mapped like the position error.
-                JacobianConvention::Local => vel,
-                _ => {
-                    let local = o_x_c1.inv_act_motion(&(ov1 - ov2));
-                    match c.reference {
-                        JacobianConvention::WorldAligned => arr(&Motion::new(
-                            o_x_c1.rotation * local.linear,
-                            o_x_c1.rotation * local.angular,
-                        )),
-                        _ => arr(&o_x_c1.act_motion(&local)),
-                    }
-                }
-            },
         };
         for d in 0..c.kind.dim() {
             self.drift[r0 + d] = drift[d];
@@ -774,11 +763,6 @@ impl<S: Real> ConstraintKinematics<S> {
             self.position_error[r0 + d] = err_p[d];
         }
     }
-}
-
-#[inline(always)]
-fn p1_or_p2<S: Real>(sign: S, p1: &Vector3<S>, p2: &Vector3<S>) -> Vector3<S> {
-    if sign.re() > 0.0 { *p1 } else { *p2 }
 }
 
 #[inline(always)]

@@ -173,6 +173,18 @@ pub struct PointState {
     pub velocity: Vector3<f64>,
 }
 
+/// A contact point's quantities of one step, fixed during the sweeps: its Delassus block
+/// `D_c` in the contact frame `[t₁ t₂ n]`, the largest eigenvalue of its tangential 2 × 2 block
+/// (the tangential step is `1/λ_max`: the fixed points of `Λ_t = P(Λ_t − ρ v_t)` are exactly
+/// the maximal-dissipation ones, `v_t` against `Λ_t` on the cone's edge, which a 2 × 2 inverse
+/// would bend) and the normal velocity target `b`.
+#[derive(Clone, Copy, Debug, Default)]
+struct PointBlock {
+    dc: Matrix3<f64>,
+    lmax: f64,
+    b: f64,
+}
+
 /// Convergence of one step.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct StepReport {
@@ -198,6 +210,7 @@ pub struct ContactStepper {
     velocity: DVector<f64>,
     bilateral_factors: Vec<DMatrix<f64>>,
     states: Vec<PointState>,
+    blocks: Vec<PointBlock>,
     damping: DVector<f64>,
 }
 
@@ -267,6 +280,7 @@ impl ContactStepper {
             velocity: DVector::zeros(set.rows()),
             bilateral_factors,
             states: vec![PointState::default(); points.len()],
+            blocks: vec![PointBlock::default(); points.len()],
             damping: DVector::zeros(model.nv()),
             set,
         })
@@ -369,7 +383,22 @@ impl ContactStepper {
                 for d in 0..3 {
                     self.impulses[3 * k + d] = 0.0;
                 }
+                continue;
             }
+            // The point's Delassus block in the contact frame, once per step.
+            let r0 = c.row();
+            let dw = Matrix3::from_fn(|i, j| cd.delassus[(r0 + i, r0 + j)]);
+            let dc = self.frame.transpose() * dw * self.frame;
+            let (a, b, d) = (dc[(0, 0)], 0.5 * (dc[(0, 1)] + dc[(1, 0)]), dc[(1, 1)]);
+            self.blocks[k] = PointBlock {
+                dc,
+                lmax: 0.5 * (a + d) + (0.25 * (a - d) * (a - d) + b * b).sqrt(),
+                b: if phi >= 0.0 {
+                    -phi / dt
+                } else {
+                    -beta * phi / dt
+                },
+            };
         }
         // Bilateral blocks D_cc.
         for (b, c) in self.set.constraints()[self.points..].iter().enumerate() {
@@ -422,23 +451,12 @@ impl ContactStepper {
                         self.impulses[r0 + 2],
                     );
                     let mut l = frame.transpose() * old;
-                    let dw = Matrix3::from_fn(|i, j| cd.delassus[(r0 + i, r0 + j)]);
-                    let dc = frame.transpose() * dw * frame;
-                    let phi = self.states[k].distance;
-                    let b = if phi >= 0.0 {
-                        -phi / dt
-                    } else {
-                        -beta * phi / dt
-                    };
+                    let PointBlock { dc, lmax, b } = self.blocks[k];
                     let mut vc = v;
                     let ln = (l.z - (v.z - b) / dc[(2, 2)]).max(0.0);
                     vc += dc.column(2) * (ln - l.z);
                     l.z = ln;
-                    // Tangential step with the scalar 1/λ_max(D_tt): the fixed points of
-                    // Λ_t = P(Λ_t − ρ v_t) are exactly the maximal-dissipation ones (v_t
-                    // against Λ_t on the cone's edge); a 2 × 2 inverse would bend them.
-                    let (a, b, d) = (dc[(0, 0)], 0.5 * (dc[(0, 1)] + dc[(1, 0)]), dc[(1, 1)]);
-                    let lmax = 0.5 * (a + d) + (0.25 * (a - d) * (a - d) + b * b).sqrt();
+                    // Tangential step with the scalar 1/λ_max(D_tt) (see `PointBlock`).
                     let vt = Vector2::new(vc.x, vc.y);
                     let mut lt = Vector2::new(l.x, l.y);
                     if lmax > 0.0 {

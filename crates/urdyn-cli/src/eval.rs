@@ -708,6 +708,31 @@ struct Work {
     contact_id: Option<urdyn::ContactInverseDynamics>,
 }
 
+impl Work {
+    /// `data` and `second` as given; the constrained workspaces for what `want` asks of
+    /// `constraints` (the contact inverse dynamics only with a compliant model, checked when
+    /// `constraints` was made).
+    fn new(
+        model: &Model,
+        data: Data,
+        second: Option<urdyn::RneaSecondOrder>,
+        constraints: Option<&Constraints>,
+        want: &dyn Fn(&str) -> bool,
+    ) -> Work {
+        Work {
+            data,
+            second,
+            constrained: constraints.map(|c| urdyn::ConstrainedDynamics::new(model, &c.set)),
+            constrained_derivatives: constraints
+                .filter(|_| CONSTRAINED_DERIVATIVES.iter().any(|k| want(k)))
+                .map(|c| urdyn::ConstrainedDynamicsDerivatives::new(model, &c.set)),
+            contact_id: constraints
+                .filter(|c| c.compliant.is_some())
+                .and_then(|c| urdyn::ContactInverseDynamics::new(model, &c.set).ok()),
+        }
+    }
+}
+
 /// The constraints of a run: the set, the proximal settings, the restitution of `impulse`.
 struct Constraints {
     set: urdyn::ConstraintSet,
@@ -1272,19 +1297,9 @@ pub fn evaluate(
     // constraints, their solve too (a redundant set or unconverged iterations depend on the
     // state).
     let mut count = 0usize;
-    let mut check_work = constraints.as_ref().map(|c| Work {
-        data: Data::dynamics(&model),
-        second: None,
-        constrained: Some(urdyn::ConstrainedDynamics::new(&model, &c.set)),
-        constrained_derivatives: CONSTRAINED_DERIVATIVES
-            .iter()
-            .any(|k| want(k))
-            .then(|| urdyn::ConstrainedDynamicsDerivatives::new(&model, &c.set)),
-        contact_id: c
-            .compliant
-            .as_ref()
-            .and_then(|_| urdyn::ContactInverseDynamics::new(&model, &c.set).ok()),
-    });
+    let mut check_work = constraints
+        .as_ref()
+        .map(|c| Work::new(&model, Data::dynamics(&model), None, Some(c), &want));
     stream_pass(source, label, &mut Header::default(), &mut |i, s| {
         let [q, qd, qdd, tau] = prepare(i, s)?;
         if let (Some(work), Some(c)) = (check_work.as_mut(), constraints.as_ref()) {
@@ -1343,25 +1358,19 @@ pub fn evaluate(
                  first: &mut usize,
                  put: &mut dyn FnMut(&[u8]) -> Result<(), CliError>|
      -> Result<(), CliError> {
-        let make = || Work {
-            data: if derivatives {
-                Data::new(&model)
-            } else {
-                Data::dynamics(&model)
-            },
-            second: second_order
-                .then(|| urdyn::RneaSecondOrder::new(&model).expect("nv checked above")),
-            constrained: constraints
-                .as_ref()
-                .map(|c| urdyn::ConstrainedDynamics::new(&model, &c.set)),
-            constrained_derivatives: constraints
-                .as_ref()
-                .filter(|_| CONSTRAINED_DERIVATIVES.iter().any(|k| want(k)))
-                .map(|c| urdyn::ConstrainedDynamicsDerivatives::new(&model, &c.set)),
-            contact_id: constraints
-                .as_ref()
-                .filter(|c| c.compliant.is_some())
-                .and_then(|c| urdyn::ContactInverseDynamics::new(&model, &c.set).ok()),
+        let make = || {
+            Work::new(
+                &model,
+                if derivatives {
+                    Data::new(&model)
+                } else {
+                    Data::dynamics(&model)
+                },
+                second_order
+                    .then(|| urdyn::RneaSecondOrder::new(&model).expect("nv checked above")),
+                constraints.as_ref(),
+                &want,
+            )
         };
         // Each state is serialised where it is computed: a chunk holds text, not JSON trees.
         let run = || {

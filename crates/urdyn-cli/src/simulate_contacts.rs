@@ -186,11 +186,7 @@ impl Setup {
             }
         };
         if let (Some(s), Some((kp, kd, _))) = (stepper.as_mut(), &pd) {
-            let skip = if model.floating_base() {
-                model.joints()[model.coordinate_bodies()[0]].nv()
-            } else {
-                0
-            };
+            let skip = base_dofs(model);
             let b: Vec<f64> = (0..model.nv())
                 .map(|k| {
                     if k < skip {
@@ -251,11 +247,7 @@ impl Setup {
         out.copy_from_slice(tau_cmd);
         if let Some((kp, kd, reference)) = &self.pd {
             model.difference(q, reference, &mut self.err)?;
-            let skip = if model.floating_base() {
-                model.joints()[model.coordinate_bodies()[0]].nv()
-            } else {
-                0
-            };
+            let skip = base_dofs(model);
             // With the contact stepper the PD is implicit (stable at any gain): the stepper
             // uses M + Δt (KD + Δt KP) and the torque KP e − (KD + Δt KP) q̇.
             let extra = match &self.stepper {
@@ -380,6 +372,16 @@ impl Setup {
             ));
         }
         out
+    }
+}
+
+/// The velocity coordinates of a floating base (the first joint's), which the PD leaves
+/// free; 0 for a fixed base.
+fn base_dofs(model: &Model) -> usize {
+    if model.floating_base() {
+        model.joints()[model.coordinate_bodies()[0]].nv()
+    } else {
+        0
     }
 }
 
