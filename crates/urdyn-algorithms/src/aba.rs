@@ -1,12 +1,21 @@
 //! Forward dynamics `q̈ = FD(q, q̇, τ)`, the solution of `M(q) q̈ + h(q, q̇) = τ`.
 //!
-//! [`aba`] is Featherstone's articulated-body algorithm in body frames, O(n):
-//! pass 1 `vᵢ`, `cᵢ = vᵢ ×ₘ Sᵢq̇ᵢ`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`;
+//! [`aba`] is Featherstone's articulated-body algorithm, O(n), with every body's quantities
+//! in **world axes about the body's own origin** `pᵢ` (as CRBA's; see
+//! `place_body_with_offset`): moving a quantity from a body to its parent is then a
+//! translation by the offset `dᵢ = pᵢ − p_λ` alone (formed from the joint's placement, so
+//! nothing depends on where the robot is), never a rotation — the 6 × 6 congruence of the
+//! articulated inertia is `Xᵀ Iᵃ X` with `X = [[1, −[d]], [0, 1]]` (54 multiplications, where
+//! a body-frame ABA rotates and translates, ~180).
+//! Pass 1 `vᵢ = v_λ(at pᵢ) + Sᵢq̇ᵢ`, `cᵢ = vᵢ ×ₘ Sᵢq̇ᵢ (+ Ṡᵢq̇ᵢ)`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`;
 //! pass 2 (leaves to root) `Uᵢ = IᴬᵢSᵢ`, `Dᵢ = SᵢᵀUᵢ`, `uᵢ = τᵢ − Sᵢᵀpᴬᵢ`,
-//! `Iᵃ = Iᴬᵢ − UᵢDᵢ⁻¹Uᵢᵀ`, `pᵃ = pᴬᵢ + Iᵃcᵢ + UᵢDᵢ⁻¹uᵢ`, `Iᴬ_λ += ᵖX*ᵢ Iᵃ ⁱX_p`, `pᴬ_λ += ᵖX*ᵢ pᵃ`;
-//! pass 3 (root to leaves, `a₀ = [−g; 0]`) `a′ = ⁱX_λ a_λ + cᵢ`, `q̈ᵢ = Dᵢ⁻¹(uᵢ − Uᵢᵀa′)`,
-//! `aᵢ = a′ + Sᵢq̈ᵢ`. Each joint kind does its own step (`JointModel::aba_backward`,
-//! `aba_forward`: `U`, `D⁻¹`, `u` with the one singularity rule of [`PIVOT_TOLERANCE`]).
+//! `Iᵃ = Iᴬᵢ − UᵢDᵢ⁻¹Uᵢᵀ`, `pᵃ = pᴬᵢ + Iᵃcᵢ + UᵢDᵢ⁻¹uᵢ`, `Iᴬ_λ += Xᵀ Iᵃ X`,
+//! `pᴬ_λ += [f; n + dᵢ × f]`;
+//! pass 3 (root to leaves, `a₀ = [−g; 0]`) `a′ = a_λ(at pᵢ) + cᵢ`, `q̈ᵢ = Dᵢ⁻¹(uᵢ − Uᵢᵀa′)`,
+//! `aᵢ = a′ + Sᵢq̈ᵢ`. 1-DoF joints take their step here with world-axes columns; the other
+//! kinds (free, spherical, planar, …) take their own (`JointModel::aba_backward`,
+//! `aba_forward`) in their child frame, rotated there and back. One singularity rule for all:
+//! [`PIVOT_TOLERANCE`].
 //!
 //! [`forward_dynamics`] uses ABA, except for models with mimic joints in reduced coordinates
 //! (a mimic coupling is a constraint ABA's recursion cannot absorb): there it solves
@@ -14,9 +23,9 @@
 
 use crate::Data;
 use crate::crba::{crba, require_dense};
-use crate::kinematics::{move_body, place_body_in_parent};
+use crate::kinematics::{place_body_with_offset, shifted};
 use crate::rnea::{Generalized, rnea_core};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 use urdyn_model::internals::regular;
 use urdyn_model::{DynamicsError, JointModel, Model};
 use urdyn_spatial::{Force, Motion, Real, Transform};
@@ -124,7 +133,8 @@ fn check<S: Real>(
 /// The articulated-body algorithm (see the module documentation). Returns `data.qdd()`.
 /// Fails with [`DynamicsError::Singular`] when a joint sees no inertia (e.g. a massless leaf
 /// link). For models with mimic joints in reduced coordinates, which ABA's recursion cannot
-/// absorb, it hands over to [`forward_dynamics`] (CRBA + Cholesky).
+/// absorb, it hands over to [`forward_dynamics`] (CRBA + Cholesky). Also fills the world body
+/// placements (`data.world_x_body()`).
 pub fn aba<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -136,62 +146,259 @@ pub fn aba<'d, S: Real>(
     if !model.mimic().is_identity() {
         return forward_dynamics(model, data, q, qd, tau);
     }
-    let nb = model.nbodies();
+    aba_forward_pass(model, data, q, qd);
+    aba_backward_pass(model, data, tau)?;
+    aba_acceleration_pass(model, data);
+    Ok(&data.qdd)
+}
+
+/// Pass 1 (root to leaves), world axes at each body's origin: `⁰R_i`, the offset `dᵢ`,
+/// `vᵢ = v_λ(at pᵢ) + Sᵢq̇ᵢ`, `cᵢ`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`.
+fn aba_forward_pass<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[S]) {
     let joints = model.joints();
     data.world_x_body[0] = Transform::identity();
-    data.v[0] = Motion::zero();
-    for i in 1..nb {
-        let x = place_body_in_parent(model, data, i, q);
-        let (v, vj) = move_body(model, data, i, &x, qd);
+    data.aba.velocity[0] = Motion::zero();
+    for i in 1..model.nbodies() {
+        let (axes, d) = place_body_with_offset(model, data, i, q);
+        let r = &axes.rotation;
         let joint = &joints[i];
+        let kind = joint.kind();
+        let ws = &mut data.aba;
+        let qdi = joint.v_of(qd);
+        let vj = if joint.nv() == 1 {
+            let s = kind.column_rotated(0, r);
+            ws.axis[i] = s;
+            s * qdi[0]
+        } else {
+            rotated_motion(r, &kind.motion(qdi))
+        };
+        let v = shifted(&ws.velocity[model.parents()[i]], &d) + vj;
         let mut c = v.cross(&vj);
-        if joint.kind().has_bias() {
-            c += joint.kind().bias(joint.q_of(q), joint.v_of(qd));
+        if kind.has_bias() {
+            c += rotated_motion(r, &kind.bias(joint.q_of(q), qdi));
         }
-        let inertia = &model.inertias()[i];
-        data.aba.bias_acceleration[i] = c;
-        data.aba.articulated_inertia[i] = inertia.matrix();
-        data.aba.bias_force[i] = v.cross_force(&inertia.apply(&v));
+        let inertia = model.inertias()[i].rotated(r);
+        ws.velocity[i] = v;
+        ws.offsets[i] = d;
+        ws.bias_acceleration[i] = c;
+        ws.articulated_inertia[i] = inertia.matrix();
+        ws.bias_force[i] = v.cross_force(&inertia.apply(&v));
     }
-    for i in (1..nb).rev() {
+}
+
+/// Pass 2 (leaves to root): each joint's step, then `Iᵃ`, `pᵃ` taken to the parent's origin
+/// (`Iᴬ_λ += Xᵀ Iᵃ X`, `pᴬ_λ += [f; n + d × f]`: a translation only, the axes are shared).
+fn aba_backward_pass<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    tau: &[S],
+) -> Result<(), DynamicsError> {
+    let joints = model.joints();
+    let crate::data::AbaWorkspace {
+        articulated_inertia,
+        bias_force,
+        bias_acceleration,
+        steps,
+        axis,
+        offsets,
+        ..
+    } = &mut data.aba;
+    for i in (1..model.nbodies()).rev() {
         let joint = &joints[i];
         let p = model.parents()[i];
-        // By reference: a copy of the 288-byte Iᴬ per body showed up as memmove in perf.
-        let crate::data::AbaWorkspace {
-            articulated_inertia,
-            bias_force,
-            bias_acceleration,
-            steps,
-        } = &mut data.aba;
-        let up = joint
-            .kind()
-            .aba_backward(
-                &articulated_inertia[i],
-                &bias_force[i],
-                &bias_acceleration[i],
-                joint.v_of(tau),
+        let singular = |pivot| DynamicsError::Singular {
+            joint: joint.name().to_string(),
+            pivot,
+        };
+        let (ia, pa, c) = (
+            &articulated_inertia[i],
+            &bias_force[i],
+            &bias_acceleration[i],
+        );
+        let up = if joint.nv() == 1 {
+            one_dof_step(
+                ia,
+                pa,
+                c,
+                &axis[i],
+                joint.v_of(tau)[0],
                 &mut steps[i],
                 p != 0,
             )
-            .map_err(|pivot| DynamicsError::Singular {
-                joint: joint.name().to_string(),
-                pivot,
-            })?;
+            .map_err(singular)?
+        } else {
+            // The joint's own step in its child frame (`R = ⁰R_i`), the result back in world
+            // axes.
+            let r = data.world_x_body[i].rotation;
+            let to_child = Transform::new(r.transpose(), nalgebra::Vector3::zeros());
+            let to_world = Transform::new(r, nalgebra::Vector3::zeros());
+            joint
+                .kind()
+                .aba_backward(
+                    &to_child.act_symmetric_inertia_matrix(ia),
+                    &to_child.act_force(pa),
+                    &rotated_motion(&to_child.rotation, c),
+                    joint.v_of(tau),
+                    &mut steps[i],
+                    p != 0,
+                )
+                .map_err(singular)?
+                .map(|(iam, pam)| {
+                    (
+                        to_world.act_symmetric_inertia_matrix(&iam),
+                        to_world.act_force(&Force::from_vector(&pam)).to_vector(),
+                    )
+                })
+        };
         if let Some((iam, pam)) = up {
-            // Iᴬ_λ += ᵖX*ᵢ Iᵃ ⁱX_p, pᴬ_λ += ᵖX*ᵢ pᵃ.
-            let x = &data.parent_x_body[i];
-            articulated_inertia[p] += x.act_symmetric_inertia_matrix(&iam);
-            bias_force[p] += x.act_force(&Force::from_vector(&pam));
+            let d = &offsets[i];
+            add_moved_symmetric(&iam, d, &mut articulated_inertia[p]);
+            let f = Force::from_vector(&pam);
+            bias_force[p] += Force::new(f.linear, f.angular + d.cross(&f.linear));
         }
     }
-    data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
-    for i in 1..nb {
+    Ok(())
+}
+
+/// Pass 3 (root to leaves, `a₀ = [−g; 0]`): `a′ = a_λ(at pᵢ) + cᵢ`, `q̈ᵢ = Dᵢ⁻¹(uᵢ − Uᵢᵀa′)`,
+/// `aᵢ = a′ + Sᵢq̈ᵢ`.
+fn aba_acceleration_pass<S: Real>(model: &Model<S>, data: &mut Data<S>) {
+    let joints = model.joints();
+    let ws = &mut data.aba;
+    ws.acceleration[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
+    for i in 1..model.nbodies() {
         let joint = &joints[i];
-        let a = data.parent_x_body[i].inv_act_motion(&data.a[model.parents()[i]])
-            + data.aba.bias_acceleration[i];
+        let a =
+            shifted(&ws.acceleration[model.parents()[i]], &ws.offsets[i]) + ws.bias_acceleration[i];
         let k = joint.idx_v_tree();
         let out = &mut data.qdd.as_mut_slice()[k..k + joint.nv()];
-        data.a[i] = joint.kind().aba_forward(&data.aba.steps[i], &a, out);
+        let step = &ws.steps[i];
+        ws.acceleration[i] = if joint.nv() == 1 {
+            let x = step.d_inv[(0, 0)] * (step.u_vec[0] - step.u.column(0).dot(&a.to_vector()));
+            out[0] = x;
+            a + ws.axis[i] * x
+        } else {
+            let r = data.world_x_body[i].rotation;
+            let child = joint
+                .kind()
+                .aba_forward(step, &rotated_motion(&r.transpose(), &a), out);
+            rotated_motion(&r, &child)
+        };
     }
-    Ok(&data.qdd)
+}
+
+/// The 1-DoF step with world axes: `U = Iᴬs`, `D = sᵀU` (singular by the rule of
+/// [`PIVOT_TOLERANCE`]), `u = τ − sᵀpᴬ`; towards the parent `Iᵃ = Iᴬ − UUᵀ/D`,
+/// `pᵃ = pᴬ + Iᵃc + Uu/D`. A column with an exactly zero half (revolute, prismatic) takes the
+/// other half's products only.
+#[inline(always)]
+fn one_dof_step<S: Real>(
+    ia: &Matrix6<S>,
+    pa: &Force<S>,
+    c: &Motion<S>,
+    s: &Motion<S>,
+    tau: S,
+    step: &mut urdyn_model::joint::ArticulatedStep<S>,
+    to_parent: bool,
+) -> Result<urdyn_model::joint::ToParent<S>, f64> {
+    let zero = Vector3::zeros();
+    let sv = s.to_vector();
+    let u: Vector6<S> = if s.linear == zero {
+        ia.fixed_columns::<3>(3) * s.angular
+    } else if s.angular == zero {
+        ia.fixed_columns::<3>(0) * s.linear
+    } else {
+        ia * sv
+    };
+    let d = sv.dot(&u);
+    let scale = urdyn_model::internals::pivot_scale(ia, &sv);
+    if !regular(d, scale) {
+        return Err(d.re());
+    }
+    let uu = tau - s.dot(pa);
+    let d_inv = S::one() / d;
+    step.u.set_column(0, &u);
+    step.d_inv[(0, 0)] = d_inv;
+    step.u_vec[0] = uu;
+    if !to_parent {
+        return Ok(None);
+    }
+    let u_d = u * d_inv;
+    let iam = ia - u_d * u.transpose();
+    let pam = pa.to_vector() + iam * c.to_vector() + u_d * uu;
+    Ok(Some((iam, pam)))
+}
+
+/// `R m`: a motion in rotated axes, same point.
+#[inline(always)]
+fn rotated_motion<S: Real>(r: &Matrix3<S>, m: &Motion<S>) -> Motion<S> {
+    Motion::new(r * m.linear, r * m.angular)
+}
+
+/// `out += Xᵀ B X` for a **symmetric** force-from-motion matrix `B` given about a point and
+/// taken about the point `d` behind it (`X = [[1, −[d]], [0, 1]]`, axes unchanged): with
+/// `B = [[A, P], [Pᵀ, D]]`, `E = P − A[d]`, the result is
+/// `[[A, E], [Eᵀ, D + [d]P + ([d]P)ᵀ − [d]A[d]]]` (54 multiplications).
+#[inline(always)]
+fn add_moved_symmetric<S: Real>(b: &Matrix6<S>, d: &Vector3<S>, out: &mut Matrix6<S>) {
+    let a: Matrix3<S> = b.fixed_view::<3, 3>(0, 0).into_owned();
+    let p: Matrix3<S> = b.fixed_view::<3, 3>(0, 3).into_owned();
+    // A[d] row by row (row · [d] = (row × d)ᵀ); [d]M column by column.
+    let ad = Matrix3::from_rows(&[
+        a.row(0).transpose().cross(d).transpose(),
+        a.row(1).transpose().cross(d).transpose(),
+        a.row(2).transpose().cross(d).transpose(),
+    ]);
+    let skew_times = |m: &Matrix3<S>| {
+        Matrix3::from_columns(&[
+            d.cross(&m.column(0).into_owned()),
+            d.cross(&m.column(1).into_owned()),
+            d.cross(&m.column(2).into_owned()),
+        ])
+    };
+    let e = p - ad;
+    let dp = skew_times(&p);
+    let dad = skew_times(&ad);
+    for r in 0..3 {
+        for k in 0..3 {
+            out[(r, k)] += a[(r, k)];
+            out[(r, 3 + k)] += e[(r, k)];
+            out[(3 + k, r)] += e[(r, k)];
+        }
+    }
+    for r in 0..3 {
+        for k in r..3 {
+            let v = b[(3 + r, 3 + k)] + dp[(r, k)] + dp[(k, r)] - dad[(r, k)];
+            out[(3 + r, 3 + k)] += v;
+            if k != r {
+                out[(3 + k, 3 + r)] += v;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Matrix6, Vector3};
+
+    /// The symmetric move against the general congruence `Xᵀ B X` formed as 6 × 6 products.
+    #[test]
+    fn symmetric_move_is_the_congruence_by_the_offset() {
+        let mut k = 0.3f64;
+        for case in 0..20 {
+            k += 0.71;
+            let g = Matrix6::from_fn(|r, c| ((r * 7 + c * 3) as f64 * k).sin());
+            let b = g * g.transpose() + Matrix6::identity() * case as f64;
+            let d = Vector3::new(k.cos(), -0.4 * k, 1.0 + 0.1 * case as f64);
+            let mut x = Matrix6::identity();
+            x.fixed_view_mut::<3, 3>(0, 3)
+                .copy_from(&-urdyn_spatial::skew(&d));
+            let want = x.transpose() * b * x;
+            let start = Matrix6::from_fn(|r, c| (r + c) as f64);
+            let mut got = start;
+            super::add_moved_symmetric(&b, &d, &mut got);
+            let err = (got - start - want).norm();
+            assert!(err <= 1e-12 * want.norm(), "case {case}: {err:e}");
+        }
+    }
 }

@@ -84,7 +84,7 @@ fn coriolis_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: 
         let (c0, nv) = (joint.idx_v_tree(), joint.nv());
         let qdi = joint.v_of(qd);
         for k in 0..nv {
-            let s = joint.kind().column_in(k, &axes_only);
+            let s = joint.kind().column_rotated(k, &axes_only.rotation);
             ws.columns[c0 + k][..6].copy_from_slice(s.to_vector().as_slice());
             ov += s * qdi[k];
         }
@@ -98,7 +98,7 @@ fn coriolis_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: 
             );
             col[6..].copy_from_slice(ov.cross(&s).to_vector().as_slice());
         }
-        let ow = model.inertias()[i].transformed(&axes_only);
+        let ow = model.inertias()[i].rotated(&axes_only.rotation);
         ws.composite[i] = ow;
         ws.body_matrices[i] = BodyCoriolis::new(&ow, &ov);
     }

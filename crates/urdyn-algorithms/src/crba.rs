@@ -97,11 +97,11 @@ pub(crate) fn crba_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S
         let (axes_only, d) = place_body_with_offset(model, data, i, q);
         let joint = &joints[i];
         let c0 = joint.idx_v_tree();
-        joint.kind().columns_in(
-            &axes_only,
+        joint.kind().columns_rotated(
+            &axes_only.rotation,
             &mut data.crba.axes.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
         );
-        data.crba.composite[i] = model.inertias()[i].transformed(&axes_only);
+        data.crba.composite[i] = model.inertias()[i].rotated(&axes_only.rotation);
         data.crba.offsets[i] = d;
     }
 }
@@ -130,10 +130,16 @@ fn crba_backward<S: Real>(model: &Model<S>, ws: &mut crate::data::CrbaWorkspace<
         let end = c0 + model.nv_subtree()[i];
         for col in c0..c0 + ji.nv() {
             let s = &s_all[6 * col..6 * col + 6];
-            let f = composite[i].apply(&Motion::new(
+            let (v, w) = (
                 Vector3::new(s[0], s[1], s[2]),
                 Vector3::new(s[3], s[4], s[5]),
-            ));
+            );
+            let ic = &composite[i];
+            let f = match zero_half(s) {
+                Some(3) => ic.apply_angular(&w),
+                Some(_) => ic.apply_linear(&v),
+                None => ic.apply(&Motion::new(v, w)),
+            };
             f_all[6 * col..6 * col + 6].copy_from_slice(&[
                 f.linear.x,
                 f.linear.y,
@@ -145,8 +151,9 @@ fn crba_backward<S: Real>(model: &Model<S>, ws: &mut crate::data::CrbaWorkspace<
         }
         for row in c0..c0 + ji.nv() {
             let s = &s_all[6 * row..6 * row + 6];
-            // A half of S that is exactly zero (a prismatic axis; a free-flyer's columns, since
-            // the base is the frame origin here) contributes nothing: 3-term dot products.
+            // A half of S that is exactly zero (a prismatic axis; a revolute or free-flyer
+            // column, since the axes are taken at the body's own origin) contributes nothing:
+            // 3-term dot products.
             let half = zero_half(s);
             match half {
                 Some(o) => {

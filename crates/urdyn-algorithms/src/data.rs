@@ -74,7 +74,7 @@ pub struct Data<S: Real = f64> {
     pub(crate) cholesky: CholeskyWorkspace<S>,
 }
 
-/// ABA's per-body quantities (body frames).
+/// ABA's per-body quantities, with world axes at each body's own origin.
 pub(crate) struct AbaWorkspace<S: Real> {
     /// `Iᴬᵢ`.
     pub(crate) articulated_inertia: Vec<Matrix6<S>>,
@@ -84,6 +84,14 @@ pub(crate) struct AbaWorkspace<S: Real> {
     pub(crate) bias_acceleration: Vec<Motion<S>>,
     /// `U`, `D⁻¹`, `u` of each joint.
     pub(crate) steps: Vec<ArticulatedStep<S>>,
+    /// `vᵢ`.
+    pub(crate) velocity: Vec<Motion<S>>,
+    /// `aᵢ` (with the gravity offset, `a₀ = [−g; 0]`).
+    pub(crate) acceleration: Vec<Motion<S>>,
+    /// `Sᵢ` of a 1-DoF joint.
+    pub(crate) axis: Vec<Motion<S>>,
+    /// `dᵢ = pᵢ − p_λ`, from the joint's placement (see `place_body_with_offset`).
+    pub(crate) offsets: Vec<Vector3<S>>,
 }
 
 /// CRBA's quantities, in the **centred frame**: world axes, origin at body 1's position.
@@ -332,6 +340,10 @@ impl<S: Real> Data<S> {
                 bias_force: vec![Force::zero(); nb],
                 bias_acceleration: vec![Motion::zero(); nb],
                 steps: vec![ArticulatedStep::zero(); nb],
+                velocity: vec![Motion::zero(); nb],
+                acceleration: vec![Motion::zero(); nb],
+                axis: vec![Motion::zero(); nb],
+                offsets: vec![Vector3::zeros(); nb],
             },
             crba: CrbaWorkspace {
                 composite: vec![SpatialInertia::zero(); nb],
@@ -427,11 +439,11 @@ impl<S: Real> Data<S> {
     }
 
     /// `ᵖX_i`: each body frame in its parent body frame (written by every algorithm that
-    /// walks the tree in body frames: RNEA, g, h, ABA, kinetic energy, Coriolis).
+    /// walks the tree in body frames: RNEA, g, h, kinetic energy, Coriolis).
     pub fn parent_x_body(&self) -> &[Transform<S>] {
         &self.parent_x_body
     }
-    /// `⁰X_i`: each body frame in the world frame (kinematics, Jacobians, CRBA, Coriolis,
+    /// `⁰X_i`: each body frame in the world frame (kinematics, Jacobians, CRBA, ABA, Coriolis,
     /// potential energy; `frame_jacobian`, `frame_velocity`, `frame_acceleration` and `J̇`
     /// place only the bodies supporting their frame).
     pub fn world_x_body(&self) -> &[Transform<S>] {
@@ -442,14 +454,15 @@ impl<S: Real> Data<S> {
     pub fn world_x_frame(&self) -> &[Transform<S>] {
         &self.world_x_frame
     }
-    /// Spatial velocity of each body, body frame (RNEA, h, ABA, kinetic energy, Coriolis; not
-    /// the frame-motion functions, which keep theirs apart).
+    /// Spatial velocity of each body, body frame (RNEA, h, kinetic energy, Coriolis; not ABA,
+    /// which works with world axes at each body's origin, nor the frame-motion functions,
+    /// which keep theirs apart).
     pub fn v(&self) -> &[Motion<S>] {
         &self.v
     }
     /// Spatial acceleration of each body **plus the gravity offset** `−g` (`a₀ = [−g; 0]`),
-    /// body frame: RNEA (for its q̈), h (q̈ = 0), g (q̇ = q̈ = 0), ABA (its q̈). Nothing else
-    /// writes it (`frame_acceleration`'s gravity-free accelerations are kept apart).
+    /// body frame: RNEA (for its q̈), h (q̈ = 0), g (q̇ = q̈ = 0). Nothing else writes it (ABA
+    /// keeps its world-axes accelerations apart, `frame_acceleration` its gravity-free ones).
     pub fn a(&self) -> &[Motion<S>] {
         &self.a
     }

@@ -35,9 +35,12 @@ pub fn gravity_torques<'d, S: Real>(
         data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
         for i in 1..model.nbodies() {
             let x = place_body_in_parent(model, data, i, q);
-            let a = x.inv_act_motion(&data.a[model.parents()[i]]);
-            data.a[i] = a;
-            data.f[i] = model.inertias()[i].apply(&a);
+            // At rest every body's acceleration is the gravity offset alone, a pure
+            // translation `[Rᵀ a_λ; 0]` (the products of its zero angular half, which IEEE
+            // arithmetic does not fold, are skipped), and `fᵢ = Iᵢ aᵢ = [m a; h × a]`.
+            let a = x.rotation.transpose() * data.a[model.parents()[i]].linear;
+            data.a[i] = Motion::new(a, nalgebra::Vector3::zeros());
+            data.f[i] = model.inertias()[i].apply_linear(&a);
         }
         project_forces(model, data, Generalized::Gravity);
     });

@@ -301,9 +301,18 @@ fn support_jacobian<S: Real>(
             // product per column).
             let x = &world_x_body[b];
             let shifted = Transform::new(x.rotation, x.translation - oxf.translation);
-            for k in 0..joint.nv() {
-                let col = joint.kind().column_in(k, &shifted);
-                write_column(cols, joint.idx_v_tree() + k, &col);
+            if joint.nv() == 1 {
+                let col = joint.kind().column_in(0, &shifted);
+                write_column(cols, joint.idx_v_tree(), &col);
+            } else {
+                // All of a multi-DoF joint's columns in one call (a free joint's six without a
+                // dispatch each), then `+ 0` so that an exact zero is `+0`.
+                let c0 = joint.idx_v_tree();
+                let block = &mut cols[6 * c0..6 * (c0 + joint.nv())];
+                joint.kind().columns_in(&shifted, block);
+                for x in block.iter_mut() {
+                    *x += S::zero();
+                }
             }
             continue;
         }

@@ -113,20 +113,16 @@ pub(crate) fn place_body_with_offset<S: Real>(
     let joint = &model.joints()[i];
     let qi = joint.q_of(q);
     let p = model.parents()[i];
-    let local = if p == 0 {
-        joint.place_in_world_root(qi)
+    // The world's children: ⁰X_i = ᵖX_i, d = ᵖpᵢ (no product with the identity).
+    let (world, d) = if p == 0 {
+        let x = joint.place_in_world_root(qi);
+        (x, x.translation)
     } else {
-        joint.place_in_parent(qi)
+        joint.place_in_world_with_offset(qi, &data.world_x_body[p])
     };
-    let parent = data.world_x_body[p];
-    let d = parent.rotation * local.translation;
-    let rotation = parent.rotation * local.rotation;
-    data.world_x_body[i] = Transform {
-        rotation,
-        translation: parent.translation + d,
-    };
+    data.world_x_body[i] = world;
     let axes_only = Transform {
-        rotation,
+        rotation: world.rotation,
         translation: Vector3::zeros(),
     };
     (axes_only, d)

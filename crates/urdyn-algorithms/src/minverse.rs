@@ -78,11 +78,11 @@ pub(crate) fn minv_core<S: Real>(
         let (axes_only, d) = place_body_with_offset(model, data, i, q);
         let joint = &model.joints()[i];
         let c0 = joint.idx_v_tree();
-        joint.kind().columns_in(
-            &axes_only,
+        joint.kind().columns_rotated(
+            &axes_only.rotation,
             &mut data.minv_ws.j.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
         );
-        data.minv_ws.ia[i] = model.inertias()[i].transformed(&axes_only).matrix();
+        data.minv_ws.ia[i] = model.inertias()[i].rotated(&axes_only.rotation).matrix();
         data.minv_ws.offsets[i] = d;
     }
     // Pass 2.

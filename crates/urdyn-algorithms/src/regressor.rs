@@ -142,13 +142,9 @@ fn regressor_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[
             out[4] = n.y;
             out[5] = n.z;
         }
-        let axes = Transform {
-            rotation,
-            translation: Vector3::zeros(),
-        };
         let c0 = joint.idx_v_tree();
-        kind.columns_in(
-            &axes,
+        kind.columns_rotated(
+            &rotation,
             &mut ws.axes.as_mut_slice()[6 * c0..6 * (c0 + joint.nv())],
         );
     }

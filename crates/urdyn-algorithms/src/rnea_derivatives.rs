@@ -90,10 +90,8 @@ pub(crate) fn derivatives_forward<S: Real>(
         // World axes about the body's own origin; `d` from the local placement (see
         // `place_body_with_offset`), not from a difference of world positions.
         let d = data.world_x_body[p].rotation * x.translation;
-        let oxi = Transform {
-            rotation: oxi.rotation,
-            translation: nalgebra::Vector3::zeros(),
-        };
+        let or = oxi.rotation; // world axes, at the body's origin: a pure change of axes
+        let rotate = |m: &Motion<S>| Motion::new(or * m.linear, or * m.angular);
         data.deriv.offsets[i] = d;
         let joint = &joints[i];
         let kind = joint.kind();
@@ -112,19 +110,19 @@ pub(crate) fn derivatives_forward<S: Real>(
         }
         data.a[i] = a;
         let ws = &mut data.deriv;
-        let (ov, oa) = (oxi.act_motion(&v), oxi.act_motion(&a));
+        let (ov, oa) = (rotate(&v), rotate(&a));
         // The parent's velocity and acceleration about this body's origin.
         let (ov_p, oa_p) = (shifted(&ws.ov[p], &d), shifted(&ws.oa[p], &d));
         ws.ov[i] = ov;
         ws.oa[i] = oa;
-        let oy = model.inertias()[i].transformed(&oxi);
+        let oy = model.inertias()[i].rotated(&or);
         let oh = oy.apply(&ov);
         ws.of[i] = oy.apply(&oa) + ov.cross_force(&oh);
         ws.oy[i] = oy;
         ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * S::from_f64(2.0);
         for k in 0..joint.nv() {
             let c = joint.idx_v_tree() + k;
-            let s = kind.column_in(k, &oxi);
+            let s = kind.column_rotated(k, &or);
             let dj = ov.cross(&s);
             let dvdq = ov_p.cross(&s);
             let dadq = oa_p.cross(&s) + ov_p.cross(&dvdq);

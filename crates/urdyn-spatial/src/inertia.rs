@@ -103,6 +103,25 @@ impl<S: Real> SpatialInertia<S> {
         }
     }
 
+    /// [`apply`](Self::apply) to a pure rotation `[0; ω]`: `[−h × ω; Ī ω]`, without the
+    /// products of the zero half (which IEEE arithmetic does not fold).
+    #[inline(always)]
+    pub fn apply_angular(&self, w: &Vector3<S>) -> Force<S> {
+        Force {
+            linear: -self.first_moment.cross(w),
+            angular: self.rotational * w,
+        }
+    }
+
+    /// [`apply`](Self::apply) to a pure translation `[v; 0]`: `[m v; h × v]`.
+    #[inline(always)]
+    pub fn apply_linear(&self, v: &Vector3<S>) -> Force<S> {
+        Force {
+            linear: v * self.mass,
+            angular: self.first_moment.cross(v),
+        }
+    }
+
     /// Kinetic energy `½ mᵀ I m`, J.
     #[inline]
     pub fn kinetic_energy(&self, m: &Motion<S>) -> S {
@@ -120,14 +139,52 @@ impl<S: Real> SpatialInertia<S> {
         let w = u + d * (S::from_f64(0.5) * m);
         let two = S::from_f64(2.0);
         let diag = two * u.dot(d) + m * d.dot(d);
-        let mut r = self.rotational - (d * w.transpose() + w * d.transpose());
-        r[(0, 0)] += diag;
-        r[(1, 1)] += diag;
-        r[(2, 2)] += diag;
+        let i = &self.rotational;
+        // The six distinct entries of the symmetric `d wᵀ + w dᵀ` (12 products, not 18).
+        let xx = i[(0, 0)] - two * d.x * w.x + diag;
+        let yy = i[(1, 1)] - two * d.y * w.y + diag;
+        let zz = i[(2, 2)] - two * d.z * w.z + diag;
+        let xy = i[(0, 1)] - (d.x * w.y + w.x * d.y);
+        let xz = i[(0, 2)] - (d.x * w.z + w.x * d.z);
+        let yz = i[(1, 2)] - (d.y * w.z + w.y * d.z);
         SpatialInertia {
             mass: m,
             first_moment: u + d * m,
-            rotational: r,
+            rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+        }
+    }
+
+    /// This inertia (given in `B`) in the axes `R = ᴬR_B`, about the same point (`B`'s origin):
+    /// `m' = m`, `h' = R h`, `Ī' = R Ī Rᵀ` — [`transformed`](Self::transformed) by a pure
+    /// rotation, without the translation's products (which a zero translation would still
+    /// compute: `0 · x` is not folded in IEEE arithmetic). 40 multiplications.
+    #[inline(always)]
+    pub fn rotated(&self, r: &Matrix3<S>) -> SpatialInertia<S> {
+        let half = S::from_f64(0.5);
+        let two = S::from_f64(2.0);
+        let i = &self.rotational;
+        let s22 = i[(2, 2)];
+        let (a, b, c, d, e) = (
+            i[(0, 0)] - s22,
+            i[(0, 1)],
+            i[(1, 1)] - s22,
+            i[(0, 2)],
+            i[(1, 2)],
+        );
+        let (r0, r1, r2) = (r.column(0), r.column(1), r.column(2));
+        let v0 = r0 * (half * a) + r1 * b + r2 * d;
+        let v1 = r1 * (half * c) + r2 * e;
+        let g = |i: usize, j: usize| r0[i] * v0[j] + r1[i] * v1[j];
+        let (xx, yy, zz) = (
+            two * g(0, 0) + s22,
+            two * g(1, 1) + s22,
+            two * g(2, 2) + s22,
+        );
+        let (xy, xz, yz) = (g(0, 1) + g(1, 0), g(0, 2) + g(2, 0), g(1, 2) + g(2, 1));
+        SpatialInertia {
+            mass: self.mass,
+            first_moment: r * self.first_moment,
+            rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         }
     }
 
@@ -266,6 +323,23 @@ mod tests {
                 (direct - congruence).norm() < 1e-12 * (1.0 + congruence.norm()),
                 "case {case}"
             );
+            // The pure rotation and the pure translation against the same congruence.
+            let rotation = Transform::new(x.rotation, Vector3::zeros());
+            let congruence = rotation.act_inertia_matrix(&i.matrix());
+            let direct = i.rotated(&x.rotation).matrix();
+            assert!(
+                (direct - congruence).norm() < 1e-12 * (1.0 + congruence.norm()),
+                "rotated, case {case}"
+            );
+            // `translated(d)` takes the inertia about `B` to `A = B − d`: the placement of `B`
+            // in `A` is the translation `d`.
+            let shift = Transform::new(Matrix3::identity(), x.translation);
+            let congruence = shift.act_inertia_matrix(&i.matrix());
+            let direct = i.translated(&x.translation).matrix();
+            assert!(
+                (direct - congruence).norm() < 1e-12 * (1.0 + congruence.norm()),
+                "translated, case {case}"
+            );
         }
     }
 
@@ -290,6 +364,11 @@ mod tests {
         assert!((x.act_symmetric_inertia_matrix(&g) - x.act_inertia_matrix(&g)).norm() < 1e-12);
         let m = Motion::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(1.0, -2.0, 0.5));
         assert!((i.apply(&m).to_vector() - i.matrix() * m.to_vector()).norm() < 1e-14);
+        let v = Motion::new(m.linear, Vector3::zeros());
+        let w = Motion::new(Vector3::zeros(), m.angular);
+        let (fv, fw) = (i.apply_linear(&m.linear), i.apply_angular(&m.angular));
+        assert!((fv.to_vector() - i.matrix() * v.to_vector()).norm() < 1e-14);
+        assert!((fw.to_vector() - i.matrix() * w.to_vector()).norm() < 1e-14);
         assert!(
             (i.inertia_about_com() - i.transformed(&Transform::identity()).inertia_about_com())
                 .norm()

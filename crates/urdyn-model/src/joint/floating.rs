@@ -202,6 +202,25 @@ impl JointModel for Floating {
         }
     }
     #[inline(always)]
+    fn column_rotated<S: Real>(&self, k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
+        if k < 3 {
+            Motion::new(principal_column(a_r_child, k), Vector3::zeros())
+        } else {
+            Motion::new(Vector3::zeros(), principal_column(a_r_child, k - 3))
+        }
+    }
+    #[inline(always)]
+    fn columns_rotated<S: Real>(&self, r: &Matrix3<S>, out: &mut [S]) {
+        // Column k < 3: [r_k; 0]; column 3 + k: [0; r_k].
+        let out = &mut out[..36];
+        let o = S::zero();
+        for k in 0..3 {
+            let w = principal_column(r, k);
+            out[6 * k..6 * k + 6].copy_from_slice(&[w.x, w.y, w.z, o, o, o]);
+            out[18 + 6 * k..24 + 6 * k].copy_from_slice(&[o, o, o, w.x, w.y, w.z]);
+        }
+    }
+    #[inline(always)]
     fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         // Column k < 3: [r_k; 0]; column 3 + k: [p × r_k; r_k], r_k the k-th column of R.
         let (r, p) = (&a_x_child.rotation, &a_x_child.translation);

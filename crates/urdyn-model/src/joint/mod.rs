@@ -38,7 +38,7 @@ pub use planar::Planar;
 pub use prismatic::Prismatic;
 pub use revolute::Revolute;
 
-use nalgebra::{Matrix6, SMatrix, Vector3};
+use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3};
 use urdyn_spatial::{Force, Motion, Real, Transform};
 
 /// `q̇ = R(q) v`: the map from a joint's velocity coordinates to the rates of its
@@ -167,6 +167,21 @@ pub trait JointModel {
             o.copy_from_slice(self.column_in(k, a_x_child).to_vector().as_slice());
         }
     }
+    /// `ᴬX_i Sₖ` for a pure change of axes `ᴬR_i` (`A` at the child's origin): the value of
+    /// [`column_in`](Self::column_in) with a zero translation, without its products by zero
+    /// (IEEE arithmetic does not fold `0 · x`).
+    #[inline(always)]
+    fn column_rotated<S: Real>(&self, k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
+        self.column_in(k, &Transform::new(*a_r_child, Vector3::zeros()))
+    }
+    /// [`columns_in`](Self::columns_in) for a pure change of axes `ᴬR_i` (see
+    /// [`column_rotated`](Self::column_rotated)).
+    #[inline(always)]
+    fn columns_rotated<S: Real>(&self, a_r_child: &Matrix3<S>, out: &mut [S]) {
+        for (k, o) in out.chunks_exact_mut(6).take(self.nv()).enumerate() {
+            o.copy_from_slice(self.column_rotated(k, a_r_child).to_vector().as_slice());
+        }
+    }
     /// `(Sᵀ f)ₖ` for a force in the child frame.
     fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S;
 
@@ -219,6 +234,22 @@ pub trait JointModel {
     ) -> Motion<S> {
         forward_general(self, step, a, qdd)
     }
+}
+
+/// `(⁰X_λ ᵖX_i, ⁰R_λ ᵖpᵢ)`: a world placement and its offset from the parent's origin.
+#[inline(always)]
+pub(crate) fn offset_placement<S: Real>(
+    world_x_parent: &Transform<S>,
+    local: &Transform<S>,
+) -> (Transform<S>, Vector3<S>) {
+    let d = world_x_parent.rotation * local.translation;
+    (
+        Transform::new(
+            world_x_parent.rotation * local.rotation,
+            d + world_x_parent.translation,
+        ),
+        d,
+    )
 }
 
 /// `ᵖX_J · X_J(q)` from the joint motion alone, skipping the rotation product for an identity
@@ -380,6 +411,14 @@ impl JointModel for JointKind {
     #[inline(always)]
     fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         dispatch!(self, j => j.columns_in(a_x_child, out))
+    }
+    #[inline(always)]
+    fn column_rotated<S: Real>(&self, k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
+        dispatch!(self, j => j.column_rotated(k, a_r_child))
+    }
+    #[inline(always)]
+    fn columns_rotated<S: Real>(&self, a_r_child: &Matrix3<S>, out: &mut [S]) {
+        dispatch!(self, j => j.columns_rotated(a_r_child, out))
     }
     #[inline(always)]
     fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S {
@@ -843,6 +882,28 @@ impl<S: Real> Joint<S> {
             JointKind::Revolute(r) => r.place_in_world(&self.placement, q, world_x_parent),
             JointKind::Prismatic(p) => p.place_in_world(&self.placement, q, world_x_parent),
             kind => world_x_parent * &general_place_in_parent(kind, &self.placement, q),
+        }
+    }
+    /// `(⁰X_i, dᵢ)`: [`Joint::place_in_world`] and the offset `dᵢ = ⁰R_λ ᵖpᵢ` of the body's
+    /// origin from its parent's (`⁰pᵢ = ⁰p_λ + dᵢ`), formed from the joint's own placement
+    /// rather than as a difference of world positions (so it does not lose `ε|p|` far out).
+    #[inline(always)]
+    pub fn place_in_world_with_offset(
+        &self,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Vector3<S>) {
+        match &self.kind {
+            JointKind::Revolute(r) => {
+                r.place_in_world_with_offset(&self.placement, q, world_x_parent)
+            }
+            JointKind::Prismatic(p) => {
+                p.place_in_world_with_offset(&self.placement, q, world_x_parent)
+            }
+            kind => offset_placement(
+                world_x_parent,
+                &general_place_in_parent(kind, &self.placement, q),
+            ),
         }
     }
     /// `(ᵖX_i, ⁰X_i)` together.

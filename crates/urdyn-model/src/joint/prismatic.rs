@@ -15,6 +15,31 @@ pub struct Prismatic {
     pub axis: Axis,
 }
 
+impl Prismatic {
+    /// `(⁰X_i, d)`: [`JointModel::place_in_world`] and the offset `d = ⁰R_λ (t + q ᵖR_J a)`
+    /// of the body's origin from its parent's, formed from the placement (not as a
+    /// difference of world positions).
+    #[inline(always)]
+    pub fn place_in_world_with_offset<S: Real>(
+        &self,
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Vector3<S>) {
+        // ⁰X_λ · (ᵖR_J, t + q ᵖR_J a) = (⁰R_λ ᵖR_J, ⁰R_λ t + q ⁰R_λ ᵖR_J a + ⁰p_λ), with the
+        // rotation product specialised on the placement's class.
+        let p = placement.transform();
+        let wr = &world_x_parent.rotation;
+        let r = match placement.rotation_class() {
+            PlacementRotation::Identity => *wr,
+            PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
+        };
+        let d = wr * p.translation + self.axis.rotated(&r) * q[0];
+        (Transform::new(r, d + world_x_parent.translation), d)
+    }
+}
+
 impl JointModel for Prismatic {
     super::axis_joint_members!("prismatic", "m", "m/s", 0);
     fn geometry(&self) -> MotionGeometry {

@@ -5,7 +5,7 @@ use super::{
     ArticulatedStep, Axis, JointLimits, JointModel, MotionGeometry, Placement, PlacementRotation,
     RateMatrix, ToParent, backward_one, forward_one, pivot_scale, scalar,
 };
-use nalgebra::{Matrix6, Vector3};
+use nalgebra::{Matrix3, Matrix6, Vector3};
 use urdyn_spatial::{
     Force, Motion, Real, Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation,
     sin_cos,
@@ -41,6 +41,54 @@ impl Revolute {
             mul_principal_rotation(&r, index, s, c),
             wr * p.translation + world_x_parent.translation,
         )
+    }
+
+    /// [`principal_in_world`](Self::principal_in_world) and the offset `d = ⁰R_λ t` of the
+    /// body's origin from its parent's (`⁰p_i = ⁰p_λ + d`).
+    #[inline(always)]
+    fn principal_in_world_with_offset<S: Real>(
+        placement: &Placement<S>,
+        index: usize,
+        s: S,
+        c: S,
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Vector3<S>) {
+        let wr = &world_x_parent.rotation;
+        let p = placement.transform();
+        let r = match placement.rotation_class() {
+            PlacementRotation::Identity => *wr,
+            PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
+        };
+        let d = wr * p.translation;
+        (
+            Transform::new(
+                mul_principal_rotation(&r, index, s, c),
+                d + world_x_parent.translation,
+            ),
+            d,
+        )
+    }
+
+    /// `(⁰X_i, d)`: [`JointModel::place_in_world`] and the offset `d = ⁰R_λ ᵖp_i` of the
+    /// body's origin from its parent's, formed from the placement (not as a difference of
+    /// world positions).
+    #[inline(always)]
+    pub fn place_in_world_with_offset<S: Real>(
+        &self,
+        placement: &Placement<S>,
+        q: &[S],
+        world_x_parent: &Transform<S>,
+    ) -> (Transform<S>, Vector3<S>) {
+        match self.axis {
+            Axis::Principal { index, sign } => {
+                let (s, c) = sin_cos(S::from_f64(sign) * q[0]);
+                Self::principal_in_world_with_offset(placement, index, s, c, world_x_parent)
+            }
+            Axis::General(_) => {
+                super::offset_placement(world_x_parent, &self.place_in_parent(placement, q))
+            }
+        }
     }
 }
 
@@ -127,6 +175,10 @@ impl JointModel for Revolute {
     fn column_in<S: Real>(&self, _k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         let w = self.axis.rotated(&a_x_child.rotation);
         Motion::new(a_x_child.translation.cross(&w), w)
+    }
+    #[inline(always)]
+    fn column_rotated<S: Real>(&self, _k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
+        Motion::new(Vector3::zeros(), self.axis.rotated(a_r_child))
     }
     #[inline(always)]
     fn project<S: Real>(&self, f: &Force<S>, _k: usize) -> S {

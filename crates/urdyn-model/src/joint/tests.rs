@@ -89,6 +89,17 @@ fn specialised_placements_match_the_products() {
                 let c = nalgebra::Vector6::from_column_slice(&all[6 * k..6 * k + 6]);
                 assert!((c - b.to_vector()).norm() < 1e-15, "{kind:?} columns_in");
             }
+            // A pure change of axes: the same as the placement with its translation zeroed.
+            let axes = Transform::new(world.rotation, nalgebra::Vector3::zeros());
+            let mut rotated = vec![f64::NAN; 6 * kind.nv()];
+            kind.columns_rotated(&world.rotation, &mut rotated);
+            for k in 0..kind.nv() {
+                let b = axes.act_motion(&kind.column(k)).to_vector();
+                let a = kind.column_rotated(k, &world.rotation).to_vector();
+                let c = nalgebra::Vector6::from_column_slice(&rotated[6 * k..6 * k + 6]);
+                assert!((a - b).norm() < 1e-15, "{kind:?} column_rotated");
+                assert!((c - b).norm() < 1e-15, "{kind:?} columns_rotated");
+            }
         }
     }
 }
