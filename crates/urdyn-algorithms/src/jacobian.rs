@@ -328,14 +328,21 @@ fn support_jacobian<S: Real>(
 }
 
 /// Zeroes the columns of the bodies of `old` that are not in `new` (both support paths, listed
-/// from a body up, so in decreasing order): one merge pass.
+/// from a body up, so in decreasing order): one merge pass, which stops at the first body the
+/// paths share (its ancestors are on both).
 fn clear_columns_off_path<S: Real>(model: &Model<S>, cols: &mut [S], old: &[usize], new: &[usize]) {
     let mut new = new.iter().peekable();
     for &b in old {
         while new.next_if(|&&n| n > b).is_some() {}
-        if new.next_if(|&&n| n == b).is_none() {
-            let joint = &model.joints()[b];
-            let c0 = joint.idx_v_tree();
+        if new.peek() == Some(&&b) {
+            break;
+        }
+        let joint = &model.joints()[b];
+        let c0 = joint.idx_v_tree();
+        if joint.nv() == 1 {
+            // A constant-length fill: six stores, not a call to memset.
+            cols[6 * c0..6 * c0 + 6].fill(S::zero());
+        } else {
             cols[6 * c0..6 * (c0 + joint.nv())].fill(S::zero());
         }
     }
