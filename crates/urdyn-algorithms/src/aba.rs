@@ -6,7 +6,7 @@
 //! translation by the offset `dᵢ = pᵢ − p_λ` alone (formed from the joint's placement, so
 //! nothing depends on where the robot is), never a rotation — the 6 × 6 congruence of the
 //! articulated inertia is `Xᵀ Iᵃ X` with `X = [[1, −[d]], [0, 1]]` (54 multiplications, where
-//! a body-frame ABA rotates and translates, ~180).
+//! a body-frame ABA rotates and translates, ~200).
 //! Pass 1 `vᵢ = v_λ(at pᵢ) + Sᵢq̇ᵢ`, `cᵢ = vᵢ ×ₘ Sᵢq̇ᵢ (+ Ṡᵢq̇ᵢ)`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`;
 //! pass 2 (leaves to root) `Uᵢ = IᴬᵢSᵢ`, `Dᵢ = SᵢᵀUᵢ`, `uᵢ = τᵢ − Sᵢᵀpᴬᵢ`,
 //! `Iᵃ = Iᴬᵢ − UᵢDᵢ⁻¹Uᵢᵀ`, `pᵃ = pᴬᵢ + Iᵃcᵢ + UᵢDᵢ⁻¹uᵢ`, `Iᴬ_λ += Xᵀ Iᵃ X`,
