@@ -608,6 +608,23 @@ impl Model {
     }
 }
 
+/// Loads NumPy's C API (the `numpy` crate does it on first use, importing and running NumPy's
+/// Python code) while the module is imported. Left to the first call, a Ctrl-C arriving during
+/// that Python code was raised inside the crate's loader, which panics on any error
+/// ("Failed to access NumPy array API capsule"); here any failure is an `ImportError`.
+fn load_numpy_api(py: Python<'_>) -> PyResult<()> {
+    py.import("numpy")?;
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        numpy::PyArray1::<f64>::zeros(py, 0, false);
+    }))
+    .map_err(|_| {
+        let cause = PyErr::take(py).map_or_else(String::new, |e| format!(": {e}"));
+        pyo3::exceptions::PyImportError::new_err(format!(
+            "urdyn could not load NumPy's C API{cause}"
+        ))
+    })
+}
+
 /// Rows a batch computes between two checks for Ctrl-C.
 const BATCH_BLOCK: usize = 1 << 14;
 
@@ -1664,6 +1681,7 @@ fn compare<'py>(
 
 #[pymodule]
 fn _urdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    load_numpy_api(m.py())?;
     m.add_class::<Model>()?;
     m.add_class::<ClosedForm>()?;
     m.add_class::<constraints::Contact>()?;

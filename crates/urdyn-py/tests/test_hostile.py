@@ -10,6 +10,7 @@ import subprocess
 import sys
 import textwrap
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -126,28 +127,41 @@ def test_a_gc_reentry_does_not_deadlock():
 
 
 def test_ctrl_c_interrupts_a_long_batch():
+    """Ctrl-C at any moment of a call — the first one too, which used to load NumPy's C API
+    and panic when interrupted there — raises KeyboardInterrupt promptly, from inside the
+    batch. The child repeats the call until interrupted, so a loaded machine that delivers
+    the signal late cannot let it finish."""
     code = textwrap.dedent(
         f"""
-        import numpy as np, urdyn, time, sys
+        import numpy as np, urdyn, time
         m = urdyn.Model.from_urdf({ARM3!r})
-        n = 6_000_000
-        Q = np.zeros((n, 3)); print("ready", flush=True)
-        t = time.time()
+        Q = np.zeros((2_000_000, 3))
+        inside = False
         try:
-            m.aba_batch(Q, Q, Q)
-            print("finished", time.time() - t)
+            print("ready", flush=True)
+            deadline = time.time() + 60
+            while time.time() < deadline:
+                inside = True
+                m.aba_batch(Q, Q, Q)
+                inside = False
+            print("finished", time.time(), inside)
         except KeyboardInterrupt:
-            print("interrupted", time.time() - t)
+            print("interrupted", time.time(), inside)
         """
     )
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "ready"
-    threading.Event().wait(0.5)
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    word, secs = out.split()
-    assert word == "interrupted", out
-    assert float(secs) < 5.0, out
+    for delay in (0.0, 0.02, 0.5):
+        p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        assert p.stdout.readline().strip() == "ready"
+        threading.Event().wait(delay)
+        sent = time.time()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=120)
+        assert "panicked" not in err and "PanicException" not in err, err
+        word, at, inside = out.split()
+        assert word == "interrupted", (delay, out, err)
+        if delay >= 0.5:  # by then the child is in a call (the first ones test the loading)
+            assert inside == "True", (delay, out)
+        assert float(at) - sent < 5.0, (delay, out)
 
 
 def test_derive_and_compare_have_the_cli_limit():
