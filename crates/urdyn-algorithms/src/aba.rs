@@ -26,7 +26,7 @@ use crate::crba::{crba, require_dense};
 use crate::kinematics::{place_body_with_offset, shifted};
 use crate::rnea::{Generalized, rnea_core};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
-use urdyn_model::internals::regular;
+use urdyn_model::internals::{backward_one, forward_one, pivot_scale, regular};
 use urdyn_model::{DynamicsError, JointModel, Model};
 use urdyn_spatial::{Force, Motion, Real, Transform};
 
@@ -274,9 +274,7 @@ fn aba_acceleration_pass<S: Real>(model: &Model<S>, data: &mut Data<S>) {
         let out = &mut data.qdd.as_mut_slice()[k..k + joint.nv()];
         let step = &ws.steps[i];
         ws.acceleration[i] = if joint.nv() == 1 {
-            let x = step.d_inv[(0, 0)] * (step.u_vec[0] - step.u.column(0).dot(&a.to_vector()));
-            out[0] = x;
-            a + ws.axis[i] * x
+            forward_one(ws.axis[i], step, &a, out)
         } else {
             let r = data.world_x_body[i].rotation;
             let child = joint
@@ -287,10 +285,10 @@ fn aba_acceleration_pass<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     }
 }
 
-/// The 1-DoF step with world axes: `U = Iᴬs`, `D = sᵀU` (singular by the rule of
-/// [`PIVOT_TOLERANCE`]), `u = τ − sᵀpᴬ`; towards the parent `Iᵃ = Iᴬ − UUᵀ/D`,
-/// `pᵃ = pᴬ + Iᵃc + Uu/D`. A column with an exactly zero half (revolute, prismatic) takes the
-/// other half's products only.
+/// The 1-DoF step with world axes: `U = Iᴬs` — a column with an exactly zero half (revolute,
+/// prismatic) takes the other half's products only — and its pivot scale, then the joint
+/// models' own 1-DoF step (`backward_one`: `D = sᵀU` by the rule of [`PIVOT_TOLERANCE`],
+/// `u = τ − sᵀpᴬ`, `Iᵃ`, `pᵃ`).
 #[inline(always)]
 fn one_dof_step<S: Real>(
     ia: &Matrix6<S>,
@@ -310,23 +308,8 @@ fn one_dof_step<S: Real>(
     } else {
         ia * sv
     };
-    let d = sv.dot(&u);
-    let scale = urdyn_model::internals::pivot_scale(ia, &sv);
-    if !regular(d, scale) {
-        return Err(d.re());
-    }
-    let uu = tau - s.dot(pa);
-    let d_inv = S::one() / d;
-    step.u.set_column(0, &u);
-    step.d_inv[(0, 0)] = d_inv;
-    step.u_vec[0] = uu;
-    if !to_parent {
-        return Ok(None);
-    }
-    let u_d = u * d_inv;
-    let iam = ia - u_d * u.transpose();
-    let pam = pa.to_vector() + iam * c.to_vector() + u_d * uu;
-    Ok(Some((iam, pam)))
+    let scale = pivot_scale(ia, &sv);
+    backward_one(&sv, u, scale, s.dot(pa), ia, pa, c, tau, step, to_parent)
 }
 
 /// `R m`: a motion in rotated axes, same point.

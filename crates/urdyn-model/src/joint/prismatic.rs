@@ -65,8 +65,10 @@ impl JointModel for Prismatic {
         q: &[S],
         world_x_parent: &Transform<S>,
     ) -> Transform<S> {
-        // ⁰X_λ · (ᵖR_J, t + q ᵖR_J a) = (⁰R_λ ᵖR_J, ⁰R_λ t + q ⁰R_λ ᵖR_J a + ⁰p_λ), with the
-        // rotation product specialised on the placement's class.
+        // `place_in_world_with_offset` written out (delegating to it cost FK and the
+        // Jacobians 1–3 % of their instructions): ⁰X_λ · (ᵖR_J, t + q ᵖR_J a) =
+        // (⁰R_λ ᵖR_J, ⁰R_λ t + q ⁰R_λ ᵖR_J a + ⁰p_λ), the rotation product specialised on the
+        // placement's class.
         let p = placement.transform();
         let wr = &world_x_parent.rotation;
         let r = match placement.rotation_class() {

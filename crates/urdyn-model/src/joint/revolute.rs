@@ -30,6 +30,8 @@ impl Revolute {
         c: S,
         world_x_parent: &Transform<S>,
     ) -> Transform<S> {
+        // The arithmetic of `principal_in_world_with_offset`, written out: delegating to it
+        // (and dropping the offset) cost FK and the Jacobians 1–3 % of their instructions.
         let wr = &world_x_parent.rotation;
         let p = placement.transform();
         let r = match placement.rotation_class() {
