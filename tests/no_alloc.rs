@@ -176,3 +176,61 @@ fn algorithms_do_not_allocate() {
         );
     }
 }
+
+/// The batch path allocates nothing per call once its engine has made the workers' buffers
+/// (one chunk, on the calling thread: the counter sees only this thread).
+#[test]
+fn batches_do_not_allocate() {
+    use urdyn::batch::{BatchAlgorithm, BatchEngine, CHUNK_BLOCKS};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    for (file, floating) in [("branched.urdf", false), ("branched.urdf", true)] {
+        let model = urdyn::model_from_file(
+            dir.join(file),
+            &BuildOptions {
+                floating_base: floating,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .model;
+        let engine = BatchEngine::new(&model);
+        // One chunk (so no worker thread), not a multiple of the lane width.
+        let n = CHUNK_BLOCKS * engine.lanes() - 1;
+        let mut q = Vec::new();
+        for k in 0..n {
+            q.extend(model.random_configuration(|| (k as f64 * 0.137).fract()));
+        }
+        let v = vec![0.3; n * model.nv()];
+        let frame = model.frames().len() - 1;
+        for alg in [
+            BatchAlgorithm::Rnea,
+            BatchAlgorithm::Nle,
+            BatchAlgorithm::Gravity,
+            BatchAlgorithm::Crba,
+            BatchAlgorithm::Aba,
+            BatchAlgorithm::RneaDerivatives,
+            BatchAlgorithm::AbaDerivatives,
+            BatchAlgorithm::Minv,
+            BatchAlgorithm::FramePlacement { frame },
+            BatchAlgorithm::FrameJacobian {
+                frame,
+                convention: JacobianConvention::Local,
+            },
+        ] {
+            let inputs: Vec<&[f64]> = [&q[..], &v, &v][..alg.inputs().len()].to_vec();
+            let mut outs: Vec<Vec<f64>> = alg
+                .outputs(&model)
+                .iter()
+                .map(|o| vec![0.0; o.1 * n])
+                .collect();
+            let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
+            engine.run(alg, n, &inputs, &mut views).unwrap(); // makes the worker's buffers
+            ALLOCATIONS.store(0, Ordering::SeqCst);
+            MEASURING.with(|m| m.set(true));
+            let r = engine.run(alg, n, &inputs, &mut views);
+            MEASURING.with(|m| m.set(false));
+            r.unwrap();
+            assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "{file} {alg:?}");
+        }
+    }
+}

@@ -97,7 +97,7 @@ pub fn forward_dynamics<'d, S: Real>(
     }
     for k in 0..nv {
         let lkk = cholesky.factor[(k, k)];
-        if !regular(lkk * lkk, mass_matrix[(k, k)].re()) {
+        if !regular(lkk * lkk, mass_matrix[(k, k)]) {
             return Err(DynamicsError::Singular {
                 joint: joint_of(k),
                 pivot: (lkk * lkk).re(),
@@ -116,6 +116,81 @@ pub fn forward_dynamics<'d, S: Real>(
     Ok(&data.qdd)
 }
 
+/// [`forward_dynamics`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn forward_dynamics_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> Result<&'d DVector<S>, DynamicsError> {
+    if model.mimic().is_identity() {
+        return aba(model, data, q, qd, tau);
+    }
+    check(model, data, q, qd, tau)?;
+    require_dense(data)?;
+    crba(model, data, q);
+    crate::tree::on_tree_inlined!(model, data, q, Some(qd), None, |data, q, qd, _| {
+        rnea_core(model, data, q, qd, &[], Generalized::Nle)
+    });
+    let nv = model.nv();
+    let Data {
+        mass_matrix,
+        nle,
+        cholesky,
+        qdd,
+        ..
+    } = data;
+    for c in 0..nv {
+        for r in 0..nv {
+            cholesky.factor[(r, c)] = mass_matrix[(r, c)];
+        }
+        cholesky.rhs[c] = tau[c] - nle[c];
+    }
+    let res = crate::dense::cholesky_in_place(&mut cholesky.factor, &mut cholesky.stack);
+    let joint_of = |index: usize| {
+        model
+            .coordinate_bodies()
+            .iter()
+            .map(|&b| &model.joints()[b])
+            .find(|j| index >= j.idx_v() && index < j.idx_v() + j.nv())
+            .map_or_else(|| format!("#{index}"), |j| j.name().to_string())
+    };
+    // The pivot at column k: M_kk minus the squares of the factor's row k so far.
+    let pivot_at = |factor: &DMatrix<S>, k: usize| {
+        (mass_matrix[(k, k)] - (0..k).map(|j| factor[(k, j)] * factor[(k, j)]).sum::<S>()).re()
+    };
+    if let Err(index) = res {
+        return Err(DynamicsError::Singular {
+            joint: joint_of(index),
+            pivot: pivot_at(&cholesky.factor, index),
+        });
+    }
+    for k in 0..nv {
+        let lkk = cholesky.factor[(k, k)];
+        if !regular(lkk * lkk, mass_matrix[(k, k)]) {
+            return Err(DynamicsError::Singular {
+                joint: joint_of(k),
+                pivot: (lkk * lkk).re(),
+            });
+        }
+    }
+    crate::dense::cholesky_solve_in_place(
+        &cholesky.factor,
+        cholesky.rhs.as_mut_slice(),
+        1,
+        &mut cholesky.stack,
+    );
+    for r in 0..nv {
+        qdd[r] = cholesky.rhs[r];
+    }
+    Ok(&data.qdd)
+}
+
+#[inline(always)]
 fn check<S: Real>(
     model: &Model<S>,
     data: &Data<S>,
@@ -152,8 +227,30 @@ pub fn aba<'d, S: Real>(
     Ok(&data.qdd)
 }
 
+/// [`aba`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn aba_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> Result<&'d DVector<S>, DynamicsError> {
+    check(model, data, q, qd, tau)?;
+    if !model.mimic().is_identity() {
+        return forward_dynamics_inline(model, data, q, qd, tau);
+    }
+    aba_forward_pass(model, data, q, qd);
+    aba_backward_pass(model, data, tau)?;
+    aba_acceleration_pass(model, data);
+    Ok(&data.qdd)
+}
+
 /// Pass 1 (root to leaves), world axes at each body's origin: `⁰R_i`, the offset `dᵢ`,
 /// `vᵢ = v_λ(at pᵢ) + Sᵢq̇ᵢ`, `cᵢ`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`.
+#[inline(always)]
 fn aba_forward_pass<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[S]) {
     let joints = model.joints();
     data.world_x_body[0] = Transform::identity();
@@ -188,6 +285,7 @@ fn aba_forward_pass<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: 
 
 /// Pass 2 (leaves to root): each joint's step, then `Iᵃ`, `pᵃ` taken to the parent's origin
 /// (`Iᴬ_λ += Xᵀ Iᵃ X`, `pᴬ_λ += [f; n + d × f]`: a translation only, the axes are shared).
+#[inline(always)]
 fn aba_backward_pass<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -262,6 +360,7 @@ fn aba_backward_pass<S: Real>(
 
 /// Pass 3 (root to leaves, `a₀ = [−g; 0]`): `a′ = a_λ(at pᵢ) + cᵢ`, `q̈ᵢ = Dᵢ⁻¹(uᵢ − Uᵢᵀa′)`,
 /// `aᵢ = a′ + Sᵢq̈ᵢ`.
+#[inline(always)]
 fn aba_acceleration_pass<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     let joints = model.joints();
     let ws = &mut data.aba;

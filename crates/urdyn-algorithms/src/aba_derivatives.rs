@@ -86,3 +86,63 @@ pub fn aba_derivatives<'d, S: Real>(
     crate::dense::matmul_scaled(dqdd_dv, minv, dtau_dv, -1.0);
     Ok((&data.dqdd_dq, &data.dqdd_dv, &data.minv))
 }
+
+/// [`aba_derivatives`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn aba_derivatives_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    tau: &[S],
+) -> Result<AbaDerivatives<'d, S>, DynamicsError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    model.check_velocity("tau", tau)?;
+    require_derivatives(data)?;
+    require_minv(data)?;
+    if model.mimic().is_identity() {
+        // q̈ = M⁻¹(τ − h): M⁻¹ is needed anyway, h costs less than a second ABA.
+        minv_core(model, data, q)?;
+        crate::rnea::rnea_core(model, data, q, qd, &[], crate::rnea::Generalized::Nle);
+        let nv = model.nv();
+        let Data { minv, nle, qdd, .. } = data;
+        for r in 0..nv {
+            qdd[r] = S::zero();
+        }
+        for c in 0..nv {
+            let x = tau[c] - nle[c];
+            for r in 0..nv {
+                qdd[r] += minv[(r, c)] * x;
+            }
+        }
+    } else {
+        crate::forward_dynamics(model, data, q, qd, tau)?;
+        minv_core(model, data, q)?;
+    }
+    let qdd = std::mem::replace(&mut data.qdd, nalgebra::DVector::zeros(0));
+    crate::tree::on_tree_inlined!(
+        model,
+        data,
+        q,
+        Some(qd),
+        Some(qdd.as_slice()),
+        |data, q, qd, qdd| derivatives_forward(model, data, q, qd, qdd),
+    );
+    data.qdd = qdd;
+    crate::rnea_derivatives::derivatives_backward(model, data, true);
+    let Data {
+        minv,
+        dtau_dq,
+        dtau_dv,
+        dqdd_dq,
+        dqdd_dv,
+        ..
+    } = data;
+    crate::dense::matmul_scaled(dqdd_dq, minv, dtau_dq, -1.0);
+    crate::dense::matmul_scaled(dqdd_dv, minv, dtau_dv, -1.0);
+    Ok((&data.dqdd_dq, &data.dqdd_dv, &data.minv))
+}

@@ -43,7 +43,24 @@ pub fn mass_matrix<'d, S: Real>(
     Ok(&data.mass_matrix)
 }
 
+/// [`mass_matrix`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn mass_matrix_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DMatrix<S>, InputError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    require_dense(data)?;
+    crba(model, data, q);
+    Ok(&data.mass_matrix)
+}
+
 /// Fails unless `data` holds the dense `nv × nv` matrices (see `Data::kinematic`).
+#[inline(always)]
 pub(crate) fn require_dense<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     if data.has_dense() {
         Ok(())
@@ -56,6 +73,7 @@ pub(crate) fn require_dense<S: Real>(data: &Data<S>) -> Result<(), InputError> {
 }
 
 /// Fails unless `data` holds the derivative matrices and M⁻¹ (see `Data::new`).
+#[inline(always)]
 pub(crate) fn require_derivatives<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     require_dense(data)?;
     if data.has_derivatives() {
@@ -68,8 +86,9 @@ pub(crate) fn require_derivatives<S: Real>(data: &Data<S>) -> Result<(), InputEr
 }
 
 /// CRBA on the model's coordinates (inputs checked).
+#[inline(always)]
 pub(crate) fn crba<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
-    crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
+    crate::tree::on_tree_inlined!(model, data, q, None, None, |data, q, _, _| {
         crba_forward(model, data, q)
     });
     let Data {
@@ -90,6 +109,7 @@ pub(crate) fn crba<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
 
 /// Forward pass on tree coordinates: world placements, and each body's subspace, inertia
 /// (world axes, about its origin) and offset from its parent.
+#[inline(always)]
 pub(crate) fn crba_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     let joints = model.joints();
@@ -112,6 +132,7 @@ pub(crate) fn crba_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S
 /// kept per column and moved, with the whole subtree's, to the parent's origin once body `i`
 /// is done, so each row is a run of 6-vector dot products over consecutive memory (Pinocchio's
 /// row-wise scheme) rather than a walk up the support path.
+#[inline(always)]
 fn crba_backward<S: Real>(model: &Model<S>, ws: &mut crate::data::CrbaWorkspace<S>, ms: &mut [S]) {
     let nv = model.nv_tree();
     let crate::data::CrbaWorkspace {

@@ -100,7 +100,7 @@ pub(crate) fn cholesky_in_place<S: Real>(
     }
     for j in 0..n {
         let d = factor[(j, j)] - (0..j).map(|k| factor[(j, k)].squared()).sum::<S>();
-        if d.re().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        if !urdyn_spatial::all_lanes(d, S::zero(), |d, z| d > z) {
             return Err(j);
         }
         let l = d.sqrt();

@@ -31,18 +31,41 @@ pub fn gravity_torques<'d, S: Real>(
     data.check_model(model)?;
     model.check_configuration(q)?;
     crate::tree::on_tree(model, data, q, None, None, |data, q, _, _| {
-        data.world_x_body[0] = Transform::identity();
-        data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
-        for i in 1..model.nbodies() {
-            let x = place_body_in_parent(model, data, i, q);
-            // At rest every body's acceleration is the gravity offset alone, a pure
-            // translation `[Rᵀ a_λ; 0]` (the products of its zero angular half, which IEEE
-            // arithmetic does not fold, are skipped), and `fᵢ = Iᵢ aᵢ = [m a; h × a]`.
-            let a = x.rotation.transpose() * data.a[model.parents()[i]].linear;
-            data.a[i] = Motion::new(a, nalgebra::Vector3::zeros());
-            data.f[i] = model.inertias()[i].apply_linear(&a);
-        }
-        project_forces(model, data, Generalized::Gravity);
+        gravity_core(model, data, q)
     });
     Ok(&data.gravity)
+}
+
+/// [`gravity_torques`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn gravity_torques_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DVector<S>, InputError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    crate::tree::on_tree_inlined!(model, data, q, None, None, |data, q, _, _| {
+        gravity_core(model, data, q)
+    });
+    Ok(&data.gravity)
+}
+
+/// [`gravity_torques`] on tree coordinates.
+#[inline(always)]
+fn gravity_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
+    data.world_x_body[0] = Transform::identity();
+    data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
+    for i in 1..model.nbodies() {
+        let x = place_body_in_parent(model, data, i, q);
+        // At rest every body's acceleration is the gravity offset alone, a pure
+        // translation `[Rᵀ a_λ; 0]` (the products of its zero angular half, which IEEE
+        // arithmetic does not fold, are skipped), and `fᵢ = Iᵢ aᵢ = [m a; h × a]`.
+        let a = x.rotation.transpose() * data.a[model.parents()[i]].linear;
+        data.a[i] = Motion::new(a, nalgebra::Vector3::zeros());
+        data.f[i] = model.inertias()[i].apply_linear(&a);
+    }
+    project_forces(model, data, Generalized::Gravity);
 }

@@ -64,6 +64,7 @@ fn set_column<S: Real>(j: &mut Matrix6xX<S>, col: usize, m: &Motion<S>) {
 
 /// The Jacobian a tree-coordinate pass writes into: `data.jacobian()` itself, or for mimic
 /// models the tree Jacobian reduced afterwards by [`finish_jacobian`].
+#[inline(always)]
 fn tree_jacobian<'a, S: Real>(
     model: &Model<S>,
     jacobian: &'a mut Matrix6xX<S>,
@@ -79,6 +80,7 @@ fn tree_jacobian<'a, S: Real>(
 }
 
 /// `J = J_tree G` for mimic models.
+#[inline(always)]
 fn finish_jacobian<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     if !model.mimic().is_identity() {
         model.mimic().reduce_columns(
@@ -216,6 +218,33 @@ pub fn frame_jacobian<'d, S: Real>(
     Ok(&data.jacobian)
 }
 
+/// [`frame_jacobian`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn frame_jacobian_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    frame: usize,
+    convention: JacobianConvention,
+) -> Result<&'d Matrix6xX<S>, InputError> {
+    data.check_model(model)?;
+    if frame >= model.frames().len() {
+        return Err(InputError::FrameIndex(frame));
+    }
+    model.check_configuration(q)?;
+    if model.mimic().is_identity() {
+        support_jacobian(model, data, q, frame, convention);
+    } else {
+        crate::tree::on_tree_inlined!(model, data, q, None, None, |data, q, _, _| {
+            support_jacobian(model, data, q, frame, convention)
+        });
+        finish_jacobian(model, data);
+    }
+    Ok(&data.jacobian)
+}
+
 /// [`frame_jacobian`] on tree coordinates, into the tree Jacobian.
 #[inline(always)]
 fn support_jacobian<S: Real>(
@@ -330,6 +359,7 @@ fn support_jacobian<S: Real>(
 /// Zeroes the columns of the bodies of `old` that are not in `new` (both support paths, listed
 /// from a body up, so in decreasing order): one merge pass, which stops at the first body the
 /// paths share (its ancestors are on both).
+#[inline(always)]
 fn clear_columns_off_path<S: Real>(model: &Model<S>, cols: &mut [S], old: &[usize], new: &[usize]) {
     let mut new = new.iter().peekable();
     for &b in old {

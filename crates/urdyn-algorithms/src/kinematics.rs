@@ -130,6 +130,7 @@ pub(crate) fn place_body_with_offset<S: Real>(
 
 /// A force-from-motion matrix (`[f; n] = B [v; ω]`) given about a point `B` taken about
 /// `A = B − d`: `Xᵀ B X` with `X = [[1, −[d]], [0, 1]]` the motion transform from `A` to `B`.
+#[inline(always)]
 pub(crate) fn moved_matrix<S: Real>(
     b: &nalgebra::Matrix6<S>,
     d: &Vector3<S>,
@@ -228,7 +229,25 @@ pub fn body_placements<S: Real>(
     Ok(())
 }
 
+/// [`body_placements`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn body_placements_inline<S: Real>(
+    model: &Model<S>,
+    data: &mut Data<S>,
+    q: &[S],
+) -> Result<(), InputError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    crate::tree::on_tree_inlined!(model, data, q, None, None, |data, q, _, _| {
+        placements_core(model, data, q)
+    });
+    Ok(())
+}
+
 /// [`body_placements`] on tree coordinates.
+#[inline(always)]
 pub(crate) fn placements_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     // Along a chain (parent = previous body) the parent's placement is taken from registers
@@ -259,6 +278,7 @@ pub fn update_frame_placements<S: Real>(
     Ok(())
 }
 
+#[inline(always)]
 pub(crate) fn frame_placements_core<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     for (f, frame) in model.frames().iter().enumerate() {
         data.world_x_frame[f] = data.world_x_body[frame.body] * frame.placement;

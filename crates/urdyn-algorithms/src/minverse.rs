@@ -45,6 +45,23 @@ pub fn mass_matrix_inverse<'d, S: Real>(
     Ok(&data.minv)
 }
 
+/// [`mass_matrix_inverse`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn mass_matrix_inverse_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+) -> Result<&'d DMatrix<S>, DynamicsError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    require_derivatives(data)?;
+    require_minv(data)?;
+    minv_core(model, data, q)?;
+    Ok(&data.minv)
+}
+
 /// Fails unless `data` has the workspace of M⁻¹ and the derivatives (see
 /// [`DERIVATIVES_NV_LIMIT`](crate::DERIVATIVES_NV_LIMIT)).
 pub(crate) fn require_minv<S: Real>(data: &Data<S>) -> Result<(), InputError> {
@@ -145,7 +162,7 @@ pub(crate) fn minv_core<S: Real>(
         // U = Iᴬ S and D = Sᵀ U, column by column (n ≤ 6).
         let mut u = [[S::zero(); 6]; 6];
         let mut d = Matrix6::zeros();
-        let mut scale = [0.0; 6];
+        let mut scale = [S::zero(); 6];
         for k in 0..n {
             let s = nalgebra::Vector6::from_column_slice(&js[6 * (c0 + k)..6 * (c0 + k) + 6]);
             let col = ia * s;
@@ -335,7 +352,7 @@ fn minv_by_cholesky<S: Real>(
     }
     for k in 0..nv {
         let lkk = cholesky.factor[(k, k)];
-        if !regular(lkk * lkk, mass_matrix[(k, k)].re()) {
+        if !regular(lkk * lkk, mass_matrix[(k, k)]) {
             return Err(singular(k, (lkk * lkk).re()));
         }
     }

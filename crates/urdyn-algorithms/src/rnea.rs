@@ -25,6 +25,7 @@ pub(crate) enum Generalized {
 }
 
 /// Shared RNEA core on tree coordinates; an empty `qdd` means q̈ = 0.
+#[inline(always)]
 pub(crate) fn rnea_core<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -63,6 +64,7 @@ pub(crate) fn rnea_core<S: Real>(
 
 /// Backward pass: `τ = Sᵀ f` (tree coordinates, then `Gᵀ`) into `out`, accumulating forces
 /// towards the root.
+#[inline(always)]
 pub(crate) fn project_forces<S: Real>(model: &Model<S>, data: &mut Data<S>, out: Generalized) {
     let Data {
         f,
@@ -138,6 +140,27 @@ pub fn rnea<'d, S: Real>(
     Ok(&data.tau)
 }
 
+/// [`rnea`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn rnea_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+) -> Result<&'d DVector<S>, InputError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    model.check_velocity("qdd", qdd)?;
+    crate::tree::on_tree_inlined!(model, data, q, Some(qd), Some(qdd), |data, q, qd, qdd| {
+        rnea_core(model, data, q, qd, qdd, Generalized::Tau)
+    });
+    Ok(&data.tau)
+}
+
 /// Nonlinear effects `h(q, q̇) = C(q, q̇) q̇ + g(q) = ID(q, q̇, 0)`, written to and returned as
 /// `data.nle()` (length nv; N·m or N).
 ///
@@ -161,6 +184,25 @@ pub fn nonlinear_effects<'d, S: Real>(
     model.check_configuration(q)?;
     model.check_velocity("qd", qd)?;
     crate::tree::on_tree(model, data, q, Some(qd), None, |data, q, qd, _| {
+        rnea_core(model, data, q, qd, &[], Generalized::Nle)
+    });
+    Ok(&data.nle)
+}
+
+/// [`nonlinear_effects`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn nonlinear_effects_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+) -> Result<&'d DVector<S>, InputError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    crate::tree::on_tree_inlined!(model, data, q, Some(qd), None, |data, q, qd, _| {
         rnea_core(model, data, q, qd, &[], Generalized::Nle)
     });
     Ok(&data.nle)

@@ -52,6 +52,29 @@ pub fn rnea_derivatives<'d, S: Real>(
     Ok((&data.dtau_dq, &data.dtau_dv))
 }
 
+/// [`rnea_derivatives`] for the batch kernels (`crate::batch`), inlined into them (compiled for
+/// wider instruction sets than the rest): the same body, with the mimic map applied by
+/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+#[inline(always)]
+pub(crate) fn rnea_derivatives_inline<'d, S: Real>(
+    model: &Model<S>,
+    data: &'d mut Data<S>,
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+) -> Result<(&'d DMatrix<S>, &'d DMatrix<S>), InputError> {
+    data.check_model(model)?;
+    model.check_configuration(q)?;
+    model.check_velocity("qd", qd)?;
+    model.check_velocity("qdd", qdd)?;
+    require_derivatives(data)?;
+    crate::tree::on_tree_inlined!(model, data, q, Some(qd), Some(qdd), |data, q, qd, qdd| {
+        derivatives_forward(model, data, q, qd, qdd)
+    });
+    derivatives_backward(model, data, true);
+    Ok((&data.dtau_dq, &data.dtau_dv))
+}
+
 /// `∂g/∂q` of the generalized gravity `g(q)` (nv × nv), written to and returned as
 /// `data.dg_dq()` — the static-torque derivative (RNEA derivatives at q̇ = q̈ = 0).
 pub fn gravity_derivatives<'d, S: Real>(

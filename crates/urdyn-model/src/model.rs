@@ -493,14 +493,20 @@ impl<S: Real> Model<S> {
     pub fn check_configuration(&self, q: &[S]) -> Result<(), InputError> {
         check_vector("q", q, self.nq)?;
         for &(iq, body) in &self.quaternions {
-            // |q| within 1e-3 of 1, tested on |q|² (no square root unless it fails).
-            let norm2 = q[iq..iq + 4].iter().map(|x| x.re() * x.re()).sum::<f64>();
-            if !((1.0 - 1e-3) * (1.0 - 1e-3)..=(1.0 + 1e-3) * (1.0 + 1e-3)).contains(&norm2) {
-                let norm = norm2.sqrt();
-                return Err(InputError::Quaternion {
-                    joint: self.joints[body].name().to_string(),
-                    norm,
-                });
+            // |q| within 1e-3 of 1, tested on |q|² (no square root unless it fails), on
+            // every lane.
+            for lane in 0..S::LANES {
+                let norm2 = q[iq..iq + 4]
+                    .iter()
+                    .map(|x| x.lane(lane) * x.lane(lane))
+                    .sum::<f64>();
+                if !((1.0 - 1e-3) * (1.0 - 1e-3)..=(1.0 + 1e-3) * (1.0 + 1e-3)).contains(&norm2) {
+                    let norm = norm2.sqrt();
+                    return Err(InputError::Quaternion {
+                        joint: self.joints[body].name().to_string(),
+                        norm,
+                    });
+                }
             }
         }
         Ok(())

@@ -35,7 +35,7 @@ impl<S: Real> Default for BodyCoriolis<S> {
 
 impl<S: Real> BodyCoriolis<S> {
     /// The zero matrix (a body at rest, or no body).
-    #[inline]
+    #[inline(always)]
     pub fn zero() -> Self {
         Self {
             b12: Vector3::zeros(),

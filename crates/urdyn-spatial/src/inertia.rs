@@ -28,7 +28,7 @@ impl<S: Real> Default for SpatialInertia<S> {
 
 impl<S: Real> SpatialInertia<S> {
     /// The inertia of nothing (zero mass).
-    #[inline]
+    #[inline(always)]
     pub fn zero() -> Self {
         Self {
             mass: S::zero(),
@@ -95,7 +95,7 @@ impl<S: Real> SpatialInertia<S> {
     }
 
     /// Momentum `I·m = [m v − h × ω; Ī ω + h × v]` of a body moving with `m` (both in `A`).
-    #[inline]
+    #[inline(always)]
     pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: m.linear * self.mass - self.first_moment.cross(&m.angular),
@@ -123,7 +123,7 @@ impl<S: Real> SpatialInertia<S> {
     }
 
     /// Kinetic energy `½ mᵀ I m`, J.
-    #[inline]
+    #[inline(always)]
     pub fn kinetic_energy(&self, m: &Motion<S>) -> S {
         S::from_f64(0.5) * m.dot(&self.apply(m))
     }
@@ -261,7 +261,7 @@ impl SpatialInertia<f64> {
 
 impl<S: Real> Add for SpatialInertia<S> {
     type Output = SpatialInertia<S>;
-    #[inline]
+    #[inline(always)]
     fn add(self, o: SpatialInertia<S>) -> SpatialInertia<S> {
         SpatialInertia {
             mass: self.mass + o.mass,
@@ -272,7 +272,7 @@ impl<S: Real> Add for SpatialInertia<S> {
 }
 
 impl<S: Real> AddAssign for SpatialInertia<S> {
-    #[inline]
+    #[inline(always)]
     fn add_assign(&mut self, o: SpatialInertia<S>) {
         self.mass += o.mass;
         self.first_moment += o.first_moment;

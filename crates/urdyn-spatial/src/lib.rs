@@ -19,7 +19,7 @@ macro_rules! spatial_vector {
     ($t:ident, $what:literal, $parts:literal) => {
         impl<S: $crate::Real> $t<S> {
             #[doc = concat!("The zero ", $what, ".")]
-            #[inline]
+            #[inline(always)]
             pub fn zero() -> Self {
                 Self {
                     linear: nalgebra::Vector3::zeros(),
@@ -28,13 +28,13 @@ macro_rules! spatial_vector {
             }
 
             #[doc = concat!("Builds a ", $what, " from its linear and angular parts.")]
-            #[inline]
+            #[inline(always)]
             pub fn new(linear: nalgebra::Vector3<S>, angular: nalgebra::Vector3<S>) -> Self {
                 Self { linear, angular }
             }
 
             #[doc = concat!("Builds a ", $what, " from a 6-vector `", $parts, "`.")]
-            #[inline]
+            #[inline(always)]
             pub fn from_vector(v: &nalgebra::Vector6<S>) -> Self {
                 Self {
                     linear: nalgebra::Vector3::new(v[0], v[1], v[2]),
@@ -43,7 +43,7 @@ macro_rules! spatial_vector {
             }
 
             #[doc = concat!("The 6-vector `", $parts, "`.")]
-            #[inline]
+            #[inline(always)]
             pub fn to_vector(&self) -> nalgebra::Vector6<S> {
                 nalgebra::Vector6::new(
                     self.linear.x,
@@ -57,7 +57,7 @@ macro_rules! spatial_vector {
         }
 
         impl<S: $crate::Real> Default for $t<S> {
-            #[inline]
+            #[inline(always)]
             fn default() -> Self {
                 Self::zero()
             }
@@ -65,7 +65,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Add for $t<S> {
             type Output = $t<S>;
-            #[inline]
+            #[inline(always)]
             fn add(self, o: $t<S>) -> $t<S> {
                 $t {
                     linear: self.linear + o.linear,
@@ -75,7 +75,7 @@ macro_rules! spatial_vector {
         }
 
         impl<S: $crate::Real> std::ops::AddAssign for $t<S> {
-            #[inline]
+            #[inline(always)]
             fn add_assign(&mut self, o: $t<S>) {
                 self.linear += o.linear;
                 self.angular += o.angular;
@@ -84,7 +84,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Sub for $t<S> {
             type Output = $t<S>;
-            #[inline]
+            #[inline(always)]
             fn sub(self, o: $t<S>) -> $t<S> {
                 $t {
                     linear: self.linear - o.linear,
@@ -95,7 +95,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Neg for $t<S> {
             type Output = $t<S>;
-            #[inline]
+            #[inline(always)]
             fn neg(self) -> $t<S> {
                 $t {
                     linear: -self.linear,
@@ -106,7 +106,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Mul<S> for $t<S> {
             type Output = $t<S>;
-            #[inline]
+            #[inline(always)]
             fn mul(self, s: S) -> $t<S> {
                 $t {
                     linear: self.linear * s,
@@ -123,6 +123,7 @@ mod dual;
 mod force;
 mod inertia;
 mod inverse;
+mod lanes;
 mod motion;
 mod scalar;
 mod transform;
@@ -132,9 +133,10 @@ pub use dual::Dual;
 pub use force::Force;
 pub use inertia::SpatialInertia;
 pub use inverse::{inverse3, inverse6};
+pub use lanes::Lanes;
 pub use motion::{Motion, dot6};
 pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
-pub use scalar::{Real, cast_vector3, real_parts};
+pub use scalar::{Real, all_lanes, cast_vector3, lane_mask, lane_switch, real_parts};
 pub use transform::{
     Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation, rotation_about_axis,
     rpy_to_matrix, sin_cos, skew,

@@ -16,7 +16,7 @@ pub struct Motion<S: Real = f64> {
 
 impl<S: Real> Motion<S> {
     /// Motion cross product `self ×ₘ m = [ω×v₂ + v×ω₂; ω×ω₂]` (the spatial Lie bracket).
-    #[inline]
+    #[inline(always)]
     pub fn cross(&self, m: &Motion<S>) -> Motion<S> {
         Motion {
             linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
@@ -25,7 +25,7 @@ impl<S: Real> Motion<S> {
     }
 
     /// Force cross product `self ×* f = [ω×f; ω×n + v×f]`, the dual of [`Motion::cross`].
-    #[inline]
+    #[inline(always)]
     pub fn cross_force(&self, f: &Force<S>) -> Force<S> {
         Force {
             linear: self.angular.cross(&f.linear),
@@ -34,7 +34,7 @@ impl<S: Real> Motion<S> {
     }
 
     /// Power pairing `⟨m, f⟩ = v·f + ω·n` (W when `m` is a velocity and `f` a force).
-    #[inline]
+    #[inline(always)]
     pub fn dot(&self, f: &Force<S>) -> S {
         self.linear.dot(&f.linear) + self.angular.dot(&f.angular)
     }

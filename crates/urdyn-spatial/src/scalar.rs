@@ -40,8 +40,25 @@ pub trait Real:
     + DivAssign
     + Sum
 {
+    /// How many independent numbers one value holds: 1 for every scalar, `W` for
+    /// [`Lanes<W>`](crate::Lanes) (one state per lane).
+    const LANES: usize = 1;
     /// The nearest value to `x` (model constants, literals).
     fn from_f64(x: f64) -> Self;
+    /// The real part of lane `k < LANES` (`re()` for a scalar). A value-dependent branch
+    /// tests every lane ([`lane_mask`], [`all_lanes`]).
+    #[inline(always)]
+    fn lane(self, k: usize) -> f64 {
+        debug_assert!(k < Self::LANES);
+        self.re()
+    }
+    /// Lane-wise choice: lane `k` of `a` where bit `k` of `mask` is set, of `b` elsewhere
+    /// (for a scalar: `a` when bit 0 is set). How a series switch merges its two sides when
+    /// lanes disagree.
+    #[inline(always)]
+    fn select(mask: u64, a: Self, b: Self) -> Self {
+        if mask & 1 != 0 { a } else { b }
+    }
     /// The real part as `f64` (the value itself for `f64` and `f32`): what value-dependent
     /// branches test. Never use it to compute a result.
     fn re(self) -> f64;
@@ -145,6 +162,45 @@ impl Real for f32 {
     #[inline(always)]
     fn is_finite(self) -> bool {
         f32::is_finite(self)
+    }
+}
+
+/// The lanes of `x` whose real part satisfies `pred`, as a bit mask (bit `k` for lane `k`;
+/// `1` or `0` for a scalar).
+#[inline(always)]
+pub fn lane_mask<S: Real>(x: S, pred: impl Fn(f64) -> bool) -> u64 {
+    (0..S::LANES).fold(0, |m, k| m | (u64::from(pred(x.lane(k))) << k))
+}
+
+/// Whether `pred(a, b)` holds on the real parts of every lane of `a` and `b` (a pivot test:
+/// a block passes only when every state in it does).
+#[inline(always)]
+pub fn all_lanes<S: Real>(a: S, b: S, pred: impl Fn(f64, f64) -> bool) -> bool {
+    (0..S::LANES).fold(true, |ok, k| ok & pred(a.lane(k), b.lane(k)))
+}
+
+/// `if pred(x) { a() } else { b() }` lane by lane: one side computed when every lane agrees
+/// (always, for a scalar), both and [`Real::select`]ed when they do not.
+#[inline(always)]
+pub fn lane_switch<S: Real, T>(
+    x: S,
+    pred: impl Fn(f64) -> bool,
+    a: impl FnOnce() -> T,
+    b: impl FnOnce() -> T,
+    select: impl FnOnce(u64, T, T) -> T,
+) -> T {
+    let mask = lane_mask(x, pred);
+    let all = if S::LANES >= 64 {
+        u64::MAX
+    } else {
+        (1u64 << S::LANES) - 1
+    };
+    if mask == all {
+        select(mask, a(), b())
+    } else if mask == 0 {
+        b()
+    } else {
+        select(mask, a(), b())
     }
 }
 

@@ -20,16 +20,17 @@ use urdyn_spatial::{Force, Motion, Real};
 /// and calls a slider far from the origin singular.
 pub const PIVOT_TOLERANCE: f64 = 1e-12;
 
-/// Whether a pivot passes the test of [`PIVOT_TOLERANCE`] against its scale (false for NaN).
-#[inline]
-pub fn regular<S: Real>(pivot: S, scale: f64) -> bool {
-    pivot.re() > PIVOT_TOLERANCE * scale
+/// Whether a pivot passes the test of [`PIVOT_TOLERANCE`] against its scale (false for NaN),
+/// tested on the real parts of every lane (a block of states passes when each state does).
+#[inline(always)]
+pub fn regular<S: Real>(pivot: S, scale: S) -> bool {
+    urdyn_spatial::all_lanes(pivot, scale, |p, s| p > PIVOT_TOLERANCE * s)
 }
 
 /// `σ = Σⱼ sⱼ² Iᴬⱼⱼ` for a motion-subspace column `s`.
 #[inline]
-pub fn pivot_scale<S: Real>(ia: &Matrix6<S>, s: &Vector6<S>) -> f64 {
-    (0..6).map(|j| s[j] * s[j] * ia[(j, j)]).sum::<S>().re()
+pub fn pivot_scale<S: Real>(ia: &Matrix6<S>, s: &Vector6<S>) -> S {
+    (0..6).map(|j| s[j] * s[j] * ia[(j, j)]).sum::<S>()
 }
 
 /// What the backward pass leaves for the forward pass of one joint.
@@ -67,7 +68,7 @@ pub type ToParent<S = f64> = Option<(Matrix6<S>, Vector6<S>)>;
 pub fn backward_one<S: Real>(
     s: &Vector6<S>,
     u: Vector6<S>,
-    scale: f64,
+    scale: S,
     s_pa: S,
     ia: &Matrix6<S>,
     pa: &Force<S>,
@@ -126,7 +127,7 @@ pub fn backward_general<S: Real, J: JointModel + ?Sized>(
     let mut u = Matrix6::zeros();
     let mut d = Matrix6::zeros();
     let mut uvec = Vector6::zeros();
-    let mut scale = [0.0; 6];
+    let mut scale = [S::zero(); 6];
     for k in 0..nv {
         let s = joint.column(k).to_vector();
         let col = ia * s;
@@ -149,7 +150,7 @@ pub fn backward_factor<S: Real>(
     u: Matrix6<S>,
     d: &Matrix6<S>,
     uvec: Vector6<S>,
-    scale: &[f64; 6],
+    scale: &[S; 6],
     nv: usize,
     ia: &Matrix6<S>,
     pa: &Force<S>,
@@ -212,7 +213,7 @@ pub fn forward_general<S: Real, J: JointModel + ?Sized>(
 pub fn cholesky_tested<S: Real>(
     d: &Matrix6<S>,
     n: usize,
-    scale: &[f64; 6],
+    scale: &[S; 6],
 ) -> Result<Matrix6<S>, (usize, f64)> {
     let mut l = Matrix6::zeros();
     for k in 0..n {
@@ -237,7 +238,7 @@ pub fn cholesky_tested<S: Real>(
 pub fn ldlt_solve_tested<S: Real>(
     a: &Matrix6<S>,
     b: &Vector6<S>,
-    scale: &[f64; 6],
+    scale: &[S; 6],
 ) -> Result<Vector6<S>, (usize, f64)> {
     let mut l = Matrix6::<S>::zeros(); // unit lower triangle (strictly lower part stored)
     let mut d = [S::zero(); 6];

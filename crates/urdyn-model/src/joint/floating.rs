@@ -325,10 +325,7 @@ impl JointModel for Floating {
         // parent receives Iᵃ = Iᴬ − Iᴬ D⁻¹ Iᴬ = 0 and pᵃ = pᴬ + Iᵃc + U D⁻¹ u = τ exactly.
         let tau = Vector6::from_column_slice(&tau[..6]);
         let uvec = tau - pa.to_vector();
-        let mut scale = [0.0; 6];
-        for k in 0..6 {
-            scale[k] = ia[(k, k)].re();
-        }
+        let scale: [S; 6] = std::array::from_fn(|k| ia[(k, k)]);
         step.d_inv_u = ldlt_solve_tested(ia, &uvec, &scale).map_err(|(_, pivot)| pivot)?;
         step.u_vec = uvec;
         Ok(to_parent.then(|| (Matrix6::zeros(), tau)))

@@ -27,69 +27,78 @@ fn factorial(n: u32) -> f64 {
     (1..=n).map(f64::from).product()
 }
 
-/// Whether `θ² = t2` is in the series' range (tested on the real part).
+/// `series()` where `θ² = t2` is in the series' range, `closed()` elsewhere (tested on the
+/// real part, lane by lane: a batch whose lanes disagree computes both and selects).
 #[inline]
-fn small<S: Real>(t2: S) -> bool {
-    t2.re() < SMALL * SMALL
+fn switch<S: Real>(t2: S, series: impl FnOnce() -> S, closed: impl FnOnce() -> S) -> S {
+    urdyn_spatial::lane_switch(t2, |v| v < SMALL * SMALL, series, closed, S::select)
 }
 
 /// `sin θ / θ` of `θ² = t2`.
 pub fn sinc<S: Real>(t2: S) -> S {
-    if small(t2) {
-        series(t2, |k| 1.0 / factorial(2 * k + 1))
-    } else {
-        let t = t2.sqrt();
-        t.sin() / t
-    }
+    switch(
+        t2,
+        || series(t2, |k| 1.0 / factorial(2 * k + 1)),
+        || {
+            let t = t2.sqrt();
+            t.sin() / t
+        },
+    )
 }
 
 /// `cos θ` of `θ² = t2`.
 pub fn cos_of_square<S: Real>(t2: S) -> S {
-    if small(t2) {
-        series(t2, |k| 1.0 / factorial(2 * k))
-    } else {
-        t2.sqrt().cos()
-    }
+    switch(
+        t2,
+        || series(t2, |k| 1.0 / factorial(2 * k)),
+        || t2.sqrt().cos(),
+    )
 }
 
 /// `(1 − cos θ) / θ²` of `θ² = t2`.
 pub fn cosc<S: Real>(t2: S) -> S {
-    if small(t2) {
-        series(t2, |k| 1.0 / factorial(2 * k + 2))
-    } else {
-        (S::one() - t2.sqrt().cos()) / t2
-    }
+    switch(
+        t2,
+        || series(t2, |k| 1.0 / factorial(2 * k + 2)),
+        || (S::one() - t2.sqrt().cos()) / t2,
+    )
 }
 
 /// `(θ − sin θ) / θ³` of `θ² = t2`.
 pub fn sinc3<S: Real>(t2: S) -> S {
-    if small(t2) {
-        series(t2, |k| 1.0 / factorial(2 * k + 3))
-    } else {
-        let t = t2.sqrt();
-        (t - t.sin()) / (t2 * t)
-    }
+    switch(
+        t2,
+        || series(t2, |k| 1.0 / factorial(2 * k + 3)),
+        || {
+            let t = t2.sqrt();
+            (t - t.sin()) / (t2 * t)
+        },
+    )
 }
 
 /// `(θ² + 2 cos θ − 2) / (2 θ⁴)` of `θ² = t2`.
 pub fn coeff4<S: Real>(t2: S) -> S {
-    if small(t2) {
-        series(t2, |k| 1.0 / factorial(2 * k + 4))
-    } else {
-        let two = S::from_f64(2.0);
-        (t2 + two * t2.sqrt().cos() - two) / (two * t2 * t2)
-    }
+    switch(
+        t2,
+        || series(t2, |k| 1.0 / factorial(2 * k + 4)),
+        || {
+            let two = S::from_f64(2.0);
+            (t2 + two * t2.sqrt().cos() - two) / (two * t2 * t2)
+        },
+    )
 }
 
 /// `(2θ − 3 sin θ + θ cos θ) / (2 θ⁵)` of `θ² = t2`.
 pub fn coeff5<S: Real>(t2: S) -> S {
-    if small(t2) {
-        series(t2, |k| f64::from(k + 1) / factorial(2 * k + 5))
-    } else {
-        let t = t2.sqrt();
-        let two = S::from_f64(2.0);
-        (two * t - S::from_f64(3.0) * t.sin() + t * t.cos()) / (two * t2 * t2 * t)
-    }
+    switch(
+        t2,
+        || series(t2, |k| f64::from(k + 1) / factorial(2 * k + 5)),
+        || {
+            let t = t2.sqrt();
+            let two = S::from_f64(2.0);
+            (two * t - S::from_f64(3.0) * t.sin() + t * t.cos()) / (two * t2 * t2 * t)
+        },
+    )
 }
 
 #[cfg(test)]
@@ -109,6 +118,28 @@ mod tests {
             // Just below the switch the series, just above the closed form: they must agree.
             let (a, b) = (f(1.0 - 1e-12), f(1.0 + 1e-12));
             assert!((a - b).abs() < 1e-11 * a.abs(), "{name}: {a} vs {b}");
+        }
+    }
+
+    /// Lanes on both sides of the switch get their own side: equal to the `f64` function
+    /// lane by lane.
+    #[test]
+    fn lanes_that_disagree_take_their_own_side() {
+        use urdyn_spatial::Lanes;
+        let t2 = Lanes([0.04, 2.3, 0.9, 9.0]);
+        for (f, g, name) in [
+            (
+                super::sinc as fn(Lanes<4>) -> Lanes<4>,
+                super::sinc as fn(f64) -> f64,
+                "sinc",
+            ),
+            (super::cosc, super::cosc, "cosc"),
+            (super::coeff5, super::coeff5, "coeff5"),
+        ] {
+            let got = f(t2);
+            for k in 0..4 {
+                assert_eq!(got.0[k], g(t2.0[k]), "{name} lane {k}");
+            }
         }
     }
 

@@ -89,10 +89,12 @@ pub trait JointModel {
     fn geometry(&self) -> MotionGeometry;
     /// Names of the configuration coordinates of a multi-coordinate joint (`x`, `y`, …);
     /// empty for one coordinate (labelled by the joint's name alone).
+    #[inline(always)]
     fn coordinate_labels(&self) -> &'static [&'static str] {
         &[]
     }
     /// Names of the velocity coordinates of a multi-DoF joint; empty for one DoF.
+    #[inline(always)]
     fn velocity_labels(&self) -> &'static [&'static str] {
         &[]
     }
@@ -103,6 +105,7 @@ pub trait JointModel {
     fn velocity_units(&self) -> &'static [&'static str];
     /// Whether a `<mimic>` coupling `q = k q_master + b` can drive it (one coordinate that
     /// is its velocity's integral).
+    #[inline(always)]
     fn is_scalar(&self) -> bool {
         self.nq() == 1 && self.nv() == 1
     }
@@ -201,6 +204,7 @@ pub trait JointModel {
     /// `(∂(q₁ ⊖ q₀)/∂q₀, ∂(q₁ ⊖ q₀)/∂q₁)` in tangent coordinates, each `nv × nv`.
     fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>);
     /// Offset in `q` of a unit quaternion `[qx, qy, qz, qw]` the configuration must keep.
+    #[inline(always)]
     fn unit_quaternion(&self) -> Option<usize> {
         None
     }
@@ -312,14 +316,17 @@ macro_rules! dispatch {
 
 impl JointKind {
     /// A revolute joint about `axis`.
+    #[inline(always)]
     pub fn revolute(axis: Axis) -> JointKind {
         JointKind::Revolute(Revolute { axis })
     }
     /// A prismatic joint along `axis`.
+    #[inline(always)]
     pub fn prismatic(axis: Axis) -> JointKind {
         JointKind::Prismatic(Prismatic { axis })
     }
     /// A helical joint about `axis` with `pitch` m/rad.
+    #[inline(always)]
     pub fn helical(axis: Axis, pitch: f64) -> JointKind {
         JointKind::Helical(Helical { axis, pitch })
     }
@@ -338,27 +345,35 @@ impl JointModel for JointKind {
     fn nv(&self) -> usize {
         dispatch!(self, j => j.nv())
     }
+    #[inline(always)]
     fn type_name(&self) -> &'static str {
         dispatch!(self, j => j.type_name())
     }
+    #[inline(always)]
     fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         dispatch!(self, j => j.describe(num))
     }
+    #[inline(always)]
     fn geometry(&self) -> MotionGeometry {
         dispatch!(self, j => j.geometry())
     }
+    #[inline(always)]
     fn coordinate_labels(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.coordinate_labels())
     }
+    #[inline(always)]
     fn velocity_labels(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.velocity_labels())
     }
+    #[inline(always)]
     fn coordinate_units(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.coordinate_units())
     }
+    #[inline(always)]
     fn velocity_units(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.velocity_units())
     }
+    #[inline(always)]
     fn is_scalar(&self) -> bool {
         dispatch!(self, j => j.is_scalar())
     }
@@ -424,30 +439,39 @@ impl JointModel for JointKind {
     fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S {
         dispatch!(self, j => j.project(f, k))
     }
+    #[inline(always)]
     fn neutral<S: Real>(&self, q: &mut [S]) {
         dispatch!(self, j => j.neutral(q))
     }
+    #[inline(always)]
     fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
         dispatch!(self, j => j.random(limits, sample, q))
     }
+    #[inline(always)]
     fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
         dispatch!(self, j => j.integrate(q, v, out))
     }
+    #[inline(always)]
     fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
         dispatch!(self, j => j.difference(q0, q1, out))
     }
+    #[inline(always)]
     fn integrate_jacobians<S: Real>(&self, q: &[S], v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         dispatch!(self, j => j.integrate_jacobians(q, v))
     }
+    #[inline(always)]
     fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         dispatch!(self, j => j.difference_jacobians(q0, q1))
     }
+    #[inline(always)]
     fn unit_quaternion(&self) -> Option<usize> {
         dispatch!(self, j => j.unit_quaternion())
     }
+    #[inline(always)]
     fn rate_matrix<S: Real>(&self, q: &[S]) -> RateMatrix<S> {
         dispatch!(self, j => j.rate_matrix(q))
     }
+    #[inline(always)]
     fn rate_matrix_dot<S: Real>(&self, q: &[S], v: &[S]) -> RateMatrix<S> {
         dispatch!(self, j => j.rate_matrix_dot(q, v))
     }
@@ -489,15 +513,19 @@ macro_rules! axis_joint_members {
         fn nv(&self) -> usize {
             1
         }
+        #[inline(always)]
         fn type_name(&self) -> &'static str {
             $name
         }
+        #[inline(always)]
         fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
             format!("axis {}", self.axis.describe(num))
         }
+        #[inline(always)]
         fn coordinate_units(&self) -> &'static [&'static str] {
             &[$unit]
         }
+        #[inline(always)]
         fn velocity_units(&self) -> &'static [&'static str] {
             &[$rate]
         }
@@ -515,7 +543,7 @@ macro_rules! axis_joint_members {
             let (u, scale) = match self.axis {
                 Axis::Principal { index, sign } => (
                     ia.column(index + $offset) * S::from_f64(sign),
-                    ia[(index + $offset, index + $offset)].re(),
+                    ia[(index + $offset, index + $offset)],
                 ),
                 Axis::General(_) => (ia * s, pivot_scale(ia, &s)),
             };
@@ -549,27 +577,35 @@ pub(crate) use axis_joint_members;
 /// unlimited coordinates are drawn in `[-half, half)`.
 macro_rules! scalar_configuration {
     ($half:expr) => {
+        #[inline(always)]
         fn neutral<S: Real>(&self, q: &mut [S]) {
             q[0] = S::zero();
         }
+        #[inline(always)]
         fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
             q[0] = scalar::random(limits, $half, sample);
         }
+        #[inline(always)]
         fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
             scalar::integrate(q, v, out)
         }
+        #[inline(always)]
         fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
             scalar::difference(q0, q1, out)
         }
+        #[inline(always)]
         fn integrate_jacobians<S: Real>(&self, _q: &[S], _v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
             scalar::unit_jacobians()
         }
+        #[inline(always)]
         fn difference_jacobians<S: Real>(&self, _q0: &[S], _q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
             scalar::difference_jacobians()
         }
+        #[inline(always)]
         fn rate_matrix<S: Real>(&self, _q: &[S]) -> RateMatrix<S> {
             scalar::rate()
         }
+        #[inline(always)]
         fn rate_matrix_dot<S: Real>(&self, _q: &[S], _v: &[S]) -> RateMatrix<S> {
             RateMatrix::zeros()
         }
@@ -584,22 +620,27 @@ pub(crate) mod scalar {
     use nalgebra::Matrix6;
     use urdyn_spatial::Real;
 
+    #[inline(always)]
     pub fn integrate<S: Real>(q: &[S], v: &[S], out: &mut [S]) {
         out[0] = q[0] + v[0];
     }
+    #[inline(always)]
     pub fn difference<S: Real>(q0: &[S], q1: &[S], out: &mut [S]) {
         out[0] = q1[0] - q0[0];
     }
+    #[inline(always)]
     pub fn unit_jacobians<S: Real>() -> (Matrix6<S>, Matrix6<S>) {
         let mut a = Matrix6::zeros();
         a[(0, 0)] = S::one();
         (a, a)
     }
+    #[inline(always)]
     pub fn difference_jacobians<S: Real>() -> (Matrix6<S>, Matrix6<S>) {
         let (mut a, b) = unit_jacobians();
         a[(0, 0)] = -S::one();
         (a, b)
     }
+    #[inline(always)]
     pub fn rate<S: Real>() -> RateMatrix<S> {
         let mut r = RateMatrix::zeros();
         r[(0, 0)] = S::one();
@@ -608,6 +649,7 @@ pub(crate) mod scalar {
     /// Uniform within the limits when they are finite and at most [`MAX_RANDOM_SPAN`] apart;
     /// otherwise (unbounded, or limits such as ±1.7e308) uniform in a window of width
     /// `2·half` inside the limits, around 0 where they allow: always a finite, moderate value.
+    #[inline(always)]
     pub fn random(limits: &JointLimits, half: f64, sample: &mut dyn FnMut() -> f64) -> f64 {
         let (lo, hi) = (limits.lower, limits.upper);
         if lo.is_finite() && hi.is_finite() && hi > lo && hi - lo <= super::MAX_RANDOM_SPAN {
@@ -702,6 +744,7 @@ pub struct Joint<S: Real = f64> {
 
 impl Joint<f64> {
     /// This joint with its placement in the scalar `T`.
+    #[inline(always)]
     pub fn cast<T: Real>(&self) -> Joint<T> {
         Joint {
             name: self.name.clone(),
@@ -722,6 +765,7 @@ impl Joint<f64> {
 
 impl<S: Real> Joint<S> {
     /// An independent joint; indices are set by the builder.
+    #[inline(always)]
     pub(crate) fn new(
         name: &str,
         kind: JointKind,
@@ -745,20 +789,24 @@ impl<S: Real> Joint<S> {
         }
     }
 
+    #[inline(always)]
     pub(crate) fn set_indices(&mut self, idx_q: usize, idx_v: usize) {
         self.idx_q = idx_q;
         self.idx_v = idx_v;
     }
 
+    #[inline(always)]
     pub(crate) fn set_tree_indices(&mut self, idx_q: usize, idx_v: usize) {
         self.idx_q_tree = idx_q;
         self.idx_v_tree = idx_v;
     }
 
+    #[inline(always)]
     pub(crate) fn set_mimic(&mut self, mimic: MimicOf) {
         self.mimic = Some(mimic);
     }
 
+    #[inline(always)]
     pub(crate) fn set_placement(&mut self, placement: Transform<S>) {
         self.placement = Placement::new(placement);
     }

@@ -42,6 +42,7 @@ impl Prismatic {
 
 impl JointModel for Prismatic {
     super::axis_joint_members!("prismatic", "m", "m/s", 0);
+    #[inline(always)]
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Translation(self.axis.vector())
     }

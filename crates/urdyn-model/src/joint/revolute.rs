@@ -96,6 +96,7 @@ impl Revolute {
 
 impl JointModel for Revolute {
     super::axis_joint_members!("revolute", "rad", "rad/s", 3);
+    #[inline(always)]
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Rotation(self.axis.vector())
     }
