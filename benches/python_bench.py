@@ -1,6 +1,8 @@
 """Per-call time from Python of urdyn's bindings against Pinocchio's, called the same way
 (numpy float64 inputs, a preallocated model/data), alternating in one run; and rnea_batch of
-10 000 states against a Python loop over pin.rnea.
+100 000 states (SIMD lanes and all cores, into a preallocated `out=`) against a Python loop over
+pin.rnea and against pin.rneaInParallel on as many threads (its inputs column-major
+(nq, N), as it takes them; the conversion is not timed).
 
     python benches/python_bench.py [--robot panda] [--rounds 5]   # in a venv with urdyn and pin
 
@@ -65,14 +67,24 @@ def main():
     print(f"  {'call':<20}{'urdyn':>10}{'pinocchio':>12}{'ratio':>8}")
     for k, (u, p) in best.items():
         print(f"  {k:<20}{u:>10.0f}{p:>12.0f}{u / p:>8.2f}")
-    n = 10_000
+    n = 100_000
     Q = np.stack([m.random_configuration(k) for k in range(n)])
     V, A = rng.normal(size=(2, n, m.nv))
-    t_batch = min(timeit.repeat(lambda: m.rnea_batch(Q, V, A), number=3, repeat=5)) / 3
-    t_loop = min(timeit.repeat(lambda: [pin.rnea(pm, pd, Q[k], V[k], A[k]) for k in range(n)], number=1, repeat=3))
-    print(f"  rnea_batch of {n}: {t_batch * 1e3:.2f} ms; Python loop over pin.rnea: {t_loop * 1e3:.2f} ms; "
-          f"speed-up {t_loop / t_batch:.1f}x ({os.cpu_count()} cores)")
-
+    out = np.empty((n, m.nv))
+    threads = os.cpu_count()
+    pool = pin.ModelPool(pm, threads)
+    Qt, Vt, At = (np.asfortranarray(x.T) for x in (Q, V, A))
+    tau_pin = np.zeros((m.nv, n), order="F")
+    t_batch = t_par = float("inf")
+    for _ in range(args.rounds):  # alternating
+        t_batch = min(t_batch, min(timeit.repeat(lambda: m.rnea_batch(Q, V, A, out=out), number=1, repeat=3)))
+        t_par = min(t_par, min(timeit.repeat(lambda: pin.rneaInParallel(threads, pool, Qt, Vt, At, tau_pin),
+                                             number=1, repeat=3)))
+    assert np.abs(out - tau_pin.T).max() < 1e-8 * (1 + np.abs(out).max()), "rnea_batch and rneaInParallel disagree"
+    t_loop = min(timeit.repeat(lambda: [pin.rnea(pm, pd, Q[k], V[k], A[k]) for k in range(n)], number=1, repeat=2))
+    print(f"  rnea_batch of {n} ({threads} threads): {t_batch * 1e3:.2f} ms ({t_batch / n * 1e9:.0f} ns/state); "
+          f"pin.rneaInParallel: {t_par * 1e3:.2f} ms (ratio {t_batch / t_par:.2f}); "
+          f"Python loop over pin.rnea: {t_loop * 1e3:.1f} ms (speed-up {t_loop / t_batch:.1f}x)")
 
 if __name__ == "__main__":
     main()

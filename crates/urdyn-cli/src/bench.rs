@@ -15,7 +15,7 @@ use urdyn::{Data, JacobianConvention, Model, Real, SplitMix64};
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; rnea_second_order and rnea_derivatives_ad need nv <= 128,\nrnea_derivatives_ad also --scalar f64 (skipped otherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; rnea_second_order and rnea_derivatives_ad need nv <= 128,\nrnea_derivatives_ad also --scalar f64 (skipped otherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n--batch N times the batch path instead (N states per call in SIMD lanes, --threads workers, default\nURDYN_THREADS, else all cores), ns per state; --json then adds \"batch\", \"threads\", \"lanes\" and \"simd\".\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  urdyn bench robot.urdf --batch 10000 --threads 2 --keys rnea,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -45,7 +45,29 @@ pub struct BenchArgs {
     /// cast from f64; the key rnea_derivatives_ad is f64 only).
     #[arg(long, value_enum, default_value_t = Scalar::F64)]
     pub scalar: Scalar,
+    /// Time the batch path instead: N random states per call (SIMD lanes and threads), ns per
+    /// state, for the keys fk (world placement of the Jacobian frame), jacobian, rnea, crba,
+    /// gravity, nle, aba, rnea_derivatives, aba_derivatives, minv (1 to 10000000; f64 only).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    pub batch: Option<u64>,
+    /// Worker threads of the batch path [default: URDYN_THREADS, else all cores] (1 to 1024).
+    #[arg(long, value_name = "T", requires = "batch", value_parser = clap::value_parser!(u64).range(1..=1024))]
+    pub threads: Option<u64>,
 }
+
+/// The keys `urdyn bench --batch` times, in output order.
+pub const BATCH_KEYS: [&str; 10] = [
+    "fk",
+    "jacobian",
+    "rnea",
+    "crba",
+    "gravity",
+    "nle",
+    "aba",
+    "rnea_derivatives",
+    "aba_derivatives",
+    "minv",
+];
 
 /// The number types `urdyn bench --scalar` times.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -199,8 +221,11 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         )));
     }
     let model = args.model.load_dynamics()?.model;
-    let st = states(&model, args.seed);
     crate::load::dense_data(&model)?;
+    if let Some(n) = args.batch {
+        return crate::batch::bench(args, &model, n as usize);
+    }
+    let st = states(&model, args.seed);
     match args.scalar {
         Scalar::F64 => run_in(args, &model, &model, st),
         Scalar::F32 => run_in(args, &model, &model.cast::<f32>(), st.cast()),

@@ -33,7 +33,7 @@ pub struct EvalArgs {
     /// Where to write the result (`-` = standard output, the default).
     #[arg(long, short, default_value = "-")]
     pub output: String,
-    /// Worker threads for the states [default: all cores].
+    /// Worker threads for the states [default: URDYN_THREADS, else all cores].
     #[arg(long)]
     pub threads: Option<usize>,
     /// Constraints file (contacts and loop closures, JSON; see below); an alternative to
@@ -1041,7 +1041,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
         .as_deref()
         .map(parse_gravity)
         .transpose()?;
-    let pool = match args.threads {
+    let pool = match crate::batch::threads(args.threads)? {
         Some(n) => Some(
             rayon::ThreadPoolBuilder::new()
                 .num_threads(n)

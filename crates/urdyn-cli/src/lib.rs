@@ -4,6 +4,7 @@
 
 #[macro_use]
 pub mod format;
+pub mod batch;
 pub mod bench;
 pub mod check;
 pub mod closed_form;

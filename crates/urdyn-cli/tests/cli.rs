@@ -1079,3 +1079,67 @@ fn check_warns_about_physics_changing_import_assumptions() {
     let (code, _, _) = urdyn(&["check", no_axis.to_str().unwrap(), "--strict"], None);
     assert_eq!(code, 1);
 }
+
+/// `bench --batch N`: the batch path's keys, ns per state, and the extra JSON fields; its
+/// errors (a key without a batch path, a bad URDYN_THREADS) exit 2.
+#[test]
+fn bench_batch_reports_the_batch_path() {
+    let (code, out, err) = urdyn(
+        &[
+            "bench",
+            &robot("planar_3r.urdf"),
+            "--batch",
+            "37",
+            "--threads",
+            "2",
+            "--json",
+            "--batches",
+            "2",
+            "--batch-ms",
+            "1",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let keys: Vec<&String> = v["results"].as_object().unwrap().keys().collect();
+    assert_eq!(
+        keys,
+        [
+            "fk",
+            "jacobian",
+            "rnea",
+            "crba",
+            "gravity",
+            "nle",
+            "aba",
+            "rnea_derivatives",
+            "aba_derivatives",
+            "minv"
+        ]
+    );
+    assert_eq!(v["batch"], 37);
+    assert_eq!(v["threads"], 2);
+    assert!([2, 4, 8].contains(&v["lanes"].as_u64().unwrap()), "{v}");
+    assert!(v["results"]["aba"]["median_ns"].as_f64().unwrap() > 0.0);
+    let (code, _, err) = urdyn(
+        &[
+            "bench",
+            &robot("planar_3r.urdf"),
+            "--batch",
+            "8",
+            "--keys",
+            "coriolis",
+        ],
+        None,
+    );
+    assert_eq!(code, 2);
+    assert!(err.contains("'coriolis' has no batch path"), "{err}");
+    let status = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+        .args(["bench", &robot("planar_3r.urdf"), "--batch", "8"])
+        .env("URDYN_THREADS", "0")
+        .output()
+        .unwrap();
+    assert_eq!(status.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&status.stderr).contains("URDYN_THREADS=0"));
+}

@@ -12,8 +12,7 @@
 //! Nothing panics across the boundary, and no call waits on another for the model's buffers.
 
 use numpy::{
-    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
-    PyUntypedArrayMethods,
+    PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{
     PyArithmeticError, PyException, PyFloatingPointError, PyImportError, PyKeyError, PyMemoryError,
@@ -21,8 +20,8 @@ use pyo3::exceptions::{
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use rayon::prelude::*;
 use std::sync::Mutex;
+use urdyn::batch::{BatchAlgorithm, BatchEngine, BatchError};
 use urdyn::{BuildOptions, Data, DynamicsError, InputError, JacobianConvention, MimicMode};
 
 mod constraints;
@@ -335,6 +334,8 @@ struct Model {
     single: std::sync::OnceLock<(urdyn::Model<f32>, Mutex<Data<f32>>)>,
     /// The second-order workspace, made on the first `rnea_second_derivatives`.
     second: Mutex<Option<urdyn::RneaSecondOrder>>,
+    /// The batch engine (the model in SIMD lanes, worker buffers), made on the first batch.
+    engine: std::sync::OnceLock<BatchEngine>,
     urdf: String,
     floating_base: bool,
     mimic: String,
@@ -378,6 +379,7 @@ impl Model {
             data,
             single: std::sync::OnceLock::new(),
             second: Mutex::new(None),
+            engine: std::sync::OnceLock::new(),
             urdf,
             floating_base,
             mimic: mimic.to_string(),
@@ -398,6 +400,7 @@ impl Model {
             data,
             single: std::sync::OnceLock::new(),
             second: Mutex::new(None),
+            engine: std::sync::OnceLock::new(),
             urdf: self.urdf.clone(),
             floating_base: self.floating_base,
             mimic: self.mimic.clone(),
@@ -501,16 +504,17 @@ impl Model {
     /// another thread may be writing (the caller's arrays are not read after the copy). The
     /// copy is as consistent as any numpy read: a numpy operation of another thread that
     /// writes the array with the GIL released can be seen half done.
-    fn batch_inputs<'py, const K: usize>(
+    fn batch_inputs<'py>(
         &self,
         py: Python<'py>,
-        inputs: [(&str, &Bound<'py, PyAny>, bool); K],
-    ) -> PyResult<(usize, [PyReadonlyArray2<'py, f64>; K])> {
+        names: &[&'static str],
+        inputs: &[&Bound<'py, PyAny>],
+    ) -> PyResult<(usize, Vec<PyReadonlyArray2<'py, f64>>)> {
         let np = py.import("numpy")?;
         let mut first: Option<(&str, usize)> = None;
-        let mut arrays = Vec::with_capacity(K);
-        for (name, x, configuration) in inputs {
-            let width = if configuration {
+        let mut arrays = Vec::with_capacity(inputs.len());
+        for (k, (&name, &x)) in names.iter().zip(inputs).enumerate() {
+            let width = if k == 0 {
                 self.inner.nq()
             } else {
                 self.inner.nv()
@@ -551,61 +555,33 @@ impl Model {
             arrays.push(a.readonly());
         }
         let n = first.map_or(0, |(_, n)| n);
-        let arrays: [PyReadonlyArray2<'py, f64>; K] = arrays
-            .try_into()
-            .map_err(|_| PyValueError::new_err("batch inputs"))?;
         Ok((n, arrays))
     }
+}
 
-    /// Runs `f(model, data, i, row)` for every row of a batch, in parallel (one `Data` per
-    /// thread) with the GIL released, in blocks of [`BATCH_BLOCK`] rows between which
-    /// Ctrl-C (any pending signal) is honoured. A row whose result is not finite raises
-    /// `FloatingPointError`; of several failing rows the lowest is named.
-    fn run_batch(
-        &self,
-        py: Python<'_>,
-        n: usize,
-        out: &mut [f64],
-        width: usize,
-        f: impl Fn(&urdyn::Model, &mut Data, usize, &mut [f64]) -> Result<(), RowError> + Sync,
-    ) -> PyResult<()> {
-        let model = &self.inner;
-        let threads = rayon::current_num_threads().max(1);
-        let datas: Vec<Mutex<Data>> = (0..threads.min(n.max(1)))
-            .map(|_| Mutex::new(new_data(model)))
-            .collect();
-        let mut start = 0;
-        while start < n {
-            let end = (start + BATCH_BLOCK).min(n);
-            let block = &mut out[start * width..end * width];
-            let failure = py.detach(|| {
-                let per = (end - start).div_ceil(datas.len()).max(1);
-                block
-                    .par_chunks_mut((per * width).max(1))
-                    .enumerate()
-                    .filter_map(|(b, chunk)| {
-                        let mut data = datas[b].lock().unwrap_or_else(|p| p.into_inner());
-                        for (k, row) in chunk.chunks_mut(width.max(1)).enumerate() {
-                            let i = start + b * per + k;
-                            if let Err(e) = f(model, &mut data, i, row) {
-                                return Some(e);
-                            }
-                            if !row.iter().all(|x| x.is_finite()) {
-                                return Some(RowError::NonFinite(i));
-                            }
-                        }
-                        None
-                    })
-                    .min_by_key(RowError::row)
-            });
-            if let Some(e) = failure {
-                return Err(e.into_py());
-            }
-            py.check_signals()?;
-            start = end;
-        }
-        Ok(())
-    }
+/// The batches' worker threads: `URDYN_THREADS` when set (1 to 1024, as the CLI's
+/// `--threads`), else rayon's default (`RAYON_NUM_THREADS`, else all cores). Read once, at
+/// import; an ImportError names a bad value.
+fn batch_threads() -> PyResult<()> {
+    let Ok(v) = std::env::var("URDYN_THREADS") else {
+        return Ok(());
+    };
+    let n = v
+        .trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|n| (1..=1024).contains(n))
+        .ok_or_else(|| {
+            PyImportError::new_err(format!(
+                "URDYN_THREADS={v:?}: must be a number of threads from 1 to 1024"
+            ))
+        })?;
+    // Fails only when the global pool already exists (another extension made it): then that
+    // pool's size stands.
+    let _ = rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build_global();
+    Ok(())
 }
 
 /// Loads NumPy's C API (the `numpy` crate does it on first use, importing and running NumPy's
@@ -627,34 +603,6 @@ fn load_numpy_api(py: Python<'_>) -> PyResult<()> {
 
 /// Rows a batch computes between two checks for Ctrl-C.
 const BATCH_BLOCK: usize = 1 << 14;
-
-/// Why a batch row failed.
-enum RowError {
-    /// Bad input (ValueError).
-    Input(usize, String),
-    /// A singular mass matrix (SingularError, with the joint and pivot).
-    Singular(usize, DynamicsError),
-    /// A result that is not finite (FloatingPointError).
-    NonFinite(usize),
-}
-
-impl RowError {
-    fn row(&self) -> usize {
-        match self {
-            RowError::Input(i, _) | RowError::Singular(i, _) | RowError::NonFinite(i) => *i,
-        }
-    }
-
-    fn into_py(self) -> PyErr {
-        match self {
-            RowError::Input(i, e) => PyValueError::new_err(format!("state {i}: {e}")),
-            RowError::Singular(i, e) => singular_err(e, Some(i)),
-            RowError::NonFinite(i) => PyFloatingPointError::new_err(format!(
-                "state {i}: the result is not finite (it overflows at this state)"
-            )),
-        }
-    }
-}
 
 /// A library result as what Python receives: new numpy arrays (matrices row-major as numpy
 /// lays them out), floats, tuples of those.
@@ -1362,101 +1310,335 @@ model_methods! {
             .and_then(|r| r.finite("Ag"))
     }
 
-    /// RNEA over a batch: q (N, nq), qd and qdd (N, nv) → (N, nv), in parallel with the GIL
-    /// released (on copies of the inputs, so other threads may change them meanwhile).
+    /// RNEA over a batch: q (N, nq), qd and qdd (N, nv) → tau (N, nv). See "Batches" in the
+    /// class documentation (lanes, threads, `out=`, errors).
+    #[pyo3(signature = (q, qd, qdd, *, out=None))]
     fn rnea_batch<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
-    ) -> PyResult<Mat<'py>> {
-        let nv = self.inner.nv();
-        let (n, [q, qd, qdd]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("qdd", qdd, false)])?;
-        let (qs, vs, as_) = (Rows::of(&q)?, Rows::of(&qd)?, Rows::of(&qdd)?);
-        let out = PyArray2::<f64>::zeros(py, [n, nv], false);
-        // SAFETY: a new array, not shared until returned.
-        let o = unsafe { out.as_slice_mut() }?;
-        self.run_batch(py, n, o, nv, |m, d, i, row| {
-            let t = urdyn::rnea(m, d, qs.row(i), vs.row(i), as_.row(i))
-                .map_err(|e| RowError::Input(i, e.to_string()))?;
-            row.copy_from_slice(t.as_slice());
-            Ok(())
-        })?;
-        Ok(out)
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Rnea, &[q, qd, qdd], out)
     }
 
-    /// Forward dynamics over a batch: q (N, nq), qd and tau (N, nv) → (N, nv), in parallel (on
-    /// copies of the inputs). A singular M at any state raises SingularError naming the lowest
-    /// such row.
+    /// Nonlinear effects h over a batch: q (N, nq), qd (N, nv) → (N, nv).
+    #[pyo3(signature = (q, qd, *, out=None))]
+    fn nonlinear_effects_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Nle, &[q, qd], out)
+    }
+
+    /// Generalized gravity g over a batch: q (N, nq) → (N, nv).
+    #[pyo3(signature = (q, *, out=None))]
+    fn gravity_torques_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Gravity, &[q], out)
+    }
+
+    /// Mass matrices over a batch: q (N, nq) → (N, nv, nv).
+    #[pyo3(signature = (q, *, out=None))]
+    fn mass_matrix_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Crba, &[q], out)
+    }
+
+    /// Forward dynamics over a batch: q (N, nq), qd and tau (N, nv) → qdd (N, nv). A singular
+    /// M raises SingularError naming the lowest such state (`row`).
+    #[pyo3(signature = (q, qd, tau, *, out=None))]
+    fn forward_dynamics_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Aba, &[q, qd, tau], out)
+    }
+
+    /// Alias of `forward_dynamics_batch`.
+    #[pyo3(signature = (q, qd, tau, *, out=None))]
     fn aba_batch<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
-    ) -> PyResult<Mat<'py>> {
-        let nv = self.inner.nv();
-        let (n, [q, qd, tau]) = self.batch_inputs(py, [("q", q, true), ("qd", qd, false), ("tau", tau, false)])?;
-        let (qs, vs, ts) = (Rows::of(&q)?, Rows::of(&qd)?, Rows::of(&tau)?);
-        let out = PyArray2::<f64>::zeros(py, [n, nv], false);
-        // SAFETY: a new array, not shared until returned.
-        let o = unsafe { out.as_slice_mut() }?;
-        self.run_batch(py, n, o, nv, |m, d, i, row| {
-            match urdyn::forward_dynamics(m, d, qs.row(i), vs.row(i), ts.row(i)) {
-                Ok(a) => {
-                    row.copy_from_slice(a.as_slice());
-                    Ok(())
-                }
-                Err(e @ DynamicsError::Singular { .. }) => Err(RowError::Singular(i, e)),
-                Err(e) => Err(RowError::Input(i, e.to_string())),
-            }
-        })?;
-        Ok(out)
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Aba, &[q, qd, tau], out)
     }
 
-    /// Mass matrices over a batch: q (N, nq) → (N, nv, nv), in parallel (on a copy of q).
-    fn mass_matrix_batch<'py>(
+    /// (dtau_dq, dtau_dqd) over a batch: q (N, nq), qd and qdd (N, nv) → two (N, nv, nv)
+    /// arrays; `out` a tuple of two such arrays.
+    #[pyo3(signature = (q, qd, qdd, *, out=None))]
+    fn rnea_derivatives_batch<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let nv = self.inner.nv();
-        let (n, [q]) = self.batch_inputs(py, [("q", q, true)])?;
-        let qs = Rows::of(&q)?;
-        let out = PyArray3::<f64>::zeros(py, [n, nv, nv], false);
-        // SAFETY: a new array, not shared until returned.
-        let o = unsafe { out.as_slice_mut() }?;
-        self.run_batch(py, n, o, nv * nv, |m, d, i, block| {
-            let mm = urdyn::mass_matrix(m, d, qs.row(i))
-                .map_err(|e| RowError::Input(i, e.to_string()))?;
-            for r in 0..nv {
-                for c in 0..nv {
-                    block[r * nv + c] = mm[(r, c)];
-                }
-            }
-            Ok(())
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::RneaDerivatives, &[q, qd, qdd], out)
+    }
+
+    /// (dqdd_dq, dqdd_dqd, Minv) over a batch: q (N, nq), qd and tau (N, nv) → three
+    /// (N, nv, nv) arrays; `out` a tuple of three such arrays.
+    #[pyo3(signature = (q, qd, tau, *, out=None))]
+    fn aba_derivatives_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::AbaDerivatives, &[q, qd, tau], out)
+    }
+
+    /// Inverse mass matrices over a batch: q (N, nq) → (N, nv, nv).
+    #[pyo3(signature = (q, *, out=None))]
+    fn minv_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        self.batch(py, BatchAlgorithm::Minv, &[q], out)
+    }
+
+    /// World placements of a frame over a batch: q (N, nq) → (N, 4, 4) homogeneous
+    /// transforms (as `fk`).
+    #[pyo3(signature = (q, frame, *, out=None))]
+    fn fk_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        let frame = self.frame(frame)?;
+        self.batch(py, BatchAlgorithm::FramePlacement { frame }, &[q], out)
+    }
+
+    /// Jacobians of a frame over a batch: q (N, nq) → (N, 6, nv), in `convention` ("world",
+    /// "local", "world_aligned"; as `jacobian`).
+    #[pyo3(signature = (q, frame, convention="world_aligned", *, out=None))]
+    fn jacobian_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        convention: &str,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        let convention = self::convention(convention)?.ok_or_else(|| {
+            PyValueError::new_err("jacobian_batch: convention 'planar' has no batch path")
         })?;
-        Ok(out)
+        let frame = self.frame(frame)?;
+        self.batch(py, BatchAlgorithm::FrameJacobian { frame, convention }, &[q], out)
     }
 }
 
-/// One input of a batch as rows of `width` numbers (a view of its private C-order copy).
-struct Rows<'a> {
-    values: &'a [f64],
-    width: usize,
-}
+impl Model {
+    /// The batch engine (the model in SIMD lanes), made on the first batch call.
+    fn engine(&self) -> &BatchEngine {
+        self.engine.get_or_init(|| BatchEngine::new(&self.inner))
+    }
 
-impl<'a> Rows<'a> {
-    fn of(a: &'a PyReadonlyArray2<'_, f64>) -> PyResult<Rows<'a>> {
-        Ok(Rows {
-            values: a.as_slice()?,
-            width: a.shape()[1],
+    /// The trailing shape of each output of `alg` (after N).
+    fn output_shapes(&self, alg: BatchAlgorithm) -> Vec<Vec<usize>> {
+        let nv = self.inner.nv();
+        match alg {
+            BatchAlgorithm::Rnea
+            | BatchAlgorithm::Nle
+            | BatchAlgorithm::Gravity
+            | BatchAlgorithm::Aba => {
+                vec![vec![nv]]
+            }
+            BatchAlgorithm::FramePlacement { .. } => vec![vec![4, 4]],
+            BatchAlgorithm::FrameJacobian { .. } => vec![vec![6, nv]],
+            other => vec![vec![nv, nv]; other.outputs(&self.inner).len()],
+        }
+    }
+
+    /// Runs a batch (see "Batches" in the class documentation): the inputs copied (under the
+    /// GIL) into memory of their own and checked, the outputs new arrays or `out`, computed
+    /// with the GIL released in blocks of [`BATCH_BLOCK`] states between which Ctrl-C is
+    /// honoured.
+    fn batch<'py>(
+        &self,
+        py: Python<'py>,
+        alg: BatchAlgorithm,
+        inputs: &[&Bound<'py, PyAny>],
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Py<PyAny>> {
+        let names = alg.inputs();
+        let (n, arrays) = self.batch_inputs(py, names, inputs)?;
+        let slices: Vec<&[f64]> = arrays
+            .iter()
+            .map(|a| a.as_slice())
+            .collect::<Result<_, _>>()?;
+        let shapes = self.output_shapes(alg);
+        let outs = self.batch_outputs(py, alg, n, &shapes, out)?;
+        let out_names: Vec<&str> = alg.outputs(&self.inner).iter().map(|o| o.0).collect();
+        let mut writers: Vec<numpy::PyReadwriteArrayDyn<'py, f64>> = outs
+            .iter()
+            .zip(&out_names)
+            .map(|(o, name)| {
+                o.try_readwrite().map_err(|_| {
+                    PyValueError::new_err(format!("out ({name}) is read-only or in use"))
+                })
+            })
+            .collect::<Result<_, _>>()?;
+        let mut views: Vec<&mut [f64]> = writers
+            .iter_mut()
+            .map(|w| w.as_slice_mut())
+            .collect::<Result<_, _>>()?;
+        let engine = self.engine();
+        let widths: Vec<usize> = shapes.iter().map(|s| s.iter().product()).collect();
+        let (nq, nv) = (self.inner.nq(), self.inner.nv());
+        let mut start = 0;
+        while start < n {
+            let end = (start + BATCH_BLOCK).min(n);
+            let rows = end - start;
+            let ins: Vec<&[f64]> = slices
+                .iter()
+                .enumerate()
+                .map(|(k, x)| {
+                    let w = if k == 0 { nq } else { nv };
+                    &x[start * w..end * w]
+                })
+                .collect();
+            let mut block: Vec<&mut [f64]> = views
+                .iter_mut()
+                .zip(&widths)
+                .map(|(v, &w)| &mut v[start * w..end * w])
+                .collect();
+            let result = py.detach(|| engine.run(alg, rows, &ins, &mut block));
+            if let Err(e) = result {
+                return Err(batch_err(e, start));
+            }
+            py.check_signals()?;
+            start = end;
+        }
+        // A result that overflowed: FloatingPointError naming the lowest such state.
+        let bad = views.iter().zip(&widths).filter_map(|(v, &w)| {
+            v.chunks_exact(w.max(1))
+                .position(|row| !row.iter().all(|x| x.is_finite()))
+        });
+        if let Some(i) = bad.min() {
+            return Err(PyFloatingPointError::new_err(format!(
+                "state {i}: the result is not finite (it overflows at this state)"
+            )));
+        }
+        drop(views);
+        drop(writers);
+        Ok(if outs.len() == 1 {
+            outs[0].clone().into_any().unbind()
+        } else {
+            pyo3::types::PyTuple::new(py, outs)?.into_any().unbind()
         })
     }
 
-    fn row(&self, i: usize) -> &[f64] {
-        &self.values[i * self.width..(i + 1) * self.width]
+    /// The output arrays: new zeros, or `out` (one array, or a tuple of as many as the
+    /// outputs) checked: float64, C-contiguous, writeable, of the exact shape.
+    fn batch_outputs<'py>(
+        &self,
+        py: Python<'py>,
+        alg: BatchAlgorithm,
+        n: usize,
+        shapes: &[Vec<usize>],
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Vec<Bound<'py, numpy::PyArrayDyn<f64>>>> {
+        let full = |s: &Vec<usize>| -> Vec<usize> {
+            std::iter::once(n).chain(s.iter().copied()).collect()
+        };
+        let Some(out) = out.filter(|o| !o.is_none()) else {
+            return Ok(shapes
+                .iter()
+                .map(|s| numpy::PyArrayDyn::<f64>::zeros(py, full(s), false))
+                .collect());
+        };
+        let names: Vec<&str> = alg.outputs(&self.inner).iter().map(|o| o.0).collect();
+        let items: Vec<Bound<'py, PyAny>> = if shapes.len() == 1 {
+            vec![out.clone()]
+        } else {
+            let t = out.cast::<pyo3::types::PyTuple>().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "out must be a tuple of {} arrays ({})",
+                    shapes.len(),
+                    names.join(", ")
+                ))
+            })?;
+            if t.len() != shapes.len() {
+                return Err(PyValueError::new_err(format!(
+                    "out must be a tuple of {} arrays ({}), got {}",
+                    shapes.len(),
+                    names.join(", "),
+                    t.len()
+                )));
+            }
+            t.iter().collect()
+        };
+        let mut arrays = Vec::with_capacity(items.len());
+        for ((item, s), name) in items.iter().zip(shapes).zip(&names) {
+            let want = full(s);
+            let a = item.cast::<numpy::PyArrayDyn<f64>>().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "out ({name}) must be a float64 numpy array of shape {want:?}"
+                ))
+            })?;
+            if a.shape() != want.as_slice() {
+                return Err(PyValueError::new_err(format!(
+                    "out ({name}) has shape {:?}, expected {want:?}",
+                    a.shape()
+                )));
+            }
+            if !a.is_c_contiguous() {
+                return Err(PyValueError::new_err(format!(
+                    "out ({name}) must be C-contiguous"
+                )));
+            }
+            arrays.push(a.clone());
+        }
+        for i in 0..arrays.len() {
+            for j in 0..i {
+                if arrays[i].is(&arrays[j]) {
+                    return Err(PyValueError::new_err("out: the arrays must be distinct"));
+                }
+            }
+        }
+        Ok(arrays)
+    }
+}
+
+/// A batch error as Python's: `ValueError` for bad input (naming the state and the field),
+/// `SingularError` (with `row`) for a singular M, `IndexError` for a frame out of range.
+fn batch_err(e: BatchError, offset: usize) -> PyErr {
+    match e {
+        BatchError::Input { state, error } => {
+            PyValueError::new_err(format!("state {}: {error}", state + offset))
+        }
+        BatchError::Dynamics { state, error } => singular_err(error, Some(state + offset)),
+        other => PyValueError::new_err(other.to_string()),
     }
 }
 
@@ -1682,6 +1864,7 @@ fn compare<'py>(
 #[pymodule]
 fn _urdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     load_numpy_api(m.py())?;
+    batch_threads()?;
     m.add_class::<Model>()?;
     m.add_class::<ClosedForm>()?;
     m.add_class::<constraints::Contact>()?;

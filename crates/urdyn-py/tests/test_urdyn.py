@@ -314,7 +314,11 @@ def test_batches_equal_loops():
     A = m.aba_batch(Q, QD, T)
     np.testing.assert_allclose(A, QDD, rtol=1e-8, atol=1e-8)
     for k in range(0, n, 31):
-        np.testing.assert_array_equal(A[k], m.aba(Q[k], QD[k], T[k]))
+        # panda's fingers are a mimic pair: forward dynamics by CRBA and a Cholesky factor,
+        # which the single-state path hands to faer and the batch's lanes compute in plain
+        # loops (another rounding): equal to 1e-13 of the scale, not bit for bit.
+        one = m.aba(Q[k], QD[k], T[k])
+        assert np.abs(A[k] - one).max() <= 1e-13 * (1 + np.abs(one).max())
     MM = m.mass_matrix_batch(Q[:20])
     assert MM.shape == (20, m.nv, m.nv)
     for k in range(20):
@@ -481,3 +485,95 @@ def test_readme_python_blocks_run():
     run = subprocess.run([sys.executable, "-c", block], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
     assert "ok" in run.stdout
+
+
+def test_every_batch_method_equals_its_single_state_method():
+    """Each *_batch method (SIMD lanes and threads) against its single-state method, a batch
+    whose length is no multiple of the lane width, fixed and floating base."""
+    for floating in (False, True):
+        m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]), floating_base=floating)
+        rng = np.random.default_rng(8)
+        n = 37
+        Q = np.stack([m.random_configuration(k) for k in range(n)])
+        QD, QDD = rng.normal(size=(2, n, m.nv))
+        T = m.rnea_batch(Q, QD, QDD)
+        cases = [
+            (m.rnea_batch(Q, QD, QDD), lambda k: m.rnea(Q[k], QD[k], QDD[k])),
+            (m.nonlinear_effects_batch(Q, QD), lambda k: m.nonlinear_effects(Q[k], QD[k])),
+            (m.gravity_torques_batch(Q), lambda k: m.gravity_torques(Q[k])),
+            (m.mass_matrix_batch(Q), lambda k: m.mass_matrix(Q[k])),
+            (m.forward_dynamics_batch(Q, QD, T), lambda k: m.forward_dynamics(Q[k], QD[k], T[k])),
+            (m.minv_batch(Q), lambda k: m.Minv(Q[k])),
+            (m.fk_batch(Q, "panda_link7"), lambda k: m.fk(Q[k], "panda_link7")),
+            (m.jacobian_batch(Q, "panda_hand", "local"), lambda k: m.jacobian(Q[k], "panda_hand", "local")),
+        ]
+        dq, dv = m.rnea_derivatives_batch(Q, QD, QDD)
+        cases += [(dq, lambda k: m.rnea_derivatives(Q[k], QD[k], QDD[k])[0]),
+                  (dv, lambda k: m.rnea_derivatives(Q[k], QD[k], QDD[k])[1])]
+        for j, x in enumerate(m.aba_derivatives_batch(Q, QD, T)):
+            cases.append((x, lambda k, j=j: m.aba_derivatives(Q[k], QD[k], T[k])[j]))
+        for c, (got, one) in enumerate(cases):
+            assert got.shape[0] == n
+            for k in range(n):
+                want = one(k)
+                assert got[k].shape == want.shape
+                # Forward dynamics and M⁻¹ of panda (a mimic finger pair: CRBA and a Cholesky
+                # factor) and the ABA derivatives go through dense nv × nv solves that the
+                # single-state path hands to faer (another rounding): two backward-stable
+                # solves differ by up to about κ(M)·ε, so the bound scales with κ(M) there.
+                dense = c in (4, 5) or c >= 10
+                rel = max(1e-14, 10 * np.finfo(float).eps * np.linalg.cond(m.mass_matrix(Q[k]))) if dense else 1e-14
+                tol = rel * (1 + np.abs(want).max())
+                assert np.abs(got[k] - want).max() <= tol, (floating, c, k)
+
+
+def test_batch_out_arrays_and_errors():
+    m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]))
+    rng = np.random.default_rng(9)
+    n = 100
+    Q = np.stack([m.random_configuration(k) for k in range(n)])
+    QD, QDD = rng.normal(size=(2, n, m.nv))
+    out = np.full((n, m.nv), 7.0)
+    assert m.rnea_batch(Q, QD, QDD, out=out) is out
+    np.testing.assert_array_equal(out, m.rnea_batch(Q, QD, QDD))
+    pair = (np.empty((n, m.nv, m.nv)), np.empty((n, m.nv, m.nv)))
+    got = m.rnea_derivatives_batch(Q, QD, QDD, out=pair)
+    assert got[0] is pair[0] and got[1] is pair[1]
+    with pytest.raises(ValueError, match=r"out \(tau\) has shape"):
+        m.rnea_batch(Q, QD, QDD, out=np.empty((n, m.nv + 1)))
+    with pytest.raises(TypeError, match="float64"):
+        m.rnea_batch(Q, QD, QDD, out=np.empty((n, m.nv), np.float32))
+    with pytest.raises(ValueError, match="C-contiguous"):
+        m.rnea_batch(Q, QD, QDD, out=np.empty((m.nv, n)).T)
+    ro = np.empty((n, m.nv))
+    ro.flags.writeable = False
+    with pytest.raises(ValueError, match="read-only"):
+        m.rnea_batch(Q, QD, QDD, out=ro)
+    with pytest.raises(TypeError, match="tuple of 2"):
+        m.rnea_derivatives_batch(Q, QD, QDD, out=pair[0])
+    with pytest.raises(ValueError, match="distinct"):
+        m.rnea_derivatives_batch(Q, QD, QDD, out=(pair[0], pair[0]))
+    # A bad entry: the lowest bad state and the field are named, nothing is written.
+    bad = QD.copy()
+    bad[61, 3] = np.nan
+    bad[80, 0] = np.inf
+    out[:] = 7.0
+    with pytest.raises(ValueError, match=r"state 61: qd\[3\] is not finite"):
+        m.rnea_batch(Q, bad, QDD, out=out)
+    assert np.all(out == 7.0)
+    with pytest.raises(ValueError, match="unknown frame"):
+        m.fk_batch(Q, "nope")
+    # A singular articulated inertia at some states only: j1's is m sin²(q2), singular at
+    # q2 = 0. Lowest such row named; every state before it written, nothing from it on.
+    s = urdyn.Model.from_urdf_string(
+        '<robot name="s"><link name="a"/><link name="b"/><link name="c"><inertial><mass value="1"/>'
+        '<origin xyz="0 0 1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>'
+        '<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>'
+        '<joint name="j2" type="continuous"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/></joint></robot>')
+    q = np.full((3000, 2), 0.5)
+    q[2001, 1] = q[2500, 1] = 0.0
+    out = np.full((3000, 2), 7.0)
+    with pytest.raises(urdyn.SingularError) as e:
+        s.forward_dynamics_batch(q, q, q, out=out)
+    assert e.value.row == 2001 and e.value.joint == "j1"
+    assert np.all(out[:2001] != 7.0) and np.all(out[2001:] == 7.0)

@@ -270,13 +270,36 @@ class Model:
         ∂²τᵢ/∂qdⱼ∂qdₖ, ∂²τᵢ/∂qⱼ∂qdₖ, ∂Mᵢⱼ/∂qₖ; nv ≤ 128."""
     def kinematic_hessian(self, q: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned") -> F64:
         """(6, nv, nv): [r, j, k] = ∂J[r, j]/∂qₖ (tangent space)."""
-    def rnea_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> F64:
-        """(N, nv) torques of N states (q (N, nq), qd and qdd (N, nv)), in parallel with the GIL
-        released, on copies of the inputs."""
-    def aba_batch(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike) -> F64:
-        """(N, nv) accelerations of N states, in parallel. Raises SingularError (lowest row)."""
-    def mass_matrix_batch(self, q: ArrayLike) -> F64:
-        """(N, nv, nv) mass matrices of N configurations, in parallel."""
+    # Batches: N states per call (q (N, nq); qd, qdd, tau (N, nv)), in SIMD lanes (AVX-512,
+    # AVX2 or SSE2, detected at run time) on URDYN_THREADS threads (1 to 1024, read at import;
+    # default all cores), with the GIL released, on copies of the inputs. `out=`
+    # takes preallocated C-contiguous float64 arrays of the result's exact shape (a tuple for
+    # several results) and returns them. Every input is checked first: ValueError naming the
+    # lowest bad state and the field, nothing written. A singular M (SingularError, `row` the
+    # lowest such state): every state before it written, nothing from it on. A result that
+    # overflows: FloatingPointError naming the lowest such state, every result written.
+    def rnea_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """(N, nv) torques τ = RNEA(q, qd, qdd) of N states."""
+    def nonlinear_effects_batch(self, q: ArrayLike, qd: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """(N, nv) nonlinear effects h(q, qd)."""
+    def gravity_torques_batch(self, q: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """(N, nv) generalized gravity g(q)."""
+    def mass_matrix_batch(self, q: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """(N, nv, nv) mass matrices."""
+    def forward_dynamics_batch(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """(N, nv) accelerations qdd = FD(q, qd, tau). Raises SingularError (lowest row)."""
+    def aba_batch(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """Alias of forward_dynamics_batch."""
+    def rnea_derivatives_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *, out: Optional[Tuple[F64, F64]] = None) -> Tuple[F64, F64]:
+        """(dtau_dq, dtau_dqd), each (N, nv, nv)."""
+    def aba_derivatives_batch(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, *, out: Optional[Tuple[F64, F64, F64]] = None) -> Tuple[F64, F64, F64]:
+        """(dqdd_dq, dqdd_dqd, Minv), each (N, nv, nv). Raises SingularError (lowest row)."""
+    def minv_batch(self, q: ArrayLike, *, out: Optional[F64] = None) -> F64:
+        """(N, nv, nv) inverse mass matrices. Raises SingularError (lowest row)."""
+    def fk_batch(self, q: ArrayLike, frame: str, *, out: Optional[F64] = None) -> F64:
+        """(N, 4, 4) world placements of a frame."""
+    def jacobian_batch(self, q: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned", *, out: Optional[F64] = None) -> F64:
+        """(N, 6, nv) Jacobians of a frame ("world", "local", "world_aligned")."""
 
 def derive(model: Model, symbolic: bool = False) -> ClosedForm:
     """Closed form of a planar model from its Lagrangian. Raises ValueError if not planar."""
