@@ -386,3 +386,64 @@ fn a_singular_state_is_the_lowest_and_stops_the_writes() {
         }
     }
 }
+
+/// A chain of `n` identical links, each a revolute joint about an oblique axis.
+fn uniform_chain(n: usize) -> Model {
+    let mut urdf = String::from("<robot name=\"chain\"><link name=\"l0\"/>");
+    for i in 1..=n {
+        urdf += &format!(
+            "<link name=\"l{i}\"><inertial><origin xyz=\"0.1 0.02 0\"/><mass value=\"1.3\"/>\
+             <inertia ixx=\"0.02\" ixy=\"0.001\" ixz=\"0\" iyy=\"0.03\" iyz=\"0\" izz=\"0.025\"/>\
+             </inertial></link><joint name=\"j{i}\" type=\"revolute\"><parent link=\"l{}\"/>\
+             <child link=\"l{i}\"/><origin xyz=\"0.3 0 0.05\" rpy=\"0.2 0.1 0\"/>\
+             <axis xyz=\"0.6 0 0.8\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/>\
+             </joint>",
+            i - 1
+        );
+    }
+    urdf += "</robot>";
+    urdyn::model_from_str(&urdf, &Default::default())
+        .unwrap()
+        .model
+}
+
+/// The operation counts (the physical view of the benchmarks) are the algorithms' own
+/// complexity: on a uniform chain every body adds the same work to RNEA and ABA (second
+/// difference over n zero) and CRBA's count is quadratic in n (third difference zero, second
+/// not).
+#[test]
+fn operation_counts_grow_as_the_algorithms_do() {
+    let counts = |alg: BatchAlgorithm, n: usize| {
+        let model = uniform_chain(n);
+        let mut rng = Rng(5 + n as u64);
+        let nv = model.nv();
+        let (q, qd, x) = (
+            rng.vector(nv, 1.0),
+            rng.vector(nv, 1.0),
+            rng.vector(nv, 1.0),
+        );
+        let inputs = match alg.inputs().len() {
+            1 => [&q[..], &[][..], &[][..]],
+            2 => [&q[..], &qd[..], &[][..]],
+            _ => [&q[..], &qd[..], &x[..]],
+        };
+        let c = alg.count_ops(&model, inputs).unwrap();
+        assert_eq!(c.sin_cos, n as u64, "{alg:?}: one sin/cos per joint");
+        c.flops() as i64
+    };
+    for alg in [
+        BatchAlgorithm::Rnea,
+        BatchAlgorithm::Aba,
+        BatchAlgorithm::Gravity,
+    ] {
+        let f: Vec<i64> = (3..7).map(|n| counts(alg, n)).collect();
+        assert!(f[0] > 0);
+        assert_eq!(f[2] - 2 * f[1] + f[0], 0, "{alg:?} {f:?}");
+        assert_eq!(f[3] - 2 * f[2] + f[1], 0, "{alg:?} {f:?}");
+    }
+    let f: Vec<i64> = (3..8).map(|n| counts(BatchAlgorithm::Crba, n)).collect();
+    let second: Vec<i64> = (0..3).map(|k| f[k + 2] - 2 * f[k + 1] + f[k]).collect();
+    assert!(second[0] > 0, "{f:?}");
+    assert_eq!(second[1], second[0], "{f:?}");
+    assert_eq!(second[2], second[1], "{f:?}");
+}

@@ -26,7 +26,7 @@ use crate::crba::{crba, require_dense};
 use crate::kinematics::{place_body_with_offset, shifted};
 use crate::rnea::{Generalized, rnea_core};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
-use urdyn_model::internals::{backward_one, forward_one, pivot_scale, regular};
+use urdyn_model::internals::{backward_one, columns_times, forward_one, pivot_scale, regular};
 use urdyn_model::{DynamicsError, JointModel, Model};
 use urdyn_spatial::{Force, Motion, Real, Transform};
 
@@ -400,12 +400,13 @@ fn one_dof_step<S: Real>(
 ) -> Result<urdyn_model::joint::ToParent<S>, f64> {
     let zero = Vector3::zeros();
     let sv = s.to_vector();
+    let (w, l) = (&s.angular, &s.linear);
     let u: Vector6<S> = if s.linear == zero {
-        ia.fixed_columns::<3>(3) * s.angular
+        columns_times(ia, 3, &[w[0], w[1], w[2]])
     } else if s.angular == zero {
-        ia.fixed_columns::<3>(0) * s.linear
+        columns_times(ia, 0, &[l[0], l[1], l[2]])
     } else {
-        ia * sv
+        columns_times(ia, 0, &[l[0], l[1], l[2], w[0], w[1], w[2]])
     };
     let scale = pivot_scale(ia, &sv);
     backward_one(&sv, u, scale, s.dot(pa), ia, pa, c, tau, step, to_parent)
@@ -423,34 +424,53 @@ fn rotated_motion<S: Real>(r: &Matrix3<S>, m: &Motion<S>) -> Motion<S> {
 /// `[[A, E], [Eᵀ, D + [d]P + ([d]P)ᵀ − [d]A[d]]]` (54 multiplications).
 #[inline(always)]
 fn add_moved_symmetric<S: Real>(b: &Matrix6<S>, d: &Vector3<S>, out: &mut Matrix6<S>) {
-    let a: Matrix3<S> = b.fixed_view::<3, 3>(0, 0).into_owned();
-    let p: Matrix3<S> = b.fixed_view::<3, 3>(0, 3).into_owned();
-    // A[d] row by row (row · [d] = (row × d)ᵀ); [d]M column by column.
-    let ad = Matrix3::from_rows(&[
-        a.row(0).transpose().cross(d).transpose(),
-        a.row(1).transpose().cross(d).transpose(),
-        a.row(2).transpose().cross(d).transpose(),
-    ]);
-    let skew_times = |m: &Matrix3<S>| {
-        Matrix3::from_columns(&[
-            d.cross(&m.column(0).into_owned()),
-            d.cross(&m.column(1).into_owned()),
-            d.cross(&m.column(2).into_owned()),
-        ])
-    };
-    let e = p - ad;
-    let dp = skew_times(&p);
-    let dad = skew_times(&ad);
+    // Plain arrays and index loops: they inline into the batch kernels (nalgebra's
+    // constructors from rows and columns and `std::array::from_fn` do not).
+    let z = S::zero();
+    let (mut a, mut p) = ([[z; 3]; 3], [[z; 3]; 3]);
     for r in 0..3 {
         for k in 0..3 {
-            out[(r, k)] += a[(r, k)];
-            out[(r, 3 + k)] += e[(r, k)];
-            out[(3 + k, r)] += e[(r, k)];
+            a[r][k] = b[(r, k)];
+            p[r][k] = b[(r, 3 + k)];
+        }
+    }
+    // u × d, and d × u.
+    let cross_d = |u: [S; 3]| {
+        [
+            u[1] * d[2] - u[2] * d[1],
+            u[2] * d[0] - u[0] * d[2],
+            u[0] * d[1] - u[1] * d[0],
+        ]
+    };
+    let d_cross = |u: [S; 3]| {
+        [
+            d[1] * u[2] - d[2] * u[1],
+            d[2] * u[0] - d[0] * u[2],
+            d[0] * u[1] - d[1] * u[0],
+        ]
+    };
+    // A[d] row by row (row · [d] = (row × d)ᵀ); [d]P and [d]A[d] column by column, stored
+    // transposed: dp_t[k] is column k of [d]P.
+    let mut ad = [[z; 3]; 3];
+    for r in 0..3 {
+        ad[r] = cross_d(a[r]);
+    }
+    let (mut dp_t, mut dad_t) = ([[z; 3]; 3], [[z; 3]; 3]);
+    for k in 0..3 {
+        dp_t[k] = d_cross([p[0][k], p[1][k], p[2][k]]);
+        dad_t[k] = d_cross([ad[0][k], ad[1][k], ad[2][k]]);
+    }
+    for r in 0..3 {
+        for k in 0..3 {
+            let e = p[r][k] - ad[r][k];
+            out[(r, k)] += a[r][k];
+            out[(r, 3 + k)] += e;
+            out[(3 + k, r)] += e;
         }
     }
     for r in 0..3 {
         for k in r..3 {
-            let v = b[(3 + r, 3 + k)] + dp[(r, k)] + dp[(k, r)] - dad[(r, k)];
+            let v = b[(3 + r, 3 + k)] + dp_t[k][r] + dp_t[r][k] - dad_t[k][r];
             out[(3 + r, 3 + k)] += v;
             if k != r {
                 out[(3 + k, 3 + r)] += v;

@@ -106,7 +106,7 @@ pub(crate) fn aba_derivatives_inline<'d, S: Real>(
     require_minv(data)?;
     if model.mimic().is_identity() {
         // q̈ = M⁻¹(τ − h): M⁻¹ is needed anyway, h costs less than a second ABA.
-        minv_core(model, data, q)?;
+        crate::minverse::minv_core_inline(model, data, q)?;
         crate::rnea::rnea_core(model, data, q, qd, &[], crate::rnea::Generalized::Nle);
         let nv = model.nv();
         let Data { minv, nle, qdd, .. } = data;
@@ -121,7 +121,7 @@ pub(crate) fn aba_derivatives_inline<'d, S: Real>(
         }
     } else {
         crate::forward_dynamics(model, data, q, qd, tau)?;
-        minv_core(model, data, q)?;
+        crate::minverse::minv_core_inline(model, data, q)?;
     }
     let qdd = std::mem::replace(&mut data.qdd, nalgebra::DVector::zeros(0));
     crate::tree::on_tree_inlined!(
@@ -130,10 +130,12 @@ pub(crate) fn aba_derivatives_inline<'d, S: Real>(
         q,
         Some(qd),
         Some(qdd.as_slice()),
-        |data, q, qd, qdd| derivatives_forward(model, data, q, qd, qdd),
+        |data, q, qd, qdd| crate::rnea_derivatives::derivatives_forward_inline(
+            model, data, q, qd, qdd
+        ),
     );
     data.qdd = qdd;
-    crate::rnea_derivatives::derivatives_backward(model, data, true);
+    crate::rnea_derivatives::derivatives_backward_inline(model, data, true);
     let Data {
         minv,
         dtau_dq,

@@ -9,10 +9,12 @@
 //! (`W = 2`). A binary built for generic x86-64 gets the AVX2/AVX-512 code without
 //! `-C target-cpu=native`.
 //!
-//! * **Results** are those of the scalar path up to the rounding of `sin`/`cos`: every
-//!   operation is the `f64` operation lane by lane, in the same order (no fused
-//!   multiply-add); `tests/batch.rs` compares every algorithm with the scalar one on random
-//!   trees of every joint kind, mimic and free-flyer models.
+//! * **Results** are those of the scalar path: every operation is the `f64` operation lane
+//!   by lane, in the same order (no fused multiply-add; `sin`/`cos` the same branch-free
+//!   kernel), except where the `f64` path hands dense `nv × nv` products and factors to faer
+//!   (the ABA derivatives, mimic models' ABA and M⁻¹), which rounds differently;
+//!   `tests/batch.rs` compares every algorithm with the scalar one on random trees of every
+//!   joint kind, mimic and free-flyer models (1e-14 of the output's scale, 1e-13 there).
 //! * **Branches on values** are taken per block: a pivot test passes only when it passes on
 //!   every lane; a block with a failing lane is recomputed state by state on the scalar path,
 //!   which gives the exact error of the lowest failing state (and the results of the others).
@@ -161,6 +163,52 @@ impl BatchAlgorithm {
     pub fn outputs<S: Real>(&self, model: &Model<S>) -> Vec<(&'static str, usize)> {
         let (table, count) = self.output_table(model.nv());
         table[..count].to_vec()
+    }
+
+    /// The floating-point operations of one call on one state (`inputs`: the arrays
+    /// [`inputs`](BatchAlgorithm::inputs) names, one state each, `&[]` for those it does not
+    /// take), counted in [`Counted`](urdyn_spatial::Counted) numbers on the scalar path:
+    /// the work per state, which the batch kernels do lane by lane (their `sin`/`cos` aside,
+    /// a polynomial of about 30 flops per lane instead of `libm`). Exact-zero skips make the
+    /// count depend on the state: count at a generic one.
+    pub fn count_ops(
+        &self,
+        model: &Model,
+        inputs: [&[f64]; 3],
+    ) -> Result<urdyn_spatial::OpCounts, DynamicsError> {
+        use urdyn_spatial::Counted;
+        let counted: Model<Counted> = model.cast();
+        let mut data = self.workspace(!model.mimic().is_identity()).make(&counted);
+        let x: [Vec<Counted>; 3] =
+            std::array::from_fn(|k| inputs[k].iter().map(|&v| Counted(v)).collect());
+        let (table, count) = self.output_table(model.nv());
+        let width: usize = table[..count].iter().map(|(_, w)| w).sum();
+        let mut out = vec![Counted(0.0); width];
+        let args = [&x[0][..], &x[1][..], &x[2][..]];
+        Counted::reset();
+        match self {
+            BatchAlgorithm::Rnea => compute::<_, RNEA>(*self, &counted, &mut data, args, &mut out),
+            BatchAlgorithm::Nle => compute::<_, NLE>(*self, &counted, &mut data, args, &mut out),
+            BatchAlgorithm::Gravity => {
+                compute::<_, GRAVITY>(*self, &counted, &mut data, args, &mut out)
+            }
+            BatchAlgorithm::Crba => compute::<_, CRBA>(*self, &counted, &mut data, args, &mut out),
+            BatchAlgorithm::Aba => compute::<_, ABA>(*self, &counted, &mut data, args, &mut out),
+            BatchAlgorithm::RneaDerivatives => {
+                compute::<_, RNEA_DERIVATIVES>(*self, &counted, &mut data, args, &mut out)
+            }
+            BatchAlgorithm::AbaDerivatives => {
+                compute::<_, ABA_DERIVATIVES>(*self, &counted, &mut data, args, &mut out)
+            }
+            BatchAlgorithm::Minv => compute::<_, MINV>(*self, &counted, &mut data, args, &mut out),
+            BatchAlgorithm::FramePlacement { .. } => {
+                compute::<_, FRAME_PLACEMENT>(*self, &counted, &mut data, args, &mut out)
+            }
+            BatchAlgorithm::FrameJacobian { .. } => {
+                compute::<_, FRAME_JACOBIAN>(*self, &counted, &mut data, args, &mut out)
+            }
+        }?;
+        Ok(Counted::counts())
     }
 
     /// [`outputs`](BatchAlgorithm::outputs) without allocating: the first `count` entries.

@@ -136,31 +136,73 @@ pub(crate) fn moved_matrix<S: Real>(
     d: &Vector3<S>,
 ) -> nalgebra::Matrix6<S> {
     // With B = [[A, P], [Q, D]]: Xᵀ B X = [[A, E], [[d]A + Q, D − Q[d] + [d]E]], E = P − A[d];
-    // M[d] has rows mᵣ × d, [d]M has columns d × m_c (72 multiplications against 432).
-    use nalgebra::Matrix3;
-    let times_skew = |m: &Matrix3<S>| {
-        let r = |k: usize| m.row(k).transpose().cross(d).transpose();
-        Matrix3::from_rows(&[r(0), r(1), r(2)])
-    };
-    let skew_times = |m: &Matrix3<S>| {
-        Matrix3::from_columns(&[
-            d.cross(&m.column(0).into_owned()),
-            d.cross(&m.column(1).into_owned()),
-            d.cross(&m.column(2).into_owned()),
-        ])
-    };
-    let a: Matrix3<S> = b.fixed_view::<3, 3>(0, 0).into_owned();
-    let p: Matrix3<S> = b.fixed_view::<3, 3>(0, 3).into_owned();
-    let q: Matrix3<S> = b.fixed_view::<3, 3>(3, 0).into_owned();
-    let dd: Matrix3<S> = b.fixed_view::<3, 3>(3, 3).into_owned();
-    let e = p - times_skew(&a);
+    // M[d] has rows mᵣ × d, [d]M has columns d × m_c (72 multiplications against 432). Plain
+    // arrays and index loops, which inline into the batch kernels (nalgebra's constructors
+    // from rows and columns do not).
+    let z = S::zero();
+    let (a, p, q, dd) = (
+        block3(b, 0, 0),
+        block3(b, 0, 3),
+        block3(b, 3, 0),
+        block3(b, 3, 3),
+    );
+    let ad = times_skew(&a, d);
+    let mut e = [[z; 3]; 3];
+    for r in 0..3 {
+        for c in 0..3 {
+            e[r][c] = p[r][c] - ad[r][c];
+        }
+    }
+    let (da, qd, de) = (skew_times(d, &a), times_skew(&q, d), skew_times(d, &e));
     let mut out = nalgebra::Matrix6::zeros();
-    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
-    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&e);
-    out.fixed_view_mut::<3, 3>(3, 0)
-        .copy_from(&(skew_times(&a) + q));
-    out.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&(dd - times_skew(&q) + skew_times(&e)));
+    for r in 0..3 {
+        for c in 0..3 {
+            out[(r, c)] = a[r][c];
+            out[(r, 3 + c)] = e[r][c];
+            out[(3 + r, c)] = da[r][c] + q[r][c];
+            out[(3 + r, 3 + c)] = dd[r][c] - qd[r][c] + de[r][c];
+        }
+    }
+    out
+}
+
+/// The 3 × 3 block of `b` at `(r0, c0)` as rows.
+#[inline(always)]
+fn block3<S: Real>(b: &nalgebra::Matrix6<S>, r0: usize, c0: usize) -> [[S; 3]; 3] {
+    let mut m = [[S::zero(); 3]; 3];
+    for r in 0..3 {
+        for c in 0..3 {
+            m[r][c] = b[(r0 + r, c0 + c)];
+        }
+    }
+    m
+}
+
+/// `M[d]`: row r is `mᵣ × d`.
+#[inline(always)]
+fn times_skew<S: Real>(m: &[[S; 3]; 3], d: &Vector3<S>) -> [[S; 3]; 3] {
+    let mut out = [[S::zero(); 3]; 3];
+    for r in 0..3 {
+        let u = m[r];
+        out[r] = [
+            u[1] * d[2] - u[2] * d[1],
+            u[2] * d[0] - u[0] * d[2],
+            u[0] * d[1] - u[1] * d[0],
+        ];
+    }
+    out
+}
+
+/// `[d]M`: column c is `d × m_c`.
+#[inline(always)]
+fn skew_times<S: Real>(d: &Vector3<S>, m: &[[S; 3]; 3]) -> [[S; 3]; 3] {
+    let mut out = [[S::zero(); 3]; 3];
+    for c in 0..3 {
+        let u = [m[0][c], m[1][c], m[2][c]];
+        out[0][c] = d[1] * u[2] - d[2] * u[1];
+        out[1][c] = d[2] * u[0] - d[0] * u[2];
+        out[2][c] = d[0] * u[1] - d[1] * u[0];
+    }
     out
 }
 

@@ -55,6 +55,7 @@ pub mod energy;
 pub mod frame_motion;
 pub mod gravity;
 pub mod impulse_dynamics;
+mod inlining;
 pub mod jacobian;
 pub mod kinematics;
 pub mod minverse;

@@ -69,9 +69,9 @@ pub(crate) fn rnea_derivatives_inline<'d, S: Real>(
     model.check_velocity("qdd", qdd)?;
     require_derivatives(data)?;
     crate::tree::on_tree_inlined!(model, data, q, Some(qd), Some(qdd), |data, q, qd, qdd| {
-        derivatives_forward(model, data, q, qd, qdd)
+        derivatives_forward_inline(model, data, q, qd, qdd)
     });
-    derivatives_backward(model, data, true);
+    derivatives_backward_inline(model, data, true);
     Ok((&data.dtau_dq, &data.dtau_dv))
 }
 
@@ -92,67 +92,69 @@ pub fn gravity_derivatives<'d, S: Real>(
     Ok(&data.dg_dq)
 }
 
-/// The forward pass on tree coordinates (empty `qd`/`qdd` mean zero).
-pub(crate) fn derivatives_forward<S: Real>(
-    model: &Model<S>,
-    data: &mut Data<S>,
-    q: &[S],
-    qd: &[S],
-    qdd: &[S],
-) {
-    data.world_x_body[0] = Transform::identity();
-    data.v[0] = Motion::zero();
-    let minus_g = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
-    data.a[0] = minus_g;
-    data.deriv.ov[0] = Motion::zero();
-    data.deriv.oa[0] = minus_g;
-    let joints = model.joints();
-    for i in 1..model.nbodies() {
-        let (x, oxi) = place_body(model, data, i, q);
-        let p = model.parents()[i];
-        // World axes about the body's own origin; `d` from the local placement (see
-        // `place_body_with_offset`), not from a difference of world positions.
-        let d = data.world_x_body[p].rotation * x.translation;
-        let or = oxi.rotation; // world axes, at the body's origin: a pure change of axes
-        let rotate = |m: &Motion<S>| Motion::new(or * m.linear, or * m.angular);
-        data.deriv.offsets[i] = d;
-        let joint = &joints[i];
-        let kind = joint.kind();
-        let (v, vj) = if qd.is_empty() {
-            data.v[i] = Motion::zero();
-            (Motion::zero(), Motion::zero())
-        } else {
-            move_body(model, data, i, &x, qd)
-        };
-        let mut a = x.inv_act_motion(&data.a[p]) + v.cross(&vj);
-        if !qdd.is_empty() {
-            a += kind.motion(joint.v_of(qdd));
-        }
-        if kind.has_bias() && !qd.is_empty() {
-            a += kind.bias(joint.q_of(q), joint.v_of(qd));
-        }
-        data.a[i] = a;
-        let ws = &mut data.deriv;
-        let (ov, oa) = (rotate(&v), rotate(&a));
-        // The parent's velocity and acceleration about this body's origin.
-        let (ov_p, oa_p) = (shifted(&ws.ov[p], &d), shifted(&ws.oa[p], &d));
-        ws.ov[i] = ov;
-        ws.oa[i] = oa;
-        let oy = model.inertias()[i].rotated(&or);
-        let oh = oy.apply(&ov);
-        ws.of[i] = oy.apply(&oa) + ov.cross_force(&oh);
-        ws.oy[i] = oy;
-        ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * S::from_f64(2.0);
-        for k in 0..joint.nv() {
-            let c = joint.idx_v_tree() + k;
-            let s = kind.column_rotated(k, &or);
-            let dj = ov.cross(&s);
-            let dvdq = ov_p.cross(&s);
-            let dadq = oa_p.cross(&s) + ov_p.cross(&dvdq);
-            set(&mut ws.j, c, &s.to_vector());
-            set(&mut ws.dvdq, c, &dvdq.to_vector());
-            set(&mut ws.dadq, c, &dadq.to_vector());
-            set(&mut ws.dadv, c, &(dj + dvdq).to_vector());
+crate::inlining::with_inlined_twin! {
+    /// The forward pass on tree coordinates (empty `qd`/`qdd` mean zero).
+    pub(crate) fn derivatives_forward / derivatives_forward_inline<S: Real>(
+        model: &Model<S>,
+        data: &mut Data<S>,
+        q: &[S],
+        qd: &[S],
+        qdd: &[S],
+    ) {
+        data.world_x_body[0] = Transform::identity();
+        data.v[0] = Motion::zero();
+        let minus_g = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());
+        data.a[0] = minus_g;
+        data.deriv.ov[0] = Motion::zero();
+        data.deriv.oa[0] = minus_g;
+        let joints = model.joints();
+        for i in 1..model.nbodies() {
+            let (x, oxi) = place_body(model, data, i, q);
+            let p = model.parents()[i];
+            // World axes about the body's own origin; `d` from the local placement (see
+            // `place_body_with_offset`), not from a difference of world positions.
+            let d = data.world_x_body[p].rotation * x.translation;
+            let or = oxi.rotation; // world axes, at the body's origin: a pure change of axes
+            let rotate = |m: &Motion<S>| Motion::new(or * m.linear, or * m.angular);
+            data.deriv.offsets[i] = d;
+            let joint = &joints[i];
+            let kind = joint.kind();
+            let (v, vj) = if qd.is_empty() {
+                data.v[i] = Motion::zero();
+                (Motion::zero(), Motion::zero())
+            } else {
+                move_body(model, data, i, &x, qd)
+            };
+            let mut a = x.inv_act_motion(&data.a[p]) + v.cross(&vj);
+            if !qdd.is_empty() {
+                a += kind.motion(joint.v_of(qdd));
+            }
+            if kind.has_bias() && !qd.is_empty() {
+                a += kind.bias(joint.q_of(q), joint.v_of(qd));
+            }
+            data.a[i] = a;
+            let ws = &mut data.deriv;
+            let (ov, oa) = (rotate(&v), rotate(&a));
+            // The parent's velocity and acceleration about this body's origin.
+            let (ov_p, oa_p) = (shifted(&ws.ov[p], &d), shifted(&ws.oa[p], &d));
+            ws.ov[i] = ov;
+            ws.oa[i] = oa;
+            let oy = model.inertias()[i].rotated(&or);
+            let oh = oy.apply(&ov);
+            ws.of[i] = oy.apply(&oa) + ov.cross_force(&oh);
+            ws.oy[i] = oy;
+            ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * S::from_f64(2.0);
+            for k in 0..joint.nv() {
+                let c = joint.idx_v_tree() + k;
+                let s = kind.column_rotated(k, &or);
+                let dj = ov.cross(&s);
+                let dvdq = ov_p.cross(&s);
+                let dadq = oa_p.cross(&s) + ov_p.cross(&dvdq);
+                set(&mut ws.j, c, &s.to_vector());
+                set(&mut ws.dvdq, c, &dvdq.to_vector());
+                set(&mut ws.dadq, c, &dadq.to_vector());
+                set(&mut ws.dadv, c, &(dj + dvdq).to_vector());
+            }
         }
     }
 }
@@ -167,116 +169,118 @@ fn col<S: Real>(m: &nalgebra::Matrix6xX<S>, c: usize) -> Vector6<S> {
     Vector6::from_column_slice(&m.as_slice()[6 * c..6 * c + 6])
 }
 
-/// The backward pass into `dtau_dq`, `dtau_dv` (`with_velocity`) or `dg_dq` (not), then the
-/// mimic reduction.
-pub(crate) fn derivatives_backward<S: Real>(
-    model: &Model<S>,
-    data: &mut Data<S>,
-    with_velocity: bool,
-) {
-    let mimic = !model.mimic().is_identity();
-    let Data {
-        deriv,
-        dtau_dq,
-        dtau_dv,
-        dg_dq,
-        tree_out,
-        ..
-    } = data;
-    let (dq, dv): (&mut DMatrix<S>, &mut DMatrix<S>) = match (mimic, with_velocity) {
-        (false, true) => (dtau_dq, dtau_dv),
-        (false, false) => (dg_dq, &mut tree_out.dv),
-        (true, _) => (&mut tree_out.dq, &mut tree_out.dv),
-    };
-    let n = model.nv_tree();
-    let joints = model.joints();
-    let dqs = dq.as_mut_slice();
-    let dvs = dv.as_mut_slice();
-    for i in (1..model.nbodies()).rev() {
-        let ji = &joints[i];
-        let c0 = ji.idx_v_tree();
-        let nvi = ji.nv();
-        let end = c0 + model.nv_subtree()[i];
-        let (oy, doy, of) = (deriv.oy[i], deriv.doy[i], deriv.of[i]);
-        let p = model.parents()[i];
-        for k in 0..nvi {
-            let c = c0 + k;
-            let s = col(&deriv.j, c);
-            set(
-                &mut deriv.dfda,
-                c,
-                &oy.apply(&Motion::from_vector(&s)).to_vector(),
-            );
-            let dadq = col(&deriv.dadq, c);
-            let mut dfdq = oy.apply(&Motion::from_vector(&dadq)).to_vector();
+crate::inlining::with_inlined_twin! {
+    /// The backward pass into `dtau_dq`, `dtau_dv` (`with_velocity`) or `dg_dq` (not), then the
+    /// mimic reduction.
+    pub(crate) fn derivatives_backward / derivatives_backward_inline<S: Real>(
+        model: &Model<S>,
+        data: &mut Data<S>,
+        with_velocity: bool,
+    ) {
+        let mimic = !model.mimic().is_identity();
+        let Data {
+            deriv,
+            dtau_dq,
+            dtau_dv,
+            dg_dq,
+            tree_out,
+            ..
+        } = data;
+        let (dq, dv): (&mut DMatrix<S>, &mut DMatrix<S>) = match (mimic, with_velocity) {
+            (false, true) => (dtau_dq, dtau_dv),
+            (false, false) => (dg_dq, &mut tree_out.dv),
+            (true, _) => (&mut tree_out.dq, &mut tree_out.dv),
+        };
+        let n = model.nv_tree();
+        let joints = model.joints();
+        let dqs = dq.as_mut_slice();
+        let dvs = dv.as_mut_slice();
+        for i in (1..model.nbodies()).rev() {
+            let ji = &joints[i];
+            let c0 = ji.idx_v_tree();
+            let nvi = ji.nv();
+            let end = c0 + model.nv_subtree()[i];
+            let (oy, doy, of) = (deriv.oy[i], deriv.doy[i], deriv.of[i]);
+            let p = model.parents()[i];
+            for k in 0..nvi {
+                let c = c0 + k;
+                let s = col(&deriv.j, c);
+                set(
+                    &mut deriv.dfda,
+                    c,
+                    &oy.apply(&Motion::from_vector(&s)).to_vector(),
+                );
+                let dadq = col(&deriv.dadq, c);
+                let mut dfdq = oy.apply(&Motion::from_vector(&dadq)).to_vector();
+                if p != 0 {
+                    dfdq += doy * col(&deriv.dvdq, c);
+                }
+                set(&mut deriv.dfdq, c, &dfdq);
+                set(&mut deriv.dytj, c, &(doy.transpose() * s));
+                if with_velocity {
+                    let dfdv = doy * s
+                        + oy.apply(&Motion::from_vector(&col(&deriv.dadv, c)))
+                            .to_vector();
+                    set(&mut deriv.dfdv, c, &dfdv);
+                }
+            }
+            // Rows below i, columns of joint i.
+            for k in 0..nvi {
+                let c = c0 + k;
+                let (dadq, dvdq) = (col(&deriv.dadq, c), col(&deriv.dvdq, c));
+                let (dadv, s) = (col(&deriv.dadv, c), col(&deriv.j, c));
+                for r in c0 + nvi..end {
+                    let (fa, yt) = (col(&deriv.dfda, r), col(&deriv.dytj, r));
+                    dqs[c * n + r] = fa.dot(&dadq) + yt.dot(&dvdq);
+                    if with_velocity {
+                        dvs[c * n + r] = fa.dot(&dadv) + yt.dot(&s);
+                    }
+                }
+            }
+            // Rows of joint i, columns of its subtree.
+            for k in 0..nvi {
+                let r = c0 + k;
+                let s = col(&deriv.j, r);
+                for c in c0..end {
+                    dqs[c * n + r] = s.dot(&col(&deriv.dfdq, c));
+                    if with_velocity {
+                        dvs[c * n + r] = s.dot(&col(&deriv.dfdv, c));
+                    }
+                }
+            }
+            for k in 0..nvi {
+                let c = c0 + k;
+                let sm = Motion::from_vector(&col(&deriv.j, c));
+                let add = col(&deriv.dfdq, c) + sm.cross_force(&of).to_vector();
+                set(&mut deriv.dfdq, c, &add);
+            }
             if p != 0 {
-                dfdq += doy * col(&deriv.dvdq, c);
+                // The subtree's force columns, inertia, its rate and the net force, to the parent's
+                // origin.
+                let d = deriv.offsets[i];
+                for c in c0..end {
+                    for m in [&mut deriv.dfda, &mut deriv.dytj, &mut deriv.dfdq] {
+                        move_forces(&mut m.as_mut_slice()[6 * c..6 * c + 6], &d);
+                    }
+                    if with_velocity {
+                        move_forces(&mut deriv.dfdv.as_mut_slice()[6 * c..6 * c + 6], &d);
+                    }
+                }
+                deriv.oy[p] += oy.translated(&d);
+                deriv.doy[p] += crate::kinematics::moved_matrix(&doy, &d);
+                let mut f = of;
+                f.angular += d.cross(&of.linear);
+                deriv.of[p] += f;
             }
-            set(&mut deriv.dfdq, c, &dfdq);
-            set(&mut deriv.dytj, c, &(doy.transpose() * s));
+        }
+        if mimic {
+            let map = model.mimic();
             if with_velocity {
-                let dfdv = doy * s
-                    + oy.apply(&Motion::from_vector(&col(&deriv.dadv, c)))
-                        .to_vector();
-                set(&mut deriv.dfdv, c, &dfdv);
+                map.reduce_matrix(tree_out.dq.as_slice(), dtau_dq.as_mut_slice());
+                map.reduce_matrix(tree_out.dv.as_slice(), dtau_dv.as_mut_slice());
+            } else {
+                map.reduce_matrix(tree_out.dq.as_slice(), dg_dq.as_mut_slice());
             }
-        }
-        // Rows below i, columns of joint i.
-        for k in 0..nvi {
-            let c = c0 + k;
-            let (dadq, dvdq) = (col(&deriv.dadq, c), col(&deriv.dvdq, c));
-            let (dadv, s) = (col(&deriv.dadv, c), col(&deriv.j, c));
-            for r in c0 + nvi..end {
-                let (fa, yt) = (col(&deriv.dfda, r), col(&deriv.dytj, r));
-                dqs[c * n + r] = fa.dot(&dadq) + yt.dot(&dvdq);
-                if with_velocity {
-                    dvs[c * n + r] = fa.dot(&dadv) + yt.dot(&s);
-                }
-            }
-        }
-        // Rows of joint i, columns of its subtree.
-        for k in 0..nvi {
-            let r = c0 + k;
-            let s = col(&deriv.j, r);
-            for c in c0..end {
-                dqs[c * n + r] = s.dot(&col(&deriv.dfdq, c));
-                if with_velocity {
-                    dvs[c * n + r] = s.dot(&col(&deriv.dfdv, c));
-                }
-            }
-        }
-        for k in 0..nvi {
-            let c = c0 + k;
-            let sm = Motion::from_vector(&col(&deriv.j, c));
-            let add = col(&deriv.dfdq, c) + sm.cross_force(&of).to_vector();
-            set(&mut deriv.dfdq, c, &add);
-        }
-        if p != 0 {
-            // The subtree's force columns, inertia, its rate and the net force, to the parent's
-            // origin.
-            let d = deriv.offsets[i];
-            for c in c0..end {
-                for m in [&mut deriv.dfda, &mut deriv.dytj, &mut deriv.dfdq] {
-                    move_forces(&mut m.as_mut_slice()[6 * c..6 * c + 6], &d);
-                }
-                if with_velocity {
-                    move_forces(&mut deriv.dfdv.as_mut_slice()[6 * c..6 * c + 6], &d);
-                }
-            }
-            deriv.oy[p] += oy.translated(&d);
-            deriv.doy[p] += crate::kinematics::moved_matrix(&doy, &d);
-            let mut f = of;
-            f.angular += d.cross(&of.linear);
-            deriv.of[p] += f;
-        }
-    }
-    if mimic {
-        let map = model.mimic();
-        if with_velocity {
-            map.reduce_matrix(tree_out.dq.as_slice(), dtau_dq.as_mut_slice());
-            map.reduce_matrix(tree_out.dv.as_slice(), dtau_dv.as_mut_slice());
-        } else {
-            map.reduce_matrix(tree_out.dq.as_slice(), dg_dq.as_mut_slice());
         }
     }
 }

@@ -84,7 +84,7 @@ pub fn bench(args: &BenchArgs, model: &Model, n: usize) -> Result<(), CliError> 
     pool.install(|| engine.run(BatchAlgorithm::Rnea, n, &[&q, &qd, &qdd], &mut [&mut tau]))
         .map_err(|e| CliError::new(format!("cannot make the batch's torques: {e}")))?;
     let wanted = |key: &str| args.keys.is_empty() || args.keys.iter().any(|k| k == key);
-    let mut results: Vec<(&str, (f64, f64))> = Vec::new();
+    let mut results: Vec<(&str, (f64, f64), urdyn::spatial::OpCounts)> = Vec::new();
     for key in BATCH_KEYS {
         if !wanted(key) {
             continue;
@@ -145,13 +145,26 @@ pub fn bench(args: &BenchArgs, model: &Model, n: usize) -> Result<(), CliError> 
                 (t[t.len() / 2], t[0])
             }
         };
-        results.push((key, timing));
+        // The work per state, counted once on state 0 (the physical view: flops per ns).
+        let first: [&[f64]; 3] = std::array::from_fn(|k| match inputs.get(k) {
+            Some(x) if k == 0 => &x[..nq],
+            Some(x) => &x[..nv],
+            None => &[][..],
+        });
+        let ops = alg
+            .count_ops(model, first)
+            .map_err(|e| CliError::new(format!("{key}: counting its operations: {e}")))?;
+        results.push((key, timing, ops));
     }
     let workers = pool.current_num_threads();
     if args.json {
         let mut r = serde_json::Map::new();
-        for (k, (med, min)) in &results {
-            r.insert(k.to_string(), json!({"median_ns": med, "min_ns": min}));
+        for (k, (med, min), ops) in &results {
+            r.insert(
+                k.to_string(),
+                json!({"median_ns": med, "min_ns": min, "flops": ops.flops(),
+                    "sin_cos": ops.sin_cos, "gflops": gflops(ops, *med)}),
+            );
         }
         outln!(
             "{}",
@@ -168,10 +181,36 @@ pub fn bench(args: &BenchArgs, model: &Model, n: usize) -> Result<(), CliError> 
             engine.lanes(),
             engine.level().name()
         );
-        outln!("  {:<20} {:>12} {:>12}", "algorithm", "median ns", "min ns");
-        for (k, (med, min)) in &results {
-            outln!("  {:<20} {:>12.1} {:>12.1}", k, med, min);
+        outln!(
+            "  {:<20} {:>12} {:>12} {:>10} {:>8} {:>8}",
+            "algorithm",
+            "median ns",
+            "min ns",
+            "flops",
+            "sin/cos",
+            "GFLOP/s"
+        );
+        for (k, (med, min), ops) in &results {
+            outln!(
+                "  {:<20} {:>12.1} {:>12.1} {:>10} {:>8} {:>8.2}",
+                k,
+                med,
+                min,
+                ops.flops(),
+                ops.sin_cos,
+                gflops(ops, *med)
+            );
         }
     }
     Ok(())
+}
+
+/// Flops per nanosecond of one thread's worth of states: `flops / ns per state` (0 when not
+/// timed). With T threads the per-state time is the wall time over all threads.
+fn gflops(ops: &urdyn::spatial::OpCounts, ns_per_state: f64) -> f64 {
+    if ns_per_state > 0.0 {
+        ops.flops() as f64 / ns_per_state
+    } else {
+        0.0
+    }
 }

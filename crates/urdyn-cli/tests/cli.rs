@@ -1122,6 +1122,17 @@ fn bench_batch_reports_the_batch_path() {
     assert_eq!(v["threads"], 2);
     assert!([2, 4, 8].contains(&v["lanes"].as_u64().unwrap()), "{v}");
     assert!(v["results"]["aba"]["median_ns"].as_f64().unwrap() > 0.0);
+    // The physical view: the flops per state (counted), one sin/cos per joint, and the rate.
+    let r = &v["results"];
+    let flops = |k: &str| r[k]["flops"].as_u64().unwrap();
+    assert!(
+        flops("gravity") > 0 && flops("rnea") > flops("gravity"),
+        "{r}"
+    );
+    assert!(flops("aba_derivatives") > flops("rnea_derivatives"), "{r}");
+    assert_eq!(r["rnea"]["sin_cos"], 3);
+    let rate = flops("rnea") as f64 / r["rnea"]["median_ns"].as_f64().unwrap();
+    assert!((r["rnea"]["gflops"].as_f64().unwrap() - rate).abs() <= 1e-9 * rate);
     let (code, _, err) = urdyn(
         &[
             "bench",

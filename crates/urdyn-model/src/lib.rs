@@ -38,8 +38,9 @@ pub use model::{BuildOptions, Frame, FrameKind, MimicMode, Model, NO_COLUMN};
 #[doc(hidden)]
 pub mod internals {
     pub use crate::joint::articulated::{
-        backward_factor, backward_general, backward_one, cholesky_tested, forward_general,
-        forward_one, ldlt_solve_tested, pivot_scale, regular, spd_inverse_from_factor,
+        backward_factor, backward_general, backward_one, cholesky_tested, columns_times,
+        forward_general, forward_one, ldlt_solve_tested, pivot_scale, regular,
+        spd_inverse_from_factor,
     };
     pub use crate::model::check_vector;
 }

@@ -741,6 +741,11 @@ macro_rules! model_methods {
             $(#[doc = $fdoc:literal])*
             fn $fname:ident ($($farg:ident : $fkind:ident),*) -> $fret:ty = $fcall:path;
         )*
+        @batch
+        $(
+            $(#[doc = $bdoc:literal])*
+            fn $bname:ident ($($barg:ident),*) = $balg:expr;
+        )*
         @rest
         $($rest:tt)*
     ) => {
@@ -790,6 +795,18 @@ macro_rules! model_methods {
                     })
                     .map_err(ToPyErr::to_py_err)
                     .and_then(|r| r.finite(stringify!($fname)))
+                }
+            )*
+            $(
+                $(#[doc = $bdoc])*
+                #[pyo3(signature = ($($barg),*, *, out=None))]
+                fn $bname<'py>(
+                    &self,
+                    py: Python<'py>,
+                    $($barg: &Bound<'py, PyAny>,)*
+                    out: Option<&Bound<'py, PyAny>>,
+                ) -> PyResult<Py<PyAny>> {
+                    self.batch(py, $balg, &[$($barg),*], out)
                 }
             )*
             $($rest)*
@@ -877,6 +894,29 @@ model_methods! {
     /// spatial acceleration is J qdd + J̇ qd.
     fn frame_jacobian_time_variation(q: q, qd: v) -> Mat<'py> = urdyn::frame_jacobian_time_variation;
 
+    @batch
+    /// RNEA over a batch: q (N, nq), qd and qdd (N, nv) → tau (N, nv). See "Batches" in the
+    /// class documentation (lanes, threads, `out=`, errors).
+    fn rnea_batch(q, qd, qdd) = BatchAlgorithm::Rnea;
+    /// Nonlinear effects h over a batch: q (N, nq), qd (N, nv) → (N, nv).
+    fn nonlinear_effects_batch(q, qd) = BatchAlgorithm::Nle;
+    /// Generalized gravity g over a batch: q (N, nq) → (N, nv).
+    fn gravity_torques_batch(q) = BatchAlgorithm::Gravity;
+    /// Mass matrices over a batch: q (N, nq) → (N, nv, nv).
+    fn mass_matrix_batch(q) = BatchAlgorithm::Crba;
+    /// Forward dynamics over a batch: q (N, nq), qd and tau (N, nv) → qdd (N, nv). A singular
+    /// M raises SingularError naming the lowest such state (`row`).
+    fn forward_dynamics_batch(q, qd, tau) = BatchAlgorithm::Aba;
+    /// Alias of `forward_dynamics_batch`.
+    fn aba_batch(q, qd, tau) = BatchAlgorithm::Aba;
+    /// (dtau_dq, dtau_dqd) over a batch: q (N, nq), qd and qdd (N, nv) → two (N, nv, nv)
+    /// arrays; `out` a tuple of two such arrays.
+    fn rnea_derivatives_batch(q, qd, qdd) = BatchAlgorithm::RneaDerivatives;
+    /// (dqdd_dq, dqdd_dqd, Minv) over a batch: q (N, nq), qd and tau (N, nv) → three
+    /// (N, nv, nv) arrays; `out` a tuple of three such arrays.
+    fn aba_derivatives_batch(q, qd, tau) = BatchAlgorithm::AbaDerivatives;
+    /// Inverse mass matrices over a batch: q (N, nq) → (N, nv, nv).
+    fn minv_batch(q) = BatchAlgorithm::Minv;
     @rest
     /// Constrained forward dynamics: (qdd, lambda) of M qdd + h = tau + J_cᵀ λ with
     /// J_c qdd + γ = a* (Baumgarte target) for `contacts` (a sequence of `urdyn.Contact`).
@@ -1308,120 +1348,6 @@ model_methods! {
         self.with_data(|m, d| urdyn::ccrba(m, d, q.slice(), &zeros).map(|(a, _)| a.to_numpy(py)))
             .map_err(input_err)
             .and_then(|r| r.finite("Ag"))
-    }
-
-    /// RNEA over a batch: q (N, nq), qd and qdd (N, nv) → tau (N, nv). See "Batches" in the
-    /// class documentation (lanes, threads, `out=`, errors).
-    #[pyo3(signature = (q, qd, qdd, *, out=None))]
-    fn rnea_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        qdd: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Rnea, &[q, qd, qdd], out)
-    }
-
-    /// Nonlinear effects h over a batch: q (N, nq), qd (N, nv) → (N, nv).
-    #[pyo3(signature = (q, qd, *, out=None))]
-    fn nonlinear_effects_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Nle, &[q, qd], out)
-    }
-
-    /// Generalized gravity g over a batch: q (N, nq) → (N, nv).
-    #[pyo3(signature = (q, *, out=None))]
-    fn gravity_torques_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Gravity, &[q], out)
-    }
-
-    /// Mass matrices over a batch: q (N, nq) → (N, nv, nv).
-    #[pyo3(signature = (q, *, out=None))]
-    fn mass_matrix_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Crba, &[q], out)
-    }
-
-    /// Forward dynamics over a batch: q (N, nq), qd and tau (N, nv) → qdd (N, nv). A singular
-    /// M raises SingularError naming the lowest such state (`row`).
-    #[pyo3(signature = (q, qd, tau, *, out=None))]
-    fn forward_dynamics_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Aba, &[q, qd, tau], out)
-    }
-
-    /// Alias of `forward_dynamics_batch`.
-    #[pyo3(signature = (q, qd, tau, *, out=None))]
-    fn aba_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Aba, &[q, qd, tau], out)
-    }
-
-    /// (dtau_dq, dtau_dqd) over a batch: q (N, nq), qd and qdd (N, nv) → two (N, nv, nv)
-    /// arrays; `out` a tuple of two such arrays.
-    #[pyo3(signature = (q, qd, qdd, *, out=None))]
-    fn rnea_derivatives_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        qdd: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::RneaDerivatives, &[q, qd, qdd], out)
-    }
-
-    /// (dqdd_dq, dqdd_dqd, Minv) over a batch: q (N, nq), qd and tau (N, nv) → three
-    /// (N, nv, nv) arrays; `out` a tuple of three such arrays.
-    #[pyo3(signature = (q, qd, tau, *, out=None))]
-    fn aba_derivatives_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        qd: &Bound<'py, PyAny>,
-        tau: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::AbaDerivatives, &[q, qd, tau], out)
-    }
-
-    /// Inverse mass matrices over a batch: q (N, nq) → (N, nv, nv).
-    #[pyo3(signature = (q, *, out=None))]
-    fn minv_batch<'py>(
-        &self,
-        py: Python<'py>,
-        q: &Bound<'py, PyAny>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Py<PyAny>> {
-        self.batch(py, BatchAlgorithm::Minv, &[q], out)
     }
 
     /// World placements of a frame over a batch: q (N, nq) → (N, 4, 4) homogeneous

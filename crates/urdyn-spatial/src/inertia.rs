@@ -276,7 +276,10 @@ impl<S: Real> AddAssign for SpatialInertia<S> {
     fn add_assign(&mut self, o: SpatialInertia<S>) {
         self.mass += o.mass;
         self.first_moment += o.first_moment;
-        self.rotational += o.rotational;
+        // Entry by entry: nalgebra's `+=` is not inlined into the batch kernels.
+        for (a, b) in self.rotational.iter_mut().zip(o.rotational.iter()) {
+            *a += *b;
+        }
     }
 }
 

@@ -7,7 +7,9 @@
 //! inside a function compiled with those features (the batch driver in
 //! `urdyn_algorithms::batch` selects one at run time). The results of each lane are those of
 //! the `f64` code bit for bit: the same IEEE operations in the same order, no fused
-//! multiply-add, no reassociation (`sin`/`cos` are the same `libm` kernel per lane).
+//! multiply-add, no reassociation. `sin`/`cos` take a branch-free kernel written as lane
+//! loops (all lanes in one go) when every lane is at most [`VECTOR_TRIG_BOUND`] in magnitude,
+//! the kernel `f64` itself uses there, and `libm` lane by lane otherwise, as `f64` does.
 //!
 //! Value-dependent branches cannot be taken per lane, so [`Real`] has [`Real::LANES`],
 //! [`Real::lane`] and [`Real::select`]: a pivot test asks that *every* lane passes (the
@@ -22,6 +24,64 @@ use crate::Real;
 use std::iter::Sum;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
+/// Largest `|x|` for which `Lanes`' [`Real::sin_cos`] takes the vector kernel
+/// (`sin_cos_in_range`): its three-part reduction by π/2 keeps the error within half an ulp
+/// of 1 up to here (tested against `libm`), and loses it past about 10⁷.
+pub const VECTOR_TRIG_BOUND: f64 = 1e5;
+
+/// Sine and cosine of every lane, `|x| ≤` [`VECTOR_TRIG_BOUND`]: the textbook vector kernel
+/// (the one of Cephes, SLEEF, Agner Fog's VCL and `wide`), written here as lane loops so it
+/// compiles to the instruction set of the batch kernel that inlines it — `wide` picks its
+/// instruction set when it is compiled, which in a generic x86-64 build is SSE2. `q` =
+/// nearest integer to `|x|·2/π` (rounded by adding and subtracting 1.5·2⁵²), `r = |x| − q·π/2`
+/// in three parts (Cody–Waite: each product `q·Pₖ` exact for `q < 2²⁶`), then Cephes'
+/// degree-13 sine and degree-14 cosine polynomials on `|r| ≤ π/4`, swapped and signed by the
+/// quadrant `q mod 4` and the sign of `x`. No branches, no fused multiply-adds.
+#[inline(always)]
+pub(crate) fn sin_cos_in_range<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
+    const SIN: [f64; 6] = [
+        1.5896230157654656e-10,
+        -2.5050747762857807e-08,
+        2.7557313621385722e-06,
+        -0.0001984126982958954,
+        0.008333333333322118,
+        -0.1666666666666663,
+    ];
+    const COS: [f64; 6] = [
+        -1.1358536521387682e-11,
+        2.087570084197473e-09,
+        -2.755731417929674e-07,
+        2.4801587288851704e-05,
+        -0.0013888888888873056,
+        0.041666666666666595,
+    ];
+    // π/2 = P1 + P2 + P3, P1 and P2 with short mantissas.
+    const P1: f64 = 0.7853981554508209 * 2.0;
+    const P2: f64 = 7.946627356147928e-09 * 2.0;
+    const P3: f64 = 3.061616997868383e-17 * 2.0;
+    const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5 · 2⁵²
+    let (mut sin, mut cos) = ([0.0; W], [0.0; W]);
+    for k in 0..W {
+        let a = x[k].abs();
+        let shifted = a * std::f64::consts::FRAC_2_PI + ROUND;
+        let quadrant = shifted.to_bits(); // the integer q in the low mantissa bits
+        let q = shifted - ROUND;
+        let r = ((a - q * P1) - q * P2) - q * P3;
+        let r2 = r * r;
+        let ps = SIN.iter().skip(1).fold(SIN[0], |p, &c| p * r2 + c);
+        let pc = COS.iter().skip(1).fold(COS[0], |p, &c| p * r2 + c);
+        let s = r + r * r2 * ps;
+        let c = (1.0 - 0.5 * r2) + r2 * r2 * pc;
+        let swap = quadrant & 1 != 0;
+        let (s, c) = if swap { (c, s) } else { (s, c) };
+        let sin_sign = ((quadrant & 2) << 62) ^ (x[k].to_bits() & (1 << 63));
+        let cos_sign = ((quadrant + 1) & 2) << 62;
+        sin[k] = f64::from_bits(s.to_bits() ^ sin_sign);
+        cos[k] = f64::from_bits(c.to_bits() ^ cos_sign);
+    }
+    (sin, cos)
+}
+
 /// `W` `f64` lanes (see the module documentation). `W` is at most 64 (the width of a
 /// [`Real::select`] mask).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,6 +93,16 @@ impl<const W: usize> Lanes<W> {
     #[inline(always)]
     pub fn splat(x: f64) -> Self {
         Lanes([x; W])
+    }
+
+    /// `libm::sincos` of each lane: what `f64` computes, bit for bit.
+    #[inline(never)]
+    pub fn sin_cos_lane_by_lane(self) -> (Self, Self) {
+        let (mut s, mut c) = ([0.0; W], [0.0; W]);
+        for k in 0..W {
+            (s[k], c[k]) = libm::sincos(self.0[k]);
+        }
+        (Lanes(s), Lanes(c))
     }
 
     #[inline(always)]
@@ -137,13 +207,21 @@ impl<const W: usize> Real for Lanes<W> {
         }
         Lanes(out)
     }
-    #[inline]
+    /// Every lane at once (see [`VECTOR_TRIG_BOUND`]) when every lane is at most the bound in
+    /// magnitude, else `libm` lane by lane (large, infinite and NaN arguments get `libm`'s
+    /// result exactly).
+    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        let (mut s, mut c) = ([0.0; W], [0.0; W]);
-        for k in 0..W {
-            (s[k], c[k]) = libm::sincos(self.0[k]);
+        let in_range = self
+            .0
+            .iter()
+            .fold(true, |ok, x| ok & (x.abs() <= VECTOR_TRIG_BOUND));
+        if in_range {
+            let (s, c) = sin_cos_in_range(self.0);
+            (Lanes(s), Lanes(c))
+        } else {
+            self.sin_cos_lane_by_lane()
         }
-        (Lanes(s), Lanes(c))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -175,7 +253,7 @@ mod tests {
     fn lanes_compute_what_f64_computes() {
         let a = L::new_from(&[0.3, -1.7, 2.5e3, 1e-300]);
         let b = L::new_from(&[-0.9, 4.25, 1e-3, 7.0]);
-        let checks: [(L, fn(f64, f64) -> f64); 8] = [
+        let checks: [(L, fn(f64, f64) -> f64); 7] = [
             (a + b, |x, y| x + y),
             (a - b, |x, y| x - y),
             (a * b, |x, y| x * y),
@@ -183,9 +261,6 @@ mod tests {
             (-a, |x, _| -x),
             (a.abs().sqrt(), |x, _| x.abs().sqrt()),
             (a.atan2(b), f64::atan2),
-            (a.sin_cos().0 * b.sin_cos().1, |x, y| {
-                libm::sincos(x).0 * libm::sincos(y).1
-            }),
         ];
         for (n, (got, f)) in checks.iter().enumerate() {
             for k in 0..4 {
@@ -223,6 +298,59 @@ mod tests {
         assert_eq!(lane_mask(0.5f64, |v| v < 1.0), 1);
         assert_eq!(f64::select(1, 1.0, 2.0), 1.0);
         assert_eq!(f64::select(0, 1.0, 2.0), 2.0);
+    }
+
+    /// Sine and cosine on every width: what `f64` computes, bit for bit, and against `libm`
+    /// within half an ulp of 1 (absolute, the outputs multiply lengths) up to the bound, on random arguments at
+    /// several scales and at the multiples of π/4 where the reduction changes quadrant; a
+    /// lane past the bound, infinite or NaN sends the whole block to `libm`, bit for bit.
+    #[test]
+    fn sine_and_cosine_match_libm_on_every_width() {
+        fn check<const W: usize>(x: [f64; W], exact: bool) {
+            let (s, c) = Lanes(x).sin_cos();
+            for k in 0..W {
+                // Bit for bit what the scalar path computes.
+                let (fs, fc) = <f64 as Real>::sin_cos(x[k]);
+                assert_eq!(s.0[k].to_bits(), fs.to_bits(), "sin({:e}) vs f64", x[k]);
+                assert_eq!(c.0[k].to_bits(), fc.to_bits(), "cos({:e}) vs f64", x[k]);
+                let (ws, wc) = libm::sincos(x[k]);
+                if exact {
+                    assert_eq!(s.0[k].to_bits(), ws.to_bits(), "sin({:e})", x[k]);
+                    assert_eq!(c.0[k].to_bits(), wc.to_bits(), "cos({:e})", x[k]);
+                } else {
+                    let err = (s.0[k] - ws).abs().max((c.0[k] - wc).abs());
+                    assert!(err <= 0.5 * f64::EPSILON, "x = {:e}: {err:e}", x[k]);
+                    // Relative accuracy of small sines (x + x³p: no cancellation).
+                    assert!((s.0[k] - ws).abs() <= f64::EPSILON * ws.abs().max(1e-300));
+                }
+            }
+        }
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |scale: f64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            ((seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * scale
+        };
+        for scale in [1e-8, 1.0, 4.0, 100.0, VECTOR_TRIG_BOUND] {
+            for _ in 0..20_000 {
+                check([next(scale), next(scale), next(scale), next(scale)], false);
+                check([next(scale), next(scale)], false);
+                let x8: [f64; 8] = std::array::from_fn(|_| next(scale));
+                check(x8, false);
+            }
+        }
+        for k in -64..=64 {
+            let q = k as f64 * std::f64::consts::FRAC_PI_4;
+            check([q, q.next_up(), q.next_down(), -q], false);
+        }
+        check([0.0, -0.0, 1e-310, -1e-310], false);
+        let big = VECTOR_TRIG_BOUND.next_up();
+        check([0.5, big, -0.25, 1.0], true);
+        check([0.5, 1e300, f64::INFINITY, f64::NAN], true);
+        check([f64::NAN, 0.5], true);
+        // Odd widths take libm.
+        check([0.5, 1.5, 2.5], true);
     }
 
     impl L {

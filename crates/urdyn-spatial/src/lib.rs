@@ -119,6 +119,7 @@ macro_rules! spatial_vector {
 pub(crate) use spatial_vector;
 
 mod body_coriolis;
+mod counted;
 mod dual;
 mod force;
 mod inertia;
@@ -129,11 +130,12 @@ mod scalar;
 mod transform;
 
 pub use body_coriolis::BodyCoriolis;
+pub use counted::{Counted, OpCounts};
 pub use dual::Dual;
 pub use force::Force;
 pub use inertia::SpatialInertia;
 pub use inverse::{inverse3, inverse6};
-pub use lanes::Lanes;
+pub use lanes::{Lanes, VECTOR_TRIG_BOUND};
 pub use motion::{Motion, dot6};
 pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 pub use scalar::{Real, all_lanes, cast_vector3, lane_mask, lane_switch, real_parts};

@@ -105,11 +105,18 @@ impl Real for f64 {
     fn re(self) -> f64 {
         self
     }
-    /// The FreeBSD/musl kernel (`libm`), within 1 ulp, about 25 % cheaper here than the
-    /// platform `sin` + `cos`.
+    /// For `|x| ≤` [`VECTOR_TRIG_BOUND`](crate::VECTOR_TRIG_BOUND) the branch-free
+    /// kernel the SIMD lanes use (so a batch computes what the scalar path computes, bit for
+    /// bit; within half an ulp of 1 of `libm`'s result), beyond it (and for ±∞, NaN) the
+    /// FreeBSD/musl kernel (`libm`), within 1 ulp.
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        libm::sincos(self)
+        if self.abs() <= crate::lanes::VECTOR_TRIG_BOUND {
+            let (s, c) = crate::lanes::sin_cos_in_range([self]);
+            (s[0], c[0])
+        } else {
+            libm::sincos(self)
+        }
     }
     #[inline(always)]
     fn sqrt(self) -> Self {

@@ -89,10 +89,44 @@ pub fn backward_one<S: Real>(
     if !to_parent {
         return Ok(None);
     }
+    // Entry by entry, in nalgebra's order of operations: these loops inline into the batch
+    // kernels (nalgebra's generic outer product and matrix-vector product are not inlined
+    // there, and run without the kernels' instruction set).
     let u_d = u * d_inv;
-    let iam = ia - u_d * u.transpose();
-    let pam = pa.to_vector() + iam * c.to_vector() + u_d * uu;
+    let mut iam = *ia;
+    for j in 0..6 {
+        for i in 0..6 {
+            iam[(i, j)] -= u_d[i] * u[j];
+        }
+    }
+    let cv = c.to_vector();
+    let iam_c = columns_times(&iam, 0, &[cv[0], cv[1], cv[2], cv[3], cv[4], cv[5]]);
+    let pav = pa.to_vector();
+    let mut pam = pav;
+    for r in 0..6 {
+        pam[r] = (pav[r] + iam_c[r]) + u_d[r] * uu;
+    }
     Ok(Some((iam, pam)))
+}
+
+/// `Σₖ M[:, first + k] vₖ`, the columns `first..first + N` of a 6 × 6 matrix times `v`, summed
+/// in nalgebra's order (column by column) — a loop that inlines into the batch kernels.
+#[inline(always)]
+pub fn columns_times<S: Real, const N: usize>(
+    m: &Matrix6<S>,
+    first: usize,
+    v: &[S; N],
+) -> Vector6<S> {
+    let mut out = Vector6::zeros();
+    for r in 0..6 {
+        out[r] = m[(r, first)] * v[0];
+    }
+    for (k, &vk) in v.iter().enumerate().skip(1) {
+        for r in 0..6 {
+            out[r] += m[(r, first + k)] * vk;
+        }
+    }
+    out
 }
 
 /// Backward step of any joint from its columns `Sₖ` and projections `(Sᵀf)ₖ`.
