@@ -23,7 +23,7 @@
 
 use crate::Data;
 use crate::crba::{crba, require_dense};
-use crate::kinematics::{place_body_with_offset, shifted};
+use crate::kinematics::{block3, place_body_with_offset, shifted, skew_times, times_skew};
 use crate::rnea::{Generalized, rnea_core};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 use urdyn_model::internals::{backward_one, columns_times, forward_one, pivot_scale, regular};
@@ -424,42 +424,11 @@ fn rotated_motion<S: Real>(r: &Matrix3<S>, m: &Motion<S>) -> Motion<S> {
 /// `[[A, E], [Eᵀ, D + [d]P + ([d]P)ᵀ − [d]A[d]]]` (54 multiplications).
 #[inline(always)]
 fn add_moved_symmetric<S: Real>(b: &Matrix6<S>, d: &Vector3<S>, out: &mut Matrix6<S>) {
-    // Plain arrays and index loops: they inline into the batch kernels (nalgebra's
-    // constructors from rows and columns and `std::array::from_fn` do not).
-    let z = S::zero();
-    let (mut a, mut p) = ([[z; 3]; 3], [[z; 3]; 3]);
-    for r in 0..3 {
-        for k in 0..3 {
-            a[r][k] = b[(r, k)];
-            p[r][k] = b[(r, 3 + k)];
-        }
-    }
-    // u × d, and d × u.
-    let cross_d = |u: [S; 3]| {
-        [
-            u[1] * d[2] - u[2] * d[1],
-            u[2] * d[0] - u[0] * d[2],
-            u[0] * d[1] - u[1] * d[0],
-        ]
-    };
-    let d_cross = |u: [S; 3]| {
-        [
-            d[1] * u[2] - d[2] * u[1],
-            d[2] * u[0] - d[0] * u[2],
-            d[0] * u[1] - d[1] * u[0],
-        ]
-    };
-    // A[d] row by row (row · [d] = (row × d)ᵀ); [d]P and [d]A[d] column by column, stored
-    // transposed: dp_t[k] is column k of [d]P.
-    let mut ad = [[z; 3]; 3];
-    for r in 0..3 {
-        ad[r] = cross_d(a[r]);
-    }
-    let (mut dp_t, mut dad_t) = ([[z; 3]; 3], [[z; 3]; 3]);
-    for k in 0..3 {
-        dp_t[k] = d_cross([p[0][k], p[1][k], p[2][k]]);
-        dad_t[k] = d_cross([ad[0][k], ad[1][k], ad[2][k]]);
-    }
+    // Plain arrays and index loops (`kinematics`' block helpers): they inline into the batch
+    // kernels, where nalgebra's constructors from rows and columns do not.
+    let (a, p) = (block3(b, 0, 0), block3(b, 0, 3));
+    let ad = times_skew(&a, d); // A[d]
+    let (dp, dad) = (skew_times(d, &p), skew_times(d, &ad)); // [d]P, [d]A[d]
     for r in 0..3 {
         for k in 0..3 {
             let e = p[r][k] - ad[r][k];
@@ -470,7 +439,7 @@ fn add_moved_symmetric<S: Real>(b: &Matrix6<S>, d: &Vector3<S>, out: &mut Matrix
     }
     for r in 0..3 {
         for k in r..3 {
-            let v = b[(3 + r, 3 + k)] + dp_t[k][r] + dp_t[r][k] - dad_t[k][r];
+            let v = b[(3 + r, 3 + k)] + dp[r][k] + dp[k][r] - dad[r][k];
             out[(3 + r, 3 + k)] += v;
             if k != r {
                 out[(3 + k, 3 + r)] += v;

@@ -168,7 +168,7 @@ pub(crate) fn moved_matrix<S: Real>(
 
 /// The 3 × 3 block of `b` at `(r0, c0)` as rows.
 #[inline(always)]
-fn block3<S: Real>(b: &nalgebra::Matrix6<S>, r0: usize, c0: usize) -> [[S; 3]; 3] {
+pub(crate) fn block3<S: Real>(b: &nalgebra::Matrix6<S>, r0: usize, c0: usize) -> [[S; 3]; 3] {
     let mut m = [[S::zero(); 3]; 3];
     for r in 0..3 {
         for c in 0..3 {
@@ -180,7 +180,7 @@ fn block3<S: Real>(b: &nalgebra::Matrix6<S>, r0: usize, c0: usize) -> [[S; 3]; 3
 
 /// `M[d]`: row r is `mᵣ × d`.
 #[inline(always)]
-fn times_skew<S: Real>(m: &[[S; 3]; 3], d: &Vector3<S>) -> [[S; 3]; 3] {
+pub(crate) fn times_skew<S: Real>(m: &[[S; 3]; 3], d: &Vector3<S>) -> [[S; 3]; 3] {
     let mut out = [[S::zero(); 3]; 3];
     for r in 0..3 {
         let u = m[r];
@@ -195,7 +195,7 @@ fn times_skew<S: Real>(m: &[[S; 3]; 3], d: &Vector3<S>) -> [[S; 3]; 3] {
 
 /// `[d]M`: column c is `d × m_c`.
 #[inline(always)]
-fn skew_times<S: Real>(d: &Vector3<S>, m: &[[S; 3]; 3]) -> [[S; 3]; 3] {
+pub(crate) fn skew_times<S: Real>(d: &Vector3<S>, m: &[[S; 3]; 3]) -> [[S; 3]; 3] {
     let mut out = [[S::zero(); 3]; 3];
     for c in 0..3 {
         let u = [m[0][c], m[1][c], m[2][c]];
