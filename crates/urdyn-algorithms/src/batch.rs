@@ -586,6 +586,21 @@ impl BatchEngine {
         }
     }
 
+    /// The checks [`run`](BatchEngine::run) makes of its inputs before computing, on their
+    /// own: the number of input arrays and their lengths for `n` states, then each state's
+    /// inputs in order (the lowest failing state is named; on rayon's current pool for a large
+    /// batch). For callers that run one batch in several calls and must refuse bad input
+    /// before the first call writes anything.
+    pub fn check_inputs(
+        &self,
+        algorithm: BatchAlgorithm,
+        n: usize,
+        inputs: &[&[f64]],
+    ) -> Result<(), BatchError> {
+        self.check_sizes(algorithm, n, inputs, None)?;
+        self.check_states(algorithm, n, inputs)
+    }
+
     /// Every check that can be made before computing: the arrays' number and lengths, then
     /// each state's inputs in order (the lowest failing state is named).
     fn check(
@@ -595,10 +610,24 @@ impl BatchEngine {
         inputs: &[&[f64]],
         outputs: &[&mut [f64]],
     ) -> Result<(), BatchError> {
+        let lengths: Vec<usize> = outputs.iter().map(|o| o.len()).collect();
+        self.check_sizes(algorithm, n, inputs, Some(&lengths))?;
+        self.check_states(algorithm, n, inputs)
+    }
+
+    /// The number of arrays and their lengths (`output_lengths`: `None` to check the inputs
+    /// only), and the frame of a frame algorithm.
+    fn check_sizes(
+        &self,
+        algorithm: BatchAlgorithm,
+        n: usize,
+        inputs: &[&[f64]],
+        output_lengths: Option<&[usize]>,
+    ) -> Result<(), BatchError> {
         let names = algorithm.inputs();
         let (table, count) = algorithm.output_table(self.model.nv());
         let outs = &table[..count];
-        if inputs.len() != names.len() || outputs.len() != outs.len() {
+        if inputs.len() != names.len() || output_lengths.is_some_and(|o| o.len() != outs.len()) {
             return Err(BatchError::Arity(format!(
                 "this algorithm takes {} input arrays ({}) and {} output arrays ({}); got {} and {}",
                 names.len(),
@@ -606,7 +635,7 @@ impl BatchEngine {
                 outs.len(),
                 outs.iter().map(|o| o.0).collect::<Vec<_>>().join(", "),
                 inputs.len(),
-                outputs.len()
+                output_lengths.map_or(outs.len(), <[usize]>::len)
             )));
         }
         let (nq, nv) = (self.model.nq(), self.model.nv());
@@ -625,8 +654,8 @@ impl BatchEngine {
                 return Err(e);
             }
         }
-        for ((name, width), o) in outs.iter().zip(outputs) {
-            if let Some(e) = shape(name, *width, o.len()) {
+        for ((name, width), &got) in outs.iter().zip(output_lengths.unwrap_or_default()) {
+            if let Some(e) = shape(name, *width, got) {
                 return Err(e);
             }
         }
@@ -635,12 +664,21 @@ impl BatchEngine {
             | BatchAlgorithm::FrameJacobian { frame, .. }
                 if frame >= self.model.frames().len() =>
             {
-                return Err(BatchError::Frame(frame));
+                Err(BatchError::Frame(frame))
             }
-            _ => {}
+            _ => Ok(()),
         }
-        // The lowest failing state: states in order, fields in order within a state (on the
-        // pool's threads for a large batch).
+    }
+
+    /// The lowest failing state: states in order, fields in order within a state (on the
+    /// pool's threads for a large batch).
+    fn check_states(
+        &self,
+        algorithm: BatchAlgorithm,
+        n: usize,
+        inputs: &[&[f64]],
+    ) -> Result<(), BatchError> {
+        let names = algorithm.inputs();
         let bad = |i: &usize| self.check_state(names, inputs, *i).is_err();
         let first = if n <= 4096 {
             (0..n).find(bad)

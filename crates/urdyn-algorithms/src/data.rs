@@ -137,8 +137,9 @@ pub(crate) struct DerivativesWorkspace<S: Real> {
     pub(crate) oa: Vec<Motion<S>>,
     /// Inertias, composite after the backward pass.
     pub(crate) oy: Vec<SpatialInertia<S>>,
-    /// `Ḃ = (v×*)I − I(v×) + (Iv)×̄*`, composite after the backward pass.
-    pub(crate) doy: Vec<Matrix6<S>>,
+    /// `Ḃ = (v×*)I − I(v×) + (Iv)×̄*` = 2 B(I, v) in its compact form (`BodyCoriolis`: the
+    /// 6 × 6 matrix has a zero block and two skew blocks), composite after the backward pass.
+    pub(crate) doy: Vec<urdyn_spatial::BodyCoriolis<S>>,
     /// Forces `Ia + v ×* Iv`, composite after the backward pass.
     pub(crate) of: Vec<Force<S>>,
     pub(crate) j: Matrix6xX<S>,
@@ -384,7 +385,7 @@ impl<S: Real> Data<S> {
                 ov: vec![Motion::zero(); nb],
                 oa: vec![Motion::zero(); nb],
                 oy: vec![SpatialInertia::zero(); nb],
-                doy: vec![Matrix6::zeros(); nb],
+                doy: vec![urdyn_spatial::BodyCoriolis::zero(); nb],
                 of: vec![Force::zero(); nb],
                 j: Matrix6xX::zeros(nt),
                 dvdq: Matrix6xX::zeros(nt),

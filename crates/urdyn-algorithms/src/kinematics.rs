@@ -221,7 +221,8 @@ pub(crate) fn move_forces<S: Real>(columns: &mut [S], d: &Vector3<S>) {
 /// A spatial motion about a point `A` taken about `A + d` (same axes): `[v + ω × d; ω]`.
 #[inline(always)]
 pub(crate) fn shifted<S: Real>(m: &Motion<S>, d: &Vector3<S>) -> Motion<S> {
-    Motion::new(m.linear + m.angular.cross(d), m.angular)
+    use urdyn_spatial::products::{add3, cross};
+    Motion::new(add3(&m.linear, &cross(&m.angular, d)), m.angular)
 }
 
 /// [`shifted`] on a motion stored as 6 numbers `[v; ω]`.

@@ -18,7 +18,8 @@ use crate::crba::require_derivatives;
 use crate::kinematics::{move_body, move_forces, place_body, shifted};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{BodyCoriolis, Motion, Real, Transform};
+use urdyn_spatial::products::{add3, cross, mul3};
+use urdyn_spatial::{BodyCoriolis, Force, Motion, Real, Transform, dot6};
 
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` (each nv × nv, row = torque, column = coordinate),
 /// written to and returned as `data.dtau_dq()`, `data.dtau_dqd()`.
@@ -113,9 +114,9 @@ crate::inlining::with_inlined_twin! {
             let p = model.parents()[i];
             // World axes about the body's own origin; `d` from the local placement (see
             // `place_body_with_offset`), not from a difference of world positions.
-            let d = data.world_x_body[p].rotation * x.translation;
+            let d = mul3(&data.world_x_body[p].rotation, &x.translation);
             let or = oxi.rotation; // world axes, at the body's origin: a pure change of axes
-            let rotate = |m: &Motion<S>| Motion::new(or * m.linear, or * m.angular);
+            let rotate = |m: &Motion<S>| Motion::new(mul3(&or, &m.linear), mul3(&or, &m.angular));
             data.deriv.offsets[i] = d;
             let joint = &joints[i];
             let kind = joint.kind();
@@ -143,7 +144,7 @@ crate::inlining::with_inlined_twin! {
             let oh = oy.apply(&ov);
             ws.of[i] = oy.apply(&oa) + ov.cross_force(&oh);
             ws.oy[i] = oy;
-            ws.doy[i] = BodyCoriolis::new(&oy, &ov).matrix() * S::from_f64(2.0);
+            ws.doy[i] = BodyCoriolis::new(&oy, &ov).scaled(S::from_f64(2.0));
             for k in 0..joint.nv() {
                 let c = joint.idx_v_tree() + k;
                 let s = kind.column_rotated(k, &or);
@@ -211,17 +212,17 @@ crate::inlining::with_inlined_twin! {
                     &oy.apply(&Motion::from_vector(&s)).to_vector(),
                 );
                 let dadq = col(&deriv.dadq, c);
-                let mut dfdq = oy.apply(&Motion::from_vector(&dadq)).to_vector();
+                let mut dfdq = oy.apply(&Motion::from_vector(&dadq));
                 if p != 0 {
-                    dfdq += doy * col(&deriv.dvdq, c);
+                    dfdq += doy.apply(&Motion::from_vector(&col(&deriv.dvdq, c)));
                 }
-                set(&mut deriv.dfdq, c, &dfdq);
-                set(&mut deriv.dytj, c, &(doy.transpose() * s));
+                set(&mut deriv.dfdq, c, &dfdq.to_vector());
+                let sm = Motion::from_vector(&s);
+                set(&mut deriv.dytj, c, &doy.apply_transpose(&sm).to_vector());
                 if with_velocity {
-                    let dfdv = doy * s
-                        + oy.apply(&Motion::from_vector(&col(&deriv.dadv, c)))
-                            .to_vector();
-                    set(&mut deriv.dfdv, c, &dfdv);
+                    let dfdv =
+                        doy.apply(&sm) + oy.apply(&Motion::from_vector(&col(&deriv.dadv, c)));
+                    set(&mut deriv.dfdv, c, &dfdv.to_vector());
                 }
             }
             // Rows below i, columns of joint i.
@@ -231,9 +232,11 @@ crate::inlining::with_inlined_twin! {
                 let (dadv, s) = (col(&deriv.dadv, c), col(&deriv.j, c));
                 for r in c0 + nvi..end {
                     let (fa, yt) = (col(&deriv.dfda, r), col(&deriv.dytj, r));
-                    dqs[c * n + r] = fa.dot(&dadq) + yt.dot(&dvdq);
+                    dqs[c * n + r] = dot6(fa.as_slice(), dadq.as_slice())
+                        + dot6(yt.as_slice(), dvdq.as_slice());
                     if with_velocity {
-                        dvs[c * n + r] = fa.dot(&dadv) + yt.dot(&s);
+                        dvs[c * n + r] = dot6(fa.as_slice(), dadv.as_slice())
+                            + dot6(yt.as_slice(), s.as_slice());
                     }
                 }
             }
@@ -242,17 +245,17 @@ crate::inlining::with_inlined_twin! {
                 let r = c0 + k;
                 let s = col(&deriv.j, r);
                 for c in c0..end {
-                    dqs[c * n + r] = s.dot(&col(&deriv.dfdq, c));
+                    dqs[c * n + r] = dot6(s.as_slice(), &deriv.dfdq.as_slice()[6 * c..]);
                     if with_velocity {
-                        dvs[c * n + r] = s.dot(&col(&deriv.dfdv, c));
+                        dvs[c * n + r] = dot6(s.as_slice(), &deriv.dfdv.as_slice()[6 * c..]);
                     }
                 }
             }
             for k in 0..nvi {
                 let c = c0 + k;
                 let sm = Motion::from_vector(&col(&deriv.j, c));
-                let add = col(&deriv.dfdq, c) + sm.cross_force(&of).to_vector();
-                set(&mut deriv.dfdq, c, &add);
+                let add = Force::from_vector(&col(&deriv.dfdq, c)) + sm.cross_force(&of);
+                set(&mut deriv.dfdq, c, &add.to_vector());
             }
             if p != 0 {
                 // The subtree's force columns, inertia, its rate and the net force, to the parent's
@@ -267,9 +270,9 @@ crate::inlining::with_inlined_twin! {
                     }
                 }
                 deriv.oy[p] += oy.translated(&d);
-                deriv.doy[p] += crate::kinematics::moved_matrix(&doy, &d);
+                deriv.doy[p] += doy.translated(&d);
                 let mut f = of;
-                f.angular += d.cross(&of.linear);
+                f.angular = add3(&f.angular, &cross(&d, &of.linear));
                 deriv.of[p] += f;
             }
         }

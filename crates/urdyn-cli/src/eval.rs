@@ -16,6 +16,7 @@ use clap::Args;
 use serde::Deserialize;
 use serde_json::{Value, json};
 
+use crate::eval_lanes::LaneResults;
 use urdyn::{Data, JacobianConvention, Model};
 
 /// Evaluate many states from a JSON file.
@@ -278,6 +279,11 @@ fn rows(m: &nalgebra::DMatrix<f64>) -> impl serde::Serialize + '_ {
     Rows(move |r, c| m[(r, c)], m.nrows(), m.ncols())
 }
 
+/// A row-major `(len / ncols) × ncols` matrix as its rows.
+fn row_major(m: &[f64], ncols: usize) -> impl serde::Serialize + '_ {
+    Rows(move |r, c| m[r * ncols + c], m.len() / ncols.max(1), ncols)
+}
+
 fn rows6(m: &nalgebra::Matrix6xX<f64>) -> impl serde::Serialize + '_ {
     Rows(move |r, c| m[(r, c)], 6, m.ncols())
 }
@@ -534,16 +540,21 @@ fn eval_state(
     want: &dyn Fn(&str) -> bool,
     frames: &[usize],
     constraints: Option<&Constraints>,
+    (lanes, k): (&LaneResults, usize),
     index: usize,
 ) -> Result<Vec<u8>, CliError> {
     let ctx = at_state(index);
     let data = &mut work.data;
+    let nv = model.nv();
     let mut o = Obj::new();
     o.insert("q", json!(q));
     o.insert("qd", json!(qd));
     o.insert("qdd", json!(qdd));
     o.insert("tau_in", json!(tau_in));
-    if want("M") {
+    if let Some(m) = lanes.get("M", k) {
+        finite(index, "M", m)?;
+        o.insert("M", row_major(m, nv));
+    } else if want("M") {
         let m = urdyn::mass_matrix(model, data, q).map_err(ctx)?;
         finite(index, "M", m.as_slice())?;
         o.insert("M", rows(m));
@@ -553,22 +564,34 @@ fn eval_state(
         finite(index, "C", c.as_slice())?;
         o.insert("C", rows(c));
     }
-    if want("g") {
+    if let Some(g) = lanes.get("g", k) {
+        finite(index, "g", g)?;
+        o.insert("g", json!(g));
+    } else if want("g") {
         let g = urdyn::gravity_torques(model, data, q).map_err(ctx)?;
         finite(index, "g", g.as_slice())?;
         o.insert("g", json!(g.as_slice()));
     }
-    if want("h") {
+    if let Some(h) = lanes.get("h", k) {
+        finite(index, "h", h)?;
+        o.insert("h", json!(h));
+    } else if want("h") {
         let h = urdyn::nonlinear_effects(model, data, q, qd).map_err(ctx)?;
         finite(index, "h", h.as_slice())?;
         o.insert("h", json!(h.as_slice()));
     }
-    if want("tau") {
+    if let Some(t) = lanes.get("tau", k) {
+        finite(index, "tau", t)?;
+        o.insert("tau", json!(t));
+    } else if want("tau") {
         let t = urdyn::rnea(model, data, q, qd, qdd).map_err(ctx)?;
         finite(index, "tau", t.as_slice())?;
         o.insert("tau", json!(t.as_slice()));
     }
-    if want("qdd_fd") {
+    if let Some(a) = lanes.get("qdd_fd", k) {
+        finite(index, "qdd_fd", a)?;
+        o.insert("qdd_fd", json!(a));
+    } else if want("qdd_fd") {
         match urdyn::forward_dynamics(model, data, q, qd, tau_in) {
             Ok(a) => {
                 finite(index, "qdd_fd", a.as_slice())?;
@@ -627,7 +650,15 @@ fn eval_state(
             o.insert_obj(key, m);
         }
     }
-    derivative_quantities(model, data, q, qd, qdd, tau_in, want, index, &mut o)?;
+    derivative_quantities(
+        model,
+        data,
+        (q, qd, qdd, tau_in),
+        want,
+        (lanes, k),
+        index,
+        &mut o,
+    )?;
     frame_motion_quantities(model, data, (q, qd, qdd), frames, want, index, &mut o)?;
     parameter_and_second_order_quantities(model, work, q, qd, qdd, want, index, &mut o)?;
     if let Some(c) = constraints {
@@ -929,15 +960,29 @@ fn parameter_and_second_order_quantities(
 fn derivative_quantities(
     model: &Model,
     data: &mut Data,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    tau_in: &[f64],
+    (q, qd, qdd, tau_in): (&[f64], &[f64], &[f64], &[f64]),
     want: &dyn Fn(&str) -> bool,
+    (lanes, k): (&LaneResults, usize),
     index: usize,
     o: &mut Obj,
 ) -> Result<(), CliError> {
     let ctx = at_state(index);
+    let nv = model.nv();
+    // What the lane engine computed for the chunk, in the scalar path's key order.
+    let from_lanes = |o: &mut Obj, keys: &[&str]| -> Result<bool, CliError> {
+        let values: Vec<Option<&[f64]>> = keys.iter().map(|key| lanes.get(key, k)).collect();
+        let asked = keys.iter().filter(|key| want(key)).count();
+        if asked == 0 || values.iter().flatten().count() != asked {
+            return Ok(false);
+        }
+        for (key, m) in keys.iter().zip(values) {
+            if let Some(m) = m {
+                finite(index, key, m)?;
+                o.insert(key, row_major(m, nv));
+            }
+        }
+        Ok(true)
+    };
     let undefined = |o: &mut Obj, keys: &[&str], e: &dyn std::fmt::Display| {
         for k in keys {
             if want(k) {
@@ -946,7 +991,7 @@ fn derivative_quantities(
             }
         }
     };
-    if want("dtau_dq") || want("dtau_dqd") {
+    if !from_lanes(o, &["dtau_dq", "dtau_dqd"])? && (want("dtau_dq") || want("dtau_dqd")) {
         let (dq, dv) = urdyn::rnea_derivatives(model, data, q, qd, qdd).map_err(ctx)?;
         for (key, m) in [("dtau_dq", dq), ("dtau_dqd", dv)] {
             if want(key) {
@@ -955,7 +1000,9 @@ fn derivative_quantities(
             }
         }
     }
-    if want("dqdd_dq") || want("dqdd_dqd") || want("Minv") {
+    if !from_lanes(o, &["dqdd_dq", "dqdd_dqd", "Minv"])?
+        && (want("dqdd_dq") || want("dqdd_dqd") || want("Minv"))
+    {
         match urdyn::aba_derivatives(model, data, q, qd, tau_in) {
             Ok((dq, dv, minv)) => {
                 for (key, m) in [("dqdd_dq", dq), ("dqdd_dqd", dv), ("Minv", minv)] {
@@ -1053,7 +1100,7 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     // The output is opened at the first write, after every state was validated.
     let mut out: Option<crate::output::Output> = None;
     let started = std::time::Instant::now();
-    let count = evaluate(
+    let done = evaluate(
         &|| Ok(args.model.load_dynamics()?.model),
         gravity,
         args.constraints.as_deref(),
@@ -1076,8 +1123,18 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     }
     let secs = started.elapsed().as_secs_f64();
     if args.output != "-" {
+        let count = done.states;
+        let lanes = match done.lanes {
+            Some(level) => format!(
+                "; {} in {} lanes of {}",
+                LaneResults::ran(&done.want),
+                level.name(),
+                level.lanes()
+            ),
+            None => String::new(),
+        };
         errln!(
-            "evaluated {count} state{} in {secs:.3} s ({:.0} states/s); wrote {}",
+            "evaluated {count} state{} in {secs:.3} s ({:.0} states/s{lanes}); wrote {}",
             if count == 1 { "" } else { "s" },
             count as f64 / secs.max(1e-9),
             args.output
@@ -1089,7 +1146,8 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
 /// The eval pipeline on any source: a header pass, then (with the model from `load`, its
 /// gravity from the input unless `gravity` is given) a validation pass over every state, then
 /// the evaluation in chunks of [`CHUNK`] states written through `put` as they finish. Returns
-/// the number of states. `put` is first called only after every state was validated.
+/// the number of states and the lane engine's instruction set, when it ran. `put` is first
+/// called only after every state was validated.
 pub fn evaluate(
     load: &dyn Fn() -> Result<Model, CliError>,
     gravity: Option<[f64; 3]>,
@@ -1098,7 +1156,7 @@ pub fn evaluate(
     label: &str,
     pool: Option<&rayon::ThreadPool>,
     put: &mut dyn FnMut(&[u8]) -> Result<(), CliError>,
-) -> Result<usize, CliError> {
+) -> Result<Evaluated, CliError> {
     // Pass 1: the header fields (wherever they are in the object).
     let mut header = Header::default();
     stream_pass(source, label, &mut header, &mut |_, _| Ok(()))?;
@@ -1352,6 +1410,8 @@ pub fn evaluate(
             model.nv()
         )));
     }
+    // The lane engine, when a quantity it computes is asked for.
+    let engine = LaneResults::wanted(&want).then(|| urdyn::batch::BatchEngine::new(&model));
     let mut chunk: Vec<[Vec<f64>; 4]> = Vec::with_capacity(chunk_len);
     let mut first = 0usize;
     let flush = |chunk: &mut Vec<[Vec<f64>; 4]>,
@@ -1372,8 +1432,13 @@ pub fn evaluate(
                 &want,
             )
         };
-        // Each state is serialised where it is computed: a chunk holds text, not JSON trees.
+        // The lane engine's quantities for the whole chunk first; then each state is
+        // serialised where it is computed: a chunk holds text, not JSON trees.
         let run = || {
+            let lanes = match &engine {
+                Some(e) => LaneResults::compute(e, chunk, &want),
+                None => LaneResults::none(),
+            };
             urdyn::batch::map_states_init(chunk.len(), make, |work, k| {
                 let [q, qd, qdd, tau] = &chunk[k];
                 eval_state(
@@ -1386,6 +1451,7 @@ pub fn evaluate(
                     &want,
                     &frames,
                     constraints.as_ref(),
+                    (&lanes, k),
                     *first + k,
                 )
             })
@@ -1415,7 +1481,23 @@ pub fn evaluate(
     })?;
     flush(&mut chunk, &mut first, &mut *put)?;
     put(b"]}\n")?;
-    Ok(count)
+    Ok(Evaluated {
+        states: count,
+        lanes: engine.as_ref().map(|e| e.level()),
+        want: header
+            .quantities
+            .unwrap_or_else(|| DEFAULT_QUANTITIES.iter().map(|k| k.to_string()).collect()),
+    })
+}
+
+/// What [`evaluate`] did.
+pub struct Evaluated {
+    /// States evaluated.
+    pub states: usize,
+    /// The lane engine's instruction set, when quantities it computes were asked for.
+    pub lanes: Option<urdyn::batch::SimdLevel>,
+    /// The quantities asked for (the default set when the input names none).
+    pub want: Vec<String>,
 }
 
 /// Most worker threads `--threads` accepts.

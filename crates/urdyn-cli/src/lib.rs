@@ -13,6 +13,7 @@ pub mod draw;
 pub mod dynamics;
 pub mod error;
 pub mod eval;
+pub mod eval_lanes;
 pub mod inspect;
 pub mod load;
 pub mod output;

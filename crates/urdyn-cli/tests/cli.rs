@@ -316,6 +316,146 @@ fn eval_quantities_subset_and_errors() {
     insta::assert_snapshot!("eval_errors", errors);
 }
 
+/// `urdyn eval` runs τ, M, g, h, q̈, the derivatives and M⁻¹ on the lane engine, a chunk of
+/// states at a time: every state's numbers equal the library's one-state (scalar) calls, over
+/// more states than one chunk holds and a count no lane width divides; a state where forward
+/// dynamics is undefined keeps its `null` and `<key>_error` while the other states of its
+/// chunk keep their numbers.
+#[test]
+fn eval_lane_results_equal_the_scalar_path_state_by_state() {
+    let keys = [
+        "M", "g", "h", "tau", "qdd_fd", "dtau_dq", "dtau_dqd", "dqdd_dq", "dqdd_dqd", "Minv",
+    ];
+    let check = |urdf: &str, states: &[[Vec<f64>; 4]], singular: &[usize]| {
+        let model = urdyn::model_from_file(urdf, &Default::default())
+            .unwrap()
+            .model;
+        let input = serde_json::json!({
+            "quantities": keys,
+            "states": states.iter().map(|[q, qd, qdd, tau]| serde_json::json!({"q": q, "qd": qd, "qdd": qdd, "tau": tau})).collect::<Vec<_>>(),
+        });
+        let (code, out, err) = urdyn(
+            &["eval", urdf, "--input", "-", "--threads", "2"],
+            Some(&input.to_string()),
+        );
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let got = v["states"].as_array().unwrap();
+        assert_eq!(got.len(), states.len());
+        let mut data = urdyn::Data::new(&model);
+        let flat = |x: &serde_json::Value| -> Vec<f64> {
+            match x {
+                serde_json::Value::Array(a) => a.iter().flat_map(|y| flat_rows(y)).collect(),
+                y => vec![y.as_f64().unwrap()],
+            }
+        };
+        fn flat_rows(x: &serde_json::Value) -> Vec<f64> {
+            match x {
+                serde_json::Value::Array(a) => a.iter().map(|y| y.as_f64().unwrap()).collect(),
+                y => vec![y.as_f64().unwrap()],
+            }
+        }
+        let close = |state: usize, key: &str, got: &serde_json::Value, want: &[f64]| {
+            let got = flat(got);
+            assert_eq!(got.len(), want.len(), "state {state} {key}");
+            let scale = want.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for (g, w) in got.iter().zip(want) {
+                assert!(
+                    (g - w).abs() <= 1e-12 * scale,
+                    "state {state} {key}: {g} vs {w}"
+                );
+            }
+        };
+        for (i, ([q, qd, qdd, tau], s)) in states.iter().zip(got).enumerate() {
+            let m = urdyn::mass_matrix(&model, &mut data, q)
+                .unwrap()
+                .transpose();
+            close(i, "M", &s["M"], m.as_slice());
+            let g = urdyn::gravity_torques(&model, &mut data, q)
+                .unwrap()
+                .clone();
+            close(i, "g", &s["g"], g.as_slice());
+            let h = urdyn::nonlinear_effects(&model, &mut data, q, qd)
+                .unwrap()
+                .clone();
+            close(i, "h", &s["h"], h.as_slice());
+            let t = urdyn::rnea(&model, &mut data, q, qd, qdd).unwrap().clone();
+            close(i, "tau", &s["tau"], t.as_slice());
+            let (dq, dv) = urdyn::rnea_derivatives(&model, &mut data, q, qd, qdd).unwrap();
+            close(i, "dtau_dq", &s["dtau_dq"], dq.transpose().as_slice());
+            close(i, "dtau_dqd", &s["dtau_dqd"], dv.transpose().as_slice());
+            if singular.contains(&i) {
+                for key in ["qdd_fd", "dqdd_dq", "dqdd_dqd", "Minv"] {
+                    assert!(s[key].is_null(), "state {i} {key}");
+                    let e = s[format!("{key}_error")].as_str().unwrap();
+                    assert!(e.contains("singular"), "state {i}: {e}");
+                }
+                continue;
+            }
+            let a = urdyn::forward_dynamics(&model, &mut data, q, qd, tau)
+                .unwrap()
+                .clone();
+            close(i, "qdd_fd", &s["qdd_fd"], a.as_slice());
+            let (dq, dv, minv) = urdyn::aba_derivatives(&model, &mut data, q, qd, tau).unwrap();
+            close(i, "dqdd_dq", &s["dqdd_dq"], dq.transpose().as_slice());
+            close(i, "dqdd_dqd", &s["dqdd_dqd"], dv.transpose().as_slice());
+            close(i, "Minv", &s["Minv"], minv.transpose().as_slice());
+        }
+    };
+    let random_states = |model: &urdyn::Model, n: usize, seed: u64| -> Vec<[Vec<f64>; 4]> {
+        let mut rng = urdyn::SplitMix64(seed);
+        (0..n)
+            .map(|_| {
+                let q = model.random_configuration(|| rng.next_f64());
+                let mut v = || (0..model.nv()).map(|_| rng.uniform(-2.0, 2.0)).collect();
+                [q, v(), v(), v()]
+            })
+            .collect()
+    };
+    // The branched robot (every joint kind, a mimic pair): more states than a chunk (4096).
+    let branched = robot("branched.urdf");
+    let model = urdyn::model_from_file(&branched, &Default::default())
+        .unwrap()
+        .model;
+    check(&branched, &random_states(&model, 4096 + 7, 7), &[]);
+    // The summary names what ran in lanes (and nothing when no such quantity is asked for).
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("eval_summary.json");
+    let out = out.to_str().unwrap();
+    for (quantities, expected) in [
+        (r#"["C", "tau", "Minv"]"#, Some("; tau, Minv in ")),
+        (r#"["C", "kinetic_energy"]"#, None),
+    ] {
+        let input =
+            format!(r#"{{"quantities": {quantities}, "states": [{{"q": [0, 0, 0, 0, 0, 0]}}]}}"#);
+        let (code, _, err) = urdyn(
+            &["eval", &branched, "--input", "-", "-o", out],
+            Some(&input),
+        );
+        assert_eq!(code, 0, "{err}");
+        match expected {
+            Some(e) => assert!(err.contains(e) && err.contains(" lanes of "), "{err}"),
+            None => assert!(!err.contains(" lanes of "), "{err}"),
+        }
+    }
+    // A point mass swung onto the first joint's axis: M is singular at q2 = π/2 only.
+    let urdf = r#"<robot name="s"><link name="base"/><link name="l1"/>
+        <link name="l2"><inertial><mass value="1"/><origin xyz="1 0 0"/>
+        <inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>
+        <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+        <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/></joint></robot>"#;
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("eval_singular.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let path = path.to_str().unwrap();
+    let model = urdyn::model_from_file(path, &Default::default())
+        .unwrap()
+        .model;
+    let mut states = random_states(&model, 11, 3);
+    for &i in &[2, 9] {
+        states[i][0][1] = std::f64::consts::FRAC_PI_2;
+    }
+    check(path, &states, &[2, 9]);
+}
+
 #[test]
 fn eval_writes_nothing_on_failure() {
     let dir = std::env::temp_dir().join(format!("urdyn-eval-{}", std::process::id()));

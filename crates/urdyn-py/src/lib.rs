@@ -247,14 +247,23 @@ fn refuse_non_real(name: &str, x: &Bound<'_, PyAny>) -> PyResult<()> {
 }
 
 fn vector<'py>(name: &str, x: &Bound<'py, PyAny>, len: usize) -> PyResult<Vector<'py>> {
-    refuse_non_real(name, x)?;
     let v = match x.cast::<PyArray1<f64>>() {
-        // Read in place only when the memory is a plain slice (contiguous and aligned).
-        Ok(a) if a.readonly().as_slice().is_ok() => Vector::Array(a.readonly()),
-        Ok(a) => Vector::Owned(a.readonly().as_array().to_vec()),
-        _ => Vector::Owned(x.extract::<Vec<f64>>().map_err(|_| {
-            PyValueError::new_err(format!("{name} must be a 1-D sequence of {len} numbers"))
-        })?),
+        // A float64 array is real numbers (no check of its kind); read in place only when
+        // the memory is a plain slice (contiguous and aligned).
+        Ok(a) => {
+            let r = a.readonly();
+            if r.as_slice().is_ok() {
+                Vector::Array(r)
+            } else {
+                Vector::Owned(r.as_array().to_vec())
+            }
+        }
+        _ => {
+            refuse_non_real(name, x)?;
+            Vector::Owned(x.extract::<Vec<f64>>().map_err(|_| {
+                PyValueError::new_err(format!("{name} must be a 1-D sequence of {len} numbers"))
+            })?)
+        }
     };
     let s = v.slice();
     if s.len() != len {
@@ -498,18 +507,21 @@ impl Model {
         Ok((self.frame(frame)?, conv))
     }
 
-    /// The `K` arrays of a batch, each `(name, value, is_configuration)`: `(N, nq)` for a
-    /// configuration, `(N, nv)` otherwise, all with the same N. Each is **copied** (under the
-    /// GIL) into memory of its own, so the batch, which runs without the GIL, never reads memory
-    /// another thread may be writing (the caller's arrays are not read after the copy). The
-    /// copy is as consistent as any numpy read: a numpy operation of another thread that
-    /// writes the array with the GIL released can be seen half done.
+    /// The `K` arrays of a batch: `(N, nq)` for the configuration (the first), `(N, nv)`
+    /// otherwise, all with the same N. The batch, which runs without the GIL, never reads
+    /// memory another thread may be writing: a float64 C-contiguous array that shares no
+    /// memory with `outs` is kept as it is ([`BatchInput::Shared`]) and copied block by block
+    /// under the GIL as the batch reaches it; anything else is converted into a copy of its
+    /// own ([`BatchInput::Private`]) here. Either copy is as consistent as any numpy read: a
+    /// numpy operation of another thread that writes the array with the GIL released can be
+    /// seen half done.
     fn batch_inputs<'py>(
         &self,
         py: Python<'py>,
         names: &[&'static str],
         inputs: &[&Bound<'py, PyAny>],
-    ) -> PyResult<(usize, Vec<PyReadonlyArray2<'py, f64>>)> {
+        outs: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<(usize, Vec<BatchInput<'py>>)> {
         let np = py.import("numpy")?;
         let mut first: Option<(&str, usize)> = None;
         let mut arrays = Vec::with_capacity(inputs.len());
@@ -520,6 +532,25 @@ impl Model {
                 self.inner.nv()
             };
             refuse_non_real(name, x)?;
+            if let Ok(a) = x.cast::<PyArray2<f64>>()
+                && a.is_c_contiguous()
+                && a.shape()[1] == width
+                && outs.is_none_or(|o| !shares_memory(np.as_any(), a.as_any(), o))
+                && let Ok(r) = a.try_readonly()
+            {
+                let rows = a.shape()[0];
+                match first {
+                    None => first = Some((name, rows)),
+                    Some((first_name, n)) if n != rows => {
+                        return Err(PyValueError::new_err(format!(
+                            "{name} has {rows} rows, {first_name} has {n}"
+                        )));
+                    }
+                    Some(_) => {}
+                }
+                arrays.push(BatchInput::Shared(r));
+                continue;
+            }
             let kwargs = PyDict::new(py);
             kwargs.set_item("dtype", "float64")?;
             kwargs.set_item("order", "C")?;
@@ -552,10 +583,32 @@ impl Model {
             }
             // The copy is referenced from nowhere else, so nothing writes it while the batch
             // reads it without the GIL.
-            arrays.push(a.readonly());
+            arrays.push(BatchInput::Private(a.readonly()));
         }
         let n = first.map_or(0, |(_, n)| n);
         Ok((n, arrays))
+    }
+}
+
+/// An input array of a batch (see `Model::batch_inputs`).
+enum BatchInput<'py> {
+    /// A copy of the caller's array, referenced from nowhere else: read without the GIL.
+    Private(PyReadonlyArray2<'py, f64>),
+    /// The caller's own float64 C-contiguous array: copied block by block under the GIL.
+    Shared(PyReadonlyArray2<'py, f64>),
+}
+
+/// Whether `a` may share memory with `out` (an array, or a tuple of them), by NumPy's
+/// `may_share_memory` (bounds only: an overlap of bounds counts).
+fn shares_memory(np: &Bound<'_, PyAny>, a: &Bound<'_, PyAny>, out: &Bound<'_, PyAny>) -> bool {
+    let one = |o: &Bound<'_, PyAny>| {
+        np.call_method1("may_share_memory", (a, o))
+            .and_then(|r| r.is_truthy())
+            .unwrap_or(true)
+    };
+    match out.cast::<pyo3::types::PyTuple>() {
+        Ok(t) => t.iter().any(|o| one(&o)),
+        Err(_) => !out.is_none() && one(out),
     }
 }
 
@@ -1406,7 +1459,7 @@ impl Model {
     }
 
     /// Runs a batch (see "Batches" in the class documentation): the inputs copied (under the
-    /// GIL) into memory of their own and checked, the outputs new arrays or `out`, computed
+    /// GIL, block by block for float64 C-contiguous arrays) into memory of their own and checked, the outputs new arrays or `out`, computed
     /// with the GIL released in blocks of [`BATCH_BLOCK`] states between which Ctrl-C is
     /// honoured.
     fn batch<'py>(
@@ -1417,11 +1470,37 @@ impl Model {
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Py<PyAny>> {
         let names = alg.inputs();
-        let (n, arrays) = self.batch_inputs(py, names, inputs)?;
-        let slices: Vec<&[f64]> = arrays
+        let (n, arrays) = self.batch_inputs(py, names, inputs, out)?;
+        let slices: Vec<(&[f64], bool)> = arrays
             .iter()
-            .map(|a| a.as_slice())
+            .map(|a| match a {
+                BatchInput::Private(a) => a.as_slice().map(|s| (s, false)),
+                BatchInput::Shared(a) => a.as_slice().map(|s| (s, true)),
+            })
             .collect::<Result<_, _>>()?;
+        // Every state is checked before the first block is written (under the GIL when an
+        // input is the caller's own array).
+        let engine = self.engine();
+        let whole: Vec<&[f64]> = slices.iter().map(|&(x, _)| x).collect();
+        let checked = if slices.iter().any(|&(_, shared)| shared) {
+            engine.check_inputs(alg, n, &whole)
+        } else {
+            py.detach(|| engine.check_inputs(alg, n, &whole))
+        };
+        checked.map_err(|e| batch_err(e, 0))?;
+        // The blocks of the shared inputs, copied under the GIL.
+        let mut copies: Vec<Vec<f64>> = slices
+            .iter()
+            .enumerate()
+            .map(|(k, &(_, shared))| {
+                let w = if k == 0 {
+                    self.inner.nq()
+                } else {
+                    self.inner.nv()
+                };
+                Vec::with_capacity(if shared { BATCH_BLOCK.min(n) * w } else { 0 })
+            })
+            .collect();
         let shapes = self.output_shapes(alg);
         let outs = self.batch_outputs(py, alg, n, &shapes, out)?;
         let out_names: Vec<&str> = alg.outputs(&self.inner).iter().map(|o| o.0).collect();
@@ -1438,19 +1517,30 @@ impl Model {
             .iter_mut()
             .map(|w| w.as_slice_mut())
             .collect::<Result<_, _>>()?;
-        let engine = self.engine();
         let widths: Vec<usize> = shapes.iter().map(|s| s.iter().product()).collect();
         let (nq, nv) = (self.inner.nq(), self.inner.nv());
         let mut start = 0;
         while start < n {
             let end = (start + BATCH_BLOCK).min(n);
             let rows = end - start;
+            for (k, (&(x, shared), copy)) in slices.iter().zip(&mut copies).enumerate() {
+                if shared {
+                    let w = if k == 0 { nq } else { nv };
+                    copy.clear();
+                    copy.extend_from_slice(&x[start * w..end * w]);
+                }
+            }
             let ins: Vec<&[f64]> = slices
                 .iter()
+                .zip(&copies)
                 .enumerate()
-                .map(|(k, x)| {
+                .map(|(k, (&(x, shared), copy))| {
                     let w = if k == 0 { nq } else { nv };
-                    &x[start * w..end * w]
+                    if shared {
+                        copy.as_slice()
+                    } else {
+                        &x[start * w..end * w]
+                    }
                 })
                 .collect();
             let mut block: Vec<&mut [f64]> = views

@@ -527,6 +527,40 @@ def test_every_batch_method_equals_its_single_state_method():
                 assert np.abs(got[k] - want).max() <= tol, (floating, c, k)
 
 
+def test_batch_inputs_across_blocks_aliasing_and_layouts():
+    """A batch longer than one block (16384 states, copied block by block under the GIL):
+    a bad state in a later block is refused before the first block is written; an input that
+    is also `out=` is read before it is overwritten; float32, Fortran-ordered and list inputs
+    (converted first) give what float64 C-contiguous ones give."""
+    m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["ur5"]))
+    rng = np.random.default_rng(10)
+    n = 16384 * 2 + 5
+    Q = rng.uniform(-3, 3, size=(n, m.nq))
+    QD, QDD = rng.normal(size=(2, n, m.nv))
+    tau = m.rnea_batch(Q, QD, QDD)
+    for k in (0, 16383, 16384, 20000, n - 1):
+        np.testing.assert_allclose(tau[k], m.rnea(Q[k], QD[k], QDD[k]), rtol=0, atol=1e-12 * (1 + np.abs(tau[k]).max()))
+    # A bad state in the third block: nothing written anywhere.
+    bad = QDD.copy()
+    bad[n - 2, 1] = np.nan
+    out = np.full((n, m.nv), 7.0)
+    with pytest.raises(ValueError, match=rf"state {n - 2}: qdd\[1\] is not finite"):
+        m.rnea_batch(Q, QD, bad, out=out)
+    assert np.all(out == 7.0)
+    # out= is one of the inputs, or a view sharing its memory: the results of the originals.
+    alias = QDD.copy()
+    assert m.rnea_batch(Q, QD, alias, out=alias) is alias
+    np.testing.assert_array_equal(alias, tau)
+    buf = np.concatenate([QDD, np.zeros((1, m.nv))])
+    m.rnea_batch(Q, QD, buf[:-1], out=buf[1:])  # each block's writes overlap the next block's qdd
+    np.testing.assert_array_equal(buf[1:], tau)
+    # Other layouts and dtypes are converted first; same numbers.
+    np.testing.assert_array_equal(m.rnea_batch(np.asfortranarray(Q), QD, QDD), tau)
+    q32 = Q[:50].astype(np.float32)
+    np.testing.assert_array_equal(m.rnea_batch(q32, QD[:50], QDD[:50]), m.rnea_batch(q32.astype(float), QD[:50], QDD[:50]))
+    np.testing.assert_array_equal(m.rnea_batch(Q[:3].tolist(), QD[:3], QDD[:3]), tau[:3])
+
+
 def test_batch_out_arrays_and_errors():
     m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]))
     rng = np.random.default_rng(9)

@@ -1,5 +1,6 @@
 //! The body Coriolis matrix of a moving rigid body, in structured form.
 
+use crate::products::{add_assign33, add3, cross, dot3, mul3, tr_mul3};
 use crate::{Force, Motion, Real, SpatialInertia, skew};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::AddAssign;
@@ -81,8 +82,18 @@ impl<S: Real> BodyCoriolis<S> {
     /// `= B₂₂ + b₁₂ dᵀ − d b₂₁ᵀ + (b₂₁·d − b₁₂·d) 1`.
     #[inline(always)]
     pub fn translated(&self, d: &Vector3<S>) -> BodyCoriolis<S> {
-        let mut b22 = self.b22 + self.b12 * d.transpose() - d * self.b21.transpose();
-        let diag = self.b21.dot(d) - self.b12.dot(d);
+        // (B₂₂ + b₁₂ dᵀ) − d b₂₁ᵀ entry by entry, in the order of nalgebra's operators.
+        // Entry by entry without a closure (a closure is a function of its own, not inlined
+        // into the batch kernels).
+        let (b, u, w) = (self.b22.as_slice(), &self.b12, &self.b21);
+        let mut e = [S::zero(); 9];
+        for j in 0..3 {
+            for i in 0..3 {
+                e[i + 3 * j] = (b[i + 3 * j] + u[i] * d[j]) - d[i] * w[j];
+            }
+        }
+        let mut b22 = Matrix3::from_column_slice(&e);
+        let diag = dot3(&self.b21, d) - dot3(&self.b12, d);
         b22[(0, 0)] += diag;
         b22[(1, 1)] += diag;
         b22[(2, 2)] += diag;
@@ -97,8 +108,8 @@ impl<S: Real> BodyCoriolis<S> {
     #[inline(always)]
     pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
-            linear: self.b12.cross(&m.angular),
-            angular: self.b21.cross(&m.linear) + self.b22 * m.angular,
+            linear: cross(&self.b12, &m.angular),
+            angular: add3(&cross(&self.b21, &m.linear), &mul3(&self.b22, &m.angular)),
         }
     }
 
@@ -106,8 +117,25 @@ impl<S: Real> BodyCoriolis<S> {
     #[inline(always)]
     pub fn apply_transpose(&self, m: &Motion<S>) -> Force<S> {
         Force {
-            linear: m.angular.cross(&self.b21),
-            angular: m.linear.cross(&self.b12) + self.b22.tr_mul(&m.angular),
+            linear: cross(&m.angular, &self.b21),
+            angular: add3(
+                &cross(&m.linear, &self.b12),
+                &tr_mul3(&self.b22, &m.angular),
+            ),
+        }
+    }
+
+    /// `k B`.
+    #[inline(always)]
+    pub fn scaled(&self, k: S) -> BodyCoriolis<S> {
+        let mut b22 = self.b22;
+        for x in b22.as_mut_slice() {
+            *x *= k;
+        }
+        BodyCoriolis {
+            b12: crate::products::scale3(&self.b12, k),
+            b21: crate::products::scale3(&self.b21, k),
+            b22,
         }
     }
 
@@ -124,9 +152,9 @@ impl<S: Real> BodyCoriolis<S> {
 impl<S: Real> AddAssign for BodyCoriolis<S> {
     #[inline(always)]
     fn add_assign(&mut self, o: BodyCoriolis<S>) {
-        self.b12 += o.b12;
-        self.b21 += o.b21;
-        self.b22 += o.b22;
+        self.b12 = add3(&self.b12, &o.b12);
+        self.b21 = add3(&self.b21, &o.b21);
+        add_assign33(&mut self.b22, &o.b22);
     }
 }
 
@@ -154,6 +182,25 @@ mod tests {
             x.set_column(k, &v.cross(&Motion::from_vector(&e)).to_vector());
         }
         x
+    }
+
+    /// `translated`, written out entry by entry, gives nalgebra's operator expression bit for bit.
+    #[test]
+    fn translated_equals_the_operator_expression_bit_for_bit() {
+        for k in 0..50 {
+            let (inertia, v) = sample(0.1 + k as f64 * 0.37);
+            let b = BodyCoriolis::new(&inertia, &v);
+            let d = Vector3::new(0.3 - 0.01 * k as f64, -1.7, 0.05 * k as f64);
+            let mut want = b.b22 + b.b12 * d.transpose() - d * b.b21.transpose();
+            let diag = b.b21.dot(&d) - b.b12.dot(&d);
+            for i in 0..3 {
+                want[(i, i)] += diag;
+            }
+            assert_eq!(
+                b.translated(&d).b22.map(f64::to_bits),
+                want.map(f64::to_bits)
+            );
+        }
     }
 
     fn sample(seed: f64) -> (SpatialInertia, Motion) {

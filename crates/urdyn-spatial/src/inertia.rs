@@ -1,5 +1,6 @@
 //! Spatial inertia of a rigid body.
 
+use crate::products::{add3, cross, mul3, scale3, sub3};
 use crate::{Force, Motion, Real, Transform, skew};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::{Add, AddAssign};
@@ -98,8 +99,14 @@ impl<S: Real> SpatialInertia<S> {
     #[inline(always)]
     pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
-            linear: m.linear * self.mass - self.first_moment.cross(&m.angular),
-            angular: self.rotational * m.angular + self.first_moment.cross(&m.linear),
+            linear: sub3(
+                &scale3(&m.linear, self.mass),
+                &cross(&self.first_moment, &m.angular),
+            ),
+            angular: add3(
+                &mul3(&self.rotational, &m.angular),
+                &cross(&self.first_moment, &m.linear),
+            ),
         }
     }
 
@@ -108,8 +115,8 @@ impl<S: Real> SpatialInertia<S> {
     #[inline(always)]
     pub fn apply_angular(&self, w: &Vector3<S>) -> Force<S> {
         Force {
-            linear: -self.first_moment.cross(w),
-            angular: self.rotational * w,
+            linear: -cross(&self.first_moment, w),
+            angular: mul3(&self.rotational, w),
         }
     }
 
@@ -117,8 +124,8 @@ impl<S: Real> SpatialInertia<S> {
     #[inline(always)]
     pub fn apply_linear(&self, v: &Vector3<S>) -> Force<S> {
         Force {
-            linear: v * self.mass,
-            angular: self.first_moment.cross(v),
+            linear: scale3(v, self.mass),
+            angular: cross(&self.first_moment, v),
         }
     }
 
@@ -183,7 +190,7 @@ impl<S: Real> SpatialInertia<S> {
         let (xy, xz, yz) = (g(0, 1) + g(1, 0), g(0, 2) + g(2, 0), g(1, 2) + g(2, 1));
         SpatialInertia {
             mass: self.mass,
-            first_moment: r * self.first_moment,
+            first_moment: mul3(r, &self.first_moment),
             rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         }
     }

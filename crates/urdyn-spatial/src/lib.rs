@@ -68,8 +68,8 @@ macro_rules! spatial_vector {
             #[inline(always)]
             fn add(self, o: $t<S>) -> $t<S> {
                 $t {
-                    linear: self.linear + o.linear,
-                    angular: self.angular + o.angular,
+                    linear: $crate::products::add3(&self.linear, &o.linear),
+                    angular: $crate::products::add3(&self.angular, &o.angular),
                 }
             }
         }
@@ -77,8 +77,8 @@ macro_rules! spatial_vector {
         impl<S: $crate::Real> std::ops::AddAssign for $t<S> {
             #[inline(always)]
             fn add_assign(&mut self, o: $t<S>) {
-                self.linear += o.linear;
-                self.angular += o.angular;
+                self.linear = $crate::products::add3(&self.linear, &o.linear);
+                self.angular = $crate::products::add3(&self.angular, &o.angular);
             }
         }
 
@@ -87,8 +87,8 @@ macro_rules! spatial_vector {
             #[inline(always)]
             fn sub(self, o: $t<S>) -> $t<S> {
                 $t {
-                    linear: self.linear - o.linear,
-                    angular: self.angular - o.angular,
+                    linear: $crate::products::sub3(&self.linear, &o.linear),
+                    angular: $crate::products::sub3(&self.angular, &o.angular),
                 }
             }
         }
@@ -109,8 +109,8 @@ macro_rules! spatial_vector {
             #[inline(always)]
             fn mul(self, s: S) -> $t<S> {
                 $t {
-                    linear: self.linear * s,
-                    angular: self.angular * s,
+                    linear: $crate::products::scale3(&self.linear, s),
+                    angular: $crate::products::scale3(&self.angular, s),
                 }
             }
         }
@@ -126,6 +126,7 @@ mod inertia;
 mod inverse;
 mod lanes;
 mod motion;
+pub mod products;
 mod scalar;
 mod transform;
 

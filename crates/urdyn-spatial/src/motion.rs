@@ -2,6 +2,7 @@
 
 use crate::Force;
 use crate::Real;
+use crate::products::{add3, cross};
 use nalgebra::{Matrix6, Vector3};
 
 /// A spatial motion vector `[v; ω]` (linear m/s first, angular rad/s second), expressed in a
@@ -19,8 +20,11 @@ impl<S: Real> Motion<S> {
     #[inline(always)]
     pub fn cross(&self, m: &Motion<S>) -> Motion<S> {
         Motion {
-            linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
-            angular: self.angular.cross(&m.angular),
+            linear: add3(
+                &cross(&self.angular, &m.linear),
+                &cross(&self.linear, &m.angular),
+            ),
+            angular: cross(&self.angular, &m.angular),
         }
     }
 
@@ -28,8 +32,11 @@ impl<S: Real> Motion<S> {
     #[inline(always)]
     pub fn cross_force(&self, f: &Force<S>) -> Force<S> {
         Force {
-            linear: self.angular.cross(&f.linear),
-            angular: self.angular.cross(&f.angular) + self.linear.cross(&f.linear),
+            linear: cross(&self.angular, &f.linear),
+            angular: add3(
+                &cross(&self.angular, &f.angular),
+                &cross(&self.linear, &f.linear),
+            ),
         }
     }
 

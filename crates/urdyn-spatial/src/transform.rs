@@ -1,5 +1,6 @@
 //! Rigid transforms (elements of SE(3)) and how they act on points, motions, forces and inertias.
 
+use crate::products::{add3, cross, mul3, mul33, sub3, tr_mul3};
 use crate::{Force, Motion, Real};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::Mul;
@@ -188,9 +189,12 @@ impl<S: Real> Transform<S> {
     /// `ω_A = R ω_B`, `v_A = R v_B + p × ω_A`.
     #[inline(always)]
     pub fn act_motion(&self, m: &Motion<S>) -> Motion<S> {
-        let w = self.rotation * m.angular;
+        let w = mul3(&self.rotation, &m.angular);
         Motion {
-            linear: self.rotation * m.linear + self.translation.cross(&w),
+            linear: add3(
+                &mul3(&self.rotation, &m.linear),
+                &cross(&self.translation, &w),
+            ),
             angular: w,
         }
     }
@@ -199,10 +203,10 @@ impl<S: Real> Transform<S> {
     /// `ω_B = Rᵀ ω_A`, `v_B = Rᵀ (v_A − p × ω_A)`.
     #[inline(always)]
     pub fn inv_act_motion(&self, m: &Motion<S>) -> Motion<S> {
-        let rt = self.rotation.transpose();
+        let r = &self.rotation;
         Motion {
-            linear: rt * (m.linear - self.translation.cross(&m.angular)),
-            angular: rt * m.angular,
+            linear: tr_mul3(r, &sub3(&m.linear, &cross(&self.translation, &m.angular))),
+            angular: tr_mul3(r, &m.angular),
         }
     }
 
@@ -210,10 +214,13 @@ impl<S: Real> Transform<S> {
     /// `f_A = R f_B`, `n_A = R n_B + p × f_A`.
     #[inline(always)]
     pub fn act_force(&self, f: &Force<S>) -> Force<S> {
-        let lin = self.rotation * f.linear;
+        let lin = mul3(&self.rotation, &f.linear);
         Force {
             linear: lin,
-            angular: self.rotation * f.angular + self.translation.cross(&lin),
+            angular: add3(
+                &mul3(&self.rotation, &f.angular),
+                &cross(&self.translation, &lin),
+            ),
         }
     }
 
@@ -221,10 +228,10 @@ impl<S: Real> Transform<S> {
     /// `f_B = Rᵀ f_A`, `n_B = Rᵀ (n_A − p × f_A)`.
     #[inline(always)]
     pub fn inv_act_force(&self, f: &Force<S>) -> Force<S> {
-        let rt = self.rotation.transpose();
+        let r = &self.rotation;
         Force {
-            linear: rt * f.linear,
-            angular: rt * (f.angular - self.translation.cross(&f.linear)),
+            linear: tr_mul3(r, &f.linear),
+            angular: tr_mul3(r, &sub3(&f.angular, &cross(&self.translation, &f.linear))),
         }
     }
 
@@ -343,8 +350,8 @@ impl<S: Real> Mul for Transform<S> {
     #[inline(always)]
     fn mul(self, o: Transform<S>) -> Transform<S> {
         Transform {
-            rotation: self.rotation * o.rotation,
-            translation: self.rotation * o.translation + self.translation,
+            rotation: mul33(&self.rotation, &o.rotation),
+            translation: add3(&mul3(&self.rotation, &o.translation), &self.translation),
         }
     }
 }

@@ -246,11 +246,12 @@ pub(crate) fn offset_placement<S: Real>(
     world_x_parent: &Transform<S>,
     local: &Transform<S>,
 ) -> (Transform<S>, Vector3<S>) {
-    let d = world_x_parent.rotation * local.translation;
+    use urdyn_spatial::products::{add3, mul3, mul33};
+    let d = mul3(&world_x_parent.rotation, &local.translation);
     (
         Transform::new(
-            world_x_parent.rotation * local.rotation,
-            d + world_x_parent.translation,
+            mul33(&world_x_parent.rotation, &local.rotation),
+            add3(&d, &world_x_parent.translation),
         ),
         d,
     )
