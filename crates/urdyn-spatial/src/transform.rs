@@ -1,6 +1,6 @@
 //! Rigid transforms (elements of SE(3)) and how they act on points, motions, forces and inertias.
 
-use crate::products::{add3, cross, mul3, mul33, sub3, tr_mul3};
+use crate::products::{add3, cross, mul3, sub3, tr_mul3};
 use crate::{Force, Motion, Real};
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::Mul;
@@ -349,9 +349,11 @@ impl<S: Real> Mul for Transform<S> {
     /// `a_x_b * b_x_c = a_x_c`.
     #[inline(always)]
     fn mul(self, o: Transform<S>) -> Transform<S> {
+        // nalgebra's operators here: written out (`products::mul33`), FK took 5 % more
+        // instructions.
         Transform {
-            rotation: mul33(&self.rotation, &o.rotation),
-            translation: add3(&mul3(&self.rotation, &o.translation), &self.translation),
+            rotation: self.rotation * o.rotation,
+            translation: self.rotation * o.translation + self.translation,
         }
     }
 }

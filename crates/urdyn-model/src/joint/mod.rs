@@ -246,12 +246,11 @@ pub(crate) fn offset_placement<S: Real>(
     world_x_parent: &Transform<S>,
     local: &Transform<S>,
 ) -> (Transform<S>, Vector3<S>) {
-    use urdyn_spatial::products::{add3, mul3, mul33};
-    let d = mul3(&world_x_parent.rotation, &local.translation);
+    let d = world_x_parent.rotation * local.translation;
     (
         Transform::new(
-            mul33(&world_x_parent.rotation, &local.rotation),
-            add3(&d, &world_x_parent.translation),
+            world_x_parent.rotation * local.rotation,
+            d + world_x_parent.translation,
         ),
         d,
     )

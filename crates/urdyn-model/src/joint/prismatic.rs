@@ -6,7 +6,6 @@ use super::{
     RateMatrix, ToParent, backward_one, forward_one, pivot_scale, scalar,
 };
 use nalgebra::{Matrix3, Matrix6, Vector3};
-use urdyn_spatial::products::{add3, mul3, mul33, scale3};
 use urdyn_spatial::{Force, Motion, Real, Transform, mul_axis_rotation};
 
 /// Translation along `axis` (see the module documentation).
@@ -34,12 +33,9 @@ impl Prismatic {
         let r = match placement.rotation_class() {
             PlacementRotation::Identity => *wr,
             PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
-            PlacementRotation::General => mul33(wr, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
         };
-        let d = add3(
-            &mul3(wr, &p.translation),
-            &scale3(&self.axis.rotated(&r), q[0]),
-        );
+        let d = wr * p.translation + self.axis.rotated(&r) * q[0];
         (Transform::new(r, d + world_x_parent.translation), d)
     }
 }
@@ -79,17 +75,11 @@ impl JointModel for Prismatic {
         let r = match placement.rotation_class() {
             PlacementRotation::Identity => *wr,
             PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
-            PlacementRotation::General => mul33(wr, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
         };
         Transform::new(
             r,
-            add3(
-                &add3(
-                    &mul3(wr, &p.translation),
-                    &scale3(&self.axis.rotated(&r), q[0]),
-                ),
-                &world_x_parent.translation,
-            ),
+            wr * p.translation + self.axis.rotated(&r) * q[0] + world_x_parent.translation,
         )
     }
     #[inline(always)]

@@ -6,7 +6,6 @@ use super::{
     RateMatrix, ToParent, backward_one, forward_one, pivot_scale, scalar,
 };
 use nalgebra::{Matrix3, Matrix6, Vector3};
-use urdyn_spatial::products::{add3, cross, mul3, mul33};
 use urdyn_spatial::{
     Force, Motion, Real, Transform, mul_axis_rotation, mul_principal_rotation, principal_rotation,
     sin_cos,
@@ -38,11 +37,11 @@ impl Revolute {
         let r = match placement.rotation_class() {
             PlacementRotation::Identity => *wr,
             PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
-            PlacementRotation::General => mul33(wr, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
         };
         Transform::new(
             mul_principal_rotation(&r, index, s, c),
-            add3(&mul3(wr, &p.translation), &world_x_parent.translation),
+            wr * p.translation + world_x_parent.translation,
         )
     }
 
@@ -61,13 +60,13 @@ impl Revolute {
         let r = match placement.rotation_class() {
             PlacementRotation::Identity => *wr,
             PlacementRotation::AboutAxis(k) => mul_axis_rotation(wr, k, &p.rotation),
-            PlacementRotation::General => mul33(wr, &p.rotation),
+            PlacementRotation::General => wr * p.rotation,
         };
-        let d = mul3(wr, &p.translation);
+        let d = wr * p.translation;
         (
             Transform::new(
                 mul_principal_rotation(&r, index, s, c),
-                add3(&d, &world_x_parent.translation),
+                d + world_x_parent.translation,
             ),
             d,
         )
@@ -178,7 +177,7 @@ impl JointModel for Revolute {
     #[inline(always)]
     fn column_in<S: Real>(&self, _k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         let w = self.axis.rotated(&a_x_child.rotation);
-        Motion::new(cross(&a_x_child.translation, &w), w)
+        Motion::new(a_x_child.translation.cross(&w), w)
     }
     #[inline(always)]
     fn column_rotated<S: Real>(&self, _k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
