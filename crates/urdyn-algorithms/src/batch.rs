@@ -610,8 +610,13 @@ impl BatchEngine {
         inputs: &[&[f64]],
         outputs: &[&mut [f64]],
     ) -> Result<(), BatchError> {
-        let lengths: Vec<usize> = outputs.iter().map(|o| o.len()).collect();
-        self.check_sizes(algorithm, n, inputs, Some(&lengths))?;
+        // No allocation here (the batch path allocates nothing once its buffers exist): every
+        // algorithm has at most three outputs, so a fourth slot only marks too many.
+        let mut lengths = [0usize; 4];
+        for (l, o) in lengths.iter_mut().zip(outputs) {
+            *l = o.len();
+        }
+        self.check_sizes(algorithm, n, inputs, Some(&lengths[..outputs.len().min(4)]))?;
         self.check_states(algorithm, n, inputs)
     }
 
