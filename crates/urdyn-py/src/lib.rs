@@ -539,15 +539,7 @@ impl Model {
                 && let Ok(r) = a.try_readonly()
             {
                 let rows = a.shape()[0];
-                match first {
-                    None => first = Some((name, rows)),
-                    Some((first_name, n)) if n != rows => {
-                        return Err(PyValueError::new_err(format!(
-                            "{name} has {rows} rows, {first_name} has {n}"
-                        )));
-                    }
-                    Some(_) => {}
-                }
+                same_rows(&mut first, name, rows)?;
                 arrays.push(BatchInput::Shared(r));
                 continue;
             }
@@ -572,15 +564,7 @@ impl Model {
                     "{name} has shape ({rows}, {cols}), expected (N, {width})"
                 )));
             }
-            match first {
-                None => first = Some((name, rows)),
-                Some((first_name, n)) if n != rows => {
-                    return Err(PyValueError::new_err(format!(
-                        "{name} has {rows} rows, {first_name} has {n}"
-                    )));
-                }
-                Some(_) => {}
-            }
+            same_rows(&mut first, name, rows)?;
             // The copy is referenced from nowhere else, so nothing writes it while the batch
             // reads it without the GIL.
             arrays.push(BatchInput::Private(a.readonly()));
@@ -588,6 +572,20 @@ impl Model {
         let n = first.map_or(0, |(_, n)| n);
         Ok((n, arrays))
     }
+}
+
+/// Records the first input's row count in `first`, or refuses `name` when its `rows` differ.
+fn same_rows<'a>(first: &mut Option<(&'a str, usize)>, name: &'a str, rows: usize) -> PyResult<()> {
+    match *first {
+        None => *first = Some((name, rows)),
+        Some((first_name, n)) if n != rows => {
+            return Err(PyValueError::new_err(format!(
+                "{name} has {rows} rows, {first_name} has {n}"
+            )));
+        }
+        Some(_) => {}
+    }
+    Ok(())
 }
 
 /// An input array of a batch (see `Model::batch_inputs`).
