@@ -16,8 +16,10 @@ edition = "2024"
 [dependencies]
 urdyn = { path = "$repo" }
 
-# The workspace's test profile (opt-level 1, dependencies 2), so the dependencies CI has just
-# built for \`cargo test\` are reused from its target directory instead of rebuilt.
+# The workspace's test profile (its crates at opt-level 1 with line tables, the other
+# dependencies at 2 without), so what CI has just built for \`cargo test\` is reused from its
+# target directory instead of rebuilt: outside their workspace the urdyn crates match "*",
+# so each is named.
 [profile.dev]
 opt-level = 1
 debug = "line-tables-only"
@@ -25,6 +27,10 @@ debug = "line-tables-only"
 opt-level = 2
 debug = false
 TOML
+for c in urdyn urdyn-spatial urdyn-model urdyn-urdf urdyn-algorithms urdyn-reference urdyn-codegen; do
+    printf '[profile.dev.package.%s]\nopt-level = 1\ndebug = "line-tables-only"\n' "$c" \
+        >> "$work/my_robot/Cargo.toml"
+done
 # The first rust block under "### Library".
 awk '/^### Library/{lib=1} lib&&/^```rust/{on=1;next} on&&/^```/{exit} on{print}' "$repo/README.md" \
     > "$work/my_robot/src/main.rs"

@@ -119,7 +119,7 @@ pub fn forward_dynamics<'d, S: Real>(
 /// [`forward_dynamics`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn forward_dynamics_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -190,7 +190,7 @@ pub(crate) fn forward_dynamics_inline<'d, S: Real>(
     Ok(&data.qdd)
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn check<S: Real>(
     model: &Model<S>,
     data: &Data<S>,
@@ -230,7 +230,7 @@ pub fn aba<'d, S: Real>(
 /// [`aba`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn aba_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -250,7 +250,7 @@ pub(crate) fn aba_inline<'d, S: Real>(
 
 /// Pass 1 (root to leaves), world axes at each body's origin: `⁰R_i`, the offset `dᵢ`,
 /// `vᵢ = v_λ(at pᵢ) + Sᵢq̇ᵢ`, `cᵢ`, `Iᴬᵢ = Iᵢ`, `pᴬᵢ = vᵢ ×* Iᵢvᵢ`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn aba_forward_pass<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: &[S]) {
     let joints = model.joints();
     data.world_x_body[0] = Transform::identity();
@@ -285,7 +285,7 @@ fn aba_forward_pass<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S], qd: 
 
 /// Pass 2 (leaves to root): each joint's step, then `Iᵃ`, `pᵃ` taken to the parent's origin
 /// (`Iᴬ_λ += Xᵀ Iᵃ X`, `pᴬ_λ += [f; n + d × f]`: a translation only, the axes are shared).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn aba_backward_pass<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -360,7 +360,7 @@ fn aba_backward_pass<S: Real>(
 
 /// Pass 3 (root to leaves, `a₀ = [−g; 0]`): `a′ = a_λ(at pᵢ) + cᵢ`, `q̈ᵢ = Dᵢ⁻¹(uᵢ − Uᵢᵀa′)`,
 /// `aᵢ = a′ + Sᵢq̈ᵢ`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn aba_acceleration_pass<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     let joints = model.joints();
     let ws = &mut data.aba;
@@ -388,7 +388,7 @@ fn aba_acceleration_pass<S: Real>(model: &Model<S>, data: &mut Data<S>) {
 /// prismatic) takes the other half's products only — and its pivot scale, then the joint
 /// models' own 1-DoF step (`backward_one`: `D = sᵀU` by the rule of [`PIVOT_TOLERANCE`],
 /// `u = τ − sᵀpᴬ`, `Iᵃ`, `pᵃ`).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn one_dof_step<S: Real>(
     ia: &Matrix6<S>,
     pa: &Force<S>,
@@ -413,7 +413,7 @@ fn one_dof_step<S: Real>(
 }
 
 /// `R m`: a motion in rotated axes, same point.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn rotated_motion<S: Real>(r: &Matrix3<S>, m: &Motion<S>) -> Motion<S> {
     Motion::new(r * m.linear, r * m.angular)
 }
@@ -422,7 +422,7 @@ fn rotated_motion<S: Real>(r: &Matrix3<S>, m: &Motion<S>) -> Motion<S> {
 /// taken about the point `d` behind it (`X = [[1, −[d]], [0, 1]]`, axes unchanged): with
 /// `B = [[A, P], [Pᵀ, D]]`, `E = P − A[d]`, the result is
 /// `[[A, E], [Eᵀ, D + [d]P + ([d]P)ᵀ − [d]A[d]]]` (54 multiplications).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn add_moved_symmetric<S: Real>(b: &Matrix6<S>, d: &Vector3<S>, out: &mut Matrix6<S>) {
     // Plain arrays and index loops (`kinematics`' block helpers): they inline into the batch
     // kernels, where nalgebra's constructors from rows and columns do not.

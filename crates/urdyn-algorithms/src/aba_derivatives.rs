@@ -90,7 +90,7 @@ pub fn aba_derivatives<'d, S: Real>(
 /// [`aba_derivatives`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn aba_derivatives_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,

@@ -211,6 +211,51 @@ impl BatchAlgorithm {
         Ok(Counted::counts())
     }
 
+    /// One state on the scalar path in any number type: the computation every batch kernel
+    /// does lane by lane, and what code generation traces. `inputs` are the arrays
+    /// [`inputs`](BatchAlgorithm::inputs) names (`&[]` for those it does not take), `out` the
+    /// [`outputs`](BatchAlgorithm::outputs) one after the other (matrices row by row).
+    /// The inputs are checked as by the scalar entry points (lengths, finite numbers,
+    /// quaternion norms), the frame index by `frame_placement`/`frame_jacobian`.
+    pub fn evaluate<S: Real>(
+        &self,
+        model: &Model<S>,
+        inputs: [&[S]; 3],
+        out: &mut [S],
+    ) -> Result<(), DynamicsError> {
+        let (table, count) = self.output_table(model.nv());
+        let width: usize = table[..count].iter().map(|(_, w)| w).sum();
+        if out.len() != width {
+            return Err(InputError::Length {
+                name: "out",
+                expected: width,
+                got: out.len(),
+            }
+            .into());
+        }
+        let mut data = self.workspace(!model.mimic().is_identity()).make(model);
+        match self {
+            BatchAlgorithm::Rnea => compute::<_, RNEA>(*self, model, &mut data, inputs, out),
+            BatchAlgorithm::Nle => compute::<_, NLE>(*self, model, &mut data, inputs, out),
+            BatchAlgorithm::Gravity => compute::<_, GRAVITY>(*self, model, &mut data, inputs, out),
+            BatchAlgorithm::Crba => compute::<_, CRBA>(*self, model, &mut data, inputs, out),
+            BatchAlgorithm::Aba => compute::<_, ABA>(*self, model, &mut data, inputs, out),
+            BatchAlgorithm::RneaDerivatives => {
+                compute::<_, RNEA_DERIVATIVES>(*self, model, &mut data, inputs, out)
+            }
+            BatchAlgorithm::AbaDerivatives => {
+                compute::<_, ABA_DERIVATIVES>(*self, model, &mut data, inputs, out)
+            }
+            BatchAlgorithm::Minv => compute::<_, MINV>(*self, model, &mut data, inputs, out),
+            BatchAlgorithm::FramePlacement { .. } => {
+                compute::<_, FRAME_PLACEMENT>(*self, model, &mut data, inputs, out)
+            }
+            BatchAlgorithm::FrameJacobian { .. } => {
+                compute::<_, FRAME_JACOBIAN>(*self, model, &mut data, inputs, out)
+            }
+        }
+    }
+
     /// [`outputs`](BatchAlgorithm::outputs) without allocating: the first `count` entries.
     fn output_table(&self, nv: usize) -> ([(&'static str, usize); 3], usize) {
         let m = nv * nv;
@@ -991,7 +1036,7 @@ impl Job<'_> {
 
     /// The blocks of `W` states of `rows`: pack, compute in lanes, unpack; a block with a
     /// failing lane goes state by state through the scalar path.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn blocks<const W: usize, const A: u8>(
         &self,
         w: &mut Worker<W>,
@@ -1087,7 +1132,7 @@ const FRAME_JACOBIAN: u8 = 9;
 /// One state (or one block of lanes) of algorithm `A` (`algorithm`'s constant, which also
 /// holds the frame of the frame algorithms) into `out` (the outputs one after the other,
 /// matrices row by row).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn compute<S: Real, const A: u8>(
     algorithm: BatchAlgorithm,
     model: &Model<S>,

@@ -765,7 +765,7 @@ impl<S: Real> ConstraintKinematics<S> {
     }
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn arr<S: Real>(m: &Motion<S>) -> [S; 6] {
     [
         m.linear.x,

@@ -46,7 +46,7 @@ pub fn mass_matrix<'d, S: Real>(
 /// [`mass_matrix`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn mass_matrix_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -60,7 +60,7 @@ pub(crate) fn mass_matrix_inline<'d, S: Real>(
 }
 
 /// Fails unless `data` holds the dense `nv × nv` matrices (see `Data::kinematic`).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn require_dense<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     if data.has_dense() {
         Ok(())
@@ -73,7 +73,7 @@ pub(crate) fn require_dense<S: Real>(data: &Data<S>) -> Result<(), InputError> {
 }
 
 /// Fails unless `data` holds the derivative matrices and M⁻¹ (see `Data::new`).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn require_derivatives<S: Real>(data: &Data<S>) -> Result<(), InputError> {
     require_dense(data)?;
     if data.has_derivatives() {
@@ -86,7 +86,7 @@ pub(crate) fn require_derivatives<S: Real>(data: &Data<S>) -> Result<(), InputEr
 }
 
 /// CRBA on the model's coordinates (inputs checked).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn crba<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     crate::tree::on_tree_inlined!(model, data, q, None, None, |data, q, _, _| {
         crba_forward(model, data, q)
@@ -109,7 +109,7 @@ pub(crate) fn crba<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
 
 /// Forward pass on tree coordinates: world placements, and each body's subspace, inertia
 /// (world axes, about its origin) and offset from its parent.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn crba_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     let joints = model.joints();
@@ -132,7 +132,7 @@ pub(crate) fn crba_forward<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S
 /// kept per column and moved, with the whole subtree's, to the parent's origin once body `i`
 /// is done, so each row is a run of 6-vector dot products over consecutive memory (Pinocchio's
 /// row-wise scheme) rather than a walk up the support path.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn crba_backward<S: Real>(model: &Model<S>, ws: &mut crate::data::CrbaWorkspace<S>, ms: &mut [S]) {
     let nv = model.nv_tree();
     let crate::data::CrbaWorkspace {
@@ -209,7 +209,7 @@ fn crba_backward<S: Real>(model: &Model<S>, ws: &mut crate::data::CrbaWorkspace<
 /// `Some(0)` when the angular half of the 6-column `s` is exactly zero, `Some(3)` when the
 /// linear half is, else `None`. "Exactly zero" is the whole number (`==` on every part of a
 /// derivative type): a zero value with a non-zero derivative is not skipped.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn zero_half<S: Real>(s: &[S]) -> Option<usize> {
     let zero = |h: &[S]| h.iter().all(|x| *x == S::zero());
     if zero(&s[3..6]) {

@@ -269,7 +269,7 @@ impl<S: Real> Data<S> {
     }
 
     /// Fails unless this `Data` was made for `model` (or a clone of it).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn check_model(&self, model: &Model<S>) -> Result<(), InputError> {
         if self.model_id == model.id() {
             Ok(())

@@ -8,7 +8,7 @@ use std::any::TypeId;
 use urdyn_spatial::Real;
 
 /// `x` as `f64` when `S` is `f64` (the dispatch to faer).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn as_f64<S: Real>(x: &[S]) -> Option<&[f64]> {
     (TypeId::of::<S>() == TypeId::of::<f64>())
         // SAFETY: `S` is `f64` (same type id), so the slice's layout is that of `[f64]`.
@@ -16,7 +16,7 @@ pub(crate) fn as_f64<S: Real>(x: &[S]) -> Option<&[f64]> {
 }
 
 /// `x` as `f64` when `S` is `f64`, mutably.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn as_f64_mut<S: Real>(x: &mut [S]) -> Option<&mut [f64]> {
     (TypeId::of::<S>() == TypeId::of::<f64>())
         // SAFETY: as in `as_f64`.
@@ -100,7 +100,7 @@ pub(crate) fn cholesky_in_place<S: Real>(
     }
     for j in 0..n {
         let d = factor[(j, j)] - (0..j).map(|k| factor[(j, k)].squared()).sum::<S>();
-        if !urdyn_spatial::all_lanes(d, S::zero(), |d, z| d > z) {
+        if !d.exceeds(S::zero(), 0.0) {
             return Err(j);
         }
         let l = d.sqrt();

@@ -39,7 +39,7 @@ pub fn gravity_torques<'d, S: Real>(
 /// [`gravity_torques`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn gravity_torques_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -54,7 +54,7 @@ pub(crate) fn gravity_torques_inline<'d, S: Real>(
 }
 
 /// [`gravity_torques`] on tree coordinates.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn gravity_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     data.a[0] = Motion::new(-model.gravity(), nalgebra::Vector3::zeros());

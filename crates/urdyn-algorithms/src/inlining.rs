@@ -7,9 +7,16 @@
 //! instructions (its callers lose registers and no-alias facts), so such a pass is written
 //! once inside [`with_inlined_twin!`], which emits it under its name and again, marked
 //! `#[inline(always)]`, under the twin's name, which the `_inline` batch entries call.
+//!
+//! Like every `#[inline(always)]` of the engine (urdyn-spatial, urdyn-model,
+//! urdyn-algorithms), the mark applies to optimised builds only
+//! (`cfg_attr(not(debug_assertions), …)`): in a test build the forced inlining made
+//! urdyn-algorithms take a quarter of an hour to compile, and a test computes the same
+//! numbers either way.
 
 /// `with_inlined_twin! { fn name / name_inline<S: Real>(args) -> Ret { body } }` defines
-/// `name` as written and `name_inline`, the same body with `#[inline(always)]`.
+/// `name` as written and `name_inline`, the same body with `#[inline(always)]` (in optimised
+/// builds).
 macro_rules! with_inlined_twin {
     (
         $(#[$attr:meta])*
@@ -21,7 +28,7 @@ macro_rules! with_inlined_twin {
         $vis fn $name<$s: Real>($($arg: $ty),*) $(-> $ret)? $body
 
         #[doc = concat!("`", stringify!($name), "`, force-inlined for the batch kernels.")]
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         $vis fn $twin<$s: Real>($($arg: $ty),*) $(-> $ret)? $body
     };
 }

@@ -51,7 +51,7 @@ impl JacobianConvention {
 
 /// Writes `m` (as `[v; ω]`) to column `col` of a zeroed 6-row Jacobian (added to the zeros,
 /// so that an exact zero is always `+0`).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn set_column<S: Real>(j: &mut Matrix6xX<S>, col: usize, m: &Motion<S>) {
     let c = &mut j.as_mut_slice()[6 * col..6 * col + 6];
     c[0] += m.linear.x;
@@ -64,7 +64,7 @@ fn set_column<S: Real>(j: &mut Matrix6xX<S>, col: usize, m: &Motion<S>) {
 
 /// The Jacobian a tree-coordinate pass writes into: `data.jacobian()` itself, or for mimic
 /// models the tree Jacobian reduced afterwards by [`finish_jacobian`].
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn tree_jacobian<'a, S: Real>(
     model: &Model<S>,
     jacobian: &'a mut Matrix6xX<S>,
@@ -80,7 +80,7 @@ fn tree_jacobian<'a, S: Real>(
 }
 
 /// `J = J_tree G` for mimic models.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn finish_jacobian<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     if !model.mimic().is_identity() {
         model.mimic().reduce_columns(
@@ -221,7 +221,7 @@ pub fn frame_jacobian<'d, S: Real>(
 /// [`frame_jacobian`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn frame_jacobian_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -246,7 +246,7 @@ pub(crate) fn frame_jacobian_inline<'d, S: Real>(
 }
 
 /// [`frame_jacobian`] on tree coordinates, into the tree Jacobian.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn support_jacobian<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -359,7 +359,7 @@ fn support_jacobian<S: Real>(
 /// Zeroes the columns of the bodies of `old` that are not in `new` (both support paths, listed
 /// from a body up, so in decreasing order): one merge pass, which stops at the first body the
 /// paths share (its ancestors are on both).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn clear_columns_off_path<S: Real>(model: &Model<S>, cols: &mut [S], old: &[usize], new: &[usize]) {
     let mut new = new.iter().peekable();
     for &b in old {
@@ -380,7 +380,7 @@ fn clear_columns_off_path<S: Real>(model: &Model<S>, cols: &mut [S], old: &[usiz
 
 /// Writes `m` as `[v; ω]` to column `col` of a 6-row column-major Jacobian, overwriting it
 /// (`+ 0.0` turns a `−0` into `+0`, as adding to a zeroed column would).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn write_column<S: Real>(cols: &mut [S], col: usize, m: &Motion<S>) {
     let c = &mut cols[6 * col..6 * col + 6];
     c[0] = m.linear.x + S::zero();

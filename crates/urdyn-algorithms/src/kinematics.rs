@@ -9,7 +9,7 @@ use urdyn_spatial::{Motion, Real, Transform};
 /// and returns `(ᵖX_i, ⁰X_i)`; the parent must be placed. Callers use the returned values
 /// rather than reading them back from `data`: a reload of a transform just stored, at other
 /// offsets than it was written, stalls on store-to-load forwarding.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn place_body<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -33,7 +33,7 @@ pub(crate) fn place_body<S: Real>(
 
 /// `⁰X_i` of body `i` from its joint's own configuration `qi` and its parent's world placement;
 /// the children of body 0 (the world) take `ᵖX_i` as it is, without the identity product.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn world_placement<S: Real>(
     model: &Model<S>,
     i: usize,
@@ -50,7 +50,7 @@ pub(crate) fn world_placement<S: Real>(
 
 /// Places body `i` in the world only (`world_x_body[i]`) and returns `⁰X_i`: what the
 /// world-frame algorithms (FK, Jacobians, CRBA) need. The parent must be placed.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn place_body_in_world<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -65,7 +65,7 @@ pub(crate) fn place_body_in_world<S: Real>(
 
 /// Places body `i` in its parent only (`parent_x_body[i]`) and returns `ᵖX_i`: what the
 /// body-frame recursions (RNEA, g, ABA) need.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn place_body_in_parent<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -80,7 +80,7 @@ pub(crate) fn place_body_in_parent<S: Real>(
 
 /// Sets body `i`'s velocity `vᵢ = ⁱX_λ v_λ + Sᵢ q̇ᵢ` (body frame) in `data.v` from its placement
 /// `parent_x_body` (`ᵖX_i`) and returns `(vᵢ, Sᵢ q̇ᵢ)`. The parent's velocity must be set.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn move_body<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -103,7 +103,7 @@ pub(crate) fn move_body<S: Real>(
 /// them between bodies by these offsets only: no number they form depends on where the
 /// robot is, and the lever arms they form are the robot's own (a link 1e8 m long costs no
 /// digits of the inertia of the body at its end). The parent must be placed.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn place_body_with_offset<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -130,7 +130,7 @@ pub(crate) fn place_body_with_offset<S: Real>(
 
 /// A force-from-motion matrix (`[f; n] = B [v; ω]`) given about a point `B` taken about
 /// `A = B − d`: `Xᵀ B X` with `X = [[1, −[d]], [0, 1]]` the motion transform from `A` to `B`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn moved_matrix<S: Real>(
     b: &nalgebra::Matrix6<S>,
     d: &Vector3<S>,
@@ -167,7 +167,7 @@ pub(crate) fn moved_matrix<S: Real>(
 }
 
 /// The 3 × 3 block of `b` at `(r0, c0)` as rows.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn block3<S: Real>(b: &nalgebra::Matrix6<S>, r0: usize, c0: usize) -> [[S; 3]; 3] {
     let mut m = [[S::zero(); 3]; 3];
     for r in 0..3 {
@@ -179,7 +179,7 @@ pub(crate) fn block3<S: Real>(b: &nalgebra::Matrix6<S>, r0: usize, c0: usize) ->
 }
 
 /// `M[d]`: row r is `mᵣ × d`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn times_skew<S: Real>(m: &[[S; 3]; 3], d: &Vector3<S>) -> [[S; 3]; 3] {
     let mut out = [[S::zero(); 3]; 3];
     for r in 0..3 {
@@ -194,7 +194,7 @@ pub(crate) fn times_skew<S: Real>(m: &[[S; 3]; 3], d: &Vector3<S>) -> [[S; 3]; 3
 }
 
 /// `[d]M`: column c is `d × m_c`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn skew_times<S: Real>(d: &Vector3<S>, m: &[[S; 3]; 3]) -> [[S; 3]; 3] {
     let mut out = [[S::zero(); 3]; 3];
     for c in 0..3 {
@@ -208,7 +208,7 @@ pub(crate) fn skew_times<S: Real>(d: &Vector3<S>, m: &[[S; 3]; 3]) -> [[S; 3]; 3
 
 /// Force columns `[f; n]` (6 numbers each, one after another) given about a point `B` taken
 /// about `B − d`: `n += d × f`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn move_forces<S: Real>(columns: &mut [S], d: &Vector3<S>) {
     for f in columns.chunks_exact_mut(6) {
         let n = d.cross(&Vector3::new(f[0], f[1], f[2]));
@@ -219,14 +219,14 @@ pub(crate) fn move_forces<S: Real>(columns: &mut [S], d: &Vector3<S>) {
 }
 
 /// A spatial motion about a point `A` taken about `A + d` (same axes): `[v + ω × d; ω]`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn shifted<S: Real>(m: &Motion<S>, d: &Vector3<S>) -> Motion<S> {
     use urdyn_spatial::products::{add3, cross};
     Motion::new(add3(&m.linear, &cross(&m.angular, d)), m.angular)
 }
 
 /// [`shifted`] on a motion stored as 6 numbers `[v; ω]`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn shifted_motion<S: Real>(m: &[S], d: &Vector3<S>) -> [S; 6] {
     let w = Vector3::new(m[3], m[4], m[5]);
     let l = Vector3::new(m[0], m[1], m[2]) + w.cross(d);
@@ -275,7 +275,7 @@ pub fn body_placements<S: Real>(
 /// [`body_placements`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn body_placements_inline<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -290,7 +290,7 @@ pub(crate) fn body_placements_inline<S: Real>(
 }
 
 /// [`body_placements`] on tree coordinates.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn placements_core<S: Real>(model: &Model<S>, data: &mut Data<S>, q: &[S]) {
     data.world_x_body[0] = Transform::identity();
     // Along a chain (parent = previous body) the parent's placement is taken from registers
@@ -321,7 +321,7 @@ pub fn update_frame_placements<S: Real>(
     Ok(())
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn frame_placements_core<S: Real>(model: &Model<S>, data: &mut Data<S>) {
     for (f, frame) in model.frames().iter().enumerate() {
         data.world_x_frame[f] = data.world_x_body[frame.body] * frame.placement;

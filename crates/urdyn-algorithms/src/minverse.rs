@@ -48,7 +48,7 @@ pub fn mass_matrix_inverse<'d, S: Real>(
 /// [`mass_matrix_inverse`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn mass_matrix_inverse_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,

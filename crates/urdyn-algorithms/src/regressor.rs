@@ -23,7 +23,7 @@ use urdyn_spatial::{Motion, Real, Transform, dot6};
 
 /// The 6 × 10 body regressor `A` with `I a + v ×* I v = A π`, column by column (see the
 /// module documentation).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn body_regressor<S: Real>(v: &Motion<S>, a: &Motion<S>) -> SMatrix<S, 6, 10> {
     let (vl, w) = (&v.linear, &v.angular);
     let (al, alpha) = (&a.linear, &a.angular);

@@ -25,7 +25,7 @@ pub(crate) enum Generalized {
 }
 
 /// Shared RNEA core on tree coordinates; an empty `qdd` means q̈ = 0.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn rnea_core<S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,
@@ -64,7 +64,7 @@ pub(crate) fn rnea_core<S: Real>(
 
 /// Backward pass: `τ = Sᵀ f` (tree coordinates, then `Gᵀ`) into `out`, accumulating forces
 /// towards the root.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn project_forces<S: Real>(model: &Model<S>, data: &mut Data<S>, out: Generalized) {
     let Data {
         f,
@@ -143,7 +143,7 @@ pub fn rnea<'d, S: Real>(
 /// [`rnea`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn rnea_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -192,7 +192,7 @@ pub fn nonlinear_effects<'d, S: Real>(
 /// [`nonlinear_effects`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn nonlinear_effects_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,

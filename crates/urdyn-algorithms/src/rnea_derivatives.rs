@@ -56,7 +56,7 @@ pub fn rnea_derivatives<'d, S: Real>(
 /// [`rnea_derivatives`] for the batch kernels (`crate::batch`), inlined into them (compiled for
 /// wider instruction sets than the rest): the same body, with the mimic map applied by
 /// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn rnea_derivatives_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
@@ -160,12 +160,12 @@ crate::inlining::with_inlined_twin! {
     }
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn set<S: Real>(m: &mut nalgebra::Matrix6xX<S>, c: usize, v: &Vector6<S>) {
     m.as_mut_slice()[6 * c..6 * c + 6].copy_from_slice(v.as_slice());
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn col<S: Real>(m: &nalgebra::Matrix6xX<S>, c: usize) -> Vector6<S> {
     Vector6::from_column_slice(&m.as_slice()[6 * c..6 * c + 6])
 }

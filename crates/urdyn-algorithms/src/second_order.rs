@@ -515,7 +515,7 @@ impl<S: Real> RneaSecondOrder<S> {
     /// `BC`: `b` and `c`; `ROOT`: `a`'s joint hangs from the world, so `ψ̇ₐ = 0` and the
     /// forces of the pairs `(·, a)` built from it vanish (`q`, `y`), as do those of `b` and
     /// `c` on the same joint — terms skipped, not multiplied by zero.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn triple<const AB: bool, const BC: bool, const ROOT: bool>(
         &self,
         t: &mut [Vec<S>; 4],
@@ -666,20 +666,20 @@ impl<S: Real> RneaSecondOrder<S> {
 }
 
 /// `x + y()`, or `x` when `ROOT` (`y()` is then a term that vanishes: not computed).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn plus<S: Real, const ROOT: bool>(x: S, y: impl FnOnce() -> S) -> S {
     if ROOT { x } else { x + y() }
 }
 
 /// `y()`, or zero when `ROOT` (`y()` then vanishes: not computed).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn zero_if_root<S: Real, const ROOT: bool>(y: impl FnOnce() -> S) -> S {
     if ROOT { S::zero() } else { y() }
 }
 
 /// The pairing `⟨m, f⟩` summed as `(m₀f₀ + m₂f₂ + m₄f₄) + (m₁f₁ + m₃f₃ + m₅f₅)` over the
 /// `[linear; angular]` entries, so that the two halves are two lanes of one packed product.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn pdot<S: Real>(m: &Motion<S>, f: &Force<S>) -> S {
     let (ml, ma, fl, fa) = (&m.linear, &m.angular, &f.linear, &f.angular);
     (ml[0] * fl[0] + ml[2] * fl[2] + ma[1] * fa[1])

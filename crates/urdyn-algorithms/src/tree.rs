@@ -17,7 +17,7 @@ use urdyn_spatial::Real;
 /// instruction set, and `data` keeps the no-alias guarantee of a function argument (the
 /// body written inline in the caller loses it and costs the scalar path 5–8 % more
 /// instructions).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn on_tree<R, S: Real>(
     model: &Model<S>,
     data: &mut Data<S>,

@@ -41,7 +41,7 @@ impl MimicMap {
     }
 
     /// Whether `G = 1`, `q₀ = 0` (no mimic joints in reduced coordinates).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn is_identity(&self) -> bool {
         self.identity
     }

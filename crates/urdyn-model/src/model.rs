@@ -161,7 +161,7 @@ pub(crate) fn next_model_id() -> u64 {
 impl<S: Real> Model<S> {
     /// An identity shared by this model and its clones, distinct from every other model
     /// built in this process: a `Data` records the one it was made for.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn id(&self) -> u64 {
         self.id
     }
@@ -170,37 +170,37 @@ impl<S: Real> Model<S> {
         &self.name
     }
     /// Number of configuration coordinates.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nq(&self) -> usize {
         self.nq
     }
     /// Number of velocity coordinates (degrees of freedom).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nv(&self) -> usize {
         self.nv
     }
     /// Number of tree configuration coordinates (mimic joints included, `≥ nq`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nq_tree(&self) -> usize {
         self.nq_tree
     }
     /// Number of tree velocity coordinates (mimic joints included, `≥ nv`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nv_tree(&self) -> usize {
         self.nv_tree
     }
     /// Gravity in the world frame, m/s² (default `(0, 0, −9.81)`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn gravity(&self) -> &Vector3<S> {
         &self.gravity
     }
     /// Parent body of each body (`parents()[0] = 0`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn parents(&self) -> &[usize] {
         &self.parents
     }
     /// Joint of each body (`joints()[0]` is a placeholder).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn joints(&self) -> &[Joint<S>] {
         &self.joints
     }
@@ -210,12 +210,12 @@ impl<S: Real> Model<S> {
         &self.body_names
     }
     /// Inertia of each body in its own frame, including links welded to it by fixed joints.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn inertias(&self) -> &[SpatialInertia<S>] {
         &self.inertias
     }
     /// All link and joint frames.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn frames(&self) -> &[Frame<S>] {
         &self.frames
     }
@@ -238,7 +238,7 @@ impl<S: Real> Model<S> {
     /// Number of tree velocity coordinates of the subtree rooted at each body (the body's own
     /// included; `nv_subtree()[0] = nv_tree`). Bodies are in depth-first order, so the subtree
     /// of body `i` owns the contiguous tree columns `idx_v_tree .. idx_v_tree + nv_subtree[i]`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nv_subtree(&self) -> &[usize] {
         &self.nv_subtree
     }
@@ -247,12 +247,12 @@ impl<S: Real> Model<S> {
     /// nearest ancestor joint that has one; [`NO_COLUMN`] for the first coordinate of a joint
     /// with no moving ancestor. Following it from `c` visits every column `j` with
     /// `M_jc ≠ 0` structurally (Pinocchio's `parents_fromRow`), in decreasing order.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn parent_columns(&self) -> &[usize] {
         &self.parent_columns
     }
     /// The map from the model's coordinates to the tree's (see [`MimicMap`]).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn mimic(&self) -> &MimicMap {
         &self.mimic
     }

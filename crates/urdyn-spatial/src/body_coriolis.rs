@@ -36,7 +36,7 @@ impl<S: Real> Default for BodyCoriolis<S> {
 
 impl<S: Real> BodyCoriolis<S> {
     /// The zero matrix (a body at rest, or no body).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn zero() -> Self {
         Self {
             b12: Vector3::zeros(),
@@ -46,7 +46,7 @@ impl<S: Real> BodyCoriolis<S> {
     }
 
     /// `B` of inertia `inertia` moving with `v` (both in the same frame).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn new(inertia: &SpatialInertia<S>, v: &Motion<S>) -> Self {
         let (w, vl) = (&v.angular, &v.linear);
         let h = &inertia.first_moment;
@@ -80,7 +80,7 @@ impl<S: Real> BodyCoriolis<S> {
     /// are the same: `B' = Xᵀ B X` with `X` the motion transform from `A` to `B`, which keeps
     /// `b₁₂`, `b₂₁` and gives `B₂₂' = B₂₂ + [d][b₁₂] − [b₂₁][d]`
     /// `= B₂₂ + b₁₂ dᵀ − d b₂₁ᵀ + (b₂₁·d − b₁₂·d) 1`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn translated(&self, d: &Vector3<S>) -> BodyCoriolis<S> {
         // (B₂₂ + b₁₂ dᵀ) − d b₂₁ᵀ entry by entry, in the order of nalgebra's operators.
         // Entry by entry without a closure (a closure is a function of its own, not inlined
@@ -105,7 +105,7 @@ impl<S: Real> BodyCoriolis<S> {
     }
 
     /// `B m` (a force in the frame of `B`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: cross(&self.b12, &m.angular),
@@ -114,7 +114,7 @@ impl<S: Real> BodyCoriolis<S> {
     }
 
     /// `Bᵀ m` (a force in the frame of `B`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn apply_transpose(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: cross(&m.angular, &self.b21),
@@ -126,7 +126,7 @@ impl<S: Real> BodyCoriolis<S> {
     }
 
     /// `k B`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn scaled(&self, k: S) -> BodyCoriolis<S> {
         let mut b22 = self.b22;
         for x in b22.as_mut_slice() {
@@ -150,7 +150,7 @@ impl<S: Real> BodyCoriolis<S> {
 }
 
 impl<S: Real> AddAssign for BodyCoriolis<S> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn add_assign(&mut self, o: BodyCoriolis<S>) {
         self.b12 = add3(&self.b12, &o.b12);
         self.b21 = add3(&self.b21, &o.b21);

@@ -23,7 +23,7 @@ pub struct Dual<T: Real, const N: usize> {
 
 impl<T: Real, const N: usize> Dual<T, N> {
     /// A constant (all derivatives zero).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn constant(re: T) -> Self {
         Self {
             re,
@@ -38,12 +38,12 @@ impl<T: Real, const N: usize> Dual<T, N> {
         d
     }
     /// A value with the given derivatives.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn new(re: T, eps: [T; N]) -> Self {
         Self { re, eps }
     }
     /// `f(re) + f′(re) · ε` for a function with value `f` and derivative `df` at `re`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn chain(self, f: T, df: T) -> Self {
         let mut eps = self.eps;
         for e in &mut eps {
@@ -60,7 +60,7 @@ impl<T: Real, const N: usize> Default for Dual<T, N> {
 }
 
 impl<T: Real, const N: usize> num_traits::Zero for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn zero() -> Self {
         Self::constant(T::zero())
     }
@@ -70,7 +70,7 @@ impl<T: Real, const N: usize> num_traits::Zero for Dual<T, N> {
 }
 
 impl<T: Real, const N: usize> num_traits::One for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn one() -> Self {
         Self::constant(T::one())
     }
@@ -78,14 +78,14 @@ impl<T: Real, const N: usize> num_traits::One for Dual<T, N> {
 
 impl<T: Real, const N: usize> Add for Dual<T, N> {
     type Output = Self;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn add(mut self, o: Self) -> Self {
         self += o;
         self
     }
 }
 impl<T: Real, const N: usize> AddAssign for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn add_assign(&mut self, o: Self) {
         self.re += o.re;
         for (a, b) in self.eps.iter_mut().zip(o.eps) {
@@ -95,14 +95,14 @@ impl<T: Real, const N: usize> AddAssign for Dual<T, N> {
 }
 impl<T: Real, const N: usize> Sub for Dual<T, N> {
     type Output = Self;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sub(mut self, o: Self) -> Self {
         self -= o;
         self
     }
 }
 impl<T: Real, const N: usize> SubAssign for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sub_assign(&mut self, o: Self) {
         self.re -= o.re;
         for (a, b) in self.eps.iter_mut().zip(o.eps) {
@@ -112,7 +112,7 @@ impl<T: Real, const N: usize> SubAssign for Dual<T, N> {
 }
 impl<T: Real, const N: usize> Neg for Dual<T, N> {
     type Output = Self;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn neg(mut self) -> Self {
         self.re = -self.re;
         for e in &mut self.eps {
@@ -124,7 +124,7 @@ impl<T: Real, const N: usize> Neg for Dual<T, N> {
 impl<T: Real, const N: usize> Mul for Dual<T, N> {
     type Output = Self;
     /// `(a + ȧε)(b + ḃε) = ab + (ȧb + aḃ)ε`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn mul(self, o: Self) -> Self {
         let mut eps = self.eps;
         for (e, d) in eps.iter_mut().zip(o.eps) {
@@ -137,7 +137,7 @@ impl<T: Real, const N: usize> Mul for Dual<T, N> {
     }
 }
 impl<T: Real, const N: usize> MulAssign for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn mul_assign(&mut self, o: Self) {
         *self = *self * o;
     }
@@ -145,7 +145,7 @@ impl<T: Real, const N: usize> MulAssign for Dual<T, N> {
 impl<T: Real, const N: usize> Div for Dual<T, N> {
     type Output = Self;
     /// `(a + ȧε)/(b + ḃε) = a/b + (ȧ − (a/b) ḃ)/b ε`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn div(self, o: Self) -> Self {
         let inv = T::one() / o.re;
         let re = self.re * inv;
@@ -157,7 +157,7 @@ impl<T: Real, const N: usize> Div for Dual<T, N> {
     }
 }
 impl<T: Real, const N: usize> DivAssign for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn div_assign(&mut self, o: Self) {
         *self = *self / o;
     }
@@ -169,20 +169,20 @@ impl<T: Real, const N: usize> Sum for Dual<T, N> {
 }
 
 impl<T: Real, const N: usize> Real for Dual<T, N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn from_f64(x: f64) -> Self {
         Self::constant(T::from_f64(x))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn re(self) -> f64 {
         self.re.re()
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = self.re.sin_cos();
         (self.chain(s, c), self.chain(c, -s))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sqrt(self) -> Self {
         let r = self.re.sqrt();
         self.chain(r, T::one() / (r + r))

@@ -29,7 +29,7 @@ impl<S: Real> Default for SpatialInertia<S> {
 
 impl<S: Real> SpatialInertia<S> {
     /// The inertia of nothing (zero mass).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn zero() -> Self {
         Self {
             mass: S::zero(),
@@ -96,7 +96,7 @@ impl<S: Real> SpatialInertia<S> {
     }
 
     /// Momentum `I·m = [m v − h × ω; Ī ω + h × v]` of a body moving with `m` (both in `A`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn apply(&self, m: &Motion<S>) -> Force<S> {
         Force {
             linear: sub3(
@@ -112,7 +112,7 @@ impl<S: Real> SpatialInertia<S> {
 
     /// [`apply`](Self::apply) to a pure rotation `[0; ω]`: `[−h × ω; Ī ω]`, without the
     /// products of the zero half (which IEEE arithmetic does not fold).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn apply_angular(&self, w: &Vector3<S>) -> Force<S> {
         Force {
             linear: -cross(&self.first_moment, w),
@@ -121,7 +121,7 @@ impl<S: Real> SpatialInertia<S> {
     }
 
     /// [`apply`](Self::apply) to a pure translation `[v; 0]`: `[m v; h × v]`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn apply_linear(&self, v: &Vector3<S>) -> Force<S> {
         Force {
             linear: scale3(v, self.mass),
@@ -130,7 +130,7 @@ impl<S: Real> SpatialInertia<S> {
     }
 
     /// Kinetic energy `½ mᵀ I m`, J.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn kinetic_energy(&self, m: &Motion<S>) -> S {
         S::from_f64(0.5) * m.dot(&self.apply(m))
     }
@@ -139,7 +139,7 @@ impl<S: Real> SpatialInertia<S> {
     /// are the same: `m' = m`, `h' = h + m d`, `Ī' = Ī − (d wᵀ + w dᵀ) + (2 h·d + m d·d) 1`
     /// with `w = h + ½ m d` (the parallel-axis theorem; [`SpatialInertia::transformed`] by a
     /// pure translation `d`, without the rotation's products).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn translated(&self, d: &Vector3<S>) -> SpatialInertia<S> {
         let m = self.mass;
         let u = self.first_moment;
@@ -165,7 +165,7 @@ impl<S: Real> SpatialInertia<S> {
     /// `m' = m`, `h' = R h`, `Ī' = R Ī Rᵀ` — [`transformed`](Self::transformed) by a pure
     /// rotation, without the translation's products (which a zero translation would still
     /// compute: `0 · x` is not folded in IEEE arithmetic). 40 multiplications.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn rotated(&self, r: &Matrix3<S>) -> SpatialInertia<S> {
         let half = S::from_f64(0.5);
         let two = S::from_f64(2.0);
@@ -206,7 +206,7 @@ impl<S: Real> SpatialInertia<S> {
     /// so `R Ī Rᵀ = G + Gᵀ + Ī₂₂ 1` with `G = r₀ v₀ᵀ + r₁ v₁ᵀ`, `vₖ = R Vₖ`. The translation
     /// terms join `G` as `− p wᵀ`: 61 multiplications in all, against 76 for `R Ī` then the
     /// six distinct entries of `(R Ī) Rᵀ`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn transformed(&self, a_x_b: &Transform<S>) -> SpatialInertia<S> {
         let r = &a_x_b.rotation;
         let p = &a_x_b.translation;
@@ -268,7 +268,7 @@ impl SpatialInertia<f64> {
 
 impl<S: Real> Add for SpatialInertia<S> {
     type Output = SpatialInertia<S>;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn add(self, o: SpatialInertia<S>) -> SpatialInertia<S> {
         SpatialInertia {
             mass: self.mass + o.mass,
@@ -279,7 +279,7 @@ impl<S: Real> Add for SpatialInertia<S> {
 }
 
 impl<S: Real> AddAssign for SpatialInertia<S> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn add_assign(&mut self, o: SpatialInertia<S>) {
         self.mass += o.mass;
         self.first_moment += o.first_moment;

@@ -37,7 +37,7 @@ pub const VECTOR_TRIG_BOUND: f64 = 1e5;
 /// in three parts (Cody–Waite: each product `q·Pₖ` exact for `q < 2²⁶`), then Cephes'
 /// degree-13 sine and degree-14 cosine polynomials on `|r| ≤ π/4`, swapped and signed by the
 /// quadrant `q mod 4` and the sign of `x`. No branches, no fused multiply-adds.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn sin_cos_in_range<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
     const SIN: [f64; 6] = [
         1.5896230157654656e-10,
@@ -90,7 +90,7 @@ pub struct Lanes<const W: usize>(pub [f64; W]);
 
 impl<const W: usize> Lanes<W> {
     /// Every lane `x`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn splat(x: f64) -> Self {
         Lanes([x; W])
     }
@@ -105,7 +105,7 @@ impl<const W: usize> Lanes<W> {
         (Lanes(s), Lanes(c))
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn map(self, f: impl Fn(f64) -> f64) -> Self {
         let mut out = self.0;
         for o in out.iter_mut() {
@@ -114,7 +114,7 @@ impl<const W: usize> Lanes<W> {
         Lanes(out)
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
         let mut out = self.0;
         for (a, b) in out.iter_mut().zip(o.0) {
@@ -128,13 +128,13 @@ macro_rules! lane_op {
     ($tr:ident, $f:ident, $atr:ident, $af:ident, $op:tt) => {
         impl<const W: usize> $tr for Lanes<W> {
             type Output = Self;
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn $f(self, o: Self) -> Self {
                 self.zip(o, |a, b| a $op b)
             }
         }
         impl<const W: usize> $atr for Lanes<W> {
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn $af(&mut self, o: Self) {
                 for (a, b) in self.0.iter_mut().zip(o.0) {
                     *a = *a $op b;
@@ -150,25 +150,25 @@ lane_op!(Div, div, DivAssign, div_assign, /);
 
 impl<const W: usize> Neg for Lanes<W> {
     type Output = Self;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn neg(self) -> Self {
         self.map(|a| -a)
     }
 }
 
 impl<const W: usize> num_traits::Zero for Lanes<W> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn zero() -> Self {
         Self::splat(0.0)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_zero(&self) -> bool {
         self.0.iter().all(|&a| a == 0.0)
     }
 }
 
 impl<const W: usize> num_traits::One for Lanes<W> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn one() -> Self {
         Self::splat(1.0)
     }
@@ -184,20 +184,20 @@ impl<const W: usize> Sum for Lanes<W> {
 impl<const W: usize> Real for Lanes<W> {
     const LANES: usize = W;
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn from_f64(x: f64) -> Self {
         Self::splat(x)
     }
     /// Lane 0 (messages only: branches use [`Real::lane`] on every lane).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn re(self) -> f64 {
         self.0[0]
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn lane(self, k: usize) -> f64 {
         self.0[k]
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn select(mask: u64, a: Self, b: Self) -> Self {
         let mut out = b.0;
         for (k, (o, x)) in out.iter_mut().zip(a.0).enumerate() {
@@ -210,7 +210,7 @@ impl<const W: usize> Real for Lanes<W> {
     /// Every lane at once (see [`VECTOR_TRIG_BOUND`]) when every lane is at most the bound in
     /// magnitude, else `libm` lane by lane (large, infinite and NaN arguments get `libm`'s
     /// result exactly).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sin_cos(self) -> (Self, Self) {
         let in_range = self
             .0
@@ -223,7 +223,7 @@ impl<const W: usize> Real for Lanes<W> {
             self.sin_cos_lane_by_lane()
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sqrt(self) -> Self {
         self.map(f64::sqrt)
     }
@@ -231,11 +231,11 @@ impl<const W: usize> Real for Lanes<W> {
     fn atan2(self, x: Self) -> Self {
         self.zip(x, f64::atan2)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn abs(self) -> Self {
         self.map(f64::abs)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_finite(self) -> bool {
         self.0.iter().fold(true, |ok, v| ok & (v.abs() <= f64::MAX))
     }

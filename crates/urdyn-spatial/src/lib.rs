@@ -19,7 +19,7 @@ macro_rules! spatial_vector {
     ($t:ident, $what:literal, $parts:literal) => {
         impl<S: $crate::Real> $t<S> {
             #[doc = concat!("The zero ", $what, ".")]
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             pub fn zero() -> Self {
                 Self {
                     linear: nalgebra::Vector3::zeros(),
@@ -28,13 +28,13 @@ macro_rules! spatial_vector {
             }
 
             #[doc = concat!("Builds a ", $what, " from its linear and angular parts.")]
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             pub fn new(linear: nalgebra::Vector3<S>, angular: nalgebra::Vector3<S>) -> Self {
                 Self { linear, angular }
             }
 
             #[doc = concat!("Builds a ", $what, " from a 6-vector `", $parts, "`.")]
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             pub fn from_vector(v: &nalgebra::Vector6<S>) -> Self {
                 Self {
                     linear: nalgebra::Vector3::new(v[0], v[1], v[2]),
@@ -43,7 +43,7 @@ macro_rules! spatial_vector {
             }
 
             #[doc = concat!("The 6-vector `", $parts, "`.")]
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             pub fn to_vector(&self) -> nalgebra::Vector6<S> {
                 nalgebra::Vector6::new(
                     self.linear.x,
@@ -57,7 +57,7 @@ macro_rules! spatial_vector {
         }
 
         impl<S: $crate::Real> Default for $t<S> {
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn default() -> Self {
                 Self::zero()
             }
@@ -65,7 +65,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Add for $t<S> {
             type Output = $t<S>;
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn add(self, o: $t<S>) -> $t<S> {
                 $t {
                     linear: $crate::products::add3(&self.linear, &o.linear),
@@ -75,7 +75,7 @@ macro_rules! spatial_vector {
         }
 
         impl<S: $crate::Real> std::ops::AddAssign for $t<S> {
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn add_assign(&mut self, o: $t<S>) {
                 self.linear = $crate::products::add3(&self.linear, &o.linear);
                 self.angular = $crate::products::add3(&self.angular, &o.angular);
@@ -84,7 +84,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Sub for $t<S> {
             type Output = $t<S>;
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn sub(self, o: $t<S>) -> $t<S> {
                 $t {
                     linear: $crate::products::sub3(&self.linear, &o.linear),
@@ -95,7 +95,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Neg for $t<S> {
             type Output = $t<S>;
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn neg(self) -> $t<S> {
                 $t {
                     linear: -self.linear,
@@ -106,7 +106,7 @@ macro_rules! spatial_vector {
 
         impl<S: $crate::Real> std::ops::Mul<S> for $t<S> {
             type Output = $t<S>;
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
             fn mul(self, s: S) -> $t<S> {
                 $t {
                     linear: $crate::products::scale3(&self.linear, s),

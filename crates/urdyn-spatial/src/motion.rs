@@ -17,7 +17,7 @@ pub struct Motion<S: Real = f64> {
 
 impl<S: Real> Motion<S> {
     /// Motion cross product `self ×ₘ m = [ω×v₂ + v×ω₂; ω×ω₂]` (the spatial Lie bracket).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn cross(&self, m: &Motion<S>) -> Motion<S> {
         Motion {
             linear: add3(
@@ -29,7 +29,7 @@ impl<S: Real> Motion<S> {
     }
 
     /// Force cross product `self ×* f = [ω×f; ω×n + v×f]`, the dual of [`Motion::cross`].
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn cross_force(&self, f: &Force<S>) -> Force<S> {
         Force {
             linear: cross(&self.angular, &f.linear),
@@ -41,7 +41,7 @@ impl<S: Real> Motion<S> {
     }
 
     /// Power pairing `⟨m, f⟩ = v·f + ω·n` (W when `m` is a velocity and `f` a force).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn dot(&self, f: &Force<S>) -> S {
         self.linear.dot(&f.linear) + self.angular.dot(&f.angular)
     }
@@ -74,7 +74,7 @@ crate::spatial_vector!(Motion, "motion", "[v; ω]");
 /// The power pairing [`Motion::dot`] of a motion and a force stored as `[linear; angular]`
 /// 6-slices (the column storage of the algorithms' workspaces), summed in pairs. Reads the
 /// first six entries of each.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn dot6<S: Real>(a: &[S], b: &[S]) -> S {
     let (a, b) = (&a[..6], &b[..6]);
     (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]) + (a[4] * b[4] + a[5] * b[5])

@@ -11,7 +11,7 @@ use crate::Real;
 use nalgebra::{Matrix3, Vector3};
 
 /// `a × b`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn cross<S: Real>(a: &Vector3<S>, b: &Vector3<S>) -> Vector3<S> {
     Vector3::new(
         a.y * b.z - a.z * b.y,
@@ -21,7 +21,7 @@ pub fn cross<S: Real>(a: &Vector3<S>, b: &Vector3<S>) -> Vector3<S> {
 }
 
 /// `m v`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn mul3<S: Real>(m: &Matrix3<S>, v: &Vector3<S>) -> Vector3<S> {
     let c = m.as_slice(); // column-major: m[(i, j)] = c[i + 3 j]
     Vector3::new(
@@ -32,7 +32,7 @@ pub fn mul3<S: Real>(m: &Matrix3<S>, v: &Vector3<S>) -> Vector3<S> {
 }
 
 /// `a b` of 3 × 3 matrices (column by column, as nalgebra's small products).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn mul33<S: Real>(a: &Matrix3<S>, b: &Matrix3<S>) -> Matrix3<S> {
     let (x, y) = (a.as_slice(), b.as_slice());
     let mut c = [S::zero(); 9];
@@ -45,7 +45,7 @@ pub fn mul33<S: Real>(a: &Matrix3<S>, b: &Matrix3<S>) -> Matrix3<S> {
 }
 
 /// `mᵀ v`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn tr_mul3<S: Real>(m: &Matrix3<S>, v: &Vector3<S>) -> Vector3<S> {
     let c = m.as_slice();
     Vector3::new(
@@ -56,31 +56,31 @@ pub fn tr_mul3<S: Real>(m: &Matrix3<S>, v: &Vector3<S>) -> Vector3<S> {
 }
 
 /// `a · b`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn dot3<S: Real>(a: &Vector3<S>, b: &Vector3<S>) -> S {
     a.x * b.x + a.y * b.y + a.z * b.z
 }
 
 /// `a + b`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn add3<S: Real>(a: &Vector3<S>, b: &Vector3<S>) -> Vector3<S> {
     Vector3::new(a.x + b.x, a.y + b.y, a.z + b.z)
 }
 
 /// `a − b`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn sub3<S: Real>(a: &Vector3<S>, b: &Vector3<S>) -> Vector3<S> {
     Vector3::new(a.x - b.x, a.y - b.y, a.z - b.z)
 }
 
 /// `a k`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn scale3<S: Real>(a: &Vector3<S>, k: S) -> Vector3<S> {
     Vector3::new(a.x * k, a.y * k, a.z * k)
 }
 
 /// `a += b` on 3 × 3 matrices.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn add_assign33<S: Real>(a: &mut Matrix3<S>, b: &Matrix3<S>) {
     for (x, y) in a.as_mut_slice().iter_mut().zip(b.as_slice()) {
         *x += *y;

@@ -47,7 +47,7 @@ pub trait Real:
     fn from_f64(x: f64) -> Self;
     /// The real part of lane `k < LANES` (`re()` for a scalar). A value-dependent branch
     /// tests every lane ([`lane_mask`], [`all_lanes`]).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn lane(self, k: usize) -> f64 {
         debug_assert!(k < Self::LANES);
         self.re()
@@ -55,7 +55,7 @@ pub trait Real:
     /// Lane-wise choice: lane `k` of `a` where bit `k` of `mask` is set, of `b` elsewhere
     /// (for a scalar: `a` when bit 0 is set). How a series switch merges its two sides when
     /// lanes disagree.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn select(mask: u64, a: Self, b: Self) -> Self {
         if mask & 1 != 0 { a } else { b }
     }
@@ -79,29 +79,36 @@ pub trait Real:
     fn all_finite(x: &[Self]) -> bool {
         x.iter().fold(true, |ok, v| ok & v.is_finite())
     }
+    /// Whether `self > factor · bound` on every lane (false for NaN): the pivot tests of the
+    /// factorisations. A tracing type (code generation) records the test, so that the
+    /// generated code checks it at run time.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn exceeds(self, bound: Self, factor: f64) -> bool {
+        all_lanes(self, bound, |a, b| a > factor * b)
+    }
     /// `sin x`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sin(self) -> Self {
         self.sin_cos().0
     }
     /// `cos x`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn cos(self) -> Self {
         self.sin_cos().1
     }
     /// `x²`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn squared(self) -> Self {
         self * self
     }
 }
 
 impl Real for f64 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn from_f64(x: f64) -> Self {
         x
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn re(self) -> f64 {
         self
     }
@@ -109,7 +116,7 @@ impl Real for f64 {
     /// kernel the SIMD lanes use (so a batch computes what the scalar path computes, bit for
     /// bit; within half an ulp of 1 of `libm`'s result), beyond it (and for ±∞, NaN) the
     /// FreeBSD/musl kernel (`libm`), within 1 ulp.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sin_cos(self) -> (Self, Self) {
         if self.abs() <= crate::lanes::VECTOR_TRIG_BOUND {
             let (s, c) = crate::lanes::sin_cos_in_range([self]);
@@ -118,19 +125,19 @@ impl Real for f64 {
             libm::sincos(self)
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn atan2(self, x: Self) -> Self {
         f64::atan2(self, x)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn abs(self) -> Self {
         f64::abs(self)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_finite(self) -> bool {
         f64::is_finite(self)
     }
@@ -142,31 +149,31 @@ impl Real for f64 {
 }
 
 impl Real for f32 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn from_f64(x: f64) -> Self {
         x as f32
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn re(self) -> f64 {
         self as f64
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sin_cos(self) -> (Self, Self) {
         libm::sincosf(self)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sqrt(self) -> Self {
         f32::sqrt(self)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn atan2(self, x: Self) -> Self {
         f32::atan2(self, x)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn abs(self) -> Self {
         f32::abs(self)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_finite(self) -> bool {
         f32::is_finite(self)
     }
@@ -174,21 +181,21 @@ impl Real for f32 {
 
 /// The lanes of `x` whose real part satisfies `pred`, as a bit mask (bit `k` for lane `k`;
 /// `1` or `0` for a scalar).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn lane_mask<S: Real>(x: S, pred: impl Fn(f64) -> bool) -> u64 {
     (0..S::LANES).fold(0, |m, k| m | (u64::from(pred(x.lane(k))) << k))
 }
 
 /// Whether `pred(a, b)` holds on the real parts of every lane of `a` and `b` (a pivot test:
 /// a block passes only when every state in it does).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn all_lanes<S: Real>(a: S, b: S, pred: impl Fn(f64, f64) -> bool) -> bool {
     (0..S::LANES).fold(true, |ok, k| ok & pred(a.lane(k), b.lane(k)))
 }
 
 /// `if pred(x) { a() } else { b() }` lane by lane: one side computed when every lane agrees
 /// (always, for a scalar), both and [`Real::select`]ed when they do not.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn lane_switch<S: Real, T>(
     x: S,
     pred: impl Fn(f64) -> bool,
@@ -212,7 +219,7 @@ pub fn lane_switch<S: Real, T>(
 }
 
 /// `v` with every entry converted by [`Real::from_f64`] (a model constant into the scalar).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn cast_vector3<S: Real>(v: &nalgebra::Vector3<f64>) -> nalgebra::Vector3<S> {
     nalgebra::Vector3::new(S::from_f64(v.x), S::from_f64(v.y), S::from_f64(v.z))
 }

@@ -6,7 +6,7 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::ops::Mul;
 
 /// Skew-symmetric matrix `[a]` with `[a] b = a × b`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn skew<S: Real>(a: &Vector3<S>) -> Matrix3<S> {
     let o = S::zero();
     Matrix3::new(o, -a.z, a.y, a.z, o, -a.x, -a.y, a.x, o)
@@ -16,7 +16,7 @@ pub fn skew<S: Real>(a: &Vector3<S>) -> Matrix3<S> {
 ///
 /// The hot paths evaluate one per revolute joint per call; for `f64` this is the FreeBSD/musl
 /// kernel (the `libm` crate), about 25 % cheaper here than the platform `sin` + `cos`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn sin_cos<S: Real>(x: S) -> (S, S) {
     x.sin_cos()
 }
@@ -24,7 +24,7 @@ pub fn sin_cos<S: Real>(x: S) -> (S, S) {
 /// `r · Rot_k(θ)` for the rotation by `θ` about principal axis `k` (0 = x, 1 = y, 2 = z),
 /// given `s = sin θ` and `c = cos θ`: only the two columns of `r` orthogonal to axis `k` mix
 /// (12 multiplications instead of 27).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn mul_principal_rotation<S: Real>(r: &Matrix3<S>, k: usize, s: S, c: S) -> Matrix3<S> {
     let (c0, c1, c2) = (
         r.column(0).into_owned(),
@@ -43,7 +43,7 @@ pub fn mul_principal_rotation<S: Real>(r: &Matrix3<S>, k: usize, s: S, c: S) -> 
 /// exactly `e_k` (as URDF `rpy` rotations about a single axis are): only the 2×2 block of `p`
 /// orthogonal to `k` enters, so two columns of `r` mix (12 multiplications instead of 27).
 /// The result equals the full product up to rounding of the terms that are exact zeros.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn mul_axis_rotation<S: Real>(r: &Matrix3<S>, k: usize, p: &Matrix3<S>) -> Matrix3<S> {
     let c0 = Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]);
     let c1 = Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]);
@@ -69,7 +69,7 @@ pub fn mul_axis_rotation<S: Real>(r: &Matrix3<S>, k: usize, p: &Matrix3<S>) -> M
 }
 
 /// `Rot_k(θ)` about principal axis `k` (0 = x, 1 = y, 2 = z) from `s = sin θ`, `c = cos θ`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn principal_rotation<S: Real>(k: usize, s: S, c: S) -> Matrix3<S> {
     let (o, l) = (S::zero(), S::one());
     match k {
@@ -81,7 +81,7 @@ pub fn principal_rotation<S: Real>(k: usize, s: S, c: S) -> Matrix3<S> {
 
 /// `R M Rᵀ` for a **symmetric** `M`: `R M` in full, then the six distinct entries of the
 /// symmetric result (45 multiplications instead of 54).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn rotate_symmetric<S: Real>(r: &Matrix3<S>, m: &Matrix3<S>) -> Matrix3<S> {
     let t = r * m;
     let e =
@@ -91,7 +91,7 @@ pub fn rotate_symmetric<S: Real>(r: &Matrix3<S>, m: &Matrix3<S>) -> Matrix3<S> {
 }
 
 /// Rotation matrix for a rotation of `angle` rad about the **unit** vector `axis` (Rodrigues).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn rotation_about_axis<S: Real>(axis: &Vector3<S>, angle: S) -> Matrix3<S> {
     let (s, c) = sin_cos(angle);
     let k = skew(axis);
@@ -136,7 +136,7 @@ impl<S: Real> Default for Transform<S> {
 
 impl<S: Real> Transform<S> {
     /// The identity placement.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn identity() -> Self {
         Self {
             rotation: Matrix3::identity(),
@@ -145,7 +145,7 @@ impl<S: Real> Transform<S> {
     }
 
     /// Builds a placement from `ᴬR_B` and `ᴬp_B`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn new(rotation: Matrix3<S>, translation: Vector3<S>) -> Self {
         Self {
             rotation,
@@ -154,7 +154,7 @@ impl<S: Real> Transform<S> {
     }
 
     /// The inverse placement `ᴮX_A`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn inverse(&self) -> Self {
         let rt = self.rotation.transpose();
         Self {
@@ -164,7 +164,7 @@ impl<S: Real> Transform<S> {
     }
 
     /// `self⁻¹ · other` without forming the inverse: from `ᴬX_B` and `ᴬX_C`, returns `ᴮX_C`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn inverse_times(&self, other: &Transform<S>) -> Transform<S> {
         let rt = self.rotation.transpose();
         Transform {
@@ -174,20 +174,20 @@ impl<S: Real> Transform<S> {
     }
 
     /// Maps a point from `B` to `A` coordinates.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn act_point(&self, x: &Vector3<S>) -> Vector3<S> {
         self.rotation * x + self.translation
     }
 
     /// Maps a point from `A` to `B` coordinates.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn inv_act_point(&self, x: &Vector3<S>) -> Vector3<S> {
         self.rotation.transpose() * (x - self.translation)
     }
 
     /// Motion expressed in `B` → the same motion expressed in `A`:
     /// `ω_A = R ω_B`, `v_A = R v_B + p × ω_A`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn act_motion(&self, m: &Motion<S>) -> Motion<S> {
         let w = mul3(&self.rotation, &m.angular);
         Motion {
@@ -201,7 +201,7 @@ impl<S: Real> Transform<S> {
 
     /// Motion expressed in `A` → the same motion expressed in `B`:
     /// `ω_B = Rᵀ ω_A`, `v_B = Rᵀ (v_A − p × ω_A)`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn inv_act_motion(&self, m: &Motion<S>) -> Motion<S> {
         let r = &self.rotation;
         Motion {
@@ -212,7 +212,7 @@ impl<S: Real> Transform<S> {
 
     /// Force expressed in `B` → the same force expressed in `A`:
     /// `f_A = R f_B`, `n_A = R n_B + p × f_A`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn act_force(&self, f: &Force<S>) -> Force<S> {
         let lin = mul3(&self.rotation, &f.linear);
         Force {
@@ -226,7 +226,7 @@ impl<S: Real> Transform<S> {
 
     /// Force expressed in `A` → the same force expressed in `B`:
     /// `f_B = Rᵀ f_A`, `n_B = Rᵀ (n_A − p × f_A)`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn inv_act_force(&self, f: &Force<S>) -> Force<S> {
         let r = &self.rotation;
         Force {
@@ -347,7 +347,7 @@ impl Transform<f64> {
 impl<S: Real> Mul for Transform<S> {
     type Output = Transform<S>;
     /// `a_x_b * b_x_c = a_x_c`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn mul(self, o: Transform<S>) -> Transform<S> {
         // nalgebra's operators here: written out (`products::mul33`), FK took 5 % more
         // instructions.
@@ -360,7 +360,7 @@ impl<S: Real> Mul for Transform<S> {
 
 impl<S: Real> Mul<&Transform<S>> for &Transform<S> {
     type Output = Transform<S>;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn mul(self, o: &Transform<S>) -> Transform<S> {
         *self * *o
     }

@@ -22,9 +22,9 @@ pub const PIVOT_TOLERANCE: f64 = 1e-12;
 
 /// Whether a pivot passes the test of [`PIVOT_TOLERANCE`] against its scale (false for NaN),
 /// tested on the real parts of every lane (a block of states passes when each state does).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn regular<S: Real>(pivot: S, scale: S) -> bool {
-    urdyn_spatial::all_lanes(pivot, scale, |p, s| p > PIVOT_TOLERANCE * s)
+    pivot.exceeds(scale, PIVOT_TOLERANCE)
 }
 
 /// `σ = Σⱼ sⱼ² Iᴬⱼⱼ` for a motion-subspace column `s`.
@@ -64,7 +64,7 @@ pub type ToParent<S = f64> = Option<(Matrix6<S>, Vector6<S>)>;
 /// Backward step of a 1-DoF joint: `s` its column of `S`, `u = Iᴬ s`, `scale` the pivot scale
 /// `σ`, `s_pa = sᵀ pᴬ`. `Err(pivot)` when the joint sees no inertia.
 #[allow(clippy::too_many_arguments)]
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn backward_one<S: Real>(
     s: &Vector6<S>,
     u: Vector6<S>,
@@ -111,7 +111,7 @@ pub fn backward_one<S: Real>(
 
 /// `Σₖ M[:, first + k] vₖ`, the columns `first..first + N` of a 6 × 6 matrix times `v`, summed
 /// in nalgebra's order (column by column) — a loop that inlines into the batch kernels.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn columns_times<S: Real, const N: usize>(
     m: &Matrix6<S>,
     first: usize,
@@ -207,7 +207,7 @@ pub fn backward_factor<S: Real>(
 }
 
 /// Forward step of a 1-DoF joint with column `s`: writes `q̈` to `qdd[0]`, returns `a′ + s q̈`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn forward_one<S: Real>(
     s: Motion<S>,
     step: &ArticulatedStep<S>,

@@ -48,7 +48,7 @@ impl Axis {
     }
 
     /// The unit axis in the scalar `S`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn vector_in<S: Real>(&self) -> Vector3<S> {
         let v = self.vector();
         Vector3::new(S::from_f64(v.x), S::from_f64(v.y), S::from_f64(v.z))
@@ -77,7 +77,7 @@ impl Axis {
 
     /// `R a`: the axis in the frame of which `r` holds the joint frame's axes (`ᴬR_J`); for a
     /// principal axis a signed column of `r`, read without a product.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn rotated<S: Real>(&self, r: &Matrix3<S>) -> Vector3<S> {
         match *self {
             Axis::Principal { index, sign } => principal_column(r, index) * S::from_f64(sign),
@@ -100,7 +100,7 @@ impl Axis {
 
 /// Column `k` of `r`, read element by element for a constant `k` in each arm: an indexed
 /// 16-byte load of a matrix just written to the stack misses store-to-load forwarding.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn principal_column<S: Real>(r: &Matrix3<S>, k: usize) -> Vector3<S> {
     match k {
         0 => Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]),

@@ -67,7 +67,7 @@ fn quaternion_log<S: Real>(q: &Vector4<S>) -> Vector3<S> {
 }
 
 /// The rotation matrix of the quaternion in `q[3..7]` (normalised on the way).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn rotation_matrix_of<S: Real>(q: &[S]) -> Matrix3<S> {
     let (x, y, z, w) = (q[3], q[4], q[5], q[6]);
     let s = S::from_f64(2.0) / (x * x + y * y + z * z + w * w);
@@ -94,7 +94,7 @@ fn rotation_exp<S: Real>(phi: &Vector3<S>) -> Matrix3<S> {
 
 impl Floating {
     /// `X_J(q)`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn motion_transform<S: Real>(q: &[S]) -> Transform<S> {
         Transform::new(rotation_matrix_of(q), Vector3::new(q[0], q[1], q[2]))
     }
@@ -138,11 +138,11 @@ fn right_se3<S: Real>(v: &[S]) -> Matrix6<S> {
 }
 
 impl JointModel for Floating {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nq(&self) -> usize {
         7
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nv(&self) -> usize {
         6
     }
@@ -191,7 +191,7 @@ impl JointModel for Floating {
         }
         m
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_in<S: Real>(&self, k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         // Columns of S = 1₆: the child's axes as translations, then as rotations.
         if k < 3 {
@@ -201,7 +201,7 @@ impl JointModel for Floating {
             Motion::new(a_x_child.translation.cross(&w), w)
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_rotated<S: Real>(&self, k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
         if k < 3 {
             Motion::new(principal_column(a_r_child, k), Vector3::zeros())
@@ -209,7 +209,7 @@ impl JointModel for Floating {
             Motion::new(Vector3::zeros(), principal_column(a_r_child, k - 3))
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn columns_rotated<S: Real>(&self, r: &Matrix3<S>, out: &mut [S]) {
         // Column k < 3: [r_k; 0]; column 3 + k: [0; r_k].
         let out = &mut out[..36];
@@ -220,7 +220,7 @@ impl JointModel for Floating {
             out[18 + 6 * k..24 + 6 * k].copy_from_slice(&[o, o, o, w.x, w.y, w.z]);
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         // Column k < 3: [r_k; 0]; column 3 + k: [p × r_k; r_k], r_k the k-th column of R.
         let (r, p) = (&a_x_child.rotation, &a_x_child.translation);
@@ -310,7 +310,7 @@ impl JointModel for Floating {
             .copy_from(&quaternion_rate(&dq));
         m
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn aba_backward<S: Real>(
         &self,
         ia: &Matrix6<S>,
@@ -330,7 +330,7 @@ impl JointModel for Floating {
         step.u_vec = uvec;
         Ok(to_parent.then(|| (Matrix6::zeros(), tau)))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn aba_forward<S: Real>(
         &self,
         step: &ArticulatedStep<S>,

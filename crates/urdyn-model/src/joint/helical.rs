@@ -18,11 +18,11 @@ pub struct Helical {
 }
 
 impl JointModel for Helical {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nq(&self) -> usize {
         1
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nv(&self) -> usize {
         1
     }

@@ -89,12 +89,12 @@ pub trait JointModel {
     fn geometry(&self) -> MotionGeometry;
     /// Names of the configuration coordinates of a multi-coordinate joint (`x`, `y`, …);
     /// empty for one coordinate (labelled by the joint's name alone).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn coordinate_labels(&self) -> &'static [&'static str] {
         &[]
     }
     /// Names of the velocity coordinates of a multi-DoF joint; empty for one DoF.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn velocity_labels(&self) -> &'static [&'static str] {
         &[]
     }
@@ -105,7 +105,7 @@ pub trait JointModel {
     fn velocity_units(&self) -> &'static [&'static str];
     /// Whether a `<mimic>` coupling `q = k q_master + b` can drive it (one coordinate that
     /// is its velocity's integral).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_scalar(&self) -> bool {
         self.nq() == 1 && self.nv() == 1
     }
@@ -115,13 +115,13 @@ pub trait JointModel {
 
     /// `ᵖX_i = ᵖX_J · X_J(q)`; the default skips the rotation product for an identity
     /// placement rotation.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         general_place_in_parent(self, placement, q)
     }
 
     /// `⁰X_i = ⁰X_λ · ᵖX_J · X_J(q)` from the parent's world placement.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_world<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -132,7 +132,7 @@ pub trait JointModel {
     }
 
     /// `(ᵖX_i, ⁰X_i)` together.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -146,25 +146,25 @@ pub trait JointModel {
     /// `S v` for the joint velocity `v`.
     fn motion<S: Real>(&self, v: &[S]) -> Motion<S>;
     /// Whether the bias `cⱼ = Ṡ q̇` can be non-zero (false for every kind with constant `S`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn has_bias(&self) -> bool {
         false
     }
     /// The joint bias acceleration `cⱼ = Ṡ q̇` (child frame).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn bias<S: Real>(&self, _q: &[S], _v: &[S]) -> Motion<S> {
         Motion::zero()
     }
     /// Column `k` of `S`.
     fn column<S: Real>(&self, k: usize) -> Motion<S>;
     /// `ᴬX_i Sₖ`: column `k` of `S` expressed in frame `A` through `a_x_child` (`ᴬX_i`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_in<S: Real>(&self, k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         a_x_child.act_motion(&self.column(k))
     }
     /// `ᴬX_i S`, all columns: column `k` as `[linear; angular]` at `out[6k .. 6k + 6]`
     /// (`out` holds `6 nv` numbers).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         for (k, o) in out.chunks_exact_mut(6).take(self.nv()).enumerate() {
             o.copy_from_slice(self.column_in(k, a_x_child).to_vector().as_slice());
@@ -173,13 +173,13 @@ pub trait JointModel {
     /// `ᴬX_i Sₖ` for a pure change of axes `ᴬR_i` (`A` at the child's origin): the value of
     /// [`column_in`](Self::column_in) with a zero translation, without its products by zero
     /// (IEEE arithmetic does not fold `0 · x`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_rotated<S: Real>(&self, k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
         self.column_in(k, &Transform::new(*a_r_child, Vector3::zeros()))
     }
     /// [`columns_in`](Self::columns_in) for a pure change of axes `ᴬR_i` (see
     /// [`column_rotated`](Self::column_rotated)).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn columns_rotated<S: Real>(&self, a_r_child: &Matrix3<S>, out: &mut [S]) {
         for (k, o) in out.chunks_exact_mut(6).take(self.nv()).enumerate() {
             o.copy_from_slice(self.column_rotated(k, a_r_child).to_vector().as_slice());
@@ -204,7 +204,7 @@ pub trait JointModel {
     /// `(∂(q₁ ⊖ q₀)/∂q₀, ∂(q₁ ⊖ q₀)/∂q₁)` in tangent coordinates, each `nv × nv`.
     fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>);
     /// Offset in `q` of a unit quaternion `[qx, qy, qz, qw]` the configuration must keep.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn unit_quaternion(&self) -> Option<usize> {
         None
     }
@@ -216,7 +216,7 @@ pub trait JointModel {
     /// The articulated-body backward step (see [`ArticulatedStep`]): `ia`, `pa`, `c` of the
     /// joint's body (child frame), `tau` the joint's generalized force. `Err(pivot)` when the
     /// joint sees no inertia ([`PIVOT_TOLERANCE`]).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn aba_backward<S: Real>(
         &self,
         ia: &Matrix6<S>,
@@ -229,7 +229,7 @@ pub trait JointModel {
         backward_general(self, ia, pa, c, tau, step, to_parent)
     }
     /// The articulated-body forward step: `q̈` into `qdd`, returns `a′ + S q̈`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn aba_forward<S: Real>(
         &self,
         step: &ArticulatedStep<S>,
@@ -241,7 +241,7 @@ pub trait JointModel {
 }
 
 /// `(⁰X_λ ᵖX_i, ⁰R_λ ᵖpᵢ)`: a world placement and its offset from the parent's origin.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn offset_placement<S: Real>(
     world_x_parent: &Transform<S>,
     local: &Transform<S>,
@@ -258,7 +258,7 @@ pub(crate) fn offset_placement<S: Real>(
 
 /// `ᵖX_J · X_J(q)` from the joint motion alone, skipping the rotation product for an identity
 /// placement rotation (the default of [`JointModel::place_in_parent`]).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn general_place_in_parent<S: Real, J: JointModel + ?Sized>(
     joint: &J,
     placement: &Placement<S>,
@@ -278,7 +278,7 @@ pub fn general_place_in_parent<S: Real, J: JointModel + ?Sized>(
 /// rotation product for an identity placement rotation. [`general_place_in_parent`] spells
 /// the same match out with the out-of-line `X_J(q)` called inside its arms: routing that
 /// through this helper measured 5 % slower on a free-flyer's FK.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn compose_placement<S: Real>(placement: &Placement<S>, x: Transform<S>) -> Transform<S> {
     let p = placement.transform();
     match placement.rotation_class() {
@@ -316,17 +316,17 @@ macro_rules! dispatch {
 
 impl JointKind {
     /// A revolute joint about `axis`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn revolute(axis: Axis) -> JointKind {
         JointKind::Revolute(Revolute { axis })
     }
     /// A prismatic joint along `axis`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn prismatic(axis: Axis) -> JointKind {
         JointKind::Prismatic(Prismatic { axis })
     }
     /// A helical joint about `axis` with `pitch` m/rad.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn helical(axis: Axis, pitch: f64) -> JointKind {
         JointKind::Helical(Helical { axis, pitch })
     }
@@ -337,55 +337,55 @@ impl JointKind {
 }
 
 impl JointModel for JointKind {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nq(&self) -> usize {
         dispatch!(self, j => j.nq())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nv(&self) -> usize {
         dispatch!(self, j => j.nv())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn type_name(&self) -> &'static str {
         dispatch!(self, j => j.type_name())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
         dispatch!(self, j => j.describe(num))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn geometry(&self) -> MotionGeometry {
         dispatch!(self, j => j.geometry())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn coordinate_labels(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.coordinate_labels())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn velocity_labels(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.velocity_labels())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn coordinate_units(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.coordinate_units())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn velocity_units(&self) -> &'static [&'static str] {
         dispatch!(self, j => j.velocity_units())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_scalar(&self) -> bool {
         dispatch!(self, j => j.is_scalar())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         dispatch!(self, j => j.transform(q))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         dispatch!(self, j => j.place_in_parent(placement, q))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_world<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -394,7 +394,7 @@ impl JointModel for JointKind {
     ) -> Transform<S> {
         dispatch!(self, j => j.place_in_world(placement, q, world_x_parent))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -403,79 +403,79 @@ impl JointModel for JointKind {
     ) -> (Transform<S>, Transform<S>) {
         dispatch!(self, j => j.place(placement, q, world_x_parent))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
         dispatch!(self, j => j.motion(v))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn has_bias(&self) -> bool {
         dispatch!(self, j => j.has_bias())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn bias<S: Real>(&self, q: &[S], v: &[S]) -> Motion<S> {
         dispatch!(self, j => j.bias(q, v))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column<S: Real>(&self, k: usize) -> Motion<S> {
         dispatch!(self, j => j.column(k))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_in<S: Real>(&self, k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         dispatch!(self, j => j.column_in(k, a_x_child))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn columns_in<S: Real>(&self, a_x_child: &Transform<S>, out: &mut [S]) {
         dispatch!(self, j => j.columns_in(a_x_child, out))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_rotated<S: Real>(&self, k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
         dispatch!(self, j => j.column_rotated(k, a_r_child))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn columns_rotated<S: Real>(&self, a_r_child: &Matrix3<S>, out: &mut [S]) {
         dispatch!(self, j => j.columns_rotated(a_r_child, out))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn project<S: Real>(&self, f: &Force<S>, k: usize) -> S {
         dispatch!(self, j => j.project(f, k))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn neutral<S: Real>(&self, q: &mut [S]) {
         dispatch!(self, j => j.neutral(q))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
         dispatch!(self, j => j.random(limits, sample, q))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
         dispatch!(self, j => j.integrate(q, v, out))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
         dispatch!(self, j => j.difference(q0, q1, out))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn integrate_jacobians<S: Real>(&self, q: &[S], v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         dispatch!(self, j => j.integrate_jacobians(q, v))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn difference_jacobians<S: Real>(&self, q0: &[S], q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
         dispatch!(self, j => j.difference_jacobians(q0, q1))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn unit_quaternion(&self) -> Option<usize> {
         dispatch!(self, j => j.unit_quaternion())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn rate_matrix<S: Real>(&self, q: &[S]) -> RateMatrix<S> {
         dispatch!(self, j => j.rate_matrix(q))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn rate_matrix_dot<S: Real>(&self, q: &[S], v: &[S]) -> RateMatrix<S> {
         dispatch!(self, j => j.rate_matrix_dot(q, v))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn aba_backward<S: Real>(
         &self,
         ia: &Matrix6<S>,
@@ -487,7 +487,7 @@ impl JointModel for JointKind {
     ) -> Result<ToParent<S>, f64> {
         dispatch!(self, j => j.aba_backward(ia, pa, c, tau, step, to_parent))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn aba_forward<S: Real>(
         &self,
         step: &ArticulatedStep<S>,
@@ -505,31 +505,31 @@ impl JointModel for JointKind {
 /// `Iᴬ` and its pivot scale the matching diagonal entry, with no product.
 macro_rules! axis_joint_members {
     ($name:literal, $unit:literal, $rate:literal, $offset:expr) => {
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn nq(&self) -> usize {
             1
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn nv(&self) -> usize {
             1
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn type_name(&self) -> &'static str {
             $name
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn describe(&self, num: &dyn Fn(f64) -> String) -> String {
             format!("axis {}", self.axis.describe(num))
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn coordinate_units(&self) -> &'static [&'static str] {
             &[$unit]
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn velocity_units(&self) -> &'static [&'static str] {
             &[$rate]
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn aba_backward<S: Real>(
             &self,
             ia: &Matrix6<S>,
@@ -560,7 +560,7 @@ macro_rules! axis_joint_members {
                 to_parent,
             )
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn aba_forward<S: Real>(
             &self,
             step: &ArticulatedStep<S>,
@@ -577,35 +577,35 @@ pub(crate) use axis_joint_members;
 /// unlimited coordinates are drawn in `[-half, half)`.
 macro_rules! scalar_configuration {
     ($half:expr) => {
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn neutral<S: Real>(&self, q: &mut [S]) {
             q[0] = S::zero();
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn random(&self, limits: &JointLimits, sample: &mut dyn FnMut() -> f64, q: &mut [f64]) {
             q[0] = scalar::random(limits, $half, sample);
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn integrate<S: Real>(&self, q: &[S], v: &[S], out: &mut [S]) {
             scalar::integrate(q, v, out)
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn difference<S: Real>(&self, q0: &[S], q1: &[S], out: &mut [S]) {
             scalar::difference(q0, q1, out)
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn integrate_jacobians<S: Real>(&self, _q: &[S], _v: &[S]) -> (Matrix6<S>, Matrix6<S>) {
             scalar::unit_jacobians()
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn difference_jacobians<S: Real>(&self, _q0: &[S], _q1: &[S]) -> (Matrix6<S>, Matrix6<S>) {
             scalar::difference_jacobians()
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn rate_matrix<S: Real>(&self, _q: &[S]) -> RateMatrix<S> {
             scalar::rate()
         }
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
         fn rate_matrix_dot<S: Real>(&self, _q: &[S], _v: &[S]) -> RateMatrix<S> {
             RateMatrix::zeros()
         }
@@ -620,27 +620,27 @@ pub(crate) mod scalar {
     use nalgebra::Matrix6;
     use urdyn_spatial::Real;
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn integrate<S: Real>(q: &[S], v: &[S], out: &mut [S]) {
         out[0] = q[0] + v[0];
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn difference<S: Real>(q0: &[S], q1: &[S], out: &mut [S]) {
         out[0] = q1[0] - q0[0];
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn unit_jacobians<S: Real>() -> (Matrix6<S>, Matrix6<S>) {
         let mut a = Matrix6::zeros();
         a[(0, 0)] = S::one();
         (a, a)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn difference_jacobians<S: Real>() -> (Matrix6<S>, Matrix6<S>) {
         let (mut a, b) = unit_jacobians();
         a[(0, 0)] = -S::one();
         (a, b)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn rate<S: Real>() -> RateMatrix<S> {
         let mut r = RateMatrix::zeros();
         r[(0, 0)] = S::one();
@@ -649,7 +649,7 @@ pub(crate) mod scalar {
     /// Uniform within the limits when they are finite and at most [`MAX_RANDOM_SPAN`] apart;
     /// otherwise (unbounded, or limits such as ±1.7e308) uniform in a window of width
     /// `2·half` inside the limits, around 0 where they allow: always a finite, moderate value.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn random(limits: &JointLimits, half: f64, sample: &mut dyn FnMut() -> f64) -> f64 {
         let (lo, hi) = (limits.lower, limits.upper);
         if lo.is_finite() && hi.is_finite() && hi > lo && hi - lo <= super::MAX_RANDOM_SPAN {
@@ -744,7 +744,7 @@ pub struct Joint<S: Real = f64> {
 
 impl Joint<f64> {
     /// This joint with its placement in the scalar `T`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn cast<T: Real>(&self) -> Joint<T> {
         Joint {
             name: self.name.clone(),
@@ -765,7 +765,7 @@ impl Joint<f64> {
 
 impl<S: Real> Joint<S> {
     /// An independent joint; indices are set by the builder.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn new(
         name: &str,
         kind: JointKind,
@@ -789,24 +789,24 @@ impl<S: Real> Joint<S> {
         }
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn set_indices(&mut self, idx_q: usize, idx_v: usize) {
         self.idx_q = idx_q;
         self.idx_v = idx_v;
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn set_tree_indices(&mut self, idx_q: usize, idx_v: usize) {
         self.idx_q_tree = idx_q;
         self.idx_v_tree = idx_v;
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn set_mimic(&mut self, mimic: MimicOf) {
         self.mimic = Some(mimic);
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn set_placement(&mut self, placement: Transform<S>) {
         self.placement = Placement::new(placement);
     }
@@ -817,17 +817,17 @@ impl<S: Real> Joint<S> {
         &self.name
     }
     /// Kind and axis.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn kind(&self) -> &JointKind {
         &self.kind
     }
     /// `ᵖX_J`: joint frame in the parent **body** frame (fixed joints above already folded in).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn placement(&self) -> &Transform<S> {
         self.placement.transform()
     }
     /// `ᵖX_J` with the class of its rotation.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn placement_with_class(&self) -> &Placement<S> {
         &self.placement
     }
@@ -844,22 +844,22 @@ impl<S: Real> Joint<S> {
         self.idx_v
     }
     /// Index of the first configuration coordinate in the tree configuration.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn idx_q_tree(&self) -> usize {
         self.idx_q_tree
     }
     /// Index of the first velocity coordinate in the tree velocity.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn idx_v_tree(&self) -> usize {
         self.idx_v_tree
     }
     /// Number of configuration coordinates of the kind.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nq(&self) -> usize {
         self.nq
     }
     /// Number of velocity coordinates of the kind.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn nv(&self) -> usize {
         self.nv
     }
@@ -887,12 +887,12 @@ impl<S: Real> Joint<S> {
     }
 
     /// This joint's own configuration within a **tree** configuration.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn q_of<'a, T>(&self, q_tree: &'a [T]) -> &'a [T] {
         &q_tree[self.idx_q_tree..self.idx_q_tree + self.nq]
     }
     /// This joint's own velocity-space slice within a **tree** velocity-space vector.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn v_of<'a, T>(&self, v_tree: &'a [T]) -> &'a [T] {
         &v_tree[self.idx_v_tree..self.idx_v_tree + self.nv]
     }
@@ -903,7 +903,7 @@ impl<S: Real> Joint<S> {
     // merge results through memory and measured up to 40 % slower on FK.
 
     /// `ᵖX_i = ᵖX_J · X_J(q)` from the joint's own configuration.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place_in_parent(&self, q: &[S]) -> Transform<S> {
         match &self.kind {
             JointKind::Revolute(r) => r.place_in_parent(&self.placement, q),
@@ -914,7 +914,7 @@ impl<S: Real> Joint<S> {
     /// [`Joint::place_in_parent`] for a joint whose parent is the world, where the free
     /// joint of a floating base sits: that kind is inlined here too (the world-frame passes
     /// use this; inlining it in `place_in_parent` measured 3–7 % slower on RNEA).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place_in_world_root(&self, q: &[S]) -> Transform<S> {
         match &self.kind {
             JointKind::Floating(_) => {
@@ -924,7 +924,7 @@ impl<S: Real> Joint<S> {
         }
     }
     /// `⁰X_i` from the joint's own configuration and the parent's world placement.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place_in_world(&self, q: &[S], world_x_parent: &Transform<S>) -> Transform<S> {
         match &self.kind {
             JointKind::Revolute(r) => r.place_in_world(&self.placement, q, world_x_parent),
@@ -935,7 +935,7 @@ impl<S: Real> Joint<S> {
     /// `(⁰X_i, dᵢ)`: [`Joint::place_in_world`] and the offset `dᵢ = ⁰R_λ ᵖpᵢ` of the body's
     /// origin from its parent's (`⁰pᵢ = ⁰p_λ + dᵢ`), formed from the joint's own placement
     /// rather than as a difference of world positions (so it does not lose `ε|p|` far out).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place_in_world_with_offset(
         &self,
         q: &[S],
@@ -955,7 +955,7 @@ impl<S: Real> Joint<S> {
         }
     }
     /// `(ᵖX_i, ⁰X_i)` together.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place(&self, q: &[S], world_x_parent: &Transform<S>) -> (Transform<S>, Transform<S>) {
         match &self.kind {
             JointKind::Revolute(r) => r.place(&self.placement, q, world_x_parent),

@@ -60,13 +60,13 @@ impl<S: Real> Placement<S> {
     }
 
     /// `ᵖX_J`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn transform(&self) -> &Transform<S> {
         &self.transform
     }
 
     /// The structure of `ᵖR_J`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn rotation_class(&self) -> PlacementRotation {
         self.rotation
     }

@@ -71,11 +71,11 @@ fn embed<S: Real>(m: &Matrix3<S>) -> Matrix6<S> {
 }
 
 impl JointModel for Planar {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nq(&self) -> usize {
         3
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn nv(&self) -> usize {
         3
     }

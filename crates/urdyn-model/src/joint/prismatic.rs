@@ -19,7 +19,7 @@ impl Prismatic {
     /// `(⁰X_i, d)`: [`JointModel::place_in_world`] and the offset `d = ⁰R_λ (t + q ᵖR_J a)`
     /// of the body's origin from its parent's, formed from the placement (not as a
     /// difference of world positions).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place_in_world_with_offset<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -42,15 +42,15 @@ impl Prismatic {
 
 impl JointModel for Prismatic {
     super::axis_joint_members!("prismatic", "m", "m/s", 0);
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Translation(self.axis.vector())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         Transform::new(Matrix3::identity(), self.axis.vector_in() * q[0])
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         // ᵖX_J · (1, q a) = (ᵖR_J, t + q ᵖR_J a): no rotation product at all.
         let p = placement.transform();
@@ -59,7 +59,7 @@ impl JointModel for Prismatic {
             p.translation + self.axis.rotated(&p.rotation) * q[0],
         )
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_world<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -82,7 +82,7 @@ impl JointModel for Prismatic {
             wr * p.translation + self.axis.rotated(&r) * q[0] + world_x_parent.translation,
         )
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -94,19 +94,19 @@ impl JointModel for Prismatic {
             self.place_in_world(placement, q, world_x_parent),
         )
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
         Motion::new(self.axis.vector_in() * v[0], Vector3::zeros())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column<S: Real>(&self, _k: usize) -> Motion<S> {
         Motion::new(self.axis.vector_in(), Vector3::zeros())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_in<S: Real>(&self, _k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         Motion::new(self.axis.rotated(&a_x_child.rotation), Vector3::zeros())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn project<S: Real>(&self, f: &Force<S>, _k: usize) -> S {
         self.axis.dot(&f.linear)
     }

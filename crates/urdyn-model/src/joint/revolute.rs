@@ -22,7 +22,7 @@ impl Revolute {
     /// `⁰X_i` for a principal axis `index` turned by an angle with sine `s`, cosine `c`:
     /// `⁰R_λ · ᵖR_J · Rot_k(q)` as column mixes — 12 multiplications when `ᵖR_J = 1`, 24 when
     /// it is a rotation about one principal axis, 39 in general.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn principal_in_world<S: Real>(
         placement: &Placement<S>,
         index: usize,
@@ -47,7 +47,7 @@ impl Revolute {
 
     /// [`principal_in_world`](Self::principal_in_world) and the offset `d = ⁰R_λ t` of the
     /// body's origin from its parent's (`⁰p_i = ⁰p_λ + d`).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn principal_in_world_with_offset<S: Real>(
         placement: &Placement<S>,
         index: usize,
@@ -75,7 +75,7 @@ impl Revolute {
     /// `(⁰X_i, d)`: [`JointModel::place_in_world`] and the offset `d = ⁰R_λ ᵖp_i` of the
     /// body's origin from its parent's, formed from the placement (not as a difference of
     /// world positions).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn place_in_world_with_offset<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -96,15 +96,15 @@ impl Revolute {
 
 impl JointModel for Revolute {
     super::axis_joint_members!("revolute", "rad", "rad/s", 3);
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn geometry(&self) -> MotionGeometry {
         MotionGeometry::Rotation(self.axis.vector())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn transform<S: Real>(&self, q: &[S]) -> Transform<S> {
         Transform::new(self.axis.rotation(q[0]), Vector3::zeros())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_parent<S: Real>(&self, placement: &Placement<S>, q: &[S]) -> Transform<S> {
         let p = placement.transform();
         match (self.axis, placement.rotation_class()) {
@@ -125,7 +125,7 @@ impl JointModel for Revolute {
             (Axis::General(_), _) => *p * self.transform(q),
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place_in_world<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -140,7 +140,7 @@ impl JointModel for Revolute {
             Axis::General(_) => world_x_parent * &self.place_in_parent(placement, q),
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn place<S: Real>(
         &self,
         placement: &Placement<S>,
@@ -166,24 +166,24 @@ impl JointModel for Revolute {
             }
         }
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn motion<S: Real>(&self, v: &[S]) -> Motion<S> {
         Motion::new(Vector3::zeros(), self.axis.vector_in() * v[0])
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column<S: Real>(&self, _k: usize) -> Motion<S> {
         Motion::new(Vector3::zeros(), self.axis.vector_in())
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_in<S: Real>(&self, _k: usize, a_x_child: &Transform<S>) -> Motion<S> {
         let w = self.axis.rotated(&a_x_child.rotation);
         Motion::new(a_x_child.translation.cross(&w), w)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn column_rotated<S: Real>(&self, _k: usize, a_r_child: &Matrix3<S>) -> Motion<S> {
         Motion::new(Vector3::zeros(), self.axis.rotated(a_r_child))
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn project<S: Real>(&self, f: &Force<S>, _k: usize) -> S {
         self.axis.dot(&f.angular)
     }
