@@ -57,13 +57,14 @@ pub use urdyn_algorithms::{
 pub use urdyn_algorithms::{
     RneaSecondOrder, SECOND_ORDER_NV_LIMIT, autodiff, batch, regressor, second_order,
 };
+/// Closed-form models of planar URDFs: [`PlanarSystem`](closed_form::PlanarSystem),
+/// [`derive`](fn@closed_form::derive), [`compare`](fn@closed_form::compare) and rendering.
+pub use urdyn_codegen as codegen;
 pub use urdyn_model::{
     Axis, BuildOptions, Coupling, DynamicsError, Frame, FrameKind, InputError, Joint, JointKind,
     JointLimits, JointModel, JointSpec, JointType, LinkSpec, MimicMap, MimicMode, MimicSpec, Model,
     ModelBuilder, ModelError, MotionGeometry, Owner, PlacementRotation, SplitMix64, joint,
 };
-/// Closed-form models of planar URDFs: [`PlanarSystem`](closed_form::PlanarSystem),
-/// [`derive`](fn@closed_form::derive), [`compare`](fn@closed_form::compare) and rendering.
 pub use urdyn_reference as closed_form;
 pub mod robots;
 pub use urdyn_spatial as spatial;
@@ -84,6 +85,10 @@ pub struct ReadmeDoctests;
 pub struct ConstraintsDoctests;
 
 /// docs/scalars.md's code blocks, compiled as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/codegen.md")]
+pub struct CodegenDoctests;
+
 #[cfg(doctest)]
 #[doc = include_str!("../docs/scalars.md")]
 pub struct ScalarsDoctests;

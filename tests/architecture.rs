@@ -422,7 +422,11 @@ fn the_architecture_diagram_names_every_crate_and_module() {
             missing.push(name);
         }
     }
-    for dir in ["crates/urdyn-algorithms/src", "crates/urdyn-reference/src"] {
+    for dir in [
+        "crates/urdyn-algorithms/src",
+        "crates/urdyn-reference/src",
+        "crates/urdyn-codegen/src",
+    ] {
         for entry in std::fs::read_dir(format!("{root}/{dir}")).unwrap() {
             let file = entry.unwrap().file_name().into_string().unwrap();
             let Some(module) = file.strip_suffix(".rs") else {

@@ -8,6 +8,7 @@ pub mod batch;
 pub mod bench;
 pub mod check;
 pub mod closed_form;
+pub mod codegen;
 pub mod constraints;
 pub mod draw;
 pub mod dynamics;

@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use urdyn_cli::error::CliError;
-use urdyn_cli::{bench, check, closed_form, draw, dynamics, eval, inspect, simulate};
+use urdyn_cli::{bench, check, closed_form, codegen, draw, dynamics, eval, inspect, simulate};
 
 /// URDF-driven rigid-body dynamics: kinematics, Jacobians, M, C, g, h, inverse and forward
 /// dynamics of any URDF.
@@ -34,6 +34,8 @@ enum Command {
     Derive(closed_form::DeriveArgs),
     /// Compare the closed form with the recursive algorithms at random states.
     Compare(closed_form::CompareArgs),
+    /// Write straight-line code for this robot: a Rust crate or a C99 .c/.h pair.
+    Codegen(codegen::CodegenArgs),
     /// Time every algorithm (median and min ns per call) on random states.
     Bench(bench::BenchArgs),
     /// Integrate the forward dynamics (ABA) and write a CSV trajectory (and an SVG plot).
@@ -55,6 +57,7 @@ fn main() {
         Command::Derive(a) => closed_form::run_derive(&a),
         Command::Compare(a) => closed_form::run_compare(&a),
         Command::Bench(a) => bench::run(&a),
+        Command::Codegen(a) => codegen::run(&a),
         Command::Simulate(a) => simulate::run(&a),
         Command::Draw(a) => draw::run(&a),
         Command::Check(a) => check::run(&a),

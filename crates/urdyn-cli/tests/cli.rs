@@ -1028,7 +1028,7 @@ fn simulate_draw_bench() {
 fn every_subcommand_has_help_with_examples() {
     for cmd in [
         "inspect", "dynamics", "fk", "jacobian", "eval", "derive", "compare", "bench", "simulate",
-        "draw",
+        "draw", "codegen",
     ] {
         let (code, out, _) = urdyn(&[cmd, "--help"], None);
         assert_eq!(code, 0, "{cmd}");
@@ -1293,4 +1293,121 @@ fn bench_batch_reports_the_batch_path() {
         .unwrap();
     assert_eq!(status.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&status.stderr).contains("URDYN_THREADS=0"));
+}
+
+/// `urdyn codegen` writes a Rust crate or a C pair into `--out`, replaces only files it wrote,
+/// never writes through a symbolic link, and refuses bad options before writing anything.
+#[test]
+fn codegen_writes_only_its_own_files() {
+    let dir = std::env::temp_dir().join(format!("urdyn-codegen-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("gen");
+    let outs = out.to_str().unwrap();
+    let urdf = robot("branched.urdf");
+    let (code, _, err) = urdyn(
+        &["codegen", &urdf, "--out", outs, "--algorithms", "rnea,crba"],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("wrote Cargo.toml, README.md, src/lib.rs (2 functions"),
+        "{err}"
+    );
+    let lib = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
+    assert!(
+        lib.contains("pub fn rnea(")
+            && lib.contains("pub fn crba(")
+            && !lib.contains("pub fn aba(")
+    );
+    // Its own files are replaced on a second run (the regeneration a build does).
+    let (code, _, err) = urdyn(
+        &["codegen", &urdf, "--out", outs, "--algorithms", "aba"],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        std::fs::read_to_string(out.join("src/lib.rs"))
+            .unwrap()
+            .contains("pub fn aba(")
+    );
+    // A file urdyn did not write is kept, and nothing else is written.
+    std::fs::write(out.join("Cargo.toml"), "[package]\nname = \"mine\"\n").unwrap();
+    let before = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
+    let (code, _, err) = urdyn(
+        &["codegen", &urdf, "--out", outs, "--algorithms", "rnea"],
+        None,
+    );
+    assert_eq!(code, 2);
+    assert!(err.contains("was not written by urdyn codegen"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(out.join("Cargo.toml")).unwrap(),
+        "[package]\nname = \"mine\"\n"
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("src/lib.rs")).unwrap(),
+        before
+    );
+    // A symbolic link planted where a file goes is not followed.
+    #[cfg(unix)]
+    {
+        let c = dir.join("c");
+        std::fs::create_dir_all(&c).unwrap();
+        let victim = dir.join("victim.txt");
+        std::fs::write(&victim, "keep me").unwrap();
+        std::os::unix::fs::symlink(&victim, c.join("branched.c")).unwrap();
+        let (code, _, err) = urdyn(
+            &[
+                "codegen",
+                &urdf,
+                "--out",
+                c.to_str().unwrap(),
+                "--lang",
+                "c",
+            ],
+            None,
+        );
+        assert_eq!(code, 2);
+        assert!(err.contains("symbolic link"), "{err}");
+        assert_eq!(std::fs::read_to_string(&victim).unwrap(), "keep me");
+        assert!(!c.join("branched.h").exists());
+        // A symbolic link in place of src/ is not followed either.
+        let r = dir.join("r");
+        std::fs::create_dir_all(&r).unwrap();
+        std::os::unix::fs::symlink(&dir, r.join("src")).unwrap();
+        let (code, _, err) = urdyn(&["codegen", &urdf, "--out", r.to_str().unwrap()], None);
+        assert_eq!(code, 2, "{err}");
+        assert!(!dir.join("lib.rs").exists() && !r.join("Cargo.toml").exists());
+    }
+    // Bad options: exit 2, one line naming the option, nothing written.
+    let fresh = dir.join("fresh");
+    let f = fresh.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["--algorithms", "rnea,fast"],
+            "unknown algorithm `fast`",
+        ),
+        (vec!["--frames", "nope"], "--frames"),
+        (vec!["--convention", "planar"], "planar"),
+        (vec!["--max-ops", "10"], "exceed the limit of 10"),
+    ] {
+        let mut a = vec!["codegen", &urdf, "--out", f];
+        a.extend(args);
+        let (code, _, err) = urdyn(&a, None);
+        assert_eq!(code, 2, "{a:?}: {err}");
+        assert!(err.contains(says), "{a:?}: {err}");
+        assert!(!fresh.exists(), "{a:?} wrote {f}");
+    }
+    let (code, _, err) = urdyn(
+        &[
+            "codegen",
+            &urdf,
+            "--out",
+            dir.join("no/such/dir").to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code, 2);
+    assert!(err.contains("does not exist"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1,0 +1,203 @@
+//! The statements of one generated function, in C99 or Rust: each node one assignment to a
+//! fresh variable (`v17`), in recording order (a body's quantities together, as the recursion
+//! computed them: the order that keeps live values few), each output stored as soon as its
+//! node is computed.
+
+use crate::Function;
+use crate::trace::Op;
+use std::fmt::Write;
+
+/// The language of the statements.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Dialect {
+    C,
+    Rust,
+}
+
+/// A number as a literal of `dialect` (parenthesised when negative).
+pub(crate) fn literal(x: f64, dialect: Dialect) -> String {
+    let s = if x.is_nan() {
+        match dialect {
+            Dialect::C => "NAN".to_string(),
+            Dialect::Rust => "f64::NAN".to_string(),
+        }
+    } else if x.is_infinite() {
+        match dialect {
+            Dialect::C => "INFINITY".to_string(),
+            Dialect::Rust => "f64::INFINITY".to_string(),
+        }
+    } else {
+        // Shortest representation that reads back to the same `f64` (`1e-12`, `0.5`, `2.0`).
+        format!("{x:?}")
+    };
+    if x.is_sign_negative() {
+        format!("(-{})", s.trim_start_matches('-'))
+    } else {
+        s
+    }
+}
+
+/// Where each output number goes: `(output array, index in it)`.
+fn output_slots(f: &Function) -> Vec<(&'static str, usize)> {
+    let mut slots = Vec::new();
+    for &(name, shape) in &f.outputs {
+        slots.extend((0..shape.len()).map(|k| (name, k)));
+    }
+    slots
+}
+
+/// The element `k` of array `name` of shape `shape` in `dialect` (`tau[3]`, `m[1][2]` in Rust's
+/// nested arrays, `m[5]` in C's flat ones).
+fn element(name: &str, shape: crate::Shape, k: usize, dialect: Dialect) -> String {
+    use crate::Shape;
+    match (dialect, shape) {
+        (Dialect::C, _) | (Dialect::Rust, Shape::Vector(_)) => format!("{name}[{k}]"),
+        (Dialect::Rust, Shape::Matrix(_, c)) => format!("{name}[{}][{}]", k / c, k % c),
+        (Dialect::Rust, Shape::PerFrame(_, r, c)) => {
+            format!("{name}[{}][{}][{}]", k / (r * c), (k / c) % r, k % c)
+        }
+    }
+}
+
+/// The body of `f`: the checks are the caller's; `singular` is the statement a failed pivot
+/// test runs.
+pub(crate) fn body(f: &Function, dialect: Dialect, singular: &str, indent: &str) -> String {
+    let g = &f.graph;
+    // The array and index of each input number.
+    let mut input_ref = Vec::with_capacity(g.inputs);
+    for &(name, n) in &f.inputs {
+        input_ref.extend((0..n).map(|k| format!("{name}[{k}]")));
+    }
+    let shapes: std::collections::HashMap<&str, crate::Shape> = f.outputs.iter().copied().collect();
+    let slots = output_slots(f);
+    // The outputs each node is stored into.
+    let mut stores: Vec<Vec<usize>> = vec![Vec::new(); g.ops.len()];
+    for (j, &node) in g.outputs.iter().enumerate() {
+        stores[node as usize].push(j);
+    }
+    let operand = |a: u32| -> String {
+        match g.ops[a as usize] {
+            Op::Const(bits) => literal(f64::from_bits(bits), dialect),
+            Op::Input(k) => input_ref[k as usize].clone(),
+            _ => format!("v{a}"),
+        }
+    };
+    // For sin/cos: the node of the other function of the same argument, if it is live.
+    let mut sin_of = std::collections::HashMap::new();
+    let mut cos_of = std::collections::HashMap::new();
+    for (k, op) in g.ops.iter().enumerate() {
+        match *op {
+            Op::Sin(a) => {
+                sin_of.insert(a, k);
+            }
+            Op::Cos(a) => {
+                cos_of.insert(a, k);
+            }
+            _ => {}
+        }
+    }
+    let decl = match dialect {
+        Dialect::C => "const double ",
+        Dialect::Rust => "let ",
+    };
+    let mut out = String::new();
+    for (k, op) in g.ops.iter().enumerate() {
+        let v = format!("v{k}");
+        let expr = match *op {
+            Op::Const(_) | Op::Input(_) => None,
+            Op::Add(a, b) => Some(format!("{} + {}", operand(a), operand(b))),
+            Op::Sub(a, b) => Some(format!("{} - {}", operand(a), operand(b))),
+            Op::Mul(a, b) => Some(format!("{} * {}", operand(a), operand(b))),
+            Op::Div(a, b) => Some(format!("{} / {}", operand(a), operand(b))),
+            Op::Neg(a) => Some(format!("-{}", operand(a))),
+            Op::Sqrt(a) => Some(match dialect {
+                Dialect::C => format!("sqrt({})", operand(a)),
+                Dialect::Rust => format!("{}.sqrt()", operand(a)),
+            }),
+            Op::Abs(a) => Some(match dialect {
+                Dialect::C => format!("fabs({})", operand(a)),
+                Dialect::Rust => format!("{}.abs()", operand(a)),
+            }),
+            Op::Atan2(a, b) => Some(match dialect {
+                Dialect::C => format!("atan2({}, {})", operand(a), operand(b)),
+                Dialect::Rust => format!("{}.atan2({})", operand(a), operand(b)),
+            }),
+            Op::Sin(a) | Op::Cos(a) => {
+                let is_sin = matches!(op, Op::Sin(_));
+                let partner = if is_sin {
+                    cos_of.get(&a)
+                } else {
+                    sin_of.get(&a)
+                };
+                match (dialect, partner) {
+                    (Dialect::Rust, Some(&p)) if p > k => {
+                        // Both live: one sin_cos at the first of the two.
+                        let (s, c) = if is_sin { (k, p) } else { (p, k) };
+                        let _ =
+                            writeln!(out, "{indent}let (v{s}, v{c}) = {}.sin_cos();", operand(a));
+                        None
+                    }
+                    (Dialect::Rust, Some(_)) => None, // written with its partner
+                    (Dialect::Rust, None) => Some(format!(
+                        "{}.{}()",
+                        operand(a),
+                        if is_sin { "sin" } else { "cos" }
+                    )),
+                    // gcc merges a sin and a cos of one argument into one sincos call.
+                    (Dialect::C, _) => Some(format!(
+                        "{}({})",
+                        if is_sin { "sin" } else { "cos" },
+                        operand(a)
+                    )),
+                }
+            }
+            Op::Guard(a, b, factor) => {
+                let factor = f64::from_bits(factor);
+                let bound = match g.ops[b as usize] {
+                    Op::Const(bits) => literal(factor * f64::from_bits(bits), dialect),
+                    _ => format!("{} * {}", literal(factor, dialect), operand(b)),
+                };
+                let _ = match dialect {
+                    Dialect::C => {
+                        writeln!(out, "{indent}if (!({} > {bound})) {singular}", operand(a))
+                    }
+                    Dialect::Rust => {
+                        writeln!(
+                            out,
+                            "{indent}if !({} > {bound}) {{ {singular} }}",
+                            operand(a)
+                        )
+                    }
+                };
+                None
+            }
+        };
+        if let Some(e) = expr {
+            let _ = writeln!(out, "{indent}{decl}{v} = {e};");
+        }
+        if matches!(op, Op::Const(_) | Op::Input(_)) {
+            continue;
+        }
+        for &j in &stores[k] {
+            let (name, idx) = slots[j];
+            let _ = writeln!(
+                out,
+                "{indent}{} = {v};",
+                element(name, shapes[name], idx, dialect)
+            );
+        }
+    }
+    // Outputs that are constants or inputs.
+    for (j, &node) in g.outputs.iter().enumerate() {
+        if matches!(g.ops[node as usize], Op::Const(_) | Op::Input(_)) {
+            let (name, idx) = slots[j];
+            let _ = writeln!(
+                out,
+                "{indent}{} = {};",
+                element(name, shapes[name], idx, dialect),
+                operand(node)
+            );
+        }
+    }
+    out
+}
