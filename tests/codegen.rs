@@ -453,6 +453,10 @@ fn compiled_c(name: &str, model: &Model, program: &Program, count: usize) {
 }
 
 fn compiled_rust(name: &str, model: &Model, program: &Program, count: usize) {
+    compiled_rust_on(name, model, program, &test_states(model, count));
+}
+
+fn compiled_rust_on(name: &str, model: &Model, program: &Program, states: &[[Vec<f64>; 4]]) {
     let dir = scratch(&format!("{}_rs", codegen::emit_c::identifier(name)));
     let prov = Provenance {
         source: name.to_string(),
@@ -480,14 +484,87 @@ fn compiled_rust(name: &str, model: &Model, program: &Program, count: usize) {
             .arg(&exe)
             .arg(dir.join("main.rs")),
     );
-    let states = test_states(model, count);
     compare(
         &format!("{name} (Rust)"),
         model,
         program,
-        &execute(&exe, program, &states),
+        &execute(&exe, program, states),
+        states,
+    );
+}
+
+/// A planar 2R arm whose only mass is a point at the tip: M(q) is singular exactly where
+/// sin q₂ = 0, so the generated ABA and M⁻¹ must refuse those states (their pivot guards).
+const TIP_MASS: &str = r#"<robot name="tip_mass">
+  <link name="base"/><link name="upper"/>
+  <link name="fore"><inertial><origin xyz="0.7 0 0"/><mass value="2"/>
+    <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+  <joint name="shoulder" type="continuous"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/></joint>
+  <joint name="elbow" type="continuous"><origin xyz="1 0 0"/><parent link="upper"/><child link="fore"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+
+#[test]
+fn generated_pivot_tests_refuse_the_singular_states() {
+    let model = urdyn::model_from_str(TIP_MASS, &BuildOptions::default())
+        .unwrap()
+        .model;
+    let options = Options {
+        algorithms: vec![
+            Algorithm::Aba,
+            Algorithm::Minv,
+            Algorithm::AbaDerivatives,
+            Algorithm::Rnea,
+        ],
+        ..Default::default()
+    };
+    let program = codegen::generate(&model, &options).unwrap();
+    let mut states = test_states(&model, 50);
+    let mut rng = Rng(8);
+    for elbow in [0.0, 1e-9, -1e-10, std::f64::consts::PI] {
+        let mut x = state(&model, &mut rng);
+        x[0][1] = elbow;
+        states.push(x);
+    }
+    let mut data = urdyn::Data::new(&model);
+    let singular = states
+        .iter()
+        .filter(|x| {
+            urdyn::aba(&model, &mut data, &x[0], &x[1], &x[3])
+                .is_err_and(|e| matches!(e, DynamicsError::Singular { .. }))
+        })
+        .count();
+    assert!(
+        singular >= 2,
+        "the generic ABA refuses {singular} of the states"
+    );
+    let dir = scratch("tip_mass_c");
+    let (h, c) = codegen::emit_c(
+        &program,
+        &Provenance {
+            source: "tip".into(),
+            sha256: "0".repeat(64),
+            model_options: String::new(),
+        },
+        "tip_mass",
+    );
+    std::fs::write(dir.join("tip_mass.h"), h).unwrap();
+    std::fs::write(dir.join("tip_mass.c"), c).unwrap();
+    std::fs::write(dir.join("main.c"), c_harness(&program, "tip_mass")).unwrap();
+    let exe = dir.join("harness");
+    run(Command::new("cc")
+        .args(["-std=c99", "-O1", "-o"])
+        .arg(&exe)
+        .arg(dir.join("tip_mass.c"))
+        .arg(dir.join("main.c"))
+        .arg("-lm"));
+    compare(
+        "tip_mass (C)",
+        &model,
+        &program,
+        &execute(&exe, &program, &states),
         &states,
     );
+    compiled_rust_on("tip_mass", &model, &program, &states);
 }
 
 #[test]

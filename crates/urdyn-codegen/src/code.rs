@@ -37,6 +37,35 @@ pub(crate) fn literal(x: f64, dialect: Dialect) -> String {
     }
 }
 
+/// The sine/cosine kernel of urdyn's `f64` path (`urdyn_spatial::SIN_COS_KERNEL`: Cody–Waite
+/// reduction by π/2, Cephes' polynomials, branch-free) as a function `sin_cos_kernel` of
+/// `dialect`, with the C library's (Rust: `f64`'s) `sin`/`cos` beyond
+/// [`urdyn_spatial::VECTOR_TRIG_BOUND`] and for NaN: generated code then takes the same sines
+/// and cosines as the generic path, bit for bit, at about a third of the C library's cost.
+pub(crate) fn sin_cos_kernel(dialect: Dialect) -> String {
+    let k = urdyn_spatial::SIN_COS_KERNEL;
+    let l = |x: f64| literal(x, dialect);
+    let horner = |p: &[f64; 6]| {
+        let mut e = l(p[0]);
+        for &c in &p[1..] {
+            e = format!("({e} * r2 + {})", l(c));
+        }
+        e
+    };
+    let (ps, pc) = (horner(&k.sin), horner(&k.cos));
+    let (p1, p2, p3, round) = (l(k.pio2[0]), l(k.pio2[1]), l(k.pio2[2]), l(k.round));
+    let bound = l(urdyn_spatial::VECTOR_TRIG_BOUND);
+    let two_pi = l(std::f64::consts::FRAC_2_PI);
+    match dialect {
+        Dialect::C => format!(
+            "static inline void sin_cos_kernel(double x, double *s_out, double *c_out)\n{{\n    if (!(fabs(x) <= {bound})) {{\n        *s_out = sin(x);\n        *c_out = cos(x);\n        return;\n    }}\n    const double a = fabs(x);\n    const double shifted = a * {two_pi} + {round};\n    uint64_t quadrant, xbits;\n    memcpy(&quadrant, &shifted, sizeof quadrant);\n    memcpy(&xbits, &x, sizeof xbits);\n    const double q = shifted - {round};\n    const double r = ((a - q * {p1}) - q * {p2}) - q * {p3};\n    const double r2 = r * r;\n    const double ps = {ps};\n    const double pc = {pc};\n    double s = r + r * r2 * ps;\n    double c = (1.0 - 0.5 * r2) + r2 * r2 * pc;\n    if (quadrant & 1) {{\n        const double t = s;\n        s = c;\n        c = t;\n    }}\n    uint64_t sb, cb;\n    memcpy(&sb, &s, sizeof sb);\n    memcpy(&cb, &c, sizeof cb);\n    sb ^= ((quadrant & 2) << 62) ^ (xbits & ((uint64_t)1 << 63));\n    cb ^= ((quadrant + 1) & 2) << 62;\n    memcpy(s_out, &sb, sizeof sb);\n    memcpy(c_out, &cb, sizeof cb);\n}}\n"
+        ),
+        Dialect::Rust => format!(
+            "#[inline(always)]\n#[allow(dead_code)]\nfn sin_cos_kernel(x: f64) -> (f64, f64) {{\n    if !(x.abs() <= {bound}) {{\n        return x.sin_cos();\n    }}\n    let a = x.abs();\n    let shifted = a * {two_pi} + {round};\n    let quadrant = shifted.to_bits();\n    let q = shifted - {round};\n    let r = ((a - q * {p1}) - q * {p2}) - q * {p3};\n    let r2 = r * r;\n    let ps = {ps};\n    let pc = {pc};\n    let s = r + r * r2 * ps;\n    let c = (1.0 - 0.5 * r2) + r2 * r2 * pc;\n    let (s, c) = if quadrant & 1 != 0 {{ (c, s) }} else {{ (s, c) }};\n    let sin_sign = ((quadrant & 2) << 62) ^ (x.to_bits() & (1 << 63));\n    let cos_sign = ((quadrant + 1) & 2) << 62;\n    (f64::from_bits(s.to_bits() ^ sin_sign), f64::from_bits(c.to_bits() ^ cos_sign))\n}}\n"
+        ),
+    }
+}
+
 /// Where each output number goes: `(output array, index in it)`.
 fn output_slots(f: &Function) -> Vec<(&'static str, usize)> {
     let mut slots = Vec::new();
@@ -123,33 +152,36 @@ pub(crate) fn body(f: &Function, dialect: Dialect, singular: &str, indent: &str)
                 Dialect::Rust => format!("{}.atan2({})", operand(a), operand(b)),
             }),
             Op::Sin(a) | Op::Cos(a) => {
+                // One kernel call per argument, at the first of its sin and cos; a dead
+                // partner is a throwaway the compiler removes.
                 let is_sin = matches!(op, Op::Sin(_));
                 let partner = if is_sin {
                     cos_of.get(&a)
                 } else {
                     sin_of.get(&a)
                 };
-                match (dialect, partner) {
-                    (Dialect::Rust, Some(&p)) if p > k => {
-                        // Both live: one sin_cos at the first of the two.
-                        let (s, c) = if is_sin { (k, p) } else { (p, k) };
-                        let _ =
-                            writeln!(out, "{indent}let (v{s}, v{c}) = {}.sin_cos();", operand(a));
-                        None
-                    }
-                    (Dialect::Rust, Some(_)) => None, // written with its partner
-                    (Dialect::Rust, None) => Some(format!(
-                        "{}.{}()",
-                        operand(a),
-                        if is_sin { "sin" } else { "cos" }
-                    )),
-                    // gcc merges a sin and a cos of one argument into one sincos call.
-                    (Dialect::C, _) => Some(format!(
-                        "{}({})",
-                        if is_sin { "sin" } else { "cos" },
-                        operand(a)
-                    )),
+                let throwaway = if dialect == Dialect::Rust { "_" } else { "" };
+                if partner.is_none_or(|&p| p > k) {
+                    let (s, c) = match (is_sin, partner) {
+                        (true, Some(&p)) => (v.clone(), format!("v{p}")),
+                        (true, None) => (v.clone(), format!("{}t{k}", throwaway)),
+                        (false, Some(&p)) => (format!("v{p}"), v.clone()),
+                        (false, None) => (format!("{}t{k}", throwaway), v.clone()),
+                    };
+                    let _ = match dialect {
+                        Dialect::C => writeln!(
+                            out,
+                            "{indent}double {s}, {c};\n{indent}sin_cos_kernel({}, &{s}, &{c});",
+                            operand(a)
+                        ),
+                        Dialect::Rust => writeln!(
+                            out,
+                            "{indent}let ({s}, {c}) = sin_cos_kernel({});",
+                            operand(a)
+                        ),
+                    };
                 }
+                None
             }
             Op::Guard(a, b, factor) => {
                 let factor = f64::from_bits(factor);

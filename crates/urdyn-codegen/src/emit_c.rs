@@ -184,7 +184,12 @@ pub fn emit_c(program: &Program, provenance: &Provenance, prefix: &str) -> (Stri
     for line in banner.lines() {
         let _ = writeln!(c, " * {line}");
     }
-    let _ = writeln!(c, " */\n#include \"{p}.h\"\n#include <math.h>\n");
+    let _ = writeln!(
+        c,
+        " */\n#include \"{p}.h\"\n#include <math.h>\n#include <stdint.h>\n#include <string.h>\n"
+    );
+    c.push_str(&crate::code::sin_cos_kernel(Dialect::C));
+    c.push('\n');
     let _ = writeln!(
         c,
         "static int {p}_check(const double *x, int n)\n{{\n    for (int i = 0; i < n; ++i)\n        if (!isfinite(x[i]))\n            return {up}_NONFINITE;\n    return {up}_OK;\n}}\n"

@@ -80,6 +80,8 @@ pub fn emit_rust_module(program: &Program, provenance: &Provenance) -> String {
             .join(", ")
     );
     s.push_str(ERROR_TYPE);
+    s.push('\n');
+    s.push_str(&crate::code::sin_cos_kernel(Dialect::Rust));
     let (lo, hi) = norm2_bounds();
     let _ = writeln!(
         s,

@@ -118,8 +118,8 @@ impl Graph {
                 Op::Div(a, b) => v(a) / v(b),
                 Op::Neg(a) => -v(a),
                 Op::Sqrt(a) => v(a).sqrt(),
-                Op::Sin(a) => v(a).sin(),
-                Op::Cos(a) => v(a).cos(),
+                Op::Sin(a) => urdyn_spatial::Real::sin_cos(v(a)).0,
+                Op::Cos(a) => urdyn_spatial::Real::sin_cos(v(a)).1,
                 Op::Abs(a) => v(a).abs(),
                 Op::Atan2(a, b) => v(a).atan2(v(b)),
                 Op::Guard(a, b, f) => {

@@ -117,6 +117,55 @@ pub struct Options {
     pub max_ops: usize,
     /// Seed of the two sample states each function is traced at.
     pub seed: u64,
+    /// Round the model's rounding noise to exact zeros and ones before tracing
+    /// ([`snapped`]): a joint placement's rotation entries within [`SNAP`] of 0 or ±1, and
+    /// translation, first-moment and inertia entries within [`SNAP`] of 0 relative to the
+    /// largest entry of their vector or matrix. The folding then removes what an URDF's
+    /// `rpy="1.5708 0 0"` costs (cos(π/2) = 6e-17 is not 0). Changes the results by
+    /// about `SNAP` relative.
+    pub snap: bool,
+}
+
+/// The threshold of [`Options::snap`].
+pub const SNAP: f64 = 1e-14;
+
+/// `model` with its rounding noise rounded away (see [`Options::snap`]).
+pub fn snapped(model: &Model) -> Model {
+    let mut m = model.clone();
+    // A rotation's entries are in [−1, 1]: noise is absolute.
+    let round = |x: f64| {
+        if x.abs() <= SNAP {
+            0.0
+        } else if (x.abs() - 1.0).abs() <= SNAP {
+            x.signum()
+        } else {
+            x
+        }
+    };
+    for b in 1..m.joints().len() {
+        let x = *m.joints()[b].placement();
+        let rotation = x.rotation.map(round);
+        let t = x.translation.amax();
+        let translation = x
+            .translation
+            .map(|v| if v.abs() <= SNAP * t { 0.0 } else { v });
+        // Snapping keeps the rotation orthonormal to about SNAP, well within the setter's
+        // 1e-9; should it ever refuse, the placement is kept as it was.
+        let _ = m.set_joint_placement(b, urdyn_spatial::Transform::new(rotation, translation));
+    }
+    for b in 0..m.inertias().len() {
+        let mut i = m.inertias()[b];
+        let h = i.first_moment.amax();
+        i.first_moment = i
+            .first_moment
+            .map(|v| if v.abs() <= SNAP * h { 0.0 } else { v });
+        let r = i.rotational.amax();
+        i.rotational = i
+            .rotational
+            .map(|v| if v.abs() <= SNAP * r { 0.0 } else { v });
+        let _ = m.set_body_inertia(b, i);
+    }
+    m
 }
 
 impl Default for Options {
@@ -127,6 +176,7 @@ impl Default for Options {
             convention: JacobianConvention::WorldAligned,
             max_ops: DEFAULT_MAX_OPS,
             seed: 0x5eed,
+            snap: true,
         }
     }
 }
@@ -274,6 +324,13 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Traces, simplifies and prunes every function `options` asks for.
 pub fn generate(model: &Model, options: &Options) -> Result<Program, CodegenError> {
+    let snapped_model;
+    let model = if options.snap {
+        snapped_model = snapped(model);
+        &snapped_model
+    } else {
+        model
+    };
     let frames: Vec<usize> = if options.frames.is_empty() {
         (0..model.frames().len()).collect()
     } else {

@@ -29,6 +29,47 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 /// of 1 up to here (tested against `libm`), and loses it past about 10⁷.
 pub const VECTOR_TRIG_BOUND: f64 = 1e5;
 
+/// The constants of the sine/cosine kernel (`Real::sin_cos` of `f64` for `|x| ≤`
+/// [`VECTOR_TRIG_BOUND`], and of the lanes): for code generators that write the kernel out, so
+/// that generated code computes what the `f64` path computes, bit for bit.
+#[derive(Clone, Copy, Debug)]
+pub struct SinCosKernel {
+    /// Cephes' sine polynomial in `r²`, highest degree first.
+    pub sin: [f64; 6],
+    /// Cephes' cosine polynomial in `r²`, highest degree first.
+    pub cos: [f64; 6],
+    /// π/2 in three parts (the first two with short mantissas: Cody–Waite).
+    pub pio2: [f64; 3],
+    /// 1.5 · 2⁵²: adding and subtracting it rounds to an integer.
+    pub round: f64,
+}
+
+/// The kernel's constants (see [`SinCosKernel`]).
+pub const SIN_COS_KERNEL: SinCosKernel = SinCosKernel {
+    sin: [
+        1.5896230157654656e-10,
+        -2.5050747762857807e-08,
+        2.7557313621385722e-06,
+        -0.0001984126982958954,
+        0.008333333333322118,
+        -0.1666666666666663,
+    ],
+    cos: [
+        -1.1358536521387682e-11,
+        2.087570084197473e-09,
+        -2.755731417929674e-07,
+        2.4801587288851704e-05,
+        -0.0013888888888873056,
+        0.041666666666666595,
+    ],
+    pio2: [
+        0.7853981554508209 * 2.0,
+        7.946627356147928e-09 * 2.0,
+        3.061616997868383e-17 * 2.0,
+    ],
+    round: 6_755_399_441_055_744.0,
+};
+
 /// Sine and cosine of every lane, `|x| ≤` [`VECTOR_TRIG_BOUND`]: the textbook vector kernel
 /// (the one of Cephes, SLEEF, Agner Fog's VCL and `wide`), written here as lane loops so it
 /// compiles to the instruction set of the batch kernel that inlines it — `wide` picks its
@@ -39,27 +80,12 @@ pub const VECTOR_TRIG_BOUND: f64 = 1e5;
 /// quadrant `q mod 4` and the sign of `x`. No branches, no fused multiply-adds.
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn sin_cos_in_range<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
-    const SIN: [f64; 6] = [
-        1.5896230157654656e-10,
-        -2.5050747762857807e-08,
-        2.7557313621385722e-06,
-        -0.0001984126982958954,
-        0.008333333333322118,
-        -0.1666666666666663,
-    ];
-    const COS: [f64; 6] = [
-        -1.1358536521387682e-11,
-        2.087570084197473e-09,
-        -2.755731417929674e-07,
-        2.4801587288851704e-05,
-        -0.0013888888888873056,
-        0.041666666666666595,
-    ];
-    // π/2 = P1 + P2 + P3, P1 and P2 with short mantissas.
-    const P1: f64 = 0.7853981554508209 * 2.0;
-    const P2: f64 = 7.946627356147928e-09 * 2.0;
-    const P3: f64 = 3.061616997868383e-17 * 2.0;
-    const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5 · 2⁵²
+    const SIN: [f64; 6] = SIN_COS_KERNEL.sin;
+    const COS: [f64; 6] = SIN_COS_KERNEL.cos;
+    const P1: f64 = SIN_COS_KERNEL.pio2[0];
+    const P2: f64 = SIN_COS_KERNEL.pio2[1];
+    const P3: f64 = SIN_COS_KERNEL.pio2[2];
+    const ROUND: f64 = SIN_COS_KERNEL.round;
     let (mut sin, mut cos) = ([0.0; W], [0.0; W]);
     for k in 0..W {
         let a = x[k].abs();

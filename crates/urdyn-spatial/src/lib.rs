@@ -136,7 +136,7 @@ pub use dual::Dual;
 pub use force::Force;
 pub use inertia::SpatialInertia;
 pub use inverse::{inverse3, inverse6};
-pub use lanes::{Lanes, VECTOR_TRIG_BOUND};
+pub use lanes::{Lanes, SIN_COS_KERNEL, SinCosKernel, VECTOR_TRIG_BOUND};
 pub use motion::{Motion, dot6};
 pub use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 pub use scalar::{Real, all_lanes, cast_vector3, lane_mask, lane_switch, real_parts};
