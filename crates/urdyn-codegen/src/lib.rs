@@ -6,7 +6,7 @@
 //! placements, inertias and joint axes as constants. The graph is simplified as it is recorded
 //! (constants folded, `· 1`, `· 0`, `+ 0` removed, common subexpressions shared, one `sin` and
 //! `cos` per argument: see [`trace`]), pruned to what the outputs need ([`graph`]) and written
-//! as straight-line code by [`emit_c`] (a C99 `.c`/`.h` pair) or [`emit_rust`] (a crate with
+//! as straight-line code by [`emit_c()`] (a C99 `.c`/`.h` pair) or [`emit_rust()`] (a crate with
 //! no dependencies): no loops, no dispatch, no bounds checks, fixed-size arrays.
 //!
 //! What a generated function computes is what the generic path computes, operation for
