@@ -1324,6 +1324,132 @@ model_methods! {
         ))
     }
 
+    /// The C99 code `compile` builds: `(prefix, header, source, layout)`; `layout` is a dict
+    /// with `nq`, `nv`, `frames` (the frames of fk and jacobian, in output order), `convention`
+    /// and `functions` (name → `{"inputs": [(name, size)], "outputs": [(name, shape)]}`).
+    /// Raises ValueError for an unknown algorithm, frame or convention, or a model the
+    /// generator refuses (too large: `max_ops`; branching on the state; singular).
+    #[pyo3(signature = (algorithms=None, frames=None, convention="world_aligned", max_ops=1_000_000))]
+    fn _generate_c<'py>(
+        &self,
+        py: Python<'py>,
+        algorithms: Option<Vec<String>>,
+        frames: Option<Vec<String>>,
+        convention: &str,
+        max_ops: usize,
+    ) -> PyResult<(String, String, String, Bound<'py, PyDict>)> {
+        use urdyn::codegen::{self, Algorithm, Shape};
+        let algorithms = match algorithms {
+            None => Algorithm::ALL.to_vec(),
+            Some(names) => names
+                .iter()
+                .map(|n| Algorithm::parse(n))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| PyValueError::new_err(format!("algorithms: {e}")))?,
+        };
+        let frames = match frames {
+            None => Vec::new(),
+            Some(names) => names
+                .iter()
+                .map(|n| self.frame(n))
+                .collect::<PyResult<Vec<_>>>()?,
+        };
+        let convention = self::convention(convention)?.ok_or_else(|| {
+            PyValueError::new_err("convention 'planar' is not compiled: use 'world', 'local' or 'world_aligned'")
+        })?;
+        let options = codegen::Options {
+            algorithms,
+            frames,
+            convention,
+            max_ops,
+            ..Default::default()
+        };
+        let model = &self.inner;
+        let program = py
+            .detach(|| codegen::generate(model, &options))
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let mut model_options = Vec::new();
+        if self.floating_base {
+            model_options.push("floating_base=True".to_string());
+        }
+        if self.mimic != "follow" {
+            model_options.push(format!("mimic={:?}", self.mimic));
+        }
+        if let Some(g) = self.gravity {
+            model_options.push(format!("gravity={g:?}"));
+        }
+        if self.parameters.is_some() {
+            model_options.push("with_dynamic_parameters".to_string());
+            let digits: Vec<String> = self
+                .parameters
+                .iter()
+                .flatten()
+                .map(|x| format!("{:016x}", x.to_bits()))
+                .collect();
+            model_options.push(format!("parameters {}", digits.join("")));
+        }
+        let provenance = codegen::Provenance::of_urdf(
+            "Model.from_urdf",
+            self.urdf.as_bytes(),
+            &model_options.join(", "),
+        );
+        let prefix = codegen::emit_c::identifier(model.name());
+        let (header, source) = codegen::emit_c(&program, &provenance, &prefix);
+        let layout = PyDict::new(py);
+        layout.set_item("nq", program.nq)?;
+        layout.set_item("nv", program.nv)?;
+        layout.set_item("frames", program.frames.clone())?;
+        layout.set_item(
+            "convention",
+            match program.convention {
+                JacobianConvention::World => "world",
+                JacobianConvention::Local => "local",
+                JacobianConvention::WorldAligned => "world_aligned",
+            },
+        )?;
+        let functions = PyDict::new(py);
+        for f in &program.functions {
+            let entry = PyDict::new(py);
+            entry.set_item("inputs", f.inputs.clone())?;
+            let outputs: Vec<(&str, Vec<usize>)> = f
+                .outputs
+                .iter()
+                .map(|&(name, shape)| {
+                    let dims = match shape {
+                        Shape::Vector(n) => vec![n],
+                        Shape::Matrix(r, c) => vec![r, c],
+                        Shape::PerFrame(n, r, c) => vec![n, r, c],
+                    };
+                    (name, dims)
+                })
+                .collect();
+            entry.set_item("outputs", outputs)?;
+            functions.set_item(f.algorithm.name(), entry)?;
+        }
+        layout.set_item("functions", functions)?;
+        Ok((prefix, header, source, layout))
+    }
+
+    /// Straight-line C generated for this robot, compiled with the system C compiler into a
+    /// cache directory (keyed by the generated source, which names the URDF's SHA-256 and
+    /// the urdyn version) and loaded: an object with this model's methods for the algorithms
+    /// asked (`rnea`, `nonlinear_effects`/`nle`, `gravity_torques`/`gravity_torque`,
+    /// `mass_matrix`, `forward_dynamics`/`aba`, `Minv`, `rnea_derivatives`,
+    /// `aba_derivatives`, `fk`, `jacobian`), computing the same results (within 1e-12
+    /// relative) and raising the same errors. See `urdyn.compile` for the arguments;
+    /// raises `urdyn.CompilerNotFoundError` when no C compiler is found.
+    #[pyo3(signature = (algorithms=None, **kwargs))]
+    fn compile<'py>(
+        slf: &Bound<'py, Self>,
+        algorithms: Option<Bound<'py, PyAny>>,
+        kwargs: Option<Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        let f = py.import("urdyn._compile")?.getattr("compile")?;
+        let args = (slf.clone(), algorithms);
+        f.call(args, kwargs.as_ref())
+    }
+
     /// The neutral configuration (zeros, identity quaternions [0, 0, 0, 1]), shape (nq,).
     fn neutral<'py>(&self, py: Python<'py>) -> Vec1<'py> {
         PyArray1::from_vec(py, self.inner.neutral_configuration())

@@ -14,6 +14,7 @@ Names are the Rust library's: ``gravity_torques``, ``coriolis_matrix``, ``nonlin
 arguments, same result), kept for compatibility.
 """
 
+from ._compile import CompiledModel, CompilerNotFoundError, compile
 from ._urdyn import (
     ClosedForm,
     ConstraintError,
@@ -27,6 +28,9 @@ from ._urdyn import (
 
 __all__ = [
     "Model",
+    "CompiledModel",
+    "CompilerNotFoundError",
+    "compile",
     "Contact",
     "ClosedForm",
     "UrdfError",

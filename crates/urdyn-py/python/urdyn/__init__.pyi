@@ -13,6 +13,10 @@ from typing import Any, Literal, Optional, Sequence, Tuple, TypedDict, Union, fi
 import numpy as np
 import numpy.typing as npt
 
+from ._compile import CompiledModel as CompiledModel
+from ._compile import CompilerNotFoundError as CompilerNotFoundError
+from ._compile import compile as compile
+
 ArrayLike = Union[npt.ArrayLike, Sequence[float]]
 F64 = npt.NDArray[np.float64]
 # float64, or float32 when every argument of a state method is a float32 array.
@@ -35,7 +39,19 @@ class SingularError(ArithmeticError):
     pivot: float
     row: Optional[int]
 
-__all__ = ["Model", "Contact", "ClosedForm", "UrdfError", "SingularError", "ConstraintError", "derive", "compare"]
+__all__ = [
+    "Model",
+    "CompiledModel",
+    "CompilerNotFoundError",
+    "compile",
+    "Contact",
+    "ClosedForm",
+    "UrdfError",
+    "SingularError",
+    "ConstraintError",
+    "derive",
+    "compare",
+]
 __version__: str
 
 class ConstraintError(ValueError):
@@ -120,6 +136,16 @@ class Model:
     `forward_dynamics`); `gravity_torque`, `coriolis`, `nle` and `aba` are aliases kept for
     compatibility (same arguments, same result)."""
 
+    def compile(self, algorithms: Optional[Sequence[str]] = None, **kwargs: Any) -> CompiledModel:
+        """Straight-line C generated for this robot, compiled and loaded (see
+        `urdyn.compile`): an object with this model's methods for the algorithms asked."""
+    def _generate_c(
+        self,
+        algorithms: Optional[Sequence[str]] = None,
+        frames: Optional[Sequence[str]] = None,
+        convention: SpatialConvention = "world_aligned",
+        max_ops: int = 1000000,
+    ) -> Tuple[str, str, str, dict[str, Any]]: ...
     @staticmethod
     def from_urdf(
         path: Union[str, PathLike[str]],
