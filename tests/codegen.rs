@@ -1,11 +1,12 @@
 //! Generated code against the generic path: the pruned graphs through the interpreter on many
 //! models, and the emitted C (compiled by `cc`) and Rust (compiled by `rustc`) on the shipped
-//! robots, random trees (mimic, planar, screw joints, free-flyer) and, when
-//! `URDYN_TEST_ROBOTS` names example-robot-data's `robots/` directory, ur5, panda, iiwa and
-//! solo12 (fixed and free-flyer): every output within 1e-12 of the generic path's, relative
-//! to the largest entry of that output, and the same errors (non-finite input, quaternion,
-//! singular pivot). (An output whose largest entry is below 1, e.g. a derivative that is zero
-//! up to rounding, is compared within 1e-12 absolute.)
+//! robots, random trees (mimic, planar, screw joints, free-flyer), a tip-mass arm with
+//! singular states and, when `URDYN_TEST_ROBOTS` names example-robot-data's `robots/`
+//! directory (CI), ur5, panda (mimic and independent fingers) and solo12 (fixed and
+//! free-flyer), in C: every output within 1e-12 of the generic path's, relative to the
+//! largest entry of that output (absolute below 1: a derivative that is zero up to rounding
+//! has no relative accuracy), and the same errors (non-finite input, quaternion, singular
+//! pivot).
 
 mod common;
 
@@ -600,5 +601,67 @@ fn emitted_c_and_rust_compute_what_the_generic_path_computes() {
         let program = generate_all(name, model, JacobianConvention::Local);
         compiled_c(name, model, &program, 200);
         compiled_rust(name, model, &program, 200);
+    }
+}
+
+/// ur5, panda (with its mimic finger and with independent fingers) and solo12 (fixed and
+/// free-flyer) from example-robot-data (`URDYN_TEST_ROBOTS` = its `robots/` directory; CI
+/// sets it once the Pinocchio venv exists): the emitted C on 1000 random states each.
+#[test]
+fn example_robot_data_robots_in_c() {
+    let Ok(dir) = std::env::var("URDYN_TEST_ROBOTS") else {
+        eprintln!("URDYN_TEST_ROBOTS is not set: example-robot-data robots not tested");
+        return;
+    };
+    let dir = Path::new(&dir);
+    let cases = [
+        (
+            "ur5",
+            "ur_description/urdf/ur5_robot.urdf",
+            false,
+            urdyn::MimicMode::Follow,
+        ),
+        (
+            "panda_mimic",
+            "panda_description/urdf/panda.urdf",
+            false,
+            urdyn::MimicMode::Follow,
+        ),
+        (
+            "panda",
+            "panda_description/urdf/panda.urdf",
+            false,
+            urdyn::MimicMode::Independent,
+        ),
+        (
+            "solo12",
+            "solo_description/robots/solo12.urdf",
+            false,
+            urdyn::MimicMode::Follow,
+        ),
+        (
+            "solo12_ff",
+            "solo_description/robots/solo12.urdf",
+            true,
+            urdyn::MimicMode::Follow,
+        ),
+    ];
+    for (name, file, floating_base, mimic) in cases {
+        let text =
+            std::fs::read_to_string(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let opts = BuildOptions {
+            floating_base,
+            mimic,
+            ..Default::default()
+        };
+        let model = urdyn::model_from_str(&text, &opts).unwrap().model;
+        assert_eq!(
+            name == "panda_mimic",
+            !model.mimic().is_identity(),
+            "{name}"
+        );
+        let program = generate_all(name, &model, JacobianConvention::WorldAligned);
+        assert_eq!(program.functions.len(), Algorithm::ALL.len(), "{name}");
+        compiled_c(name, &model, &program, 1000);
     }
 }
