@@ -178,36 +178,13 @@ impl BatchAlgorithm {
     ) -> Result<urdyn_spatial::OpCounts, DynamicsError> {
         use urdyn_spatial::Counted;
         let counted: Model<Counted> = model.cast();
-        let mut data = self.workspace(!model.mimic().is_identity()).make(&counted);
         let x: [Vec<Counted>; 3] =
             std::array::from_fn(|k| inputs[k].iter().map(|&v| Counted(v)).collect());
         let (table, count) = self.output_table(model.nv());
         let width: usize = table[..count].iter().map(|(_, w)| w).sum();
         let mut out = vec![Counted(0.0); width];
-        let args = [&x[0][..], &x[1][..], &x[2][..]];
         Counted::reset();
-        match self {
-            BatchAlgorithm::Rnea => compute::<_, RNEA>(*self, &counted, &mut data, args, &mut out),
-            BatchAlgorithm::Nle => compute::<_, NLE>(*self, &counted, &mut data, args, &mut out),
-            BatchAlgorithm::Gravity => {
-                compute::<_, GRAVITY>(*self, &counted, &mut data, args, &mut out)
-            }
-            BatchAlgorithm::Crba => compute::<_, CRBA>(*self, &counted, &mut data, args, &mut out),
-            BatchAlgorithm::Aba => compute::<_, ABA>(*self, &counted, &mut data, args, &mut out),
-            BatchAlgorithm::RneaDerivatives => {
-                compute::<_, RNEA_DERIVATIVES>(*self, &counted, &mut data, args, &mut out)
-            }
-            BatchAlgorithm::AbaDerivatives => {
-                compute::<_, ABA_DERIVATIVES>(*self, &counted, &mut data, args, &mut out)
-            }
-            BatchAlgorithm::Minv => compute::<_, MINV>(*self, &counted, &mut data, args, &mut out),
-            BatchAlgorithm::FramePlacement { .. } => {
-                compute::<_, FRAME_PLACEMENT>(*self, &counted, &mut data, args, &mut out)
-            }
-            BatchAlgorithm::FrameJacobian { .. } => {
-                compute::<_, FRAME_JACOBIAN>(*self, &counted, &mut data, args, &mut out)
-            }
-        }?;
+        self.evaluate(&counted, [&x[0][..], &x[1][..], &x[2][..]], &mut out)?;
         Ok(Counted::counts())
     }
 

@@ -66,6 +66,24 @@ pub(crate) fn sin_cos_kernel(dialect: Dialect) -> String {
     }
 }
 
+/// The test the generic path makes of the quaternion at `q[i..i + 4]`: `(n2, test)`, the
+/// expression of `|q|²` (summed in the generic path's order) and the condition on a variable
+/// `n2` holding it that passes when `|q|²` is within `[(1 − 10⁻³)², (1 + 10⁻³)²]`. The same
+/// text in C and Rust.
+pub(crate) fn unit_quaternion_test(i: usize, dialect: Dialect) -> (String, String) {
+    let (lo, hi) = ((1.0 - 1e-3) * (1.0 - 1e-3), (1.0 + 1e-3) * (1.0 + 1e-3));
+    let n2 = (i..i + 4)
+        .map(|k| format!("q[{k}] * q[{k}]"))
+        .collect::<Vec<_>>()
+        .join(" + ");
+    let test = format!(
+        "n2 >= {} && n2 <= {}",
+        literal(lo, dialect),
+        literal(hi, dialect)
+    );
+    (n2, test)
+}
+
 /// Where each output number goes: `(output array, index in it)`.
 fn output_slots(f: &Function) -> Vec<(&'static str, usize)> {
     let mut slots = Vec::new();

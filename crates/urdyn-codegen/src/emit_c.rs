@@ -4,7 +4,7 @@
 //! returning `PREFIX_OK` (0) or the reason it refused the input. Compile with any C99
 //! compiler, without `-ffast-math` (the input checks test for NaN).
 
-use crate::code::{Dialect, body, literal};
+use crate::code::{Dialect, body, unit_quaternion_test};
 use crate::{Function, Program, Provenance, Shape};
 use std::fmt::Write;
 
@@ -97,11 +97,11 @@ pub(crate) fn argument_lines(f: &Function, program: &Program) -> Vec<String> {
             (_, "mass_matrix") => "M(q)".to_string(),
             (_, "qdd") => "joint accelerations".to_string(),
             (_, "minv") => "M(q)^-1".to_string(),
-            (_, n) => n
-                .replace("dtau_dqd", "dtau/dqd")
-                .replace("dtau_dq", "dtau/dq")
-                .replace("dqdd_dqd", "dqdd/dqd")
-                .replace("dqdd_dq", "dqdd/dq"),
+            (_, "dtau_dq") => "dtau/dq".to_string(),
+            (_, "dtau_dqd") => "dtau/dqd".to_string(),
+            (_, "dqdd_dq") => "dqdd/dq".to_string(),
+            (_, "dqdd_dqd") => "dqdd/dqd".to_string(),
+            (_, n) => n.to_string(),
         };
         lines.push(format!("{name} (out): {what} ({dims})"));
     }
@@ -194,24 +194,16 @@ pub fn emit_c(program: &Program, provenance: &Provenance, prefix: &str) -> (Stri
         c,
         "static int {p}_check(const double *x, int n)\n{{\n    for (int i = 0; i < n; ++i)\n        if (!isfinite(x[i]))\n            return {up}_NONFINITE;\n    return {up}_OK;\n}}\n"
     );
-    let (lo, hi) = norm2_bounds();
     let _ = writeln!(
         c,
         "static int {p}_check_q(const double *q)\n{{\n    int status = {p}_check(q, {});\n    if (status)\n        return status;",
         program.nq
     );
     for &i in &program.quaternions {
+        let (n2, test) = unit_quaternion_test(i, Dialect::C);
         let _ = writeln!(
             c,
-            "    {{\n        const double n2 = q[{i}] * q[{i}] + q[{}] * q[{}] + q[{}] * q[{}] + q[{}] * q[{}];\n        if (!(n2 >= {} && n2 <= {}))\n            return {up}_QUATERNION;\n    }}",
-            i + 1,
-            i + 1,
-            i + 2,
-            i + 2,
-            i + 3,
-            i + 3,
-            literal(lo, Dialect::C),
-            literal(hi, Dialect::C)
+            "    {{\n        const double n2 = {n2};\n        if (!({test}))\n            return {up}_QUATERNION;\n    }}"
         );
     }
     let _ = writeln!(c, "    return {up}_OK;\n}}");
@@ -244,11 +236,6 @@ pub fn emit_c(program: &Program, provenance: &Provenance, prefix: &str) -> (Stri
         let _ = writeln!(c, "    return {up}_OK;\n}}");
     }
     (h, c)
-}
-
-/// `[(1 − 10⁻³)², (1 + 10⁻³)²]`, the bounds of `|q|²` the generic path accepts.
-pub(crate) fn norm2_bounds() -> (f64, f64) {
-    ((1.0 - 1e-3) * (1.0 - 1e-3), (1.0 + 1e-3) * (1.0 + 1e-3))
 }
 
 fn signature(f: &Function, p: &str, restrict: bool) -> String {

@@ -3,8 +3,8 @@
 //! Every function takes fixed-size arrays (`&[f64; NQ]`, `&mut [[f64; NV]; NV]`) and returns
 //! `Result<(), Error>`.
 
-use crate::code::{Dialect, body, literal};
-use crate::emit_c::{argument_lines, banner, identifier, norm2_bounds, summary};
+use crate::code::{Dialect, body, unit_quaternion_test};
+use crate::emit_c::{argument_lines, banner, identifier, summary};
 use crate::{Function, Program, Provenance, Shape};
 use std::fmt::Write;
 
@@ -82,23 +82,15 @@ pub fn emit_rust_module(program: &Program, provenance: &Provenance) -> String {
     s.push_str(ERROR_TYPE);
     s.push('\n');
     s.push_str(&crate::code::sin_cos_kernel(Dialect::Rust));
-    let (lo, hi) = norm2_bounds();
     let _ = writeln!(
         s,
         "\n#[allow(dead_code)]\nfn check_q(q: &[f64; NQ]) -> Result<(), Error> {{\n    check(\"q\", q)?;"
     );
     for &i in &program.quaternions {
+        let (n2, test) = unit_quaternion_test(i, Dialect::Rust);
         let _ = writeln!(
             s,
-            "    let n2 = q[{i}] * q[{i}] + q[{}] * q[{}] + q[{}] * q[{}] + q[{}] * q[{}];\n    if !(n2 >= {} && n2 <= {}) {{\n        return Err(Error::Quaternion {{ index: {i} }});\n    }}",
-            i + 1,
-            i + 1,
-            i + 2,
-            i + 2,
-            i + 3,
-            i + 3,
-            literal(lo, Dialect::Rust),
-            literal(hi, Dialect::Rust)
+            "    let n2 = {n2};\n    if !({test}) {{\n        return Err(Error::Quaternion {{ index: {i} }});\n    }}"
         );
     }
     let _ = writeln!(s, "    Ok(())\n}}");
@@ -138,18 +130,7 @@ fn signature(f: &Function) -> String {
     let mut args: Vec<String> = f
         .inputs
         .iter()
-        .map(|&(name, n)| {
-            format!(
-                "{name}: &[f64; {}]",
-                if name == "q" {
-                    "NQ".to_string()
-                } else if n > 0 {
-                    "NV".to_string()
-                } else {
-                    "0".to_string()
-                }
-            )
-        })
+        .map(|&(name, _)| format!("{name}: &[f64; {}]", if name == "q" { "NQ" } else { "NV" }))
         .collect();
     args.extend(
         f.outputs

@@ -136,18 +136,4 @@ impl Graph {
         }
         Ok(self.outputs.iter().map(|&o| values[o as usize]).collect())
     }
-
-    /// How many nodes use each node (outputs included).
-    pub fn uses(&self) -> Vec<u32> {
-        let mut uses = vec![0u32; self.ops.len()];
-        for op in &self.ops {
-            for a in op.operands() {
-                uses[a as usize] += 1;
-            }
-        }
-        for &o in &self.outputs {
-            uses[o as usize] += 1;
-        }
-        uses
-    }
 }

@@ -464,10 +464,11 @@ fn function(
                 limit: options.max_ops,
             });
         }
+        if rec.guard_failed {
+            continue; // a singular sample state: draw another
+        }
         match result {
-            Ok(out) if !rec.guard_failed => recordings.push((rec, out)),
-            Ok(_) => {}
-            Err(message) if rec.guard_failed => drop(message),
+            Ok(out) => recordings.push((rec, out)),
             Err(message) => {
                 return Err(CodegenError::Dynamics {
                     algorithm: name,
