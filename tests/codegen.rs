@@ -478,6 +478,10 @@ fn compiled_rust_on(name: &str, model: &Model, program: &Program, states: &[[Vec
                 "2021",
                 "-C",
                 "opt-level=1",
+                // With debug info, as a user's debug build compiles the crate (a `let` per
+                // value once overflowed rustc's stack there).
+                "-C",
+                "debuginfo=2",
                 "-D",
                 "warnings",
                 "-o",

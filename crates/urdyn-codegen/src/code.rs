@@ -143,11 +143,31 @@ pub(crate) fn body(f: &Function, dialect: Dialect, singular: &str, indent: &str)
             _ => {}
         }
     }
+    // C declares each value where it is computed. Rust declares them all in one `let` at the
+    // top and assigns each once: a `let` per value opens a scope per value, and debug builds
+    // (DWARF scopes, emitted recursively) overflowed rustc's stack at ~7000 nested scopes.
     let decl = match dialect {
         Dialect::C => "const double ",
-        Dialect::Rust => "let ",
+        Dialect::Rust => "",
     };
     let mut out = String::new();
+    if dialect == Dialect::Rust {
+        let names: Vec<String> = g
+            .ops
+            .iter()
+            .enumerate()
+            .filter(|(_, op)| !matches!(op, Op::Const(_) | Op::Input(_) | Op::Guard(..)))
+            .map(|(k, _)| format!("v{k}"))
+            .collect();
+        if !names.is_empty() {
+            let _ = writeln!(
+                out,
+                "{indent}let ({},): ({},);",
+                names.join(", "),
+                vec!["f64"; names.len()].join(", ")
+            );
+        }
+    }
     for (k, op) in g.ops.iter().enumerate() {
         let v = format!("v{k}");
         let expr = match *op {
@@ -178,13 +198,17 @@ pub(crate) fn body(f: &Function, dialect: Dialect, singular: &str, indent: &str)
                 } else {
                     sin_of.get(&a)
                 };
-                let throwaway = if dialect == Dialect::Rust { "_" } else { "" };
+                // The dead partner: a C temporary the compiler drops, `_` in Rust.
+                let throwaway = |k: usize| match dialect {
+                    Dialect::C => format!("t{k}"),
+                    Dialect::Rust => "_".to_string(),
+                };
                 if partner.is_none_or(|&p| p > k) {
                     let (s, c) = match (is_sin, partner) {
                         (true, Some(&p)) => (v.clone(), format!("v{p}")),
-                        (true, None) => (v.clone(), format!("{}t{k}", throwaway)),
+                        (true, None) => (v.clone(), throwaway(k)),
                         (false, Some(&p)) => (format!("v{p}"), v.clone()),
-                        (false, None) => (format!("{}t{k}", throwaway), v.clone()),
+                        (false, None) => (throwaway(k), v.clone()),
                     };
                     let _ = match dialect {
                         Dialect::C => writeln!(
@@ -192,11 +216,9 @@ pub(crate) fn body(f: &Function, dialect: Dialect, singular: &str, indent: &str)
                             "{indent}double {s}, {c};\n{indent}sin_cos_kernel({}, &{s}, &{c});",
                             operand(a)
                         ),
-                        Dialect::Rust => writeln!(
-                            out,
-                            "{indent}let ({s}, {c}) = sin_cos_kernel({});",
-                            operand(a)
-                        ),
+                        Dialect::Rust => {
+                            writeln!(out, "{indent}({s}, {c}) = sin_cos_kernel({});", operand(a))
+                        }
                     };
                 }
                 None
