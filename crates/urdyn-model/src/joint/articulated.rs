@@ -92,11 +92,15 @@ pub fn backward_one<S: Real>(
     // Entry by entry, in nalgebra's order of operations: these loops inline into the batch
     // kernels (nalgebra's generic outer product and matrix-vector product are not inlined
     // there, and run without the kernels' instruction set).
+    // `Iᵃ` is symmetric: its upper triangle, mirrored (21 products, not 36; exactly
+    // symmetric, so the parent's `Iᴬ` stays so, and a traced program shares each pair).
     let u_d = u * d_inv;
     let mut iam = *ia;
     for j in 0..6 {
-        for i in 0..6 {
-            iam[(i, j)] -= u_d[i] * u[j];
+        for i in 0..=j {
+            let v = ia[(i, j)] - u_d[i] * u[j];
+            iam[(i, j)] = v;
+            iam[(j, i)] = v;
         }
     }
     let cv = c.to_vector();
