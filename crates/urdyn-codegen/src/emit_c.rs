@@ -108,6 +108,22 @@ pub(crate) fn argument_lines(f: &Function, program: &Program) -> Vec<String> {
     lines
 }
 
+/// What one call costs: the floating-point operations of the emitted code and the rest.
+pub(crate) fn cost_line(f: &Function) -> String {
+    let c = f.counts();
+    format!(
+        "Cost: {} floating-point operations ({} +/-, {} *, {} /, {} sqrt), {} sin/cos pairs, {} negations, {} pivot tests",
+        c.flops(),
+        c.add,
+        c.mul,
+        c.div,
+        c.sqrt,
+        c.sin_cos,
+        c.neg,
+        c.guards
+    )
+}
+
 /// A one-line description of what the function computes.
 pub(crate) fn summary(f: &Function) -> &'static str {
     match f.algorithm {
@@ -172,6 +188,7 @@ pub fn emit_c(program: &Program, provenance: &Provenance, prefix: &str) -> (Stri
         for line in argument_lines(f, program) {
             let _ = writeln!(h, " *   {line}");
         }
+        let _ = writeln!(h, " *   {}", cost_line(f));
         let _ = writeln!(h, " */\n{};", signature(f, &p, false));
     }
     let _ = writeln!(

@@ -4,7 +4,7 @@
 //! `Result<(), Error>`.
 
 use crate::code::{Dialect, body, unit_quaternion_test};
-use crate::emit_c::{argument_lines, banner, identifier, summary};
+use crate::emit_c::{argument_lines, banner, cost_line, identifier, summary};
 use crate::{Function, Program, Provenance, Shape};
 use std::fmt::Write;
 
@@ -99,6 +99,7 @@ pub fn emit_rust_module(program: &Program, provenance: &Provenance) -> String {
         for line in argument_lines(f, program) {
             let _ = writeln!(s, "/// * {line}");
         }
+        let _ = writeln!(s, "///\n/// {}.", cost_line(f));
         let _ = writeln!(s, "{} {{", signature(f));
         for &(name, _) in &f.inputs {
             if name == "q" {
