@@ -278,3 +278,54 @@ fn shipped_robots_match_finite_differences() {
         }
     }
 }
+
+/// `chart_jacobian` against central differences of `difference` in the coordinates of `q`,
+/// and the chain rule it exists for: `∂τ/∂δ · T` equals the central difference of RNEA in the
+/// coordinates (quaternion components moved one by one, off the unit sphere by 1e-6).
+#[test]
+fn chart_jacobian_turns_tangent_derivatives_into_coordinate_derivatives() {
+    let mut rng = Rng(31);
+    for k in 0..40 {
+        let floating = k % 2 == 0;
+        let builder = random_tree(&mut rng, 1 + k % 6, k % 3 == 0, !floating);
+        let model = builder.build(&options(floating)).unwrap();
+        let (nq, nv) = (model.nq(), model.nv());
+        let q = model.random_configuration(|| rng.next_f64());
+        let v = rng.vector(nv, 1.0);
+        let a = rng.vector(nv, 1.0);
+        let mut t = vec![0.0; nv * nq];
+        model.chart_jacobian(&q, &mut t).unwrap();
+        let t = DMatrix::from_row_slice(nv, nq, &t);
+        let h = 1e-6;
+        let shifted = |c: usize, s: f64| {
+            let mut x = q.clone();
+            x[c] += s;
+            x
+        };
+        let mut fd_t = DMatrix::zeros(nv, nq);
+        let mut fd_tau = DMatrix::zeros(nv, nq);
+        let mut data = Data::new(&model);
+        for c in 0..nq {
+            let (p, m) = (shifted(c, h), shifted(c, -h));
+            let (mut dp, mut dm) = (vec![0.0; nv], vec![0.0; nv]);
+            model.difference(&q, &p, &mut dp).unwrap();
+            model.difference(&q, &m, &mut dm).unwrap();
+            fd_t.set_column(
+                c,
+                &((DVector::from_vec(dp) - DVector::from_vec(dm)) / (2.0 * h)),
+            );
+            let tp = urdyn::rnea(&model, &mut data, &p, &v, &a).unwrap().clone();
+            let tm = urdyn::rnea(&model, &mut data, &m, &v, &a).unwrap().clone();
+            fd_tau.set_column(c, &((tp - tm) / (2.0 * h)));
+        }
+        close(&format!("tree {k}: chart Jacobian"), &t, &fd_t, 1e-7);
+        let (dq, _) = urdyn::rnea_derivatives(&model, &mut data, &q, &v, &a).unwrap();
+        let chained = dq * &t;
+        close(
+            &format!("tree {k}: dtau/dq in coordinates"),
+            &chained,
+            &fd_tau,
+            1e-6,
+        );
+    }
+}

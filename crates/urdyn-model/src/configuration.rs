@@ -56,6 +56,41 @@ impl<S: Real> Model<S> {
         Ok(())
     }
 
+    /// `∂(q′ ⊖ q)/∂q′` at `q′ = q`: how the velocity-space displacement of
+    /// [`difference`](Model::difference) moves with each configuration coordinate, an
+    /// `nv × nq` matrix written row-major into `out` (length `nv·nq`). A derivative `∂f/∂δ`
+    /// along `q ⊕ δ` (every derivative urdyn returns) times this matrix is `∂f/∂q` in the
+    /// coordinates of `q`: the chain rule a coordinate-based autodiff needs. The identity for
+    /// revolute, prismatic and helical joints; for a floating joint `[Rᵀ, 0; 0, 2E(q)ᵀ/|q|²]`
+    /// (body-frame displacement; quaternion derivatives orthogonal to `q`, since the rotation
+    /// of a quaternion does not depend on its norm), and likewise for spherical and planar
+    /// joints. Derived exactly with dual numbers through each joint's `difference`.
+    pub fn chart_jacobian(&self, q: &[S], out: &mut [S]) -> Result<(), InputError> {
+        use urdyn_spatial::Dual;
+        self.check_configuration(q)?;
+        check_out(out, self.nv * self.nq)?;
+        out.fill(S::zero());
+        let mut q0 = [Dual::<S, 1>::constant(S::zero()); 7];
+        let mut q1 = q0;
+        let mut d = [Dual::<S, 1>::constant(S::zero()); 6];
+        for &b in &self.coordinate_bodies {
+            let j = &self.joints[b];
+            let (iq, iv, nq, nv) = (j.idx_q(), j.idx_v(), j.nq(), j.nv());
+            for k in 0..nq {
+                q0[k] = Dual::constant(q[iq + k]);
+            }
+            for c in 0..nq {
+                q1[..nq].copy_from_slice(&q0[..nq]);
+                q1[c] = Dual::variable(q[iq + c], 0);
+                j.kind().difference(&q0[..nq], &q1[..nq], &mut d[..nv]);
+                for r in 0..nv {
+                    out[(iv + r) * self.nq + iq + c] = d[r].eps[0];
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Lower and upper position limits per configuration coordinate: a one-coordinate joint's
     /// URDF limits when `upper > lower`, else (a continuous joint, limits absent or empty)
     /// ±∞; every coordinate of a multi-coordinate joint ±∞ except quaternion components, ±1.
