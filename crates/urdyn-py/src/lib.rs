@@ -1455,6 +1455,59 @@ model_methods! {
         PyArray1::from_vec(py, self.inner.neutral_configuration())
     }
 
+    /// `q ⊕ qd·dt`, shape (nq,): q moved along the velocity `qd` (nv) for `dt` seconds on
+    /// each joint's manifold (revolute and prismatic: q + qd·dt; planar and floating joints:
+    /// the exponential of the child-frame twist, quaternions kept unit). Pinocchio's
+    /// `integrate(model, q, v)` is `integrate(q, v)`.
+    #[pyo3(signature = (q, qd, dt=1.0))]
+    fn integrate<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        dt: f64,
+    ) -> PyResult<Vec1<'py>> {
+        if !dt.is_finite() {
+            return Err(PyValueError::new_err(format!("dt must be finite, got {dt}")));
+        }
+        let (q, qd) = (self.q("q", q)?, self.v("qd", qd)?);
+        let mut out = vec![0.0; self.inner.nq()];
+        self.inner
+            .integrate(q.slice(), qd.slice(), dt, &mut out)
+            .map_err(input_err)?;
+        PyArray1::from_vec(py, out).finite("integrate")
+    }
+
+    /// `q1 ⊖ q0`, shape (nv,): the velocity-space vector v with `integrate(q0, v) = q1`
+    /// (revolute angles not wrapped; planar and floating joints take the shortest rotation).
+    fn difference<'py>(
+        &self,
+        py: Python<'py>,
+        q0: &Bound<'py, PyAny>,
+        q1: &Bound<'py, PyAny>,
+    ) -> PyResult<Vec1<'py>> {
+        let (q0, q1) = (self.q("q0", q0)?, self.q("q1", q1)?);
+        let mut out = vec![0.0; self.inner.nv()];
+        self.inner
+            .difference(q0.slice(), q1.slice(), &mut out)
+            .map_err(input_err)?;
+        PyArray1::from_vec(py, out).finite("difference")
+    }
+
+    /// ∂(q′ ⊖ q)/∂q′ at q′ = q, shape (nv, nq): a derivative along q ⊕ δ (what every
+    /// derivative method returns, e.g. `dtau_dq`) times this matrix is the derivative with
+    /// respect to the coordinates of q. The identity for revolute and prismatic joints; for a
+    /// floating base [Rᵀ, 0; 0, 2E(q)ᵀ/|q|²] (quaternion derivatives orthogonal to q).
+    fn chart_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Mat<'py>> {
+        let q = self.q("q", q)?;
+        let (nv, nq) = (self.inner.nv(), self.inner.nq());
+        let mut out = vec![0.0; nv * nq];
+        self.inner
+            .chart_jacobian(q.slice(), &mut out)
+            .map_err(input_err)?;
+        matrix(py, nv, nq, |r, c| out[r * nq + c]).finite("chart_jacobian")
+    }
+
     /// A random configuration (seeded, the same on every machine), shape (nq,): each limited
     /// coordinate uniform within `position_limits`, unlimited angles in [−π, π), unlimited
     /// translations in [−1, 1) m, quaternions uniform on the unit sphere.

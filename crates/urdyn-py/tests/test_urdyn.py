@@ -281,6 +281,32 @@ def test_float32_inputs_compute_in_float32():
 
 
 @pytest.mark.parametrize("name,floating", pairs())
+def test_integrate_difference_and_chart_against_pinocchio(name, floating):
+    """integrate/difference are Pinocchio's; chart_jacobian is the coordinate derivative of
+    difference (central differences) and maps Pinocchio's tangent map back to the identity."""
+    pr = Pair(os.path.join(robot_dir(), ROBOTS[name]), floating)
+    pin, pm, m = pr.pin, pr.pm, pr.m
+    rng = np.random.default_rng(11)
+    for seed in range(5):
+        q0, q1 = m.random_configuration(seed), m.random_configuration(seed + 100)
+        v = rng.uniform(-1, 1, m.nv)
+        close(m.integrate(q0, v), pr.integrate(q0, v), "integrate")
+        close(m.integrate(q0, v, 0.25), pr.integrate(q0, 0.25 * v), "integrate dt")
+        close(m.difference(q0, q1), pr.vec(pin.difference(pm, pr.pin_q(q0), pr.pin_q(q1))), "difference")
+        close(m.difference(q0, m.integrate(q0, 0.1 * v)), 0.1 * v, "difference of integrate")
+        t = m.chart_jacobian(q0)
+        fd = np.stack([(m.difference(q0, q0 + 1e-6 * e) - m.difference(q0, q0 - 1e-6 * e)) / 2e-6 for e in np.eye(m.nq)], axis=1)
+        np.testing.assert_allclose(t, fd, atol=1e-8)
+        # q̇ = rate(q) v: the chart of q̇ is v again.
+        qdot = np.array([(a - b) / 2e-7 for a, b in zip(m.integrate(q0, v, 1e-7), m.integrate(q0, v, -1e-7))])
+        np.testing.assert_allclose(t @ qdot, v, atol=1e-6)
+    with pytest.raises(ValueError, match="dt must be finite"):
+        m.integrate(m.neutral(), np.zeros(m.nv), float("nan"))
+    with pytest.raises(ValueError, match="q1"):
+        m.difference(m.neutral(), np.zeros(m.nq + 1))
+
+
+@pytest.mark.parametrize("name,floating", pairs())
 def test_configurations_against_pinocchio(name, floating):
     """neutral is Pinocchio's neutral; random_configuration has unit quaternions and stays in
     position_limits, which are Pinocchio's limits for the bounded joints."""

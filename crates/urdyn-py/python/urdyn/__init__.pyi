@@ -193,6 +193,12 @@ class Model:
         """(lower, upper), each (nq,): URDF limits, ±inf when unlimited, ±1 for quaternions."""
     def neutral(self) -> F64:
         """Neutral configuration (nq,): zeros, identity quaternions [0, 0, 0, 1]."""
+    def integrate(self, q: ArrayLike, qd: ArrayLike, dt: float = 1.0) -> F64:
+        """q ⊕ qd·dt (nq,): moved along qd on each joint's manifold, quaternions kept unit."""
+    def difference(self, q0: ArrayLike, q1: ArrayLike) -> F64:
+        """q1 ⊖ q0 (nv,): the v with integrate(q0, v) = q1."""
+    def chart_jacobian(self, q: ArrayLike) -> F64:
+        """∂(q′ ⊖ q)/∂q′ at q′ = q (nv, nq): tangent derivatives times this are coordinate derivatives."""
     def random_configuration(self, seed: int = 0) -> F64:
         """Seeded random configuration (nq,) within position_limits, unit quaternions."""
     def mass_matrix(self, q: ArrayLike) -> Real:
