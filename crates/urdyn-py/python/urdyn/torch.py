@@ -1,0 +1,298 @@
+"""urdyn's dynamics as PyTorch autograd functions (optional: needs ``torch``).
+
+::
+
+    import torch, urdyn, urdyn.torch as ut
+    m = urdyn.Model.from_urdf("panda.urdf")
+    q = torch.tensor(m.random_configuration(1), requires_grad=True)
+    tau = ut.rnea(m, q, torch.zeros(m.nv), torch.zeros(m.nv))   # shape (nv,)
+    tau.square().sum().backward()                                 # q.grad, exact
+
+Every function takes CPU tensors (or anything ``torch.as_tensor`` takes) whose last dimension
+is nq (configurations) or nv (velocities, accelerations, torques); any leading dimensions are
+a batch, the same on every argument, computed by urdyn's batch path (threads, SIMD lanes).
+Values are computed in float64; float32 inputs give float32 results (computed in float64).
+
+Gradients come from urdyn's analytical derivatives, never from finite differences:
+∂τ/∂q, ∂τ/∂q̇ and M for ``rnea``; ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ for ``aba``; ∂M/∂q for
+``mass_matrix``; the frame Jacobian for ``frame_position`` and ``frame_rotation``; the
+joint-torque regressor for the inertial ``parameters`` of ``rnea``. Gradients with respect to
+q are in q's own coordinates: urdyn's derivatives along q ⊕ δ times ``Model.chart_jacobian(q)``
+(the identity for revolute and prismatic joints; for a quaternion, gradients orthogonal to
+it, since its rotation does not depend on its norm).
+
+Second derivatives are not supported: a backward with ``create_graph=True`` raises
+``RuntimeError`` naming the function (``Model.rnea_second_derivatives`` gives RNEA's). Tensors on a GPU, integer, complex or boolean tensors, and shapes
+that do not match the model raise ``ValueError``/``TypeError`` naming the argument.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from . import Model
+
+__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation"]
+
+_FLOATS = (torch.float64, torch.float32)
+
+
+def once_differentiable(backward):
+    """A backward that refuses to be differentiated: with ``create_graph=True`` (grad mode
+    on during backward) it raises at once, naming the function, instead of returning
+    gradients without a graph."""
+
+    def wrapped(ctx, *grads):
+        if torch.is_grad_enabled():
+            raise RuntimeError(
+                f"urdyn.torch: second derivatives are not supported (backward of {ctx.name} with "
+                "create_graph=True); use Model.rnea_second_derivatives for those of RNEA")
+        return backward(ctx, *grads)
+
+    return wrapped
+
+
+def _tensor(name, x, width, what):
+    """`x` as a CPU float tensor whose last dimension is `width`, checked."""
+    if not isinstance(x, torch.Tensor):
+        try:
+            x = torch.as_tensor(np.asarray(x, dtype=np.float64))
+        except (TypeError, ValueError) as e:
+            raise TypeError(f"{name}: not a tensor or array of numbers ({e})") from None
+    if x.device.type != "cpu":
+        raise ValueError(f"{name} is on {x.device}: urdyn.torch computes on the CPU (move it there with .cpu())")
+    if x.dtype not in _FLOATS:
+        raise TypeError(f"{name} has dtype {x.dtype}: urdyn.torch takes float64 or float32 tensors")
+    if x.dim() == 0 or x.shape[-1] != width:
+        raise ValueError(f"{name} has shape {tuple(x.shape)}: its last dimension must be {width} ({what})")
+    return x
+
+
+def _inputs(model, names_kinds, values):
+    """Checked tensors; the common batch shape; the result dtype."""
+    if not isinstance(model, Model):
+        raise TypeError(f"model: expected urdyn.Model, got {type(model).__name__}")
+    tensors = []
+    for (name, kind), x in zip(names_kinds, values):
+        width = model.nq if kind == "q" else model.nv
+        tensors.append(_tensor(name, x, width, f"{'nq' if kind == 'q' else 'nv'} of model '{model.name}'"))
+    lead = tensors[0].shape[:-1]
+    for (name, _), t in zip(names_kinds[1:], tensors[1:]):
+        if t.shape[:-1] != lead:
+            raise ValueError(f"{name} has batch shape {tuple(t.shape[:-1])}, {names_kinds[0][0]} has {tuple(lead)}: they must be equal")
+    dtype = torch.float32 if all(t.dtype == torch.float32 for t in tensors) else torch.float64
+    return tensors, lead, dtype
+
+
+def _rows(t, width):
+    """A tensor as a C-contiguous float64 (N, width) array (no copy when it already is one)."""
+    return np.ascontiguousarray(t.detach().to(torch.float64).reshape(-1, width).numpy())
+
+
+def _chart(model, q_rows):
+    """`Model.chart_jacobian` of every row, (N, nv, nq); None when it is the identity for this
+    model (revolute and prismatic joints only)."""
+    probe = model.chart_jacobian(model.random_configuration(7))
+    if probe.shape[0] == probe.shape[1] and np.array_equal(probe, np.eye(model.nv)):
+        return None
+    return np.stack([model.chart_jacobian(q) for q in q_rows]) if len(q_rows) else np.zeros((0, model.nv, model.nq))
+
+
+def _to_q(model, q_rows, grad_tangent):
+    """Gradients along q ⊕ δ (N, nv) as gradients in q's coordinates (N, nq)."""
+    t = _chart(model, q_rows)
+    return grad_tangent if t is None else np.einsum("nj,njk->nk", grad_tangent, t)
+
+
+def _out(a, lead, dtype, *tail):
+    return torch.from_numpy(np.ascontiguousarray(a)).reshape(*lead, *tail).to(dtype)
+
+
+def _grad(a, like):
+    return torch.from_numpy(np.ascontiguousarray(a)).reshape(like.shape).to(like.dtype)
+
+
+class _Rnea(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, model, parameters, q, qd, qdd):
+        (q, qd, qdd), lead, dtype = _inputs(model, [("q", "q"), ("qd", "v"), ("qdd", "v")], (q, qd, qdd))
+        m = model if parameters is None else model.with_dynamic_parameters(parameters.detach().to(torch.float64).numpy())
+        Q, QD, QDD = _rows(q, model.nq), _rows(qd, model.nv), _rows(qdd, model.nv)
+        ctx.model, ctx.rows, ctx.name = m, (Q, QD, QDD), "rnea"
+        ctx.lead, ctx.dtype = lead, dtype
+        ctx.shapes = (q, qd, qdd)
+        ctx.parameters_dtype = parameters.dtype if parameters is not None else None
+        return _out(m.rnea_batch(Q, QD, QDD), lead, dtype, model.nv)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, (Q, QD, QDD) = ctx.model, ctx.rows
+        q, qd, qdd = ctx.shapes
+        G = _rows(g, m.nv)
+        need_p, need_q, need_qd, need_qdd = ctx.needs_input_grad[1:5]
+        grads = [None, None, None, None, None]
+        if need_q or need_qd:
+            dq, dv = m.rnea_derivatives_batch(Q, QD, QDD)
+            if need_q:
+                grads[2] = _grad(_to_q(m, Q, np.einsum("ni,nij->nj", G, dq)), q)
+            if need_qd:
+                grads[3] = _grad(np.einsum("ni,nij->nj", G, dv), qd)
+        if need_qdd:
+            grads[4] = _grad(np.einsum("nij,nj->ni", m.mass_matrix_batch(Q), G), qdd)
+        if need_p:
+            # τ = Y(q, q̇, q̈) π: ∂/∂π of Σ gᵀτ is Σ Yᵀg.
+            grad_p = np.zeros(len(m.dynamic_parameters()))
+            for n in range(len(Q)):
+                grad_p += m.torque_regressor(Q[n], QD[n], QDD[n]).T @ G[n]
+            grads[1] = torch.from_numpy(grad_p).to(ctx.parameters_dtype)
+        return tuple(grads)
+
+
+def rnea(model, q, qd, qdd, parameters=None):
+    """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (RNEA), shape (..., nv).
+
+    ``parameters``: optional inertial parameters (a tensor of length 10·(nb − 1), the layout of
+    ``Model.dynamic_parameters()``) used instead of the model's; its gradient is Σ Yᵀ ∂L/∂τ
+    (Y the joint-torque regressor), so masses and inertias can be learned by gradient descent.
+    """
+    if parameters is not None:
+        n = len(model.dynamic_parameters())
+        parameters = _tensor("parameters", parameters, n, f"10·(nb − 1) of model '{model.name}'")
+        if parameters.dim() != 1:
+            raise ValueError(f"parameters has shape {tuple(parameters.shape)}: expected ({n},), one set for the whole batch")
+    return _Rnea.apply(model, parameters, q, qd, qdd)
+
+
+class _Aba(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, model, q, qd, tau):
+        (q, qd, tau), lead, dtype = _inputs(model, [("q", "q"), ("qd", "v"), ("tau", "v")], (q, qd, tau))
+        Q, QD, T = _rows(q, model.nq), _rows(qd, model.nv), _rows(tau, model.nv)
+        ctx.model, ctx.rows, ctx.shapes, ctx.name = model, (Q, QD, T), (q, qd, tau), "aba"
+        return _out(model.aba_batch(Q, QD, T), lead, dtype, model.nv)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, (Q, QD, T) = ctx.model, ctx.rows
+        q, qd, tau = ctx.shapes
+        G = _rows(g, m.nv)
+        dq, dv, minv = m.aba_derivatives_batch(Q, QD, T)
+        need_q, need_qd, need_tau = ctx.needs_input_grad[1:4]
+        return (
+            None,
+            _grad(_to_q(m, Q, np.einsum("ni,nij->nj", G, dq)), q) if need_q else None,
+            _grad(np.einsum("ni,nij->nj", G, dv), qd) if need_qd else None,
+            _grad(np.einsum("ni,nij->nj", G, minv), tau) if need_tau else None,
+        )
+
+
+def aba(model, q, qd, tau):
+    """q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) (ABA; CRBA + Cholesky for mimic models), (..., nv).
+    Raises ``urdyn.SingularError`` where M is singular."""
+    return _Aba.apply(model, q, qd, tau)
+
+
+class _MassMatrix(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, model, q):
+        (q,), lead, dtype = _inputs(model, [("q", "q")], (q,))
+        Q = _rows(q, model.nq)
+        ctx.model, ctx.rows, ctx.shape, ctx.name = model, Q, q, "mass_matrix"
+        return _out(model.mass_matrix_batch(Q), lead, dtype, model.nv, model.nv)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, Q = ctx.model, ctx.rows
+        G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, m.nv, m.nv).numpy())
+        zero = np.zeros(m.nv)
+        # ∂M_ij/∂q_k: the fourth of RNEA's second-order derivatives (at any q̇, q̈).
+        tangent = np.stack([np.einsum("ij,ijk->k", G[n], m.rnea_second_derivatives(Q[n], zero, zero)[3]) for n in range(len(Q))]) \
+            if len(Q) else np.zeros((0, m.nv))
+        return None, _grad(_to_q(m, Q, tangent), ctx.shape)
+
+
+def mass_matrix(model, q):
+    """M(q), shape (..., nv, nv) (CRBA). Its gradient uses ∂M/∂q from
+    ``Model.rnea_second_derivatives`` (models with nv ≤ 128)."""
+    return _MassMatrix.apply(model, q)
+
+
+class _Bias(torch.autograd.Function):
+    """g(q) (qd None) or h(q, q̇) = C(q, q̇) q̇ + g(q)."""
+
+    @staticmethod
+    def forward(ctx, model, q, qd):
+        kinds = [("q", "q")] + ([("qd", "v")] if qd is not None else [])
+        ts, lead, dtype = _inputs(model, kinds, (q,) + ((qd,) if qd is not None else ()))
+        Q = _rows(ts[0], model.nq)
+        QD = _rows(ts[1], model.nv) if qd is not None else np.zeros((len(Q), model.nv))
+        ctx.model, ctx.rows, ctx.shapes, ctx.has_qd = model, (Q, QD), ts, qd is not None
+        ctx.name = "nle" if qd is not None else "gravity_torque"
+        out = model.nonlinear_effects_batch(Q, QD) if qd is not None else model.gravity_torques_batch(Q)
+        return _out(out, lead, dtype, model.nv)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, (Q, QD) = ctx.model, ctx.rows
+        G = _rows(g, m.nv)
+        dq, dv = m.rnea_derivatives_batch(Q, QD, np.zeros_like(QD))
+        grad_q = _grad(_to_q(m, Q, np.einsum("ni,nij->nj", G, dq)), ctx.shapes[0]) if ctx.needs_input_grad[1] else None
+        grad_qd = _grad(np.einsum("ni,nij->nj", G, dv), ctx.shapes[1]) if ctx.has_qd and ctx.needs_input_grad[2] else None
+        return None, grad_q, grad_qd
+
+
+def gravity_torque(model, q):
+    """g(q), the generalized gravity, shape (..., nv)."""
+    return _Bias.apply(model, q, None)
+
+
+def nle(model, q, qd):
+    """h(q, q̇) = C(q, q̇) q̇ + g(q), the nonlinear effects, shape (..., nv)."""
+    return _Bias.apply(model, q, qd)
+
+
+class _Frame(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, model, q, frame, rotation):
+        (q,), lead, dtype = _inputs(model, [("q", "q")], (q,))
+        if not isinstance(frame, str):
+            raise TypeError(f"frame: expected a frame name (str), got {type(frame).__name__}")
+        Q = _rows(q, model.nq)
+        x = model.fk_batch(Q, frame)
+        ctx.model, ctx.rows, ctx.shape, ctx.frame, ctx.rotation = model, Q, q, frame, rotation
+        ctx.name = "frame_rotation" if rotation else "frame_position"
+        if rotation:
+            ctx.save_for_backward(torch.from_numpy(np.ascontiguousarray(x[:, :3, :3])))
+            return _out(x[:, :3, :3], lead, dtype, 3, 3)
+        return _out(x[:, :3, 3], lead, dtype, 3)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, Q = ctx.model, ctx.rows
+        # The world-aligned Jacobian: linear rows ∂p/∂δ, angular rows ω_k with ∂R/∂δ_k = [ω_k]× R.
+        j = m.jacobian_batch(Q, ctx.frame, "world_aligned")
+        if ctx.rotation:
+            (r,) = ctx.saved_tensors
+            G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, 3, 3).numpy())
+            # Σ_ij G_ij ([ω]× R)_ij = ω · (Σ_j r_j × g_j), r_j, g_j the columns of R and G.
+            axial = np.cross(r.numpy(), G, axisa=1, axisb=1, axisc=1).sum(axis=2)
+            tangent = np.einsum("nc,nck->nk", axial, j[:, 3:, :])
+        else:
+            tangent = np.einsum("nc,nck->nk", _rows(g, 3), j[:, :3, :])
+        return None, _grad(_to_q(m, Q, tangent), ctx.shape), None, None
+
+
+def frame_position(model, q, frame):
+    """The world position of frame ``frame`` (a link or joint frame), shape (..., 3)."""
+    return _Frame.apply(model, q, frame, False)
+
+
+def frame_rotation(model, q, frame):
+    """The world rotation matrix of frame ``frame``, shape (..., 3, 3)."""
+    return _Frame.apply(model, q, frame, True)
