@@ -36,27 +36,9 @@
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
-using namespace pinocchio;
+#include "timing.hpp"
 
-template <typename F> static std::pair<double, double> time_it(F&& f, int batches, double batch_ms) {
-  using clk = std::chrono::steady_clock;
-  auto start = clk::now();
-  long calls = 0;
-  while (std::chrono::duration<double>(clk::now() - start).count() < 0.02 || calls < 64) { f(calls % 64); ++calls; }
-  double per_call = std::chrono::duration<double>(clk::now() - start).count() / calls;
-  long n = std::max<long>(64, (long)(batch_ms * 1e-3 / per_call));
-  std::vector<double> t;
-  for (int b = 0; b < batches; ++b) {
-    auto s = clk::now();
-    for (long k = 0; k < n; ++k) {
-      f(k % 64);
-      asm volatile("" : : : "memory");  // results in `data` count as used (DoNotOptimize)
-    }
-    t.push_back(std::chrono::duration<double>(clk::now() - s).count() * 1e9 / n);
-  }
-  std::sort(t.begin(), t.end());
-  return {t[t.size() / 2], t[0]};
-}
+using namespace pinocchio;
 
 int main(int argc, char** argv) {
   if (argc < 2) { std::fprintf(stderr, "usage: %s ROBOT.urdf [batches] [batch_ms] [fixed|floating] [KEY,...|all] [calls]\n", argv[0]); return 2; }

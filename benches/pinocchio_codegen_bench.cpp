@@ -37,6 +37,8 @@
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
+#include "timing.hpp"
+
 using namespace pinocchio;
 typedef Eigen::VectorXd Vec;
 typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> RowMat;
@@ -50,26 +52,6 @@ template <class G> struct Exposed : G {
     this->generatedFun_ptr->ForwardZero(xv, yv);
   }
 };
-
-template <typename F> static double time_it(F&& f, int batches, double batch_ms) {
-  using clk = std::chrono::steady_clock;
-  auto start = clk::now();
-  long calls = 0;
-  while (std::chrono::duration<double>(clk::now() - start).count() < 0.02 || calls < 64) { f(calls % 64); ++calls; }
-  double per_call = std::chrono::duration<double>(clk::now() - start).count() / calls;
-  long n = std::max<long>(64, (long)(batch_ms * 1e-3 / per_call));
-  std::vector<double> t;
-  for (int b = 0; b < batches; ++b) {
-    auto s = clk::now();
-    for (long k = 0; k < n; ++k) {
-      f(k % 64);
-      asm volatile("" : : : "memory");
-    }
-    t.push_back(std::chrono::duration<double>(clk::now() - s).count() * 1e9 / n);
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 extern "C" __attribute__((noinline)) void measured_calls(const std::function<void(int)>& f, long n) {
   for (long k = 0; k < n; ++k) {
@@ -305,7 +287,8 @@ int main(int argc, char** argv) {
   for (int r = 0; r < rounds; ++r) {
     for (auto& key : order) {
       Case& c = cases[key];
-      double p = time_it(c.pin, 10, batch_ms), w = time_it(c.pin_raw, 10, batch_ms), o = time_it(c.ours, 10, batch_ms);
+      double p = time_it(c.pin, 10, batch_ms).first, w = time_it(c.pin_raw, 10, batch_ms).first,
+             o = time_it(c.ours, 10, batch_ms).first;
       best_pin[key] = r ? std::min(best_pin[key], p) : p;
       best_raw[key] = r ? std::min(best_raw[key], w) : w;
       best_ours[key] = r ? std::min(best_ours[key], o) : o;

@@ -25,9 +25,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from learn_masses_torch import panda_urdf, trajectory  # noqa: E402
-
-import urdyn  # noqa: E402
+from perturbed_panda import problem  # noqa: E402
 
 NAMES = ["m", "m·cx", "m·cy", "m·cz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"]
 
@@ -38,16 +36,12 @@ def main():
     ap.add_argument("--states", type=int, default=300)
     ap.add_argument("--noise", type=float, default=0.0, help="standard deviation of torque noise, N·m")
     args = ap.parse_args()
-    m = urdyn.Model.from_urdf(args.urdf or panda_urdf(), mimic="independent")
-    p0 = m.dynamic_parameters()
+    m, p0, true_scale, truth, q, qd, qdd = problem(args.urdf, args.states)
     bodies = len(p0) // 10
-    rng = np.random.default_rng(1)
-    true_scale = rng.uniform(0.8, 1.25, bodies)
     p_true = p0 * np.repeat(true_scale, 10)
-    truth = m.with_dynamic_parameters(p_true)
-
-    q, qd, qdd = trajectory(m, args.states)
-    tau = truth.rnea_batch(q, qd, qdd) + rng.normal(0.0, args.noise, (args.states, m.nv)) if args.noise else truth.rnea_batch(q, qd, qdd)
+    tau = truth.rnea_batch(q, qd, qdd)
+    if args.noise:
+        tau = tau + np.random.default_rng(2).normal(0.0, args.noise, tau.shape)
     Y = np.concatenate([m.torque_regressor(q[k], qd[k], qdd[k]) for k in range(args.states)])  # (N·nv, 10·nb)
     t = tau.reshape(-1)
 

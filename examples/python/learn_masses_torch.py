@@ -15,35 +15,16 @@ recovered mass is off by more than 1 %.
 """
 
 import argparse
-import glob
 import os
 import sys
 
 import numpy as np
 import torch
 
-import urdyn
 import urdyn.torch as ut
 
-
-def panda_urdf():
-    for site in sys.path:
-        hits = glob.glob(os.path.join(site, "cmeel.prefix", "share", "example-robot-data", "robots", "panda_description", "urdf", "panda.urdf"))
-        if hits:
-            return hits[0]
-    sys.exit("example-robot-data is not installed (pip install example-robot-data), or pass --urdf")
-
-
-def trajectory(m, n, seed=0):
-    """q, q̇, q̈ of a sum of sinusoids per joint, sampled at n instants (analytic derivatives)."""
-    rng = np.random.default_rng(seed)
-    t = np.linspace(0.0, 10.0, n)[:, None]
-    amp, freq, phase = rng.uniform(0.3, 1.0, (3, m.nv)), rng.uniform(0.2, 1.2, (3, m.nv)), rng.uniform(0, 2 * np.pi, (3, m.nv))
-    q0 = m.neutral()
-    q = q0 + sum(amp[k] * np.sin(2 * np.pi * freq[k] * t + phase[k]) for k in range(3))
-    qd = sum(amp[k] * 2 * np.pi * freq[k] * np.cos(2 * np.pi * freq[k] * t + phase[k]) for k in range(3))
-    qdd = sum(-amp[k] * (2 * np.pi * freq[k]) ** 2 * np.sin(2 * np.pi * freq[k] * t + phase[k]) for k in range(3))
-    return q, qd, qdd
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from perturbed_panda import problem  # noqa: E402
 
 
 def main():
@@ -52,15 +33,8 @@ def main():
     ap.add_argument("--states", type=int, default=300)
     ap.add_argument("--steps", type=int, default=400)
     args = ap.parse_args()
-    m = urdyn.Model.from_urdf(args.urdf or panda_urdf(), mimic="independent")
-    p0 = m.dynamic_parameters()
+    m, p0, true_scale, truth, q, qd, qdd = problem(args.urdf, args.states)
     bodies = len(p0) // 10
-    rng = np.random.default_rng(1)
-    true_scale = rng.uniform(0.8, 1.25, bodies)
-    p_true = p0 * np.repeat(true_scale, 10)
-    truth = m.with_dynamic_parameters(p_true)
-
-    q, qd, qdd = trajectory(m, args.states)
     tau = torch.from_numpy(truth.rnea_batch(q, qd, qdd))
     Q, QD, QDD = (torch.from_numpy(x) for x in (q, qd, qdd))
     base = torch.from_numpy(p0)

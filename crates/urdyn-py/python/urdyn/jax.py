@@ -33,6 +33,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from . import Model
+from ._tangent import in_coordinates
 
 __all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position"]
 
@@ -58,24 +59,6 @@ def _check(model, named):
             raise ValueError(f"{name} has batch shape {tuple(x.shape[:-1])}, {named[0][0]} has {tuple(lead)}: they must be equal")
     dtype = jnp.result_type(*out)
     return out, lead, dtype
-
-
-def _rows(x, width):
-    return np.ascontiguousarray(np.asarray(x, dtype=np.float64).reshape(-1, width))
-
-
-def _chart(model, Q):
-    """`chart_jacobian` of each row (N, nv, nq), or None where it is the identity."""
-    probe = model.chart_jacobian(model.random_configuration(7))
-    if probe.shape[0] == probe.shape[1] and np.array_equal(probe, np.eye(model.nv)):
-        return None
-    return np.stack([model.chart_jacobian(q) for q in Q]) if len(Q) else np.zeros((0, model.nv, model.nq))
-
-
-def _in_coordinates(model, Q, d):
-    """Derivatives along q ⊕ δ, (N, …, nv), as derivatives in q's coordinates (N, …, nq)."""
-    t = _chart(model, Q)
-    return d if t is None else np.einsum("n...j,njk->n...k", d, t)
 
 
 def _host(fn, shapes, dtype, *args):
@@ -107,7 +90,7 @@ def _rnea_jvp(model, primals, tangents):
 
     def values(Q, QD, QDD):
         dq, dv = model.rnea_derivatives_batch(Q, QD, QDD)
-        return model.rnea_batch(Q, QD, QDD), _in_coordinates(model, Q, dq), dv, model.mass_matrix_batch(Q)
+        return model.rnea_batch(Q, QD, QDD), in_coordinates(model, Q, dq), dv, model.mass_matrix_batch(Q)
 
     tau, jq, jv, m = _host(values, [(nv,), (nv, model.nq), (nv, nv), (nv, nv)], dtype, q, qd, qdd)
     tq, tqd, tqdd = tangents
@@ -136,7 +119,7 @@ def _aba_jvp(model, primals, tangents):
 
     def values(Q, QD, T):
         dq, dv, minv = model.aba_derivatives_batch(Q, QD, T)
-        return model.aba_batch(Q, QD, T), _in_coordinates(model, Q, dq), dv, minv
+        return model.aba_batch(Q, QD, T), in_coordinates(model, Q, dq), dv, minv
 
     qdd, jq, jv, minv = _host(values, [(nv,), (nv, model.nq), (nv, nv), (nv, nv)], dtype, q, qd, tau)
     tq, tqd, ttau = tangents
@@ -162,7 +145,7 @@ def _mass_matrix_jvp(model, primals, tangents):
 
     def values(Q):
         dm = np.stack([model.rnea_second_derivatives(x, zero, zero)[3] for x in Q]) if len(Q) else np.zeros((0, nv, nv, nv))
-        return model.mass_matrix_batch(Q), _in_coordinates(model, Q, dm)
+        return model.mass_matrix_batch(Q), in_coordinates(model, Q, dm)
 
     m, dm = _host(values, [(nv, nv), (nv, nv, model.nq)], dtype, q)
     return m, jnp.einsum("...ijk,...k->...ij", dm, tangents[0])
@@ -186,7 +169,7 @@ def _nle_jvp(model, primals, tangents):
 
     def values(Q, QD):
         dq, dv = model.rnea_derivatives_batch(Q, QD, np.zeros_like(QD))
-        return model.nonlinear_effects_batch(Q, QD), _in_coordinates(model, Q, dq), dv
+        return model.nonlinear_effects_batch(Q, QD), in_coordinates(model, Q, dq), dv
 
     h, jq, jv = _host(values, [(nv,), (nv, model.nq), (nv, nv)], dtype, q, qd)
     return h, _mv(jq, tangents[0]) + _mv(jv, tangents[1])
@@ -210,7 +193,7 @@ def _gravity_jvp(model, primals, tangents):
 
     def values(Q):
         z = np.zeros((len(Q), nv))
-        return model.gravity_torques_batch(Q), _in_coordinates(model, Q, model.rnea_derivatives_batch(Q, z, z)[0])
+        return model.gravity_torques_batch(Q), in_coordinates(model, Q, model.rnea_derivatives_batch(Q, z, z)[0])
 
     g, jq = _host(values, [(nv,), (nv, model.nq)], dtype, q)
     return g, _mv(jq, tangents[0])
@@ -234,7 +217,7 @@ def _frame_position_jvp(model, frame, primals, tangents):
 
     def values(Q):
         j = model.jacobian_batch(Q, frame, "world_aligned")[:, :3, :]
-        return model.fk_batch(Q, frame)[:, :3, 3], _in_coordinates(model, Q, j)
+        return model.fk_batch(Q, frame)[:, :3, 3], in_coordinates(model, Q, j)
 
     p, jq = _host(values, [(3,), (3, model.nq)], dtype, q)
     return p, _mv(jq, tangents[0])

@@ -32,6 +32,7 @@ import numpy as np
 import torch
 
 from . import Model
+from ._tangent import in_coordinates
 
 __all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation"]
 
@@ -90,21 +91,6 @@ def _rows(t, width):
     return np.ascontiguousarray(t.detach().to(torch.float64).reshape(-1, width).numpy())
 
 
-def _chart(model, q_rows):
-    """`Model.chart_jacobian` of every row, (N, nv, nq); None when it is the identity for this
-    model (revolute and prismatic joints only)."""
-    probe = model.chart_jacobian(model.random_configuration(7))
-    if probe.shape[0] == probe.shape[1] and np.array_equal(probe, np.eye(model.nv)):
-        return None
-    return np.stack([model.chart_jacobian(q) for q in q_rows]) if len(q_rows) else np.zeros((0, model.nv, model.nq))
-
-
-def _to_q(model, q_rows, grad_tangent):
-    """Gradients along q ⊕ δ (N, nv) as gradients in q's coordinates (N, nq)."""
-    t = _chart(model, q_rows)
-    return grad_tangent if t is None else np.einsum("nj,njk->nk", grad_tangent, t)
-
-
 def _out(a, lead, dtype, *tail):
     return torch.from_numpy(np.ascontiguousarray(a)).reshape(*lead, *tail).to(dtype)
 
@@ -136,7 +122,7 @@ class _Rnea(torch.autograd.Function):
         if need_q or need_qd:
             dq, dv = m.rnea_derivatives_batch(Q, QD, QDD)
             if need_q:
-                grads[2] = _grad(_to_q(m, Q, np.einsum("ni,nij->nj", G, dq)), q)
+                grads[2] = _grad(in_coordinates(m, Q, np.einsum("ni,nij->nj", G, dq)), q)
             if need_qd:
                 grads[3] = _grad(np.einsum("ni,nij->nj", G, dv), qd)
         if need_qdd:
@@ -183,7 +169,7 @@ class _Aba(torch.autograd.Function):
         need_q, need_qd, need_tau = ctx.needs_input_grad[1:4]
         return (
             None,
-            _grad(_to_q(m, Q, np.einsum("ni,nij->nj", G, dq)), q) if need_q else None,
+            _grad(in_coordinates(m, Q, np.einsum("ni,nij->nj", G, dq)), q) if need_q else None,
             _grad(np.einsum("ni,nij->nj", G, dv), qd) if need_qd else None,
             _grad(np.einsum("ni,nij->nj", G, minv), tau) if need_tau else None,
         )
@@ -212,7 +198,7 @@ class _MassMatrix(torch.autograd.Function):
         # ∂M_ij/∂q_k: the fourth of RNEA's second-order derivatives (at any q̇, q̈).
         tangent = np.stack([np.einsum("ij,ijk->k", G[n], m.rnea_second_derivatives(Q[n], zero, zero)[3]) for n in range(len(Q))]) \
             if len(Q) else np.zeros((0, m.nv))
-        return None, _grad(_to_q(m, Q, tangent), ctx.shape)
+        return None, _grad(in_coordinates(m, Q, tangent), ctx.shape)
 
 
 def mass_matrix(model, q):
@@ -241,7 +227,7 @@ class _Bias(torch.autograd.Function):
         m, (Q, QD) = ctx.model, ctx.rows
         G = _rows(g, m.nv)
         dq, dv = m.rnea_derivatives_batch(Q, QD, np.zeros_like(QD))
-        grad_q = _grad(_to_q(m, Q, np.einsum("ni,nij->nj", G, dq)), ctx.shapes[0]) if ctx.needs_input_grad[1] else None
+        grad_q = _grad(in_coordinates(m, Q, np.einsum("ni,nij->nj", G, dq)), ctx.shapes[0]) if ctx.needs_input_grad[1] else None
         grad_qd = _grad(np.einsum("ni,nij->nj", G, dv), ctx.shapes[1]) if ctx.has_qd and ctx.needs_input_grad[2] else None
         return None, grad_q, grad_qd
 
@@ -285,7 +271,7 @@ class _Frame(torch.autograd.Function):
             tangent = np.einsum("nc,nck->nk", axial, j[:, 3:, :])
         else:
             tangent = np.einsum("nc,nck->nk", _rows(g, 3), j[:, :3, :])
-        return None, _grad(_to_q(m, Q, tangent), ctx.shape), None, None
+        return None, _grad(in_coordinates(m, Q, tangent), ctx.shape), None, None
 
 
 def frame_position(model, q, frame):
