@@ -35,7 +35,7 @@ def test_derivatives_equal_numerical_ones(name, floating):
     check(lambda q: uj.frame_position(m, q, frame), q)
 
 
-def test_jit_and_vmap_give_the_model_values():
+def test_jit_and_vmap_give_the_model_values_bit_for_bit():
     m = model("panda", False)
     q, qd, a = state(m, batch=4)
     f = jax.jit(lambda q, qd, a: uj.rnea(m, q, qd, a))
@@ -43,8 +43,8 @@ def test_jit_and_vmap_give_the_model_values():
     grad = jax.jit(jax.grad(lambda q: uj.rnea(m, q, qd[0], a[0]).sum()))(q[0])
     for k in range(4):
         want = m.rnea(np.asarray(q[k]), np.asarray(qd[k]), np.asarray(a[k]))
-        np.testing.assert_allclose(np.asarray(f(q, qd, a)[k]), want, rtol=0, atol=1e-12 * (1 + np.abs(want).max()))
-        np.testing.assert_allclose(np.asarray(batched[k]), want, rtol=0, atol=1e-12 * (1 + np.abs(want).max()))
+        np.testing.assert_array_equal(np.asarray(f(q, qd, a)[k]), want)
+        np.testing.assert_array_equal(np.asarray(batched[k]), want)
     dq, _ = m.rnea_derivatives(np.asarray(q[0]), np.asarray(qd[0]), np.asarray(a[0]))
     np.testing.assert_allclose(np.asarray(grad), dq.sum(axis=0), atol=1e-10)
 

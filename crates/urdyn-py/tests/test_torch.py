@@ -56,20 +56,29 @@ def test_parameter_gradients_equal_finite_differences():
 
 
 @pytest.mark.parametrize("name,floating", CASES)
-def test_forward_equals_the_model_methods(name, floating):
+def test_forward_equals_the_model_methods_bit_for_bit(name, floating):
     m = model(name, floating)
     q, qd, a = state(m, batch=3)
     frame = last_link(m)
     tau = ut.rnea(m, q, qd, a)
+    out = {
+        "rnea": (tau, lambda x: m.rnea(*x)),
+        "aba": (ut.aba(m, q, qd, tau), lambda x: m.aba(x[0], x[1], m.rnea(*x))),
+        "mass_matrix": (ut.mass_matrix(m, q), lambda x: m.mass_matrix(x[0])),
+        "gravity_torque": (ut.gravity_torque(m, q), lambda x: m.gravity_torques(x[0])),
+        "nle": (ut.nle(m, q, qd), lambda x: m.nle(x[0], x[1])),
+        "frame_position": (ut.frame_position(m, q, frame), lambda x: m.fk(x[0], frame)[:3, 3]),
+        "frame_rotation": (ut.frame_rotation(m, q, frame), lambda x: m.fk(x[0], frame)[:3, :3]),
+    }
     for k in range(3):
         x = [t[k].detach().numpy() for t in (q, qd, a)]
-        np.testing.assert_allclose(tau[k].detach().numpy(), m.rnea(*x), rtol=0, atol=1e-12 * (1 + np.abs(m.rnea(*x)).max()))
-        np.testing.assert_allclose(ut.aba(m, q, qd, tau)[k].detach().numpy(), x[2], atol=1e-8)
-        np.testing.assert_allclose(ut.mass_matrix(m, q)[k].detach().numpy(), m.mass_matrix(x[0]), atol=1e-12)
-        np.testing.assert_allclose(ut.gravity_torque(m, q)[k].detach().numpy(), m.gravity_torques(x[0]), atol=1e-12)
-        np.testing.assert_allclose(ut.nle(m, q, qd)[k].detach().numpy(), m.nle(x[0], x[1]), atol=1e-12)
-        np.testing.assert_allclose(ut.frame_position(m, q, frame)[k].detach().numpy(), m.fk(x[0], frame)[:3, 3], atol=1e-12)
-        np.testing.assert_allclose(ut.frame_rotation(m, q, frame)[k].detach().numpy(), m.fk(x[0], frame)[:3, :3], atol=1e-12)
+        for what, (got, want) in out.items():
+            if what == "aba" and name in ("panda", "branched"):
+                # Mimic joints: the batch path's Cholesky of M (the generic loops the SIMD
+                # lanes run) and the single-state one (faer) round differently, by an ulp.
+                np.testing.assert_allclose(got[k].detach().numpy(), want(x), rtol=0, atol=1e-13 * (1 + np.abs(want(x)).max()))
+                continue
+            np.testing.assert_array_equal(got[k].detach().numpy(), want(x), err_msg=f"{what}, state {k}")
 
 
 def test_shapes_dtypes_and_single_states():
