@@ -33,6 +33,7 @@ def test_derivatives_equal_numerical_ones(name, floating):
     check(lambda q: uj.gravity_torque(m, q), q)
     check(lambda q, qd: uj.nle(m, q, qd), q, qd)
     check(lambda q: uj.frame_position(m, q, frame), q)
+    check(lambda q: uj.jacobian(m, q, frame, "world"), q)
 
 
 def test_jit_and_vmap_give_the_model_values_bit_for_bit():

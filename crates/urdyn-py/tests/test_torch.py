@@ -46,6 +46,8 @@ def test_gradients_equal_finite_differences(name, floating):
     assert check(lambda q, qd: ut.nle(m, q, qd), q, qd)
     assert check(lambda q: ut.frame_position(m, q, frame), q)
     assert check(lambda q: ut.frame_rotation(m, q, frame), q)
+    for convention in ("world", "local", "world_aligned"):
+        assert check(lambda q: ut.jacobian(m, q, frame, convention), q)
 
 
 def test_parameter_gradients_equal_finite_differences():
@@ -69,6 +71,7 @@ def test_forward_equals_the_model_methods_bit_for_bit(name, floating):
         "nle": (ut.nle(m, q, qd), lambda x: m.nle(x[0], x[1])),
         "frame_position": (ut.frame_position(m, q, frame), lambda x: m.fk(x[0], frame)[:3, 3]),
         "frame_rotation": (ut.frame_rotation(m, q, frame), lambda x: m.fk(x[0], frame)[:3, :3]),
+        "jacobian": (ut.jacobian(m, q, frame, "local"), lambda x: m.jacobian(x[0], frame, "local")),
     }
     for k in range(3):
         x = [t[k].detach().numpy() for t in (q, qd, a)]

@@ -13,7 +13,7 @@ Each function runs urdyn on the host through ``jax.pure_callback``; under ``vmap
 callback receives the whole batch (``vmap_method="broadcast_all"``) and calls urdyn's batch
 path once. Derivatives come from urdyn's analytical derivatives through ``custom_jvp`` rules
 (∂τ/∂q, ∂τ/∂q̇, M for ``rnea``; ∂q̈/∂q, ∂q̈/∂q̇, M⁻¹ for ``aba``; ∂M/∂q for ``mass_matrix``;
-the frame Jacobian for ``frame_position``): the tangent is a product of those matrices with
+the frame Jacobian for ``frame_position``; the kinematic Hessian for ``jacobian``): the tangent is a product of those matrices with
 the input tangents, so JAX transposes it for reverse mode (``grad``, ``vjp``). Derivatives
 with respect to q are in q's coordinates (``Model.chart_jacobian``). Second derivatives are
 not supported: differentiating a derivative raises an error from JAX (no rule for the
@@ -35,7 +35,7 @@ import numpy as np
 from . import Model
 from ._tangent import in_coordinates
 
-__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position"]
+__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "jacobian"]
 
 
 def _check(model, named):
@@ -228,3 +228,34 @@ def frame_position(model, q, frame):
     if not isinstance(frame, str):
         raise TypeError(f"frame: expected a frame name (str), got {type(frame).__name__}")
     return _frame_position(model, q, frame)
+
+
+@partial(jax.custom_jvp, nondiff_argnums=(0, 2, 3))
+def _jacobian(model, q, frame, convention):
+    (q,), _, dtype = _check(model, [("q", "q", q)])
+    model.fk(model.neutral(), frame)  # an unknown frame raises here, not in the callback
+    return _host(lambda Q: model.jacobian_batch(Q, frame, convention), [(6, model.nv)], dtype, q)[0]
+
+
+@_jacobian.defjvp
+def _jacobian_jvp(model, frame, convention, primals, tangents):
+    (q,), _, dtype = _check(model, [("q", "q", primals[0])])
+    nv = model.nv
+
+    def values(Q):
+        h = np.stack([model.kinematic_hessian(x, frame, convention) for x in Q]) if len(Q) else np.zeros((0, 6, nv, nv))
+        return model.jacobian_batch(Q, frame, convention), in_coordinates(model, Q, h)
+
+    j, dj = _host(values, [(6, nv), (6, nv, model.nq)], dtype, q)
+    return j, jnp.einsum("...rjk,...k->...rj", dj, tangents[0])
+
+
+def jacobian(model, q, frame, convention="world_aligned"):
+    """The geometric Jacobian of frame ``frame``, shape (..., 6, nv), rows [v; ω], in
+    ``convention`` ("world", "local", "world_aligned"); its derivative from the kinematic
+    Hessian."""
+    if not isinstance(frame, str):
+        raise TypeError(f"frame: expected a frame name (str), got {type(frame).__name__}")
+    if convention not in ("world", "local", "world_aligned"):
+        raise ValueError(f"convention: expected 'world', 'local' or 'world_aligned', got {convention!r}")
+    return _jacobian(model, q, frame, convention)

@@ -15,7 +15,8 @@ Values are computed in float64; float32 inputs give float32 results (computed in
 
 Gradients come from urdyn's analytical derivatives, never from finite differences:
 ∂τ/∂q, ∂τ/∂q̇ and M for ``rnea``; ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ for ``aba``; ∂M/∂q for
-``mass_matrix``; the frame Jacobian for ``frame_position`` and ``frame_rotation``; the
+``mass_matrix``; the frame Jacobian for ``frame_position`` and ``frame_rotation``, the
+kinematic Hessian for ``jacobian``; the
 joint-torque regressor for the inertial ``parameters`` of ``rnea``. Gradients with respect to
 q are in q's own coordinates: urdyn's derivatives along q ⊕ δ times ``Model.chart_jacobian(q)``
 (the identity for revolute and prismatic joints; for a quaternion, gradients orthogonal to
@@ -34,7 +35,7 @@ import torch
 from . import Model
 from ._tangent import in_coordinates
 
-__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation"]
+__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation", "jacobian"]
 
 _FLOATS = (torch.float64, torch.float32)
 
@@ -282,3 +283,34 @@ def frame_position(model, q, frame):
 def frame_rotation(model, q, frame):
     """The world rotation matrix of frame ``frame``, shape (..., 3, 3)."""
     return _Frame.apply(model, q, frame, True)
+
+
+class _Jacobian(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, model, q, frame, convention):
+        (q,), lead, dtype = _inputs(model, [("q", "q")], (q,))
+        if not isinstance(frame, str):
+            raise TypeError(f"frame: expected a frame name (str), got {type(frame).__name__}")
+        if convention not in ("world", "local", "world_aligned"):
+            raise ValueError(f"convention: expected 'world', 'local' or 'world_aligned', got {convention!r}")
+        Q = _rows(q, model.nq)
+        ctx.model, ctx.rows, ctx.shape, ctx.frame, ctx.convention = model, Q, q, frame, convention
+        ctx.name = "jacobian"
+        return _out(model.jacobian_batch(Q, frame, convention), lead, dtype, 6, model.nv)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, Q = ctx.model, ctx.rows
+        G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, 6, m.nv).numpy())
+        # ∂J[r, j]/∂δ_k: the kinematic Hessian, state by state.
+        tangent = np.stack([np.einsum("rj,rjk->k", G[n], m.kinematic_hessian(Q[n], ctx.frame, ctx.convention)) for n in range(len(Q))]) \
+            if len(Q) else np.zeros((0, m.nv))
+        return None, _grad(in_coordinates(m, Q, tangent), ctx.shape), None, None
+
+
+def jacobian(model, q, frame, convention="world_aligned"):
+    """The geometric Jacobian of frame ``frame``, shape (..., 6, nv), rows [v; ω], in
+    ``convention`` ("world", "local", "world_aligned"); its gradient from the kinematic Hessian
+    (``Model.kinematic_hessian``)."""
+    return _Jacobian.apply(model, q, frame, convention)
