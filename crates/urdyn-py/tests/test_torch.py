@@ -143,3 +143,16 @@ def test_examples_recover_the_masses_within_one_percent():
         run = subprocess.run([sys.executable, path, *args], capture_output=True, text=True, timeout=600)
         assert run.returncode == 0, run.stdout + run.stderr
         assert "largest error of an identifiable mass" in run.stdout
+
+
+def test_backward_uses_the_forward_values_after_in_place_changes():
+    m = model("solo12", True)
+    q, qd, a = state(m)
+    (want,) = torch.autograd.grad(ut.rnea(m, q, qd, a).square().sum(), q)
+    tau = ut.rnea(m, q, qd, a)
+    q0 = q.detach().clone()
+    with torch.no_grad():
+        q[:, 7:] += 0.5  # moves the joints; the gradient must still be the forward state's
+    (got,) = torch.autograd.grad(tau.square().sum(), q)
+    assert torch.equal(got, want)
+    assert not torch.equal(q.detach(), q0)

@@ -88,8 +88,9 @@ def _inputs(model, names_kinds, values):
 
 
 def _rows(t, width):
-    """A tensor as a C-contiguous float64 (N, width) array (no copy when it already is one)."""
-    return np.ascontiguousarray(t.detach().to(torch.float64).reshape(-1, width).numpy())
+    """A tensor as a new C-contiguous float64 (N, width) array: a copy, so that the backward
+    uses the values of the forward even if the caller changes the tensor in place between."""
+    return np.array(t.detach().to(torch.float64).reshape(-1, width).numpy(), dtype=np.float64, order="C", copy=True)
 
 
 def _out(a, lead, dtype, *tail):
