@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     taus.push_back(Vec::Random(nv) * 10.0);
   }
   auto wanted = [&](const char* key) {
-    return keys.find(std::string(",") + key + ",") != std::string::npos && (!counting || true);
+    return keys.find(std::string(",") + key + ",") != std::string::npos;
   };
   // Generates and compiles (or loads from WORKDIR) Pinocchio's library for `g`, timing it.
   auto prepare = [&](auto& g, Case& c) {

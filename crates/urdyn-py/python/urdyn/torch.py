@@ -108,7 +108,6 @@ class _Rnea(torch.autograd.Function):
         m = model if parameters is None else model.with_dynamic_parameters(parameters.detach().to(torch.float64).numpy())
         Q, QD, QDD = _rows(q, model.nq), _rows(qd, model.nv), _rows(qdd, model.nv)
         ctx.model, ctx.rows, ctx.name = m, (Q, QD, QDD), "rnea"
-        ctx.lead, ctx.dtype = lead, dtype
         ctx.shapes = (q, qd, qdd)
         ctx.parameters_dtype = parameters.dtype if parameters is not None else None
         return _out(m.rnea_batch(Q, QD, QDD), lead, dtype, model.nv)
