@@ -1181,6 +1181,48 @@ model_methods! {
         ))
     }
 
+    /// (dY_dq, dY_dqd, dY_dqdd): derivatives of the joint-torque regressor Y(q, qd, qdd)
+    /// (`torque_regressor`), each (nv, 10·(nb−1), nv) with `[i, c, k]` = ∂Yᵢc/∂xₖ, d/dq in
+    /// the tangent space (q ⊕ δ). By forward-mode dual numbers through the regressor (exact).
+    #[allow(clippy::type_complexity)]
+    fn torque_regressor_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+    ) -> PyResult<(Cube<'py>, Cube<'py>, Cube<'py>)> {
+        let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
+        let mut ad = urdyn::autodiff::ForwardDiff::<8>::new(&self.inner);
+        let (nv, np) = (self.inner.nv(), self.inner.dynamic_parameters().len());
+        let mut cube = |wrt| -> PyResult<Cube<'py>> {
+            // Rows of the AD Jacobian: Y's entries in row-major order (i, c).
+            let jac = ad
+                .jacobian(wrt, q.slice(), qd.slice(), qdd.slice(), |m, d, q, v, a| {
+                    let y = urdyn::joint_torque_regressor(m, d, q, v, a)?;
+                    Ok((0..nv)
+                        .flat_map(|i| (0..np).map(move |c| (i, c)))
+                        .map(|(i, c)| y[(i, c)])
+                        .collect())
+                })
+                .map_err(dynamics_err)?;
+            let mut out = vec![0.0; nv * np * nv];
+            for r in 0..nv * np {
+                for k in 0..nv {
+                    out[r * nv + k] = jac[(r, k)];
+                }
+            }
+            PyArray1::from_vec(py, out)
+                .reshape([nv, np, nv])?
+                .finite("torque_regressor_derivatives")
+        };
+        Ok((
+            cube(urdyn::autodiff::Wrt::Q)?,
+            cube(urdyn::autodiff::Wrt::V)?,
+            cube(urdyn::autodiff::Wrt::A)?,
+        ))
+    }
+
     /// The kinematic Hessian of a frame's Jacobian, (6, nv, nv): `[r, j, k]` = ∂J[r, j]/∂qₖ
     /// (tangent space) in `convention` ("world", "local", "world_aligned"); for a joint's
     /// frame, Pinocchio's `getJointKinematicHessian`. By forward-mode dual numbers through the

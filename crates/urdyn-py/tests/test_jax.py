@@ -33,7 +33,27 @@ def test_derivatives_equal_numerical_ones(name, floating):
     check(lambda q: uj.gravity_torque(m, q), q)
     check(lambda q, qd: uj.nle(m, q, qd), q, qd)
     check(lambda q: uj.frame_position(m, q, frame), q)
+    check(lambda q: uj.frame_rotation(m, q, frame), q)
+    check(lambda q, qd, a: uj.torque_regressor(m, q, qd, a), q, qd, a)
     check(lambda q: uj.jacobian(m, q, frame, "world"), q)
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "branched"])
+def test_second_derivatives_of_rnea_equal_numerical_ones(name):
+    m = model(name, False)
+    q, qd, a = state(m)
+    check_grads(lambda q, qd, a: uj.rnea(m, q, qd, a), (q, qd, a), order=2, modes=("fwd", "rev"), eps=1e-6, atol=1e-5, rtol=1e-5)
+    # jax.hessian under jit: ∂²τ₀/∂q² against Model.rnea_second_derivatives.
+    h = jax.jit(jax.hessian(lambda q: uj.rnea(m, q, qd[0], a[0])[0]))(q[0])
+    d2q = m.rnea_second_derivatives(np.asarray(q[0]), np.asarray(qd[0]), np.asarray(a[0]))[0]
+    np.testing.assert_allclose(np.asarray(h), d2q[0], atol=1e-12)
+
+
+def test_second_derivatives_are_refused_on_a_floating_base():
+    m = model("solo12", True)
+    q, qd, a = state(m)
+    with pytest.raises(NotImplementedError, match="model 'solo' has a floating base"):
+        jax.hessian(lambda q: uj.rnea(m, q, qd[0], a[0]).sum())(q[0])
 
 
 def test_jit_and_vmap_give_the_model_values_bit_for_bit():

@@ -100,14 +100,45 @@ def test_shapes_dtypes_and_single_states():
     assert ut.gravity_torque(m, m.neutral().tolist()).shape == (m.nv,)
 
 
+@pytest.mark.parametrize("name", ["ur5", "panda", "branched"])
+def test_second_derivatives_of_rnea_equal_finite_differences(name):
+    m = model(name, False)
+    q, qd, a = state(m)
+    assert torch.autograd.gradgradcheck(lambda q, qd, a: ut.rnea(m, q, qd, a), (q, qd, a), eps=1e-6, atol=1e-5, rtol=1e-5)
+    # A Hessian with the gradient of a gradient: ∂²(Σ τ)/∂q̈∂q = Σᵢ ∂Mᵢₖ/∂qⱼ, against Model.
+    (gq,) = torch.autograd.grad(ut.rnea(m, q, qd, a).sum(), q, create_graph=True)
+    (h,) = torch.autograd.grad(gq[0, 0], a)
+    dm = m.rnea_second_derivatives(q[0].detach().numpy(), qd[0].detach().numpy(), a[0].detach().numpy())[3]
+    np.testing.assert_allclose(h[0].numpy(), dm[:, :, 0].sum(axis=0), atol=1e-12)
+
+
+def test_parameter_regressor_gradients_equal_finite_differences():
+    for name, floating in CASES:
+        m = model(name, floating)
+        q, qd, a = state(m)
+        assert torch.autograd.gradcheck(lambda q, qd, a: ut.torque_regressor(m, q, qd, a), (q, qd, a), eps=1e-6, atol=1e-6, rtol=1e-5)
+        y = ut.torque_regressor(m, q, qd, a)
+        for k in range(2):
+            x = [t[k].detach().numpy() for t in (q, qd, a)]
+            np.testing.assert_array_equal(y[k].detach().numpy(), m.torque_regressor(*x))
+
+
 def test_second_derivatives_are_refused_clearly():
     m = model("ur5", False)
     q, qd, a = state(m)
-    for f in (lambda: ut.rnea(m, q, qd, a), lambda: ut.aba(m, q, qd, a), lambda: ut.frame_rotation(m, q, m.frame_names[-1])):
+    for f in (lambda: ut.aba(m, q, qd, a), lambda: ut.frame_rotation(m, q, m.frame_names[-1]),
+              lambda: ut.torque_regressor(m, q, qd, a)):
         with pytest.raises(RuntimeError, match="second derivatives are not supported"):
             torch.autograd.grad(f().sum(), q, create_graph=True)
+    p = torch.tensor(m.dynamic_parameters(), requires_grad=True)
+    with pytest.raises(RuntimeError, match="with respect to parameters are not supported"):
+        torch.autograd.grad(ut.rnea(m, q, qd, a, parameters=p).sum(), q, create_graph=True)
+    solo = model("solo12", True)
+    q, qd, a = state(solo)
+    with pytest.raises(RuntimeError, match="model 'solo' has a floating base"):
+        torch.autograd.grad(ut.rnea(solo, q, qd, a).sum(), q, create_graph=True)
     # Without create_graph the same backward works.
-    assert torch.autograd.grad(ut.rnea(m, q, qd, a).sum(), q)[0].shape == q.shape
+    assert torch.autograd.grad(ut.rnea(solo, q, qd, a).sum(), q)[0].shape == q.shape
 
 
 def test_bad_inputs_name_the_argument():

@@ -300,6 +300,8 @@ class Model:
     def rnea_second_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64, F64, F64]:
         """(d2tau_dq2, d2tau_dqd2, d2tau_dqdqd, dM_dq), each (nv, nv, nv), [i, j, k] = ∂²τᵢ/∂qⱼ∂qₖ,
         ∂²τᵢ/∂qdⱼ∂qdₖ, ∂²τᵢ/∂qⱼ∂qdₖ, ∂Mᵢⱼ/∂qₖ; nv ≤ 128."""
+    def torque_regressor_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[F64, F64, F64]:
+        """(dY_dq, dY_dqd, dY_dqdd), each (nv, 10·(nb−1), nv): [i, c, k] = ∂Y[i, c]/∂x_k (tangent space), by dual numbers."""
     def kinematic_hessian(self, q: ArrayLike, frame: str, convention: SpatialConvention = "world_aligned") -> F64:
         """(6, nv, nv): [r, j, k] = ∂J[r, j]/∂qₖ (tangent space)."""
     # Batches: N states per call (q (N, nq); qd, qdd, tau (N, nv)), in SIMD lanes (AVX-512,

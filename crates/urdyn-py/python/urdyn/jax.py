@@ -13,11 +13,17 @@ Each function runs urdyn on the host through ``jax.pure_callback``; under ``vmap
 callback receives the whole batch (``vmap_method="broadcast_all"``) and calls urdyn's batch
 path once. Derivatives come from urdyn's analytical derivatives through ``custom_jvp`` rules
 (∂τ/∂q, ∂τ/∂q̇, M for ``rnea``; ∂q̈/∂q, ∂q̈/∂q̇, M⁻¹ for ``aba``; ∂M/∂q for ``mass_matrix``;
-the frame Jacobian for ``frame_position``; the kinematic Hessian for ``jacobian``): the tangent is a product of those matrices with
-the input tangents, so JAX transposes it for reverse mode (``grad``, ``vjp``). Derivatives
-with respect to q are in q's coordinates (``Model.chart_jacobian``). Second derivatives are
-not supported: differentiating a derivative raises an error from JAX (no rule for the
-callback inside the tangent).
+the frame Jacobian for ``frame_position`` and ``frame_rotation``; the kinematic Hessian for
+``jacobian``; ``Model.torque_regressor_derivatives`` for ``torque_regressor``): the tangent is
+a product of those matrices with the input tangents, so JAX transposes it for reverse mode
+(``grad``, ``vjp``). Derivatives with respect to q are in q's coordinates
+(``Model.chart_jacobian``).
+
+Second derivatives (``jax.hessian``, ``grad`` of ``grad``, ``jvp`` of ``grad``) are supported
+for ``rnea`` on models whose coordinates are their tangent space (revolute, prismatic and
+helical joints, mimic or not), from ``Model.rnea_second_derivatives``; on a floating base or
+spherical joints they raise ``NotImplementedError``. Differentiating the derivative of the
+other functions raises an error from JAX (no rule for the callback inside the tangent).
 
 Values are computed in float64; with ``jax_enable_x64`` off, float32 inputs give float32
 results. Arguments: arrays whose last dimension is nq (q) or nv (the others), any leading
@@ -33,9 +39,10 @@ import jax.numpy as jnp
 import numpy as np
 
 from . import Model
-from ._tangent import in_coordinates
+from ._tangent import chart, in_coordinates
 
-__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "jacobian"]
+__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation", "jacobian",
+           "torque_regressor"]
 
 
 def _check(model, named):
@@ -85,16 +92,50 @@ def _rnea(model, q, qd, qdd):
 
 @_rnea.defjvp
 def _rnea_jvp(model, primals, tangents):
-    (q, qd, qdd), _, dtype = _check(model, [("q", "q", primals[0]), ("qd", "v", primals[1]), ("qdd", "v", primals[2])])
+    tau, jq, jv, m = _rnea_first_order(model, *primals)
+    tq, tqd, tqdd = tangents
+    return tau, _mv(jq, tq) + _mv(jv, tqd) + _mv(m, tqdd)
+
+
+@partial(jax.custom_jvp, nondiff_argnums=(0,))
+def _rnea_first_order(model, q, qd, qdd):
+    """(τ, ∂τ/∂q in q's coordinates, ∂τ/∂q̇, M): what RNEA's tangent is made of, itself
+    differentiable (second order) through its own rule."""
+    (q, qd, qdd), _, dtype = _check(model, [("q", "q", q), ("qd", "v", qd), ("qdd", "v", qdd)])
     nv = model.nv
 
     def values(Q, QD, QDD):
         dq, dv = model.rnea_derivatives_batch(Q, QD, QDD)
         return model.rnea_batch(Q, QD, QDD), in_coordinates(model, Q, dq), dv, model.mass_matrix_batch(Q)
 
-    tau, jq, jv, m = _host(values, [(nv,), (nv, model.nq), (nv, nv), (nv, nv)], dtype, q, qd, qdd)
+    return _host(values, [(nv,), (nv, model.nq), (nv, nv), (nv, nv)], dtype, q, qd, qdd)
+
+
+@_rnea_first_order.defjvp
+def _rnea_first_order_jvp(model, primals, tangents):
+    if chart(model, np.zeros((0, model.nq))) is not None:
+        raise NotImplementedError(
+            "urdyn.jax: second derivatives of rnea are supported on models whose coordinates are their tangent "
+            f"space; model '{model.name}' has a floating base or spherical joints")
+    (q, qd, qdd), _, dtype = _check(model, [("q", "q", primals[0]), ("qd", "v", primals[1]), ("qdd", "v", primals[2])])
+    nv = model.nv
+
+    def values(Q, QD, QDD):
+        dq, dv = model.rnea_derivatives_batch(Q, QD, QDD)
+        second = [model.rnea_second_derivatives(Q[n], QD[n], QDD[n]) for n in range(len(Q))]
+        cubes = [np.stack([s[w] for s in second]) if second else np.zeros((0, nv, nv, nv)) for w in range(4)]
+        return (model.rnea_batch(Q, QD, QDD), dq, dv, model.mass_matrix_batch(Q), *cubes)
+
+    shapes = [(nv,), (nv, nv), (nv, nv), (nv, nv)] + [(nv, nv, nv)] * 4
+    tau, jq, jv, m, d2q, d2v, dqdv, dm = _host(values, shapes, dtype, q, qd, qdd)
     tq, tqd, tqdd = tangents
-    return tau, _mv(jq, tq) + _mv(jv, tqd) + _mv(m, tqdd)
+    # [i, j, k]: ∂²τᵢ/∂qⱼ∂qₖ, ∂²τᵢ/∂q̇ⱼ∂q̇ₖ, ∂²τᵢ/∂qⱼ∂q̇ₖ, ∂Mᵢⱼ/∂qₖ; ∂(∂τᵢ/∂qⱼ)/∂q̈ₖ = ∂Mᵢₖ/∂qⱼ.
+    e = jnp.einsum
+    d_tau = _mv(jq, tq) + _mv(jv, tqd) + _mv(m, tqdd)
+    d_jq = e("...ijk,...k->...ij", d2q, tq) + e("...ijk,...k->...ij", dqdv, tqd) + e("...ikj,...k->...ij", dm, tqdd)
+    d_jv = e("...ikj,...k->...ij", dqdv, tq) + e("...ijk,...k->...ij", d2v, tqd)
+    d_m = e("...ijk,...k->...ij", dm, tq)
+    return (tau, jq, jv, m), (d_tau, d_jq, d_jv, d_m)
 
 
 def _mv(a, x):
@@ -102,7 +143,8 @@ def _mv(a, x):
 
 
 def rnea(model, q, qd, qdd):
-    """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (RNEA), shape (..., nv)."""
+    """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (RNEA), shape (..., nv); twice differentiable on
+    models without a floating base or spherical joints (see the module notes)."""
     return _rnea(model, q, qd, qdd)
 
 
@@ -230,6 +272,40 @@ def frame_position(model, q, frame):
     return _frame_position(model, q, frame)
 
 
+@partial(jax.custom_jvp, nondiff_argnums=(0, 2))
+def _frame_rotation(model, q, frame):
+    (q,), _, dtype = _check(model, [("q", "q", q)])
+    model.fk(model.neutral(), frame)  # an unknown frame raises here, not in the callback
+    return _host(lambda Q: model.fk_batch(Q, frame)[:, :3, :3], [(3, 3)], dtype, q)[0]
+
+
+# ε, the Levi-Civita symbol: (ω × R)ᵢⱼ = εᵢₐ_b ωₐ R_bj.
+_EPS = np.zeros((3, 3, 3))
+for _i, _a, _b in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+    _EPS[_i, _a, _b], _EPS[_i, _b, _a] = 1.0, -1.0
+
+
+@_frame_rotation.defjvp
+def _frame_rotation_jvp(model, frame, primals, tangents):
+    (q,), _, dtype = _check(model, [("q", "q", primals[0])])
+
+    def values(Q):
+        # World-aligned angular rows ω_k: ∂R/∂δ_k = [ω_k]× R.
+        j = model.jacobian_batch(Q, frame, "world_aligned")[:, 3:, :]
+        return model.fk_batch(Q, frame)[:, :3, :3], in_coordinates(model, Q, j)
+
+    r, jw = _host(values, [(3, 3), (3, model.nq)], dtype, q)
+    omega = _mv(jw, tangents[0])
+    return r, jnp.einsum("iab,...a,...bj->...ij", jnp.asarray(_EPS, dtype), omega, r)
+
+
+def frame_rotation(model, q, frame):
+    """The world rotation matrix of frame ``frame``, shape (..., 3, 3)."""
+    if not isinstance(frame, str):
+        raise TypeError(f"frame: expected a frame name (str), got {type(frame).__name__}")
+    return _frame_rotation(model, q, frame)
+
+
 @partial(jax.custom_jvp, nondiff_argnums=(0, 2, 3))
 def _jacobian(model, q, frame, convention):
     (q,), _, dtype = _check(model, [("q", "q", q)])
@@ -259,3 +335,37 @@ def jacobian(model, q, frame, convention="world_aligned"):
     if convention not in ("world", "local", "world_aligned"):
         raise ValueError(f"convention: expected 'world', 'local' or 'world_aligned', got {convention!r}")
     return _jacobian(model, q, frame, convention)
+
+
+@partial(jax.custom_jvp, nondiff_argnums=(0,))
+def _torque_regressor(model, q, qd, qdd):
+    (q, qd, qdd), _, dtype = _check(model, [("q", "q", q), ("qd", "v", qd), ("qdd", "v", qdd)])
+    n = len(model.dynamic_parameters())
+
+    def values(Q, QD, QDD):
+        return np.stack([model.torque_regressor(*x) for x in zip(Q, QD, QDD)]) if len(Q) else np.zeros((0, model.nv, n))
+
+    return _host(values, [(model.nv, n)], dtype, q, qd, qdd)[0]
+
+
+@_torque_regressor.defjvp
+def _torque_regressor_jvp(model, primals, tangents):
+    (q, qd, qdd), _, dtype = _check(model, [("q", "q", primals[0]), ("qd", "v", primals[1]), ("qdd", "v", primals[2])])
+    nv, n = model.nv, len(model.dynamic_parameters())
+
+    def values(Q, QD, QDD):
+        y = np.stack([model.torque_regressor(*x) for x in zip(Q, QD, QDD)]) if len(Q) else np.zeros((0, nv, n))
+        d = [model.torque_regressor_derivatives(*x) for x in zip(Q, QD, QDD)]
+        cubes = [np.stack([c[w] for c in d]) if d else np.zeros((0, nv, n, nv)) for w in range(3)]
+        return y, in_coordinates(model, Q, cubes[0]), cubes[1], cubes[2]
+
+    y, dq, dv, da = _host(values, [(nv, n), (nv, n, model.nq), (nv, n, nv), (nv, n, nv)], dtype, q, qd, qdd)
+    e = jnp.einsum
+    tq, tqd, tqdd = tangents
+    return y, e("...ick,...k->...ic", dq, tq) + e("...ick,...k->...ic", dv, tqd) + e("...ick,...k->...ic", da, tqdd)
+
+
+def torque_regressor(model, q, qd, qdd):
+    """Y(q, q̇, q̈), shape (..., nv, 10·(nb − 1)): τ = Y π for π = ``model.dynamic_parameters()``;
+    its derivative from ``Model.torque_regressor_derivatives``."""
+    return _torque_regressor(model, q, qd, qdd)

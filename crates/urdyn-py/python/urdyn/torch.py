@@ -22,9 +22,14 @@ q are in q's own coordinates: urdyn's derivatives along q ⊕ δ times ``Model.c
 (the identity for revolute and prismatic joints; for a quaternion, gradients orthogonal to
 it, since its rotation does not depend on its norm).
 
-Second derivatives are not supported: a backward with ``create_graph=True`` raises
-``RuntimeError`` naming the function (``Model.rnea_second_derivatives`` gives RNEA's). Tensors on a GPU, integer, complex or boolean tensors, and shapes
-that do not match the model raise ``ValueError``/``TypeError`` naming the argument.
+Second derivatives (a backward with ``create_graph=True``: ``gradgradcheck``, Hessians,
+gradient penalties) are supported for ``rnea`` with respect to q, q̇, q̈ on models whose
+coordinates are their tangent space (revolute, prismatic and helical joints, mimic or not),
+from ``Model.rnea_second_derivatives`` (∂²τ/∂q², ∂²τ/∂q̇², ∂²τ/∂q∂q̇, ∂M/∂q). Everywhere
+else (the other functions, a floating base, the gradient with respect to ``parameters``) a
+backward with ``create_graph=True`` raises ``RuntimeError`` naming the function. Tensors on
+a GPU, integer, complex or boolean tensors, and shapes that do not match the model raise
+``ValueError``/``TypeError`` naming the argument.
 """
 
 from __future__ import annotations
@@ -33,9 +38,10 @@ import numpy as np
 import torch
 
 from . import Model
-from ._tangent import in_coordinates
+from ._tangent import chart, in_coordinates
 
-__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation", "jacobian"]
+__all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation", "jacobian",
+           "torque_regressor"]
 
 _FLOATS = (torch.float64, torch.float32)
 
@@ -49,7 +55,7 @@ def once_differentiable(backward):
         if torch.is_grad_enabled():
             raise RuntimeError(
                 f"urdyn.torch: second derivatives are not supported (backward of {ctx.name} with "
-                "create_graph=True); use Model.rnea_second_derivatives for those of RNEA")
+                "create_graph=True); rnea has them on models without a floating base or spherical joints")
         return backward(ctx, *grads)
 
     return wrapped
@@ -110,11 +116,13 @@ class _Rnea(torch.autograd.Function):
         ctx.model, ctx.rows, ctx.name = m, (Q, QD, QDD), "rnea"
         ctx.shapes = (q, qd, qdd)
         ctx.parameters_dtype = parameters.dtype if parameters is not None else None
+        ctx.save_for_backward(q, qd, qdd)
         return _out(m.rnea_batch(Q, QD, QDD), lead, dtype, model.nv)
 
     @staticmethod
-    @once_differentiable
     def backward(ctx, g):
+        if torch.is_grad_enabled():
+            return _Rnea.differentiable_backward(ctx, g)
         m, (Q, QD, QDD) = ctx.model, ctx.rows
         q, qd, qdd = ctx.shapes
         G = _rows(g, m.nv)
@@ -136,9 +144,69 @@ class _Rnea(torch.autograd.Function):
             grads[1] = torch.from_numpy(grad_p).to(ctx.parameters_dtype)
         return tuple(grads)
 
+    @staticmethod
+    def differentiable_backward(ctx, g):
+        """The backward as differentiable operations (``create_graph=True``): Gᵀ ∂τ/∂q and
+        Gᵀ ∂τ/∂q̇ from ``_RneaJacobians``, M G from ``mass_matrix``, whose own backwards use
+        the second-order derivatives. The inputs are the saved tensors, so their in-place
+        changes since the forward raise (PyTorch's version check) instead of being ignored."""
+        m = ctx.model
+        if chart(m, ctx.rows[0][:1]) is not None:
+            raise RuntimeError(
+                "urdyn.torch: second derivatives of rnea (create_graph=True) are supported on models whose "
+                f"coordinates are their tangent space; model '{m.name}' has a floating base or spherical joints")
+        if ctx.needs_input_grad[1]:
+            raise RuntimeError(
+                "urdyn.torch: second derivatives of rnea with respect to parameters are not supported "
+                "(backward with create_graph=True while parameters requires grad)")
+        q, qd, qdd = ctx.saved_tensors
+        dq, dv = _RneaJacobians.apply(m, q, qd, qdd)
+        g64 = g.to(torch.float64)
+        need_q, need_qd, need_qdd = ctx.needs_input_grad[2:5]
+        return (
+            None,
+            None,
+            torch.einsum("...i,...ij->...j", g64, dq).to(q.dtype) if need_q else None,
+            torch.einsum("...i,...ij->...j", g64, dv).to(qd.dtype) if need_qd else None,
+            torch.einsum("...ij,...j->...i", mass_matrix(m, q).to(torch.float64), g64).to(qdd.dtype) if need_qdd else None,
+        )
+
+
+class _RneaJacobians(torch.autograd.Function):
+    """(∂τ/∂q, ∂τ/∂q̇) of RNEA, each (..., nv, nv), for models whose chart is the identity;
+    the backward from ``Model.rnea_second_derivatives``."""
+
+    @staticmethod
+    def forward(ctx, model, q, qd, qdd):
+        (q, qd, qdd), lead, _ = _inputs(model, [("q", "q"), ("qd", "v"), ("qdd", "v")], (q, qd, qdd))
+        Q, QD, QDD = _rows(q, model.nq), _rows(qd, model.nv), _rows(qdd, model.nv)
+        ctx.model, ctx.rows, ctx.shapes, ctx.name = model, (Q, QD, QDD), (q, qd, qdd), "rnea's derivatives"
+        dq, dv = model.rnea_derivatives_batch(Q, QD, QDD)
+        nv = model.nv
+        return _out(dq, lead, torch.float64, nv, nv), _out(dv, lead, torch.float64, nv, nv)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, gq, gv):
+        m, (Q, QD, QDD) = ctx.model, ctx.rows
+        nv = m.nv
+        GQ = np.ascontiguousarray(gq.detach().to(torch.float64).reshape(-1, nv, nv).numpy())
+        GV = np.ascontiguousarray(gv.detach().to(torch.float64).reshape(-1, nv, nv).numpy())
+        out = np.zeros((3, len(Q), nv))
+        for n in range(len(Q)):
+            # [i, j, k]: ∂²τᵢ/∂qⱼ∂qₖ, ∂²τᵢ/∂q̇ⱼ∂q̇ₖ, ∂²τᵢ/∂qⱼ∂q̇ₖ, ∂Mᵢⱼ/∂qₖ.
+            d2q, d2v, dqdv, dm = m.rnea_second_derivatives(Q[n], QD[n], QDD[n])
+            # ∂(∂τᵢ/∂qⱼ)/∂q̈ₖ = ∂Mᵢₖ/∂qⱼ; ∂τ/∂q̇ does not depend on q̈.
+            out[0, n] = np.einsum("ij,ijk->k", GQ[n], d2q) + np.einsum("ij,ikj->k", GV[n], dqdv)
+            out[1, n] = np.einsum("ij,ijk->k", GQ[n], dqdv) + np.einsum("ij,ijk->k", GV[n], d2v)
+            out[2, n] = np.einsum("ij,ikj->k", GQ[n], dm)
+        q, qd, qdd = ctx.shapes
+        return None, _grad(out[0], q), _grad(out[1], qd), _grad(out[2], qdd)
+
 
 def rnea(model, q, qd, qdd, parameters=None):
-    """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (RNEA), shape (..., nv).
+    """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (RNEA), shape (..., nv). Twice differentiable in
+    q, q̇, q̈ on models without a floating base or spherical joints (see the module notes).
 
     ``parameters``: optional inertial parameters (a tensor of length 10·(nb − 1), the layout of
     ``Model.dynamic_parameters()``) used instead of the model's; its gradient is Σ Yᵀ ∂L/∂τ
@@ -314,3 +382,40 @@ def jacobian(model, q, frame, convention="world_aligned"):
     ``convention`` ("world", "local", "world_aligned"); its gradient from the kinematic Hessian
     (``Model.kinematic_hessian``)."""
     return _Jacobian.apply(model, q, frame, convention)
+
+
+class _Regressor(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, model, q, qd, qdd):
+        (q, qd, qdd), lead, dtype = _inputs(model, [("q", "q"), ("qd", "v"), ("qdd", "v")], (q, qd, qdd))
+        Q, QD, QDD = _rows(q, model.nq), _rows(qd, model.nv), _rows(qdd, model.nv)
+        ctx.model, ctx.rows, ctx.shapes, ctx.name = model, (Q, QD, QDD), (q, qd, qdd), "torque_regressor"
+        n = len(model.dynamic_parameters())
+        y = np.stack([model.torque_regressor(Q[k], QD[k], QDD[k]) for k in range(len(Q))]) if len(Q) else np.zeros((0, model.nv, n))
+        return _out(y, lead, dtype, model.nv, n)
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx, g):
+        m, (Q, QD, QDD) = ctx.model, ctx.rows
+        n = len(m.dynamic_parameters())
+        G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, m.nv, n).numpy())
+        out = np.zeros((3, len(Q), m.nv))
+        for k in range(len(Q)):
+            for w, d in enumerate(m.torque_regressor_derivatives(Q[k], QD[k], QDD[k])):
+                out[w, k] = np.einsum("ic,ick->k", G[k], d)
+        q, qd, qdd = ctx.shapes
+        need = ctx.needs_input_grad[1:4]
+        return (
+            None,
+            _grad(in_coordinates(m, Q, out[0]), q) if need[0] else None,
+            _grad(out[1], qd) if need[1] else None,
+            _grad(out[2], qdd) if need[2] else None,
+        )
+
+
+def torque_regressor(model, q, qd, qdd):
+    """Y(q, q̇, q̈), shape (..., nv, 10·(nb − 1)): τ = Y π for π = ``model.dynamic_parameters()``
+    (linear in the inertial parameters, for identification). Its gradient comes from
+    ``Model.torque_regressor_derivatives`` (dual numbers through the regressor)."""
+    return _Regressor.apply(model, q, qd, qdd)
