@@ -5,8 +5,10 @@ pin.rnea and against pin.rneaInParallel on as many threads (its inputs column-ma
 (nq, N), as it takes them; the conversion is not timed).
 
     python benches/python_bench.py [--robot panda] [--rounds 5]   # in a venv with urdyn and pin
+    python benches/python_bench.py --autodiff [--states 4096]     # urdyn.torch / urdyn.jax vs adam
 
-Prints median ns per call (best of the rounds) and the ratios.
+Prints median ns per call (best of the rounds) and the ratios. ``--autodiff`` runs
+``benches/autodiff_bench.py`` instead (forward + backward through PyTorch and JAX).
 """
 
 import argparse
@@ -35,7 +37,14 @@ def per_call(f, number):
 
 
 def main():
+    if "--autodiff" in sys.argv:
+        sys.argv.remove("--autodiff")
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import autodiff_bench
+
+        return autodiff_bench.main()
     ap = argparse.ArgumentParser()
+    ap.add_argument("--autodiff", action="store_true", help="run benches/autodiff_bench.py (its own options)")
     ap.add_argument("--robot", default="panda")
     ap.add_argument("--rounds", type=int, default=5)
     args = ap.parse_args()
