@@ -69,6 +69,8 @@ pub use urdyn_reference as closed_form;
 pub mod robots;
 pub use urdyn_spatial as spatial;
 pub use urdyn_spatial::{Dual, Force, Motion, Real, SpatialInertia, Transform};
+/// The shapes of a URDF's links (`<visual>`, `<collision>`, materials), for drawing.
+pub use urdyn_urdf::geometry;
 pub use urdyn_urdf::{
     Finding, Import, ImportReport, Level, Position, UrdfError, lint, model_from_file,
     model_from_str, read_urdf_text,

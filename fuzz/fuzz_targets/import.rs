@@ -1,5 +1,6 @@
-//! The URDF importer on arbitrary bytes: it returns a model or an error, never panics; on
-//! whatever loads, every algorithm runs on the neutral state without panicking.
+//! The URDF importer (and the shapes reader of `urdyn view`) on arbitrary bytes: it returns a
+//! model or an error, never panics; on whatever loads, every algorithm runs on the neutral
+//! state without panicking.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
@@ -7,6 +8,8 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
+    // The shapes, as `urdyn view` reads them: a result or an error, never a panic.
+    let _ = urdyn::geometry::geometry_from_str(text);
     for floating_base in [false, true] {
         let options = urdyn::BuildOptions {
             floating_base,

@@ -6,6 +6,7 @@
 //! geometry out of the way, and tells a missing `<inertial>` from an explicit zero.
 
 mod error;
+pub mod geometry;
 mod import;
 pub mod lint;
 mod report;

@@ -89,7 +89,7 @@ fn quoted(v: &str) -> String {
 }
 
 /// Strictly parses `expected` whitespace-separated finite numbers from attribute `attr`.
-fn numbers(
+pub(crate) fn numbers(
     doc: &Document,
     node: Node,
     attr: &str,
@@ -160,7 +160,7 @@ fn required_number(doc: &Document, node: Node, attr: &str, owner: &str) -> Resul
 /// The element's name as urdfdom matches it: `<xacro:link>` (a prefixed name) is not
 /// `<link>` for urdfdom's XML parser, which compares whole names, so it is `None` here;
 /// an unprefixed name in a default namespace is the plain name.
-fn plain_name<'a>(node: Node<'a, '_>) -> Option<&'a str> {
+pub(crate) fn plain_name<'a>(node: Node<'a, '_>) -> Option<&'a str> {
     let tag = node.tag_name();
     match tag.namespace() {
         Some(uri) if node.lookup_prefix(uri).is_some_and(|p| !p.is_empty()) => None,
@@ -177,7 +177,10 @@ fn written_name(node: Node<'_, '_>) -> String {
     }
 }
 
-fn children<'a, 'i>(node: Node<'a, 'i>, tag: &'a str) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
+pub(crate) fn children<'a, 'i>(
+    node: Node<'a, 'i>,
+    tag: &'a str,
+) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
     node.children()
         .filter(move |c| c.is_element() && plain_name(*c) == Some(tag))
 }
@@ -347,7 +350,7 @@ fn overfull_tag(text: &str) -> Option<usize> {
 
 /// Blanks a leading XML declaration that follows whitespace (urdfdom accepts such files,
 /// XML parsers do not), keeping every byte offset so positions stay right.
-fn blank_late_declaration(text: &str) -> Option<String> {
+pub(crate) fn blank_late_declaration(text: &str) -> Option<String> {
     let start = text.len() - text.trim_start().len();
     if start == 0 || !text[start..].starts_with("<?xml") {
         return None;
