@@ -21,3 +21,4 @@ pub mod output;
 pub mod simulate;
 pub mod simulate_contacts;
 pub mod state;
+pub mod view;

@@ -2,7 +2,9 @@
 
 use clap::{Parser, Subcommand};
 use urdyn_cli::error::CliError;
-use urdyn_cli::{bench, check, closed_form, codegen, draw, dynamics, eval, inspect, simulate};
+use urdyn_cli::{
+    bench, check, closed_form, codegen, draw, dynamics, eval, inspect, simulate, view,
+};
 
 /// URDF-driven rigid-body dynamics: kinematics, Jacobians, M, C, g, h, inverse and forward
 /// dynamics of any URDF.
@@ -44,6 +46,8 @@ enum Command {
     Draw(draw::DrawArgs),
     /// Lint a URDF: load errors, suspicious inertias, limits and units.
     Check(check::CheckArgs),
+    /// Show the robot in 3-D in a web browser, with its dynamics (a local server).
+    View(view::ViewArgs),
 }
 
 fn main() {
@@ -61,6 +65,7 @@ fn main() {
         Command::Simulate(a) => simulate::run(&a),
         Command::Draw(a) => draw::run(&a),
         Command::Check(a) => check::run(&a),
+        Command::View(a) => view::run(&a),
     };
     if let Err(e) = result {
         report(&e);

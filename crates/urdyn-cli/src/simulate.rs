@@ -175,8 +175,9 @@ pub fn parse_tau_rows(text: &str, name: &str, nv: usize) -> Result<Vec<(f64, Vec
     Ok(rows)
 }
 
-/// One step of the chosen integrator; returns the new (q, v).
-fn step(
+/// One step of the chosen integrator; the new (q, v) in `s.q`, `s.v`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn step(
     model: &Model,
     data: &mut Data,
     integ: Integrator,
@@ -239,16 +240,34 @@ fn step(
 }
 
 /// Integrator buffers, allocated once per run.
-struct Scratch {
-    q: Vec<f64>,
-    v: Vec<f64>,
+pub(crate) struct Scratch {
+    pub(crate) q: Vec<f64>,
+    pub(crate) v: Vec<f64>,
     tmp: Vec<f64>,
     a: [Vec<f64>; 4],
     vs: [Vec<f64>; 3],
     vavg: Vec<f64>,
 }
 
-fn energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> Result<(f64, f64), CliError> {
+impl Scratch {
+    pub(crate) fn new(model: &Model) -> Scratch {
+        Scratch {
+            q: vec![0.0; model.nq()],
+            v: vec![0.0; model.nv()],
+            tmp: vec![0.0; model.nq()],
+            a: std::array::from_fn(|_| vec![0.0; model.nv()]),
+            vs: std::array::from_fn(|_| vec![0.0; model.nv()]),
+            vavg: vec![0.0; model.nv()],
+        }
+    }
+}
+
+pub(crate) fn energy(
+    model: &Model,
+    data: &mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> Result<(f64, f64), CliError> {
     Ok((
         urdyn::kinetic_energy(model, data, q, v)?,
         urdyn::potential_energy(model, data, q)?,
@@ -324,14 +343,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     let steps = (args.duration / args.dt).round() as usize;
     let mut data = crate::load::dense_data(&model)?;
-    let mut s = Scratch {
-        q: vec![0.0; model.nq()],
-        v: vec![0.0; model.nv()],
-        tmp: vec![0.0; model.nq()],
-        a: std::array::from_fn(|_| vec![0.0; model.nv()]),
-        vs: std::array::from_fn(|_| vec![0.0; model.nv()]),
-        vavg: vec![0.0; model.nv()],
-    };
+    let mut s = Scratch::new(&model);
     let labels = crate::dynamics::velocity_labels(&model);
     let mut csv_buf = String::new();
     if let Some(w) = csv.as_mut() {
