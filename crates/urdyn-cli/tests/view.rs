@@ -23,11 +23,14 @@ impl Drop for Server {
 }
 
 fn start(urdf: &Path, flags: &[&str]) -> Server {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
-        .arg("view")
-        .arg(urdf)
-        .args(flags)
-        .arg("--no-open")
+    let mut command = Command::new(env!("CARGO_BIN_EXE_urdyn"));
+    command.arg("view").arg(urdf).args(flags).arg("--no-open");
+    serving(command)
+}
+
+/// Spawns `command` (an `urdyn view`) and reads the URL from its first line of stdout.
+fn serving(mut command: Command) -> Server {
+    let mut child = command
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -465,30 +468,13 @@ fn the_readme_command_serves_the_shipped_robot() {
         .strip_prefix("cargo run --release -p urdyn-cli -- ")
         .unwrap_or_else(|| panic!("{command}"));
     let empty = tempfile::tempdir().unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_urdyn"))
+    let mut command = Command::new(env!("CARGO_BIN_EXE_urdyn"));
+    command
         .args(args.split_whitespace())
         .current_dir(root())
         .env("PATH", empty.path())
-        .env_remove("BROWSER")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut line = String::new();
-    BufReader::new(child.stdout.take().unwrap())
-        .read_line(&mut line)
-        .unwrap();
-    let rest = line
-        .trim()
-        .strip_prefix("http://127.0.0.1:")
-        .expect("the URL first");
-    let (port, token) = rest.split_once("/?token=").unwrap();
-    let s = Server {
-        port: port.parse().unwrap(),
-        token: token.to_string(),
-        stderr: child.stderr.take().unwrap(),
-        child,
-    };
+        .env_remove("BROWSER");
+    let s = serving(command);
     let (status, _, body) = get(&s, &with_token(&s, "/api/model"));
     assert_eq!(status, 200);
     let scene: serde_json::Value = serde_json::from_slice(&body).unwrap();
