@@ -7,7 +7,7 @@
 //! load can always be shown.
 
 use crate::error::UrdfError;
-use crate::scan::{blank_late_declaration, children, numbers, plain_name, scan};
+use crate::scan::{blank_late_declaration, children, numbers, parse_document, plain_name, scan};
 use roxmltree::{Document, Node};
 use std::collections::HashMap;
 
@@ -104,18 +104,7 @@ pub fn geometry_from_str(text: &str) -> Result<RobotGeometry, UrdfError> {
     scan(text)?;
     let blanked = blank_late_declaration(text);
     let text = blanked.as_deref().unwrap_or(text);
-    let options = roxmltree::ParsingOptions {
-        allow_dtd: false,
-        nodes_limit: crate::MAX_XML_NODES,
-        ..Default::default()
-    };
-    let doc = Document::parse_with_options(text, options).map_err(|e| UrdfError::Xml {
-        position: crate::Position {
-            line: e.pos().row,
-            column: e.pos().col,
-        },
-        message: e.to_string(),
-    })?;
+    let doc = parse_document(text)?;
     let robot = doc.root_element();
     let mut out = RobotGeometry::default();
     // Robot-level materials, by name: a link's `<material name="x"/>` refers to them.

@@ -367,6 +367,32 @@ pub(crate) fn blank_late_declaration(text: &str) -> Option<String> {
     Some(s)
 }
 
+/// Parses `text` (a late XML declaration already blanked) with the scan's limits: no DTD, at
+/// most [`MAX_XML_NODES`] nodes.
+pub(crate) fn parse_document(text: &str) -> Result<Document<'_>, UrdfError> {
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: false,
+        nodes_limit: MAX_XML_NODES,
+        ..Default::default()
+    };
+    Document::parse_with_options(text, options).map_err(|e| {
+        if matches!(e, roxmltree::Error::NodesLimitReached) {
+            return UrdfError::TooLarge {
+                what: "more XML nodes than the limit".into(),
+                limit: format!("{MAX_XML_NODES} nodes"),
+            };
+        }
+        let p = e.pos();
+        UrdfError::Xml {
+            position: Position {
+                line: p.row,
+                column: p.col,
+            },
+            message: e.to_string(),
+        }
+    })
+}
+
 /// Runs the scan over `text`.
 pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
     if text.len() > MAX_URDF_BYTES {
@@ -392,27 +418,7 @@ pub(crate) fn scan(text: &str) -> Result<Scan, UrdfError> {
             message: format!("an element with more than {MAX_XML_ATTRIBUTES} attributes"),
         });
     }
-    let options = roxmltree::ParsingOptions {
-        allow_dtd: false,
-        nodes_limit: MAX_XML_NODES,
-        ..Default::default()
-    };
-    let doc = Document::parse_with_options(text, options).map_err(|e| {
-        if matches!(e, roxmltree::Error::NodesLimitReached) {
-            return UrdfError::TooLarge {
-                what: "more XML nodes than the limit".into(),
-                limit: format!("{MAX_XML_NODES} nodes"),
-            };
-        }
-        let p = e.pos();
-        UrdfError::Xml {
-            position: Position {
-                line: p.row,
-                column: p.col,
-            },
-            message: e.to_string(),
-        }
-    })?;
+    let doc = parse_document(text)?;
     // Nesting depth, without recursion (deep documents must not exhaust the stack later).
     let mut depth = vec![0u16; doc.descendants().count() + 1];
     for node in doc.descendants() {

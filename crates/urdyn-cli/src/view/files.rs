@@ -176,9 +176,9 @@ fn package_root(base: &Path, package: &str, rel: &str) -> Option<PathBuf> {
         }
         candidates.push(a.join(package));
     }
+    let segments = checked_segments(rel.split('/').map(|s| Some(s.to_string())))?;
     candidates.into_iter().find_map(|c| {
         let c = std::fs::canonicalize(c).ok()?;
-        let segments = checked_segments(rel.split('/').map(|s| Some(s.to_string())))?;
         inside(&c, &segments).map(|_| c)
     })
 }

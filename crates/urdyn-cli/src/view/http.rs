@@ -1,6 +1,7 @@
 //! The viewer's HTTP/1.1: one request per connection, read with hard limits (httparse parses
 //! the head; nothing here grows with what a client sends), GET and HEAD only, no bodies.
 
+use std::borrow::Cow;
 use std::io::{Read, Write};
 use std::net::TcpStream;
 use std::time::Duration;
@@ -28,7 +29,8 @@ pub struct Request {
 pub struct Response {
     pub status: u16,
     pub content_type: &'static str,
-    pub body: Vec<u8>,
+    /// The body: borrowed for the embedded assets (never copied per request).
+    pub body: Cow<'static, [u8]>,
     /// A file sent as the body instead of `body` (streamed, never read into memory whole),
     /// with its length.
     pub file: Option<(std::fs::File, u64)>,
@@ -37,11 +39,15 @@ pub struct Response {
 }
 
 impl Response {
-    pub fn new(status: u16, content_type: &'static str, body: Vec<u8>) -> Response {
+    pub fn new(
+        status: u16,
+        content_type: &'static str,
+        body: impl Into<Cow<'static, [u8]>>,
+    ) -> Response {
         Response {
             status,
             content_type,
-            body,
+            body: body.into(),
             file: None,
             headers: Vec::new(),
         }
@@ -51,7 +57,7 @@ impl Response {
     pub fn file(content_type: &'static str, file: std::fs::File, len: u64) -> Response {
         Response {
             file: Some((file, len)),
-            ..Response::new(200, content_type, Vec::new())
+            ..Response::new(200, content_type, &[][..])
         }
     }
 

@@ -174,7 +174,7 @@ fn route(viewer: &Viewer, req: &Request) -> Response {
     };
     match path {
         "/" | "/index.html" => {
-            let mut r = Response::new(200, "text/html; charset=utf-8", assets::index().to_vec());
+            let mut r = Response::new(200, "text/html; charset=utf-8", assets::index());
             r.headers.push((
                 "Set-Cookie",
                 format!(
@@ -202,7 +202,7 @@ fn route(viewer: &Viewer, req: &Request) -> Response {
             if let Some(name) = path.strip_prefix("/assets/")
                 && let Some((mime, bytes)) = assets::get(name)
             {
-                return Response::new(200, mime, bytes.to_vec());
+                return Response::new(200, mime, bytes);
             }
             if let Some(rest) = path.strip_prefix("/files/")
                 && let Some(path) = viewer.files.lookup(rest)

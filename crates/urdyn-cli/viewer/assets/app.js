@@ -11,7 +11,7 @@ window.urdyn = page;
 let scene, camera, renderer, controls, model;
 const linkGroups = new Map();       // link name → THREE.Group placed in the world
 const layers = { visual: [], collision: [], frames: [], axes: [] };
-let comGroup, supportGroup, skeletonGroup, ellipsoid, planeMesh;
+let comGroup, supportGroup, skeletonGroup, ellipsoid;
 
 function fmt(x, digits = 12) {
   if (x === null || x === undefined) return '—';
@@ -157,7 +157,7 @@ async function buildRobot() {
   const box = new THREE.Box3();
   for (const g of linkGroups.values()) box.expandByObject(g);
   const size = box.isEmpty() ? 1 : Math.max(0.2, box.getSize(new THREE.Vector3()).length());
-  for (const [name, g] of linkGroups) {
+  for (const g of linkGroups.values()) {
     const a = new THREE.AxesHelper(0.06 * size); a.visible = false; g.add(a); layers.frames.push(a);
   }
   for (const j of model.joints) {
@@ -374,7 +374,7 @@ function planar(p) {
   const plane = new THREE.Mesh(new THREE.PlaneGeometry(3, 3), new THREE.MeshBasicMaterial({ color: 0x6a9fd8, transparent: true, opacity: 0.12, side: THREE.DoubleSide, depthWrite: false }));
   plane.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), n);
   plane.position.set(...p.origin);
-  scene.add(plane); planeMesh = plane;
+  scene.add(plane);
   $('planar-box').hidden = false;
   const el = $('equations');
   if (p.latex && window.katex) {

@@ -39,7 +39,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from . import Model
-from ._tangent import chart, in_coordinates
+from ._tangent import chart, in_coordinates, per_state
 
 __all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation", "jacobian",
            "torque_regressor"]
@@ -122,8 +122,7 @@ def _rnea_first_order_jvp(model, primals, tangents):
 
     def values(Q, QD, QDD):
         dq, dv = model.rnea_derivatives_batch(Q, QD, QDD)
-        second = [model.rnea_second_derivatives(Q[n], QD[n], QDD[n]) for n in range(len(Q))]
-        cubes = [np.stack([s[w] for s in second]) if second else np.zeros((0, nv, nv, nv)) for w in range(4)]
+        cubes = per_state(model.rnea_second_derivatives, [(nv, nv, nv)] * 4, Q, QD, QDD)
         return (model.rnea_batch(Q, QD, QDD), dq, dv, model.mass_matrix_batch(Q), *cubes)
 
     shapes = [(nv,), (nv, nv), (nv, nv), (nv, nv)] + [(nv, nv, nv)] * 4
@@ -186,7 +185,7 @@ def _mass_matrix_jvp(model, primals, tangents):
     nv, zero = model.nv, np.zeros(model.nv)
 
     def values(Q):
-        dm = np.stack([model.rnea_second_derivatives(x, zero, zero)[3] for x in Q]) if len(Q) else np.zeros((0, nv, nv, nv))
+        dm = per_state(lambda x: model.rnea_second_derivatives(x, zero, zero)[3], (nv, nv, nv), Q)
         return model.mass_matrix_batch(Q), in_coordinates(model, Q, dm)
 
     m, dm = _host(values, [(nv, nv), (nv, nv, model.nq)], dtype, q)
@@ -319,7 +318,7 @@ def _jacobian_jvp(model, frame, convention, primals, tangents):
     nv = model.nv
 
     def values(Q):
-        h = np.stack([model.kinematic_hessian(x, frame, convention) for x in Q]) if len(Q) else np.zeros((0, 6, nv, nv))
+        h = per_state(lambda x: model.kinematic_hessian(x, frame, convention), (6, nv, nv), Q)
         return model.jacobian_batch(Q, frame, convention), in_coordinates(model, Q, h)
 
     j, dj = _host(values, [(6, nv), (6, nv, model.nq)], dtype, q)
@@ -343,7 +342,7 @@ def _torque_regressor(model, q, qd, qdd):
     n = len(model.dynamic_parameters())
 
     def values(Q, QD, QDD):
-        return np.stack([model.torque_regressor(*x) for x in zip(Q, QD, QDD)]) if len(Q) else np.zeros((0, model.nv, n))
+        return per_state(model.torque_regressor, (model.nv, n), Q, QD, QDD)
 
     return _host(values, [(model.nv, n)], dtype, q, qd, qdd)[0]
 
@@ -354,10 +353,9 @@ def _torque_regressor_jvp(model, primals, tangents):
     nv, n = model.nv, len(model.dynamic_parameters())
 
     def values(Q, QD, QDD):
-        y = np.stack([model.torque_regressor(*x) for x in zip(Q, QD, QDD)]) if len(Q) else np.zeros((0, nv, n))
-        d = [model.torque_regressor_derivatives(*x) for x in zip(Q, QD, QDD)]
-        cubes = [np.stack([c[w] for c in d]) if d else np.zeros((0, nv, n, nv)) for w in range(3)]
-        return y, in_coordinates(model, Q, cubes[0]), cubes[1], cubes[2]
+        y = per_state(model.torque_regressor, (nv, n), Q, QD, QDD)
+        dq, dv, da = per_state(model.torque_regressor_derivatives, [(nv, n, nv)] * 3, Q, QD, QDD)
+        return y, in_coordinates(model, Q, dq), dv, da
 
     y, dq, dv, da = _host(values, [(nv, n), (nv, n, model.nq), (nv, n, nv), (nv, n, nv)], dtype, q, qd, qdd)
     e = jnp.einsum

@@ -38,7 +38,7 @@ import numpy as np
 import torch
 
 from . import Model
-from ._tangent import chart, in_coordinates
+from ._tangent import chart, in_coordinates, per_state
 
 __all__ = ["rnea", "aba", "mass_matrix", "gravity_torque", "nle", "frame_position", "frame_rotation", "jacobian",
            "torque_regressor"]
@@ -192,14 +192,15 @@ class _RneaJacobians(torch.autograd.Function):
         nv = m.nv
         GQ = np.ascontiguousarray(gq.detach().to(torch.float64).reshape(-1, nv, nv).numpy())
         GV = np.ascontiguousarray(gv.detach().to(torch.float64).reshape(-1, nv, nv).numpy())
-        out = np.zeros((3, len(Q), nv))
-        for n in range(len(Q)):
+        def one(gq, gv, q, qd, qdd):
             # [i, j, k]: ∂²τᵢ/∂qⱼ∂qₖ, ∂²τᵢ/∂q̇ⱼ∂q̇ₖ, ∂²τᵢ/∂qⱼ∂q̇ₖ, ∂Mᵢⱼ/∂qₖ.
-            d2q, d2v, dqdv, dm = m.rnea_second_derivatives(Q[n], QD[n], QDD[n])
+            d2q, d2v, dqdv, dm = m.rnea_second_derivatives(q, qd, qdd)
             # ∂(∂τᵢ/∂qⱼ)/∂q̈ₖ = ∂Mᵢₖ/∂qⱼ; ∂τ/∂q̇ does not depend on q̈.
-            out[0, n] = np.einsum("ij,ijk->k", GQ[n], d2q) + np.einsum("ij,ikj->k", GV[n], dqdv)
-            out[1, n] = np.einsum("ij,ijk->k", GQ[n], dqdv) + np.einsum("ij,ijk->k", GV[n], d2v)
-            out[2, n] = np.einsum("ij,ikj->k", GQ[n], dm)
+            return (np.einsum("ij,ijk->k", gq, d2q) + np.einsum("ij,ikj->k", gv, dqdv),
+                    np.einsum("ij,ijk->k", gq, dqdv) + np.einsum("ij,ijk->k", gv, d2v),
+                    np.einsum("ij,ikj->k", gq, dm))
+
+        out = per_state(one, [(nv,)] * 3, GQ, GV, Q, QD, QDD)
         q, qd, qdd = ctx.shapes
         return None, _grad(out[0], q), _grad(out[1], qd), _grad(out[2], qdd)
 
@@ -265,8 +266,7 @@ class _MassMatrix(torch.autograd.Function):
         G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, m.nv, m.nv).numpy())
         zero = np.zeros(m.nv)
         # ∂M_ij/∂q_k: the fourth of RNEA's second-order derivatives (at any q̇, q̈).
-        tangent = np.stack([np.einsum("ij,ijk->k", G[n], m.rnea_second_derivatives(Q[n], zero, zero)[3]) for n in range(len(Q))]) \
-            if len(Q) else np.zeros((0, m.nv))
+        tangent = per_state(lambda g, x: np.einsum("ij,ijk->k", g, m.rnea_second_derivatives(x, zero, zero)[3]), (m.nv,), G, Q)
         return None, _grad(in_coordinates(m, Q, tangent), ctx.shape)
 
 
@@ -372,8 +372,7 @@ class _Jacobian(torch.autograd.Function):
         m, Q = ctx.model, ctx.rows
         G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, 6, m.nv).numpy())
         # ∂J[r, j]/∂δ_k: the kinematic Hessian, state by state.
-        tangent = np.stack([np.einsum("rj,rjk->k", G[n], m.kinematic_hessian(Q[n], ctx.frame, ctx.convention)) for n in range(len(Q))]) \
-            if len(Q) else np.zeros((0, m.nv))
+        tangent = per_state(lambda g, x: np.einsum("rj,rjk->k", g, m.kinematic_hessian(x, ctx.frame, ctx.convention)), (m.nv,), G, Q)
         return None, _grad(in_coordinates(m, Q, tangent), ctx.shape), None, None
 
 
@@ -391,8 +390,7 @@ class _Regressor(torch.autograd.Function):
         Q, QD, QDD = _rows(q, model.nq), _rows(qd, model.nv), _rows(qdd, model.nv)
         ctx.model, ctx.rows, ctx.shapes, ctx.name = model, (Q, QD, QDD), (q, qd, qdd), "torque_regressor"
         n = len(model.dynamic_parameters())
-        y = np.stack([model.torque_regressor(Q[k], QD[k], QDD[k]) for k in range(len(Q))]) if len(Q) else np.zeros((0, model.nv, n))
-        return _out(y, lead, dtype, model.nv, n)
+        return _out(per_state(model.torque_regressor, (model.nv, n), Q, QD, QDD), lead, dtype, model.nv, n)
 
     @staticmethod
     @once_differentiable
@@ -400,10 +398,8 @@ class _Regressor(torch.autograd.Function):
         m, (Q, QD, QDD) = ctx.model, ctx.rows
         n = len(m.dynamic_parameters())
         G = np.ascontiguousarray(g.detach().to(torch.float64).reshape(-1, m.nv, n).numpy())
-        out = np.zeros((3, len(Q), m.nv))
-        for k in range(len(Q)):
-            for w, d in enumerate(m.torque_regressor_derivatives(Q[k], QD[k], QDD[k])):
-                out[w, k] = np.einsum("ic,ick->k", G[k], d)
+        out = per_state(lambda g, *x: [np.einsum("ic,ick->k", g, d) for d in m.torque_regressor_derivatives(*x)],
+                        [(m.nv,)] * 3, G, Q, QD, QDD)
         q, qd, qdd = ctx.shapes
         need = ctx.needs_input_grad[1:4]
         return (
