@@ -80,13 +80,15 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
     getrandom::fill(&mut bytes).map_err(|e| CliError::new(format!("no random token: {e}")))?;
     let token: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
     let url = format!("http://127.0.0.1:{port}/?token={token}");
+    // Ctrl-C (and SIGTERM) stop the server, even where the shell started it with SIGINT
+    // ignored (a background job); nothing is left to clean up. Installed before the URL is
+    // printed: whoever reads the URL may signal at once.
+    ctrlc::set_handler(|| std::process::exit(0))
+        .map_err(|e| CliError::new(format!("cannot handle Ctrl-C: {e}")))?;
     crate::outln!("{url}");
     for w in scene["warnings"].as_array().into_iter().flatten() {
         crate::errln!("warning: {}", w.as_str().unwrap_or_default());
     }
-    // Ctrl-C (and SIGTERM) stop the server, even where the shell started it with SIGINT
-    // ignored (a background job); nothing is left to clean up.
-    let _ = ctrlc::set_handler(|| std::process::exit(0));
     crate::errln!(
         "serving '{}' on 127.0.0.1:{port}; Ctrl-C stops",
         model.name()
