@@ -40,6 +40,9 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--states", type=int, default=4096)
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--no-adam-jax", action="store_true",
+                    help="leave out adam's JAX back-end (with array-api-compat 1.11.2-1.16.0 and jax 0.10.2 "
+                         "it fails inside vmap: 'SingleDeviceSharding' object has no attribute 'spec')")
     args = ap.parse_args()
     import jax
     jax.config.update("jax_enable_x64", True)
@@ -100,24 +103,31 @@ def main():
     # The same τ on both sides.
     tau_u = m.rnea_batch(Q, QD, QDD)
     tau_a = adam_tau_torch(aq, aqd, aqdd).detach().numpy()
-    tau_j = np.asarray(jax.vmap(adam_tau_one)(jq, jqd, jqdd))
-    for name, tau in (("adam torch", tau_a), ("adam jax", tau_j)):
+    sides = [("adam torch", tau_a)]
+    if not args.no_adam_jax:
+        sides.append(("adam jax", np.asarray(jax.vmap(adam_tau_one)(jq, jqd, jqdd))))
+    for name, tau in sides:
         err = np.abs(tau - tau_u).max() / (1 + np.abs(tau_u).max())
         print(f"{name}: τ differs from urdyn's by {err:.1e} (relative)")
         assert err < 1e-9, name
 
-    s = time.perf_counter()
-    jax.block_until_ready(adam_jax_fn(jq, jqd, jqdd))
-    adam_compile = time.perf_counter() - s
+    adam_compile = float("nan")
+    if not args.no_adam_jax:
+        s = time.perf_counter()
+        jax.block_until_ready(adam_jax_fn(jq, jqd, jqdd))
+        adam_compile = time.perf_counter() - s
     s = time.perf_counter()
     jax.block_until_ready(urdyn_jax_fn(jq, jqd, jqdd))
     urdyn_jit = time.perf_counter() - s
 
     rows = {"urdyn.torch": [], "adam torch": [], "adam jax (jit)": [], "urdyn.jax (jit)": []}
+    if args.no_adam_jax:
+        del rows["adam jax (jit)"]
     for _ in range(args.rounds):  # alternating
         rows["urdyn.torch"].append(best(urdyn_torch, 1, 3))
         rows["adam torch"].append(best(adam_torch, 1, 1))
-        rows["adam jax (jit)"].append(best(lambda: jax.block_until_ready(adam_jax_fn(jq, jqd, jqdd)), 1, 3))
+        if not args.no_adam_jax:
+            rows["adam jax (jit)"].append(best(lambda: jax.block_until_ready(adam_jax_fn(jq, jqd, jqdd)), 1, 3))
         rows["urdyn.jax (jit)"].append(best(lambda: jax.block_until_ready(urdyn_jax_fn(jq, jqd, jqdd)), 1, 3))
     cpu = next((line.split(":")[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")), "?")
     print(f"\n{cpu}, {os.cpu_count()} CPUs; panda, {n} states, forward + backward of Σ τ, best of {args.rounds} rounds")

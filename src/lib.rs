@@ -43,7 +43,7 @@ pub use urdyn_algorithms::{
     frame_velocity, gravity_derivatives, gravity_torques, jacobian_center_of_mass,
     joint_torque_regressor, kinetic_energy, kinetic_energy_regressor, mass_matrix,
     mass_matrix_inverse, nonlinear_effects, planar_jacobian, potential_energy,
-    potential_energy_regressor, rnea, rnea_derivatives, update_frame_placements,
+    potential_energy_regressor, rnea, rnea_derivatives, rnea_vjp, update_frame_placements,
 };
 /// Constraints (contacts, loop closures) and constrained, impulse and contact dynamics.
 pub use urdyn_algorithms::{

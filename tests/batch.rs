@@ -30,6 +30,7 @@ fn algorithms(model: &Model) -> Vec<BatchAlgorithm> {
         BatchAlgorithm::Crba,
         BatchAlgorithm::Aba,
         BatchAlgorithm::RneaDerivatives,
+        BatchAlgorithm::RneaVjp,
         BatchAlgorithm::AbaDerivatives,
         BatchAlgorithm::Minv,
         BatchAlgorithm::FramePlacement { frame: last },
@@ -60,9 +61,9 @@ fn scalar(
     alg: BatchAlgorithm,
     model: &Model,
     data: &mut Data,
-    x: [&[f64]; 3],
+    x: [&[f64]; 4],
 ) -> Result<Vec<f64>, DynamicsError> {
-    let [q, qd, third] = x;
+    let [q, qd, third, fourth] = x;
     Ok(match alg {
         BatchAlgorithm::Rnea => urdyn::rnea(model, data, q, qd, third)?.as_slice().to_vec(),
         BatchAlgorithm::Nle => urdyn::nonlinear_effects(model, data, q, qd)?
@@ -75,6 +76,10 @@ fn scalar(
         BatchAlgorithm::RneaDerivatives => {
             let (a, b) = urdyn::rnea_derivatives(model, data, q, qd, third)?;
             [rows(a), rows(b)].concat()
+        }
+        BatchAlgorithm::RneaVjp => {
+            let (a, b, c) = urdyn::rnea_vjp(model, data, q, qd, third, fourth)?;
+            [a.as_slice(), b.as_slice(), c.as_slice()].concat()
         }
         BatchAlgorithm::AbaDerivatives => {
             let (a, b, c) = urdyn::aba_derivatives(model, data, q, qd, third)?;
@@ -107,6 +112,7 @@ struct Batch {
     q: Vec<f64>,
     qd: Vec<f64>,
     third: Vec<f64>,
+    fourth: Vec<f64>,
 }
 
 fn batch(model: &Model, rng: &mut Rng, n: usize) -> Batch {
@@ -115,6 +121,7 @@ fn batch(model: &Model, rng: &mut Rng, n: usize) -> Batch {
         q: Vec::new(),
         qd: rng.vector(n * model.nv(), 1.5),
         third: rng.vector(n * model.nv(), 1.5),
+        fourth: rng.vector(n * model.nv(), 1.5),
     };
     for _ in 0..n {
         b.q.extend(model.random_configuration(|| rng.next_f64()));
@@ -124,7 +131,7 @@ fn batch(model: &Model, rng: &mut Rng, n: usize) -> Batch {
 
 fn run(engine: &BatchEngine, alg: BatchAlgorithm, b: &Batch) -> Result<Vec<Vec<f64>>, BatchError> {
     let model = engine.model();
-    let inputs: Vec<&[f64]> = [&b.q[..], &b.qd, &b.third][..alg.inputs().len()].to_vec();
+    let inputs: Vec<&[f64]> = [&b.q[..], &b.qd, &b.third, &b.fourth][..alg.inputs().len()].to_vec();
     let mut outs: Vec<Vec<f64>> = alg
         .outputs(model)
         .iter()
@@ -151,6 +158,7 @@ fn compare(engine: &BatchEngine, b: &Batch, what: &str) {
                 &b.q[i * nq..(i + 1) * nq],
                 &b.qd[i * nv..(i + 1) * nv],
                 &b.third[i * nv..(i + 1) * nv],
+                &b.fourth[i * nv..(i + 1) * nv],
             ]
         };
         let failing =
@@ -423,9 +431,10 @@ fn operation_counts_grow_as_the_algorithms_do() {
             rng.vector(nv, 1.0),
         );
         let inputs = match alg.inputs().len() {
-            1 => [&q[..], &[][..], &[][..]],
-            2 => [&q[..], &qd[..], &[][..]],
-            _ => [&q[..], &qd[..], &x[..]],
+            1 => [&q[..], &[][..], &[][..], &[][..]],
+            2 => [&q[..], &qd[..], &[][..], &[][..]],
+            3 => [&q[..], &qd[..], &x[..], &[][..]],
+            _ => [&q[..], &qd[..], &x[..], &x[..]],
         };
         let c = alg.count_ops(&model, inputs).unwrap();
         assert_eq!(c.sin_cos, n as u64, "{alg:?}: one sin/cos per joint");

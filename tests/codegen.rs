@@ -36,6 +36,7 @@ fn generic(
         args[0],
         args.get(1).copied().unwrap_or(&[]),
         args.get(2).copied().unwrap_or(&[]),
+        &[],
     ];
     let frames: Vec<usize> = program
         .frames

@@ -59,12 +59,19 @@ fn close(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>, rtol: f64) {
     );
 }
 
+fn col(x: &DVector<f64>) -> DMatrix<f64> {
+    DMatrix::from_column_slice(x.len(), 1, x.as_slice())
+}
+
 fn dv(x: &DVector<f64>) -> DVector<f64> {
     x.clone()
 }
 
 fn check(model: &Model, rng: &mut Rng) {
     let n = model.nv();
+    if n == 0 {
+        return; // only fixed joints: nothing to differentiate (and no eigenvalue of M)
+    }
     let mut data = Data::new(model);
     let q = model.random_configuration(|| rng.next_f64());
     let v = rng.vector(n, 1.0);
@@ -82,6 +89,27 @@ fn check(model: &Model, rng: &mut Rng) {
         dv(urdyn::rnea(model, &mut d2, &q, x, &a).unwrap())
     });
     close("dtau/dqd", &dvv, &fv, 1e-6);
+    // The O(n) vector–Jacobian product: against the full Jacobians (already checked above) and
+    // M, and against central differences of τ̄ᵀ RNEA itself.
+    let tau_bar = rng.vector(n, 1.0);
+    let (jq, jv, ja) = urdyn::rnea_vjp(model, &mut data, &q, &v, &a, &tau_bar).unwrap();
+    let (jq, jv, ja) = (col(jq), col(jv), col(ja));
+    let tb = DMatrix::from_column_slice(n, 1, &tau_bar);
+    close("vjp dq vs dtau/dq", &jq, &(dq.transpose() * &tb), 1e-12);
+    close("vjp dqd vs dtau/dqd", &jv, &(dvv.transpose() * &tb), 1e-12);
+    let mm = urdyn::mass_matrix(model, &mut d2, &q).unwrap().clone();
+    close("vjp dqdd vs M", &ja, &(&mm * &tb), 1e-12);
+    let weighted = |tau: &DVector<f64>| {
+        DVector::from_element(1, tau.dot(&DVector::from_column_slice(&tau_bar)))
+    };
+    let fq = fd_q(model, &q, &mut |x| {
+        weighted(urdyn::rnea(model, &mut d2, x, &v, &a).unwrap())
+    });
+    close("vjp dq vs differences", &jq, &fq.transpose(), 1e-6);
+    let fa = fd_v(n, &a, &mut |x| {
+        weighted(urdyn::rnea(model, &mut d2, &q, &v, x).unwrap())
+    });
+    close("vjp dqdd vs differences", &ja, &fa.transpose(), 1e-6);
     let dg = urdyn::gravity_derivatives(model, &mut data, &q)
         .unwrap()
         .clone();

@@ -128,6 +128,7 @@ fn algorithms_do_not_allocate() {
             urdyn::kinetic_energy(&model, &mut data, &q, &qd).unwrap();
             urdyn::potential_energy(&model, &mut data, &q).unwrap();
             urdyn::rnea_derivatives(&model, &mut data, &q, &qd, &qdd).unwrap();
+            urdyn::rnea_vjp(&model, &mut data, &q, &qd, &qdd, &qdd).unwrap();
             urdyn::gravity_derivatives(&model, &mut data, &q).unwrap();
             urdyn::mass_matrix_inverse(&model, &mut data, &q).unwrap();
             urdyn::aba_derivatives(&model, &mut data, &q, &qd, &qdd).unwrap();
@@ -209,6 +210,7 @@ fn batches_do_not_allocate() {
             BatchAlgorithm::Crba,
             BatchAlgorithm::Aba,
             BatchAlgorithm::RneaDerivatives,
+            BatchAlgorithm::RneaVjp,
             BatchAlgorithm::AbaDerivatives,
             BatchAlgorithm::Minv,
             BatchAlgorithm::FramePlacement { frame },
@@ -217,7 +219,7 @@ fn batches_do_not_allocate() {
                 convention: JacobianConvention::Local,
             },
         ] {
-            let inputs: Vec<&[f64]> = [&q[..], &v, &v][..alg.inputs().len()].to_vec();
+            let inputs: Vec<&[f64]> = [&q[..], &v, &v, &v][..alg.inputs().len()].to_vec();
             let mut outs: Vec<Vec<f64>> = alg
                 .outputs(&model)
                 .iter()

@@ -122,6 +122,10 @@ pub enum BatchAlgorithm {
     Aba,
     /// `∂τ/∂q, ∂τ/∂q̇`: inputs `q, qd, qdd`; outputs `dtau_dq`, `dtau_dqd` (nv × nv each).
     RneaDerivatives,
+    /// The vector–Jacobian product of RNEA for a cotangent `τ̄` ([`crate::rnea_vjp()`], O(n)):
+    /// inputs `q, qd, qdd, tau_bar`; outputs `vjp_dq = τ̄ᵀ∂τ/∂q`, `vjp_dqd = τ̄ᵀ∂τ/∂q̇`,
+    /// `vjp_dqdd = M τ̄` (nv each).
+    RneaVjp,
     /// `∂q̈/∂q, ∂q̈/∂q̇, M⁻¹`: inputs `q, qd, tau`; outputs `dqdd_dq`, `dqdd_dqd`, `minv`.
     AbaDerivatives,
     /// `M⁻¹(q)`: input `q`; output `minv` (nv × nv).
@@ -147,6 +151,7 @@ const Q: &[&str] = &["q"];
 const Q_QD: &[&str] = &["q", "qd"];
 const Q_QD_QDD: &[&str] = &["q", "qd", "qdd"];
 const Q_QD_TAU: &[&str] = &["q", "qd", "tau"];
+const Q_QD_QDD_TAU_BAR: &[&str] = &["q", "qd", "qdd", "tau_bar"];
 
 impl BatchAlgorithm {
     /// The names of the input arrays, in order (`q` first).
@@ -154,6 +159,7 @@ impl BatchAlgorithm {
         match self {
             BatchAlgorithm::Rnea | BatchAlgorithm::RneaDerivatives => Q_QD_QDD,
             BatchAlgorithm::Nle => Q_QD,
+            BatchAlgorithm::RneaVjp => Q_QD_QDD_TAU_BAR,
             BatchAlgorithm::Aba | BatchAlgorithm::AbaDerivatives => Q_QD_TAU,
             _ => Q,
         }
@@ -174,17 +180,21 @@ impl BatchAlgorithm {
     pub fn count_ops(
         &self,
         model: &Model,
-        inputs: [&[f64]; 3],
+        inputs: [&[f64]; 4],
     ) -> Result<urdyn_spatial::OpCounts, DynamicsError> {
         use urdyn_spatial::Counted;
         let counted: Model<Counted> = model.cast();
-        let x: [Vec<Counted>; 3] =
+        let x: [Vec<Counted>; 4] =
             std::array::from_fn(|k| inputs[k].iter().map(|&v| Counted(v)).collect());
         let (table, count) = self.output_table(model.nv());
         let width: usize = table[..count].iter().map(|(_, w)| w).sum();
         let mut out = vec![Counted(0.0); width];
         Counted::reset();
-        self.evaluate(&counted, [&x[0][..], &x[1][..], &x[2][..]], &mut out)?;
+        self.evaluate(
+            &counted,
+            [&x[0][..], &x[1][..], &x[2][..], &x[3][..]],
+            &mut out,
+        )?;
         Ok(Counted::counts())
     }
 
@@ -197,7 +207,7 @@ impl BatchAlgorithm {
     pub fn evaluate<S: Real>(
         &self,
         model: &Model<S>,
-        inputs: [&[S]; 3],
+        inputs: [&[S]; 4],
         out: &mut [S],
     ) -> Result<(), DynamicsError> {
         let (table, count) = self.output_table(model.nv());
@@ -223,6 +233,7 @@ impl BatchAlgorithm {
             BatchAlgorithm::AbaDerivatives => {
                 compute::<_, ABA_DERIVATIVES>(*self, model, &mut data, inputs, out)
             }
+            BatchAlgorithm::RneaVjp => compute::<_, RNEA_VJP>(*self, model, &mut data, inputs, out),
             BatchAlgorithm::Minv => compute::<_, MINV>(*self, model, &mut data, inputs, out),
             BatchAlgorithm::FramePlacement { .. } => {
                 compute::<_, FRAME_PLACEMENT>(*self, model, &mut data, inputs, out)
@@ -244,6 +255,7 @@ impl BatchAlgorithm {
             BatchAlgorithm::Crba => one("mass_matrix", m),
             BatchAlgorithm::Aba => one("qdd", nv),
             BatchAlgorithm::RneaDerivatives => ([("dtau_dq", m), ("dtau_dqd", m), ("", 0)], 2),
+            BatchAlgorithm::RneaVjp => ([("vjp_dq", nv), ("vjp_dqd", nv), ("vjp_dqdd", nv)], 3),
             BatchAlgorithm::AbaDerivatives => ([("dqdd_dq", m), ("dqdd_dqd", m), ("minv", m)], 3),
             BatchAlgorithm::Minv => one("minv", m),
             BatchAlgorithm::FramePlacement { .. } => one("placement", 16),
@@ -421,7 +433,7 @@ struct Worker<const W: usize> {
     kind: Workspace,
     data: Data<Lanes<W>>,
     scalar: Data,
-    inputs: [Vec<Lanes<W>>; 3],
+    inputs: [Vec<Lanes<W>>; 4],
     out: Vec<Lanes<W>>,
     row: Vec<f64>,
     scratch: Vec<f64>,
@@ -757,7 +769,12 @@ impl<const W: usize> Worker<W> {
             kind,
             data: kind.make(model),
             scalar,
-            inputs: [vec![zero; nq], vec![zero; nv], vec![zero; nv]],
+            inputs: [
+                vec![zero; nq],
+                vec![zero; nv],
+                vec![zero; nv],
+                vec![zero; nv],
+            ],
             out: Vec::new(),
             row: Vec::new(),
             scratch: Vec::new(),
@@ -948,6 +965,7 @@ impl Job<'_> {
                     BatchAlgorithm::AbaDerivatives => {
                         self.$f::<ABA_DERIVATIVES>($w, $m, rows, outs)
                     }
+                    BatchAlgorithm::RneaVjp => self.$f::<RNEA_VJP>($w, $m, rows, outs),
                     BatchAlgorithm::Minv => self.$f::<MINV>($w, $m, rows, outs),
                     BatchAlgorithm::FramePlacement { .. } => {
                         self.$f::<FRAME_PLACEMENT>($w, $m, rows, outs)
@@ -1041,11 +1059,12 @@ impl Job<'_> {
                     }
                 }
             }
-            let [a, b, c] = &w.inputs;
+            let [a, b, c, d] = &w.inputs;
             let args = [
                 &a[..nq],
                 &b[..if nin > 1 { nv } else { 0 }],
                 &c[..if nin > 2 { nv } else { 0 }],
+                &d[..if nin > 3 { nv } else { 0 }],
             ];
             let ok = compute::<_, A>(self.algorithm, m, &mut w.data, args, &mut w.out).is_ok();
             let local = start - rows.start;
@@ -1077,7 +1096,7 @@ impl Job<'_> {
                         self.algorithm,
                         &engine.model,
                         &mut w.scalar,
-                        [q, v(1), v(2)],
+                        [q, v(1), v(2), v(3)],
                         &mut w.row,
                     )
                     .map_err(|e| (i, e))?;
@@ -1105,6 +1124,7 @@ const ABA_DERIVATIVES: u8 = 6;
 const MINV: u8 = 7;
 const FRAME_PLACEMENT: u8 = 8;
 const FRAME_JACOBIAN: u8 = 9;
+const RNEA_VJP: u8 = 10;
 
 /// One state (or one block of lanes) of algorithm `A` (`algorithm`'s constant, which also
 /// holds the frame of the frame algorithms) into `out` (the outputs one after the other,
@@ -1114,11 +1134,11 @@ fn compute<S: Real, const A: u8>(
     algorithm: BatchAlgorithm,
     model: &Model<S>,
     data: &mut Data<S>,
-    x: [&[S]; 3],
+    x: [&[S]; 4],
     out: &mut [S],
 ) -> Result<(), DynamicsError> {
     let nv = model.nv();
-    let [q, qd, third] = x;
+    let [q, qd, third, fourth] = x;
     let rows = |m: &nalgebra::DMatrix<S>, out: &mut [S]| {
         for r in 0..nv {
             for c in 0..nv {
@@ -1147,6 +1167,12 @@ fn compute<S: Real, const A: u8>(
             let (a, b) = out.split_at_mut(nv * nv);
             rows(dq, a);
             rows(dv, b);
+        }
+        RNEA_VJP => {
+            let (dq, dv, da) = crate::rnea_vjp::rnea_vjp_inline(model, data, q, qd, third, fourth)?;
+            out[..nv].copy_from_slice(dq.as_slice());
+            out[nv..2 * nv].copy_from_slice(dv.as_slice());
+            out[2 * nv..3 * nv].copy_from_slice(da.as_slice());
         }
         ABA_DERIVATIVES => {
             let (dq, dv, minv) =

@@ -67,6 +67,9 @@ pub struct Data<S: Real = f64> {
     pub(crate) kinetic_regressor: DVector<S>,
     pub(crate) potential_regressor: DVector<S>,
     pub(crate) deriv: DerivativesWorkspace<S>,
+    /// `τ̄ᵀ ∂τ/∂q`, `τ̄ᵀ ∂τ/∂q̇`, `M τ̄` of the last `rnea_vjp` (nv each).
+    pub(crate) vjp: [DVector<S>; 3],
+    pub(crate) vjp_ws: VjpWorkspace<S>,
     pub(crate) minv_ws: MinvWorkspace<S>,
     pub(crate) com_ws: ComWorkspace<S>,
     pub(crate) tree: TreeInputs<S>,
@@ -152,6 +155,20 @@ pub(crate) struct DerivativesWorkspace<S: Real> {
     pub(crate) dytj: Matrix6xX<S>,
     /// `dᵢ = pᵢ − p_λ(i)`, world axes (every quantity above is about its body's origin).
     pub(crate) offsets: Vec<Vector3<S>>,
+}
+
+/// `rnea_vjp`'s per-body sums (world axes, about each body's origin) and tree buffers.
+pub(crate) struct VjpWorkspace<S: Real> {
+    /// `Uᵢ = Σ τ̄_r S_r` over the joints from the root to body i.
+    pub(crate) up: Vec<Motion<S>>,
+    /// `Σ τ̄_r Iᶜ_r S_r` over the joints strictly below body i.
+    pub(crate) below_a: Vec<Force<S>>,
+    /// `Σ τ̄_r Ḃᶜ_rᵀ S_r` over the joints strictly below body i.
+    pub(crate) below_b: Vec<Force<S>>,
+    /// `τ̄_tree = G τ̄` (mimic models only).
+    pub(crate) tau_bar: Vec<S>,
+    /// The three products on tree coordinates (mimic models only).
+    pub(crate) tree: [Vec<S>; 3],
 }
 
 /// The recursive M⁻¹'s quantities (centred frame).
@@ -397,6 +414,14 @@ impl<S: Real> Data<S> {
                 dytj: Matrix6xX::zeros(nt),
                 offsets: vec![Vector3::zeros(); nb],
             },
+            vjp: std::array::from_fn(|_| DVector::zeros(nv)),
+            vjp_ws: VjpWorkspace {
+                up: vec![Motion::zero(); nb],
+                below_a: vec![Force::zero(); nb],
+                below_b: vec![Force::zero(); nb],
+                tau_bar: vec![S::zero(); tree_len(nt)],
+                tree: std::array::from_fn(|_| vec![S::zero(); tree_len(nt)]),
+            },
             minv_ws: MinvWorkspace {
                 available: minv_available,
                 j: Matrix6xX::zeros(nt),
@@ -515,6 +540,18 @@ impl<S: Real> Data<S> {
     /// `∂τ/∂q̇` (nv × nv) of the last `rnea_derivatives` / `aba_derivatives`.
     pub fn dtau_dqd(&self) -> &DMatrix<S> {
         &self.dtau_dv
+    }
+    /// `τ̄ᵀ ∂τ/∂q` (nv, tangent space) of the last `rnea_vjp`.
+    pub fn vjp_dq(&self) -> &DVector<S> {
+        &self.vjp[0]
+    }
+    /// `τ̄ᵀ ∂τ/∂q̇` (nv) of the last `rnea_vjp`.
+    pub fn vjp_dqd(&self) -> &DVector<S> {
+        &self.vjp[1]
+    }
+    /// `τ̄ᵀ ∂τ/∂q̈ = M τ̄` (nv) of the last `rnea_vjp`.
+    pub fn vjp_dqdd(&self) -> &DVector<S> {
+        &self.vjp[2]
     }
     /// `∂g/∂q` (nv × nv) of the last `gravity_derivatives`.
     pub fn dg_dq(&self) -> &DMatrix<S> {

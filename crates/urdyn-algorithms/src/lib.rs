@@ -63,6 +63,7 @@ pub mod plane;
 pub mod regressor;
 pub mod rnea;
 pub mod rnea_derivatives;
+pub mod rnea_vjp;
 pub mod second_order;
 mod tree;
 
@@ -100,5 +101,6 @@ pub use plane::{MotionPlane, NotPlanarError, PLANARITY_TOLERANCE};
 pub use regressor::{joint_torque_regressor, kinetic_energy_regressor, potential_energy_regressor};
 pub use rnea::{nonlinear_effects, rnea};
 pub use rnea_derivatives::{gravity_derivatives, rnea_derivatives};
+pub use rnea_vjp::rnea_vjp;
 pub use second_order::{RneaSecondOrder, SECOND_ORDER_NV_LIMIT};
 pub use urdyn_model::{DynamicsError, InputError, Model};

@@ -101,6 +101,7 @@ pub fn bench(args: &BenchArgs, model: &Model, n: usize) -> Result<(), CliError> 
             "nle" => BatchAlgorithm::Nle,
             "aba" => BatchAlgorithm::Aba,
             "rnea_derivatives" => BatchAlgorithm::RneaDerivatives,
+            "rnea_vjp" => BatchAlgorithm::RneaVjp,
             "aba_derivatives" => BatchAlgorithm::AbaDerivatives,
             _ => BatchAlgorithm::Minv,
         };
@@ -108,7 +109,8 @@ pub fn bench(args: &BenchArgs, model: &Model, n: usize) -> Result<(), CliError> 
             BatchAlgorithm::Aba | BatchAlgorithm::AbaDerivatives => &tau,
             _ => &qdd,
         };
-        let inputs: Vec<&[f64]> = [&q[..], &qd, third][..alg.inputs().len()].to_vec();
+        // rnea_vjp's cotangent τ̄: the batch's torques.
+        let inputs: Vec<&[f64]> = [&q[..], &qd, third, &tau][..alg.inputs().len()].to_vec();
         let mut outs: Vec<Vec<f64>> = alg
             .outputs(model)
             .iter()
@@ -146,7 +148,7 @@ pub fn bench(args: &BenchArgs, model: &Model, n: usize) -> Result<(), CliError> 
             }
         };
         // The work per state, counted once on state 0 (the physical view: flops per ns).
-        let first: [&[f64]; 3] = std::array::from_fn(|k| match inputs.get(k) {
+        let first: [&[f64]; 4] = std::array::from_fn(|k| match inputs.get(k) {
             Some(x) if k == 0 => &x[..nq],
             Some(x) => &x[..nv],
             None => &[][..],

@@ -15,7 +15,7 @@ use urdyn::{Data, JacobianConvention, Model, Real, SplitMix64};
 /// Time every algorithm on random states.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; rnea_second_order and rnea_derivatives_ad need nv <= 128,\nrnea_derivatives_ad also --scalar f64 (skipped otherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n--batch N times the batch path instead (N states per call in SIMD lanes, --threads workers, default\nURDYN_THREADS, else all cores), ns per state, with the flops per state (add, sub, mul, div, sqrt,\ncounted once on the first state; sin/cos pairs apart) and GFLOP/s (flops / ns per state); --json then\nadds \"batch\", \"threads\", \"lanes\" and \"simd\", and \"flops\", \"sin_cos\" and \"gflops\" per key.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  urdyn bench robot.urdf --batch 10000 --threads 2 --keys rnea,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
+    after_help = "Keys: fk (world placement of every body), jacobian (world-aligned Jacobian of the last body's\nlink frame, FK of its support path included, the same frame every call), jacobian_alternating (that\nframe and the middle body's in turn: no reuse of the previous call's zero columns), rnea, crba (full\nsymmetric M), gravity, nle, coriolis, aba, rnea_derivatives (dtau/dq and dtau/dqd together),\nrnea_derivatives_full (those, tau and M: what Pinocchio's computeRNEADerivatives outputs),\nrnea_vjp (tau_bar^T dtau/dq, tau_bar^T dtau/dqd and M tau_bar in O(n), tau_bar a random vector),\naba_derivatives (dqdd/dq, dqdd/dqd and Minv), minv, com, jacobian_com, ccrba (A_g and h_g),\nregressor (Y with tau = Y pi), rnea_second_order (d2tau/dq2, d2tau/dqd2, d2tau/dqdqd and dM/dq,\nPinocchio's ComputeRNEASecondOrderDerivatives), rnea_derivatives_ad (dtau/dq and dtau/dqd by dual\nnumbers through RNEA). Models without mass skip com, jacobian_com and ccrba; models whose M is\nsingular skip aba_derivatives and minv; rnea_second_order and rnea_derivatives_ad need nv <= 128,\nrnea_derivatives_ad also --scalar f64 (skipped otherwise unless asked for).\n--json adds \"frames\": the two Jacobian frames.\n--batch N times the batch path instead (N states per call in SIMD lanes, --threads workers, default\nURDYN_THREADS, else all cores), ns per state, with the flops per state (add, sub, mul, div, sqrt,\ncounted once on the first state; sin/cos pairs apart) and GFLOP/s (flops / ns per state); --json then\nadds \"batch\", \"threads\", \"lanes\" and \"simd\", and \"flops\", \"sin_cos\" and \"gflops\" per key.\n\nExamples:\n  urdyn bench robots/planar_3r.urdf\n  urdyn bench robot.urdf --json --floating-base\n  urdyn bench robot.urdf --keys crba,aba\n  urdyn bench robot.urdf --scalar f32\n  urdyn bench robot.urdf --batch 10000 --threads 2 --keys rnea,aba\n  valgrind --tool=callgrind urdyn bench robot.urdf --keys crba --calls 1000"
 )]
 pub struct BenchArgs {
     #[command(flatten)]
@@ -47,7 +47,8 @@ pub struct BenchArgs {
     pub scalar: Scalar,
     /// Time the batch path instead: N random states per call (SIMD lanes and threads), ns per
     /// state, for the keys fk (world placement of the Jacobian frame), jacobian, rnea, crba,
-    /// gravity, nle, aba, rnea_derivatives, aba_derivatives, minv (1 to 10000000; f64 only).
+    /// gravity, nle, aba, rnea_derivatives, rnea_vjp, aba_derivatives, minv (1 to 10000000; f64
+    /// only).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
     pub batch: Option<u64>,
     /// Worker threads of the batch path [default: URDYN_THREADS, else all cores] (1 to 1024).
@@ -56,7 +57,7 @@ pub struct BenchArgs {
 }
 
 /// The keys `urdyn bench --batch` times, in output order.
-pub const BATCH_KEYS: [&str; 10] = [
+pub const BATCH_KEYS: [&str; 11] = [
     "fk",
     "jacobian",
     "rnea",
@@ -65,6 +66,7 @@ pub const BATCH_KEYS: [&str; 10] = [
     "nle",
     "aba",
     "rnea_derivatives",
+    "rnea_vjp",
     "aba_derivatives",
     "minv",
 ];
@@ -88,7 +90,7 @@ impl Scalar {
 }
 
 /// Every key `urdyn bench` knows, in output order.
-pub const KEYS: [&str; 20] = [
+pub const KEYS: [&str; 21] = [
     "fk",
     "jacobian",
     "jacobian_alternating",
@@ -100,6 +102,7 @@ pub const KEYS: [&str; 20] = [
     "aba",
     "rnea_derivatives",
     "rnea_derivatives_full",
+    "rnea_vjp",
     "aba_derivatives",
     "minv",
     "com",
@@ -351,6 +354,9 @@ fn run_in<S: Real>(
         black_box(urdyn::rnea_derivatives(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap();
         black_box(urdyn::rnea(m, d, &st.q[k], &st.v[k], &st.a[k]).map(|_| ())).unwrap();
         black_box(urdyn::mass_matrix(m, d, &st.q[k]).map(|_| ())).unwrap()
+    });
+    bench!("rnea_vjp", |d, k| {
+        black_box(urdyn::rnea_vjp(m, d, &st.q[k], &st.v[k], &st.a[k], &tau[k]).map(|_| ())).unwrap()
     });
     if model.nv() > 0 && urdyn::mass_matrix_inverse(m, d, &st.q[0]).is_ok() {
         bench!("aba_derivatives", |d, k| {

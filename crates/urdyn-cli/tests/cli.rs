@@ -972,6 +972,7 @@ fn simulate_draw_bench() {
             "aba",
             "rnea_derivatives",
             "rnea_derivatives_full",
+            "rnea_vjp",
             "aba_derivatives",
             "minv",
             "com",
@@ -1254,6 +1255,7 @@ fn bench_batch_reports_the_batch_path() {
             "nle",
             "aba",
             "rnea_derivatives",
+            "rnea_vjp",
             "aba_derivatives",
             "minv"
         ]

@@ -428,7 +428,7 @@ fn function(
     let generic_flops: usize = parts
         .iter()
         .map(|p| {
-            let x = [&sample[0][..], &sample[1][..], &sample[2][..]];
+            let x = [&sample[0][..], &sample[1][..], &sample[2][..], &[][..]];
             p.count_ops(model, x)
                 .map(|c| c.flops() as usize)
                 .unwrap_or(0)
@@ -539,7 +539,7 @@ fn trace_once(
     for part in parts {
         let width: usize = part.outputs(&traced).iter().map(|(_, w)| w).sum();
         let mut o = vec![Traced(0); width];
-        part.evaluate(&traced, [&x[0], &x[1], &x[2]], &mut o)
+        part.evaluate(&traced, [&x[0], &x[1], &x[2], &[]], &mut o)
             .map_err(|e| e.to_string())?;
         out.extend(o.iter().map(|t| t.0));
     }

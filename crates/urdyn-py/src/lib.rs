@@ -897,6 +897,9 @@ model_methods! {
     /// (dtau_dq, dtau_dqd): analytical derivatives of τ = RNEA(q, qd, qdd), each (nv, nv);
     /// d/dq in the tangent space (q ⊕ δq, floating-base δq in the base frame).
     fn rnea_derivatives(q: q, qd: v, qdd: v) -> (Mat<'py>, Mat<'py>) = urdyn::rnea_derivatives;
+    /// Vector–Jacobian product of RNEA: (tau_barᵀ ∂τ/∂q, tau_barᵀ ∂τ/∂qd, M tau_bar), each
+    /// (nv,), in O(n) without forming the Jacobians; ∂/∂q in the tangent space (q ⊕ δq).
+    fn rnea_vjp(q: q, qd: v, qdd: v, tau_bar: v) -> (Vec1<'py>, Vec1<'py>, Vec1<'py>) = urdyn::rnea_vjp;
     /// ∂τ/∂q of RNEA(q, qd, qdd), (nv, nv) (the first of `rnea_derivatives`).
     fn dtau_dq(q: q, qd: v, qdd: v) -> Mat<'py> = urdyn::rnea_derivatives => |(dq, _)| dq;
     /// ∂τ/∂qd of RNEA(q, qd, qdd), (nv, nv) (the second of `rnea_derivatives`).
@@ -963,6 +966,10 @@ model_methods! {
     /// (dtau_dq, dtau_dqd) over a batch: q (N, nq), qd and qdd (N, nv) → two (N, nv, nv)
     /// arrays; `out` a tuple of two such arrays.
     fn rnea_derivatives_batch(q, qd, qdd) = BatchAlgorithm::RneaDerivatives;
+    /// (tau_barᵀ dtau_dq, tau_barᵀ dtau_dqd, M tau_bar) over a batch: q (N, nq), qd, qdd and
+    /// tau_bar (N, nv) → three (N, nv) arrays, in O(n) per state (no nv × nv Jacobian is
+    /// formed): the backward of `urdyn.torch.rnea`. `out` a tuple of three such arrays.
+    fn rnea_vjp_batch(q, qd, qdd, tau_bar) = BatchAlgorithm::RneaVjp;
     /// (dqdd_dq, dqdd_dqd, Minv) over a batch: q (N, nq), qd and tau (N, nv) → three
     /// (N, nv, nv) arrays; `out` a tuple of three such arrays.
     fn aba_derivatives_batch(q, qd, tau) = BatchAlgorithm::AbaDerivatives;
@@ -1671,6 +1678,7 @@ impl Model {
             | BatchAlgorithm::Aba => {
                 vec![vec![nv]]
             }
+            BatchAlgorithm::RneaVjp => vec![vec![nv]; 3],
             BatchAlgorithm::FramePlacement { .. } => vec![vec![4, 4]],
             BatchAlgorithm::FrameJacobian { .. } => vec![vec![6, nv]],
             other => vec![vec![nv, nv]; other.outputs(&self.inner).len()],

@@ -553,6 +553,31 @@ def test_every_batch_method_equals_its_single_state_method():
                 assert np.abs(got[k] - want).max() <= tol, (floating, c, k)
 
 
+def test_rnea_vjp_is_the_contraction_of_the_jacobians():
+    """rnea_vjp(_batch) (O(n), no Jacobian formed) against Gᵀ·rnea_derivatives and M·G
+    (another algorithm), fixed and floating base, panda's mimic fingers included; the batch
+    equals the single-state method."""
+    for floating in (False, True):
+        m = urdyn.Model.from_urdf(os.path.join(robot_dir(), ROBOTS["panda"]), floating_base=floating)
+        rng = np.random.default_rng(9)
+        n = 13
+        Q = np.stack([m.random_configuration(k) for k in range(n)])
+        QD, QDD, G = rng.normal(size=(3, n, m.nv))
+        gq, gv, ga = m.rnea_vjp_batch(Q, QD, QDD, G)
+        dq, dv = m.rnea_derivatives_batch(Q, QD, QDD)
+        M = m.mass_matrix_batch(Q)
+        for got, want in ((gq, np.einsum("ni,nij->nj", G, dq)), (gv, np.einsum("ni,nij->nj", G, dv)),
+                          (ga, np.einsum("nij,nj->ni", M, G))):
+            assert got.shape == (n, m.nv)
+            assert np.abs(got - want).max() <= 1e-12 * (1 + np.abs(want).max()), floating
+        for k in range(n):
+            one = m.rnea_vjp(Q[k], QD[k], QDD[k], G[k])
+            for j in range(3):
+                assert np.abs(one[j] - (gq, gv, ga)[j][k]).max() <= 1e-14 * (1 + np.abs(one[j]).max())
+    with pytest.raises(ValueError, match="tau_bar"):
+        m.rnea_vjp_batch(Q, QD, QDD, np.full_like(G, np.nan))
+
+
 def test_batch_inputs_across_blocks_aliasing_and_layouts():
     """A batch longer than one block (16384 states, copied block by block under the GIL):
     a bad state in a later block is refused before the first block is written; an input that

@@ -246,6 +246,8 @@ class Model:
         """J̇(q, qd), (6, nv)."""
     def rnea_derivatives(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Tuple[Real, Real]:
         """(∂τ/∂q, ∂τ/∂qd), each (nv, nv); ∂/∂q in the tangent space (q ⊕ δq)."""
+    def rnea_vjp(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, tau_bar: ArrayLike) -> Tuple[Real, Real, Real]:
+        """(tau_barᵀ ∂τ/∂q, tau_barᵀ ∂τ/∂qd, M tau_bar), each (nv,), in O(n); ∂/∂q in the tangent space."""
     def dtau_dq(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Real: ...
     def dtau_dqd(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> Real: ...
     def gravity_derivatives(self, q: ArrayLike) -> Real:
@@ -326,6 +328,8 @@ class Model:
         """Alias of forward_dynamics_batch."""
     def rnea_derivatives_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *, out: Optional[Tuple[F64, F64]] = None) -> Tuple[F64, F64]:
         """(dtau_dq, dtau_dqd), each (N, nv, nv)."""
+    def rnea_vjp_batch(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, tau_bar: ArrayLike, *, out: Optional[Tuple[F64, F64, F64]] = None) -> Tuple[F64, F64, F64]:
+        """(tau_barᵀ dtau_dq, tau_barᵀ dtau_dqd, M tau_bar), each (N, nv), in O(n) per state."""
     def aba_derivatives_batch(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, *, out: Optional[Tuple[F64, F64, F64]] = None) -> Tuple[F64, F64, F64]:
         """(dqdd_dq, dqdd_dqd, Minv), each (N, nv, nv). Raises SingularError (lowest row)."""
     def minv_batch(self, q: ArrayLike, *, out: Optional[F64] = None) -> F64:

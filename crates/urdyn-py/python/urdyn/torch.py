@@ -14,7 +14,8 @@ a batch, the same on every argument, computed by urdyn's batch path (threads, SI
 Values are computed in float64; float32 inputs give float32 results (computed in float64).
 
 Gradients come from urdyn's analytical derivatives, never from finite differences:
-∂τ/∂q, ∂τ/∂q̇ and M for ``rnea``; ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ for ``aba``; ∂M/∂q for
+for ``rnea``, ``nle`` and ``gravity_torque`` the vector–Jacobian products Gᵀ∂τ/∂q, Gᵀ∂τ/∂q̇
+and M G in one O(n) pass per state (``Model.rnea_vjp_batch``, no nv × nv Jacobian formed); ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ for ``aba``; ∂M/∂q for
 ``mass_matrix``; the frame Jacobian for ``frame_position`` and ``frame_rotation``, the
 kinematic Hessian for ``jacobian``; the
 joint-torque regressor for the inertial ``parameters`` of ``rnea``. Gradients with respect to
@@ -128,14 +129,15 @@ class _Rnea(torch.autograd.Function):
         G = _rows(g, m.nv)
         need_p, need_q, need_qd, need_qdd = ctx.needs_input_grad[1:5]
         grads = [None, None, None, None, None]
-        if need_q or need_qd:
-            dq, dv = m.rnea_derivatives_batch(Q, QD, QDD)
+        if need_q or need_qd or need_qdd:
+            # Gᵀ ∂τ/∂q, Gᵀ ∂τ/∂q̇ and M G in one O(n) pass per state (no nv × nv Jacobian).
+            gq, gv, ga = m.rnea_vjp_batch(Q, QD, QDD, G)
             if need_q:
-                grads[2] = _grad(in_coordinates(m, Q, np.einsum("ni,nij->nj", G, dq)), q)
+                grads[2] = _grad(in_coordinates(m, Q, gq), q)
             if need_qd:
-                grads[3] = _grad(np.einsum("ni,nij->nj", G, dv), qd)
-        if need_qdd:
-            grads[4] = _grad(np.einsum("nij,nj->ni", m.mass_matrix_batch(Q), G), qdd)
+                grads[3] = _grad(gv, qd)
+            if need_qdd:
+                grads[4] = _grad(ga, qdd)
         if need_p:
             # τ = Y(q, q̇, q̈) π: ∂/∂π of Σ gᵀτ is Σ Yᵀg.
             grad_p = np.zeros(len(m.dynamic_parameters()))
@@ -295,9 +297,10 @@ class _Bias(torch.autograd.Function):
     def backward(ctx, g):
         m, (Q, QD) = ctx.model, ctx.rows
         G = _rows(g, m.nv)
-        dq, dv = m.rnea_derivatives_batch(Q, QD, np.zeros_like(QD))
-        grad_q = _grad(in_coordinates(m, Q, np.einsum("ni,nij->nj", G, dq)), ctx.shapes[0]) if ctx.needs_input_grad[1] else None
-        grad_qd = _grad(np.einsum("ni,nij->nj", G, dv), ctx.shapes[1]) if ctx.has_qd and ctx.needs_input_grad[2] else None
+        # h = RNEA(q, q̇, 0) and g = RNEA(q, 0, 0): their vector–Jacobian products, O(n) per state.
+        gq, gv, _ = m.rnea_vjp_batch(Q, QD, np.zeros_like(QD), G)
+        grad_q = _grad(in_coordinates(m, Q, gq), ctx.shapes[0]) if ctx.needs_input_grad[1] else None
+        grad_qd = _grad(gv, ctx.shapes[1]) if ctx.has_qd and ctx.needs_input_grad[2] else None
         return None, grad_q, grad_qd
 
 
