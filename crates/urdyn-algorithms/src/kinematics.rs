@@ -3,7 +3,7 @@
 use crate::Data;
 use nalgebra::Vector3;
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::{Motion, Real, Transform};
+use urdyn_spatial::{Force, Motion, Real, Transform};
 
 /// Places body `i` in its parent and in the world (`parent_x_body[i]`, `world_x_body[i]`)
 /// and returns `(ᵖX_i, ⁰X_i)`; the parent must be placed. Callers use the returned values
@@ -223,6 +223,15 @@ pub(crate) fn move_forces<S: Real>(columns: &mut [S], d: &Vector3<S>) {
 pub(crate) fn shifted<S: Real>(m: &Motion<S>, d: &Vector3<S>) -> Motion<S> {
     use urdyn_spatial::products::{add3, cross};
     Motion::new(add3(&m.linear, &cross(&m.angular, d)), m.angular)
+}
+
+/// A spatial force about a point `B` taken about `B − d` (same axes): `[f; n + d × f]` — a
+/// body's force at its parent's origin, `d` the body's offset from it ([`move_forces`] on one
+/// force).
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub(crate) fn shifted_force<S: Real>(f: &Force<S>, d: &Vector3<S>) -> Force<S> {
+    use urdyn_spatial::products::{add3, cross};
+    Force::new(f.linear, add3(&f.angular, &cross(d, &f.linear)))
 }
 
 /// [`shifted`] on a motion stored as 6 numbers `[v; ω]`.

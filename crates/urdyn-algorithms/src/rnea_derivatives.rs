@@ -15,10 +15,10 @@
 
 use crate::Data;
 use crate::crba::require_derivatives;
-use crate::kinematics::{move_body, move_forces, place_body, shifted};
+use crate::kinematics::{move_body, move_forces, place_body, shifted, shifted_force};
 use nalgebra::{DMatrix, Vector6};
 use urdyn_model::{InputError, JointModel, Model};
-use urdyn_spatial::products::{add3, cross, mul3};
+use urdyn_spatial::products::mul3;
 use urdyn_spatial::{BodyCoriolis, Force, Motion, Real, Transform, dot6};
 
 /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ = ID(q, q̇, q̈)` (each nv × nv, row = torque, column = coordinate),
@@ -166,7 +166,7 @@ fn set<S: Real>(m: &mut nalgebra::Matrix6xX<S>, c: usize, v: &Vector6<S>) {
 }
 
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn col<S: Real>(m: &nalgebra::Matrix6xX<S>, c: usize) -> Vector6<S> {
+pub(crate) fn col<S: Real>(m: &nalgebra::Matrix6xX<S>, c: usize) -> Vector6<S> {
     Vector6::from_column_slice(&m.as_slice()[6 * c..6 * c + 6])
 }
 
@@ -271,9 +271,7 @@ crate::inlining::with_inlined_twin! {
                 }
                 deriv.oy[p] += oy.translated(&d);
                 deriv.doy[p] += doy.translated(&d);
-                let mut f = of;
-                f.angular = add3(&f.angular, &cross(&d, &of.linear));
-                deriv.of[p] += f;
+                deriv.of[p] += shifted_force(&of, &d);
             }
         }
         if mimic {

@@ -27,9 +27,9 @@
 //! reduced coordinates, `Gᵀ (τ̄_treeᵀ ∂τ_tree/∂q_tree)` with `τ̄_tree = G τ̄`.
 
 use crate::Data;
-use crate::kinematics::{move_forces, shifted};
-use crate::rnea_derivatives::{derivatives_forward, derivatives_forward_inline};
-use nalgebra::{DVector, Vector6};
+use crate::kinematics::{shifted, shifted_force};
+use crate::rnea_derivatives::{col, derivatives_forward, derivatives_forward_inline};
+use nalgebra::DVector;
 use urdyn_model::{InputError, Model};
 use urdyn_spatial::{Force, Motion, Real};
 
@@ -96,23 +96,10 @@ pub(crate) fn rnea_vjp_inline<'d, S: Real>(
     Ok((&data.vjp[0], &data.vjp[1], &data.vjp[2]))
 }
 
+/// Tree column `c` of a 6 × nv_tree matrix of the derivatives' workspace, as a motion.
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn column<S: Real>(m: &nalgebra::Matrix6xX<S>, c: usize) -> Motion<S> {
-    Motion::from_vector(&Vector6::from_column_slice(&m.as_slice()[6 * c..6 * c + 6]))
-}
-
-#[cfg_attr(not(debug_assertions), inline(always))]
-fn moved<S: Real>(f: &Force<S>, d: &nalgebra::Vector3<S>) -> Force<S> {
-    let mut v = [
-        f.linear.x,
-        f.linear.y,
-        f.linear.z,
-        f.angular.x,
-        f.angular.y,
-        f.angular.z,
-    ];
-    move_forces(&mut v, d);
-    Force::from_vector(&Vector6::from_column_slice(&v))
+    Motion::from_vector(&col(m, c))
 }
 
 crate::inlining::with_inlined_twin! {
@@ -193,11 +180,11 @@ crate::inlining::with_inlined_twin! {
                 let d = deriv.offsets[i];
                 let a_tot = vjp_ws.below_a[i] + oy.apply(&own);
                 let b_tot = vjp_ws.below_b[i] + doy.apply_transpose(&own);
-                vjp_ws.below_a[p] += moved(&a_tot, &d);
-                vjp_ws.below_b[p] += moved(&b_tot, &d);
+                vjp_ws.below_a[p] += shifted_force(&a_tot, &d);
+                vjp_ws.below_b[p] += shifted_force(&b_tot, &d);
                 deriv.oy[p] += oy.translated(&d);
                 deriv.doy[p] += doy.translated(&d);
-                deriv.of[p] += moved(&of, &d);
+                deriv.of[p] += shifted_force(&of, &d);
             }
         }
         if mimic {

@@ -15,7 +15,8 @@ Values are computed in float64; float32 inputs give float32 results (computed in
 
 Gradients come from urdyn's analytical derivatives, never from finite differences:
 for ``rnea``, ``nle`` and ``gravity_torque`` the vector–Jacobian products Gᵀ∂τ/∂q, Gᵀ∂τ/∂q̇
-and M G in one O(n) pass per state (``Model.rnea_vjp_batch``, no nv × nv Jacobian formed); ∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ for ``aba``; ∂M/∂q for
+and M G in one O(n) pass per state (``Model.rnea_vjp_batch``, no nv × nv Jacobian formed);
+∂q̈/∂q, ∂q̈/∂q̇ and M⁻¹ for ``aba``; ∂M/∂q for
 ``mass_matrix``; the frame Jacobian for ``frame_position`` and ``frame_rotation``, the
 kinematic Hessian for ``jacobian``; the
 joint-torque regressor for the inertial ``parameters`` of ``rnea``. Gradients with respect to
