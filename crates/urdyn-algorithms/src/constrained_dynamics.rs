@@ -45,7 +45,7 @@ pub struct ProximalSettings {
     /// Damping `μ ≥ 0` (units of the Delassus matrix: 1/kg for point contacts); 0: one exact
     /// solve.
     pub mu: f64,
-    /// Most iterations (≥ 1).
+    /// Most iterations (1 to [`ProximalSettings::MAX_ITER`]).
     pub max_iter: usize,
     /// Relative tolerance on the constraint residual (> 0).
     pub tolerance: f64,
@@ -63,7 +63,12 @@ impl Default for ProximalSettings {
 }
 
 impl ProximalSettings {
-    /// Fails unless `μ` is finite and ≥ 0, `max_iter ≥ 1` and the tolerance finite and > 0.
+    /// The largest `max_iter` accepted: each iteration is a solve with the Delassus matrix,
+    /// so this bounds the work of one call.
+    pub const MAX_ITER: usize = 10_000;
+
+    /// Fails unless `μ` is finite and ≥ 0, `1 ≤ max_iter ≤ MAX_ITER` and the tolerance
+    /// finite and > 0.
     pub fn check(&self) -> Result<(), ConstraintError> {
         let bad = |field, value, expected| {
             Err(ConstraintError::BadValue {
@@ -76,8 +81,12 @@ impl ProximalSettings {
         if !(self.mu.is_finite() && self.mu >= 0.0) {
             return bad("mu", self.mu, "finite and >= 0");
         }
-        if self.max_iter == 0 {
-            return bad("max_iter", 0.0, ">= 1");
+        if self.max_iter == 0 || self.max_iter > Self::MAX_ITER {
+            return bad(
+                "max_iter",
+                self.max_iter as f64,
+                "an integer from 1 to 10000",
+            );
         }
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
             return bad("tolerance", self.tolerance, "finite and > 0");

@@ -25,7 +25,14 @@ use std::path::{Path, PathBuf};
 use std::sync::{Mutex, Once};
 
 enum Sink {
-    Stdout(std::io::StdoutLock<'static>),
+    /// Standard output: the result is spooled (in memory up to [`SPOOL_MEMORY`], then in an
+    /// anonymous temporary file) and written at commit, so a run that fails half-way prints
+    /// nothing of its result.
+    Stdout {
+        out: std::io::StdoutLock<'static>,
+        spool: Vec<u8>,
+        file: Option<File>,
+    },
     /// A device or a fifo, written as the result comes.
     Stream(File),
     /// A complete result renamed over `target` at commit.
@@ -34,10 +41,7 @@ enum Sink {
         target: PathBuf,
     },
     /// A complete result copied into `target` (a file with several hard links) at commit.
-    Copy {
-        file: File,
-        target: PathBuf,
-    },
+    Copy { file: File, target: PathBuf },
 }
 
 /// A destination opened by [`Output::open`]; write to it, then [`Output::commit`].
@@ -155,6 +159,9 @@ pub fn check_not_input(flag: &str, path: &str, inputs: &[(&str, &Path)]) -> Resu
     Ok(())
 }
 
+/// Bytes of standard output kept in memory before the spool moves to a temporary file.
+const SPOOL_MEMORY: usize = 4 << 20;
+
 impl Output {
     /// Opens `path` (`-` = standard output) for the option `flag`, refusing the inputs.
     /// Nothing that exists is changed until [`Output::commit`].
@@ -163,7 +170,11 @@ impl Output {
         if path == "-" {
             check_stdout_open()?;
             return Ok(Output {
-                sink: Some(Sink::Stdout(std::io::stdout().lock())),
+                sink: Some(Sink::Stdout {
+                    out: std::io::stdout().lock(),
+                    spool: Vec::new(),
+                    file: None,
+                }),
                 name: "standard output".into(),
             });
         }
@@ -265,10 +276,22 @@ impl Output {
         let name = self.name.clone();
         let err = |e: std::io::Error| CliError::new(format!("cannot write {name}: {e}"));
         match self.sink.take() {
-            Some(Sink::Stdout(mut s)) => match s.flush() {
-                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(2),
-                r => r.map_err(err),
-            },
+            Some(Sink::Stdout {
+                mut out,
+                spool,
+                file,
+            }) => {
+                let written = match file {
+                    Some(mut f) => f
+                        .rewind()
+                        .and_then(|_| std::io::copy(&mut f, &mut out).map(|_| ())),
+                    None => out.write_all(&spool),
+                };
+                match written.and_then(|_| out.flush()) {
+                    Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(2),
+                    r => r.map_err(err),
+                }
+            }
             Some(Sink::Stream(mut f)) => f.flush().map_err(err),
             Some(Sink::Replace { mut file, target }) => {
                 let path = file.path().to_path_buf();
@@ -310,7 +333,21 @@ impl Output {
 impl Write for Output {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
         match self.sink.as_mut() {
-            Some(Sink::Stdout(s)) => s.write(buf),
+            Some(Sink::Stdout { spool, file, .. }) => {
+                if file.is_none() && spool.len() + buf.len() > SPOOL_MEMORY {
+                    let mut f = tempfile::tempfile()?;
+                    f.write_all(spool)?;
+                    *spool = Vec::new();
+                    *file = Some(f);
+                }
+                match file {
+                    Some(f) => f.write(buf),
+                    None => {
+                        spool.extend_from_slice(buf);
+                        Ok(buf.len())
+                    }
+                }
+            }
             Some(Sink::Stream(f)) | Some(Sink::Copy { file: f, .. }) => f.write(buf),
             Some(Sink::Replace { file, .. }) => file.write(buf),
             None => Ok(0),
@@ -319,7 +356,8 @@ impl Write for Output {
 
     fn flush(&mut self) -> std::io::Result<()> {
         match self.sink.as_mut() {
-            Some(Sink::Stdout(s)) => s.flush(),
+            // Spooled: standard output is written and flushed at commit.
+            Some(Sink::Stdout { .. }) => Ok(()),
             Some(Sink::Stream(f)) | Some(Sink::Copy { file: f, .. }) => f.flush(),
             Some(Sink::Replace { file, .. }) => file.flush(),
             None => Ok(()),

@@ -389,10 +389,36 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         let (ke, pe) = energy(&model, &mut data, &q, &v)?;
         max_drift = max_drift.max((ke + pe - e0).abs());
         if let Some(k) = q.iter().chain(&v).position(|x| !x.is_finite()) {
+            let name = if k < model.nq() {
+                format!("q[{k}]")
+            } else {
+                format!("qd[{}] ({})", k - model.nq(), labels[k - model.nq()])
+            };
             return Err(CliError::new(format!(
-                "the state is not finite at t = {t} s (coordinate {k}): the motion diverged or overflowed"
+                "the state is not finite at step {n}, t = {t} s ({name}): the motion diverged or overflowed"
             ))
             .hint("reduce --dt, the torques or the initial velocity"));
+        }
+        // Everything written (CSV, plot, summary) is finite, or the run fails: the energies
+        // of a finite state overflow for huge masses or heights, contact terms likewise.
+        let energy_fault = [
+            ("kinetic energy", ke),
+            ("potential energy", pe),
+            ("total energy", ke + pe),
+        ]
+        .into_iter()
+        .find(|(_, x)| !x.is_finite())
+        .map(|(what, x)| format!("the {what} is {x}"))
+        .or_else(|| {
+            contact
+                .non_finite()
+                .map(|c| format!("the contact quantity {c} is not finite"))
+        });
+        if let Some(fault) = energy_fault {
+            return Err(CliError::new(format!(
+                "{fault} at step {n}, t = {t} s: a result overflows (masses, positions or --ground this far from 0 are beyond f64)"
+            ))
+            .hint("check the URDF's masses and the initial state; express them in units that keep values far below 1e300"));
         }
         let sample = n as u64 % args.every == 0;
         if sample {

@@ -337,6 +337,18 @@ impl Setup {
         }
     }
 
+    /// The first contact quantity of the last step that is not finite, named (`fz_FL_FOOT`).
+    pub fn non_finite(&self) -> Option<String> {
+        let s = self.stepper.as_ref()?;
+        let names = self.csv_columns();
+        s.points()
+            .iter()
+            .flat_map(|p| [p.force.x, p.force.y, p.force.z, p.distance])
+            .zip(names)
+            .find(|(x, _)| !x.is_finite())
+            .map(|(_, name)| name)
+    }
+
     /// The normal contact force of every point in the last step, N.
     pub fn normal_forces(&self) -> Vec<f64> {
         let n = self.normal();

@@ -57,7 +57,7 @@ fn serving(mut command: Command) -> Server {
 /// Sends `head` as is; returns (status, headers, body).
 fn raw(port: u16, head: &[u8]) -> (u16, String, Vec<u8>) {
     let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
-    s.write_all(head).unwrap();
+    let _ = s.write_all(head);
     let mut out = Vec::new();
     let _ = s.read_to_end(&mut out);
     let split = out
@@ -137,38 +137,92 @@ fn without_the_token_every_request_is_refused() {
         assert_eq!(get(&s, target).0, 403, "{target}");
         assert_eq!(get(&s, &format!("{target}?token=0123")).0, 403, "{target}");
     }
-    // The page sets the token's cookie; with it, the assets load without the query.
+    // The page sets no cookie (a browser would send it to every port of 127.0.0.1): it
+    // loads everything below /t/TOKEN/, its <base>.
     let (status, head, body) = get(&s, &with_token(&s, "/"));
     assert_eq!(status, 200);
-    assert!(String::from_utf8_lossy(&body).contains("/assets/app.js"));
-    let cookie = head
-        .lines()
-        .find_map(|l| l.strip_prefix("Set-Cookie: "))
-        .expect("Set-Cookie")
-        .split(';')
-        .next()
-        .unwrap()
-        .to_string();
+    assert!(!head.to_ascii_lowercase().contains("set-cookie"), "{head}");
+    let page = String::from_utf8_lossy(&body);
     assert!(
-        cookie.starts_with(&format!("urdyn_token_{}=", s.port)),
-        "{cookie}"
+        page.contains(&format!("<base href=\"/t/{}/\">", s.token)),
+        "{page}"
     );
-    assert!(head.contains("HttpOnly") && head.contains("SameSite=Strict"));
-    let (status, _, _) = raw(
-        s.port,
-        format!("GET /assets/app.js HTTP/1.1\r\nHost: 127.0.0.1:{}\r\nCookie: other=1; {cookie}\r\n\r\n", s.port).as_bytes(),
-    );
-    assert_eq!(status, 200);
-    let wrong = format!("urdyn_token_{}=deadbeef", s.port);
+    assert!(page.contains("src=\"assets/app.js\"") && !page.contains("\"/assets/"));
+    for target in ["assets/app.js", "api/model", "", "index.html"] {
+        let (status, _, _) = get(&s, &format!("/t/{}/{target}", s.token));
+        assert_eq!(status, 200, "{target}");
+        let (status, _, _) = get(&s, &format!("/t/{}x/{target}", s.token));
+        assert_eq!(status, 403, "{target}");
+        let (status, _, _) = get(&s, &format!("/t/deadbeef/{target}"));
+        assert_eq!(status, 403, "{target}");
+    }
+    // A cookie holding the token is no way in.
     let (status, _, _) = raw(
         s.port,
         format!(
-            "GET /assets/app.js HTTP/1.1\r\nHost: 127.0.0.1:{}\r\nCookie: {wrong}\r\n\r\n",
-            s.port
+            "GET /assets/app.js HTTP/1.1\r\nHost: 127.0.0.1:{}\r\nCookie: urdyn_token_{}={}\r\n\r\n",
+            s.port, s.port, s.token
         )
         .as_bytes(),
     );
     assert_eq!(status, 403);
+}
+
+/// Slow clients without the token (one byte every few seconds, never a whole head) lock
+/// nobody out, even more of them than the server has threads: a request with the token is
+/// answered at once, and a slow client is cut off
+/// when its whole head has not come within 10 s.
+#[test]
+fn slow_clients_lock_nobody_out() {
+    let s = start(&root().join("robots/planar_2r.urdf"), &[]);
+    let mut slow: Vec<TcpStream> = (0..300)
+        .map(|_| {
+            let mut c = TcpStream::connect(("127.0.0.1", s.port)).unwrap();
+            c.write_all(b"G").unwrap();
+            c
+        })
+        .collect();
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    for c in &mut slow {
+        let _ = c.write_all(b"E");
+    }
+    let t0 = std::time::Instant::now();
+    for _ in 0..5 {
+        let (status, _, _) = get(&s, &with_token(&s, "/api/model"));
+        assert_eq!(status, 200);
+    }
+    assert!(
+        t0.elapsed() < std::time::Duration::from_secs(8),
+        "{:?}",
+        t0.elapsed()
+    );
+    // One that keeps sending a byte every 2 s is cut off at the 10 s deadline, not kept.
+    let mut c = TcpStream::connect(("127.0.0.1", s.port)).unwrap();
+    c.set_read_timeout(Some(std::time::Duration::from_millis(100)))
+        .unwrap();
+    let start = std::time::Instant::now();
+    let mut answer = Vec::new();
+    while start.elapsed() < std::time::Duration::from_secs(20) {
+        if c.write_all(b"X").is_err() {
+            break;
+        }
+        let mut buf = [0u8; 256];
+        match c.read(&mut buf) {
+            Ok(0) => break,
+            Ok(n) => answer.extend_from_slice(&buf[..n]),
+            Err(_) => std::thread::sleep(std::time::Duration::from_millis(1900)),
+        }
+    }
+    let waited = start.elapsed();
+    assert!(
+        waited < std::time::Duration::from_secs(15),
+        "a slow head was kept {waited:?}"
+    );
+    let answer = String::from_utf8_lossy(&answer);
+    assert!(
+        answer.is_empty() || answer.starts_with("HTTP/1.1 408"),
+        "{answer}"
+    );
 }
 
 #[test]
@@ -267,6 +321,27 @@ fn requests_are_bounded_and_only_get_is_served() {
         "a".repeat(20_000)
     );
     assert_eq!(raw(s.port, long.as_bytes()).0, 431);
+    // Headers past 16 KiB, the client still sending: the whole request goes out (no reset
+    // while sending, which makes clients give up before reading) and the 431 arrives.
+    for size in [17_000, 100_000, 600_000] {
+        let huge = format!(
+            "GET {t} HTTP/1.1\r\n{host}\r\nX-Big: {}\r\n\r\n",
+            "b".repeat(size)
+        );
+        let mut c = TcpStream::connect(("127.0.0.1", s.port)).unwrap();
+        for chunk in huge.as_bytes().chunks(4096) {
+            c.write_all(chunk)
+                .unwrap_or_else(|e| panic!("{size}: sending the request failed: {e}"));
+        }
+        let mut out = Vec::new();
+        c.read_to_end(&mut out)
+            .unwrap_or_else(|e| panic!("{size}: reading the answer failed: {e}"));
+        assert!(
+            out.starts_with(b"HTTP/1.1 431 "),
+            "{size}: {}",
+            String::from_utf8_lossy(&out)
+        );
+    }
     let many: String = (0..100).map(|k| format!("X-{k}: 1\r\n")).collect();
     assert_eq!(
         raw(
@@ -479,4 +554,108 @@ fn the_readme_command_serves_the_shipped_robot() {
     assert_eq!(status, 200);
     let scene: serde_json::Value = serde_json::from_slice(&body).unwrap();
     assert_eq!(scene["robot"], "branched");
+}
+
+/// Without `--no-open` the browser is started on a file only the user can read, never on
+/// the URL: the token stands in no other program's command line (`ps` shows those). The
+/// file goes once the page has loaded.
+#[cfg(unix)]
+#[test]
+fn the_browser_gets_a_private_file_not_the_token() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let bin = dir.path().join("bin");
+    std::fs::create_dir(&bin).unwrap();
+    let seen = dir.path().join("argv");
+    let fake = bin.join("xdg-open");
+    std::fs::write(
+        &fake,
+        format!(
+            "#!/bin/sh\nprintf '%s\\n' \"$@\" > '{}.tmp'\nmv '{0}.tmp' '{0}'\n",
+            seen.display()
+        ),
+    )
+    .unwrap();
+    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let mut command = Command::new(env!("CARGO_BIN_EXE_urdyn"));
+    command
+        .arg("view")
+        .arg(root().join("robots/planar_2r.urdf"))
+        .env("PATH", path)
+        .env_remove("BROWSER");
+    let s = serving(command);
+    let start = std::time::Instant::now();
+    while !seen.exists() && start.elapsed() < std::time::Duration::from_secs(20) {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let argv = std::fs::read_to_string(&seen).expect("xdg-open was run");
+    assert!(
+        !argv.contains(&s.token),
+        "the token is in xdg-open's argv: {argv}"
+    );
+    let page = Path::new(argv.trim());
+    let meta = std::fs::metadata(page).unwrap();
+    assert_eq!(
+        meta.permissions().mode() & 0o777,
+        0o600,
+        "{}",
+        page.display()
+    );
+    let folder = std::fs::metadata(page.parent().unwrap()).unwrap();
+    assert_eq!(folder.permissions().mode() & 0o777, 0o700);
+    let html = std::fs::read_to_string(page).unwrap();
+    assert!(
+        html.contains(&format!("http://127.0.0.1:{}/?token={}", s.port, s.token)),
+        "{html}"
+    );
+    // The page loads: the file is no longer needed, and is gone.
+    assert_eq!(get(&s, &with_token(&s, "/")).0, 200);
+    assert!(!page.exists());
+}
+
+/// A URDF naming any file as a mesh gets it served only when it is a mesh or an image, and
+/// an image beside the meshes only when a served mesh refers to it.
+#[test]
+fn only_meshes_and_the_images_they_use_are_served() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::create_dir_all(d.join("robot/meshes")).unwrap();
+    std::fs::write(d.join("robot/notes.txt"), b"private notes").unwrap();
+    std::fs::write(d.join("robot/meshes/used.png"), b"png").unwrap();
+    std::fs::write(d.join("robot/meshes/photo.jpg"), b"someone's photo").unwrap();
+    std::fs::write(
+        d.join("robot/meshes/part.dae"),
+        "<COLLADA><library_images><image id=\"i\"><init_from>used.png</init_from></image></library_images></COLLADA>",
+    )
+    .unwrap();
+    let urdf = format!(
+        r#"<robot name="r"><link name="a"><visual><geometry><mesh filename="meshes/part.dae"/></geometry></visual></link>
+        <link name="b"><visual><geometry><mesh filename="file://{}"/></geometry></visual></link>
+        <link name="c"><visual><geometry><mesh filename="notes.txt"/></geometry></visual></link>
+        <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
+        <joint name="k" type="fixed"><parent link="b"/><child link="c"/></joint></robot>"#,
+        d.join("robot/notes.txt").display()
+    );
+    std::fs::write(d.join("robot/robot.urdf"), urdf).unwrap();
+    let s = start(&d.join("robot/robot.urdf"), &[]);
+    assert_eq!(get(&s, &with_token(&s, "/files/0/meshes/part.dae")).0, 200);
+    assert_eq!(get(&s, &with_token(&s, "/files/0/meshes/used.png")).0, 200);
+    for target in [
+        "/files/0/meshes/photo.jpg",
+        "/files/0/notes.txt",
+        "/files/1/notes.txt",
+    ] {
+        assert_eq!(get(&s, &with_token(&s, target)).0, 404, "{target}");
+    }
+    let (_, _, body) = get(&s, &with_token(&s, "/api/model"));
+    let scene: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    assert!(
+        scene.to_string().contains("notes.txt"),
+        "warned about: {scene}"
+    );
 }

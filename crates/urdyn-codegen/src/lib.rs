@@ -26,7 +26,7 @@ pub mod emit_rust;
 pub mod graph;
 pub mod trace;
 
-pub use emit_c::emit_c;
+pub use emit_c::{emit_c, is_generated};
 pub use emit_rust::{emit_rust, emit_rust_module};
 use graph::{Counts, Graph};
 use trace::{Recording, Traced, input, record};

@@ -124,6 +124,36 @@ fn check_inertia(link: &LinkSpec) -> Result<(), ModelError> {
                 mass: i.mass,
             });
         }
+        subnormal_entry(
+            &link.name,
+            i.mass,
+            i.first_moment.as_slice(),
+            i.rotational.as_slice(),
+        )?;
+    }
+    Ok(())
+}
+
+/// Refuses a subnormal entry of an inertia (in the order mass, first moment, rotational).
+pub(crate) fn subnormal_entry(
+    link: &str,
+    mass: f64,
+    first_moment: &[f64],
+    rotational: &[f64],
+) -> Result<(), ModelError> {
+    let parts: [(&'static str, &[f64]); 3] = [
+        ("mass", std::slice::from_ref(&mass)),
+        ("first moment", first_moment),
+        ("rotational inertia", rotational),
+    ];
+    for (what, xs) in parts {
+        if let Some(&value) = xs.iter().find(|x| x.is_subnormal()) {
+            return Err(ModelError::Subnormal {
+                link: link.to_string(),
+                what,
+                value,
+            });
+        }
     }
     Ok(())
 }

@@ -59,6 +59,19 @@ pub enum ModelError {
         /// The length given.
         got: usize,
     },
+    /// A mass or inertia entry that is subnormal: non-zero but below f64's normal range, so
+    /// its reciprocal overflows (the pivots built from it are not finite).
+    #[error(
+        "link '{link}' has a subnormal {what} entry {value:e} (non-zero but below 2.2e-308, f64's normal range: its reciprocal overflows); use 0 or a value of normal size"
+    )]
+    Subnormal {
+        /// The link.
+        link: String,
+        /// `mass`, `first moment` or `rotational inertia`.
+        what: &'static str,
+        /// The entry.
+        value: f64,
+    },
     /// A negative mass.
     #[error("link '{link}' has negative mass {mass} kg")]
     NegativeMass {
@@ -188,7 +201,7 @@ pub enum InputError {
     },
     /// A floating-base quaternion far from unit norm (or zero).
     #[error(
-        "the quaternion of joint '{joint}' has norm {norm}; expected 1 (q = [x, y, z, qx, qy, qz, qw])"
+        "the quaternion of joint '{joint}' has norm {norm:e}; expected 1 (q = [x, y, z, qx, qy, qz, qw])"
     )]
     Quaternion {
         /// The floating joint.

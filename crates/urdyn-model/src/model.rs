@@ -324,7 +324,14 @@ impl<S: Real> Model<S> {
                 mass: inertia.mass.re(),
             });
         }
-        Ok(())
+        let c = inertia.first_moment.map(|x| x.re());
+        let i = inertia.rotational.map(|x| x.re());
+        crate::builder::subnormal_entry(
+            &self.body_names[body],
+            inertia.mass.re(),
+            c.as_slice(),
+            i.as_slice(),
+        )
     }
 
     /// The inertial parameters of bodies `1 … nb−1`, ten per body (`10 (nb − 1)` in all):
@@ -501,7 +508,22 @@ impl<S: Real> Model<S> {
                     .map(|x| x.lane(lane) * x.lane(lane))
                     .sum::<f64>();
                 if !((1.0 - 1e-3) * (1.0 - 1e-3)..=(1.0 + 1e-3) * (1.0 + 1e-3)).contains(&norm2) {
-                    let norm = norm2.sqrt();
+                    // The norm itself, scaled so that neither 1e-200 nor 1e200 rounds it to
+                    // 0 or inf (its square would).
+                    let scale = q[iq..iq + 4]
+                        .iter()
+                        .map(|x| x.lane(lane).abs())
+                        .fold(0.0, f64::max);
+                    let norm = if scale > 0.0 && scale.is_finite() {
+                        scale
+                            * q[iq..iq + 4]
+                                .iter()
+                                .map(|x| (x.lane(lane) / scale).powi(2))
+                                .sum::<f64>()
+                                .sqrt()
+                    } else {
+                        norm2.sqrt()
+                    };
                     return Err(InputError::Quaternion {
                         joint: self.joints[body].name().to_string(),
                         norm,

@@ -641,8 +641,20 @@ fn batch_threads() -> PyResult<()> {
 /// ("Failed to access NumPy array API capsule"); here any failure is an `ImportError`.
 fn load_numpy_api(py: Python<'_>) -> PyResult<()> {
     py.import("numpy")?;
+    // Every lazily made part of rust-numpy is made here, once, before any call can be
+    // re-entered: the C API, the dtypes, and the shared borrow-checking API that
+    // `readonly()`/`readwrite()` load on first use. Each is a once-cell that deadlocks when
+    // its initialisation is re-entered from the same thread — as a `__del__` run by the
+    // garbage collector inside that first initialisation would (it imports a module).
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        numpy::PyArray1::<f64>::zeros(py, 0, false);
+        let a = numpy::PyArray1::<f64>::zeros(py, 0, false);
+        drop(a.readonly());
+        drop(a.readwrite());
+        drop(numpy::PyArray2::<f64>::zeros(py, [0, 0], false).readonly());
+        drop(numpy::PyArray3::<f64>::zeros(py, [0, 0, 0], false).readonly());
+        let c = numpy::PyArray1::<f32>::zeros(py, 0, false);
+        drop(c.readonly());
+        drop(c.readwrite());
     }))
     .map_err(|_| {
         let cause = PyErr::take(py).map_or_else(String::new, |e| format!(": {e}"));
@@ -980,7 +992,7 @@ model_methods! {
     /// J_c qdd + γ = a* (Baumgarte target) for `contacts` (a sequence of `urdyn.Contact`).
     /// λ stacks each constraint's force (3) or wrench (6) in its reference, in the order of
     /// `contacts`. `mu` > 0 is a proximal damping for redundant sets (iterations up to
-    /// `max_iter` until the constraint residual is below `tolerance` relative); with `mu = 0`
+    /// `max_iter`, 1 to 10000, until the constraint residual is below `tolerance` relative); with `mu = 0`
     /// one exact solve. ConstraintError for bad contacts, a redundant set without damping or
     /// iterations that do not converge; SingularError when M is singular. At most 1024 stacked
     /// rows (3 per "3d", 6 per "6d" contact), as on the command line.
@@ -1168,11 +1180,23 @@ model_methods! {
         qdd: &Bound<'py, PyAny>,
     ) -> PyResult<(Cube<'py>, Cube<'py>, Cube<'py>, Cube<'py>)> {
         let (q, qd, qdd) = (self.q("q", q)?, self.v("qd", qd)?, self.v("qdd", qdd)?);
-        let mut guard = self.second.lock().unwrap_or_else(|p| p.into_inner());
-        if guard.is_none() {
-            *guard = Some(urdyn::RneaSecondOrder::new(&self.inner).map_err(input_err)?);
-        }
-        let so = guard.as_mut().expect("made above");
+        // As with_data: a workspace in use (a call re-entered from a `__del__` while this one
+        // allocates its results, or another thread's) is never waited for; a fresh one is made.
+        let mut fresh = None;
+        let mut guard = match self.second.try_lock() {
+            Ok(g) => Some(g),
+            Err(std::sync::TryLockError::Poisoned(p)) => Some(p.into_inner()),
+            Err(std::sync::TryLockError::WouldBlock) => None,
+        };
+        let so = match guard.as_deref_mut() {
+            Some(slot) => {
+                if slot.is_none() {
+                    *slot = Some(urdyn::RneaSecondOrder::new(&self.inner).map_err(input_err)?);
+                }
+                slot.as_mut().expect("made above")
+            }
+            None => fresh.insert(urdyn::RneaSecondOrder::new(&self.inner).map_err(input_err)?),
+        };
         so.compute(&self.inner, q.slice(), qd.slice(), qdd.slice())
             .map_err(dynamics_err)?;
         let nv = self.inner.nv();
@@ -1448,6 +1472,22 @@ model_methods! {
         layout.set_item("nq", program.nq)?;
         layout.set_item("nv", program.nv)?;
         layout.set_item("frames", program.frames.clone())?;
+        // Names resolve as the Model resolves them (Model::frame_id: a link before a joint of
+        // the same name), to the position of that frame among the compiled ones.
+        let compiled: Vec<usize> = if options.frames.is_empty() {
+            (0..model.frames().len()).collect()
+        } else {
+            options.frames.clone()
+        };
+        let lookup = PyDict::new(py);
+        for name in &program.frames {
+            if let Ok(id) = model.frame_id(name)
+                && let Some(k) = compiled.iter().position(|&f| f == id)
+            {
+                lookup.set_item(name, k)?;
+            }
+        }
+        layout.set_item("frame_index", lookup)?;
         layout.set_item(
             "convention",
             match program.convention {

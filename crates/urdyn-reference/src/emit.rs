@@ -93,7 +93,8 @@ pub struct EmitOptions<'a> {
     /// Where the model came from (the URDF path), for the header comment.
     pub source: &'a str,
     /// C only: the file name the source includes its header by (`None`: `ROBOT.h`, the
-    /// robot's name as the C prefix).
+    /// robot's name as the C prefix); refused ([`EmitError::HeaderName`]) unless
+    /// [`urdyn_text::c_include_name`] accepts it.
     pub c_header: Option<&'a str>,
 }
 
@@ -136,6 +137,12 @@ pub enum EmitError {
     /// The model has no coordinate.
     #[error("the model has no moving joint: there is nothing to emit")]
     NoCoordinates,
+    /// The C header's file name cannot stand in `#include "…"` as it is.
+    #[error(
+        "the header name '{}' cannot be written in #include \"...\": use letters, digits and . _ + - (not first: . or -)",
+        urdyn_text::comment(.0)
+    )]
+    HeaderName(String),
 }
 
 /// The shape of a function's value.
@@ -235,25 +242,10 @@ fn functions(cf: &ClosedForm, frame: &FramePose) -> Vec<Function> {
     ]
 }
 
-/// Text safe inside any comment or docstring of the five languages: printable ASCII (the
-/// usual symbols spelled out: `−` → `-`, `θ` → `theta`, `²` → `^2`, …), no double quotes or
-/// backslashes, no comment delimiters; anything else becomes `?`.
+/// Text safe inside any comment or docstring of the five languages: the one guard every
+/// generated file's names go through ([`urdyn_text::comment`]).
 fn ascii_line(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '−' => out.push('-'),
-            'θ' => out += "theta",
-            'φ' => out += "phi",
-            'ω' => out += "w",
-            '²' => out += "^2",
-            '·' | '×' => out.push(' '),
-            '"' | '\\' | '`' => out.push('?'),
-            c if c.is_ascii_graphic() || c == ' ' => out.push(c),
-            _ => out.push('?'),
-        }
-    }
-    out.replace("*/", "*?").replace("/*", "?*")
+    urdyn_text::comment(s)
 }
 
 /// An identifier in every language (`m₂` → `m2`, anything else → `_`).
@@ -561,6 +553,12 @@ pub fn emit(cf: &ClosedForm, lang: Language, opts: &EmitOptions<'_>) -> Result<E
     if n == 0 {
         return Err(EmitError::NoCoordinates);
     }
+    if lang == Language::C
+        && let Some(h) = opts.c_header
+        && urdyn_text::c_include_name(h).is_err()
+    {
+        return Err(EmitError::HeaderName(h.to_string()));
+    }
     let frame = cf.frame(opts.frame).ok_or_else(|| {
         EmitError::UnknownFrame(
             urdyn_model::one_line(opts.frame.unwrap_or("")).into_owned(),
@@ -830,20 +828,7 @@ fn rust(
 }
 
 fn c_prefix(robot: &str) -> String {
-    let mut p: String = robot
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if p.is_empty() || p.starts_with(|c: char| c.is_ascii_digit()) {
-        p.insert_str(0, "robot_");
-    }
-    p
+    urdyn_text::identifier(robot)
 }
 
 fn c(

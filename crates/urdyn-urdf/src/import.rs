@@ -171,7 +171,7 @@ fn locate(scan: &Scan, text: &str, e: &ModelError) -> Option<Position> {
             joint(j)
         }
         ModelError::TwoParents { second, .. } => joint(second),
-        ModelError::NegativeMass { link: l, .. } => link(l),
+        ModelError::NegativeMass { link: l, .. } | ModelError::Subnormal { link: l, .. } => link(l),
         ModelError::NonFinite { owner, .. } | ModelError::NotARotation { owner, .. } => match owner
         {
             Owner::Joint(name) => joint(name),

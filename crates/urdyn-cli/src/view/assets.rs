@@ -94,3 +94,11 @@ pub fn get(path: &str) -> Option<(&'static str, &'static [u8])> {
 pub fn index() -> &'static [u8] {
     get("index.html").expect("embedded").1
 }
+
+/// The page with `<base href="BASE">` first in its head, so that everything it loads by a
+/// relative URL carries the token's path prefix (`BASE` is urdyn's own: `/t/` and hex).
+pub fn index_with_base(base: &str) -> Vec<u8> {
+    let page = String::from_utf8_lossy(index());
+    page.replacen("<head>", &format!("<head>\n<base href=\"{base}\">"), 1)
+        .into_bytes()
+}

@@ -1,17 +1,26 @@
 //! The viewer's HTTP/1.1: one request per connection, read with hard limits (httparse parses
 //! the head; nothing here grows with what a client sends), GET and HEAD only, no bodies.
+//! The whole head must arrive within [`HEAD_DEADLINE`] (not per read: a client sending a byte
+//! every few seconds is cut off all the same), and an error response is followed by a short
+//! lingering close, so a client still sending (an oversized head) reads its 431 instead of a
+//! connection reset.
 
 use std::borrow::Cow;
 use std::io::{Read, Write};
-use std::net::TcpStream;
-use std::time::Duration;
+use std::net::{Shutdown, TcpStream};
+use std::time::{Duration, Instant};
 
 /// Largest request head (request line and headers), bytes: larger gets 431.
 pub const MAX_HEAD_BYTES: usize = 16 * 1024;
 /// Most headers in a request.
 const MAX_HEADERS: usize = 64;
-/// How long a client may take to send its request, and a response may take to be taken.
-const TIMEOUT: Duration = Duration::from_secs(10);
+/// How long a client may take to send its whole request head.
+pub const HEAD_DEADLINE: Duration = Duration::from_secs(10);
+/// How long a response may take to be taken.
+const WRITE_TIMEOUT: Duration = Duration::from_secs(10);
+/// After an error response: how long, and how many bytes, the rest of a request is read and
+/// discarded before the connection closes.
+const LINGER: (Duration, usize) = (Duration::from_secs(2), 1 << 20);
 
 /// A parsed request head.
 pub struct Request {
@@ -21,8 +30,6 @@ pub struct Request {
     pub target: String,
     /// The `Host` header.
     pub host: Option<String>,
-    /// The `Cookie` header.
-    pub cookie: Option<String>,
 }
 
 /// A response to write.
@@ -34,7 +41,7 @@ pub struct Response {
     /// A file sent as the body instead of `body` (streamed, never read into memory whole),
     /// with its length.
     pub file: Option<(std::fs::File, u64)>,
-    /// Extra headers (`Set-Cookie`, …).
+    /// Extra headers (`Allow`, …).
     pub headers: Vec<(&'static str, String)>,
 }
 
@@ -101,11 +108,15 @@ fn reason(status: u16) -> &'static str {
 /// Reads one request head from `stream`; on a malformed, oversized or unsupported request
 /// the error response to send.
 pub fn read_request(stream: &mut TcpStream) -> Result<Request, Response> {
-    let _ = stream.set_read_timeout(Some(TIMEOUT));
-    let _ = stream.set_write_timeout(Some(TIMEOUT));
+    let deadline = Instant::now() + HEAD_DEADLINE;
+    let _ = stream.set_write_timeout(Some(WRITE_TIMEOUT));
     let mut buf = vec![0u8; MAX_HEAD_BYTES];
     let mut filled = 0;
     loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        if left.is_zero() || stream.set_read_timeout(Some(left)).is_err() {
+            return Err(Response::text(408, "request not received in time"));
+        }
         let n = match stream.read(&mut buf[filled..]) {
             Ok(0) => return Err(Response::text(400, "incomplete request")),
             Ok(n) => n,
@@ -139,7 +150,6 @@ pub fn read_request(stream: &mut TcpStream) -> Result<Request, Response> {
                     head_only: method == "HEAD",
                     target: req.path.unwrap_or("/").to_string(),
                     host: header("host"),
-                    cookie: header("cookie"),
                 });
             }
             Ok(httparse::Status::Partial) if filled == buf.len() => {
@@ -154,8 +164,36 @@ pub fn read_request(stream: &mut TcpStream) -> Result<Request, Response> {
     }
 }
 
-/// Writes `r` (no body for HEAD) and closes the connection.
+/// Writes `r` (no body for HEAD) and closes the connection; after an error status, what the
+/// client still sends is read and dropped for a moment first (see [`LINGER`]).
 pub fn write_response(stream: &mut TcpStream, r: Response, head_only: bool) {
+    let error = r.status >= 400;
+    send(stream, r, head_only);
+    if error {
+        linger(stream);
+    }
+}
+
+/// Half-closes and drains: closing a socket with unread input makes the kernel send a reset,
+/// which can destroy the response before the client reads it.
+fn linger(stream: &mut TcpStream) {
+    let _ = stream.shutdown(Shutdown::Write);
+    let end = Instant::now() + LINGER.0;
+    let mut sink = [0u8; 8192];
+    let mut drained = 0;
+    while drained < LINGER.1 {
+        let left = end.saturating_duration_since(Instant::now());
+        if left.is_zero() || stream.set_read_timeout(Some(left)).is_err() {
+            break;
+        }
+        match stream.read(&mut sink) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => drained += n,
+        }
+    }
+}
+
+fn send(stream: &mut TcpStream, r: Response, head_only: bool) {
     let len = r.file.as_ref().map_or(r.body.len() as u64, |(_, n)| *n);
     let mut head = format!(
         "HTTP/1.1 {} {}\r\nContent-Type: {}\r\nContent-Length: {}\r\nConnection: close\r\n\

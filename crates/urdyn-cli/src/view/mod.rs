@@ -10,8 +10,15 @@
 //!   Jacobian (world-aligned) and manipulability ellipsoid, the support polygon;
 //! * `GET /api/simulate?q=…&qd=…&duration=…&dt=…` — a passive RK4 trajectory.
 //!
-//! Every request needs the run's token (`?token=…`, or the cookie the page's first load
-//! sets); without it 403. Requests are bounded ([`http`]): heads up to 16 KiB, no bodies.
+//! Every request needs the run's token: `?token=…`, or the path prefix `/t/TOKEN/` under
+//! which the page loads everything else (its `<base>`; no cookie, which a browser would send
+//! to every port of 127.0.0.1); without it 403. Requests are bounded ([`http`]): heads up to
+//! 16 KiB, received whole within 10 s, no bodies. Connections still sending their head hold
+//! no slot of the ones that compute: at most [`MAX_PENDING`] wait for their head, the oldest
+//! is dropped for a new one, so slow clients without the token cannot lock anyone out.
+//!
+//! The browser is opened on a file only the user can read (in a 0700 temporary folder) that
+//! forwards to the URL, so the token never stands in another program's command line.
 
 mod assets;
 mod files;
@@ -22,12 +29,19 @@ use crate::error::CliError;
 use crate::load::ModelArgs;
 use clap::Args;
 use http::{Request, Response};
-use std::net::{TcpListener, TcpStream};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::collections::VecDeque;
+use std::net::{Shutdown, TcpListener, TcpStream};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
-/// Most connections handled at once (more wait in the listen queue).
-const MAX_CONNECTIONS: usize = 16;
+/// Most requests with the token computed at once (more get 503).
+const MAX_WORKING: usize = 16;
+/// Most connections still sending their request head; a new one past this drops the oldest
+/// (a legitimate client sends its head at once, so the oldest is the slowest).
+pub const MAX_PENDING: usize = 64;
+/// Most connection threads alive at all (pending, answering, lingering); past it a new
+/// connection is closed unanswered.
+const MAX_THREADS: usize = 256;
 
 /// Show the robot in 3-D in a web browser, with its dynamics.
 #[derive(Args, Debug)]
@@ -53,10 +67,70 @@ struct Viewer {
     files: files::Files,
     scene: Vec<u8>,
     token: String,
-    /// The cookie holding the token: named by port, since cookies are per host, not port.
-    cookie: String,
     /// `127.0.0.1:PORT` and `localhost:PORT`: the Host headers accepted (DNS rebinding).
     hosts: [String; 2],
+    /// Requests with the token being answered.
+    working: AtomicUsize,
+    /// The private file the browser was opened on, removed once the page has loaded.
+    opener_file: Mutex<Option<tempfile::TempDir>>,
+}
+
+/// The connections still sending their head, oldest first: (id, a handle to shut it).
+#[derive(Default)]
+struct Pending {
+    next: AtomicU64,
+    queue: Mutex<VecDeque<(u64, TcpStream)>>,
+}
+
+impl Pending {
+    /// Registers `stream`, shutting the oldest pending connection when there are
+    /// [`MAX_PENDING`]; its id.
+    fn add(&self, stream: &TcpStream) -> u64 {
+        let id = self.next.fetch_add(1, Ordering::Relaxed);
+        let mut q = self.queue.lock().unwrap_or_else(|p| p.into_inner());
+        while q.len() >= MAX_PENDING {
+            if let Some((_, old)) = q.pop_front() {
+                let _ = old.shutdown(Shutdown::Both);
+            }
+        }
+        if let Ok(handle) = stream.try_clone() {
+            q.push_back((id, handle));
+        }
+        id
+    }
+
+    fn done(&self, id: u64) {
+        let mut q = self.queue.lock().unwrap_or_else(|p| p.into_inner());
+        q.retain(|(i, _)| *i != id);
+    }
+}
+
+/// A page that forwards to `url`, written into a new private folder (0700, the file 0600).
+fn opener_page(url: &str) -> std::io::Result<(tempfile::TempDir, std::path::PathBuf)> {
+    let dir = tempfile::Builder::new().prefix("urdyn-view-").tempdir()?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(dir.path(), std::fs::Permissions::from_mode(0o700))?;
+    }
+    let path = dir.path().join("open.html");
+    let mut options = std::fs::OpenOptions::new();
+    options.write(true).create_new(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.mode(0o600);
+    }
+    use std::io::Write;
+    let mut f = options.open(&path)?;
+    // The URL is ours (digits and hex): nothing in it needs escaping in HTML or JS.
+    write!(
+        f,
+        "<!doctype html><meta charset=\"utf-8\"><meta name=\"referrer\" content=\"no-referrer\">\
+         <meta http-equiv=\"refresh\" content=\"0; url={url}\"><title>urdyn view</title>\
+         <script>location.replace(\"{url}\")</script><a href=\"{url}\">urdyn view</a>\n"
+    )?;
+    Ok((dir, path))
 }
 
 pub fn run(args: &ViewArgs) -> Result<(), CliError> {
@@ -81,10 +155,17 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
     let token: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
     let url = format!("http://127.0.0.1:{port}/?token={token}");
     // Ctrl-C (and SIGTERM) stop the server, even where the shell started it with SIGINT
-    // ignored (a background job); nothing is left to clean up. Installed before the URL is
-    // printed: whoever reads the URL may signal at once.
-    ctrlc::set_handler(|| std::process::exit(0))
-        .map_err(|e| CliError::new(format!("cannot handle Ctrl-C: {e}")))?;
+    // ignored (a background job); the opener's private folder is removed. Installed before
+    // the URL is printed: whoever reads the URL may signal at once.
+    let opener_dir: Arc<Mutex<Option<std::path::PathBuf>>> = Arc::new(Mutex::new(None));
+    let to_remove = opener_dir.clone();
+    ctrlc::set_handler(move || {
+        if let Some(d) = to_remove.lock().ok().and_then(|mut d| d.take()) {
+            let _ = std::fs::remove_dir_all(d);
+        }
+        std::process::exit(0)
+    })
+    .map_err(|e| CliError::new(format!("cannot handle Ctrl-C: {e}")))?;
     crate::outln!("{url}");
     for w in scene["warnings"].as_array().into_iter().flatten() {
         crate::errln!("warning: {}", w.as_str().unwrap_or_default());
@@ -93,10 +174,23 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
         "serving '{}' on 127.0.0.1:{port}; Ctrl-C stops",
         model.name()
     );
-    if !args.no_open
-        && let Err(e) = opener::open(&url)
-    {
-        crate::errln!("warning: could not open a browser ({e}); open the URL above");
+    let mut opened = None;
+    if !args.no_open {
+        match opener_page(&url) {
+            Ok((dir, page)) => {
+                *opener_dir.lock().unwrap_or_else(|p| p.into_inner()) =
+                    Some(dir.path().to_path_buf());
+                match opener::open(&page) {
+                    Ok(()) => opened = Some(dir),
+                    Err(e) => {
+                        crate::errln!("warning: could not open a browser ({e}); open the URL above")
+                    }
+                }
+            }
+            Err(e) => crate::errln!(
+                "warning: could not write the page that opens the browser ({e}); open the URL above"
+            ),
+        }
     }
     let viewer = Arc::new(Viewer {
         plane: scene::plane_axes(&model),
@@ -104,28 +198,33 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
         files,
         scene: serde_json::to_vec(&scene)?,
         token,
-        cookie: format!("urdyn_token_{port}"),
         hosts: [format!("127.0.0.1:{port}"), format!("localhost:{port}")],
+        working: AtomicUsize::new(0),
+        opener_file: Mutex::new(opened),
     });
-    let active = Arc::new(AtomicUsize::new(0));
+    let pending = Arc::new(Pending::default());
+    let threads = Arc::new(AtomicUsize::new(0));
     for stream in listener.incoming() {
         let Ok(mut stream) = stream else { continue };
-        if active.load(Ordering::Acquire) >= MAX_CONNECTIONS {
-            http::write_response(&mut stream, Response::text(503, "busy"), false);
+        if threads.load(Ordering::Acquire) >= MAX_THREADS {
+            let _ = stream.shutdown(Shutdown::Both);
             continue;
         }
-        active.fetch_add(1, Ordering::AcqRel);
-        let (viewer, active) = (viewer.clone(), active.clone());
+        let id = pending.add(&stream);
+        threads.fetch_add(1, Ordering::AcqRel);
+        let (viewer, pending, threads) = (viewer.clone(), pending.clone(), threads.clone());
         std::thread::spawn(move || {
-            serve(&viewer, &mut stream);
-            active.fetch_sub(1, Ordering::AcqRel);
+            serve(&viewer, &pending, id, &mut stream);
+            threads.fetch_sub(1, Ordering::AcqRel);
         });
     }
     Ok(())
 }
 
-fn serve(viewer: &Viewer, stream: &mut TcpStream) {
-    let (response, head_only) = match http::read_request(stream) {
+fn serve(viewer: &Viewer, pending: &Pending, id: u64, stream: &mut TcpStream) {
+    let request = http::read_request(stream);
+    pending.done(id);
+    let (response, head_only) = match request {
         Ok(req) => (route(viewer, &req), req.head_only),
         Err(r) => (r, false),
     };
@@ -156,35 +255,39 @@ fn route(viewer: &Viewer, req: &Request) -> Response {
     let by_query = query
         .iter()
         .any(|(k, v)| k == "token" && same(v, &viewer.token));
-    let by_cookie = req.cookie.as_deref().is_some_and(|c| {
-        c.split(';').any(|kv| {
-            kv.trim()
-                .strip_prefix(viewer.cookie.as_str())
-                .and_then(|v| v.strip_prefix('='))
-                .is_some_and(|v| same(v, &viewer.token))
-        })
-    });
-    if !(by_query || by_cookie) {
+    // `/t/TOKEN/rest`: what the page loads, relative to its <base>.
+    let (by_path, path) = match path
+        .strip_prefix("/t/")
+        .and_then(|rest| rest.split_once('/'))
+    {
+        Some((t, rest)) => (same(t, &viewer.token), &path[path.len() - rest.len() - 1..]),
+        None => (false, path),
+    };
+    if !(by_query || by_path) {
         return Response::text(
             403,
             "this server needs the token printed by `urdyn view` (…/?token=…)",
         );
     }
+    let _slot = match Slot::take(&viewer.working) {
+        Some(s) => s,
+        None => return Response::text(503, "busy: too many requests at once; try again"),
+    };
     let api = |result: Result<serde_json::Value, String>| match result {
         Ok(v) => Response::json(200, &v),
         Err(e) => Response::json(400, &serde_json::json!({ "error": e })),
     };
     match path {
         "/" | "/index.html" => {
-            let mut r = Response::new(200, "text/html; charset=utf-8", assets::index());
-            r.headers.push((
-                "Set-Cookie",
-                format!(
-                    "{}={}; Path=/; HttpOnly; SameSite=Strict",
-                    viewer.cookie, viewer.token
-                ),
-            ));
-            r
+            // The page has loaded: the private file that opened it is no longer needed.
+            if let Ok(mut f) = viewer.opener_file.lock() {
+                f.take();
+            }
+            Response::new(
+                200,
+                "text/html; charset=utf-8",
+                assets::index_with_base(&format!("/t/{}/", viewer.token)),
+            )
         }
         "/api/model" => Response::new(200, "application/json", viewer.scene.clone()),
         "/api/dynamics" => {
@@ -215,6 +318,26 @@ fn route(viewer: &Viewer, req: &Request) -> Response {
             }
             Response::text(404, "not found")
         }
+    }
+}
+
+/// One of the [`MAX_WORKING`] places of requests being computed, given back when dropped.
+struct Slot<'a>(&'a AtomicUsize);
+
+impl<'a> Slot<'a> {
+    fn take(working: &'a AtomicUsize) -> Option<Slot<'a>> {
+        working
+            .fetch_update(Ordering::AcqRel, Ordering::Acquire, |n| {
+                (n < MAX_WORKING).then_some(n + 1)
+            })
+            .ok()
+            .map(|_| Slot(working))
+    }
+}
+
+impl Drop for Slot<'_> {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::AcqRel);
     }
 }
 

@@ -1,7 +1,7 @@
 // urdyn view: the page. Draws the robot with three.js (world z up, as in URDF), places every
 // link where urdyn's forward kinematics put it (/api/dynamics), and shows urdyn's readouts.
 // Nothing here computes dynamics: every number shown comes from the server.
-import * as THREE from '/assets/vendor/three-bundle.js';
+import * as THREE from './vendor/three-bundle.js';
 
 const $ = (id) => document.getElementById(id);
 const state = { q: [], qd: [], frame: '', seq: 0, pending: false, again: false, dyn: null };
@@ -19,8 +19,14 @@ function fmt(x, digits = 12) {
   return Number(x.toPrecision(digits)).toString();
 }
 
+// Everything the page loads is relative to its <base> (/t/TOKEN/), which carries the token:
+// served('/api/model') is BASE + 'api/model'.
+function served(path) {
+  return new URL(path.replace(/^\//, ''), document.baseURI).href;
+}
+
 async function api(path, params = {}) {
-  const url = new URL(path, location.origin);
+  const url = new URL(served(path));
   for (const [k, v] of Object.entries(params)) url.searchParams.set(k, v);
   const r = await fetch(url, { credentials: 'same-origin' });
   const body = await r.json();
@@ -71,7 +77,7 @@ function material(m, role) {
   const rgba = m && m.rgba ? m.rgba : [0.72, 0.74, 0.78, 1];
   const mat = new THREE.MeshStandardMaterial({ color: new THREE.Color(rgba[0], rgba[1], rgba[2]), metalness: 0.1, roughness: 0.6 });
   if (rgba[3] < 1) { mat.transparent = true; mat.opacity = rgba[3]; }
-  if (m && m.texture) new THREE.TextureLoader().load(m.texture, (t) => { mat.map = t; mat.color.set(0xffffff); mat.needsUpdate = true; });
+  if (m && m.texture) new THREE.TextureLoader().load(served(m.texture), (t) => { mat.map = t; mat.color.set(0xffffff); mat.needsUpdate = true; });
   return mat;
 }
 
@@ -91,18 +97,18 @@ function loadMesh(g, mat) {
     const fail = (e) => reject(new Error(`${g.filename}: ${e && e.message ? e.message : 'load failed'}`));
     const scaled = (obj) => { obj.scale.set(...g.scale); resolve(obj); };
     if (g.format === 'stl') {
-      new THREE.STLLoader().load(g.url, (geo) => {
+      new THREE.STLLoader().load(served(g.url), (geo) => {
         geo.computeVertexNormals();
         const m = geo.hasColors ? new THREE.MeshStandardMaterial({ vertexColors: true }) : mat;
         scaled(new THREE.Mesh(geo, m));
       }, undefined, fail);
     } else if (g.format === 'obj') {
-      new THREE.OBJLoader().load(g.url, (obj) => {
+      new THREE.OBJLoader().load(served(g.url), (obj) => {
         obj.traverse((c) => { if (c.isMesh && (!c.material || !c.material.map)) c.material = mat; });
         scaled(obj);
       }, undefined, fail);
     } else if (g.format === 'dae') {
-      new THREE.ColladaLoader().load(g.url, (dae) => {
+      new THREE.ColladaLoader().load(served(g.url), (dae) => {
         const s = dae.scene;
         // The loader turns Z_UP files to y up; URDF frames are z up: undo that, and turn
         // Y_UP files to z up instead.

@@ -14,7 +14,7 @@ Names are the Rust library's: ``gravity_torques``, ``coriolis_matrix``, ``nonlin
 arguments, same result), kept for compatibility.
 """
 
-from ._compile import CompiledModel, CompilerNotFoundError, compile
+from ._compile import CompiledModel, CompilerNotFoundError, UnsafeCacheError, compile
 from ._urdyn import (
     ClosedForm,
     ConstraintError,
@@ -30,6 +30,7 @@ __all__ = [
     "Model",
     "CompiledModel",
     "CompilerNotFoundError",
+    "UnsafeCacheError",
     "compile",
     "Contact",
     "ClosedForm",

@@ -15,6 +15,7 @@ import numpy.typing as npt
 
 from ._compile import CompiledModel as CompiledModel
 from ._compile import CompilerNotFoundError as CompilerNotFoundError
+from ._compile import UnsafeCacheError as UnsafeCacheError
 from ._compile import compile as compile
 
 ArrayLike = Union[npt.ArrayLike, Sequence[float]]
@@ -43,6 +44,7 @@ __all__ = [
     "Model",
     "CompiledModel",
     "CompilerNotFoundError",
+    "UnsafeCacheError",
     "compile",
     "Contact",
     "ClosedForm",

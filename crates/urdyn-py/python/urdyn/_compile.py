@@ -3,6 +3,16 @@
 The C source comes from urdyn's code generator (``urdyn codegen --lang c``); it is compiled
 once into a cache directory, keyed by the SHA-256 of the source (which names the URDF's hash
 and the urdyn version) and of the compiler command, and loaded with ``ctypes``.
+
+A library is loaded only from a cache that nobody else can write: the cache root and the
+entry must be real directories (not symbolic links) owned by the user and writable by nobody
+else, every directory above the root owned by the user or root and writable by others only
+with the sticky bit (as /tmp), and the library a regular file owned by the user and writable
+by nobody else; it is opened without following links and loaded through that open file.
+Builds happen in a private (0700) temporary directory inside the root and are renamed into
+place. After loading, every function is called once with a NaN input and must refuse it: a
+compiler or flag that breaks the NaN tests (``-ffast-math``, ``-ffinite-math-only``, …) is
+an error, not silently wrong results.
 """
 
 from __future__ import annotations
@@ -11,14 +21,22 @@ import ctypes
 import hashlib
 import os
 import pathlib
+import shlex
 import shutil
+import stat
 import subprocess
 import tempfile
 from typing import Any, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["CompilerNotFoundError", "CompiledModel", "compile", "default_cache_dir"]
+__all__ = [
+    "CompilerNotFoundError",
+    "CompiledModel",
+    "UnsafeCacheError",
+    "compile",
+    "default_cache_dir",
+]
 
 #: Flags of the default compilation: optimised, ISO C (no contraction into fused
 #: multiply-adds, so results match the generic path's), position-independent.
@@ -26,7 +44,12 @@ DEFAULT_FLAGS = ("-O3", "-std=c99", "-fPIC", "-shared")
 
 
 class CompilerNotFoundError(RuntimeError):
-    """No C compiler was found (``compiler=``, ``$CC``, then ``cc``, ``gcc``, ``clang``)."""
+    """No C compiler was found (``compiler=``, else ``$CC``, else ``cc``, ``gcc``, ``clang``)."""
+
+
+class UnsafeCacheError(RuntimeError):
+    """The cache directory or a library in it could be written by someone else (or is a
+    symbolic link): nothing is loaded from it."""
 
 
 def default_cache_dir() -> pathlib.Path:
@@ -38,15 +61,123 @@ def default_cache_dir() -> pathlib.Path:
     return pathlib.Path(base) / "urdyn" / "codegen"
 
 
-def _find_compiler(compiler: Optional[str]) -> str:
-    candidates = [compiler] if compiler else [os.environ.get("CC"), "cc", "gcc", "clang"]
-    for c in candidates:
-        if c and shutil.which(c):
-            return shutil.which(c)  # type: ignore[return-value]
-    asked = compiler or "$CC, cc, gcc or clang"
+def _find_compiler(compiler: Optional[str]) -> list:
+    """The compiler command as a list: ``compiler=``, else ``$CC``, else the first of cc, gcc,
+    clang on PATH. ``compiler=`` and ``$CC`` may be command lines (``ccache gcc``); when one
+    is given and its program is not found, that is an error, never a silent fallback."""
+    for what, value in (("compiler=", compiler), ("$CC", os.environ.get("CC"))):
+        if value is None or (what == "$CC" and not value.strip()):
+            continue
+        words = shlex.split(str(value))
+        if not words:
+            raise CompilerNotFoundError(f"{what} is empty")
+        found = shutil.which(words[0])
+        if not found:
+            raise CompilerNotFoundError(
+                f"{what} names '{words[0]}', which is not an executable on PATH: install it, "
+                "or pass compiler= (a program or a command line such as 'ccache gcc')"
+            )
+        return [found, *words[1:]]
+    for c in ("cc", "gcc", "clang"):
+        found = shutil.which(c)
+        if found:
+            return [found]
     raise CompilerNotFoundError(
-        f"no C compiler found ({asked}): install one (apt-get install gcc) or pass compiler="
+        "no C compiler found ($CC, cc, gcc or clang): install one (apt-get install gcc) or "
+        "pass compiler="
     )
+
+
+#: Flags refused outright: each lets the compiler assume there is no NaN or infinity (or
+#: reorder the arithmetic), so the input checks vanish and results change. Whatever else a
+#: flag does, the NaN self-test after loading catches it too.
+_REFUSED_FLAGS = (
+    "fast-math",
+    "finite-math",
+    "honor-nans",
+    "honor-infinities",
+    "unsafe-math",
+    "associative-math",
+    "reciprocal-math",
+    "ffp-model=fast",
+    "ffp-model=aggressive",
+    "Ofast",
+)
+
+
+def _check_flags(flags: Sequence[str]) -> list:
+    out = []
+    for f in flags:
+        if not isinstance(f, str):
+            raise ValueError(f"flags: each flag must be a str, got {f!r}")
+        if any(bad in f for bad in _REFUSED_FLAGS):
+            raise ValueError(
+                f"flags: '{f}' lets the compiler assume no NaN/infinity or reorder arithmetic, "
+                "which breaks the input checks and changes results; leave it out"
+            )
+        out.append(f)
+    return out
+
+
+def _private_dir(path: pathlib.Path, what: str) -> None:
+    """Raises UnsafeCacheError unless ``path`` is a real directory owned by the user and
+    writable by nobody else."""
+    st = os.lstat(path)
+    if stat.S_ISLNK(st.st_mode):
+        raise UnsafeCacheError(f"{what} {path} is a symbolic link: refusing to use it")
+    if not stat.S_ISDIR(st.st_mode):
+        raise UnsafeCacheError(f"{what} {path} is not a directory")
+    if st.st_uid != os.getuid():
+        raise UnsafeCacheError(f"{what} {path} is owned by uid {st.st_uid}, not by you")
+    if st.st_mode & 0o022:
+        raise UnsafeCacheError(
+            f"{what} {path} is writable by others (mode {stat.S_IMODE(st.st_mode):o}): "
+            "chmod go-w it, or pass cache_dir= a private directory"
+        )
+
+
+def _checked_root(root: pathlib.Path) -> pathlib.Path:
+    """Makes the cache root (0700) if missing and checks it and the directories above it."""
+    root = pathlib.Path(os.path.abspath(root))
+    if not os.path.lexists(root):
+        root.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
+        try:
+            root.mkdir(mode=0o700)
+        except FileExistsError:
+            pass
+    _private_dir(root, "the cache directory")
+    for parent in root.parents:
+        st = os.stat(parent)
+        if st.st_uid not in (0, os.getuid()):
+            raise UnsafeCacheError(
+                f"{parent}, above the cache directory, is owned by uid {st.st_uid}: another "
+                "user could replace the cache; pass cache_dir= a private directory"
+            )
+        if st.st_mode & 0o002 and not st.st_mode & stat.S_ISVTX:
+            raise UnsafeCacheError(
+                f"{parent}, above the cache directory, is writable by everyone without the "
+                "sticky bit; pass cache_dir= a private directory"
+            )
+    return root
+
+
+def _open_library(library: pathlib.Path) -> int:
+    """Opens the library without following links and checks what was opened: a regular file
+    owned by the user, writable by nobody else. Returns the descriptor."""
+    fd = os.open(library, os.O_RDONLY | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise UnsafeCacheError(f"{library} is not a regular file")
+        if st.st_uid != os.getuid() or st.st_mode & 0o022:
+            raise UnsafeCacheError(
+                f"{library} is owned by uid {st.st_uid} with mode {stat.S_IMODE(st.st_mode):o}: "
+                "only a library you own and nobody else can write is loaded"
+            )
+    except BaseException:
+        os.close(fd)
+        raise
+    return fd
 
 
 _STATUS = {
@@ -69,10 +200,16 @@ class CompiledModel:
         self.nq: int = layout["nq"]
         self.nv: int = layout["nv"]
         self.frames: list = list(layout["frames"])
+        self._frame_index: dict = dict(layout["frame_index"])
         self.convention: str = layout["convention"]
         self._layout = layout["functions"]
         self.algorithms = tuple(self._layout)
-        self._lib = ctypes.CDLL(str(library))
+        fd = _open_library(library)
+        try:
+            # Loaded through the descriptor just checked, never through the path again.
+            self._lib = ctypes.CDLL(f"/proc/self/fd/{fd}")
+        finally:
+            os.close(fd)
         self._fns = {}
         pointer = ctypes.POINTER(ctypes.c_double)
         for name, spec in self._layout.items():
@@ -80,6 +217,7 @@ class CompiledModel:
             fn.restype = ctypes.c_int
             fn.argtypes = [pointer] * (len(spec["inputs"]) + len(spec["outputs"]))
             self._fns[name] = fn
+        self._self_test()
 
     def __repr__(self) -> str:
         return f"<urdyn.CompiledModel {self.model.name!r}: {', '.join(self.algorithms)}>"
@@ -156,12 +294,32 @@ class CompiledModel:
         return tuple(self._call("aba_derivatives", q, qd, tau))
 
     def _frame(self, frame: str) -> int:
-        try:
-            return self.frames.index(frame)
-        except ValueError:
-            raise ValueError(
-                f"frame '{frame}' was not compiled (compiled: {', '.join(self.frames)})"
-            ) from None
+        # The Model's resolution (a link before a joint of the same name), made when compiled.
+        k = self._frame_index.get(frame)
+        if k is None:
+            shown = ", ".join(sorted(self._frame_index))
+            raise ValueError(f"frame '{frame}' was not compiled (compiled: {shown})")
+        return k
+
+    def _self_test(self) -> None:
+        """Every function must refuse a NaN input (status 1): flags or a compiler that assume
+        finite math would return numbers instead."""
+        for name, spec in self._layout.items():
+            args = []
+            for k, (arg, size) in enumerate(spec["inputs"]):
+                a = np.zeros(size) if arg != "q" else np.asarray(self.model.neutral(), float)
+                if k == 0:
+                    a = a.copy()
+                    a[0] = np.nan
+                args.append(a)
+            outs = [np.empty(tuple(shape)) for _, shape in spec["outputs"]]
+            pointer = ctypes.POINTER(ctypes.c_double)
+            status = self._fns[name](*[x.ctypes.data_as(pointer) for x in args + outs])
+            if status != 1:
+                raise RuntimeError(
+                    f"the compiled {name} did not refuse a NaN input (status {status}): the "
+                    "compiler or its flags assume finite math; compile without such flags"
+                )
 
     def fk(self, q: Any, frame: str) -> np.ndarray:
         """World placement of a frame, 4 x 4."""
@@ -195,12 +353,18 @@ def compile(
     ``algorithms``: names among rnea, nle, gravity, crba, aba, minv, rnea_derivatives,
     aba_derivatives, fk, jacobian (default: all); ``frames``: the frames of fk and jacobian
     (default: every frame); ``convention``: that of jacobian; ``cache_dir``: where compiled
-    libraries are kept (default ``default_cache_dir()``); ``compiler``: the C compiler
-    (default ``$CC``, then cc, gcc, clang); ``flags``: optimisation flags added to
-    ``-std=c99 -fPIC -shared`` (never ``-ffast-math``: the input checks test for NaN);
-    ``max_ops``: the generator's size limit (operations per function, at most 20000000).
+    libraries are kept (default ``default_cache_dir()``; it and each entry must be private to
+    you, see the module notes); ``compiler``: the C compiler, a program or a command line
+    (default ``$CC``, then cc, gcc, clang; a given one that is not found is an error);
+    ``flags``: flags added to ``-std=c99 -fPIC -shared`` (a list, or one string split as a
+    shell would); flags that assume finite math or reorder arithmetic (``-ffast-math``,
+    ``-Ofast``, ``-ffinite-math-only``, ``-fno-honor-nans``, ``-funsafe-math-optimizations``,
+    …) are refused, and the loaded library must refuse a NaN input; ``max_ops``: the
+    generator's size limit (operations per function, at most 20000000).
     Raises ValueError for bad arguments or a model the generator refuses,
-    CompilerNotFoundError without a compiler, RuntimeError when compilation fails.
+    CompilerNotFoundError without a compiler, UnsafeCacheError for a cache others could
+    write, RuntimeError when compilation fails, the library does not refuse NaN, or the
+    cache cannot be read or written.
     """
     if algorithms is not None:
         if isinstance(algorithms, str):
@@ -212,39 +376,56 @@ def compile(
         frames = [str(f) for f in frames]
     if not isinstance(max_ops, int) or not 1 <= max_ops <= 20_000_000:
         raise ValueError(f"max_ops must be an integer in 1..=20000000, got {max_ops!r}")
-    flags = [str(f) for f in flags]
-    if any("fast-math" in f or f == "-Ofast" for f in flags):
-        raise ValueError("flags: -ffast-math / -Ofast break the input checks (NaN tests)")
+    if isinstance(flags, str):
+        flags = shlex.split(flags)
+    flags = _check_flags(list(flags))
     prefix, header, source, layout = model._generate_c(algorithms, frames, convention, max_ops)
-    cc = _find_compiler(compiler)
-    command = [cc, *DEFAULT_FLAGS, *flags]
+    command = [*_find_compiler(compiler), *DEFAULT_FLAGS, *flags]
     key = hashlib.sha256(("\0".join(command) + "\0" + header + source).encode()).hexdigest()
-    root = pathlib.Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    directory = root / f"{prefix}-{key[:20]}"
-    library = directory / f"lib{prefix}.so"
-    if not library.is_file():
-        root.mkdir(parents=True, exist_ok=True)
-        # Built in a fresh directory, then renamed into place: a concurrent or interrupted
-        # build never leaves a half-written library under the key.
-        work = pathlib.Path(tempfile.mkdtemp(prefix=f".{prefix}-", dir=root))
-        try:
-            (work / f"{prefix}.h").write_text(header)
-            (work / f"{prefix}.c").write_text(source)
-            out = subprocess.run(
-                [*command, "-o", str(work / f"lib{prefix}.so"), str(work / f"{prefix}.c"), "-lm"],
-                capture_output=True,
-                text=True,
+    asked = pathlib.Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    try:
+        root = _checked_root(asked)
+        directory = root / f"{prefix}-{key[:20]}"
+        library = directory / f"lib{prefix}.so"
+        if os.path.lexists(directory):
+            _private_dir(directory, "the cache entry")
+        if not os.path.lexists(library):
+            _build(command, prefix, header, source, root, directory, library)
+        return CompiledModel(model, library, prefix, layout)
+    except OSError as e:
+        raise RuntimeError(f"compile: {e.strerror or e} ({e.filename or asked})") from e
+
+
+def _build(
+    command: list,
+    prefix: str,
+    header: str,
+    source: str,
+    root: pathlib.Path,
+    directory: pathlib.Path,
+    library: pathlib.Path,
+) -> None:
+    # Built in a fresh private directory, then renamed into place: a concurrent or
+    # interrupted build never leaves a half-written library under the key.
+    work = pathlib.Path(tempfile.mkdtemp(prefix=f".{prefix}-", dir=root))
+    try:
+        (work / f"{prefix}.h").write_text(header)
+        (work / f"{prefix}.c").write_text(source)
+        out = subprocess.run(
+            [*command, "-o", str(work / f"lib{prefix}.so"), str(work / f"{prefix}.c"), "-lm"],
+            capture_output=True,
+            text=True,
+        )
+        if out.returncode != 0:
+            raise RuntimeError(
+                f"compiling the generated code failed ({' '.join(command)}):\n{out.stderr[-4000:]}"
             )
-            if out.returncode != 0:
-                raise RuntimeError(
-                    f"compiling the generated code failed ({' '.join(command)}):\n{out.stderr[-4000:]}"
-                )
-            try:
-                work.rename(directory)
-            except OSError:
-                if not library.is_file():  # not another process's build of the same key
-                    raise
-        finally:
-            if work.exists():
-                shutil.rmtree(work, ignore_errors=True)
-    return CompiledModel(model, library, prefix, layout)
+        os.chmod(work / f"lib{prefix}.so", 0o700)
+        try:
+            work.rename(directory)
+        except OSError:
+            if not os.path.lexists(library):  # not another process's build of the same key
+                raise
+    finally:
+        if work.exists():
+            shutil.rmtree(work, ignore_errors=True)
