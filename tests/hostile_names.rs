@@ -128,11 +128,14 @@ fn arm(robot: &str, l1: &str, l2: &str, j1: &str, j2: &str) -> String {
     )
 }
 
-/// A fresh folder outside the checkout (a crate inside it would belong to its workspace).
+/// A fresh folder outside the checkout (a crate inside it would belong to its workspace),
+/// one per call (the tests run in parallel).
 fn scratch(name: &str) -> PathBuf {
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let dir = std::env::temp_dir()
         .join(format!("urdyn-hostile-names-{}", std::process::id()))
-        .join(name);
+        .join(format!("{name}-{k}"));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
@@ -216,23 +219,33 @@ fn codegen_c(dir: &Path, urdf: &str, source: &str) -> (Vec<String>, u64, String)
     (symbols, size, prefix)
 }
 
-/// `urdyn derive --emit c` of `urdf` into `dir`: (symbols, code size, prefix).
-fn derive_c(dir: &Path, urdf: &str, source: &str) -> (Vec<String>, u64) {
+/// `urdyn derive --emit LANG` of `urdf` (numeric or symbolic).
+fn derived(
+    urdf: &str,
+    source: &str,
+    lang: Language,
+    symbolic: bool,
+) -> urdyn::closed_form::Emitted {
     let model = urdyn::model_from_str(urdf, &BuildOptions::default())
         .unwrap()
         .model;
-    let cf = derive(&PlanarSystem::numeric(&model).unwrap(), true);
-    let e = emit(
-        &cf,
-        Language::C,
-        &EmitOptions {
-            frame: None,
-            robot: model.name(),
-            source,
-            c_header: None,
-        },
-    )
-    .unwrap();
+    let system = if symbolic {
+        PlanarSystem::symbolic(&model)
+    } else {
+        PlanarSystem::numeric(&model)
+    };
+    let options = EmitOptions {
+        frame: None,
+        robot: model.name(),
+        source,
+        c_header: None,
+    };
+    emit(&derive(&system.unwrap(), !symbolic), lang, &options).unwrap()
+}
+
+/// `urdyn derive --emit c` of `urdf` into `dir`: (symbols, code size).
+fn derive_c(dir: &Path, urdf: &str, source: &str) -> (Vec<String>, u64) {
+    let e = derived(urdf, source, Language::C, false);
     std::fs::write(dir.join(e.header_name.as_ref().unwrap()), e.header.unwrap()).unwrap();
     let path = dir.join("derived.c");
     std::fs::write(&path, e.main).unwrap();
@@ -241,21 +254,7 @@ fn derive_c(dir: &Path, urdf: &str, source: &str) -> (Vec<String>, u64) {
 
 /// derive's Python of `urdf`, as a syntax tree with every string constant emptied.
 fn derive_python_tree(dir: &Path, urdf: &str, source: &str) -> String {
-    let model = urdyn::model_from_str(urdf, &BuildOptions::default())
-        .unwrap()
-        .model;
-    let cf = derive(&PlanarSystem::symbolic(&model).unwrap(), false);
-    let e = emit(
-        &cf,
-        Language::Python,
-        &EmitOptions {
-            frame: None,
-            robot: model.name(),
-            source,
-            c_header: None,
-        },
-    )
-    .unwrap();
+    let e = derived(urdf, source, Language::Python, true);
     let path = dir.join("derived.py");
     std::fs::write(&path, e.main).unwrap();
     run(Command::new("python3")
@@ -342,6 +341,9 @@ fn check_c(
             derive_python_tree(&dir, &hostile, source),
             derive_python_tree(&plain_dir, &plain, "plain.urdf")
         );
+        let _ = std::fs::remove_dir_all(&dir);
+        let _ = std::fs::remove_dir_all(&plain_dir);
+        let _ = std::fs::remove_dir(dir.parent().unwrap()); // when the last case is done
     }
     Ok(())
 }
@@ -397,7 +399,8 @@ fn check_rust(
             std::fs::write(p, text).unwrap();
         }
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let target = scratch("target");
+        // One target folder for every case and run (cargo locks it), in the test build's.
+        let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hostile_names_target");
         let test = |args: &[&str]| {
             run(Command::new(&cargo)
                 .args(args)
@@ -423,18 +426,7 @@ fn check_rust(
         test(&["doc", "--no-deps"]);
 
         // derive's Rust of the same robot compiles with -D warnings.
-        let cf = derive(&PlanarSystem::numeric(&model).unwrap(), true);
-        let e = emit(
-            &cf,
-            Language::Rust,
-            &EmitOptions {
-                frame: None,
-                robot: model.name(),
-                source,
-                c_header: None,
-            },
-        )
-        .unwrap();
+        let e = derived(&urdf, source, Language::Rust, false);
         std::fs::write(dir.join("derived.rs"), e.main).unwrap();
         run(
             Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
@@ -450,6 +442,8 @@ fn check_rust(
                 .arg(dir.join("libderived.rlib"))
                 .arg(dir.join("derived.rs")),
         );
+        let _ = std::fs::remove_dir_all(&dir);
+        let _ = std::fs::remove_dir(dir.parent().unwrap());
     }
     Ok(())
 }

@@ -34,7 +34,9 @@ pub struct CodegenArgs {
     #[arg(long, value_enum, default_value_t = ConventionArg::WorldAligned)]
     pub convention: ConventionArg,
     /// The crate name (Rust) or the file names and symbol prefix (C) [default: the robot's
-    /// name, as an identifier].
+    /// name]; made an identifier either way: ASCII letters lowered, digits, single `_` for
+    /// anything else, at most 64 characters (a longer name is cut and ends in a hash), never
+    /// a C or Rust keyword.
     #[arg(long, value_name = "NAME")]
     pub name: Option<String>,
     /// The largest function written, in operations after simplification (1 to 20000000); a

@@ -126,6 +126,90 @@ def test_a_gc_reentry_does_not_deadlock():
     assert out.stdout.strip() == "ok"
 
 
+@pytest.mark.parametrize("threshold", [1, 2, 3, 5, 8])
+@pytest.mark.parametrize("kind", ["array", "list", "float32"])
+def test_a_gc_reentry_of_any_state_method_does_not_deadlock(kind, threshold):
+    """Every state method of the Model (found from its signatures: each whose arguments are
+    among q, qd, qdd, tau, tau_bar), called from a fresh interpreter with NumPy arrays, lists
+    or float32 arrays while code the garbage collector runs (a gc callback, as a ``__del__``
+    would) calls them too, at every collection: inside the first calls (NumPy's one-time
+    setup included) and inside result allocations. A wait on anything held by the interrupted
+    call hangs the child, which the timeout turns into a failure. (The cause once: a
+    once-cell of rust-numpy first filled inside a call, re-entered from that same fill.)"""
+    # The methods are listed here, not in the child: reading every attribute of a Model there
+    # would make NumPy's one-time setup happen before the garbage collector is provoked.
+    import inspect
+
+    probe = urdyn.Model.from_urdf(ARM3)
+    calls = []
+    for name in sorted(dir(probe)):
+        f = getattr(probe, name)
+        if name.startswith("_") or not callable(f) or name.endswith("_batch"):
+            continue
+        try:
+            params = list(inspect.signature(f).parameters.values())
+        except (TypeError, ValueError):
+            continue
+        needed = [p for p in params if p.default is inspect.Parameter.empty]
+        if needed and all(p.name in ("q", "qd", "qdd", "tau", "tau_bar") for p in needed):
+            calls.append((name, len(needed)))
+    assert len(calls) >= 20, calls
+    code = textwrap.dedent(
+        f"""
+        import gc, numpy as np, urdyn
+        m = urdyn.Model.from_urdf({ARM3!r})
+        kind = {kind!r}
+        calls = {calls!r}
+        def arg(i):
+            a = np.array([0.3, -0.5, 0.8]) * (1 + 0.1 * i)
+            if kind == "list":
+                return a.tolist()
+            return a.astype(np.float32) if kind == "float32" else a
+        # The same arguments inside and outside the __del__ (a re-entered call borrows the
+        # arrays the interrupted one holds), and fresh ones as well.
+        shared = [arg(i) for i in range(4)]
+        def args(n, fresh):
+            return [arg(i) for i in range(n)] if fresh else shared[:n]
+        # Code the collector runs (a __del__, a gc callback) calls urdyn at every collection,
+        # wherever the interpreter is: inside the first borrow of an array (NumPy's one-time
+        # setup imports a module, which allocates), inside result allocations, ...
+        turn = [0]
+        busy = [False]
+        def reenter(phase, info):
+            if phase != "start" or busy[0]:
+                return
+            busy[0] = True
+            name, n = calls[turn[0] % len(calls)]
+            turn[0] += 1
+            try:
+                getattr(m, name)(*args(n, turn[0] % 2))
+            except (ValueError, ArithmeticError):
+                pass
+            finally:
+                busy[0] = False
+        # The very first call, with the collector counting from 0 and firing after
+        # `threshold` allocations: over the thresholds, one collection lands inside the
+        # allocations of NumPy's one-time setup (the test parameters cover them).
+        first, first_args = getattr(m, calls[0][0]), shared[: calls[0][1]]
+        gc.collect()
+        gc.callbacks.append(reenter)
+        gc.set_threshold({threshold}, 1, 1)
+        first(*first_args)
+        gc.set_threshold(1, 1, 1)
+        for rep in range(4):
+            for name, n in calls:
+                try:
+                    getattr(m, name)(*args(n, rep % 2))
+                except (ValueError, ArithmeticError):
+                    pass
+        print("ok", len(calls))
+        """
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("ok"), out.stdout
+
+
 def test_ctrl_c_interrupts_a_long_batch():
     """Ctrl-C at any moment of a call — the first one too, which used to load NumPy's C API
     and panic when interrupted there — raises KeyboardInterrupt promptly, from inside the

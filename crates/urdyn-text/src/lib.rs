@@ -261,10 +261,9 @@ pub fn cargo_package(name: &str) -> String {
     identifier(name).replace('_', "-")
 }
 
-/// A Rust string literal (with its quotes) denoting exactly `text`: printable ASCII as it
-/// is, `"` and `\` escaped, every other character as `\u{…}` (so no bidirectional control,
-/// line end or invisible character stands in the source).
-pub fn rust_string(text: &str) -> String {
+/// `text` in double quotes: printable ASCII as it is, `"` and `\` escaped by a backslash,
+/// every other character written by `escape`.
+fn quoted(text: &str, escape: impl Fn(&mut String, u32)) -> String {
     let mut s = String::with_capacity(text.len() + 2);
     s.push('"');
     for c in text.chars() {
@@ -272,35 +271,32 @@ pub fn rust_string(text: &str) -> String {
             '"' => s.push_str("\\\""),
             '\\' => s.push_str("\\\\"),
             ' '..='~' => s.push(c),
-            c => {
-                let _ = write!(s, "\\u{{{:x}}}", c as u32);
-            }
+            c => escape(&mut s, c as u32),
         }
     }
     s.push('"');
     s
 }
 
+/// A Rust string literal (with its quotes) denoting exactly `text`: printable ASCII as it
+/// is, `"` and `\` escaped, every other character as `\u{…}` (so no bidirectional control,
+/// line end or invisible character stands in the source).
+pub fn rust_string(text: &str) -> String {
+    quoted(text, |s, c| {
+        let _ = write!(s, "\\u{{{c:x}}}");
+    })
+}
+
 /// A TOML basic string (with its quotes) denoting exactly `text`: printable ASCII as it is,
 /// `"` and `\` escaped, every other character as `\uXXXX` or `\UXXXXXXXX`.
 pub fn toml_string(text: &str) -> String {
-    let mut s = String::with_capacity(text.len() + 2);
-    s.push('"');
-    for c in text.chars() {
-        match c {
-            '"' => s.push_str("\\\""),
-            '\\' => s.push_str("\\\\"),
-            ' '..='~' => s.push(c),
-            c if (c as u32) <= 0xffff => {
-                let _ = write!(s, "\\u{:04X}", c as u32);
-            }
-            c => {
-                let _ = write!(s, "\\U{:08X}", c as u32);
-            }
-        }
-    }
-    s.push('"');
-    s
+    quoted(text, |s, c| {
+        let _ = if c <= 0xffff {
+            write!(s, "\\u{c:04X}")
+        } else {
+            write!(s, "\\U{c:08X}")
+        };
+    })
 }
 
 /// Whether `name` can be written in `#include "name"` as it is: 1 to 200 characters of

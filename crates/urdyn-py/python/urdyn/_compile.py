@@ -8,7 +8,7 @@ A library is loaded only from a cache that nobody else can write: the cache root
 entry must be real directories (not symbolic links) owned by the user and writable by nobody
 else, every directory above the root owned by the user or root and writable by others only
 with the sticky bit (as /tmp), and the library a regular file owned by the user and writable
-by nobody else; it is opened without following links and loaded through that open file.
+by nobody else, opened without following links before it is loaded.
 Builds happen in a private (0700) temporary directory inside the root and are renamed into
 place. After loading, every function is called once with a NaN input and must refuse it: a
 compiler or flag that breaks the NaN tests (``-ffast-math``, ``-ffinite-math-only``, …) is
@@ -164,7 +164,12 @@ def _checked_root(root: pathlib.Path) -> pathlib.Path:
 def _open_library(library: pathlib.Path) -> int:
     """Opens the library without following links and checks what was opened: a regular file
     owned by the user, writable by nobody else. Returns the descriptor."""
-    fd = os.open(library, os.O_RDONLY | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
+    try:
+        fd = os.open(library, os.O_RDONLY | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
+    except OSError as e:
+        if os.path.islink(library):
+            raise UnsafeCacheError(f"{library} is a symbolic link: refusing to load it") from e
+        raise
     try:
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode):
@@ -206,8 +211,11 @@ class CompiledModel:
         self.algorithms = tuple(self._layout)
         fd = _open_library(library)
         try:
-            # Loaded through the descriptor just checked, never through the path again.
-            self._lib = ctypes.CDLL(f"/proc/self/fd/{fd}")
+            # Loaded by its path while the checked file is held open: nobody else can write
+            # the folders on that path (checked), so it is the same file. (Not through
+            # /proc/self/fd/N: the loader would take a later library at a reused descriptor
+            # number for one it already loaded.)
+            self._lib = ctypes.CDLL(str(library))
         finally:
             os.close(fd)
         self._fns = {}
