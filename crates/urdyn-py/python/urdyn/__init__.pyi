@@ -278,7 +278,8 @@ class Model:
         self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, contacts: Sequence[Contact],
         mu: float = 0.0, max_iter: int = 100, tolerance: float = 1e-10,
     ) -> Tuple[F64, F64]:
-        """(qdd, lambda) of M qdd + h = tau + J_cᵀ λ, J_c qdd + γ = a*; λ stacked in the order of contacts."""
+        """(qdd, lambda) of M qdd + h = tau + J_cᵀ λ, J_c qdd + γ = a*; λ stacked in the order of contacts.
+        max_iter: 1 to 10000 (ConstraintError otherwise), as for every method taking it."""
     def impulse_dynamics(
         self, q: ArrayLike, qd_before: ArrayLike, contacts: Sequence[Contact], restitution: float = 0.0,
         mu: float = 0.0, max_iter: int = 100, tolerance: float = 1e-10,
