@@ -340,13 +340,13 @@ impl Setup {
     /// The first contact quantity of the last step that is not finite, named (`fz_FL_FOOT`).
     pub fn non_finite(&self) -> Option<String> {
         let s = self.stepper.as_ref()?;
-        let names = self.csv_columns();
-        s.points()
+        // Checked every step: the column names are made only for a value that fails.
+        let k = s
+            .points()
             .iter()
             .flat_map(|p| [p.force.x, p.force.y, p.force.z, p.distance])
-            .zip(names)
-            .find(|(x, _)| !x.is_finite())
-            .map(|(_, name)| name)
+            .position(|x| !x.is_finite())?;
+        self.csv_columns().into_iter().nth(k)
     }
 
     /// The normal contact force of every point in the last step, N.

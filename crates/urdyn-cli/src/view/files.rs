@@ -236,9 +236,7 @@ fn referenced(root: &Path, dir: &Path, name: &str) -> Option<PathBuf> {
     } else {
         dir.join(name)
     };
-    let c = std::fs::canonicalize(path).ok()?;
-    let meta = std::fs::metadata(&c).ok()?;
-    (c.starts_with(root) && meta.is_file() && meta.len() <= MAX_FILE_BYTES).then_some(c)
+    within(root, &path)
 }
 
 /// Characters encoded in a URL path segment.
@@ -268,7 +266,12 @@ fn inside(root: &Path, segments: &[String]) -> Option<PathBuf> {
     for s in segments {
         p.push(s);
     }
-    let c = std::fs::canonicalize(&p).ok()?;
+    within(root, &p)
+}
+
+/// `path` canonical, if it is a regular file inside `root` of at most [`MAX_FILE_BYTES`].
+fn within(root: &Path, path: &Path) -> Option<PathBuf> {
+    let c = std::fs::canonicalize(path).ok()?;
     let meta = std::fs::metadata(&c).ok()?;
     (c.starts_with(root) && meta.is_file() && meta.len() <= MAX_FILE_BYTES).then_some(c)
 }
