@@ -116,9 +116,13 @@ pub fn forward_dynamics<'d, S: Real>(
     Ok(&data.qdd)
 }
 
-/// [`forward_dynamics`] for the batch kernels (`crate::batch`), inlined into them (compiled for
-/// wider instruction sets than the rest): the same body, with the mimic map applied by
-/// [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a closure.
+/// [`forward_dynamics`] of a model with mimic joints, for the batch kernels (`crate::batch`),
+/// inlined into them (compiled for wider instruction sets than the rest): the same body, with
+/// the mimic map applied by [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a
+/// closure. Only the mimic branches of [`aba_inline`] and `aba_derivatives_inline` call it; a
+/// model without mimic joints, which `forward_dynamics` hands to [`aba`], never comes here (the
+/// call to `aba` that would take was one more, outlined copy of ABA per lane width, compiled for
+/// the generic target).
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn forward_dynamics_inline<'d, S: Real>(
     model: &Model<S>,
@@ -127,9 +131,7 @@ pub(crate) fn forward_dynamics_inline<'d, S: Real>(
     qd: &[S],
     tau: &[S],
 ) -> Result<&'d DVector<S>, DynamicsError> {
-    if model.mimic().is_identity() {
-        return aba(model, data, q, qd, tau);
-    }
+    debug_assert!(!model.mimic().is_identity());
     check(model, data, q, qd, tau)?;
     require_dense(data)?;
     crba(model, data, q);

@@ -221,27 +221,7 @@ impl BatchAlgorithm {
             .into());
         }
         let mut data = self.workspace(!model.mimic().is_identity()).make(model);
-        match self {
-            BatchAlgorithm::Rnea => compute::<_, RNEA>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::Nle => compute::<_, NLE>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::Gravity => compute::<_, GRAVITY>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::Crba => compute::<_, CRBA>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::Aba => compute::<_, ABA>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::RneaDerivatives => {
-                compute::<_, RNEA_DERIVATIVES>(*self, model, &mut data, inputs, out)
-            }
-            BatchAlgorithm::AbaDerivatives => {
-                compute::<_, ABA_DERIVATIVES>(*self, model, &mut data, inputs, out)
-            }
-            BatchAlgorithm::RneaVjp => compute::<_, RNEA_VJP>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::Minv => compute::<_, MINV>(*self, model, &mut data, inputs, out),
-            BatchAlgorithm::FramePlacement { .. } => {
-                compute::<_, FRAME_PLACEMENT>(*self, model, &mut data, inputs, out)
-            }
-            BatchAlgorithm::FrameJacobian { .. } => {
-                compute::<_, FRAME_JACOBIAN>(*self, model, &mut data, inputs, out)
-            }
-        }
+        compute_one(*self, model, &mut data, inputs, out)
     }
 
     /// [`outputs`](BatchAlgorithm::outputs) without allocating: the first `count` entries.
@@ -952,20 +932,13 @@ impl Job<'_> {
         // One function per algorithm and instruction set (the algorithm a constant in each),
         // so that each is compiled and register-allocated on its own.
         macro_rules! per_algorithm {
-            ($f:ident, $w:expr, $m:expr) => {
+            ($f:ident, $g:ident, $w:expr, $m:expr) => {
                 match self.algorithm {
                     BatchAlgorithm::Rnea => self.$f::<RNEA>($w, $m, rows, outs),
                     BatchAlgorithm::Nle => self.$f::<NLE>($w, $m, rows, outs),
                     BatchAlgorithm::Gravity => self.$f::<GRAVITY>($w, $m, rows, outs),
                     BatchAlgorithm::Crba => self.$f::<CRBA>($w, $m, rows, outs),
                     BatchAlgorithm::Aba => self.$f::<ABA>($w, $m, rows, outs),
-                    BatchAlgorithm::RneaDerivatives => {
-                        self.$f::<RNEA_DERIVATIVES>($w, $m, rows, outs)
-                    }
-                    BatchAlgorithm::AbaDerivatives => {
-                        self.$f::<ABA_DERIVATIVES>($w, $m, rows, outs)
-                    }
-                    BatchAlgorithm::RneaVjp => self.$f::<RNEA_VJP>($w, $m, rows, outs),
                     BatchAlgorithm::Minv => self.$f::<MINV>($w, $m, rows, outs),
                     BatchAlgorithm::FramePlacement { .. } => {
                         self.$f::<FRAME_PLACEMENT>($w, $m, rows, outs)
@@ -973,60 +946,33 @@ impl Job<'_> {
                     BatchAlgorithm::FrameJacobian { .. } => {
                         self.$f::<FRAME_JACOBIAN>($w, $m, rows, outs)
                     }
+                    BatchAlgorithm::RneaDerivatives => {
+                        self.$g::<RNEA_DERIVATIVES>($w, $m, rows, outs)
+                    }
+                    BatchAlgorithm::AbaDerivatives => {
+                        self.$g::<ABA_DERIVATIVES>($w, $m, rows, outs)
+                    }
+                    BatchAlgorithm::RneaVjp => self.$g::<RNEA_VJP>($w, $m, rows, outs),
                 }
             };
         }
         match (worker, &self.engine.lanes) {
             (AnyWorker::Portable(w), LaneModel::Portable(m)) => {
-                per_algorithm!(blocks_portable, w, m)
+                per_algorithm!(portable_dynamics, portable_derivatives, w, m)
             }
             #[cfg(target_arch = "x86_64")]
             // SAFETY: an Avx2 engine exists only where the CPU has AVX2.
             (AnyWorker::Avx2(w), LaneModel::Avx2(m)) => unsafe {
-                per_algorithm!(blocks_avx2, w, m)
+                per_algorithm!(avx2_dynamics, avx2_derivatives, w, m)
             },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: an Avx512 engine exists only where the CPU has AVX-512F.
             (AnyWorker::Avx512(w), LaneModel::Avx512(m)) => unsafe {
-                per_algorithm!(blocks_avx512, w, m)
+                per_algorithm!(avx512_dynamics, avx512_derivatives, w, m)
             },
             // A worker is made for its engine's lane type (`BatchEngine::worker`).
             _ => Ok(()),
         }
-    }
-
-    fn blocks_portable<const A: u8>(
-        &self,
-        w: &mut Worker<2>,
-        m: &Model<Lanes<2>>,
-        rows: std::ops::Range<usize>,
-        outs: &mut [&mut [f64]; 3],
-    ) -> Result<(), (usize, DynamicsError)> {
-        self.blocks::<2, A>(w, m, rows, outs)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn blocks_avx2<const A: u8>(
-        &self,
-        w: &mut Worker<4>,
-        m: &Model<Lanes<4>>,
-        rows: std::ops::Range<usize>,
-        outs: &mut [&mut [f64]; 3],
-    ) -> Result<(), (usize, DynamicsError)> {
-        self.blocks::<4, A>(w, m, rows, outs)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    fn blocks_avx512<const A: u8>(
-        &self,
-        w: &mut Worker<8>,
-        m: &Model<Lanes<8>>,
-        rows: std::ops::Range<usize>,
-        outs: &mut [&mut [f64]; 3],
-    ) -> Result<(), (usize, DynamicsError)> {
-        self.blocks::<8, A>(w, m, rows, outs)
     }
 
     /// The blocks of `W` states of `rows`: pack, compute in lanes, unpack; a block with a
@@ -1092,7 +1038,7 @@ impl Job<'_> {
                             &[][..]
                         }
                     };
-                    compute::<_, A>(
+                    compute_one(
                         self.algorithm,
                         &engine.model,
                         &mut w.scalar,
@@ -1114,6 +1060,45 @@ impl Job<'_> {
     }
 }
 
+/// `mod $name { fn $name::<A> }`: the kernels of one instruction set and group of algorithms
+/// (the algorithm a constant `A` in each, so that each is compiled and register-allocated on
+/// its own), in a module of its own. rustc splits a crate into codegen units by module, and
+/// LLVM optimises the units in parallel: with all 33 kernels in this module they were one
+/// unit, which held one thread for most of the crate's release build.
+macro_rules! kernels {
+    ($name:ident, $w:literal $(, $feature:literal)?) => {
+        mod $name {
+            use super::*;
+
+            impl Job<'_> {
+                $(
+                    #[cfg(target_arch = "x86_64")]
+                    #[target_feature(enable = $feature)]
+                )?
+                pub(super) fn $name<const A: u8>(
+                    &self,
+                    w: &mut Worker<$w>,
+                    m: &Model<Lanes<$w>>,
+                    rows: std::ops::Range<usize>,
+                    outs: &mut [&mut [f64]; 3],
+                ) -> Result<(), (usize, DynamicsError)> {
+                    self.blocks::<$w, A>(w, m, rows, outs)
+                }
+            }
+        }
+    };
+}
+kernels!(portable_dynamics, 2);
+kernels!(portable_derivatives, 2);
+#[cfg(target_arch = "x86_64")]
+kernels!(avx2_dynamics, 4, "avx2");
+#[cfg(target_arch = "x86_64")]
+kernels!(avx2_derivatives, 4, "avx2");
+#[cfg(target_arch = "x86_64")]
+kernels!(avx512_dynamics, 8, "avx512f");
+#[cfg(target_arch = "x86_64")]
+kernels!(avx512_derivatives, 8, "avx512f");
+
 const RNEA: u8 = 0;
 const NLE: u8 = 1;
 const GRAVITY: u8 = 2;
@@ -1125,6 +1110,41 @@ const MINV: u8 = 7;
 const FRAME_PLACEMENT: u8 = 8;
 const FRAME_JACOBIAN: u8 = 9;
 const RNEA_VJP: u8 = 10;
+
+/// [`compute`] with the algorithm's constant chosen at run time: the scalar path of
+/// [`BatchAlgorithm::evaluate`], and the fallback of every batch kernel for a block with a
+/// failing lane. Never inlined: one copy per number type instead of one in each of the 33
+/// kernels (11 algorithms × 3 instruction sets), for code that runs once per failing block.
+#[inline(never)]
+fn compute_one<S: Real>(
+    algorithm: BatchAlgorithm,
+    model: &Model<S>,
+    data: &mut Data<S>,
+    x: [&[S]; 4],
+    out: &mut [S],
+) -> Result<(), DynamicsError> {
+    match algorithm {
+        BatchAlgorithm::Rnea => compute::<_, RNEA>(algorithm, model, data, x, out),
+        BatchAlgorithm::Nle => compute::<_, NLE>(algorithm, model, data, x, out),
+        BatchAlgorithm::Gravity => compute::<_, GRAVITY>(algorithm, model, data, x, out),
+        BatchAlgorithm::Crba => compute::<_, CRBA>(algorithm, model, data, x, out),
+        BatchAlgorithm::Aba => compute::<_, ABA>(algorithm, model, data, x, out),
+        BatchAlgorithm::RneaDerivatives => {
+            compute::<_, RNEA_DERIVATIVES>(algorithm, model, data, x, out)
+        }
+        BatchAlgorithm::AbaDerivatives => {
+            compute::<_, ABA_DERIVATIVES>(algorithm, model, data, x, out)
+        }
+        BatchAlgorithm::RneaVjp => compute::<_, RNEA_VJP>(algorithm, model, data, x, out),
+        BatchAlgorithm::Minv => compute::<_, MINV>(algorithm, model, data, x, out),
+        BatchAlgorithm::FramePlacement { .. } => {
+            compute::<_, FRAME_PLACEMENT>(algorithm, model, data, x, out)
+        }
+        BatchAlgorithm::FrameJacobian { .. } => {
+            compute::<_, FRAME_JACOBIAN>(algorithm, model, data, x, out)
+        }
+    }
+}
 
 /// One state (or one block of lanes) of algorithm `A` (`algorithm`'s constant, which also
 /// holds the frame of the frame algorithms) into `out` (the outputs one after the other,

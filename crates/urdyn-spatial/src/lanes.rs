@@ -1,14 +1,14 @@
 //! `Lanes<W>`: `W` independent `f64` numbers computed in lock step, the number type of the
 //! batch algorithms (one state per lane).
 //!
-//! Every operation is lane-wise on a `[f64; W]` written as a plain loop, which LLVM turns
-//! into vector instructions of whatever width the enclosing function is compiled for: SSE2
+//! Every operation is lane-wise on a `[f64; W]`, written out lane by lane (`each_lane`), which
+//! LLVM turns into vector instructions of whatever width the enclosing function is compiled for: SSE2
 //! (two lanes per instruction) in a generic x86-64 build, AVX2 (four) or AVX-512 (eight)
 //! inside a function compiled with those features (the batch driver in
 //! `urdyn_algorithms::batch` selects one at run time). The results of each lane are those of
 //! the `f64` code bit for bit: the same IEEE operations in the same order, no fused
 //! multiply-add, no reassociation. `sin`/`cos` take a branch-free kernel written as lane
-//! loops (all lanes in one go) when every lane is at most [`VECTOR_TRIG_BOUND`] in magnitude,
+//! operations (all lanes in one go) when every lane is at most [`VECTOR_TRIG_BOUND`] in magnitude,
 //! the kernel `f64` itself uses there, and `libm` lane by lane otherwise, as `f64` does.
 //!
 //! Value-dependent branches cannot be taken per lane, so [`Real`] has [`Real::LANES`],
@@ -70,6 +70,62 @@ pub const SIN_COS_KERNEL: SinCosKernel = SinCosKernel {
     round: 6_755_399_441_055_744.0,
 };
 
+/// `[f(0), f(1), …, f(W − 1)]`, written out lane by lane for `W ≤ 8` (every width the batch
+/// engine uses) rather than as a loop. A batch kernel inlines thousands of lane operations; as
+/// loops, each was one more loop for LLVM's loop passes to rotate and fully unroll, and those
+/// passes, run per loop over functions of that size, took 430 of the 750 s the release build
+/// of urdyn-algorithms spent in LLVM (benches/build_timings.md). The straight-line form is what
+/// full unrolling made of the loop, so the machine code is the same. Wider lanes loop.
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn each_lane<const W: usize>(f: impl Fn(usize) -> f64) -> [f64; W] {
+    // Zero bits: a memset, where `[x; W]` of another `x` is a loop.
+    let mut out = [0.0; W];
+    if W <= 8 {
+        macro_rules! lanes {
+            ($($k:literal)*) => {$(
+                if $k < W {
+                    out[$k] = f($k);
+                }
+            )*};
+        }
+        lanes!(0 1 2 3 4 5 6 7);
+    } else {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = f(k);
+        }
+    }
+    out
+}
+
+/// `f(0) & f(1) & … & f(W − 1)` (every lane evaluated, no early exit), written out like
+/// [`each_lane`].
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn every_lane<const W: usize>(f: impl Fn(usize) -> bool) -> bool {
+    fold_lanes(W, true, |all, k| all & f(k))
+}
+
+/// `f(… f(f(init, 0), 1) …, n − 1)`, written out like [`each_lane`] for `n ≤ 8` (`n` is a
+/// lane count, a constant once inlined).
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub(crate) fn fold_lanes<T>(n: usize, init: T, f: impl Fn(T, usize) -> T) -> T {
+    let mut acc = init;
+    if n <= 8 {
+        macro_rules! lanes {
+            ($($k:literal)*) => {$(
+                if $k < n {
+                    acc = f(acc, $k);
+                }
+            )*};
+        }
+        lanes!(0 1 2 3 4 5 6 7);
+    } else {
+        for k in 0..n {
+            acc = f(acc, k);
+        }
+    }
+    acc
+}
+
 /// Sine and cosine of every lane, `|x| ≤` [`VECTOR_TRIG_BOUND`]: the textbook vector kernel
 /// (the one of Cephes, SLEEF, Agner Fog's VCL and `wide`), written here as lane loops so it
 /// compiles to the instruction set of the batch kernel that inlines it — `wide` picks its
@@ -77,7 +133,8 @@ pub const SIN_COS_KERNEL: SinCosKernel = SinCosKernel {
 /// nearest integer to `|x|·2/π` (rounded by adding and subtracting 1.5·2⁵²), `r = |x| − q·π/2`
 /// in three parts (Cody–Waite: each product `q·Pₖ` exact for `q < 2²⁶`), then Cephes'
 /// degree-13 sine and degree-14 cosine polynomials on `|r| ≤ π/4`, swapped and signed by the
-/// quadrant `q mod 4` and the sign of `x`. No branches, no fused multiply-adds.
+/// quadrant `q mod 4` and the sign of `x`. No branches, no fused multiply-adds. Each step is
+/// one lane-wise operation ([`each_lane`]), the way the vector instructions compute it.
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn sin_cos_in_range<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
     const SIN: [f64; 6] = SIN_COS_KERNEL.sin;
@@ -86,39 +143,60 @@ pub(crate) fn sin_cos_in_range<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; 
     const P2: f64 = SIN_COS_KERNEL.pio2[1];
     const P3: f64 = SIN_COS_KERNEL.pio2[2];
     const ROUND: f64 = SIN_COS_KERNEL.round;
-    let (mut sin, mut cos) = ([0.0; W], [0.0; W]);
-    for k in 0..W {
-        let a = x[k].abs();
-        let shifted = a * std::f64::consts::FRAC_2_PI + ROUND;
-        let quadrant = shifted.to_bits(); // the integer q in the low mantissa bits
-        let q = shifted - ROUND;
-        let r = ((a - q * P1) - q * P2) - q * P3;
-        let r2 = r * r;
-        let ps = SIN.iter().skip(1).fold(SIN[0], |p, &c| p * r2 + c);
-        let pc = COS.iter().skip(1).fold(COS[0], |p, &c| p * r2 + c);
-        let s = r + r * r2 * ps;
-        let c = (1.0 - 0.5 * r2) + r2 * r2 * pc;
-        let swap = quadrant & 1 != 0;
-        let (s, c) = if swap { (c, s) } else { (s, c) };
-        let sin_sign = ((quadrant & 2) << 62) ^ (x[k].to_bits() & (1 << 63));
-        let cos_sign = ((quadrant + 1) & 2) << 62;
-        sin[k] = f64::from_bits(s.to_bits() ^ sin_sign);
-        cos[k] = f64::from_bits(c.to_bits() ^ cos_sign);
-    }
+    let a: [f64; W] = each_lane(|k| x[k].abs());
+    let shifted: [f64; W] = each_lane(|k| a[k] * std::f64::consts::FRAC_2_PI + ROUND);
+    // The integer q in the low mantissa bits.
+    let quadrant = |k: usize| shifted[k].to_bits();
+    let q: [f64; W] = each_lane(|k| shifted[k] - ROUND);
+    let r: [f64; W] = each_lane(|k| ((a[k] - q[k] * P1) - q[k] * P2) - q[k] * P3);
+    let r2: [f64; W] = each_lane(|k| r[k] * r[k]);
+    // Horner's rule in r², highest degree first (written out: no loop either).
+    let horner = |c: &[f64; 6]| {
+        let step = |p: [f64; W], c: f64| -> [f64; W] { each_lane(|k| p[k] * r2[k] + c) };
+        step(
+            step(
+                step(step(step(each_lane(|_| c[0]), c[1]), c[2]), c[3]),
+                c[4],
+            ),
+            c[5],
+        )
+    };
+    let (ps, pc) = (horner(&SIN), horner(&COS));
+    let s: [f64; W] = each_lane(|k| r[k] + r[k] * r2[k] * ps[k]);
+    let c: [f64; W] = each_lane(|k| (1.0 - 0.5 * r2[k]) + r2[k] * r2[k] * pc[k]);
+    let swap = |k: usize| quadrant(k) & 1 != 0;
+    let sin = each_lane(|k| {
+        let v = if swap(k) { c[k] } else { s[k] };
+        let sign = ((quadrant(k) & 2) << 62) ^ (x[k].to_bits() & (1 << 63));
+        f64::from_bits(v.to_bits() ^ sign)
+    });
+    let cos = each_lane(|k| {
+        let v = if swap(k) { s[k] } else { c[k] };
+        let sign = ((quadrant(k) + 1) & 2) << 62;
+        f64::from_bits(v.to_bits() ^ sign)
+    });
     (sin, cos)
 }
 
 /// `W` `f64` lanes (see the module documentation). `W` is at most 64 (the width of a
 /// [`Real::select`] mask).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 #[repr(transparent)]
 pub struct Lanes<const W: usize>(pub [f64; W]);
+
+/// Every lane equal (see the module documentation).
+impl<const W: usize> PartialEq for Lanes<W> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    fn eq(&self, o: &Self) -> bool {
+        every_lane::<W>(|k| self.0[k] == o.0[k])
+    }
+}
 
 impl<const W: usize> Lanes<W> {
     /// Every lane `x`.
     #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn splat(x: f64) -> Self {
-        Lanes([x; W])
+        Lanes(each_lane(|_| x))
     }
 
     /// `libm::sincos` of each lane: what `f64` computes, bit for bit.
@@ -133,20 +211,12 @@ impl<const W: usize> Lanes<W> {
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn map(self, f: impl Fn(f64) -> f64) -> Self {
-        let mut out = self.0;
-        for o in out.iter_mut() {
-            *o = f(*o);
-        }
-        Lanes(out)
+        Lanes(each_lane(|k| f(self.0[k])))
     }
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
-        let mut out = self.0;
-        for (a, b) in out.iter_mut().zip(o.0) {
-            *a = f(*a, b);
-        }
-        Lanes(out)
+        Lanes(each_lane(|k| f(self.0[k], o.0[k])))
     }
 }
 
@@ -162,9 +232,7 @@ macro_rules! lane_op {
         impl<const W: usize> $atr for Lanes<W> {
             #[cfg_attr(not(debug_assertions), inline(always))]
             fn $af(&mut self, o: Self) {
-                for (a, b) in self.0.iter_mut().zip(o.0) {
-                    *a = *a $op b;
-                }
+                *self = self.zip(o, |a, b| a $op b);
             }
         }
     };
@@ -189,7 +257,7 @@ impl<const W: usize> num_traits::Zero for Lanes<W> {
     }
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_zero(&self) -> bool {
-        self.0.iter().all(|&a| a == 0.0)
+        every_lane::<W>(|k| self.0[k] == 0.0)
     }
 }
 
@@ -225,23 +293,16 @@ impl<const W: usize> Real for Lanes<W> {
     }
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn select(mask: u64, a: Self, b: Self) -> Self {
-        let mut out = b.0;
-        for (k, (o, x)) in out.iter_mut().zip(a.0).enumerate() {
-            if mask >> k & 1 != 0 {
-                *o = x;
-            }
-        }
-        Lanes(out)
+        Lanes(each_lane(
+            |k| if mask >> k & 1 != 0 { a.0[k] } else { b.0[k] },
+        ))
     }
     /// Every lane at once (see [`VECTOR_TRIG_BOUND`]) when every lane is at most the bound in
     /// magnitude, else `libm` lane by lane (large, infinite and NaN arguments get `libm`'s
     /// result exactly).
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn sin_cos(self) -> (Self, Self) {
-        let in_range = self
-            .0
-            .iter()
-            .fold(true, |ok, x| ok & (x.abs() <= VECTOR_TRIG_BOUND));
+        let in_range = every_lane::<W>(|k| self.0[k].abs() <= VECTOR_TRIG_BOUND);
         if in_range {
             let (s, c) = sin_cos_in_range(self.0);
             (Lanes(s), Lanes(c))
@@ -263,7 +324,7 @@ impl<const W: usize> Real for Lanes<W> {
     }
     #[cfg_attr(not(debug_assertions), inline(always))]
     fn is_finite(self) -> bool {
-        self.0.iter().fold(true, |ok, v| ok & (v.abs() <= f64::MAX))
+        every_lane::<W>(|k| self.0[k].abs() <= f64::MAX)
     }
 }
 
@@ -306,6 +367,60 @@ mod tests {
             let want = ((a.0[k] + b.0[k]) * b.0[k] - a.0[k]) / b.0[k];
             assert_eq!(c.0[k].to_bits(), want.to_bits());
         }
+    }
+
+    /// The written-out lanes (`each_lane`, `fold_lanes`: widths up to 8) and the loop past 8
+    /// give every lane the `f64` result, on every width from 1 to 17: no lane skipped or
+    /// computed twice (a lane left at its initial zero, or one lane's result in another, fails).
+    #[test]
+    fn every_width_computes_every_lane() {
+        fn check<const W: usize>() {
+            let a: [f64; W] = std::array::from_fn(|k| 1.5 + k as f64 * 0.25);
+            let b: [f64; W] = std::array::from_fn(|k| -0.75 - k as f64 * 0.5);
+            let (la, lb) = (Lanes(a), Lanes(b));
+            let want =
+                |f: fn(f64, f64) -> f64| -> [f64; W] { std::array::from_fn(|k| f(a[k], b[k])) };
+            assert_eq!((la + lb).0, want(|x, y| x + y), "W = {W}");
+            assert_eq!((la * lb).0, want(|x, y| x * y), "W = {W}");
+            assert_eq!((-la).0, want(|x, _| -x), "W = {W}");
+            assert_eq!(Lanes::<W>::splat(2.5).0, [2.5; W], "W = {W}");
+            let mut c = la;
+            c -= lb;
+            assert_eq!(c.0, want(|x, y| x - y), "W = {W}");
+            // Lane k of the mask picks a, the others b.
+            for k in 0..W {
+                let s = Lanes::select(1 << k, la, lb);
+                for j in 0..W {
+                    assert_eq!(
+                        s.0[j],
+                        if j == k { a[j] } else { b[j] },
+                        "W = {W}, lane {k}"
+                    );
+                }
+                let mut one = [1.0; W];
+                one[k] = f64::NAN;
+                assert!(!Lanes(one).is_finite(), "W = {W}, NaN in lane {k}");
+                let mut zero = [0.0; W];
+                zero[k] = 1e-300;
+                assert!(
+                    !num_traits::Zero::is_zero(&Lanes(zero)),
+                    "W = {W}, lane {k}"
+                );
+                assert_ne!(Lanes(zero), Lanes([0.0; W]), "W = {W}, lane {k}");
+                assert_eq!(lane_mask(Lanes(zero), |v| v != 0.0), 1 << k, "W = {W}");
+            }
+            assert!(la.is_finite() && la == Lanes(a));
+        }
+        check::<1>();
+        check::<2>();
+        check::<3>();
+        check::<4>();
+        check::<5>();
+        check::<7>();
+        check::<8>();
+        check::<9>();
+        check::<16>();
+        check::<17>();
     }
 
     #[test]

@@ -183,14 +183,14 @@ impl Real for f32 {
 /// `1` or `0` for a scalar).
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub fn lane_mask<S: Real>(x: S, pred: impl Fn(f64) -> bool) -> u64 {
-    (0..S::LANES).fold(0, |m, k| m | (u64::from(pred(x.lane(k))) << k))
+    crate::lanes::fold_lanes(S::LANES, 0, |m, k| m | (u64::from(pred(x.lane(k))) << k))
 }
 
 /// Whether `pred(a, b)` holds on the real parts of every lane of `a` and `b` (a pivot test:
 /// a block passes only when every state in it does).
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub fn all_lanes<S: Real>(a: S, b: S, pred: impl Fn(f64, f64) -> bool) -> bool {
-    (0..S::LANES).fold(true, |ok, k| ok & pred(a.lane(k), b.lane(k)))
+    crate::lanes::fold_lanes(S::LANES, true, |ok, k| ok & pred(a.lane(k), b.lane(k)))
 }
 
 /// `if pred(x) { a() } else { b() }` lane by lane: one side computed when every lane agrees
