@@ -8,6 +8,11 @@ under `valgrind --tool=callgrind` — once with `--calls N` and once with `--cal
 count per call (model loading, state generation and the harness cancel out). The binaries are
 the ones `benches/compare_pinocchio.py` times (urdyn's `dist` profile, Pinocchio -O3).
 
+The two runs of one side are separate processes, and the one without calls (loading the model,
+the random states) varies by about ±30 000 instructions from run to run (hash seeds): ±150 per
+call at the default `--calls 200`, which is 5–10 % of a key of 2 000 instructions. For keys
+under ~5 000 instructions per call (fk, jacobian, com on small robots) use `--calls 5000`.
+
 Instruction counts are not time (a vectorised or cache-friendly loop can do more instructions
 in less time); benches/README.md reports both.
 

@@ -126,8 +126,19 @@ pub(crate) fn fold_lanes<T>(n: usize, init: T, f: impl Fn(T, usize) -> T) -> T {
     acc
 }
 
+/// `c₀ x⁵ + c₁ x⁴ + … + c₅` of every lane by Horner's rule, written out (with a closure per
+/// step, one was left outlined in the `f64` path: 3 % more instructions in `jacobian`).
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn horner<const W: usize>(c: &[f64; 6], x: &[f64; W]) -> [f64; W] {
+    let p: [f64; W] = each_lane(|k| c[0] * x[k] + c[1]);
+    let p: [f64; W] = each_lane(|k| p[k] * x[k] + c[2]);
+    let p: [f64; W] = each_lane(|k| p[k] * x[k] + c[3]);
+    let p: [f64; W] = each_lane(|k| p[k] * x[k] + c[4]);
+    each_lane(|k| p[k] * x[k] + c[5])
+}
+
 /// Sine and cosine of every lane, `|x| ≤` [`VECTOR_TRIG_BOUND`]: the textbook vector kernel
-/// (the one of Cephes, SLEEF, Agner Fog's VCL and `wide`), written here as lane loops so it
+/// (the one of Cephes, SLEEF, Agner Fog's VCL and `wide`), written here lane-wise so it
 /// compiles to the instruction set of the batch kernel that inlines it — `wide` picks its
 /// instruction set when it is compiled, which in a generic x86-64 build is SSE2. `q` =
 /// nearest integer to `|x|·2/π` (rounded by adding and subtracting 1.5·2⁵²), `r = |x| − q·π/2`
@@ -145,34 +156,23 @@ pub(crate) fn sin_cos_in_range<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; 
     const ROUND: f64 = SIN_COS_KERNEL.round;
     let a: [f64; W] = each_lane(|k| x[k].abs());
     let shifted: [f64; W] = each_lane(|k| a[k] * std::f64::consts::FRAC_2_PI + ROUND);
-    // The integer q in the low mantissa bits.
-    let quadrant = |k: usize| shifted[k].to_bits();
     let q: [f64; W] = each_lane(|k| shifted[k] - ROUND);
     let r: [f64; W] = each_lane(|k| ((a[k] - q[k] * P1) - q[k] * P2) - q[k] * P3);
     let r2: [f64; W] = each_lane(|k| r[k] * r[k]);
-    // Horner's rule in r², highest degree first (written out: no loop either).
-    let horner = |c: &[f64; 6]| {
-        let step = |p: [f64; W], c: f64| -> [f64; W] { each_lane(|k| p[k] * r2[k] + c) };
-        step(
-            step(
-                step(step(step(each_lane(|_| c[0]), c[1]), c[2]), c[3]),
-                c[4],
-            ),
-            c[5],
-        )
-    };
-    let (ps, pc) = (horner(&SIN), horner(&COS));
+    let (ps, pc) = (horner(&SIN, &r2), horner(&COS, &r2));
     let s: [f64; W] = each_lane(|k| r[k] + r[k] * r2[k] * ps[k]);
     let c: [f64; W] = each_lane(|k| (1.0 - 0.5 * r2[k]) + r2[k] * r2[k] * pc[k]);
-    let swap = |k: usize| quadrant(k) & 1 != 0;
+    // The integer q is in the low mantissa bits of `shifted`.
     let sin = each_lane(|k| {
-        let v = if swap(k) { c[k] } else { s[k] };
-        let sign = ((quadrant(k) & 2) << 62) ^ (x[k].to_bits() & (1 << 63));
+        let quadrant = shifted[k].to_bits();
+        let v = if quadrant & 1 != 0 { c[k] } else { s[k] };
+        let sign = ((quadrant & 2) << 62) ^ (x[k].to_bits() & (1 << 63));
         f64::from_bits(v.to_bits() ^ sign)
     });
     let cos = each_lane(|k| {
-        let v = if swap(k) { s[k] } else { c[k] };
-        let sign = ((quadrant(k) + 1) & 2) << 62;
+        let quadrant = shifted[k].to_bits();
+        let v = if quadrant & 1 != 0 { s[k] } else { c[k] };
+        let sign = ((quadrant + 1) & 2) << 62;
         f64::from_bits(v.to_bits() ^ sign)
     });
     (sin, cos)
