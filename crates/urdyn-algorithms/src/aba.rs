@@ -119,12 +119,10 @@ pub fn forward_dynamics<'d, S: Real>(
 /// [`forward_dynamics`] of a model with mimic joints, for the batch kernels (`crate::batch`),
 /// inlined into them (compiled for wider instruction sets than the rest): the same body, with
 /// the mimic map applied by [`on_tree_inlined!`](crate::tree::on_tree_inlined) instead of a
-/// closure. Only the mimic branches of [`aba_inline`] and `aba_derivatives_inline` call it; a
-/// model without mimic joints, which `forward_dynamics` hands to [`aba`], never comes here (the
-/// call to `aba` that would take was one more, outlined copy of ABA per lane width, compiled for
-/// the generic target).
+/// closure. Only the mimic branch of [`aba_inline`] calls it; a model without mimic joints,
+/// which `forward_dynamics` hands to [`aba`], never comes here.
 #[cfg_attr(not(debug_assertions), inline(always))]
-pub(crate) fn forward_dynamics_inline<'d, S: Real>(
+fn forward_dynamics_inline<'d, S: Real>(
     model: &Model<S>,
     data: &'d mut Data<S>,
     q: &[S],

@@ -120,7 +120,7 @@ pub(crate) fn aba_derivatives_inline<'d, S: Real>(
             }
         }
     } else {
-        crate::aba::forward_dynamics_inline(model, data, q, qd, tau)?;
+        crate::forward_dynamics(model, data, q, qd, tau)?;
         crate::minverse::minv_core_inline(model, data, q)?;
     }
     let qdd = std::mem::replace(&mut data.qdd, nalgebra::DVector::zeros(0));
