@@ -70,6 +70,27 @@ pub const SIN_COS_KERNEL: SinCosKernel = SinCosKernel {
     round: 6_755_399_441_055_744.0,
 };
 
+/// `body` for `k = 0, 1, …, n − 1`, written out (each `k` a constant) for `n ≤ 8`, a loop past
+/// that (`n` a lane count, a constant once inlined): the one place [`each_lane`] and
+/// [`fold_lanes`] spell the lanes out.
+macro_rules! for_each_lane {
+    ($n:expr, |$k:ident| $body:expr) => {
+        if $n <= 8 {
+            for_each_lane!(@written $n, $k, $body, 0 1 2 3 4 5 6 7);
+        } else {
+            for $k in 0..$n {
+                $body;
+            }
+        }
+    };
+    (@written $n:expr, $k:ident, $body:expr, $($lane:literal)*) => {$(
+        if $lane < $n {
+            let $k: usize = $lane;
+            $body;
+        }
+    )*};
+}
+
 /// `[f(0), f(1), …, f(W − 1)]`, written out lane by lane for `W ≤ 8` (every width the batch
 /// engine uses) rather than as a loop. A batch kernel inlines thousands of lane operations; as
 /// loops, each was one more loop for LLVM's loop passes to rotate and fully unroll, and those
@@ -80,20 +101,7 @@ pub const SIN_COS_KERNEL: SinCosKernel = SinCosKernel {
 fn each_lane<const W: usize>(f: impl Fn(usize) -> f64) -> [f64; W] {
     // Zero bits: a memset, where `[x; W]` of another `x` is a loop.
     let mut out = [0.0; W];
-    if W <= 8 {
-        macro_rules! lanes {
-            ($($k:literal)*) => {$(
-                if $k < W {
-                    out[$k] = f($k);
-                }
-            )*};
-        }
-        lanes!(0 1 2 3 4 5 6 7);
-    } else {
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = f(k);
-        }
-    }
+    for_each_lane!(W, |k| out[k] = f(k));
     out
 }
 
@@ -109,20 +117,7 @@ fn every_lane<const W: usize>(f: impl Fn(usize) -> bool) -> bool {
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn fold_lanes<T>(n: usize, init: T, f: impl Fn(T, usize) -> T) -> T {
     let mut acc = init;
-    if n <= 8 {
-        macro_rules! lanes {
-            ($($k:literal)*) => {$(
-                if $k < n {
-                    acc = f(acc, $k);
-                }
-            )*};
-        }
-        lanes!(0 1 2 3 4 5 6 7);
-    } else {
-        for k in 0..n {
-            acc = f(acc, k);
-        }
-    }
+    for_each_lane!(n, |k| acc = f(acc, k));
     acc
 }
 
